@@ -1,0 +1,1 @@
+executable('xor_api', 'xor_api.c', dependencies : neatm_dep)

@@ -1,0 +1,60 @@
+/* A NEAT genome: node genes and connection genes in flat arrays (structure of arrays). */
+#ifndef NEATM_GENOME_H
+#define NEATM_GENOME_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+typedef enum neatm_node_kind {
+    NEATM_NODE_BIAS = 0,
+    NEATM_NODE_INPUT = 1,
+    NEATM_NODE_HIDDEN = 2,
+    NEATM_NODE_OUTPUT = 3
+} neatm_node_kind;
+
+/* Node genes are kept sorted by id, connection genes by innovation number. */
+typedef struct neatm_genome {
+    int n_nodes, cap_nodes;
+    int *node_id;
+    uint8_t *node_kind;      /* neatm_node_kind */
+
+    int n_conns, cap_conns;
+    int64_t *innov;
+    int *src, *dst;          /* node ids */
+    double *weight;
+    uint8_t *enabled;
+    uint8_t *frozen;         /* never mutated nor removed: the fixed bias links */
+
+    double fitness;          /* mean over the genome's trials, set by evaluation */
+    double score;            /* task performance, set by evaluation */
+    int solved;
+} neatm_genome;
+
+/* An empty genome (no genes). */
+neatm_genome *neatm_genome_create(void);
+void neatm_genome_destroy(neatm_genome *g);
+/* Make dst an exact copy of src, reusing dst's buffers. */
+void neatm_genome_copy(neatm_genome *dst, const neatm_genome *src);
+void neatm_genome_clear(neatm_genome *g);
+
+/* Insert a node gene, keeping ids sorted; returns its index, or -1 if the id exists. */
+int neatm_genome_add_node(neatm_genome *g, int id, neatm_node_kind kind);
+/* Insert a connection gene, keeping innovations sorted; returns its index. */
+int neatm_genome_add_conn(neatm_genome *g, int64_t innov, int src, int dst, double weight,
+                          int enabled, int frozen);
+void neatm_genome_remove_conn(neatm_genome *g, int index);
+/* Index of the node with this id, or -1. */
+int neatm_genome_find_node(const neatm_genome *g, int id);
+/* Index of the connection src -> dst, or -1. */
+int neatm_genome_find_link(const neatm_genome *g, int src, int dst);
+int neatm_genome_count_nodes(const neatm_genome *g, neatm_node_kind kind);
+int neatm_genome_count_enabled(const neatm_genome *g);
+
+/* Text format, "neatm-genome 1": exact round trip (weights as C99 hex floats). */
+int neatm_genome_write(const neatm_genome *g, FILE *out);
+/* Reads a genome; on failure returns NULL and writes a message naming the line to err. */
+neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size);
+int neatm_genome_save(const neatm_genome *g, const char *path);
+neatm_genome *neatm_genome_load(const char *path, char *err, size_t err_size);
+
+#endif

@@ -1,0 +1,2 @@
+install_headers('neatm.h', 'rng.h', 'genome.h', 'network.h', 'neat.h',
+                subdir : 'neatm')

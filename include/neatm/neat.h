@@ -1,0 +1,102 @@
+/* NEAT (Stanley & Miikkulainen 2002): a population of genomes evolved by speciation, fitness
+ * sharing, crossover aligned by innovation number, and structural mutation. */
+#ifndef NEATM_NEAT_H
+#define NEATM_NEAT_H
+
+#include "neatm/genome.h"
+#include "neatm/network.h"
+#include "neatm/rng.h"
+
+typedef enum neatm_bias_mode {
+    NEATM_BIAS_EVOLVABLE = 0, /* the bias is an ordinary source whose links evolve */
+    NEATM_BIAS_FIXED = 1      /* bias -> each output at a fixed weight, never mutated */
+} neatm_bias_mode;
+
+typedef enum neatm_normalize {
+    NEATM_NORMALIZE_NEAT = 0, /* divide E and D by the larger genome's size (1 under 20 genes) */
+    NEATM_NORMALIZE_NONE = 1
+} neatm_normalize;
+
+/* Everything NEAT needs to know; make one with neatm_default_neat_def(). */
+typedef struct neatm_neat_def {
+    int n_inputs, n_outputs;
+    int population;
+    int trials;                  /* evaluations per genome; its fitness is their mean */
+
+    neatm_bias_mode bias;
+    double bias_weight;          /* the fixed bias weight */
+    double initial_density;      /* probability of each input -> output link at start */
+    neatm_dist weight_init;      /* start weights, and replacement draws */
+    double weight_min, weight_max;
+
+    double c1, c2, c3;           /* excess, disjoint, weight-difference coefficients */
+    double compat_threshold;
+    neatm_normalize normalize;
+    int normalize_min_genes;
+
+    int stagnation;              /* generations without improvement before a species dies */
+    int elitism_min_size;        /* champion copied unchanged when a species has more members */
+    double survival_threshold;   /* fraction of each species allowed to breed */
+
+    double weight_mutation;      /* probability an offspring's weights are mutated */
+    double weight_perturb;       /* per weight: perturbed with this p, else replaced */
+    neatm_dist weight_perturb_dist;
+    double disable_inherit;      /* a gene disabled in either parent stays disabled */
+    double mutation_only;        /* fraction of offspring made by mutation alone */
+    double mate_only;            /* fraction of crossover offspring left unmutated */
+    double interspecies;         /* probability a mate comes from another species */
+    double add_node, add_link, remove_link;
+    double slope;                /* sigmoid steepness */
+} neatm_neat_def;
+
+neatm_neat_def neatm_default_neat_def(void);
+
+/* What an evaluation reports for one trial of one genome. */
+typedef struct neatm_eval {
+    double fitness;              /* non-negative, larger is better */
+    double score;                /* task performance, for reports */
+    int solved;                  /* the task's success criterion was met */
+} neatm_eval;
+
+/* Which evaluation this is. rng is a stream private to (run seed, generation, genome, trial);
+ * a task that wants common random numbers across genomes derives them from run_seed,
+ * generation and trial. */
+typedef struct neatm_trial {
+    uint64_t run_seed;
+    int generation;
+    int genome_index;
+    int trial;
+    neatm_rng rng;
+} neatm_trial;
+
+/* Evaluate one trial of a genome. Called concurrently from several threads with distinct
+ * (genome, trial) pairs: it may only touch net (its own), trial, its locals and read ctx. */
+typedef neatm_eval (*neatm_evaluate_fn)(void *ctx, neatm_network *net, const neatm_genome *g,
+                                        neatm_trial *trial);
+
+typedef struct neatm_population neatm_population;
+
+/* A start population (generation 0), speciated. The def is copied. */
+neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed);
+void neatm_population_destroy(neatm_population *pop);
+
+/* Evaluate every genome of the current generation, in parallel over (genome, trial) with
+ * OpenMP; results are the same for any number of threads. */
+void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void *ctx);
+/* Breed the next generation from the evaluated current one, and speciate it. */
+void neatm_population_reproduce(neatm_population *pop);
+
+int neatm_population_size(const neatm_population *pop);
+int neatm_population_generation(const neatm_population *pop);
+int neatm_population_species_count(const neatm_population *pop);
+const neatm_genome *neatm_population_genome(const neatm_population *pop, int index);
+/* Best genome of the current (evaluated) generation; ties go to the lower index. */
+int neatm_population_best_index(const neatm_population *pop);
+/* Best genome seen so far, over all evaluated generations. */
+const neatm_genome *neatm_population_champion(const neatm_population *pop);
+
+/* The compatibility distance delta_n between two genomes. */
+double neatm_compatibility(const neatm_neat_def *def, const neatm_genome *a,
+                           const neatm_genome *b);
+
+#endif

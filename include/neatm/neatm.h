@@ -1,0 +1,13 @@
+/* libneatm: NEAT and NEAT-M for evolving the controllers and sensor morphologies of robot
+ * teams. Include this one header; link with `pkg-config --cflags --libs neatm`. */
+#ifndef NEATM_H
+#define NEATM_H
+
+#define NEATM_VERSION "0.1.0"
+
+#include "neatm/rng.h"
+#include "neatm/genome.h"
+#include "neatm/network.h"
+#include "neatm/neat.h"
+
+#endif

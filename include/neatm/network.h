@@ -1,0 +1,28 @@
+/* A feed-forward phenotype compiled once from a genome into flat, topologically ordered arrays;
+ * activation is one pass with no allocation. */
+#ifndef NEATM_NETWORK_H
+#define NEATM_NETWORK_H
+
+#include "neatm/genome.h"
+
+typedef struct neatm_network {
+    int n_inputs;        /* input nodes, in node-id order (the bias is not an input) */
+    int n_outputs;       /* output nodes, in node-id order */
+    int n_slots;         /* value slots: 0 bias, 1..n_inputs inputs, then computed nodes */
+    int n_computed;      /* hidden and output nodes, in evaluation order */
+    int *first_in;       /* n_computed + 1 offsets into in_slot / in_weight */
+    int *in_slot;
+    double *in_weight;
+    int *output_slot;    /* n_outputs */
+    double *value;       /* scratch, n_slots */
+    double slope;
+} neatm_network;
+
+/* Compile a genome's enabled connections. Sigmoid 1/(1+exp(-slope*x)) on hidden and output
+ * nodes. The genome must be acyclic (mutation keeps it so). */
+neatm_network *neatm_network_compile(const neatm_genome *g, double slope);
+void neatm_network_destroy(neatm_network *net);
+/* inputs: n_inputs values; outputs: n_outputs values written. */
+void neatm_network_activate(neatm_network *net, const double *inputs, double *outputs);
+
+#endif

@@ -1,0 +1,221 @@
+/* The genome text format. Every number a reader takes is range-checked, so a truncated or
+ * hostile file gets a message naming its line, never a crash or a huge allocation. */
+#include "neatm/genome.h"
+#include "util.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define GENOME_MAGIC "neatm-genome 1"
+#define MAX_GENES 1000000
+
+static const char *kind_names[] = {"bias", "input", "hidden", "output"};
+
+int neatm_genome_write(const neatm_genome *g, FILE *out)
+{
+    fprintf(out, "%s\n", GENOME_MAGIC);
+    fprintf(out, "fitness %a\nscore %a\nsolved %d\n", g->fitness, g->score, g->solved);
+    fprintf(out, "nodes %d\n", g->n_nodes);
+    for (int i = 0; i < g->n_nodes; i++)
+        fprintf(out, "%d %s\n", g->node_id[i], kind_names[g->node_kind[i]]);
+    fprintf(out, "conns %d\n", g->n_conns);
+    for (int i = 0; i < g->n_conns; i++)
+        fprintf(out, "%lld %d %d %a %d %d\n", (long long)g->innov[i], g->src[i], g->dst[i],
+                g->weight[i], g->enabled[i], g->frozen[i]);
+    fprintf(out, "end\n");
+    return ferror(out) ? -1 : 0;
+}
+
+typedef struct reader {
+    FILE *in;
+    int line;
+    char buf[512];
+    char *err;
+    size_t err_size;
+} reader;
+
+static int fail(reader *r, const char *fmt, ...)
+{
+    va_list ap;
+    int n = snprintf(r->err, r->err_size, "line %d: ", r->line);
+    va_start(ap, fmt);
+    if (n >= 0 && (size_t)n < r->err_size)
+        vsnprintf(r->err + n, r->err_size - (size_t)n, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+static int next_line(reader *r)
+{
+    r->line++;
+    if (!fgets(r->buf, sizeof r->buf, r->in))
+        return fail(r, "unexpected end of file (truncated genome?)");
+    size_t n = strlen(r->buf);
+    if (n == sizeof r->buf - 1 && r->buf[n - 1] != '\n')
+        return fail(r, "line too long");
+    if (n && r->buf[n - 1] == '\n')
+        r->buf[--n] = '\0';
+    return 0;
+}
+
+static int parse_long(const char *s, char **end, long long lo, long long hi, long long *out)
+{
+    errno = 0;
+    long long v = strtoll(s, end, 10);
+    if (*end == s || errno || v < lo || v > hi)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+static int parse_double(const char *s, char **end, double *out)
+{
+    errno = 0;
+    double v = strtod(s, end);
+    if (*end == s || errno || !isfinite(v))
+        return -1;
+    *out = v;
+    return 0;
+}
+
+static int only_space(const char *s)
+{
+    while (*s == ' ' || *s == '\t' || *s == '\r')
+        s++;
+    return *s == '\0';
+}
+
+static int read_keyed_double(reader *r, const char *key, double *out)
+{
+    size_t k = strlen(key);
+    char *end;
+    if (next_line(r) || strncmp(r->buf, key, k) || r->buf[k] != ' ')
+        return r->err[0] ? -1 : fail(r, "expected '%s <number>'", key);
+    if (parse_double(r->buf + k + 1, &end, out) || !only_space(end))
+        return fail(r, "bad number after '%s'", key);
+    return 0;
+}
+
+static int read_keyed_count(reader *r, const char *key, long long hi, long long *out)
+{
+    size_t k = strlen(key);
+    char *end;
+    if (next_line(r) || strncmp(r->buf, key, k) || r->buf[k] != ' ')
+        return r->err[0] ? -1 : fail(r, "expected '%s <count>'", key);
+    if (parse_long(r->buf + k + 1, &end, 0, hi, out) || !only_space(end))
+        return fail(r, "bad count after '%s' (0 to %lld)", key, hi);
+    return 0;
+}
+
+static int read_nodes(reader *r, neatm_genome *g)
+{
+    long long n;
+    if (read_keyed_count(r, "nodes", MAX_GENES, &n))
+        return -1;
+    for (long long i = 0; i < n; i++) {
+        long long id;
+        char *end;
+        if (next_line(r))
+            return -1;
+        if (parse_long(r->buf, &end, 0, INT32_MAX, &id) || *end != ' ')
+            return fail(r, "expected 'ID KIND'");
+        int kind = -1;
+        for (int k = 0; k < 4; k++)
+            if (strcmp(end + 1, kind_names[k]) == 0)
+                kind = k;
+        if (kind < 0)
+            return fail(r, "unknown node kind '%s'", end + 1);
+        if (g->n_nodes && g->node_id[g->n_nodes - 1] >= id)
+            return fail(r, "node ids must be increasing");
+        neatm_genome_add_node(g, (int)id, (neatm_node_kind)kind);
+    }
+    return 0;
+}
+
+static int read_conns(reader *r, neatm_genome *g)
+{
+    long long n;
+    if (read_keyed_count(r, "conns", MAX_GENES, &n))
+        return -1;
+    for (long long i = 0; i < n; i++) {
+        long long innov, src, dst, enabled, frozen;
+        double w;
+        char *p, *end;
+        if (next_line(r))
+            return -1;
+        p = r->buf;
+        if (parse_long(p, &end, 0, INT64_MAX, &innov) ||
+            parse_long(end, &end, 0, INT32_MAX, &src) ||
+            parse_long(end, &end, 0, INT32_MAX, &dst) || parse_double(end, &end, &w) ||
+            parse_long(end, &end, 0, 1, &enabled) || parse_long(end, &end, 0, 1, &frozen) ||
+            !only_space(end))
+            return fail(r, "expected 'INNOV SRC DST WEIGHT ENABLED FROZEN'");
+        if (g->n_conns && g->innov[g->n_conns - 1] >= innov)
+            return fail(r, "innovation numbers must be increasing");
+        int s = neatm_genome_find_node(g, (int)src), d = neatm_genome_find_node(g, (int)dst);
+        if (s < 0 || d < 0)
+            return fail(r, "connection names a node that does not exist");
+        if (g->node_kind[d] == NEATM_NODE_BIAS || g->node_kind[d] == NEATM_NODE_INPUT ||
+            g->node_kind[s] == NEATM_NODE_OUTPUT)
+            return fail(r, "connection goes into an input or out of an output");
+        neatm_genome_add_conn(g, innov, (int)src, (int)dst, w, (int)enabled, (int)frozen);
+    }
+    return 0;
+}
+
+neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
+{
+    reader r = {in, 0, {0}, err, err_size};
+    double solved;
+    err[0] = '\0';
+    neatm_genome *g = neatm_genome_create();
+    if (next_line(&r))
+        goto bad;
+    if (strcmp(r.buf, GENOME_MAGIC) != 0) {
+        fail(&r, "not a neatm genome (expected '%s')", GENOME_MAGIC);
+        goto bad;
+    }
+    if (read_keyed_double(&r, "fitness", &g->fitness) ||
+        read_keyed_double(&r, "score", &g->score) || read_keyed_double(&r, "solved", &solved))
+        goto bad;
+    g->solved = solved != 0.0;
+    if (read_nodes(&r, g) || read_conns(&r, g))
+        goto bad;
+    if (next_line(&r))
+        goto bad;
+    if (strcmp(r.buf, "end") != 0) {
+        fail(&r, "expected 'end'");
+        goto bad;
+    }
+    return g;
+bad:
+    neatm_genome_destroy(g);
+    return NULL;
+}
+
+int neatm_genome_save(const neatm_genome *g, const char *path)
+{
+    neatm_atomic_file af;
+    if (neatm_atomic_open(&af, path))
+        return -1;
+    if (neatm_genome_write(g, af.fp)) {
+        neatm_atomic_abort(&af);
+        return -1;
+    }
+    return neatm_atomic_commit(&af);
+}
+
+neatm_genome *neatm_genome_load(const char *path, char *err, size_t err_size)
+{
+    FILE *in = fopen(path, "r");
+    if (!in) {
+        snprintf(err, err_size, "cannot open: %s", strerror(errno));
+        return NULL;
+    }
+    neatm_genome *g = neatm_genome_read(in, err, err_size);
+    fclose(in);
+    return g;
+}

@@ -1,0 +1,22 @@
+neatm_sources = files(
+  'rng.c', 'util.c', 'genome.c', 'genome_io.c', 'network.c', 'mutation.c', 'neat.c',
+)
+
+# Built once as objects; the tests link the static archive to reach internal functions.
+neatm_libs = both_libraries('neatm', neatm_sources,
+  include_directories : inc,
+  dependencies : [m_dep, yaml_dep, omp_dep],
+  version : meson.project_version(),
+  install : true)
+
+neatm_dep = declare_dependency(link_with : neatm_libs.get_shared_lib(),
+  include_directories : inc, dependencies : [m_dep, omp_dep])
+neatm_static_dep = declare_dependency(link_with : neatm_libs.get_static_lib(),
+  include_directories : [inc, include_directories('.')],
+  dependencies : [m_dep, yaml_dep, omp_dep])
+
+pkg = import('pkgconfig')
+pkg.generate(neatm_libs.get_shared_lib(),
+  name : 'neatm',
+  description : 'NEAT and NEAT-M neuroevolution with a collective gathering simulator',
+  subdirs : [])

@@ -1,0 +1,268 @@
+/* NEAT's genetic operators: innovations, start genome, mutation, crossover. */
+#include "neat_internal.h"
+#include "util.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void innovations_init(neatm_innovations *t, int next_node)
+{
+    memset(t, 0, sizeof *t);
+    t->next_node = next_node;
+}
+
+void innovations_free(neatm_innovations *t)
+{
+    free(t->entries);
+    memset(t, 0, sizeof *t);
+}
+
+void innovations_new_generation(neatm_innovations *t)
+{
+    t->n = 0;
+}
+
+static innovation_entry *find_entry(neatm_innovations *t, int is_split, int64_t a, int64_t b)
+{
+    for (int i = 0; i < t->n; i++) {
+        innovation_entry *e = &t->entries[i];
+        if (e->is_split == is_split && e->key_a == a && e->key_b == b)
+            return e;
+    }
+    return NULL;
+}
+
+static innovation_entry *push_entry(neatm_innovations *t)
+{
+    if (t->n == t->cap) {
+        t->cap = t->cap ? 2 * t->cap : 32;
+        t->entries = neatm_xrealloc(t->entries, (size_t)t->cap * sizeof *t->entries);
+    }
+    innovation_entry *e = &t->entries[t->n++];
+    memset(e, 0, sizeof *e);
+    return e;
+}
+
+int64_t innovations_link(neatm_innovations *t, int src, int dst)
+{
+    innovation_entry *e = find_entry(t, 0, src, dst);
+    if (!e) {
+        e = push_entry(t);
+        e->key_a = src;
+        e->key_b = dst;
+        e->innov_in = t->next_innov++;
+    }
+    return e->innov_in;
+}
+
+void innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int64_t *innov_in,
+                       int64_t *innov_out)
+{
+    innovation_entry *e = find_entry(t, 1, conn_innov, 0);
+    if (!e) {
+        e = push_entry(t);
+        e->is_split = 1;
+        e->key_a = conn_innov;
+        e->node = t->next_node++;
+        e->innov_in = t->next_innov++;
+        e->innov_out = t->next_innov++;
+    }
+    *node = e->node;
+    *innov_in = e->innov_in;
+    *innov_out = e->innov_out;
+}
+
+static double clamp_weight(const neatm_neat_def *def, double w)
+{
+    return w < def->weight_min ? def->weight_min : w > def->weight_max ? def->weight_max : w;
+}
+
+void neat_start_genome(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                       neatm_genome *out)
+{
+    int first_output = def->n_inputs + 1;
+    neatm_genome_clear(out);
+    neatm_genome_add_node(out, 0, NEATM_NODE_BIAS);
+    for (int i = 1; i <= def->n_inputs; i++)
+        neatm_genome_add_node(out, i, NEATM_NODE_INPUT);
+    for (int o = 0; o < def->n_outputs; o++)
+        neatm_genome_add_node(out, first_output + o, NEATM_NODE_OUTPUT);
+    for (int o = 0; o < def->n_outputs; o++) {
+        for (int i = 0; i <= def->n_inputs; i++) {
+            int dst = first_output + o;
+            if (i == 0 && def->bias == NEATM_BIAS_FIXED) {
+                neatm_genome_add_conn(out, innovations_link(t, 0, dst), 0, dst, def->bias_weight,
+                                      1, 1);
+                continue;
+            }
+            /* Draw both numbers always, so the stream does not depend on the density. */
+            double w = clamp_weight(def, neatm_dist_sample(&def->weight_init, rng));
+            if (neatm_rng_chance(rng, def->initial_density))
+                neatm_genome_add_conn(out, innovations_link(t, i, dst), i, dst, w, 1, 0);
+        }
+    }
+}
+
+int neat_mutate_add_node(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                         neatm_genome *g)
+{
+    (void)def;
+    int candidates = 0;
+    for (int c = 0; c < g->n_conns; c++)
+        candidates += g->enabled[c] && !g->frozen[c];
+    if (candidates == 0)
+        return 0;
+    int pick = (int)neatm_rng_below(rng, (uint32_t)candidates), c = 0;
+    for (;; c++)
+        if (g->enabled[c] && !g->frozen[c] && pick-- == 0)
+            break;
+    int node;
+    int64_t innov_in, innov_out;
+    innovations_split(t, g->innov[c], &node, &innov_in, &innov_out);
+    if (neatm_genome_find_node(g, node) >= 0)
+        return 0;
+    int src = g->src[c], dst = g->dst[c];
+    double w = g->weight[c];
+    g->enabled[c] = 0;
+    neatm_genome_add_node(g, node, NEATM_NODE_HIDDEN);
+    neatm_genome_add_conn(g, innov_in, src, node, 1.0, 1, 0);
+    neatm_genome_add_conn(g, innov_out, node, dst, w, 1, 0);
+    return 1;
+}
+
+int neat_creates_cycle(const neatm_genome *g, int src, int dst)
+{
+    /* Depth-first search from dst: if it reaches src, the new link closes a loop. */
+    if (src == dst)
+        return 1;
+    int n = g->n_nodes;
+    int *stack = neatm_xmalloc((size_t)n * sizeof *stack);
+    uint8_t *seen = neatm_xcalloc((size_t)n, 1);
+    int top = 0, found = 0;
+    int start = neatm_genome_find_node(g, dst);
+    stack[top++] = start;
+    seen[start] = 1;
+    while (top > 0 && !found) {
+        int id = g->node_id[stack[--top]];
+        for (int c = 0; c < g->n_conns; c++) {
+            if (g->src[c] != id)
+                continue;
+            if (g->dst[c] == src) {
+                found = 1;
+                break;
+            }
+            int k = neatm_genome_find_node(g, g->dst[c]);
+            if (!seen[k]) {
+                seen[k] = 1;
+                stack[top++] = k;
+            }
+        }
+    }
+    free(stack);
+    free(seen);
+    return found;
+}
+
+static int can_be_source(const neatm_neat_def *def, int kind)
+{
+    if (kind == NEATM_NODE_BIAS)
+        return def->bias == NEATM_BIAS_EVOLVABLE;
+    return kind == NEATM_NODE_INPUT || kind == NEATM_NODE_HIDDEN;
+}
+
+int neat_mutate_add_link(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                         neatm_genome *g)
+{
+    enum { ATTEMPTS = 32 };
+    for (int attempt = 0; attempt < ATTEMPTS; attempt++) {
+        int s = (int)neatm_rng_below(rng, (uint32_t)g->n_nodes);
+        int d = (int)neatm_rng_below(rng, (uint32_t)g->n_nodes);
+        int dkind = g->node_kind[d];
+        if (!can_be_source(def, g->node_kind[s]) ||
+            (dkind != NEATM_NODE_HIDDEN && dkind != NEATM_NODE_OUTPUT))
+            continue;
+        int src = g->node_id[s], dst = g->node_id[d];
+        if (neatm_genome_find_link(g, src, dst) >= 0 || neat_creates_cycle(g, src, dst))
+            continue;
+        double w = clamp_weight(def, neatm_dist_sample(&def->weight_init, rng));
+        neatm_genome_add_conn(g, innovations_link(t, src, dst), src, dst, w, 1, 0);
+        return 1;
+    }
+    return 0;
+}
+
+int neat_mutate_remove_link(neatm_rng *rng, neatm_genome *g)
+{
+    int candidates = 0;
+    for (int c = 0; c < g->n_conns; c++)
+        candidates += !g->frozen[c];
+    if (candidates == 0)
+        return 0;
+    int pick = (int)neatm_rng_below(rng, (uint32_t)candidates);
+    for (int c = 0; c < g->n_conns; c++) {
+        if (!g->frozen[c] && pick-- == 0) {
+            neatm_genome_remove_conn(g, c);
+            return 1;
+        }
+    }
+    return 0;
+}
+
+void neat_mutate_weights(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
+{
+    for (int c = 0; c < g->n_conns; c++) {
+        if (g->frozen[c])
+            continue;
+        double w;
+        if (neatm_rng_chance(rng, def->weight_perturb))
+            w = g->weight[c] + neatm_dist_sample(&def->weight_perturb_dist, rng);
+        else
+            w = neatm_dist_sample(&def->weight_init, rng);
+        g->weight[c] = clamp_weight(def, w);
+    }
+}
+
+void neat_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                 neatm_genome *g)
+{
+    /* As in NEAT's own code, a structural mutation leaves the weights alone this time, so the
+     * new structure is tried with the weights that made its parent good. */
+    int structural = 0;
+    if (neatm_rng_chance(rng, def->add_node))
+        structural = neat_mutate_add_node(def, t, rng, g);
+    else if (neatm_rng_chance(rng, def->add_link))
+        structural = neat_mutate_add_link(def, t, rng, g);
+    if (def->remove_link > 0.0 && neatm_rng_chance(rng, def->remove_link))
+        structural |= neat_mutate_remove_link(rng, g);
+    if (!structural && neatm_rng_chance(rng, def->weight_mutation))
+        neat_mutate_weights(def, rng, g);
+}
+
+void neat_crossover(const neatm_neat_def *def, neatm_rng *rng, const neatm_genome *a,
+                    const neatm_genome *b, neatm_genome *child)
+{
+    int a_fitter;
+    if (a->fitness != b->fitness)
+        a_fitter = a->fitness > b->fitness;
+    else
+        a_fitter = neatm_rng_chance(rng, 0.5);
+    const neatm_genome *fit = a_fitter ? a : b, *other = a_fitter ? b : a;
+
+    /* The child has the fitter parent's structure; matching genes take either parent's
+     * weight, so only weights and enabled flags can differ from it. */
+    neatm_genome_copy(child, fit);
+    int j = 0;
+    for (int i = 0; i < child->n_conns; i++) {
+        while (j < other->n_conns && other->innov[j] < child->innov[i])
+            j++;
+        if (j >= other->n_conns || other->innov[j] != child->innov[i])
+            continue;
+        if (!child->frozen[i] && neatm_rng_chance(rng, 0.5))
+            child->weight[i] = other->weight[j];
+        if (!fit->enabled[i] || !other->enabled[j])
+            child->enabled[i] = !neatm_rng_chance(rng, def->disable_inherit);
+    }
+    child->fitness = 0.0;
+    child->score = 0.0;
+    child->solved = 0;
+}

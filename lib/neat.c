@@ -1,0 +1,432 @@
+/* The NEAT generational loop: evaluation, speciation, fitness sharing, reproduction. */
+#include "neat_internal.h"
+#include "util.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct species {
+    int id;
+    neatm_genome *representative;
+    double best_fitness;       /* best ever, for stagnation */
+    int last_improved;         /* generation of that best */
+    int *members;              /* genome indices, sorted by fitness, best first */
+    int n_members, cap_members;
+    int offspring;
+} species;
+
+struct neatm_population {
+    neatm_neat_def def;
+    uint64_t seed;
+    neatm_rng rng;
+    int generation;
+    int size;
+    neatm_genome **genomes, **next;
+    int *species_of;
+    species *species;
+    int n_species, cap_species, next_species_id;
+    neatm_innovations innovations;
+    neatm_genome *champion;
+    int has_champion;
+    int best_index;
+    int evaluated;
+};
+
+neatm_neat_def neatm_default_neat_def(void)
+{
+    neatm_neat_def d;
+    memset(&d, 0, sizeof d);
+    d.n_inputs = 2;
+    d.n_outputs = 1;
+    d.population = 150;
+    d.trials = 1;
+    d.bias = NEATM_BIAS_EVOLVABLE;
+    d.bias_weight = -1.0;
+    d.initial_density = 1.0;
+    d.weight_init = neatm_dist_make(NEATM_DIST_UNIFORM, -1.0, 1.0);
+    d.weight_min = -8.0;
+    d.weight_max = 8.0;
+    d.c1 = 1.0;
+    d.c2 = 1.0;
+    d.c3 = 0.4;
+    d.compat_threshold = 3.0;
+    d.normalize = NEATM_NORMALIZE_NEAT;
+    d.normalize_min_genes = 20;
+    d.stagnation = 15;
+    d.elitism_min_size = 5;
+    d.survival_threshold = 0.2;
+    d.weight_mutation = 0.8;
+    d.weight_perturb = 0.9;
+    d.weight_perturb_dist = neatm_dist_make(NEATM_DIST_GAUSSIAN, 0.0, 0.5);
+    d.disable_inherit = 0.75;
+    d.mutation_only = 0.25;
+    d.mate_only = 0.2;
+    d.interspecies = 0.001;
+    d.add_node = 0.03;
+    d.add_link = 0.05;
+    d.remove_link = 0.0;
+    d.slope = 4.9;
+    return d;
+}
+
+double neatm_compatibility(const neatm_neat_def *def, const neatm_genome *a,
+                           const neatm_genome *b)
+{
+    int i = 0, j = 0, matching = 0, disjoint = 0, excess = 0;
+    double weight_diff = 0.0;
+    while (i < a->n_conns && j < b->n_conns) {
+        if (a->innov[i] == b->innov[j]) {
+            weight_diff += fabs(a->weight[i] - b->weight[j]);
+            matching++;
+            i++;
+            j++;
+        } else if (a->innov[i] < b->innov[j]) {
+            disjoint++;
+            i++;
+        } else {
+            disjoint++;
+            j++;
+        }
+    }
+    excess = (a->n_conns - i) + (b->n_conns - j);
+    int larger = a->n_conns > b->n_conns ? a->n_conns : b->n_conns;
+    double n = 1.0;
+    if (def->normalize == NEATM_NORMALIZE_NEAT && larger >= def->normalize_min_genes)
+        n = (double)larger;
+    double w = matching ? weight_diff / matching : 0.0;
+    return def->c1 * excess / n + def->c2 * disjoint / n + def->c3 * w;
+}
+
+static species *add_species(neatm_population *pop, const neatm_genome *representative)
+{
+    if (pop->n_species == pop->cap_species) {
+        pop->cap_species = pop->cap_species ? 2 * pop->cap_species : 16;
+        pop->species = neatm_xrealloc(pop->species, (size_t)pop->cap_species * sizeof(species));
+    }
+    species *s = &pop->species[pop->n_species++];
+    memset(s, 0, sizeof *s);
+    s->id = pop->next_species_id++;
+    s->representative = neatm_genome_create();
+    neatm_genome_copy(s->representative, representative);
+    s->best_fitness = -INFINITY;
+    s->last_improved = pop->generation;
+    return s;
+}
+
+static void add_member(species *s, int genome)
+{
+    if (s->n_members == s->cap_members) {
+        s->cap_members = s->cap_members ? 2 * s->cap_members : 16;
+        s->members = neatm_xrealloc(s->members, (size_t)s->cap_members * sizeof *s->members);
+    }
+    s->members[s->n_members++] = genome;
+}
+
+static void free_species(species *s)
+{
+    neatm_genome_destroy(s->representative);
+    free(s->members);
+}
+
+/* Assign each genome to the first species whose representative (from the previous
+ * generation) is within the threshold; drop species left empty; pick new representatives. */
+static void speciate(neatm_population *pop)
+{
+    for (int s = 0; s < pop->n_species; s++)
+        pop->species[s].n_members = 0;
+    for (int i = 0; i < pop->size; i++) {
+        const neatm_genome *g = pop->genomes[i];
+        int found = -1;
+        for (int s = 0; s < pop->n_species && found < 0; s++)
+            if (neatm_compatibility(&pop->def, g, pop->species[s].representative) <
+                pop->def.compat_threshold)
+                found = s;
+        if (found < 0) {
+            add_species(pop, g);
+            found = pop->n_species - 1;
+        }
+        add_member(&pop->species[found], i);
+        pop->species_of[i] = found;
+    }
+    int kept = 0;
+    for (int s = 0; s < pop->n_species; s++) {
+        species *sp = &pop->species[s];
+        if (sp->n_members == 0) {
+            free_species(sp);
+            continue;
+        }
+        int pick = sp->members[neatm_rng_below(&pop->rng, (uint32_t)sp->n_members)];
+        neatm_genome_copy(sp->representative, pop->genomes[pick]);
+        pop->species[kept++] = *sp;
+    }
+    pop->n_species = kept;
+    for (int s = 0; s < pop->n_species; s++)
+        for (int m = 0; m < pop->species[s].n_members; m++)
+            pop->species_of[pop->species[s].members[m]] = s;
+}
+
+neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed)
+{
+    neatm_population *pop = neatm_xcalloc(1, sizeof *pop);
+    pop->def = *def;
+    pop->seed = seed;
+    pop->rng = neatm_rng_derive(seed, 0x6E656174ull /* "neat" */, 0, 0);
+    pop->size = def->population;
+    pop->genomes = neatm_xcalloc((size_t)pop->size, sizeof *pop->genomes);
+    pop->next = neatm_xcalloc((size_t)pop->size, sizeof *pop->next);
+    pop->species_of = neatm_xcalloc((size_t)pop->size, sizeof *pop->species_of);
+    innovations_init(&pop->innovations, def->n_inputs + def->n_outputs + 1);
+    for (int i = 0; i < pop->size; i++) {
+        pop->genomes[i] = neatm_genome_create();
+        pop->next[i] = neatm_genome_create();
+        neat_start_genome(def, &pop->innovations, &pop->rng, pop->genomes[i]);
+    }
+    pop->champion = neatm_genome_create();
+    speciate(pop);
+    return pop;
+}
+
+void neatm_population_destroy(neatm_population *pop)
+{
+    if (!pop)
+        return;
+    for (int i = 0; i < pop->size; i++) {
+        neatm_genome_destroy(pop->genomes[i]);
+        neatm_genome_destroy(pop->next[i]);
+    }
+    for (int s = 0; s < pop->n_species; s++)
+        free_species(&pop->species[s]);
+    free(pop->species);
+    free(pop->genomes);
+    free(pop->next);
+    free(pop->species_of);
+    innovations_free(&pop->innovations);
+    neatm_genome_destroy(pop->champion);
+    free(pop);
+}
+
+void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void *ctx)
+{
+    int trials = pop->def.trials > 0 ? pop->def.trials : 1;
+    int total = pop->size * trials;
+    neatm_eval *results = neatm_xmalloc((size_t)total * sizeof *results);
+
+    /* Every (genome, trial) is an independent item writing its own slot, with its own random
+     * stream; the slots are combined below in index order, so threads never change a bit. */
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int k = 0; k < total; k++) {
+        int gi = k / trials;
+        neatm_trial trial;
+        trial.run_seed = pop->seed;
+        trial.generation = pop->generation;
+        trial.genome_index = gi;
+        trial.trial = k % trials;
+        trial.rng = neatm_rng_derive(pop->seed, (uint64_t)pop->generation, (uint64_t)gi,
+                                     (uint64_t)trial.trial + 1);
+        neatm_network *net = neatm_network_compile(pop->genomes[gi], pop->def.slope);
+        results[k] = fn(ctx, net, pop->genomes[gi], &trial);
+        neatm_network_destroy(net);
+    }
+
+    pop->best_index = 0;
+    for (int i = 0; i < pop->size; i++) {
+        neatm_genome *g = pop->genomes[i];
+        double fitness = 0.0, score = 0.0;
+        int solved = 1;
+        for (int t = 0; t < trials; t++) {
+            fitness += results[i * trials + t].fitness;
+            score += results[i * trials + t].score;
+            solved &= results[i * trials + t].solved != 0;
+        }
+        g->fitness = fitness / trials;
+        g->score = score / trials;
+        g->solved = solved;
+        if (g->fitness > pop->genomes[pop->best_index]->fitness)
+            pop->best_index = i;
+    }
+    free(results);
+    const neatm_genome *best = pop->genomes[pop->best_index];
+    if (!pop->has_champion || best->fitness > pop->champion->fitness) {
+        neatm_genome_copy(pop->champion, best);
+        pop->has_champion = 1;
+    }
+    pop->evaluated = 1;
+}
+
+static const neatm_population *sort_pop;
+
+static int by_fitness_desc(const void *x, const void *y)
+{
+    int a = *(const int *)x, b = *(const int *)y;
+    double fa = sort_pop->genomes[a]->fitness, fb = sort_pop->genomes[b]->fitness;
+    if (fa != fb)
+        return fa > fb ? -1 : 1;
+    return a - b;
+}
+
+void neat_allocate_offspring(const double *share, int n, int total, int *out)
+{
+    double sum = 0.0;
+    int alive = 0;
+    for (int i = 0; i < n; i++) {
+        if (share[i] >= 0.0) {
+            sum += share[i];
+            alive++;
+        }
+    }
+    double *frac = neatm_xmalloc((size_t)(n ? n : 1) * sizeof *frac);
+    int given = 0;
+    for (int i = 0; i < n; i++) {
+        double exact = 0.0;
+        if (share[i] >= 0.0) /* all-zero shares (nothing learned yet) split evenly */
+            exact = sum > 0.0 ? total * share[i] / sum : (double)total / alive;
+        out[i] = (int)floor(exact);
+        frac[i] = share[i] >= 0.0 ? exact - out[i] : -2.0;
+        given += out[i];
+    }
+    while (given < total) {
+        int best = 0;
+        for (int i = 1; i < n; i++)
+            if (frac[i] > frac[best])
+                best = i;
+        out[best]++;
+        frac[best] = -1.0;
+        given++;
+    }
+    free(frac);
+}
+
+/* Species statistics, stagnation and each species' share of the next generation. */
+static void plan_offspring(neatm_population *pop)
+{
+    int n = pop->n_species;
+    double *share = neatm_xmalloc((size_t)n * sizeof *share);
+    int *count = neatm_xmalloc((size_t)n * sizeof *count);
+    int best_species = pop->species_of[pop->best_index];
+    sort_pop = pop;
+    for (int s = 0; s < n; s++) {
+        species *sp = &pop->species[s];
+        qsort(sp->members, (size_t)sp->n_members, sizeof *sp->members, by_fitness_desc);
+        double top = pop->genomes[sp->members[0]]->fitness, sum = 0.0;
+        if (top > sp->best_fitness) {
+            sp->best_fitness = top;
+            sp->last_improved = pop->generation;
+        }
+        for (int m = 0; m < sp->n_members; m++)
+            sum += pop->genomes[sp->members[m]]->fitness;
+        /* Fitness sharing: the members' adjusted fitnesses f/|S| sum to the species mean. */
+        share[s] = sum / sp->n_members;
+        if (share[s] < 0.0)
+            share[s] = 0.0;
+        int stagnant = pop->generation - sp->last_improved >= pop->def.stagnation;
+        if (stagnant && s != best_species)
+            share[s] = -1.0; /* no offspring */
+    }
+    neat_allocate_offspring(share, n, pop->size, count);
+    for (int s = 0; s < n; s++)
+        pop->species[s].offspring = count[s];
+    free(share);
+    free(count);
+}
+
+static int pool_size(const neatm_neat_def *def, int members)
+{
+    int k = (int)ceil(def->survival_threshold * members - 1e-9);
+    return k < 1 ? 1 : k > members ? members : k;
+}
+
+static const neatm_genome *pick_parent(neatm_population *pop, const species *sp)
+{
+    int pool = pool_size(&pop->def, sp->n_members);
+    return pop->genomes[sp->members[neatm_rng_below(&pop->rng, (uint32_t)pool)]];
+}
+
+static void breed_species(neatm_population *pop, int s, int *slot)
+{
+    const neatm_neat_def *def = &pop->def;
+    species *sp = &pop->species[s];
+    int made = 0;
+    if (sp->offspring > 0 && sp->n_members > def->elitism_min_size) {
+        neatm_genome_copy(pop->next[(*slot)++], pop->genomes[sp->members[0]]);
+        made++;
+    }
+    for (; made < sp->offspring; made++) {
+        neatm_genome *child = pop->next[(*slot)++];
+        const neatm_genome *mother = pick_parent(pop, sp);
+        if (sp->n_members == 1 || neatm_rng_chance(&pop->rng, def->mutation_only)) {
+            neatm_genome_copy(child, mother);
+            neat_mutate(def, &pop->innovations, &pop->rng, child);
+            continue;
+        }
+        const species *mate_species = sp;
+        if (pop->n_species > 1 && neatm_rng_chance(&pop->rng, def->interspecies)) {
+            int other = (int)neatm_rng_below(&pop->rng, (uint32_t)(pop->n_species - 1));
+            mate_species = &pop->species[other >= s ? other + 1 : other];
+        }
+        const neatm_genome *father = pick_parent(pop, mate_species);
+        neat_crossover(def, &pop->rng, mother, father, child);
+        if (mother == father || !neatm_rng_chance(&pop->rng, def->mate_only))
+            neat_mutate(def, &pop->innovations, &pop->rng, child);
+    }
+}
+
+void neatm_population_reproduce(neatm_population *pop)
+{
+    plan_offspring(pop);
+    innovations_new_generation(&pop->innovations);
+    int slot = 0;
+    for (int s = 0; s < pop->n_species; s++)
+        breed_species(pop, s, &slot);
+    /* Species that got no offspring die with their representatives. */
+    int kept = 0;
+    for (int s = 0; s < pop->n_species; s++) {
+        if (pop->species[s].offspring == 0) {
+            free_species(&pop->species[s]);
+            continue;
+        }
+        pop->species[kept++] = pop->species[s];
+    }
+    pop->n_species = kept;
+    neatm_genome **swap = pop->genomes;
+    pop->genomes = pop->next;
+    pop->next = swap;
+    for (int i = 0; i < pop->size; i++) {
+        pop->genomes[i]->fitness = 0.0;
+        pop->genomes[i]->score = 0.0;
+        pop->genomes[i]->solved = 0;
+    }
+    pop->generation++;
+    pop->evaluated = 0;
+    speciate(pop);
+}
+
+int neatm_population_size(const neatm_population *pop)
+{
+    return pop->size;
+}
+
+int neatm_population_generation(const neatm_population *pop)
+{
+    return pop->generation;
+}
+
+int neatm_population_species_count(const neatm_population *pop)
+{
+    return pop->n_species;
+}
+
+const neatm_genome *neatm_population_genome(const neatm_population *pop, int index)
+{
+    return pop->genomes[index];
+}
+
+int neatm_population_best_index(const neatm_population *pop)
+{
+    return pop->best_index;
+}
+
+const neatm_genome *neatm_population_champion(const neatm_population *pop)
+{
+    return pop->has_champion ? pop->champion : NULL;
+}

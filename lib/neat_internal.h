@@ -1,0 +1,53 @@
+/* NEAT's moving parts, exposed inside the library (and to the unit tests). */
+#ifndef NEATM_NEAT_INTERNAL_H
+#define NEATM_NEAT_INTERNAL_H
+
+#include "neatm/neat.h"
+
+/* Innovation numbers are global to a run; identical structural mutations within one
+ * generation share their numbers (and a split shares its new node id). */
+typedef struct innovation_entry {
+    int is_split;
+    int64_t key_a, key_b;   /* link: src, dst; split: the split connection's innovation */
+    int node;
+    int64_t innov_in, innov_out;
+} innovation_entry;
+
+typedef struct neatm_innovations {
+    innovation_entry *entries;
+    int n, cap;
+    int64_t next_innov;
+    int next_node;
+} neatm_innovations;
+
+void innovations_init(neatm_innovations *t, int next_node);
+void innovations_free(neatm_innovations *t);
+void innovations_new_generation(neatm_innovations *t);
+int64_t innovations_link(neatm_innovations *t, int src, int dst);
+void innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int64_t *innov_in,
+                       int64_t *innov_out);
+
+/* The start genome: bias id 0, inputs 1..n, outputs n+1..n+m. */
+void neat_start_genome(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                       neatm_genome *out);
+/* Each returns 1 if the genome changed. */
+int neat_mutate_add_node(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                         neatm_genome *g);
+int neat_mutate_add_link(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                         neatm_genome *g);
+int neat_mutate_remove_link(neatm_rng *rng, neatm_genome *g);
+void neat_mutate_weights(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g);
+void neat_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                 neatm_genome *g);
+/* Child of a and b aligned by innovation number; disjoint and excess genes from the fitter
+ * parent (chosen at random on equal fitness). */
+void neat_crossover(const neatm_neat_def *def, neatm_rng *rng, const neatm_genome *a,
+                    const neatm_genome *b, neatm_genome *child);
+/* Would src -> dst close a cycle through the genome's connections (enabled or not)? */
+int neat_creates_cycle(const neatm_genome *g, int src, int dst);
+
+/* How many offspring each species gets: in proportion to share[i], summing to exactly total; a
+ * negative share gets none. Remainders go to the largest fractions, ties to the lower index. */
+void neat_allocate_offspring(const double *share, int n, int total, int *out);
+
+#endif

@@ -1,0 +1,32 @@
+/* Small helpers shared inside the library: allocation that never returns NULL, atomic files. */
+#ifndef NEATM_UTIL_H
+#define NEATM_UTIL_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+void *neatm_xmalloc(size_t size);
+void *neatm_xcalloc(size_t n, size_t size);
+void *neatm_xrealloc(void *p, size_t size);
+char *neatm_xstrdup(const char *s);
+
+/* A file written under a temporary name and renamed into place on commit, so a reader (or a
+ * crash) only ever sees the old complete file or the new complete one. */
+typedef struct neatm_atomic_file {
+    FILE *fp;
+    char *path;
+    char *tmp_path;
+} neatm_atomic_file;
+
+int neatm_atomic_open(neatm_atomic_file *af, const char *path);
+/* Flush, fsync, rename. Returns 0 on success; on failure the target is untouched. */
+int neatm_atomic_commit(neatm_atomic_file *af);
+void neatm_atomic_abort(neatm_atomic_file *af);
+
+/* mkdir -p. Returns 0 on success. */
+int neatm_mkdirs(const char *path);
+
+/* Monotonic wall clock in seconds. */
+double neatm_now(void);
+
+#endif

@@ -1,0 +1,21 @@
+project('neatm', 'c',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>= 1.0',
+  default_options : ['c_std=c99', 'warning_level=3', 'werror=true',
+                     'buildtype=release', 'b_ndebug=if-release'])
+
+cc = meson.get_compiler('c')
+add_project_arguments('-ffp-contract=off', '-D_XOPEN_SOURCE=700', language : 'c')
+
+m_dep = cc.find_library('m', required : true)
+yaml_dep = dependency('yaml-0.1')
+omp_dep = dependency('openmp')
+
+inc = include_directories('include')
+
+subdir('include/neatm')
+subdir('lib')
+subdir('cli')
+subdir('examples')
+subdir('tests')
