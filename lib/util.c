@@ -92,6 +92,14 @@ void neatm_atomic_abort(neatm_atomic_file *af)
     atomic_free(af);
 }
 
+char *neatm_path_join(const char *a, const char *b)
+{
+    size_t n = strlen(a) + strlen(b) + 2;
+    char *p = neatm_xmalloc(n);
+    snprintf(p, n, "%s/%s", a, b);
+    return p;
+}
+
 int neatm_mkdirs(const char *path)
 {
     char *p = neatm_xstrdup(path);

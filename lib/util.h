@@ -23,6 +23,9 @@ int neatm_atomic_open(neatm_atomic_file *af, const char *path);
 int neatm_atomic_commit(neatm_atomic_file *af);
 void neatm_atomic_abort(neatm_atomic_file *af);
 
+/* "a/b", newly allocated. */
+char *neatm_path_join(const char *a, const char *b);
+
 /* mkdir -p. Returns 0 on success. */
 int neatm_mkdirs(const char *path);
 

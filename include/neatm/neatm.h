@@ -9,5 +9,7 @@
 #include "neatm/genome.h"
 #include "neatm/network.h"
 #include "neatm/neat.h"
+#include "neatm/spec.h"
+#include "neatm/experiment.h"
 
 #endif

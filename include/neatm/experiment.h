@@ -1,0 +1,44 @@
+/* Running a spec: every method, `runs` times each, with the files of DESIGN section 6. */
+#ifndef NEATM_EXPERIMENT_H
+#define NEATM_EXPERIMENT_H
+
+#include "neatm/spec.h"
+
+#include <signal.h>
+
+/* Where a running experiment is, for a progress display. */
+typedef struct neatm_progress {
+    const char *method;
+    int run, runs;               /* run index within the method, and runs per method */
+    int job, jobs;               /* (method, run) pairs done so far, and in all */
+    int generation, generations; /* generation just finished (0-based), and the cap */
+    double best_fitness;         /* best of the run so far */
+    int solved;                  /* the run has found a solution */
+    int run_finished;            /* this report closes the run */
+    double elapsed_seconds;      /* since the experiment started */
+} neatm_progress;
+
+typedef void (*neatm_progress_fn)(void *ctx, const neatm_progress *progress);
+
+typedef struct neatm_run_options {
+    const char *out_dir;                 /* results folder */
+    neatm_progress_fn progress;          /* called after every generation; may be NULL */
+    void *progress_ctx;
+    volatile sig_atomic_t *stop;         /* when it becomes non-zero, stop at a safe point */
+} neatm_run_options;
+
+enum {
+    NEATM_RUN_OK = 0,
+    NEATM_RUN_IO_ERROR = 1,
+    NEATM_RUN_INTERRUPTED = 130
+};
+
+/* Run the experiment and write DIR/spec.resolved.yaml, DIR/summary.json and, per run,
+ * DIR/METHOD/run-NN/{generations.csv,champion.genome}, every file through a temporary name.
+ * Interrupted, it writes what the finished runs produced and returns NEATM_RUN_INTERRUPTED. */
+int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *options);
+
+/* The thread count a spec resolves to (threads: 0 means every core). */
+int neatm_spec_threads(const neatm_spec *spec);
+
+#endif

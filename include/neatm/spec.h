@@ -1,0 +1,55 @@
+/* Experiment specs: YAML files (.spec) resolved into a plain struct with every default filled.
+ * Errors are reported compiler-style, "FILE:LINE:COL: message", all of them at once. */
+#ifndef NEATM_SPEC_H
+#define NEATM_SPEC_H
+
+#include "neatm/neat.h"
+
+#include <stdint.h>
+#include <stdio.h>
+
+#define NEATM_MAX_METHODS 2
+
+typedef enum neatm_task_kind {
+    NEATM_TASK_XOR = 0
+} neatm_task_kind;
+
+typedef enum neatm_method {
+    NEATM_METHOD_NEAT = 0
+} neatm_method;
+
+/* A resolved spec. Make one with neatm_default_spec() or neatm_spec_load(). */
+typedef struct neatm_spec {
+    char name[128];          /* the spec file's name without directory and extension */
+    neatm_task_kind task;
+    int n_methods;
+    neatm_method methods[NEATM_MAX_METHODS];
+    int runs;
+    int generations;
+    uint64_t seed;
+    int threads;             /* 0: all cores */
+    int stop_when_solved;    /* end a run at the first generation with a solution */
+    neatm_neat_def neat;
+} neatm_spec;
+
+/* Messages collected while loading, each "FILE:LINE:COL: message". */
+typedef struct neatm_diag {
+    int count;
+    char **messages;
+} neatm_diag;
+
+void neatm_diag_free(neatm_diag *diag);
+void neatm_diag_print(const neatm_diag *diag, FILE *out);
+
+neatm_spec neatm_default_spec(void);
+/* Load path (following include:), then apply overrides "KEY=VALUE" in order. Returns 0 on
+ * success; otherwise fills diag with every error found and returns -1. */
+int neatm_spec_load(const char *path, const char *const *overrides, int n_overrides,
+                    neatm_spec *out, neatm_diag *diag);
+/* The resolved spec as YAML, every key present; loading it gives the same spec back. */
+void neatm_spec_write(const neatm_spec *spec, FILE *out);
+
+const char *neatm_method_name(neatm_method method);
+const char *neatm_task_name(neatm_task_kind task);
+
+#endif

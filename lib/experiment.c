@@ -1,0 +1,241 @@
+/* The experiment runner: spec -> (method, run) jobs -> populations -> files. */
+#include "neatm/experiment.h"
+#include "neatm/neatm.h"
+#include "results.h"
+#include "task.h"
+#include "util.h"
+
+#include <omp.h>
+#include <stdlib.h>
+#include <string.h>
+
+int neatm_spec_threads(const neatm_spec *spec)
+{
+    return spec->threads > 0 ? spec->threads : omp_get_num_procs();
+}
+
+typedef struct run_state {
+    generation_row *rows;
+    int n_rows;
+    double *generation_ms;
+    neatm_genome *champion;     /* solved beats unsolved, then higher fitness */
+    int has_champion;
+} run_state;
+
+static int better_champion(const neatm_genome *g, const neatm_genome *than)
+{
+    if (g->solved != than->solved)
+        return g->solved;
+    return g->fitness > than->fitness;
+}
+
+static int compare_by_fitness(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static void summarize_generation(const neatm_population *pop, generation_row *row)
+{
+    int n = neatm_population_size(pop);
+    double *fit = neatm_xmalloc((size_t)n * sizeof *fit);
+    double sum = 0.0, hidden = 0.0, conns = 0.0;
+    int solved = 0;
+    for (int i = 0; i < n; i++) {
+        const neatm_genome *g = neatm_population_genome(pop, i);
+        fit[i] = g->fitness;
+        sum += g->fitness;
+        hidden += neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
+        conns += neatm_genome_count_enabled(g);
+        solved += g->solved;
+    }
+    const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));
+    row->generation = neatm_population_generation(pop);
+    row->best_fitness = best->fitness;
+    row->best_score = best->score;
+    row->best_hidden = neatm_genome_count_nodes(best, NEATM_NODE_HIDDEN);
+    row->mean_fitness = sum / n;
+    qsort(fit, (size_t)n, sizeof *fit, compare_by_fitness);
+    row->median_fitness = n % 2 ? fit[n / 2] : 0.5 * (fit[n / 2 - 1] + fit[n / 2]);
+    row->species = neatm_population_species_count(pop);
+    row->mean_hidden = hidden / n;
+    row->mean_connections = conns / n;
+    row->solved = solved;
+    free(fit);
+}
+
+/* DIR/METHOD/run-NN, newly allocated. */
+static char *run_dir(const char *out_dir, const neatm_spec *spec, int method, int run)
+{
+    char leaf[64];
+    snprintf(leaf, sizeof leaf, "%s/run-%02d", neatm_method_name(spec->methods[method]), run);
+    return neatm_path_join(out_dir, leaf);
+}
+
+static int save_run_files(const char *dir, const run_state *st)
+{
+    if (neatm_mkdirs(dir))
+        return -1;
+    char *csv = neatm_path_join(dir, "generations.csv");
+    char *genome = neatm_path_join(dir, "champion.genome");
+    int rc = write_generations_csv(csv, st->rows, st->n_rows);
+    if (rc == 0 && st->has_champion)
+        rc = neatm_genome_save(st->champion, genome);
+    free(csv);
+    free(genome);
+    return rc;
+}
+
+/* One (method, run). Returns NEATM_RUN_OK, or NEATM_RUN_INTERRUPTED with the record unset. */
+static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int method, int run,
+                   int job, double t_start, run_record *rec, double **all_ms, int *n_all_ms,
+                   int *io_failed)
+{
+    const task_ops *task = task_for(spec->task);
+    neatm_neat_def def = spec->neat;
+    def.n_inputs = task->n_inputs;
+    def.n_outputs = task->n_outputs;
+    uint64_t seed = neatm_seed_derive(spec->seed, (uint64_t)spec->methods[method],
+                                      (uint64_t)run, 0);
+    neatm_population *pop = neatm_population_create(&def, seed);
+    run_state st;
+    memset(&st, 0, sizeof st);
+    st.rows = neatm_xmalloc((size_t)spec->generations * sizeof *st.rows);
+    st.generation_ms = neatm_xmalloc((size_t)spec->generations * sizeof *st.generation_ms);
+    st.champion = neatm_genome_create();
+    memset(rec, 0, sizeof *rec);
+    rec->method = method;
+    rec->run = run;
+    rec->seed = seed;
+    rec->solve_generation = -1;
+    rec->best_fitness = -1.0;
+
+    double run_start = neatm_now();
+    int interrupted = 0;
+    long long evaluations = 0;
+    for (int gen = 0; gen < spec->generations; gen++) {
+        double t0 = neatm_now();
+        neatm_population_evaluate(pop, task->evaluate, NULL);
+        int size = neatm_population_size(pop);
+        for (int i = 0; i < size && !rec->solved; i++) {
+            const neatm_genome *g = neatm_population_genome(pop, i);
+            if (g->solved) {
+                rec->solved = 1;
+                rec->evaluations = evaluations + i + 1;
+                rec->solve_generation = gen;
+                rec->solution_hidden = neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
+            }
+        }
+        evaluations += size;
+        for (int i = 0; i < size; i++) {
+            const neatm_genome *g = neatm_population_genome(pop, i);
+            if (!st.has_champion || better_champion(g, st.champion)) {
+                neatm_genome_copy(st.champion, g);
+                st.has_champion = 1;
+            }
+        }
+        generation_row *row = &st.rows[st.n_rows];
+        summarize_generation(pop, row);
+        if (row->best_fitness > rec->best_fitness) {
+            rec->best_fitness = row->best_fitness;
+            rec->best_generation = gen;
+        }
+        int last = gen + 1 == spec->generations || (rec->solved && spec->stop_when_solved);
+        if (!last)
+            neatm_population_reproduce(pop);
+        double t1 = neatm_now();
+        row->evaluations = evaluations;
+        row->generation_seconds = t1 - t0;
+        row->wall_seconds = t1 - run_start;
+        st.generation_ms[st.n_rows] = 1000.0 * (t1 - t0);
+        st.n_rows++;
+        rec->generations = st.n_rows;
+
+        interrupted = opt->stop && *opt->stop;
+        if (opt->progress) {
+            neatm_progress p;
+            p.method = neatm_method_name(spec->methods[method]);
+            p.run = run;
+            p.runs = spec->runs;
+            p.job = job;
+            p.jobs = spec->runs * spec->n_methods;
+            p.generation = gen;
+            p.generations = spec->generations;
+            p.best_fitness = rec->best_fitness;
+            p.solved = rec->solved;
+            p.run_finished = last && !interrupted;
+            p.elapsed_seconds = neatm_now() - t_start;
+            opt->progress(opt->progress_ctx, &p);
+        }
+        if (last || interrupted)
+            break;
+    }
+    if (!rec->solved)
+        rec->evaluations = evaluations;
+    double *ms_copy = neatm_xmalloc((size_t)st.n_rows * sizeof *ms_copy);
+    memcpy(ms_copy, st.generation_ms, (size_t)st.n_rows * sizeof *ms_copy);
+    rec->ms_per_generation = median_of(ms_copy, st.n_rows);
+    free(ms_copy);
+
+    if (!interrupted) {
+        char *dir = run_dir(opt->out_dir, spec, method, run);
+        if (save_run_files(dir, &st))
+            *io_failed = 1;
+        free(dir);
+        *all_ms = neatm_xrealloc(*all_ms, (size_t)(*n_all_ms + st.n_rows) * sizeof **all_ms);
+        memcpy(*all_ms + *n_all_ms, st.generation_ms, (size_t)st.n_rows * sizeof **all_ms);
+        *n_all_ms += st.n_rows;
+    }
+    free(st.rows);
+    free(st.generation_ms);
+    neatm_genome_destroy(st.champion);
+    neatm_population_destroy(pop);
+    return interrupted ? NEATM_RUN_INTERRUPTED : NEATM_RUN_OK;
+}
+
+static int write_resolved_spec(const char *out_dir, const neatm_spec *spec, int threads)
+{
+    char *path = neatm_path_join(out_dir, "spec.resolved.yaml");
+    neatm_atomic_file af;
+    int rc = neatm_atomic_open(&af, path);
+    free(path);
+    if (rc)
+        return -1;
+    neatm_spec resolved = *spec;
+    resolved.threads = threads;
+    fprintf(af.fp, "# neatm %s: the resolved spec '%s', every default filled in\n",
+            NEATM_VERSION, spec->name);
+    neatm_spec_write(&resolved, af.fp);
+    return neatm_atomic_commit(&af);
+}
+
+int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
+{
+    int threads = neatm_spec_threads(spec);
+    omp_set_num_threads(threads);
+    if (neatm_mkdirs(opt->out_dir) || write_resolved_spec(opt->out_dir, spec, threads))
+        return NEATM_RUN_IO_ERROR;
+
+    int jobs = spec->runs * spec->n_methods, done = 0, status = NEATM_RUN_OK, io_failed = 0;
+    run_record *records = neatm_xcalloc((size_t)jobs, sizeof *records);
+    double *all_ms = NULL;
+    int n_all_ms = 0;
+    double t_start = neatm_now();
+    for (int m = 0; m < spec->n_methods && status == NEATM_RUN_OK; m++) {
+        for (int r = 0; r < spec->runs && status == NEATM_RUN_OK; r++) {
+            status = run_one(spec, opt, m, r, done, t_start, &records[done], &all_ms, &n_all_ms,
+                             &io_failed);
+            if (status == NEATM_RUN_OK)
+                done++;
+        }
+    }
+    char *path = neatm_path_join(opt->out_dir, "summary.json");
+    if (write_summary_json(path, spec, threads, records, done, all_ms, n_all_ms))
+        io_failed = 1;
+    free(path);
+    free(records);
+    free(all_ms);
+    if (io_failed)
+        return NEATM_RUN_IO_ERROR;
+    return status;
+}

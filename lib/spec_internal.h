@@ -1,0 +1,23 @@
+/* The pieces of the spec loader: value syntax and the key schema. */
+#ifndef NEATM_SPEC_INTERNAL_H
+#define NEATM_SPEC_INTERNAL_H
+
+#include "neatm/spec.h"
+
+#include <stddef.h>
+
+/* A whole string as a number: decimal, `pi`, `40deg`, with + - * / and parentheses.
+ * Returns 0 on success, else -1 with a reason in err. */
+int spec_parse_number(const char *text, double *out, char *err, size_t err_size);
+/* `gaussian(m, s)`, `cauchy(x0, g)`, `uniform(a, b)`. */
+int spec_parse_dist(const char *text, neatm_dist *out, char *err, size_t err_size);
+/* Shortest "%.Ng" that reads back as the same double. */
+void spec_format_double(double v, char *buf, size_t size);
+void spec_format_dist(const neatm_dist *d, char *buf, size_t size);
+
+/* Levenshtein distance, for did-you-mean suggestions. */
+int spec_edit_distance(const char *a, const char *b);
+
+void diag_add(neatm_diag *diag, const char *file, int line, int col, const char *fmt, ...);
+
+#endif

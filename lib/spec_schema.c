@@ -1,0 +1,331 @@
+#include "spec_schema.h"
+#include "spec_internal.h"
+#include "util.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+static const char *const task_names[] = {"xor", NULL};
+static const char *const method_names[] = {"neat", NULL};
+static const char *const bias_names[] = {"evolvable", "fixed", NULL};
+static const char *const normalize_names[] = {"neat", "none", NULL};
+
+#define AT(field) offsetof(neatm_spec, field)
+#define BIG 1e9
+
+/* Sections stay contiguous: the YAML writer opens a mapping when the prefix changes. */
+static const spec_key schema[] = {
+    {"task", SPEC_ENUM, AT(task), 0, 0, 0, 0, task_names, "what is evolved"},
+    {"methods", SPEC_METHODS, AT(methods), 0, 0, 0, 0, method_names,
+     "methods run side by side"},
+    {"runs", SPEC_INT, AT(runs), 1, 100000, 0, 0, NULL, "independent runs per method"},
+    {"generations", SPEC_INT, AT(generations), 1, BIG, 0, 0, NULL, "generations per run"},
+    {"seed", SPEC_SEED, AT(seed), 0, 0, 0, 0, NULL, "master seed"},
+    {"threads", SPEC_INT, AT(threads), 0, 4096, 0, 0, NULL, "0: all cores"},
+    {"stop_when_solved", SPEC_BOOL, AT(stop_when_solved), 0, 0, 0, 0, NULL,
+     "end a run at its first solution"},
+
+    {"neat.population", SPEC_INT, AT(neat.population), 2, 1000000, 0, 0, NULL, ""},
+    {"neat.initial_density", SPEC_DOUBLE, AT(neat.initial_density), 0, 1, 0, 0, NULL, ""},
+    {"neat.weight_init", SPEC_DIST, AT(neat.weight_init), 0, 0, 0, 0, NULL, ""},
+    {"neat.weight_min", SPEC_DOUBLE, AT(neat.weight_min), -1e6, 1e6, 0, 0, NULL, ""},
+    {"neat.weight_max", SPEC_DOUBLE, AT(neat.weight_max), -1e6, 1e6, 0, 0, NULL, ""},
+    {"neat.bias", SPEC_ENUM, AT(neat.bias), 0, 0, 0, 0, bias_names, ""},
+    {"neat.bias_weight", SPEC_DOUBLE, AT(neat.bias_weight), -1e6, 1e6, 0, 0, NULL, ""},
+    {"neat.c1", SPEC_DOUBLE, AT(neat.c1), 0, 1e6, 0, 0, NULL, ""},
+    {"neat.c2", SPEC_DOUBLE, AT(neat.c2), 0, 1e6, 0, 0, NULL, ""},
+    {"neat.c3", SPEC_DOUBLE, AT(neat.c3), 0, 1e6, 0, 0, NULL, ""},
+    {"neat.compat_threshold", SPEC_DOUBLE, AT(neat.compat_threshold), 0, 1e6, 1, 0, NULL, ""},
+    {"neat.normalize", SPEC_ENUM, AT(neat.normalize), 0, 0, 0, 0, normalize_names, ""},
+    {"neat.normalize_min_genes", SPEC_INT, AT(neat.normalize_min_genes), 1, BIG, 0, 0, NULL,
+     ""},
+    {"neat.stagnation", SPEC_INT, AT(neat.stagnation), 1, BIG, 0, 0, NULL, ""},
+    {"neat.elitism_min_size", SPEC_INT, AT(neat.elitism_min_size), 0, BIG, 0, 0, NULL, ""},
+    {"neat.survival_threshold", SPEC_DOUBLE, AT(neat.survival_threshold), 0, 1, 1, 0, NULL,
+     ""},
+    {"neat.weight_mutation", SPEC_DOUBLE, AT(neat.weight_mutation), 0, 1, 0, 0, NULL, ""},
+    {"neat.weight_perturb", SPEC_DOUBLE, AT(neat.weight_perturb), 0, 1, 0, 0, NULL, ""},
+    {"neat.weight_perturb_dist", SPEC_DIST, AT(neat.weight_perturb_dist), 0, 0, 0, 0, NULL,
+     ""},
+    {"neat.disable_inherit", SPEC_DOUBLE, AT(neat.disable_inherit), 0, 1, 0, 0, NULL, ""},
+    {"neat.mutation_only", SPEC_DOUBLE, AT(neat.mutation_only), 0, 1, 0, 0, NULL, ""},
+    {"neat.mate_only", SPEC_DOUBLE, AT(neat.mate_only), 0, 1, 0, 0, NULL, ""},
+    {"neat.interspecies", SPEC_DOUBLE, AT(neat.interspecies), 0, 1, 0, 0, NULL, ""},
+    {"neat.add_node", SPEC_DOUBLE, AT(neat.add_node), 0, 1, 0, 0, NULL, ""},
+    {"neat.add_link", SPEC_DOUBLE, AT(neat.add_link), 0, 1, 0, 0, NULL, ""},
+    {"neat.remove_link", SPEC_DOUBLE, AT(neat.remove_link), 0, 1, 0, 0, NULL, ""},
+    {"neat.slope", SPEC_DOUBLE, AT(neat.slope), 0, 1e6, 1, 0, NULL, ""},
+};
+
+#define N_KEYS ((int)(sizeof schema / sizeof schema[0]))
+
+const spec_key *spec_schema_find(const char *path)
+{
+    for (int i = 0; i < N_KEYS; i++)
+        if (strcmp(schema[i].path, path) == 0)
+            return &schema[i];
+    return NULL;
+}
+
+int spec_schema_is_section(const char *path)
+{
+    size_t n = strlen(path);
+    for (int i = 0; i < N_KEYS; i++)
+        if (strncmp(schema[i].path, path, n) == 0 && schema[i].path[n] == '.')
+            return 1;
+    return 0;
+}
+
+const char *spec_schema_suggest(const char *path)
+{
+    const char *best = NULL;
+    int best_d = 0;
+    for (int i = 0; i < N_KEYS; i++) {
+        int d = spec_edit_distance(path, schema[i].path);
+        if (!best || d < best_d) {
+            best = schema[i].path;
+            best_d = d;
+        }
+    }
+    int limit = (int)strlen(path) / 3;
+    return best && best_d <= (limit > 2 ? limit : 2) ? best : NULL;
+}
+
+static const char *type_word(spec_type t)
+{
+    switch (t) {
+    case SPEC_INT:
+    case SPEC_SEED:
+        return "an integer";
+    case SPEC_DOUBLE:
+        return "a number";
+    case SPEC_BOOL:
+        return "true or false";
+    case SPEC_ENUM:
+        return "a name";
+    case SPEC_DIST:
+        return "a distribution";
+    case SPEC_METHODS:
+    default:
+        return "a list of methods";
+    }
+}
+
+static void list_names(const char *const *names, char *buf, size_t size)
+{
+    buf[0] = '\0';
+    for (int i = 0; names[i]; i++) {
+        size_t n = strlen(buf);
+        snprintf(buf + n, size - n, "%s%s", i ? ", " : "", names[i]);
+    }
+}
+
+static int find_name(const char *const *names, const char *s)
+{
+    for (int i = 0; names[i]; i++)
+        if (strcmp(names[i], s) == 0)
+            return i;
+    return -1;
+}
+
+static void bad_name(const spec_key *key, const spec_value *v, const char *s, neatm_diag *diag)
+{
+    char all[256];
+    const char *close = NULL;
+    list_names(key->names, all, sizeof all);
+    for (int i = 0; key->names[i]; i++)
+        if (spec_edit_distance(s, key->names[i]) <= 2)
+            close = key->names[i];
+    if (close)
+        diag_add(diag, v->file, v->line, v->col,
+                 "'%s' is not a valid value for %s (did you mean '%s'? expected one of: %s)", s,
+                 key->path, close, all);
+    else
+        diag_add(diag, v->file, v->line, v->col,
+                 "'%s' is not a valid value for %s (expected one of: %s)", s, key->path, all);
+}
+
+static int check_range(const spec_key *key, const spec_value *v, double x, neatm_diag *diag)
+{
+    int low = key->min_open ? x <= key->min : x < key->min;
+    int high = key->max_open ? x >= key->max : x > key->max;
+    if (!low && !high)
+        return 0;
+    char lo[32], hi[32];
+    spec_format_double(key->min, lo, sizeof lo);
+    spec_format_double(key->max, hi, sizeof hi);
+    diag_add(diag, v->file, v->line, v->col, "%s = %s is out of range: must be in %s%s, %s%s",
+             key->path, v->items[0], key->min_open ? "(" : "[", lo, hi, key->max_open ? ")" : "]");
+    return -1;
+}
+
+static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *spec,
+                         neatm_diag *diag)
+{
+    char *slot = (char *)spec + key->offset;
+    const char *s = v->items[0];
+    char err[256];
+    double x;
+    switch (key->type) {
+    case SPEC_INT:
+        if (spec_parse_number(s, &x, err, sizeof err) || x != floor(x)) {
+            diag_add(diag, v->file, v->line, v->col, "%s expects an integer, got '%s'",
+                     key->path, s);
+            return;
+        }
+        if (check_range(key, v, x, diag) == 0)
+            *(int *)slot = (int)x;
+        return;
+    case SPEC_SEED: {
+        char *end;
+        errno = 0;
+        unsigned long long u = strtoull(s, &end, 10);
+        if (!isdigit((unsigned char)s[0]) || *end != '\0' || errno == ERANGE) {
+            diag_add(diag, v->file, v->line, v->col,
+                     "%s expects a non-negative integer below 2^64, got '%s'", key->path, s);
+            return;
+        }
+        *(uint64_t *)slot = (uint64_t)u;
+        return;
+    }
+    case SPEC_DOUBLE:
+        if (spec_parse_number(s, &x, err, sizeof err)) {
+            diag_add(diag, v->file, v->line, v->col, "%s expects a number, got '%s' (%s)",
+                     key->path, s, err);
+            return;
+        }
+        if (check_range(key, v, x, diag) == 0)
+            *(double *)slot = x;
+        return;
+    case SPEC_BOOL:
+        if (!strcasecmp(s, "true") || !strcasecmp(s, "yes") || !strcasecmp(s, "on"))
+            *(int *)slot = 1;
+        else if (!strcasecmp(s, "false") || !strcasecmp(s, "no") || !strcasecmp(s, "off"))
+            *(int *)slot = 0;
+        else
+            diag_add(diag, v->file, v->line, v->col, "%s expects true or false, got '%s'",
+                     key->path, s);
+        return;
+    case SPEC_ENUM: {
+        int k = find_name(key->names, s);
+        if (k < 0)
+            bad_name(key, v, s, diag);
+        else
+            *(int *)slot = k;
+        return;
+    }
+    case SPEC_DIST:
+        if (spec_parse_dist(s, (neatm_dist *)slot, err, sizeof err))
+            diag_add(diag, v->file, v->line, v->col, "%s: %s, got '%s'", key->path, err, s);
+        return;
+    case SPEC_METHODS:
+        return;
+    }
+}
+
+static void apply_methods(const spec_key *key, const spec_value *v, neatm_spec *spec,
+                          neatm_diag *diag)
+{
+    if (v->n_items < 1 || v->n_items > NEATM_MAX_METHODS) {
+        diag_add(diag, v->file, v->line, v->col, "%s needs 1 to %d methods, got %d", key->path,
+                 NEATM_MAX_METHODS, v->n_items);
+        return;
+    }
+    neatm_method chosen[NEATM_MAX_METHODS];
+    for (int i = 0; i < v->n_items; i++) {
+        int k = find_name(key->names, v->items[i]);
+        if (k < 0) {
+            bad_name(key, v, v->items[i], diag);
+            return;
+        }
+        for (int j = 0; j < i; j++) {
+            if ((int)chosen[j] == k) {
+                diag_add(diag, v->file, v->line, v->col, "%s lists '%s' twice", key->path,
+                         v->items[i]);
+                return;
+            }
+        }
+        chosen[i] = (neatm_method)k;
+    }
+    spec->n_methods = v->n_items;
+    memcpy(spec->methods, chosen, (size_t)v->n_items * sizeof chosen[0]);
+}
+
+void spec_schema_apply(const spec_key *key, const spec_value *value, neatm_spec *spec,
+                       neatm_diag *diag)
+{
+    if (key->type == SPEC_METHODS) {
+        apply_methods(key, value, spec, diag);
+        return;
+    }
+    if (value->is_sequence) {
+        diag_add(diag, value->file, value->line, value->col, "%s expects %s, got a list",
+                 key->path, type_word(key->type));
+        return;
+    }
+    apply_scalar(key, value, spec, diag);
+}
+
+void spec_schema_check(const neatm_spec *spec, const char *file, neatm_diag *diag)
+{
+    if (spec->neat.weight_min >= spec->neat.weight_max)
+        diag_add(diag, file, 1, 1, "neat.weight_min (%g) must be below neat.weight_max (%g)",
+                 spec->neat.weight_min, spec->neat.weight_max);
+}
+
+static void format_value(const spec_key *key, const neatm_spec *spec, char *buf, size_t size)
+{
+    const char *slot = (const char *)spec + key->offset;
+    switch (key->type) {
+    case SPEC_INT:
+        snprintf(buf, size, "%d", *(const int *)slot);
+        return;
+    case SPEC_SEED:
+        snprintf(buf, size, "%llu", (unsigned long long)*(const uint64_t *)slot);
+        return;
+    case SPEC_DOUBLE:
+        spec_format_double(*(const double *)slot, buf, size);
+        return;
+    case SPEC_BOOL:
+        snprintf(buf, size, "%s", *(const int *)slot ? "true" : "false");
+        return;
+    case SPEC_ENUM:
+        snprintf(buf, size, "%s", key->names[*(const int *)slot]);
+        return;
+    case SPEC_DIST:
+        spec_format_dist((const neatm_dist *)slot, buf, size);
+        return;
+    case SPEC_METHODS: {
+        size_t n = (size_t)snprintf(buf, size, "[");
+        for (int i = 0; i < spec->n_methods && n < size; i++)
+            n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "",
+                                  key->names[spec->methods[i]]);
+        if (n < size)
+            snprintf(buf + n, size - n, "]");
+        return;
+    }
+    }
+}
+
+void neatm_spec_write(const neatm_spec *spec, FILE *out)
+{
+    const char *open = ""; /* the section currently open, "" at top level */
+    size_t open_len = 0;
+    for (int i = 0; i < N_KEYS; i++) {
+        const char *path = schema[i].path;
+        const char *dot = strrchr(path, '.');
+        size_t section_len = dot ? (size_t)(dot - path) : 0;
+        if (section_len != open_len || strncmp(path, open, section_len) != 0) {
+            fprintf(out, "%.*s:\n", (int)section_len, path);
+            open = path;
+            open_len = section_len;
+        }
+        char value[256];
+        format_value(&schema[i], spec, value, sizeof value);
+        fprintf(out, "%s%s: %s\n", section_len ? "  " : "", dot ? dot + 1 : path, value);
+    }
+}

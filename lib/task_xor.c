@@ -1,0 +1,44 @@
+/* XOR, the NEAT paper's section 4.1 benchmark: two inputs plus bias, one output. */
+#include "task.h"
+
+#include <math.h>
+
+static neatm_eval evaluate_xor(void *ctx, neatm_network *net, const neatm_genome *g,
+                               neatm_trial *trial)
+{
+    static const double in[4][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}};
+    static const double want[4] = {0, 1, 1, 0};
+    double distance = 0.0;
+    int right = 0;
+    (void)ctx;
+    (void)g;
+    (void)trial;
+    for (int i = 0; i < 4; i++) {
+        double out;
+        neatm_network_activate(net, in[i], &out);
+        distance += fabs(out - want[i]);
+        right += (out > 0.5) == (want[i] > 0.5);
+    }
+    /* The NEAT paper's fitness: (4 - total distance)^2; solved when every output is on the
+     * right side of 0.5. */
+    neatm_eval e;
+    e.fitness = (4.0 - distance) * (4.0 - distance);
+    e.score = 25.0 * right;
+    e.solved = right == 4;
+    return e;
+}
+
+const task_ops *task_xor(void)
+{
+    static const task_ops ops = {"xor", 2, 1, evaluate_xor};
+    return &ops;
+}
+
+const task_ops *task_for(neatm_task_kind kind)
+{
+    switch (kind) {
+    case NEATM_TASK_XOR:
+    default:
+        return task_xor();
+    }
+}
