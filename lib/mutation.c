@@ -72,6 +72,9 @@ void innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int6
     *innov_out = e->innov_out;
 }
 
+/* Below this many connection genes, add-node prefers old links (see neat_mutate_add_node). */
+#define SPLIT_OLD_GENES_BELOW 15
+
 static double clamp_weight(const neatm_neat_def *def, double w)
 {
     return w < def->weight_min ? def->weight_min : w > def->weight_max ? def->weight_max : w;
@@ -103,19 +106,37 @@ void neat_start_genome(const neatm_neat_def *def, neatm_innovations *t, neatm_rn
     }
 }
 
+/* Links a split may take: enabled, not frozen, and not from the bias (a hidden node fed only by
+ * the bias is a constant, as NEAT's own code notes). */
+static int splittable(const neatm_genome *g, int c)
+{
+    return g->enabled[c] && !g->frozen[c] && g->src[c] != 0;
+}
+
 int neat_mutate_add_node(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                          neatm_genome *g)
 {
     (void)def;
-    int candidates = 0;
-    for (int c = 0; c < g->n_conns; c++)
-        candidates += g->enabled[c] && !g->frozen[c];
-    if (candidates == 0)
-        return 0;
-    int pick = (int)neatm_rng_below(rng, (uint32_t)candidates), c = 0;
-    for (;; c++)
-        if (g->enabled[c] && !g->frozen[c] && pick-- == 0)
-            break;
+    int c = 0;
+    if (g->n_conns < SPLIT_OLD_GENES_BELOW) {
+        /* Small genomes split their oldest links first, each taken with p 0.7 in innovation
+         * order, as in NEAT's own code: it avoids chains of splits of the newest link. On the
+         * XOR benchmark it cuts the evaluations needed by about a fifth. */
+        while (c < g->n_conns && (!splittable(g, c) || neatm_rng_chance(rng, 0.3)))
+            c++;
+        if (c == g->n_conns)
+            return 0;
+    } else {
+        int candidates = 0;
+        for (int k = 0; k < g->n_conns; k++)
+            candidates += splittable(g, k);
+        if (candidates == 0)
+            return 0;
+        int pick = (int)neatm_rng_below(rng, (uint32_t)candidates);
+        for (c = 0;; c++)
+            if (splittable(g, c) && pick-- == 0)
+                break;
+    }
     int node;
     int64_t innov_in, innov_out;
     innovations_split(t, g->innov[c], &node, &innov_in, &innov_out);

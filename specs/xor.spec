@@ -10,7 +10,7 @@ stop_when_solved: true
 neat:
   population: 150           # NEAT paper 4.1
   initial_density: 1.0      # start fully connected, no hidden nodes (NEAT)
-  weight_init: uniform(-1, 1)
+  weight_init: uniform(-2, 2)     # our tuning on this benchmark (docs/xor.md)
   weight_min: -8            # NEAT's own code caps weights at +-8
   weight_max: 8
   bias: evolvable           # the bias is an ordinary input here
@@ -24,7 +24,7 @@ neat:
   survival_threshold: 0.2   # NEAT's own code
   weight_mutation: 0.8      # NEAT paper 4.1
   weight_perturb: 0.9       # each weight perturbed with p 0.9, else replaced
-  weight_perturb_dist: gaussian(0, 4)   # our tuning (see docs)
+  weight_perturb_dist: uniform(-4, 4)  # "uniformly perturbed" (NEAT 4.1); width our tuning
   disable_inherit: 0.75     # NEAT paper 4.1
   mutation_only: 0.25
   mate_only: 0.2            # NEAT's own code
