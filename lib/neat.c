@@ -44,7 +44,7 @@ neatm_neat_def neatm_default_neat_def(void)
     d.bias = NEATM_BIAS_EVOLVABLE;
     d.bias_weight = -1.0;
     d.initial_density = 1.0;
-    d.weight_init = neatm_dist_make(NEATM_DIST_UNIFORM, -1.0, 1.0);
+    d.weight_init = neatm_dist_make(NEATM_DIST_UNIFORM, -2.0, 2.0);
     d.weight_min = -8.0;
     d.weight_max = 8.0;
     d.c1 = 1.0;
@@ -58,7 +58,7 @@ neatm_neat_def neatm_default_neat_def(void)
     d.survival_threshold = 0.2;
     d.weight_mutation = 0.8;
     d.weight_perturb = 0.9;
-    d.weight_perturb_dist = neatm_dist_make(NEATM_DIST_GAUSSIAN, 0.0, 0.5);
+    d.weight_perturb_dist = neatm_dist_make(NEATM_DIST_UNIFORM, -6.0, 6.0);
     d.disable_inherit = 0.75;
     d.mutation_only = 0.25;
     d.mate_only = 0.2;
@@ -414,6 +414,16 @@ int neatm_population_generation(const neatm_population *pop)
 int neatm_population_species_count(const neatm_population *pop)
 {
     return pop->n_species;
+}
+
+int neatm_population_species_size(const neatm_population *pop, int s)
+{
+    return pop->species[s].n_members;
+}
+
+int neatm_population_species_of(const neatm_population *pop, int index)
+{
+    return pop->species_of[index];
 }
 
 const neatm_genome *neatm_population_genome(const neatm_population *pop, int index)

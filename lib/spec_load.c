@@ -173,8 +173,8 @@ static void flatten(loader *ld, yaml_document_t *doc, yaml_node_t *map, const ch
     }
 }
 
-static void load_file(loader *ld, const char *path, const char *from_file, int from_line,
-                      int from_col);
+static void load_file(loader *ld, const char *path, const char *written, const char *from_file,
+                      int from_line, int from_col);
 
 static void load_includes(loader *ld, yaml_document_t *doc, yaml_node_t *root, const char *file)
 {
@@ -199,7 +199,7 @@ static void load_includes(loader *ld, yaml_document_t *doc, yaml_node_t *root, c
                 snprintf(target, len, "%s", v.items[j]);
             else
                 snprintf(target, len, "%.*s%s", (int)dir_len, file, v.items[j]);
-            load_file(ld, target, file, v.line, v.col);
+            load_file(ld, target, v.items[j], file, v.line, v.col);
             free(target);
         }
         free_value(&v);
@@ -207,8 +207,9 @@ static void load_includes(loader *ld, yaml_document_t *doc, yaml_node_t *root, c
     }
 }
 
-static void load_file(loader *ld, const char *path, const char *from_file, int from_line,
-                      int from_col)
+/* written: the path as the include line spells it, for messages. */
+static void load_file(loader *ld, const char *path, const char *written, const char *from_file,
+                      int from_line, int from_col)
 {
     char real[PATH_MAX];
     const char *file = keep_file_name(ld, path);
@@ -216,7 +217,7 @@ static void load_file(loader *ld, const char *path, const char *from_file, int f
     if (!in || !realpath(path, real)) {
         int e = errno;
         if (from_file)
-            diag_add(ld->diag, from_file, from_line, from_col, "cannot include '%s': %s", path,
+            diag_add(ld->diag, from_file, from_line, from_col, "cannot include '%s': %s", written,
                      strerror(e));
         else
             diag_add(ld->diag, path, 1, 1, "cannot open spec: %s", strerror(e));
@@ -226,8 +227,8 @@ static void load_file(loader *ld, const char *path, const char *from_file, int f
     }
     for (int i = 0; i < ld->depth; i++) {
         if (strcmp(ld->stack[i], real) == 0) {
-            diag_add(ld->diag, from_file, from_line, from_col, "include cycle: '%s' includes itself",
-                     path);
+            diag_add(ld->diag, from_file, from_line, from_col,
+                     "include cycle: '%s' is already being read", written);
             fclose(in);
             return;
         }
@@ -335,7 +336,7 @@ int neatm_spec_load(const char *path, const char *const *overrides, int n_overri
     loader ld;
     memset(&ld, 0, sizeof ld);
     ld.diag = diag;
-    load_file(&ld, path, NULL, 0, 0);
+    load_file(&ld, path, path, NULL, 0, 0);
     for (int i = 0; i < n_overrides; i++)
         load_override(&ld, overrides[i]);
 

@@ -24,7 +24,7 @@ neat:
   survival_threshold: 0.2   # NEAT's own code
   weight_mutation: 0.8      # NEAT paper 4.1
   weight_perturb: 0.9       # each weight perturbed with p 0.9, else replaced
-  weight_perturb_dist: uniform(-4, 4)  # "uniformly perturbed" (NEAT 4.1); width our tuning
+  weight_perturb_dist: uniform(-6, 6)  # "uniformly perturbed" (NEAT 4.1); width our tuning
   disable_inherit: 0.75     # NEAT paper 4.1
   mutation_only: 0.25
   mate_only: 0.2            # NEAT's own code

@@ -1,1 +1,16 @@
+check_dep = dependency('check', required : get_option('tests'))
 
+if check_dep.found()
+  unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment']
+  foreach name : unit_tests
+    exe = executable('test_' + name, 'test_' + name + '.c', 'helpers.c',
+      dependencies : [neatm_static_dep, check_dep])
+    # CK_FORK=no: OpenMP's thread pool does not survive Check's fork of each test.
+    test(name, exe, suite : 'unit', env : ['CK_FORK=no'],
+      workdir : meson.current_build_dir(), timeout : 120)
+  endforeach
+endif
+
+test('cli', find_program('test_cli.sh'),
+  args : [neatm_exe.full_path(), meson.project_source_root()],
+  suite : 'unit', timeout : 300)

@@ -89,6 +89,10 @@ void neatm_population_reproduce(neatm_population *pop);
 int neatm_population_size(const neatm_population *pop);
 int neatm_population_generation(const neatm_population *pop);
 int neatm_population_species_count(const neatm_population *pop);
+/* Members of species s (0 <= s < species_count) in the current generation. */
+int neatm_population_species_size(const neatm_population *pop, int s);
+/* The species index of genome i in the current generation. */
+int neatm_population_species_of(const neatm_population *pop, int index);
 const neatm_genome *neatm_population_genome(const neatm_population *pop, int index);
 /* Best genome of the current (evaluated) generation; ties go to the lower index. */
 int neatm_population_best_index(const neatm_population *pop);

@@ -1,0 +1,58 @@
+#include "helpers.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int run_suite(Suite *s)
+{
+    SRunner *sr = srunner_create(s);
+    srunner_run_all(sr, CK_NORMAL);
+    int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
+
+char *make_temp_dir(void)
+{
+    char tmpl[] = "/tmp/neatm-test-XXXXXX";
+    char *dir = mkdtemp(tmpl);
+    ck_assert_ptr_nonnull(dir);
+    char *copy = malloc(strlen(dir) + 1);
+    strcpy(copy, dir);
+    return copy;
+}
+
+char *read_text(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    rewind(f);
+    char *buf = malloc((size_t)n + 1);
+    size_t got = fread(buf, 1, (size_t)n, f);
+    buf[got] = '\0';
+    fclose(f);
+    return buf;
+}
+
+void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "wb");
+    ck_assert_ptr_nonnull(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+neatm_genome *bare_genome(int n_in, int n_out)
+{
+    neatm_genome *g = neatm_genome_create();
+    neatm_genome_add_node(g, 0, NEATM_NODE_BIAS);
+    for (int i = 1; i <= n_in; i++)
+        neatm_genome_add_node(g, i, NEATM_NODE_INPUT);
+    for (int o = 0; o < n_out; o++)
+        neatm_genome_add_node(g, n_in + 1 + o, NEATM_NODE_OUTPUT);
+    return g;
+}

@@ -1,0 +1,19 @@
+/* Shared fixtures for the unit tests. */
+#ifndef NEATM_TEST_HELPERS_H
+#define NEATM_TEST_HELPERS_H
+
+#include <check.h>
+#include <neatm/neatm.h>
+
+/* Run a suite and return an exit status for meson. */
+int run_suite(Suite *s);
+/* A fresh empty temporary directory (mkdtemp); caller frees the string. */
+char *make_temp_dir(void);
+/* Whole file as a string, or NULL; caller frees. */
+char *read_text(const char *path);
+/* Write text to path. */
+void write_text(const char *path, const char *text);
+/* A genome: bias 0, inputs 1..n_in, outputs after; no connections. */
+neatm_genome *bare_genome(int n_in, int n_out);
+
+#endif

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The neatm command as a user meets it: help, bad input, a small run, show round trip.
+set -u
+neatm=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+
+check() { # check NAME COMMAND...: the command must succeed
+    local name=$1
+    shift
+    if "$@" >"$tmp/out" 2>"$tmp/err"; then
+        passed=$((passed + 1))
+    else
+        failed=$((failed + 1))
+        echo "FAIL: $name"
+        sed 's/^/  out: /' "$tmp/out" | head -20
+        sed 's/^/  err: /' "$tmp/err" | head -20
+    fi
+}
+
+exits_with() { # exits_with CODE COMMAND...
+    local want=$1
+    shift
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    local got=$?
+    [ "$got" -eq "$want" ] || { echo "exit $got, wanted $want: $*" >&2; return 1; }
+}
+
+check "--help lists the commands" bash -c "'$neatm' --help | grep -q 'run SPEC'"
+check "run --help names every option" bash -c \
+    "'$neatm' run --help | grep -q -- '--generations' && '$neatm' run --help | grep -q -- '--set KEY=VALUE'"
+check "unknown command exits 2" exits_with 2 "$neatm" frobnicate
+check "unknown option exits 2 and names it" bash -c \
+    "! '$neatm' run '$src/specs/xor.spec' --frob 2>&1 >/dev/null | grep -q -- --frob && exit 1;
+     '$neatm' run '$src/specs/xor.spec' --frob >/dev/null 2>&1; [ \$? -eq 2 ]"
+check "missing spec argument exits 2" exits_with 2 "$neatm" run
+
+printf 'runs: 2\nneat:\n  popluation: 10\n  c1: x\n' >"$tmp/bad.spec"
+check "bad spec exits 2" exits_with 2 "$neatm" run "$tmp/bad.spec" --out "$tmp/bad-out"
+check "bad spec reports each error at its place" bash -c \
+    "'$neatm' validate '$tmp/bad.spec' 2>&1 | grep -q 'bad.spec:3:3: unknown key' &&
+     '$neatm' validate '$tmp/bad.spec' 2>&1 | grep -q 'bad.spec:4:7: neat.c1 expects a number'"
+check "bad spec writes nothing" test ! -e "$tmp/bad-out"
+check "bad --runs value exits 2" exits_with 2 "$neatm" run "$src/specs/xor.spec" --runs x --out "$tmp/x"
+check "bad --runs writes nothing" test ! -e "$tmp/x"
+
+check "validate accepts the shipped xor spec" "$neatm" validate "$src/specs/xor.spec"
+check "show output validates" bash -c "'$neatm' show '$src/specs/xor.spec' >'$tmp/shown.spec' &&
+    '$neatm' validate '$tmp/shown.spec'"
+check "show output shows the same" bash -c "'$neatm' show '$tmp/shown.spec' | cmp - '$tmp/shown.spec'"
+check "--set reaches show" bash -c "'$neatm' show '$src/specs/xor.spec' --set neat.population=77 |
+    grep -q '^  population: 77$'"
+
+check "a small run succeeds" "$neatm" run "$src/specs/xor.spec" --runs 3 --seed 5 --threads 2 \
+    --out "$tmp/run"
+cp "$tmp/err" "$tmp/run.err"
+for f in spec.resolved.yaml summary.json neat/run-00/generations.csv neat/run-02/champion.genome; do
+    check "run wrote $f" test -s "$tmp/run/$f"
+done
+check "no temporary files left" bash -c "! find '$tmp/run' -name '*.tmp.*' | grep -q ."
+check "non-tty progress is a line per run" bash -c "[ \$(grep -c '^neat run' '$tmp/run.err') -eq 3 ]"
+check "resolved spec validates" "$neatm" validate "$tmp/run/spec.resolved.yaml"
+check "summary is JSON with the XOR fields" python3 -c "
+import json, sys
+d = json.load(open('$tmp/run/summary.json'))
+for k in ['runs', 'solved_runs', 'mean_evaluations', 'median_evaluations', 'mean_generations',
+          'mean_hidden_nodes', 'ms_per_generation']:
+    assert k in d, k
+assert d['runs'] == 3 and len(d['records']) == 3
+"
+check "--quiet prints nothing" bash -c "'$neatm' run '$src/specs/xor.spec' --runs 1 --quiet \
+    --out '$tmp/q' 2>&1 | wc -c | grep -qx 0"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,173 @@
+/* End to end through the library: a run writes its files, and the thread count changes no
+ * result. */
+#include "helpers.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static char *path_in(const char *dir, const char *leaf)
+{
+    char *p = malloc(strlen(dir) + strlen(leaf) + 2);
+    sprintf(p, "%s/%s", dir, leaf);
+    return p;
+}
+
+/* generations.csv without its last two columns (the timings). */
+static char *without_timing(const char *csv)
+{
+    char *out = malloc(strlen(csv) + 1), *w = out;
+    const char *line = csv;
+    while (*line) {
+        const char *end = strchr(line, '\n');
+        if (!end)
+            end = line + strlen(line);
+        const char *cut = end;
+        for (int commas = 0; cut > line && commas < 2; )
+            if (*--cut == ',')
+                commas++;
+        memcpy(w, line, (size_t)(cut - line));
+        w += cut - line;
+        *w++ = '\n';
+        line = *end ? end + 1 : end;
+    }
+    *w = '\0';
+    return out;
+}
+
+static char *run_xor(int threads, const char *dir)
+{
+    neatm_spec spec = neatm_default_spec();
+    spec.runs = 2;
+    spec.generations = 25;
+    spec.seed = 99;
+    spec.threads = threads;
+    spec.stop_when_solved = 0;
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    char *out = path_in(dir, threads == 1 ? "t1" : "t2");
+    opt.out_dir = out;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    return out;
+}
+
+START_TEST(same_seed_same_results_for_any_thread_count)
+{
+    char *dir = make_temp_dir();
+    char *one = run_xor(1, dir), *two = run_xor(2, dir);
+    const char *files[] = {"neat/run-00/champion.genome", "neat/run-01/champion.genome",
+                           "neat/run-00/generations.csv", "neat/run-01/generations.csv"};
+    for (int i = 0; i < 4; i++) {
+        char *a = path_in(one, files[i]), *b = path_in(two, files[i]);
+        char *ta = read_text(a), *tb = read_text(b);
+        ck_assert_msg(ta && tb, "missing %s", files[i]);
+        if (strstr(files[i], ".csv")) {
+            char *ca = without_timing(ta), *cb = without_timing(tb);
+            ck_assert_str_eq(ca, cb);
+            ck_assert_int_gt((int)strlen(ca), 200);
+            free(ca);
+            free(cb);
+        } else {
+            ck_assert_str_eq(ta, tb);
+        }
+        free(a);
+        free(b);
+        free(ta);
+        free(tb);
+    }
+    /* Different runs are different: the seed reaches them. */
+    char *g0 = path_in(one, files[0]), *g1 = path_in(one, files[1]);
+    char *t0 = read_text(g0), *t1 = read_text(g1);
+    ck_assert_str_ne(t0, t1);
+    free(g0);
+    free(g1);
+    free(t0);
+    free(t1);
+    free(one);
+    free(two);
+    free(dir);
+}
+END_TEST
+
+START_TEST(summary_counts_evaluations_up_to_the_first_solution)
+{
+    char *dir = make_temp_dir();
+    neatm_spec spec = neatm_default_spec();
+    spec.runs = 3;
+    spec.generations = 300;
+    spec.threads = 1;
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    char *summary_path = path_in(dir, "summary.json");
+    char *summary = read_text(summary_path);
+    ck_assert_ptr_nonnull(strstr(summary, "\"solved_runs\": 3"));
+    /* Each record's evaluations lie inside its solving generation. */
+    const char *rec = summary;
+    int checked = 0;
+    while ((rec = strstr(rec, "\"evaluations\": ")) != NULL) {
+        long long evals;
+        int gen;
+        sscanf(rec, "\"evaluations\": %lld, \"solve_generation\": %d", &evals, &gen);
+        ck_assert_int_gt(evals, (long long)gen * 150);
+        ck_assert_int_le(evals, (long long)(gen + 1) * 150);
+        rec++;
+        checked++;
+    }
+    ck_assert_int_eq(checked, 3);
+    /* The run stopped at its solution: generations.csv's last row says solved. */
+    char *csv_path = path_in(dir, "neat/run-00/generations.csv");
+    char *csv = read_text(csv_path);
+    char *last = csv + strlen(csv) - 2;
+    while (last > csv && *last != '\n')
+        last--;
+    int field = 0;
+    char *p = last + 1;
+    while (field < 10)
+        field += *p++ == ',';
+    ck_assert_int_gt(atoi(p), 0);
+    free(csv);
+    free(csv_path);
+    free(summary);
+    free(summary_path);
+    free(dir);
+}
+END_TEST
+
+static volatile sig_atomic_t stop_now = 1;
+
+START_TEST(a_stop_request_keeps_only_finished_runs)
+{
+    char *dir = make_temp_dir();
+    neatm_spec spec = neatm_default_spec();
+    spec.runs = 3;
+    spec.threads = 1;
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    opt.stop = &stop_now;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_INTERRUPTED);
+    char *summary_path = path_in(dir, "summary.json");
+    char *summary = read_text(summary_path);
+    ck_assert_ptr_nonnull(summary);
+    ck_assert_ptr_nonnull(strstr(summary, "\"runs\": 0"));
+    char *run_dir = path_in(dir, "neat/run-00/generations.csv");
+    ck_assert_ptr_null(read_text(run_dir));
+    free(run_dir);
+    free(summary);
+    free(summary_path);
+    free(dir);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("experiment");
+    TCase *tc = tcase_create("experiment");
+    tcase_set_timeout(tc, 100);
+    tcase_add_test(tc, same_seed_same_results_for_any_thread_count);
+    tcase_add_test(tc, summary_counts_evaluations_up_to_the_first_solution);
+    tcase_add_test(tc, a_stop_request_keeps_only_finished_runs);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}

@@ -1,0 +1,136 @@
+#include "helpers.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static neatm_genome *sample_genome(void)
+{
+    neatm_genome *g = bare_genome(2, 1);
+    neatm_genome_add_node(g, 7, NEATM_NODE_HIDDEN);
+    neatm_genome_add_conn(g, 0, 0, 3, -1.0, 1, 1);
+    neatm_genome_add_conn(g, 1, 1, 3, 0.1, 0, 0);
+    neatm_genome_add_conn(g, 4, 1, 7, 1.0, 1, 0);
+    neatm_genome_add_conn(g, 5, 7, 3, 1.0 / 3.0, 1, 0);
+    neatm_genome_add_conn(g, 9, 2, 7, -2.718281828459045, 1, 0);
+    g->fitness = 0.1 + 0.2;
+    g->score = 42.5;
+    g->solved = 1;
+    return g;
+}
+
+static void assert_same_genome(const neatm_genome *a, const neatm_genome *b)
+{
+    ck_assert_int_eq(a->n_nodes, b->n_nodes);
+    ck_assert_int_eq(a->n_conns, b->n_conns);
+    for (int i = 0; i < a->n_nodes; i++) {
+        ck_assert_int_eq(a->node_id[i], b->node_id[i]);
+        ck_assert_int_eq(a->node_kind[i], b->node_kind[i]);
+    }
+    for (int i = 0; i < a->n_conns; i++) {
+        ck_assert_int_eq(a->innov[i], b->innov[i]);
+        ck_assert_int_eq(a->src[i], b->src[i]);
+        ck_assert_int_eq(a->dst[i], b->dst[i]);
+        ck_assert(memcmp(&a->weight[i], &b->weight[i], sizeof(double)) == 0);
+        ck_assert_int_eq(a->enabled[i], b->enabled[i]);
+        ck_assert_int_eq(a->frozen[i], b->frozen[i]);
+    }
+    ck_assert(memcmp(&a->fitness, &b->fitness, sizeof(double)) == 0);
+    ck_assert(memcmp(&a->score, &b->score, sizeof(double)) == 0);
+    ck_assert_int_eq(a->solved, b->solved);
+}
+
+START_TEST(genes_stay_sorted)
+{
+    neatm_genome *g = bare_genome(1, 1);
+    neatm_genome_add_node(g, 10, NEATM_NODE_HIDDEN);
+    neatm_genome_add_node(g, 5, NEATM_NODE_HIDDEN);
+    ck_assert_int_eq(neatm_genome_add_node(g, 5, NEATM_NODE_HIDDEN), -1);
+    for (int i = 1; i < g->n_nodes; i++)
+        ck_assert_int_lt(g->node_id[i - 1], g->node_id[i]);
+    neatm_genome_add_conn(g, 8, 1, 2, 0, 1, 0);
+    neatm_genome_add_conn(g, 3, 0, 2, 0, 1, 0);
+    neatm_genome_add_conn(g, 5, 1, 5, 0, 1, 0);
+    ck_assert_int_eq(g->innov[0], 3);
+    ck_assert_int_eq(g->innov[1], 5);
+    ck_assert_int_eq(g->innov[2], 8);
+    neatm_genome_remove_conn(g, 1);
+    ck_assert_int_eq(g->n_conns, 2);
+    ck_assert_int_eq(g->innov[1], 8);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(text_round_trip_is_exact)
+{
+    neatm_genome *g = sample_genome();
+    char *dir = make_temp_dir();
+    char path[512], text1[4096], text2[4096], err[256];
+    snprintf(path, sizeof path, "%s/g.genome", dir);
+    ck_assert_int_eq(neatm_genome_save(g, path), 0);
+    neatm_genome *back = neatm_genome_load(path, err, sizeof err);
+    ck_assert_msg(back != NULL, "%s", err);
+    assert_same_genome(g, back);
+    /* And writing the copy gives the same bytes. */
+    FILE *f1 = fmemopen(text1, sizeof text1, "w"), *f2 = fmemopen(text2, sizeof text2, "w");
+    neatm_genome_write(g, f1);
+    neatm_genome_write(back, f2);
+    fclose(f1);
+    fclose(f2);
+    ck_assert_str_eq(text1, text2);
+    neatm_genome_destroy(g);
+    neatm_genome_destroy(back);
+    free(dir);
+}
+END_TEST
+
+static char *read_error(const char *text)
+{
+    static char err[256];
+    FILE *f = fmemopen((void *)text, strlen(text), "r");
+    neatm_genome *g = neatm_genome_read(f, err, sizeof err);
+    fclose(f);
+    ck_assert_ptr_null(g);
+    return err;
+}
+
+START_TEST(truncated_and_broken_files_are_refused_with_the_line)
+{
+    neatm_genome *g = sample_genome();
+    char text[4096];
+    FILE *f = fmemopen(text, sizeof text, "w");
+    neatm_genome_write(g, f);
+    fclose(f);
+    /* Every strict prefix that ends at a line break is incomplete. */
+    size_t n = strlen(text);
+    for (size_t cut = 0; cut < n; cut++) {
+        if (cut && text[cut - 1] != '\n')
+            continue;
+        char *prefix = strndup(text, cut);
+        char *err = read_error(prefix);
+        ck_assert_msg(strstr(err, "line") != NULL, "no line in '%s'", err);
+        free(prefix);
+    }
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 2\n"), "line 1"));
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 1\nfitness x\n"), "line 2"));
+    ck_assert_ptr_nonnull(strstr(
+        read_error("neatm-genome 1\nfitness 0\nscore 0\nsolved 0\nnodes 99999999999\n"),
+        "line 5"));
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 1\nfitness 0\nscore 0\nsolved 0\n"
+                                            "nodes 2\n0 bias\n1 output\nconns 1\n"
+                                            "0 0 5 0x1p+0 1 0\nend\n"),
+                                 "does not exist"));
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("genome");
+    TCase *tc = tcase_create("genome");
+    tcase_add_test(tc, genes_stay_sorted);
+    tcase_add_test(tc, text_round_trip_is_exact);
+    tcase_add_test(tc, truncated_and_broken_files_are_refused_with_the_line);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}

@@ -1,0 +1,403 @@
+#include "helpers.h"
+#include "neat_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static neatm_neat_def small_def(void)
+{
+    neatm_neat_def def = neatm_default_neat_def();
+    def.n_inputs = 2;
+    def.n_outputs = 1;
+    return def;
+}
+
+START_TEST(innovations_are_shared_within_a_generation)
+{
+    neatm_neat_def def = small_def();
+    neatm_innovations t;
+    innovations_init(&t, 4);
+    neatm_rng rng = neatm_rng_seeded(1);
+    neatm_genome *a = neatm_genome_create(), *b = neatm_genome_create();
+    neat_start_genome(&def, &t, &rng, a);
+    neat_start_genome(&def, &t, &rng, b);
+    /* Both start genomes number the same links the same way. */
+    ck_assert_int_eq(a->n_conns, 3);
+    for (int i = 0; i < 3; i++)
+        ck_assert_int_eq(a->innov[i], b->innov[i]);
+
+    int64_t link = innovations_link(&t, 1, 7);
+    ck_assert_int_eq(innovations_link(&t, 1, 7), link);
+    ck_assert_int_ne(innovations_link(&t, 2, 7), link);
+    int n1, n2;
+    int64_t in1, out1, in2, out2;
+    innovations_split(&t, 1, &n1, &in1, &out1);
+    innovations_split(&t, 1, &n2, &in2, &out2);
+    ck_assert_int_eq(n1, n2);
+    ck_assert_int_eq(in1, in2);
+    ck_assert_int_eq(out1, out2);
+    ck_assert_int_ne(in1, out1);
+
+    /* A new generation: the same mutation is a new innovation. */
+    innovations_new_generation(&t);
+    ck_assert_int_gt(innovations_link(&t, 1, 7), link);
+    innovations_split(&t, 1, &n2, &in2, &out2);
+    ck_assert_int_ne(n1, n2);
+    ck_assert_int_gt(in2, out1);
+    neatm_genome_destroy(a);
+    neatm_genome_destroy(b);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(add_node_splits_with_weights_one_and_old)
+{
+    neatm_neat_def def = small_def();
+    neatm_innovations t;
+    innovations_init(&t, 4);
+    neatm_genome *g = bare_genome(2, 1);
+    neatm_genome_add_conn(g, 0, 0, 3, 0.5, 1, 0); /* from the bias: never split */
+    neatm_genome_add_conn(g, 1, 1, 3, -0.75, 1, 0);
+    t.next_innov = 2; /* past the hand-made genes */
+    neatm_rng rng = neatm_rng_seeded(5);
+    /* Small genomes pick old links with p 0.7 each and may pick none: then nothing changes. */
+    int tries = 0;
+    while (!neat_mutate_add_node(&def, &t, &rng, g)) {
+        ck_assert_int_eq(g->n_conns, 2);
+        ck_assert(g->enabled[1]);
+        ck_assert_int_lt(++tries, 50);
+    }
+    ck_assert_int_eq(g->n_conns, 4);
+    ck_assert_int_eq(g->enabled[0], 1);
+    ck_assert_int_eq(g->enabled[1], 0);
+    int hidden = -1;
+    for (int i = 0; i < g->n_nodes; i++)
+        if (g->node_kind[i] == NEATM_NODE_HIDDEN)
+            hidden = g->node_id[i];
+    ck_assert_int_ge(hidden, 4);
+    int in = neatm_genome_find_link(g, 1, hidden), out = neatm_genome_find_link(g, hidden, 3);
+    ck_assert_int_ge(in, 0);
+    ck_assert_int_ge(out, 0);
+    ck_assert_double_eq(g->weight[in], 1.0);
+    ck_assert_double_eq(g->weight[out], -0.75);
+    ck_assert(g->enabled[in] && g->enabled[out]);
+    neatm_genome_destroy(g);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(add_link_never_makes_a_cycle)
+{
+    neatm_neat_def def = small_def();
+    neatm_innovations t;
+    innovations_init(&t, 4);
+    neatm_rng rng = neatm_rng_seeded(9);
+    neatm_genome *g = neatm_genome_create();
+    neat_start_genome(&def, &t, &rng, g);
+    for (int i = 0; i < 300; i++) {
+        if (neatm_rng_chance(&rng, 0.3))
+            neat_mutate_add_node(&def, &t, &rng, g);
+        else
+            neat_mutate_add_link(&def, &t, &rng, g);
+    }
+    ck_assert_int_gt(neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN), 10);
+    /* Acyclic: every computed node gets a place in the topological order. */
+    neatm_network *net = neatm_network_compile(g, 4.9);
+    ck_assert_int_eq(net->n_computed, neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN) + 1);
+    for (int c = 0; c < g->n_conns; c++)
+        ck_assert(!neat_creates_cycle(g, g->src[c], g->dst[c])); /* no path dst -> src */
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+    innovations_free(&t);
+}
+END_TEST
+
+/* Parent a: innovations 1 2 3 4 5 8; parent b: 1 2 3 4 6 7 9 10 (NEAT paper figure 4's
+ * shape): matching 1-4, disjoint 5 6 7 8, excess 9 10. */
+static void make_parents(neatm_genome **a, neatm_genome **b)
+{
+    static const int a_innov[] = {1, 2, 3, 4, 5, 8};
+    static const int b_innov[] = {1, 2, 3, 4, 6, 7, 9, 10};
+    *a = bare_genome(3, 1);
+    *b = bare_genome(3, 1);
+    for (size_t i = 0; i < 6; i++)
+        neatm_genome_add_conn(*a, a_innov[i], 1, 4, 1.0, 1, 0);
+    for (size_t i = 0; i < 8; i++)
+        neatm_genome_add_conn(*b, b_innov[i], 2, 4, 2.0, 1, 0);
+    (*a)->enabled[1] = 0; /* innovation 2 disabled in a only */
+}
+
+START_TEST(crossover_aligns_by_innovation)
+{
+    neatm_neat_def def = small_def();
+    neatm_genome *a, *b, *child = neatm_genome_create();
+    make_parents(&a, &b);
+    neatm_rng rng = neatm_rng_seeded(2);
+    int from_a = 0, from_b = 0, disabled = 0, trials = 4000;
+
+    a->fitness = 2.0;
+    b->fitness = 1.0;
+    for (int k = 0; k < trials; k++) {
+        neat_crossover(&def, &rng, a, b, child);
+        /* The fitter parent's genes exactly: its disjoint and excess, none of b's. */
+        ck_assert_int_eq(child->n_conns, a->n_conns);
+        for (int i = 0; i < child->n_conns; i++)
+            ck_assert_int_eq(child->innov[i], a->innov[i]);
+        for (int i = 0; i < 4; i++) { /* matching genes: from either parent */
+            from_a += child->weight[i] == 1.0;
+            from_b += child->weight[i] == 2.0;
+        }
+        ck_assert_double_eq(child->weight[4], 1.0); /* disjoint 5: from a */
+        ck_assert_double_eq(child->weight[5], 1.0); /* 8 */
+        disabled += !child->enabled[1];
+    }
+    ck_assert_int_eq(from_a + from_b, 4 * trials);
+    ck_assert_double_eq_tol((double)from_a / (4 * trials), 0.5, 0.02);
+    /* Disabled in either parent: stays disabled with p 0.75. */
+    ck_assert_double_eq_tol((double)disabled / trials, 0.75, 0.02);
+
+    /* Reverse the fitness: now b's disjoint and excess genes, none of a's. */
+    a->fitness = 0.5;
+    neat_crossover(&def, &rng, a, b, child);
+    ck_assert_int_eq(child->n_conns, 8);
+    ck_assert_int_eq(child->innov[7], 10);
+
+    /* Equal fitness: one parent's structure, chosen at random. */
+    b->fitness = a->fitness;
+    int sizes[9] = {0};
+    for (int k = 0; k < 400; k++) {
+        neat_crossover(&def, &rng, a, b, child);
+        sizes[child->n_conns]++;
+    }
+    ck_assert_int_eq(sizes[6] + sizes[8], 400);
+    ck_assert_int_gt(sizes[6], 150);
+    ck_assert_int_gt(sizes[8], 150);
+    neatm_genome_destroy(a);
+    neatm_genome_destroy(b);
+    neatm_genome_destroy(child);
+}
+END_TEST
+
+START_TEST(compatibility_matches_hand_computation)
+{
+    neatm_neat_def def = small_def();
+    neatm_genome *a, *b;
+    make_parents(&a, &b);
+    a->weight[0] = 0.5;   /* matching |0.5 - 2| = 1.5 */
+    a->weight[1] = -1.0;  /* 3.0 */
+    /* matching 1..4: differences 1.5, 3, 1, 1 -> W = 6.5 / 4 */
+    /* disjoint: a has 5 and 8, b has 6 and 7 -> D = 4; excess: 9, 10 -> E = 2; N = 1 (< 20) */
+    double want = 1.0 * 2 + 1.0 * 4 + 0.4 * (6.5 / 4);
+    ck_assert_double_eq_tol(neatm_compatibility(&def, a, b), want, 1e-12);
+    ck_assert_double_eq_tol(neatm_compatibility(&def, b, a), want, 1e-12);
+    ck_assert_double_eq(neatm_compatibility(&def, a, a), 0.0);
+
+    def.c1 = 2.0;
+    def.c2 = 0.5;
+    def.c3 = 1.0;
+    ck_assert_double_eq_tol(neatm_compatibility(&def, a, b), 2.0 * 2 + 0.5 * 4 + 6.5 / 4, 1e-12);
+    /* Normalised by the larger genome (8 genes) once it reaches the size threshold. */
+    def.normalize_min_genes = 8;
+    ck_assert_double_eq_tol(neatm_compatibility(&def, a, b), (2.0 * 2 + 0.5 * 4) / 8 + 6.5 / 4,
+                            1e-12);
+    def.normalize = NEATM_NORMALIZE_NONE;
+    ck_assert_double_eq_tol(neatm_compatibility(&def, a, b), 2.0 * 2 + 0.5 * 4 + 6.5 / 4, 1e-12);
+
+    /* No matching genes: the weight term is 0, not a division by zero. */
+    neatm_genome *c = bare_genome(3, 1);
+    neatm_genome_add_conn(c, 50, 3, 4, 1.0, 1, 0);
+    def = small_def();
+    ck_assert_double_eq_tol(neatm_compatibility(&def, a, c), 6.0 + 1.0, 1e-12);
+    neatm_genome_destroy(a);
+    neatm_genome_destroy(b);
+    neatm_genome_destroy(c);
+}
+END_TEST
+
+START_TEST(offspring_allocation_is_exact)
+{
+    neatm_rng rng = neatm_rng_seeded(4);
+    for (int trial = 0; trial < 2000; trial++) {
+        int n = 1 + (int)neatm_rng_below(&rng, 30), total = 1 + (int)neatm_rng_below(&rng, 500);
+        double share[30];
+        int out[30], sum = 0, alive = 0;
+        for (int i = 0; i < n; i++) {
+            share[i] = neatm_rng_chance(&rng, 0.2) ? -1.0 : neatm_rng_uniform(&rng) * 10;
+            alive += share[i] >= 0;
+        }
+        if (!alive)
+            share[0] = 0.0;
+        neat_allocate_offspring(share, n, total, out);
+        for (int i = 0; i < n; i++) {
+            sum += out[i];
+            if (share[i] < 0)
+                ck_assert_int_eq(out[i], 0);
+        }
+        ck_assert_int_eq(sum, total);
+    }
+    double even[3] = {0, 0, 0};
+    int out[3];
+    neat_allocate_offspring(even, 3, 7, out);
+    ck_assert_int_eq(out[0] + out[1] + out[2], 7);
+    ck_assert_int_ge(out[2], 2);
+}
+END_TEST
+
+/* A task whose fitness depends on the network, so species differ. */
+static neatm_eval eval_sum(void *ctx, neatm_network *net, const neatm_genome *g,
+                           neatm_trial *trial)
+{
+    double in[2] = {0.3, 0.9}, out;
+    (void)ctx;
+    (void)g;
+    (void)trial;
+    neatm_network_activate(net, in, &out);
+    neatm_eval e = {out, out, 0};
+    return e;
+}
+
+static int same_genes(const neatm_genome *a, const neatm_genome *b)
+{
+    if (a->n_conns != b->n_conns || a->n_nodes != b->n_nodes)
+        return 0;
+    for (int i = 0; i < a->n_conns; i++)
+        if (a->innov[i] != b->innov[i] || a->weight[i] != b->weight[i] ||
+            a->enabled[i] != b->enabled[i])
+            return 0;
+    return 1;
+}
+
+START_TEST(population_size_is_exact_and_champions_survive)
+{
+    neatm_neat_def def = small_def();
+    def.population = 97;
+    def.stagnation = 1000; /* a stagnant species dies with its champion: not tested here */
+    def.add_node = 0.2;
+    def.add_link = 0.3;
+    neatm_population *pop = neatm_population_create(&def, 123);
+    neatm_genome **champs = calloc(200, sizeof *champs);
+    for (int gen = 0; gen < 40; gen++) {
+        ck_assert_int_eq(neatm_population_generation(pop), gen);
+        ck_assert_int_eq(neatm_population_size(pop), 97);
+        int members = 0;
+        for (int s = 0; s < neatm_population_species_count(pop); s++) {
+            ck_assert_int_gt(neatm_population_species_size(pop, s), 0);
+            members += neatm_population_species_size(pop, s);
+        }
+        ck_assert_int_eq(members, 97);
+        neatm_population_evaluate(pop, eval_sum, NULL);
+        /* The champion of every species over 5 members must reappear unchanged. */
+        int n_champs = 0;
+        for (int s = 0; s < neatm_population_species_count(pop); s++) {
+            if (neatm_population_species_size(pop, s) <= 5)
+                continue;
+            int best = -1;
+            for (int i = 0; i < 97; i++)
+                if (neatm_population_species_of(pop, i) == s &&
+                    (best < 0 || neatm_population_genome(pop, i)->fitness >
+                                     neatm_population_genome(pop, best)->fitness))
+                    best = i;
+            champs[n_champs] = neatm_genome_create();
+            neatm_genome_copy(champs[n_champs++], neatm_population_genome(pop, best));
+        }
+        neatm_population_reproduce(pop);
+        for (int c = 0; c < n_champs; c++) {
+            int found = 0;
+            for (int i = 0; i < 97 && !found; i++)
+                found = same_genes(champs[c], neatm_population_genome(pop, i));
+            ck_assert_msg(found, "generation %d: a species champion was lost", gen);
+            neatm_genome_destroy(champs[c]);
+        }
+    }
+    const neatm_genome *champion = neatm_population_champion(pop);
+    ck_assert_ptr_nonnull(champion);
+    ck_assert_double_gt(champion->fitness, 0.9);
+    free(champs);
+    neatm_population_destroy(pop);
+}
+END_TEST
+
+/* A fitness that never improves: every species stagnates. */
+static neatm_eval eval_flat(void *ctx, neatm_network *net, const neatm_genome *g,
+                            neatm_trial *trial)
+{
+    (void)ctx;
+    (void)net;
+    (void)g;
+    neatm_eval e = {1.0 + (trial->genome_index == 0 ? 1.0 : 0.0), 0, 0};
+    return e;
+}
+
+START_TEST(stagnant_species_die_except_the_best)
+{
+    neatm_neat_def def = small_def();
+    def.population = 60;
+    def.stagnation = 5;
+    def.compat_threshold = 0.5; /* many species */
+    def.add_link = 0.5;
+    neatm_population *pop = neatm_population_create(&def, 8);
+    int most = 0;
+    for (int gen = 0; gen < 30; gen++) {
+        neatm_population_evaluate(pop, eval_flat, NULL);
+        int n = neatm_population_species_count(pop);
+        most = n > most ? n : most;
+        neatm_population_reproduce(pop);
+    }
+    /* Without improvement every species ages out but the one holding the best genome; its
+     * offspring re-speciate, so a few small ones can be alive at a time. */
+    ck_assert_int_gt(most, 5);
+    neatm_population_evaluate(pop, eval_flat, NULL);
+    ck_assert_int_lt(neatm_population_species_count(pop), most);
+    neatm_population_destroy(pop);
+}
+END_TEST
+
+START_TEST(fixed_bias_is_never_mutated)
+{
+    neatm_neat_def def = small_def();
+    def.bias = NEATM_BIAS_FIXED;
+    def.bias_weight = -1.0;
+    def.add_node = 0.5;
+    def.add_link = 0.5;
+    def.remove_link = 0.2;
+    neatm_population *pop = neatm_population_create(&def, 77);
+    for (int gen = 0; gen < 20; gen++) {
+        neatm_population_evaluate(pop, eval_sum, NULL);
+        neatm_population_reproduce(pop);
+    }
+    for (int i = 0; i < neatm_population_size(pop); i++) {
+        const neatm_genome *g = neatm_population_genome(pop, i);
+        int bias_links = 0;
+        for (int c = 0; c < g->n_conns; c++) {
+            if (g->src[c] != 0)
+                continue;
+            bias_links++;
+            ck_assert(g->frozen[c]);
+            ck_assert_double_eq(g->weight[c], -1.0);
+            ck_assert(g->enabled[c]);
+            ck_assert_int_eq(g->dst[c], 3); /* only to the output */
+        }
+        ck_assert_int_eq(bias_links, 1);
+    }
+    neatm_population_destroy(pop);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("neat");
+    TCase *tc = tcase_create("neat");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, innovations_are_shared_within_a_generation);
+    tcase_add_test(tc, add_node_splits_with_weights_one_and_old);
+    tcase_add_test(tc, add_link_never_makes_a_cycle);
+    tcase_add_test(tc, crossover_aligns_by_innovation);
+    tcase_add_test(tc, compatibility_matches_hand_computation);
+    tcase_add_test(tc, offspring_allocation_is_exact);
+    tcase_add_test(tc, population_size_is_exact_and_champions_survive);
+    tcase_add_test(tc, stagnant_species_die_except_the_best);
+    tcase_add_test(tc, fixed_bias_is_never_mutated);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}

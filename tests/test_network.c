@@ -1,0 +1,78 @@
+#include "helpers.h"
+
+#include <math.h>
+
+static double sigmoid(double x)
+{
+    return 1.0 / (1.0 + exp(-4.9 * x));
+}
+
+START_TEST(output_matches_a_hand_computed_network)
+{
+    /* inputs 1, 2; output 3; hidden 4 and 5, with 5 fed by 4 (two layers). */
+    neatm_genome *g = bare_genome(2, 1);
+    neatm_genome_add_node(g, 4, NEATM_NODE_HIDDEN);
+    neatm_genome_add_node(g, 5, NEATM_NODE_HIDDEN);
+    neatm_genome_add_conn(g, 0, 0, 3, -0.5, 1, 0);
+    neatm_genome_add_conn(g, 1, 1, 3, 0.7, 1, 0);
+    neatm_genome_add_conn(g, 2, 2, 3, 9.0, 0, 0); /* disabled: must not count */
+    neatm_genome_add_conn(g, 3, 1, 4, 1.5, 1, 0);
+    neatm_genome_add_conn(g, 4, 2, 4, -0.8, 1, 0);
+    neatm_genome_add_conn(g, 5, 4, 5, 2.0, 1, 0);
+    neatm_genome_add_conn(g, 6, 5, 3, -1.2, 1, 0);
+    neatm_genome_add_conn(g, 7, 0, 5, 0.3, 1, 0);
+    neatm_network *net = neatm_network_compile(g, 4.9);
+    ck_assert_int_eq(net->n_inputs, 2);
+    ck_assert_int_eq(net->n_outputs, 1);
+    double in[2] = {0.25, 0.9}, out;
+    neatm_network_activate(net, in, &out);
+    double h4 = sigmoid(1.5 * 0.25 - 0.8 * 0.9);
+    double h5 = sigmoid(2.0 * h4 + 0.3);
+    double want = sigmoid(-0.5 + 0.7 * 0.25 - 1.2 * h5);
+    ck_assert_double_eq_tol(out, want, 1e-15);
+    /* Activation keeps no state: the same inputs give the same output. */
+    double again;
+    neatm_network_activate(net, in, &again);
+    ck_assert(out == again);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(outputs_come_in_node_id_order)
+{
+    neatm_genome *g = bare_genome(1, 2);
+    neatm_genome_add_conn(g, 0, 1, 3, 1.0, 1, 0);  /* to the second output */
+    neatm_genome_add_conn(g, 1, 1, 2, -1.0, 1, 0); /* to the first */
+    neatm_network *net = neatm_network_compile(g, 4.9);
+    double in = 1.0, out[2];
+    neatm_network_activate(net, &in, out);
+    ck_assert_double_eq_tol(out[0], sigmoid(-1.0), 1e-15);
+    ck_assert_double_eq_tol(out[1], sigmoid(1.0), 1e-15);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(unconnected_output_is_half)
+{
+    neatm_genome *g = bare_genome(1, 1);
+    neatm_network *net = neatm_network_compile(g, 4.9);
+    double in = 1.0, out;
+    neatm_network_activate(net, &in, &out);
+    ck_assert_double_eq(out, 0.5);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("network");
+    TCase *tc = tcase_create("network");
+    tcase_add_test(tc, output_matches_a_hand_computed_network);
+    tcase_add_test(tc, outputs_come_in_node_id_order);
+    tcase_add_test(tc, unconnected_output_is_half);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}

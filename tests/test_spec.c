@@ -1,0 +1,263 @@
+#include "helpers.h"
+#include "spec_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static char *dir;
+
+static void setup(void)
+{
+    dir = make_temp_dir();
+}
+
+static void teardown(void)
+{
+    free(dir);
+}
+
+static char *spec_file(const char *name, const char *text)
+{
+    char *path = malloc(strlen(dir) + strlen(name) + 2);
+    sprintf(path, "%s/%s", dir, name);
+    write_text(path, text);
+    return path;
+}
+
+/* Load text as a spec; returns the diagnostics (count 0 on success). */
+static neatm_diag load(const char *text, neatm_spec *out)
+{
+    char *path = spec_file("t.spec", text);
+    neatm_diag diag = {0, NULL};
+    neatm_spec spec;
+    neatm_spec_load(path, NULL, 0, out ? out : &spec, &diag);
+    free(path);
+    return diag;
+}
+
+/* The single error of text must start with t.spec:LINE:COL and contain words. */
+static void expect_error(const char *text, int line, int col, const char *words)
+{
+    neatm_diag d = load(text, NULL);
+    ck_assert_msg(d.count == 1, "expected one error, got %d for:\n%s", d.count, text);
+    char prefix[64];
+    snprintf(prefix, sizeof prefix, "t.spec:%d:%d: ", line, col);
+    const char *msg = d.messages[0];
+    const char *at = strstr(msg, "t.spec:");
+    ck_assert_msg(at && strncmp(at, prefix, strlen(prefix)) == 0, "got '%s', want '%s...'", msg,
+                  prefix);
+    ck_assert_msg(strstr(msg, words) != NULL, "'%s' lacks '%s'", msg, words);
+    neatm_diag_free(&d);
+}
+
+START_TEST(numbers_take_pi_degrees_and_arithmetic)
+{
+    char err[128];
+    double v;
+    ck_assert_int_eq(spec_parse_number("pi/2", &v, err, sizeof err), 0);
+    ck_assert_double_eq_tol(v, M_PI / 2, 1e-15);
+    ck_assert_int_eq(spec_parse_number("-pi", &v, err, sizeof err), 0);
+    ck_assert_double_eq_tol(v, -M_PI, 1e-15);
+    ck_assert_int_eq(spec_parse_number("40deg", &v, err, sizeof err), 0);
+    ck_assert_double_eq_tol(v, 40 * M_PI / 180, 1e-15);
+    ck_assert_int_eq(spec_parse_number("2 * (1 + 0.5) - 1e-1", &v, err, sizeof err), 0);
+    ck_assert_double_eq_tol(v, 2.9, 1e-15);
+    ck_assert_int_eq(spec_parse_number("-90deg", &v, err, sizeof err), 0);
+    ck_assert_double_eq_tol(v, -M_PI / 2, 1e-15);
+    ck_assert_int_ne(spec_parse_number("pie", &v, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_number("1/0", &v, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_number("0x10", &v, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_number("nan", &v, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_number("(1", &v, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_number("", &v, err, sizeof err), 0);
+}
+END_TEST
+
+START_TEST(distributions_parse_and_format_back)
+{
+    char err[128], text[64];
+    neatm_dist d;
+    ck_assert_int_eq(spec_parse_dist("cauchy(0, 5)", &d, err, sizeof err), 0);
+    ck_assert_int_eq(d.kind, NEATM_DIST_CAUCHY);
+    ck_assert_double_eq(d.b, 5);
+    ck_assert_int_eq(spec_parse_dist("gaussian(0, pi/4)", &d, err, sizeof err), 0);
+    ck_assert_double_eq_tol(d.b, M_PI / 4, 1e-15);
+    ck_assert_int_eq(spec_parse_dist("uniform(-1, 1)", &d, err, sizeof err), 0);
+    spec_format_dist(&d, text, sizeof text);
+    ck_assert_str_eq(text, "uniform(-1, 1)");
+    ck_assert_int_ne(spec_parse_dist("gaussian(0, -1)", &d, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_dist("uniform(2, 1)", &d, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_dist("poisson(1, 2)", &d, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_dist("gaussian(1)", &d, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_dist("gaussian(1, 2, 3)", &d, err, sizeof err), 0);
+}
+END_TEST
+
+START_TEST(values_land_in_the_struct)
+{
+    neatm_spec s;
+    neatm_diag d = load("runs: 7\nseed: 18446744073709551615\nmethods: [neat]\n"
+                        "neat:\n  population: 42\n  slope: 2 * 2\n"
+                        "  weight_perturb_dist: gaussian(0, 0.2)\n  bias: fixed\n"
+                        "stop_when_solved: no\n",
+                        &s);
+    ck_assert_int_eq(d.count, 0);
+    ck_assert_int_eq(s.runs, 7);
+    ck_assert_uint_eq(s.seed, UINT64_MAX);
+    ck_assert_int_eq(s.neat.population, 42);
+    ck_assert_double_eq(s.neat.slope, 4.0);
+    ck_assert_int_eq(s.neat.weight_perturb_dist.kind, NEATM_DIST_GAUSSIAN);
+    ck_assert_int_eq(s.neat.bias, NEATM_BIAS_FIXED);
+    ck_assert_int_eq(s.stop_when_solved, 0);
+    ck_assert_str_eq(s.name, "t");
+    /* An untouched key keeps its default. */
+    ck_assert_double_eq(s.neat.c3, neatm_default_neat_def().c3);
+}
+END_TEST
+
+START_TEST(yaml_syntax_error_has_line_and_column)
+{
+    expect_error("runs: 3\nneat:\n  population: [1, 2\n", 4, 1, "YAML syntax error");
+    expect_error("runs: 3\n  bad: indent\n", 2, 6, "YAML syntax error");
+}
+END_TEST
+
+START_TEST(unknown_key_is_reported_with_a_suggestion)
+{
+    expect_error("runs: 3\nneat:\n  popluation: 150\n", 3, 3,
+                 "unknown key 'neat.popluation' (did you mean 'neat.population'?)");
+    expect_error("generatoins: 3\n", 1, 1, "did you mean 'generations'");
+    expect_error("zzzzzzzzzzzz: 1\n", 1, 1, "unknown key 'zzzzzzzzzzzz'");
+}
+END_TEST
+
+START_TEST(wrong_type_is_reported_at_the_value)
+{
+    expect_error("runs: three\n", 1, 7, "runs expects an integer, got 'three'");
+    expect_error("runs: 2.5\n", 1, 7, "expects an integer");
+    expect_error("neat:\n  c1: [1, 2]\n", 2, 7, "neat.c1 expects a number, got a list");
+    expect_error("neat: 5\n", 1, 7, "'neat' is a section");
+    expect_error("runs:\n  a: 1\n", 2, 3, "runs expects a value, got a mapping");
+    expect_error("neat:\n  weight_init: normal(0, 1)\n", 2, 16, "unknown distribution");
+    expect_error("stop_when_solved: maybe\n", 1, 19, "true or false");
+    expect_error("methods: [neat, neet]\n", 1, 10, "did you mean 'neat'");
+}
+END_TEST
+
+START_TEST(out_of_range_is_reported_at_the_value)
+{
+    expect_error("neat:\n  population: 1\n", 2, 15, "out of range");
+    expect_error("neat:\n  add_node: 1.5\n", 2, 13, "neat.add_node = 1.5 is out of range: must be in [0, 1]");
+    expect_error("neat:\n  survival_threshold: 0\n", 2, 23, "(0, 1]");
+    expect_error("seed: -1\n", 1, 7, "non-negative");
+}
+END_TEST
+
+START_TEST(every_error_is_reported_at_once)
+{
+    neatm_diag d = load("runs: x\nneat:\n  popluation: 1\n  c1: -1\ngenerations: 0\n", NULL);
+    ck_assert_int_eq(d.count, 4);
+    neatm_diag_free(&d);
+}
+END_TEST
+
+START_TEST(includes_merge_and_override)
+{
+    char *base = spec_file("base.spec", "runs: 4\nneat:\n  population: 80\n  c1: 2.0\n");
+    (void)base;
+    neatm_spec s;
+    neatm_diag d = load("include: base.spec\nneat:\n  c1: 3.0\n", &s);
+    ck_assert_int_eq(d.count, 0);
+    ck_assert_int_eq(s.runs, 4);              /* from the include */
+    ck_assert_int_eq(s.neat.population, 80);  /* sibling key kept: a deep merge */
+    ck_assert_double_eq(s.neat.c1, 3.0);      /* overridden */
+    free(base);
+}
+END_TEST
+
+START_TEST(missing_and_cyclic_includes_are_errors)
+{
+    expect_error("runs: 2\ninclude: nowhere.spec\n", 2, 10, "cannot include 'nowhere.spec'");
+    char *a = spec_file("a.spec", "include: t.spec\n");
+    neatm_diag d = load("include: a.spec\n", NULL);
+    ck_assert_int_eq(d.count, 1);
+    ck_assert_ptr_nonnull(strstr(d.messages[0], "include cycle"));
+    ck_assert_ptr_nonnull(strstr(d.messages[0], "a.spec:1:10:"));
+    neatm_diag_free(&d);
+    free(a);
+}
+END_TEST
+
+START_TEST(overrides_apply_last_and_are_checked)
+{
+    char *path = spec_file("t.spec", "runs: 2\n");
+    const char *good[] = {"runs=5", "neat.population=200", "methods=[neat]"};
+    neatm_spec s;
+    neatm_diag d = {0, NULL};
+    ck_assert_int_eq(neatm_spec_load(path, good, 3, &s, &d), 0);
+    ck_assert_int_eq(s.runs, 5);
+    ck_assert_int_eq(s.neat.population, 200);
+    const char *bad[] = {"neat.populaton=3", "runs=abc", "noequals"};
+    ck_assert_int_eq(neatm_spec_load(path, bad, 3, &s, &d), -1);
+    ck_assert_int_eq(d.count, 3);
+    int suggestion = 0, located = 0, shape = 0;
+    for (int i = 0; i < d.count; i++) {
+        suggestion |= strstr(d.messages[i], "did you mean 'neat.population'") != NULL;
+        located |= strstr(d.messages[i], "--set:1:6: runs expects an integer") != NULL;
+        shape |= strstr(d.messages[i], "expected KEY=VALUE, got 'noequals'") != NULL;
+    }
+    ck_assert(suggestion && located && shape);
+    neatm_diag_free(&d);
+    free(path);
+}
+END_TEST
+
+START_TEST(show_output_loads_back_to_the_same_spec)
+{
+    neatm_spec s;
+    neatm_diag d = load("runs: 3\nneat:\n  slope: pi\n  weight_init: cauchy(0.1, 1/3)\n", &s);
+    ck_assert_int_eq(d.count, 0);
+    char *path = spec_file("shown.spec", "");
+    FILE *f = fopen(path, "w");
+    neatm_spec_write(&s, f);
+    fclose(f);
+    neatm_spec back;
+    neatm_diag d2 = {0, NULL};
+    ck_assert_int_eq(neatm_spec_load(path, NULL, 0, &back, &d2), 0);
+    /* Same text out, and the values that went through formatting are bit-identical. */
+    char *first = read_text(path);
+    f = fopen(path, "w");
+    neatm_spec_write(&back, f);
+    fclose(f);
+    char *second = read_text(path);
+    ck_assert_str_eq(first, second);
+    ck_assert(back.neat.slope == s.neat.slope);
+    ck_assert(back.neat.weight_init.b == s.neat.weight_init.b);
+    ck_assert_int_eq(back.runs, 3);
+    free(first);
+    free(second);
+    free(path);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("spec");
+    TCase *tc = tcase_create("spec");
+    tcase_add_checked_fixture(tc, setup, teardown);
+    tcase_add_test(tc, numbers_take_pi_degrees_and_arithmetic);
+    tcase_add_test(tc, distributions_parse_and_format_back);
+    tcase_add_test(tc, values_land_in_the_struct);
+    tcase_add_test(tc, yaml_syntax_error_has_line_and_column);
+    tcase_add_test(tc, unknown_key_is_reported_with_a_suggestion);
+    tcase_add_test(tc, wrong_type_is_reported_at_the_value);
+    tcase_add_test(tc, out_of_range_is_reported_at_the_value);
+    tcase_add_test(tc, every_error_is_reported_at_once);
+    tcase_add_test(tc, includes_merge_and_override);
+    tcase_add_test(tc, missing_and_cyclic_includes_are_errors);
+    tcase_add_test(tc, overrides_apply_last_and_are_checked);
+    tcase_add_test(tc, show_output_loads_back_to_the_same_spec);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}
