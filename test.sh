@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The whole test suite: set up what is missing, run the tests on the release build, then again
+# under AddressSanitizer and UndefinedBehaviorSanitizer.
+set -euo pipefail
+cd "$(dirname "$0")"
+scripts/setup.sh
+
+meson test -C build --print-errorlogs
+
+if [ ! -f build-sanitize/build.ninja ]; then
+    meson setup build-sanitize --buildtype=debug -Db_sanitize=address,undefined \
+        -Db_lundef=false >/dev/null
+fi
+ninja -C build-sanitize >/dev/null
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    meson test -C build-sanitize --print-errorlogs
+
+scripts/test_install.sh | tee build/install.log
+
+# One closing tally over every Check case and script check of both runs.
+cat build/meson-logs/testlog.txt build-sanitize/meson-logs/testlog.txt build/install.log | awk '
+    /Checks: [0-9]+, Failures: [0-9]+, Errors: [0-9]+/ {
+        gsub(/[,%]/, " "); for (i = 1; i <= NF; i++) {
+            if ($i == "Checks:") c = $(i + 1); if ($i == "Failures:") f = $(i + 1);
+            if ($i == "Errors:") e = $(i + 1) }
+        pass += c - f - e; fail += f + e }
+    /^[a-z]*:? ?[0-9]+ passed, [0-9]+ failed$/ {
+        for (i = 1; i <= NF; i++) { if ($(i + 1) ~ /^passed/) pass += $i; if ($(i + 1) ~ /^failed/) fail += $i } }
+    END { printf "%d passed, %d failed\n", pass, fail }'
