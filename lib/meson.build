@@ -2,6 +2,7 @@ neatm_sources = files(
   'rng.c', 'util.c', 'genome.c', 'genome_io.c', 'network.c', 'mutation.c', 'neat.c',
   'spec.c', 'spec_value.c', 'spec_schema.c', 'spec_load.c',
   'task_xor.c', 'results.c', 'experiment.c',
+  'sim_geom.c', 'sim_grid.c', 'sim_sensors.c', 'sim_world.c', 'sim_svg.c',
 )
 
 # Built once as objects; the tests link the static archive to reach internal functions.

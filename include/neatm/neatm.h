@@ -11,5 +11,6 @@
 #include "neatm/neat.h"
 #include "neatm/spec.h"
 #include "neatm/experiment.h"
+#include "neatm/sim.h"
 
 #endif

@@ -1,0 +1,125 @@
+/* The collective gathering simulator (paper sections III-IV, DESIGN section 5): a continuous,
+ * kinematic 2D world of disc robots and square blocks. It knows nothing of NEAT: a controller
+ * is any function from sensor values to two motor outputs. */
+#ifndef NEATM_SIM_H
+#define NEATM_SIM_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+#define NEATM_MAX_SENSORS 16
+
+typedef enum neatm_sensor_type {
+    NEATM_SENSOR_IR = 0,
+    NEATM_SENSOR_ULTRASONIC = 1
+} neatm_sensor_type;
+
+typedef struct neatm_sensor {
+    neatm_sensor_type type;
+    double bearing;      /* position on the rim, radians from the heading, [-pi, pi] */
+    double orientation;  /* facing, radians from the outward normal there, [-pi/2, pi/2] */
+} neatm_sensor;
+
+/* A robot body: its cone sensors, with one FOV and one range per sensor type, plus the ground
+ * sensor (always present, reported after the cone sensors). */
+typedef struct neatm_morphology {
+    int n_sensors;
+    neatm_sensor sensors[NEATM_MAX_SENSORS];
+    double fov[2];       /* per type, (0, pi] */
+    double range[2];     /* per type, (0, 1] of the environment size */
+} neatm_morphology;
+
+/* The fixed Khepera III-like body (DESIGN 4): ultrasonic at 0, +90, -90 degrees, IR at +40,
+ * -40, 180 degrees, all facing outward; IR FOV 0.2 rad range 0.05, ultrasonic 1.22 rad 0.1. */
+neatm_morphology neatm_khepera_morphology(void);
+/* Inputs a controller receives: one per cone sensor, then the ground sensor. */
+int neatm_morphology_inputs(const neatm_morphology *m);
+
+enum { NEATM_BLOCK_SMALL = 0, NEATM_BLOCK_MEDIUM = 1, NEATM_BLOCK_LARGE = 2 };
+
+typedef struct neatm_sim_def {
+    double width, height;                    /* the arena, [0, width] x [0, height] */
+    double zone_x0, zone_y0, zone_x1, zone_y1; /* the gathering zone */
+    int robots;
+    int blocks[3];                           /* how many small, medium, large */
+    double block_size[3];                    /* side lengths */
+    int block_needed[3];                     /* robots needed to move one */
+    double block_value[3];
+    double robot_diameter;
+    double grip_distance;                    /* attach when this close to a block */
+    double max_step;                         /* d_max, distance per step */
+    int steps;                               /* lifetime */
+    int wait_for_help;                       /* steps an attached robot waits; < 0: forever */
+    int robots_in_zone;                      /* place robots inside the zone, not outside */
+    int spatial_hash;                        /* use the grid; results are the same without */
+} neatm_sim_def;
+
+/* Paper Table I: unit square, zone 0.5 x 0.1 on the south wall, 20 robots, environment 1's
+ * blocks (0 small, 5 medium, 10 large), 10000 steps. */
+neatm_sim_def neatm_default_sim_def(void);
+
+typedef struct neatm_world neatm_world;
+
+/* Computes a robot's two motor outputs in (0, 1) from its sensor values. Called once per free
+ * robot per step, robots in index order. */
+typedef void (*neatm_controller_fn)(void *ctx, int robot, const double *sensors, int n,
+                                    double *outputs);
+
+/* A world with robots and blocks placed at random from seed, non-overlapping, blocks outside
+ * the zone and robots outside it (or inside, per def). NULL if they cannot be placed; then
+ * err says why. def and morphology are copied. */
+neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
+                                uint64_t seed, char *err, size_t err_size);
+/* A world with nothing in it, for placing by hand. */
+neatm_world *neatm_world_create_empty(const neatm_sim_def *def, const neatm_morphology *m);
+void neatm_world_destroy(neatm_world *w);
+/* Place by hand; return the new index, or -1 if it would overlap something or a wall. */
+int neatm_world_add_robot(neatm_world *w, double x, double y, double heading);
+int neatm_world_add_block(neatm_world *w, int type, double x, double y);
+
+/* One step of every robot and block. */
+void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx);
+/* Steps until the lifetime ends or every block is gathered; returns the steps taken. */
+int neatm_world_run(neatm_world *w, neatm_controller_fn controller, void *ctx);
+int neatm_world_done(const neatm_world *w);
+
+typedef struct neatm_robot_state {
+    double x, y, heading;
+    int block;                /* attached block, or -1 */
+} neatm_robot_state;
+
+typedef struct neatm_block_state {
+    double x, y;              /* centre */
+    int type;
+    int gathered;
+    int attached;             /* robots attached now */
+    int sticky_side;          /* -1 none yet; 0 east, 1 north, 2 west, 3 south */
+} neatm_block_state;
+
+typedef struct neatm_fitness {
+    double raw;               /* paper equation (2), 0..120 */
+    double normalized;        /* raw / 120 */
+    double task_performance;  /* 100 * value gathered / total value */
+    double value_gathered, value_total;
+    int steps;                /* steps elapsed */
+    int all_gathered;
+} neatm_fitness;
+
+int neatm_world_robot_count(const neatm_world *w);
+int neatm_world_block_count(const neatm_world *w);
+int neatm_world_steps(const neatm_world *w);
+neatm_robot_state neatm_world_robot(const neatm_world *w, int robot);
+neatm_block_state neatm_world_block(const neatm_world *w, int block);
+/* The sensor values robot would read now: neatm_morphology_inputs() of them. */
+void neatm_world_sense(const neatm_world *w, int robot, double *values);
+neatm_fitness neatm_world_fitness(const neatm_world *w);
+const neatm_sim_def *neatm_world_def(const neatm_world *w);
+const neatm_morphology *neatm_world_morphology(const neatm_world *w);
+/* A 64-bit hash of every position, heading and attachment: equal states, equal hashes. */
+uint64_t neatm_world_hash(const neatm_world *w);
+
+/* An SVG picture of the world: zone, blocks by type and state, robots with heading and
+ * sensor cones (like the paper's Figure 1, right). */
+int neatm_world_svg(const neatm_world *w, FILE *out);
+
+#endif

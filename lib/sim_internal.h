@@ -1,0 +1,64 @@
+/* The world's state, shared by the simulator's files. */
+#ifndef NEATM_SIM_INTERNAL_H
+#define NEATM_SIM_INTERNAL_H
+
+#include "neatm/sim.h"
+#include "sim_geom.h"
+#include "sim_grid.h"
+
+typedef struct sim_robot {
+    double x, y;
+    double hx, hy;            /* heading as a unit vector: no trigonometry per step */
+    int block;                /* attached block or -1 */
+    int waited;               /* steps spent attached to a block that does not move */
+    int abandoned;            /* block given up waiting for, never joined again; or -1 */
+} sim_robot;
+
+typedef struct sim_block {
+    double x, y, half;
+    int type;
+    int gathered;
+    int sticky_side;          /* -1, or 0 east, 1 north, 2 west, 3 south */
+    int n_attached;
+    int *attached;            /* block_needed[type] slots */
+} sim_block;
+
+/* A sensor with its trigonometry done once: directions relative to the heading. */
+typedef struct sim_sensor {
+    int type;
+    double rim_x, rim_y;      /* unit vector to the apex on the rim */
+    double axis_x, axis_y;    /* unit cone axis */
+    double e1_x, e1_y, e2_x, e2_y;
+    double cos_half, range;
+} sim_sensor;
+
+struct neatm_world {
+    neatm_sim_def def;
+    neatm_morphology morphology;
+    sim_sensor sensors[NEATM_MAX_SENSORS];
+    int n_inputs;
+    double radius;
+    double max_range;         /* the longest sensor */
+    double max_half;          /* the largest block's half side */
+    double query_radius;      /* what one robot's step can touch or see */
+
+    sim_robot *robots;
+    int n_robots, cap_robots;
+    sim_block *blocks;
+    int n_blocks, cap_blocks;
+    int step;
+    int n_gathered;
+    double value_gathered, value_total;
+
+    grid grid;
+    int *near_robots, *near_blocks;   /* query scratch */
+    double *inputs;
+};
+
+/* Sensor values of robot i given the candidates near it. */
+void sim_sense(const neatm_world *w, int i, const int *robots, int n_robots, const int *blocks,
+               int n_blocks, double *values);
+/* Fills the world's scratch lists with what is near (x, y) within radius. */
+void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks);
+
+#endif

@@ -1,0 +1,660 @@
+/* The gathering world: placement, one step of robots and blocks, fitness. */
+#include "sim_internal.h"
+#include "neatm/rng.h"
+#include "util.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Moves stop this far short of contact, so that touching objects never overlap through
+ * rounding. */
+#define SKIN 1e-9
+
+neatm_sim_def neatm_default_sim_def(void)
+{
+    neatm_sim_def d;
+    memset(&d, 0, sizeof d);
+    d.width = 1.0;
+    d.height = 1.0;
+    d.zone_x0 = 0.25;
+    d.zone_y0 = 0.0;
+    d.zone_x1 = 0.75;
+    d.zone_y1 = 0.1;
+    d.robots = 20;
+    d.blocks[NEATM_BLOCK_SMALL] = 0;
+    d.blocks[NEATM_BLOCK_MEDIUM] = 5;
+    d.blocks[NEATM_BLOCK_LARGE] = 10;
+    d.block_size[0] = 0.01;
+    d.block_size[1] = 0.015;
+    d.block_size[2] = 0.02;
+    for (int t = 0; t < 3; t++) {
+        d.block_needed[t] = t + 1;
+        d.block_value[t] = t + 1;
+    }
+    d.robot_diameter = 0.004;
+    d.grip_distance = 0.002;
+    d.max_step = 0.013;
+    d.steps = 10000;
+    d.wait_for_help = -1;
+    d.robots_in_zone = 0;
+    d.spatial_hash = 1;
+    return d;
+}
+
+static void set_sensors(neatm_world *w, const neatm_morphology *m)
+{
+    w->morphology = *m;
+    w->n_inputs = neatm_morphology_inputs(m);
+    w->max_range = 0.0;
+    for (int s = 0; s < m->n_sensors; s++) {
+        const neatm_sensor *in = &m->sensors[s];
+        sim_sensor *ss = &w->sensors[s];
+        double half = 0.5 * m->fov[in->type];
+        double facing = in->bearing + in->orientation;
+        ss->type = in->type;
+        ss->rim_x = cos(in->bearing);
+        ss->rim_y = sin(in->bearing);
+        ss->axis_x = cos(facing);
+        ss->axis_y = sin(facing);
+        ss->e1_x = cos(facing - half);
+        ss->e1_y = sin(facing - half);
+        ss->e2_x = cos(facing + half);
+        ss->e2_y = sin(facing + half);
+        ss->cos_half = cos(half);
+        ss->range = m->range[in->type];
+        if (ss->range > w->max_range)
+            w->max_range = ss->range;
+    }
+}
+
+static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology *m)
+{
+    neatm_world *w = neatm_xcalloc(1, sizeof *w);
+    w->def = *def;
+    w->radius = 0.5 * def->robot_diameter;
+    set_sensors(w, m);
+    for (int t = 0; t < 3; t++)
+        if (0.5 * def->block_size[t] > w->max_half)
+            w->max_half = 0.5 * def->block_size[t];
+    /* Everything a robot's step can see or touch lies within this of its centre, counting
+     * the size of the thing touched (objects are filed by centre). */
+    double reach = w->radius + w->max_range;
+    double move = def->max_step + def->grip_distance;
+    w->query_radius = (reach > move ? reach : move) + 2.0 * w->radius + 1.5 * w->max_half;
+    grid_init(&w->grid, def->spatial_hash, def->width, def->height, w->query_radius);
+    w->inputs = neatm_xcalloc((size_t)w->n_inputs, sizeof *w->inputs);
+    return w;
+}
+
+neatm_world *neatm_world_create_empty(const neatm_sim_def *def, const neatm_morphology *m)
+{
+    return world_alloc(def, m);
+}
+
+void neatm_world_destroy(neatm_world *w)
+{
+    if (!w)
+        return;
+    for (int b = 0; b < w->n_blocks; b++)
+        free(w->blocks[b].attached);
+    free(w->blocks);
+    free(w->robots);
+    free(w->near_robots);
+    free(w->near_blocks);
+    free(w->inputs);
+    grid_free(&w->grid);
+    free(w);
+}
+
+static double square_distance(double px, double py, double cx, double cy, double h)
+{
+    double dx = fabs(px - cx) - h, dy = fabs(py - cy) - h;
+    dx = dx > 0.0 ? dx : 0.0;
+    dy = dy > 0.0 ? dy : 0.0;
+    return sqrt(dx * dx + dy * dy);
+}
+
+static int disc_free(const neatm_world *w, double x, double y)
+{
+    double r = w->radius;
+    if (x < r || y < r || x > w->def.width - r || y > w->def.height - r)
+        return 0;
+    for (int j = 0; j < w->n_robots; j++) {
+        double dx = w->robots[j].x - x, dy = w->robots[j].y - y;
+        if (dx * dx + dy * dy < 4.0 * r * r)
+            return 0;
+    }
+    for (int b = 0; b < w->n_blocks; b++)
+        if (square_distance(x, y, w->blocks[b].x, w->blocks[b].y, w->blocks[b].half) < r)
+            return 0;
+    return 1;
+}
+
+static int square_free(const neatm_world *w, double x, double y, double h)
+{
+    if (x < h || y < h || x > w->def.width - h || y > w->def.height - h)
+        return 0;
+    for (int b = 0; b < w->n_blocks; b++) {
+        const sim_block *o = &w->blocks[b];
+        if (fabs(o->x - x) < o->half + h && fabs(o->y - y) < o->half + h)
+            return 0;
+    }
+    for (int j = 0; j < w->n_robots; j++)
+        if (square_distance(w->robots[j].x, w->robots[j].y, x, y, h) < w->radius)
+            return 0;
+    return 1;
+}
+
+static void file_object(neatm_world *w, grid_list *l, int i, int n, double x, double y)
+{
+    grid_reserve(l, w->grid.nx * w->grid.ny, n);
+    grid_place(&w->grid, l, i, x, y);
+}
+
+int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
+{
+    if (!disc_free(w, x, y))
+        return -1;
+    if (w->n_robots == w->cap_robots) {
+        w->cap_robots = w->cap_robots ? 2 * w->cap_robots : 32;
+        w->robots = neatm_xrealloc(w->robots, (size_t)w->cap_robots * sizeof *w->robots);
+    }
+    int i = w->n_robots++;
+    sim_robot *r = &w->robots[i];
+    r->x = x;
+    r->y = y;
+    r->hx = cos(heading);
+    r->hy = sin(heading);
+    r->block = -1;
+    r->waited = 0;
+    r->abandoned = -1;
+    file_object(w, &w->grid.robots, i, w->n_robots, x, y);
+    return i;
+}
+
+int neatm_world_add_block(neatm_world *w, int type, double x, double y)
+{
+    if (type < 0 || type > 2)
+        return -1;
+    double h = 0.5 * w->def.block_size[type];
+    if (!square_free(w, x, y, h))
+        return -1;
+    if (w->n_blocks == w->cap_blocks) {
+        w->cap_blocks = w->cap_blocks ? 2 * w->cap_blocks : 32;
+        w->blocks = neatm_xrealloc(w->blocks, (size_t)w->cap_blocks * sizeof *w->blocks);
+    }
+    int k = w->n_blocks++;
+    sim_block *b = &w->blocks[k];
+    b->x = x;
+    b->y = y;
+    b->half = h;
+    b->type = type;
+    b->gathered = 0;
+    b->sticky_side = -1;
+    b->n_attached = 0;
+    int need = w->def.block_needed[type] > 0 ? w->def.block_needed[type] : 1;
+    b->attached = neatm_xmalloc((size_t)need * sizeof *b->attached);
+    w->value_total += w->def.block_value[type];
+    file_object(w, &w->grid.blocks, k, w->n_blocks, x, y);
+    return k;
+}
+
+static int square_meets_zone(const neatm_sim_def *d, double x, double y, double h)
+{
+    return x + h > d->zone_x0 && x - h < d->zone_x1 && y + h > d->zone_y0 && y - h < d->zone_y1;
+}
+
+static int disc_meets_zone(const neatm_sim_def *d, double x, double y, double r)
+{
+    double cx = (d->zone_x0 + d->zone_x1) / 2, cy = (d->zone_y0 + d->zone_y1) / 2;
+    double hx = (d->zone_x1 - d->zone_x0) / 2, hy = (d->zone_y1 - d->zone_y0) / 2;
+    double dx = fabs(x - cx) - hx, dy = fabs(y - cy) - hy;
+    dx = dx > 0 ? dx : 0;
+    dy = dy > 0 ? dy : 0;
+    return dx * dx + dy * dy < r * r;
+}
+
+neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
+                                uint64_t seed, char *err, size_t err_size)
+{
+    enum { ATTEMPTS = 100000 };
+    neatm_world *w = world_alloc(def, m);
+    neatm_rng rng = neatm_rng_derive(seed, 0x6C61796F7574ull /* "layout" */, 0, 0);
+    for (int t = 0; t < 3; t++) {
+        double h = 0.5 * def->block_size[t];
+        for (int k = 0; k < def->blocks[t]; k++) {
+            int placed = -1;
+            for (int a = 0; a < ATTEMPTS && placed < 0; a++) {
+                double x = h + neatm_rng_uniform(&rng) * (def->width - 2 * h);
+                double y = h + neatm_rng_uniform(&rng) * (def->height - 2 * h);
+                if (!square_meets_zone(def, x, y, h))
+                    placed = neatm_world_add_block(w, t, x, y);
+            }
+            if (placed < 0) {
+                snprintf(err, err_size, "cannot place block %d of type %d: the arena is full",
+                         k + 1, t);
+                neatm_world_destroy(w);
+                return NULL;
+            }
+        }
+    }
+    double r = w->radius;
+    double x0 = def->robots_in_zone ? def->zone_x0 + r : r;
+    double x1 = def->robots_in_zone ? def->zone_x1 - r : def->width - r;
+    double y0 = def->robots_in_zone ? def->zone_y0 + r : r;
+    double y1 = def->robots_in_zone ? def->zone_y1 - r : def->height - r;
+    for (int i = 0; i < def->robots; i++) {
+        int placed = -1;
+        for (int a = 0; a < ATTEMPTS && placed < 0; a++) {
+            double x = x0 + neatm_rng_uniform(&rng) * (x1 - x0);
+            double y = y0 + neatm_rng_uniform(&rng) * (y1 - y0);
+            double heading = (2.0 * neatm_rng_uniform(&rng) - 1.0) * M_PI;
+            if (def->robots_in_zone || !disc_meets_zone(def, x, y, r))
+                placed = neatm_world_add_robot(w, x, y, heading);
+        }
+        if (placed < 0) {
+            snprintf(err, err_size, "cannot place robot %d: no free room %s the zone", i + 1,
+                     def->robots_in_zone ? "inside" : "outside");
+            neatm_world_destroy(w);
+            return NULL;
+        }
+    }
+    return w;
+}
+
+void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks)
+{
+    if (!w->near_robots || w->grid.robots.cap < w->n_robots || w->grid.blocks.cap < w->n_blocks) {
+        free(w->near_robots);
+        free(w->near_blocks);
+        w->near_robots = neatm_xmalloc((size_t)(w->grid.robots.cap + 1) * sizeof(int));
+        w->near_blocks = neatm_xmalloc((size_t)(w->grid.blocks.cap + 1) * sizeof(int));
+    }
+    grid_query(&w->grid, x, y, radius, w->n_robots, w->n_blocks, w->near_robots, n_robots,
+               w->near_blocks, n_blocks);
+}
+
+/* How far along (vx, vy), as a fraction in [0, 1], robot i can move before touching a wall,
+ * a block or a robot. group: the block it moves with (its fellows and the block are not
+ * obstacles), or -1. */
+static double sweep_robot(const neatm_world *w, int i, double vx, double vy, int group,
+                          int n_robots, int n_blocks)
+{
+    const sim_robot *me = &w->robots[i];
+    double r = w->radius, t = 1.0;
+    if (vx < 0.0 && (me->x - r) / -vx < t)
+        t = (me->x - r) / -vx;
+    if (vx > 0.0 && (w->def.width - r - me->x) / vx < t)
+        t = (w->def.width - r - me->x) / vx;
+    if (vy < 0.0 && (me->y - r) / -vy < t)
+        t = (me->y - r) / -vy;
+    if (vy > 0.0 && (w->def.height - r - me->y) / vy < t)
+        t = (w->def.height - r - me->y) / vy;
+    for (int k = 0; k < n_robots; k++) {
+        int j = w->near_robots[k];
+        if (j == i || (group >= 0 && w->robots[j].block == group))
+            continue;
+        double tj = sweep_circle(me->x, me->y, vx, vy, w->robots[j].x, w->robots[j].y, 2 * r);
+        if (tj < t)
+            t = tj;
+    }
+    for (int k = 0; k < n_blocks; k++) {
+        int b = w->near_blocks[k];
+        if (b == group)
+            continue;
+        const sim_block *o = &w->blocks[b];
+        double tb = sweep_disc_square(me->x, me->y, vx, vy, r, o->x, o->y, o->half);
+        if (tb < t)
+            t = tb;
+    }
+    return t > 0.0 ? t : 0.0;
+}
+
+/* The fraction of (vx, vy) actually travelled when the sweep allows t. */
+static double travel(double t, double vx, double vy)
+{
+    if (t >= 1.0)
+        return 1.0;
+    double s = t - SKIN / sqrt(vx * vx + vy * vy);
+    return s > 0.0 ? s : 0.0;
+}
+
+static int side_of(const sim_block *b, double x, double y)
+{
+    double dx = x - b->x, dy = y - b->y;
+    if (fabs(dx) >= fabs(dy))
+        return dx > 0 ? 0 : 2;
+    return dy > 0 ? 1 : 3;
+}
+
+static int block_needed(const neatm_world *w, const sim_block *b)
+{
+    int need = w->def.block_needed[b->type];
+    return need > 0 ? need : 1;
+}
+
+/* The gripping heuristic: attach to the nearest open block within reach, on its sticky
+ * side if it has one. */
+static void try_attach(neatm_world *w, int i, int n_blocks)
+{
+    sim_robot *me = &w->robots[i];
+    int best = -1;
+    double best_d = 0.0;
+    for (int k = 0; k < n_blocks; k++) {
+        int b = w->near_blocks[k];
+        const sim_block *o = &w->blocks[b];
+        if (o->gathered || o->n_attached >= block_needed(w, o) || me->abandoned == b)
+            continue;
+        double d = square_distance(me->x, me->y, o->x, o->y, o->half) - w->radius;
+        if (d > w->def.grip_distance)
+            continue;
+        if (o->sticky_side >= 0 && side_of(o, me->x, me->y) != o->sticky_side)
+            continue;
+        if (best < 0 || d < best_d || (d == best_d && b < best)) {
+            best = b;
+            best_d = d;
+        }
+    }
+    if (best < 0)
+        return;
+    sim_block *o = &w->blocks[best];
+    if (o->sticky_side < 0)
+        o->sticky_side = side_of(o, me->x, me->y);
+    o->attached[o->n_attached++] = i;
+    me->block = best;
+    me->waited = 0;
+}
+
+static void robot_step(neatm_world *w, int i, neatm_controller_fn controller, void *ctx)
+{
+    sim_robot *me = &w->robots[i];
+    int n_robots, n_blocks;
+    sim_near(w, me->x, me->y, w->query_radius, &n_robots, &n_blocks);
+    sim_sense(w, i, w->near_robots, n_robots, w->near_blocks, n_blocks, w->inputs);
+    double out[2] = {0.5, 0.5};
+    controller(ctx, i, w->inputs, w->n_inputs, out);
+    for (int k = 0; k < 2; k++) /* a controller's garbage must not break the world */
+        out[k] = isnan(out[k]) ? 0.5 : out[k] < 0.0 ? 0.0 : out[k] > 1.0 ? 1.0 : out[k];
+    double lx = w->def.max_step * (out[0] - 0.5), ly = w->def.max_step * (out[1] - 0.5);
+    if (lx != 0.0 || ly != 0.0) {
+        /* The displacement is in the robot's frame (forward, left); the robot turns to face
+         * its motion. */
+        double vx = me->hx * lx - me->hy * ly, vy = me->hy * lx + me->hx * ly;
+        double len = sqrt(vx * vx + vy * vy);
+        me->hx = vx / len;
+        me->hy = vy / len;
+        double s = travel(sweep_robot(w, i, vx, vy, -1, n_robots, n_blocks), vx, vy);
+        me->x += s * vx;
+        me->y += s * vy;
+        grid_place(&w->grid, &w->grid.robots, i, me->x, me->y);
+    }
+    try_attach(w, i, n_blocks);
+}
+
+/* How far a block and its robots can move together by (vx, vy). */
+static double sweep_group(neatm_world *w, int k, double vx, double vy)
+{
+    sim_block *b = &w->blocks[k];
+    double h = b->half, t = 1.0;
+    if (vx < 0.0 && (b->x - h) / -vx < t)
+        t = (b->x - h) / -vx;
+    if (vx > 0.0 && (w->def.width - h - b->x) / vx < t)
+        t = (w->def.width - h - b->x) / vx;
+    if (vy < 0.0 && (b->y - h) / -vy < t)
+        t = (b->y - h) / -vy;
+    if (vy > 0.0 && (w->def.height - h - b->y) / vy < t)
+        t = (w->def.height - h - b->y) / vy;
+    /* Attached robots sit within a robot's diameter of the block. */
+    double radius = sqrt(vx * vx + vy * vy) + 1.5 * h + 4.0 * w->radius + 1.5 * w->max_half;
+    int n_robots, n_blocks;
+    sim_near(w, b->x, b->y, radius, &n_robots, &n_blocks);
+    for (int q = 0; q < n_blocks; q++) {
+        int j = w->near_blocks[q];
+        if (j == k)
+            continue;
+        const sim_block *o = &w->blocks[j];
+        double tj = sweep_box(b->x, b->y, vx, vy, o->x, o->y, h + o->half, h + o->half);
+        if (tj < t)
+            t = tj;
+    }
+    for (int q = 0; q < n_robots; q++) {
+        int j = w->near_robots[q];
+        if (w->robots[j].block == k)
+            continue;
+        /* The block sweeping into a robot is the robot sweeping into the block backwards. */
+        double tj = sweep_disc_square(w->robots[j].x, w->robots[j].y, -vx, -vy, w->radius, b->x,
+                                      b->y, h);
+        if (tj < t)
+            t = tj;
+    }
+    for (int a = 0; a < b->n_attached; a++) {
+        double ta = sweep_robot(w, b->attached[a], vx, vy, k, n_robots, n_blocks);
+        if (ta < t)
+            t = ta;
+    }
+    return t > 0.0 ? t : 0.0;
+}
+
+/* Try to move block k and its robots by (vx, vy); returns the distance moved. */
+static double move_group(neatm_world *w, int k, double vx, double vy)
+{
+    double s = travel(sweep_group(w, k, vx, vy), vx, vy);
+    if (s <= 0.0)
+        return 0.0;
+    sim_block *b = &w->blocks[k];
+    b->x += s * vx;
+    b->y += s * vy;
+    grid_place(&w->grid, &w->grid.blocks, k, b->x, b->y);
+    for (int a = 0; a < b->n_attached; a++) {
+        sim_robot *r = &w->robots[b->attached[a]];
+        r->x += s * vx;
+        r->y += s * vy;
+        grid_place(&w->grid, &w->grid.robots, b->attached[a], r->x, r->y);
+    }
+    return s * sqrt(vx * vx + vy * vy);
+}
+
+static void detach_all(sim_block *b, neatm_world *w)
+{
+    for (int a = 0; a < b->n_attached; a++) {
+        w->robots[b->attached[a]].block = -1;
+        w->robots[b->attached[a]].waited = 0;
+    }
+    b->n_attached = 0;
+    b->sticky_side = -1;
+}
+
+static int inside_zone(const neatm_sim_def *d, const sim_block *b)
+{
+    return b->x - b->half >= d->zone_x0 && b->x + b->half <= d->zone_x1 &&
+           b->y - b->half >= d->zone_y0 && b->y + b->half <= d->zone_y1;
+}
+
+static double clamp_to(double v, double lo, double hi)
+{
+    if (lo > hi)
+        return 0.5 * (lo + hi);
+    return v < lo ? lo : v > hi ? hi : v;
+}
+
+/* Enough robots: push toward the nearest place where the block lies wholly inside the zone
+ * (a margin inside it), sliding sideways toward the zone's middle when the way is blocked. */
+static void push_block(neatm_world *w, int k)
+{
+    const neatm_sim_def *d = &w->def;
+    sim_block *b = &w->blocks[k];
+    double m = 1.25 * b->half;
+    double tx = clamp_to(b->x, d->zone_x0 + m, d->zone_x1 - m);
+    double ty = clamp_to(b->y, d->zone_y0 + m, d->zone_y1 - m);
+    double dx = tx - b->x, dy = ty - b->y, len = sqrt(dx * dx + dy * dy);
+    if (len > 0.0) {
+        double step = len < d->max_step ? len : d->max_step;
+        double moved = move_group(w, k, dx / len * step, dy / len * step);
+        if (moved < 1e-6 * step) {
+            double mid = 0.5 * (d->zone_x0 + d->zone_x1);
+            double dir = b->x <= mid ? 1.0 : -1.0;
+            if (move_group(w, k, dir * d->max_step, 0.0) <= 0.0)
+                move_group(w, k, -dir * d->max_step, 0.0);
+        }
+    }
+    if (inside_zone(d, b)) {
+        b->gathered = 1;
+        w->n_gathered++;
+        w->value_gathered += d->block_value[b->type];
+        detach_all(b, w);
+    }
+}
+
+/* Not enough robots yet: wait, and give up after wait_for_help steps. */
+static void wait_for_help(neatm_world *w, int k)
+{
+    sim_block *b = &w->blocks[k];
+    if (w->def.wait_for_help < 0)
+        return;
+    int kept = 0;
+    for (int a = 0; a < b->n_attached; a++) {
+        sim_robot *r = &w->robots[b->attached[a]];
+        if (++r->waited > w->def.wait_for_help) {
+            r->block = -1;
+            r->waited = 0;
+            r->abandoned = k;
+        } else {
+            b->attached[kept++] = b->attached[a];
+        }
+    }
+    b->n_attached = kept;
+    if (kept == 0)
+        b->sticky_side = -1;
+}
+
+int neatm_world_done(const neatm_world *w)
+{
+    return w->step >= w->def.steps || (w->n_blocks > 0 && w->n_gathered == w->n_blocks);
+}
+
+void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx)
+{
+    if (neatm_world_done(w))
+        return;
+    for (int i = 0; i < w->n_robots; i++)
+        if (w->robots[i].block < 0)
+            robot_step(w, i, controller, ctx);
+    for (int k = 0; k < w->n_blocks; k++) {
+        sim_block *b = &w->blocks[k];
+        if (b->gathered || b->n_attached == 0)
+            continue;
+        if (b->n_attached >= block_needed(w, b))
+            push_block(w, k);
+        else
+            wait_for_help(w, k);
+    }
+    w->step++;
+}
+
+int neatm_world_run(neatm_world *w, neatm_controller_fn controller, void *ctx)
+{
+    while (!neatm_world_done(w))
+        neatm_world_step(w, controller, ctx);
+    return w->step;
+}
+
+int neatm_world_robot_count(const neatm_world *w)
+{
+    return w->n_robots;
+}
+
+int neatm_world_block_count(const neatm_world *w)
+{
+    return w->n_blocks;
+}
+
+int neatm_world_steps(const neatm_world *w)
+{
+    return w->step;
+}
+
+const neatm_sim_def *neatm_world_def(const neatm_world *w)
+{
+    return &w->def;
+}
+
+const neatm_morphology *neatm_world_morphology(const neatm_world *w)
+{
+    return &w->morphology;
+}
+
+neatm_robot_state neatm_world_robot(const neatm_world *w, int i)
+{
+    const sim_robot *r = &w->robots[i];
+    neatm_robot_state s = {r->x, r->y, atan2(r->hy, r->hx), r->block};
+    return s;
+}
+
+neatm_block_state neatm_world_block(const neatm_world *w, int k)
+{
+    const sim_block *b = &w->blocks[k];
+    neatm_block_state s = {b->x, b->y, b->type, b->gathered, b->n_attached, b->sticky_side};
+    return s;
+}
+
+void neatm_world_sense(const neatm_world *w, int i, double *values)
+{
+    /* Outside the step loop: every object is a candidate, no scratch of the world's used. */
+    int *robots = neatm_xmalloc((size_t)(w->n_robots + 1) * sizeof *robots);
+    int *blocks = neatm_xmalloc((size_t)(w->n_blocks + 1) * sizeof *blocks);
+    for (int j = 0; j < w->n_robots; j++)
+        robots[j] = j;
+    for (int k = 0; k < w->n_blocks; k++)
+        blocks[k] = k;
+    sim_sense(w, i, robots, w->n_robots, blocks, w->n_blocks, values);
+    free(robots);
+    free(blocks);
+}
+
+neatm_fitness neatm_world_fitness(const neatm_world *w)
+{
+    neatm_fitness f;
+    f.value_gathered = w->value_gathered;
+    f.value_total = w->value_total;
+    f.steps = w->step;
+    f.all_gathered = w->n_blocks > 0 && w->n_gathered == w->n_blocks;
+    f.task_performance = w->value_total > 0 ? 100.0 * w->value_gathered / w->value_total : 0.0;
+    /* Paper equation (2); the time bonus only counts when every block is in. */
+    double bonus = f.all_gathered ? 20.0 * (1.0 - (double)w->step / w->def.steps) : 0.0;
+    f.raw = f.task_performance + bonus;
+    f.normalized = f.raw / 120.0;
+    return f;
+}
+
+static uint64_t fnv(uint64_t h, const void *p, size_t n)
+{
+    const unsigned char *c = p;
+    for (size_t i = 0; i < n; i++) {
+        h ^= c[i];
+        h *= 0x100000001B3ull;
+    }
+    return h;
+}
+
+uint64_t neatm_world_hash(const neatm_world *w)
+{
+    uint64_t h = 0xCBF29CE484222325ull;
+    h = fnv(h, &w->step, sizeof w->step);
+    for (int i = 0; i < w->n_robots; i++) {
+        const sim_robot *r = &w->robots[i];
+        h = fnv(h, &r->x, sizeof r->x);
+        h = fnv(h, &r->y, sizeof r->y);
+        h = fnv(h, &r->hx, sizeof r->hx);
+        h = fnv(h, &r->hy, sizeof r->hy);
+        h = fnv(h, &r->block, sizeof r->block);
+    }
+    for (int k = 0; k < w->n_blocks; k++) {
+        const sim_block *b = &w->blocks[k];
+        h = fnv(h, &b->x, sizeof b->x);
+        h = fnv(h, &b->y, sizeof b->y);
+        h = fnv(h, &b->gathered, sizeof b->gathered);
+        h = fnv(h, &b->n_attached, sizeof b->n_attached);
+    }
+    return h;
+}
