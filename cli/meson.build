@@ -1,1 +1,2 @@
-neatm_exe = executable('neatm', 'neatm.c', dependencies : neatm_dep, install : true)
+neatm_exe = executable('neatm', 'neatm.c', 'bench.c', dependencies : [neatm_dep, omp_dep, m_dep],
+  install : true)

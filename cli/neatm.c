@@ -1,6 +1,8 @@
 /* The neatm command: parses argv and calls the library. */
 #include <neatm/neatm.h>
 
+#include "bench.h"
+
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,6 +20,7 @@ static const char usage_main[] =
     "  run SPEC        run an experiment spec and write its results folder\n"
     "  validate SPEC   check a spec; errors as FILE:LINE:COL: message (exit 2)\n"
     "  show SPEC       print the resolved spec as YAML, every default filled in\n"
+    "  bench           simulator and network throughput, as JSON\n"
     "  help [COMMAND]  this text, or a command's options\n"
     "\n"
     "options: --help, --version\n"
@@ -57,6 +60,19 @@ static const char usage_show[] =
     "\n"
     "Prints the resolved spec as YAML: includes merged, overrides applied, every default\n"
     "filled in. Saved to a file, the output validates and shows the same.\n";
+
+static const char usage_bench[] =
+    "usage: neatm bench [--steps N] [--threads N] [--seconds S]\n"
+    "\n"
+    "Prints JSON with robot_steps_per_second for teams stepping through whole lifetimes of\n"
+    "N steps (default 10000), driven by random networks:\n"
+    "  env1_fixed    the paper's environment 1 (5 medium, 10 large blocks), 20 robots on the\n"
+    "                fixed Khepera III-like morphology\n"
+    "  env1_largest  the same with the largest NEAT-M body (10 sensors, range 1, FOV pi)\n"
+    "  swarm_2000    2000 robots, 1500 blocks of environment 1's mix in a 10 x 10 arena\n"
+    "each on one thread (lifetimes repeated for at least S seconds, default 1) and with\n"
+    "every thread (--threads, default all cores) running independent lifetimes at once;\n"
+    "and network_activations_per_second for the fixed morphology's start network.\n";
 
 typedef struct cli_args {
     const char *spec_path;
@@ -197,6 +213,43 @@ static int cmd_show(int argc, char **argv)
     return rc;
 }
 
+static int parse_count(const char *flag, const char *text, long lo, long hi, long *out)
+{
+    char *end;
+    long v = strtol(text, &end, 10);
+    if (*text == '\0' || *end != '\0' || v < lo || v > hi) {
+        fprintf(stderr, "neatm bench: %s expects an integer from %ld to %ld, got '%s'\n", flag,
+                lo, hi, text);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+static int cmd_bench(int argc, char **argv)
+{
+    long steps = 10000, threads = 0, seconds = 1;
+    for (int i = 0; i < argc; i++) {
+        const char *arg = argv[i];
+        if (!strcmp(arg, "--help") || !strcmp(arg, "-h")) {
+            fputs(usage_bench, stdout);
+            return 0;
+        }
+        long *slot = !strcmp(arg, "--steps")     ? &steps
+                     : !strcmp(arg, "--threads") ? &threads
+                     : !strcmp(arg, "--seconds") ? &seconds
+                                                 : NULL;
+        if (!slot)
+            return usage_error("bench", "unknown option '%s'", arg);
+        if (i + 1 >= argc)
+            return usage_error("bench", "%s needs a value", arg);
+        long hi = slot == &steps ? 100000000L : 4096L;
+        if (parse_count(arg, argv[++i], slot == &threads ? 0 : 1, hi, slot))
+            return EXIT_USAGE;
+    }
+    return bench_main((int)steps, (int)threads, (double)seconds, stdout);
+}
+
 static volatile sig_atomic_t stop_requested = 0;
 
 static void on_signal(int sig)
@@ -312,6 +365,7 @@ int main(int argc, char **argv)
         fputs(!strcmp(topic, "run")        ? usage_run
               : !strcmp(topic, "validate") ? usage_validate
               : !strcmp(topic, "show")     ? usage_show
+              : !strcmp(topic, "bench")    ? usage_bench
                                            : usage_main,
               stdout);
         return 0;
@@ -322,6 +376,8 @@ int main(int argc, char **argv)
         return cmd_validate(argc - 2, argv + 2);
     if (!strcmp(cmd, "show"))
         return cmd_show(argc - 2, argv + 2);
+    if (!strcmp(cmd, "bench"))
+        return cmd_bench(argc - 2, argv + 2);
     fprintf(stderr, "neatm: unknown command '%s' (see 'neatm --help')\n", cmd);
     return EXIT_USAGE;
 }

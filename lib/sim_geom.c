@@ -88,10 +88,21 @@ static double ray_circle(double ax, double ay, double ex, double ey, double cx, 
     return t;
 }
 
+/* Is a disc of radius r at (dx, dy) from the apex wholly outside one of the two half-planes
+ * whose intersection is the cone? A cheap, exact-enough rejection: it never rejects a shape
+ * that meets the cone. */
+static int misses_cone(const cone *c, double dx, double dy, double r)
+{
+    return dx * -c->e1y + dy * c->e1x < -r || dx * c->e2y - dy * c->e2x < -r;
+}
+
 double cone_to_disc(const cone *c, double cx, double cy, double r)
 {
     double dx = cx - c->ax, dy = cy - c->ay;
-    double len = sqrt(dx * dx + dy * dy);
+    double d2 = dx * dx + dy * dy, reach = c->range + r;
+    if (d2 > reach * reach || misses_cone(c, dx, dy, r))
+        return INFINITY;
+    double len = sqrt(d2);
     double nearest = len - r;
     if (nearest > c->range)
         return INFINITY;
@@ -113,6 +124,8 @@ static double ray_square(const cone *c, double ex, double ey, double cx, double 
 
 double cone_to_square(const cone *c, double cx, double cy, double h)
 {
+    if (misses_cone(c, cx - c->ax, cy - c->ay, 1.4142135623730951 * h))
+        return INFINITY;
     double qx = c->ax < cx - h ? cx - h : c->ax > cx + h ? cx + h : c->ax;
     double qy = c->ay < cy - h ? cy - h : c->ay > cy + h ? cy + h : c->ay;
     double dx = qx - c->ax, dy = qy - c->ay;
@@ -147,13 +160,16 @@ static double cone_to_wall(const cone *c, double nx, double ny, double dist)
 
 double cone_to_walls(const cone *c, double w, double h)
 {
+    double east = w - c->ax, north = h - c->ay;
+    if (c->ax > c->range && east > c->range && c->ay > c->range && north > c->range)
+        return INFINITY; /* the usual case, decided in four comparisons */
     double d = cone_to_wall(c, -1.0, 0.0, c->ax);
-    double k = cone_to_wall(c, 1.0, 0.0, w - c->ax);
+    double k = cone_to_wall(c, 1.0, 0.0, east);
     if (k < d)
         d = k;
     k = cone_to_wall(c, 0.0, -1.0, c->ay);
     if (k < d)
         d = k;
-    k = cone_to_wall(c, 0.0, 1.0, h - c->ay);
+    k = cone_to_wall(c, 0.0, 1.0, north);
     return k < d ? k : d;
 }

@@ -92,14 +92,19 @@ void grid_place(const grid *g, grid_list *l, int i, double x, double y)
     l->head[c] = i;
 }
 
-static int collect(const grid *g, const grid_list *l, double x, double y, double radius,
-                   int *out)
+/* Cell index range covering [v - radius, v + radius]; truncation is floor here because
+ * negative values clamp to cell 0 either way. */
+static void cell_span(double v, double radius, double inv, int n, int *lo, int *hi)
 {
-    int x0 = clamp_index((int)floor((x - radius) / g->cell), g->nx);
-    int x1 = clamp_index((int)floor((x + radius) / g->cell), g->nx);
-    int y0 = clamp_index((int)floor((y - radius) / g->cell), g->ny);
-    int y1 = clamp_index((int)floor((y + radius) / g->cell), g->ny);
+    *lo = clamp_index((int)((v - radius) * inv), n);
+    *hi = clamp_index((int)((v + radius) * inv), n);
+}
+
+static int collect(const grid *g, const grid_list *l, int x0, int x1, int y0, int y1, int *out)
+{
     int n = 0;
+    if (!l->head)
+        return 0; /* nothing filed yet */
     for (int cy = y0; cy <= y1; cy++)
         for (int cx = x0; cx <= x1; cx++)
             for (int i = l->head[cy * g->nx + cx]; i >= 0; i = l->next[i])
@@ -119,6 +124,10 @@ void grid_query(const grid *g, double x, double y, double radius, int total_robo
         *n_blocks = total_blocks;
         return;
     }
-    *n_robots = collect(g, &g->robots, x, y, radius, robots);
-    *n_blocks = collect(g, &g->blocks, x, y, radius, blocks);
+    int x0, x1, y0, y1;
+    double inv = 1.0 / g->cell;
+    cell_span(x, radius, inv, g->nx, &x0, &x1);
+    cell_span(y, radius, inv, g->ny, &y0, &y1);
+    *n_robots = collect(g, &g->robots, x0, x1, y0, y1, robots);
+    *n_blocks = collect(g, &g->blocks, x0, x1, y0, y1, blocks);
 }

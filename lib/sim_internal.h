@@ -32,6 +32,13 @@ typedef struct sim_sensor {
     double cos_half, range;
 } sim_sensor;
 
+/* Positions one sensor type can reach from the robot being stepped (scratch). */
+typedef struct sim_seen {
+    int n_robots, n_blocks;
+    double *robot_xy;         /* x, y per robot */
+    double *block_xyh;        /* x, y, half side per block */
+} sim_seen;
+
 struct neatm_world {
     neatm_sim_def def;
     neatm_morphology morphology;
@@ -52,12 +59,17 @@ struct neatm_world {
 
     grid grid;
     int *near_robots, *near_blocks;   /* query scratch */
+    sim_seen seen[2];                 /* per sensor type */
+    int scratch_robots, scratch_blocks; /* the scratch arrays' sizes */
     double *inputs;
 };
 
-/* Sensor values of robot i given the candidates near it. */
-void sim_sense(const neatm_world *w, int i, const int *robots, int n_robots, const int *blocks,
+/* Sensor values of robot i given the candidates near it (a superset of what it sees). Uses
+ * the world's seen_* scratch. */
+void sim_sense(neatm_world *w, int i, const int *robots, int n_robots, const int *blocks,
                int n_blocks, double *values);
+/* Sizes the scratch arrays for the objects in the world. */
+void sim_reserve_scratch(neatm_world *w);
 /* Fills the world's scratch lists with what is near (x, y) within radius. */
 void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks);
 

@@ -2,6 +2,7 @@
 #include "sim_internal.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 neatm_morphology neatm_khepera_morphology(void)
 {
@@ -46,13 +47,56 @@ static double response(int type, double d, double range)
     return q * q;
 }
 
-void sim_sense(const neatm_world *w, int i, const int *robots, int n_robots, const int *blocks,
-               int n_blocks, double *values)
+/* Copies of the positions each sensor type can reach, built once per robot step so that
+ * every cone of that type loops over a short, contiguous list. */
+static void gather_reachable(const neatm_world *w, const sim_robot *me, int self, int type,
+                             const int *near_robots, int n_near_robots, const int *near_blocks,
+                             int n_near_blocks, sim_seen *out)
+{
+    double r = w->radius, reach = 2.0 * r + w->morphology.range[type];
+    out->n_robots = out->n_blocks = 0;
+    for (int k = 0; k < n_near_robots; k++) {
+        const sim_robot *o = &w->robots[near_robots[k]];
+        if (near_robots[k] != self && fabs(o->x - me->x) <= reach && fabs(o->y - me->y) <= reach) {
+            out->robot_xy[2 * out->n_robots] = o->x;
+            out->robot_xy[2 * out->n_robots + 1] = o->y;
+            out->n_robots++;
+        }
+    }
+    for (int k = 0; k < n_near_blocks; k++) {
+        const sim_block *o = &w->blocks[near_blocks[k]];
+        double gap = reach - r + 1.4142135623730951 * o->half;
+        if (fabs(o->x - me->x) <= gap && fabs(o->y - me->y) <= gap) {
+            out->block_xyh[3 * out->n_blocks] = o->x;
+            out->block_xyh[3 * out->n_blocks + 1] = o->y;
+            out->block_xyh[3 * out->n_blocks + 2] = o->half;
+            out->n_blocks++;
+        }
+    }
+}
+
+void sim_sense(neatm_world *w, int i, const int *near_robots, int n_near_robots,
+               const int *near_blocks, int n_near_blocks, double *values)
 {
     const sim_robot *me = &w->robots[i];
     double r = w->radius;
+    sim_seen *seen = w->seen;
+    int used[2] = {0, 0};
+    for (int s = 0; s < w->morphology.n_sensors; s++)
+        used[w->sensors[s].type] = 1;
+    for (int t = 0; t < 2; t++)
+        if (used[t])
+            gather_reachable(w, me, i, t, near_robots, n_near_robots, near_blocks, n_near_blocks,
+                             &seen[t]);
+    double wall_reach = r + w->max_range;
+    int near_wall = me->x <= wall_reach || me->y <= wall_reach ||
+                    w->def.width - me->x <= wall_reach || w->def.height - me->y <= wall_reach;
     for (int s = 0; s < w->morphology.n_sensors; s++) {
         const sim_sensor *ss = &w->sensors[s];
+        const sim_seen *list = &seen[ss->type];
+        values[s] = 0.0;
+        if (list->n_robots == 0 && list->n_blocks == 0 && !near_wall)
+            continue; /* nothing in reach: no need to build the cone */
         /* Rotate the body-frame directions by the heading (a complex product). */
         cone c;
         c.ax = me->x + r * (me->hx * ss->rim_x - me->hy * ss->rim_y);
@@ -65,18 +109,15 @@ void sim_sense(const neatm_world *w, int i, const int *robots, int n_robots, con
         c.e2y = me->hy * ss->e2_x + me->hx * ss->e2_y;
         c.cos_half = ss->cos_half;
         c.range = ss->range;
-        double d = cone_to_walls(&c, w->def.width, w->def.height);
-        for (int k = 0; k < n_robots; k++) {
-            int j = robots[k];
-            if (j == i)
-                continue;
-            double dj = cone_to_disc(&c, w->robots[j].x, w->robots[j].y, r);
+        double d = near_wall ? cone_to_walls(&c, w->def.width, w->def.height) : INFINITY;
+        for (int k = 0; k < list->n_robots; k++) {
+            double dj = cone_to_disc(&c, list->robot_xy[2 * k], list->robot_xy[2 * k + 1], r);
             if (dj < d)
                 d = dj;
         }
-        for (int k = 0; k < n_blocks; k++) {
-            const sim_block *b = &w->blocks[blocks[k]];
-            double db = cone_to_square(&c, b->x, b->y, b->half);
+        for (int k = 0; k < list->n_blocks; k++) {
+            const double *b = &list->block_xyh[3 * k];
+            double db = cone_to_square(&c, b[0], b[1], b[2]);
             if (db < d)
                 d = db;
         }

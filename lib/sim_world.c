@@ -102,6 +102,10 @@ void neatm_world_destroy(neatm_world *w)
     free(w->robots);
     free(w->near_robots);
     free(w->near_blocks);
+    for (int t = 0; t < 2; t++) {
+        free(w->seen[t].robot_xy);
+        free(w->seen[t].block_xyh);
+    }
     free(w->inputs);
     grid_free(&w->grid);
     free(w);
@@ -115,6 +119,8 @@ static double square_distance(double px, double py, double cx, double cy, double
     return sqrt(dx * dx + dy * dy);
 }
 
+/* Is there room for a robot at (x, y)? Placement tests every object: the grid is only built
+ * for steps, and a layout is made once per lifetime. */
 static int disc_free(const neatm_world *w, double x, double y)
 {
     double r = w->radius;
@@ -131,6 +137,7 @@ static int disc_free(const neatm_world *w, double x, double y)
     return 1;
 }
 
+/* Is there room for a block of half side h at (x, y)? */
 static int square_free(const neatm_world *w, double x, double y, double h)
 {
     if (x < h || y < h || x > w->def.width - h || y > w->def.height - h)
@@ -215,6 +222,70 @@ static int disc_meets_zone(const neatm_sim_def *d, double x, double y, double r)
     return dx * dx + dy * dy < r * r;
 }
 
+/* Where an object falls on a Z-order curve of grid cells: neighbours in space get nearby
+ * keys. */
+static uint64_t z_order(const neatm_world *w, double x, double y)
+{
+    double cell = w->query_radius;
+    uint32_t cx = (uint32_t)(x / cell), cy = (uint32_t)(y / cell);
+    uint64_t key = 0;
+    for (int bit = 0; bit < 32; bit++) {
+        key |= (uint64_t)((cx >> bit) & 1u) << (2 * bit);
+        key |= (uint64_t)((cy >> bit) & 1u) << (2 * bit + 1);
+    }
+    return key;
+}
+
+typedef struct keyed {
+    uint64_t key;
+    int index;
+} keyed;
+
+static int by_key(const void *a, const void *b)
+{
+    const keyed *x = a, *y = b;
+    if (x->key != y->key)
+        return x->key < y->key ? -1 : 1;
+    return x->index - y->index;
+}
+
+/* Renumber a fresh random layout so that index order follows space: a robot's neighbours then
+ * sit near it in memory, which keeps large swarms in cache. Any order is as random as the
+ * layout; this one is as deterministic. */
+static void spatial_order(neatm_world *w)
+{
+    int n = w->n_robots > w->n_blocks ? w->n_robots : w->n_blocks;
+    keyed *keys = neatm_xmalloc((size_t)(n ? n : 1) * sizeof *keys);
+    sim_robot *robots = neatm_xmalloc((size_t)(w->n_robots ? w->n_robots : 1) * sizeof *robots);
+    for (int i = 0; i < w->n_robots; i++) {
+        keys[i].key = z_order(w, w->robots[i].x, w->robots[i].y);
+        keys[i].index = i;
+    }
+    qsort(keys, (size_t)w->n_robots, sizeof *keys, by_key);
+    for (int i = 0; i < w->n_robots; i++)
+        robots[i] = w->robots[keys[i].index];
+    memcpy(w->robots, robots, (size_t)w->n_robots * sizeof *robots);
+    sim_block *blocks = neatm_xmalloc((size_t)(w->n_blocks ? w->n_blocks : 1) * sizeof *blocks);
+    for (int k = 0; k < w->n_blocks; k++) {
+        keys[k].key = z_order(w, w->blocks[k].x, w->blocks[k].y);
+        keys[k].index = k;
+    }
+    qsort(keys, (size_t)w->n_blocks, sizeof *keys, by_key);
+    for (int k = 0; k < w->n_blocks; k++)
+        blocks[k] = w->blocks[keys[k].index];
+    memcpy(w->blocks, blocks, (size_t)w->n_blocks * sizeof *blocks);
+    /* File everything again under its new index. */
+    grid_free(&w->grid);
+    grid_init(&w->grid, w->def.spatial_hash, w->def.width, w->def.height, w->query_radius);
+    for (int i = 0; i < w->n_robots; i++)
+        file_object(w, &w->grid.robots, i, w->n_robots, w->robots[i].x, w->robots[i].y);
+    for (int k = 0; k < w->n_blocks; k++)
+        file_object(w, &w->grid.blocks, k, w->n_blocks, w->blocks[k].x, w->blocks[k].y);
+    free(keys);
+    free(robots);
+    free(blocks);
+}
+
 neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
                                 uint64_t seed, char *err, size_t err_size)
 {
@@ -260,19 +331,46 @@ neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology
             return NULL;
         }
     }
+    spatial_order(w);
     return w;
+}
+
+void sim_reserve_scratch(neatm_world *w)
+{
+    if (w->scratch_robots >= w->n_robots && w->scratch_blocks >= w->n_blocks && w->near_robots)
+        return;
+    w->scratch_robots = w->cap_robots;
+    w->scratch_blocks = w->cap_blocks;
+    size_t nr = (size_t)w->scratch_robots + 1, nb = (size_t)w->scratch_blocks + 1;
+    w->near_robots = neatm_xrealloc(w->near_robots, nr * sizeof(int));
+    for (int t = 0; t < 2; t++) {
+        w->seen[t].robot_xy = neatm_xrealloc(w->seen[t].robot_xy, 2 * nr * sizeof(double));
+        w->seen[t].block_xyh = neatm_xrealloc(w->seen[t].block_xyh, 3 * nb * sizeof(double));
+    }
+    w->near_blocks = neatm_xrealloc(w->near_blocks, nb * sizeof(int));
 }
 
 void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks)
 {
-    if (!w->near_robots || w->grid.robots.cap < w->n_robots || w->grid.blocks.cap < w->n_blocks) {
-        free(w->near_robots);
-        free(w->near_blocks);
-        w->near_robots = neatm_xmalloc((size_t)(w->grid.robots.cap + 1) * sizeof(int));
-        w->near_blocks = neatm_xmalloc((size_t)(w->grid.blocks.cap + 1) * sizeof(int));
-    }
+    sim_reserve_scratch(w);
     grid_query(&w->grid, x, y, radius, w->n_robots, w->n_blocks, w->near_robots, n_robots,
                w->near_blocks, n_blocks);
+}
+
+/* How far along (vx, vy), as a fraction of it, a shape reaching e from (x, y) in each axis
+ * direction can move inside the arena [0, w] x [0, h]; at most 1. */
+static double wall_limit(double x, double y, double vx, double vy, double e, double w, double h)
+{
+    double t = 1.0;
+    if (vx < 0.0 && (x - e) / -vx < t)
+        t = (x - e) / -vx;
+    if (vx > 0.0 && (w - e - x) / vx < t)
+        t = (w - e - x) / vx;
+    if (vy < 0.0 && (y - e) / -vy < t)
+        t = (y - e) / -vy;
+    if (vy > 0.0 && (h - e - y) / vy < t)
+        t = (h - e - y) / vy;
+    return t;
 }
 
 /* How far along (vx, vy), as a fraction in [0, 1], robot i can move before touching a wall,
@@ -283,27 +381,27 @@ static double sweep_robot(const neatm_world *w, int i, double vx, double vy, int
 {
     const sim_robot *me = &w->robots[i];
     double r = w->radius, t = 1.0;
-    if (vx < 0.0 && (me->x - r) / -vx < t)
-        t = (me->x - r) / -vx;
-    if (vx > 0.0 && (w->def.width - r - me->x) / vx < t)
-        t = (w->def.width - r - me->x) / vx;
-    if (vy < 0.0 && (me->y - r) / -vy < t)
-        t = (me->y - r) / -vy;
-    if (vy > 0.0 && (w->def.height - r - me->y) / vy < t)
-        t = (w->def.height - r - me->y) / vy;
+    /* Only what lies within the move's length can be touched: cheap box tests first. */
+    double reach = fabs(vx) + fabs(vy);
+    if (me->x - r <= reach || me->y - r <= reach || w->def.width - r - me->x <= reach ||
+        w->def.height - r - me->y <= reach)
+        t = wall_limit(me->x, me->y, vx, vy, r, w->def.width, w->def.height);
     for (int k = 0; k < n_robots; k++) {
         int j = w->near_robots[k];
-        if (j == i || (group >= 0 && w->robots[j].block == group))
+        const sim_robot *o = &w->robots[j];
+        if (fabs(o->x - me->x) > reach + 2 * r || fabs(o->y - me->y) > reach + 2 * r || j == i ||
+            (group >= 0 && o->block == group))
             continue;
-        double tj = sweep_circle(me->x, me->y, vx, vy, w->robots[j].x, w->robots[j].y, 2 * r);
+        double tj = sweep_circle(me->x, me->y, vx, vy, o->x, o->y, 2 * r);
         if (tj < t)
             t = tj;
     }
     for (int k = 0; k < n_blocks; k++) {
         int b = w->near_blocks[k];
-        if (b == group)
-            continue;
         const sim_block *o = &w->blocks[b];
+        double gap = reach + r + o->half;
+        if (fabs(o->x - me->x) > gap || fabs(o->y - me->y) > gap || b == group)
+            continue;
         double tb = sweep_disc_square(me->x, me->y, vx, vy, r, o->x, o->y, o->half);
         if (tb < t)
             t = tb;
@@ -396,15 +494,8 @@ static void robot_step(neatm_world *w, int i, neatm_controller_fn controller, vo
 static double sweep_group(neatm_world *w, int k, double vx, double vy)
 {
     sim_block *b = &w->blocks[k];
-    double h = b->half, t = 1.0;
-    if (vx < 0.0 && (b->x - h) / -vx < t)
-        t = (b->x - h) / -vx;
-    if (vx > 0.0 && (w->def.width - h - b->x) / vx < t)
-        t = (w->def.width - h - b->x) / vx;
-    if (vy < 0.0 && (b->y - h) / -vy < t)
-        t = (b->y - h) / -vy;
-    if (vy > 0.0 && (w->def.height - h - b->y) / vy < t)
-        t = (w->def.height - h - b->y) / vy;
+    double h = b->half;
+    double t = wall_limit(b->x, b->y, vx, vy, h, w->def.width, w->def.height);
     /* Attached robots sit within a robot's diameter of the block. */
     double radius = sqrt(vx * vx + vy * vy) + 1.5 * h + 4.0 * w->radius + 1.5 * w->max_half;
     int n_robots, n_blocks;
@@ -598,8 +689,9 @@ neatm_block_state neatm_world_block(const neatm_world *w, int k)
     return s;
 }
 
-void neatm_world_sense(const neatm_world *w, int i, double *values)
+void neatm_world_sense(neatm_world *w, int i, double *values)
 {
+    sim_reserve_scratch(w);
     /* Outside the step loop: every object is a candidate, no scratch of the world's used. */
     int *robots = neatm_xmalloc((size_t)(w->n_robots + 1) * sizeof *robots);
     int *blocks = neatm_xmalloc((size_t)(w->n_blocks + 1) * sizeof *blocks);

@@ -111,7 +111,7 @@ int neatm_world_steps(const neatm_world *w);
 neatm_robot_state neatm_world_robot(const neatm_world *w, int robot);
 neatm_block_state neatm_world_block(const neatm_world *w, int block);
 /* The sensor values robot would read now: neatm_morphology_inputs() of them. */
-void neatm_world_sense(const neatm_world *w, int robot, double *values);
+void neatm_world_sense(neatm_world *w, int robot, double *values);
 neatm_fitness neatm_world_fitness(const neatm_world *w);
 const neatm_sim_def *neatm_world_def(const neatm_world *w);
 const neatm_morphology *neatm_world_morphology(const neatm_world *w);
