@@ -8,6 +8,7 @@
 void grid_init(grid *g, int enabled, double width, double height, double cell)
 {
     memset(g, 0, sizeof *g);
+    g->nx = g->ny = 1;
     g->cell = cell;
     if (enabled && cell > 0.0) {
         double nx = ceil(width / cell), ny = ceil(height / cell);
@@ -15,35 +16,36 @@ void grid_init(grid *g, int enabled, double width, double height, double cell)
             g->enabled = 1;
             g->nx = (int)nx;
             g->ny = (int)ny;
+            g->inv_cell = 1.0 / cell;
         }
     }
-    if (!g->enabled) {
-        g->nx = g->ny = 1;
-    }
+    size_t heads = 2 * (size_t)g->nx * (size_t)g->ny;
+    g->heads = neatm_xmalloc(heads * sizeof *g->heads);
+    for (size_t c = 0; c < heads; c++)
+        g->heads[c] = -1;
+    g->robots.slot = 0;
+    g->blocks.slot = 1;
 }
 
 static void free_list(grid_list *l)
 {
-    free(l->head);
     free(l->next);
     free(l->prev);
     free(l->cell);
-    memset(l, 0, sizeof *l);
+    l->next = l->prev = l->cell = NULL;
+    l->cap = 0;
 }
 
 void grid_free(grid *g)
 {
+    free(g->heads);
+    g->heads = NULL;
     free_list(&g->robots);
     free_list(&g->blocks);
 }
 
-void grid_reserve(grid_list *l, int n_cells, int n)
+void grid_reserve(grid_list *l, int n)
 {
-    if (!l->head) {
-        l->head = neatm_xmalloc((size_t)n_cells * sizeof *l->head);
-        for (int c = 0; c < n_cells; c++)
-            l->head[c] = -1;
-    }
     if (n <= l->cap)
         return;
     int cap = l->cap ? l->cap : 16;
@@ -62,54 +64,32 @@ static int clamp_index(int i, int n)
     return i < 0 ? 0 : i >= n ? n - 1 : i;
 }
 
-static int cell_of(const grid *g, double x, double y)
+/* Truncation is floor here: negative coordinates clamp to cell 0 either way. */
+static int cell_index(const grid *g, double v, int n)
 {
-    if (!g->enabled)
-        return 0;
-    int cx = clamp_index((int)floor(x / g->cell), g->nx);
-    int cy = clamp_index((int)floor(y / g->cell), g->ny);
-    return cy * g->nx + cx;
+    return clamp_index((int)(v * g->inv_cell), n);
 }
 
-void grid_place(const grid *g, grid_list *l, int i, double x, double y)
+void grid_place(grid *g, grid_list *l, int i, double x, double y)
 {
-    int c = cell_of(g, x, y);
+    int c = g->enabled ? cell_index(g, y, g->ny) * g->nx + cell_index(g, x, g->nx) : 0;
     if (l->cell[i] == c)
         return;
     if (l->cell[i] >= 0) { /* unlink from the old cell */
         if (l->prev[i] >= 0)
             l->next[l->prev[i]] = l->next[i];
         else
-            l->head[l->cell[i]] = l->next[i];
+            g->heads[2 * l->cell[i] + l->slot] = l->next[i];
         if (l->next[i] >= 0)
             l->prev[l->next[i]] = l->prev[i];
     }
+    int *head = &g->heads[2 * c + l->slot];
     l->cell[i] = c;
     l->prev[i] = -1;
-    l->next[i] = l->head[c];
-    if (l->head[c] >= 0)
-        l->prev[l->head[c]] = i;
-    l->head[c] = i;
-}
-
-/* Cell index range covering [v - radius, v + radius]; truncation is floor here because
- * negative values clamp to cell 0 either way. */
-static void cell_span(double v, double radius, double inv, int n, int *lo, int *hi)
-{
-    *lo = clamp_index((int)((v - radius) * inv), n);
-    *hi = clamp_index((int)((v + radius) * inv), n);
-}
-
-static int collect(const grid *g, const grid_list *l, int x0, int x1, int y0, int y1, int *out)
-{
-    int n = 0;
-    if (!l->head)
-        return 0; /* nothing filed yet */
-    for (int cy = y0; cy <= y1; cy++)
-        for (int cx = x0; cx <= x1; cx++)
-            for (int i = l->head[cy * g->nx + cx]; i >= 0; i = l->next[i])
-                out[n++] = i;
-    return n;
+    l->next[i] = *head;
+    if (*head >= 0)
+        l->prev[*head] = i;
+    *head = i;
 }
 
 void grid_query(const grid *g, double x, double y, double radius, int total_robots,
@@ -124,10 +104,18 @@ void grid_query(const grid *g, double x, double y, double radius, int total_robo
         *n_blocks = total_blocks;
         return;
     }
-    int x0, x1, y0, y1;
-    double inv = 1.0 / g->cell;
-    cell_span(x, radius, inv, g->nx, &x0, &x1);
-    cell_span(y, radius, inv, g->ny, &y0, &y1);
-    *n_robots = collect(g, &g->robots, x0, x1, y0, y1, robots);
-    *n_blocks = collect(g, &g->blocks, x0, x1, y0, y1, blocks);
+    int x0 = cell_index(g, x - radius, g->nx), x1 = cell_index(g, x + radius, g->nx);
+    int y0 = cell_index(g, y - radius, g->ny), y1 = cell_index(g, y + radius, g->ny);
+    int nr = 0, nb = 0;
+    for (int cy = y0; cy <= y1; cy++) {
+        const int *cell = &g->heads[2 * (cy * g->nx + x0)];
+        for (int cx = x0; cx <= x1; cx++, cell += 2) {
+            for (int i = cell[0]; i >= 0; i = g->robots.next[i])
+                robots[nr++] = i;
+            for (int k = cell[1]; k >= 0; k = g->blocks.next[k])
+                blocks[nb++] = k;
+        }
+    }
+    *n_robots = nr;
+    *n_blocks = nb;
 }

@@ -53,6 +53,8 @@ struct neatm_world {
     int n_robots, cap_robots;
     sim_block *blocks;
     int n_blocks, cap_blocks;
+    int *active;              /* blocks with robots attached, in index order */
+    int n_active;
     int step;
     int n_gathered;
     double value_gathered, value_total;

@@ -99,6 +99,7 @@ void neatm_world_destroy(neatm_world *w)
     for (int b = 0; b < w->n_blocks; b++)
         free(w->blocks[b].attached);
     free(w->blocks);
+    free(w->active);
     free(w->robots);
     free(w->near_robots);
     free(w->near_blocks);
@@ -155,7 +156,7 @@ static int square_free(const neatm_world *w, double x, double y, double h)
 
 static void file_object(neatm_world *w, grid_list *l, int i, int n, double x, double y)
 {
-    grid_reserve(l, w->grid.nx * w->grid.ny, n);
+    grid_reserve(l, n);
     grid_place(&w->grid, l, i, x, y);
 }
 
@@ -202,6 +203,7 @@ int neatm_world_add_block(neatm_world *w, int type, double x, double y)
     b->n_attached = 0;
     int need = w->def.block_needed[type] > 0 ? w->def.block_needed[type] : 1;
     b->attached = neatm_xmalloc((size_t)need * sizeof *b->attached);
+    w->active = neatm_xrealloc(w->active, (size_t)w->cap_blocks * sizeof *w->active);
     w->value_total += w->def.block_value[type];
     file_object(w, &w->grid.blocks, k, w->n_blocks, x, y);
     return k;
@@ -459,6 +461,14 @@ static void try_attach(neatm_world *w, int i, int n_blocks)
     sim_block *o = &w->blocks[best];
     if (o->sticky_side < 0)
         o->sticky_side = side_of(o, me->x, me->y);
+    if (o->n_attached == 0) { /* it becomes active: insert in index order */
+        int at = w->n_active++;
+        while (at > 0 && w->active[at - 1] > best) {
+            w->active[at] = w->active[at - 1];
+            at--;
+        }
+        w->active[at] = best;
+    }
     o->attached[o->n_attached++] = i;
     me->block = best;
     me->waited = 0;
@@ -631,15 +641,19 @@ void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx)
     for (int i = 0; i < w->n_robots; i++)
         if (w->robots[i].block < 0)
             robot_step(w, i, controller, ctx);
-    for (int k = 0; k < w->n_blocks; k++) {
+    /* Only blocks with robots on them can change; they stay in the list while they keep some. */
+    int kept = 0;
+    for (int a = 0; a < w->n_active; a++) {
+        int k = w->active[a];
         sim_block *b = &w->blocks[k];
-        if (b->gathered || b->n_attached == 0)
-            continue;
         if (b->n_attached >= block_needed(w, b))
             push_block(w, k);
         else
             wait_for_help(w, k);
+        if (!b->gathered && b->n_attached > 0)
+            w->active[kept++] = k;
     }
+    w->n_active = kept;
     w->step++;
 }
 
