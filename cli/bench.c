@@ -45,6 +45,9 @@ static void network_controller(void *ctx, int robot, const double *sensors, int 
     neatm_network_activate(ctx, sensors, out);
 }
 
+#define NETWORK_SEED 7
+#define FIRST_LAYOUT 1000
+
 typedef struct bench_case {
     const char *name;
     neatm_sim_def def;
@@ -100,7 +103,9 @@ static double lifetime(const bench_case *c, uint64_t seed)
         fprintf(stderr, "neatm bench: %s: %s\n", c->name, err);
         return -1.0;
     }
-    neatm_network *net = random_network(neatm_morphology_inputs(&c->morphology), seed);
+    /* One random network for every case and lifetime, so that cases differ only in their
+     * world: the same controller behaves alike, and costs compare. */
+    neatm_network *net = random_network(neatm_morphology_inputs(&c->morphology), NETWORK_SEED);
     int steps = neatm_world_run(w, network_controller, net);
     double robot_steps = (double)steps * neatm_world_robot_count(w);
     neatm_network_destroy(net);
@@ -114,7 +119,7 @@ static double single_thread_rate(const bench_case *c, double min_seconds, int *l
     double t0 = now(), work = 0.0;
     int n = 0;
     do {
-        double r = lifetime(c, 1000 + (uint64_t)n);
+        double r = lifetime(c, FIRST_LAYOUT + (uint64_t)n);
         if (r < 0)
             return -1.0;
         work += r;
@@ -124,14 +129,15 @@ static double single_thread_rate(const bench_case *c, double min_seconds, int *l
     return work / (now() - t0);
 }
 
-/* threads x lifetimes independent lifetimes, all threads at once. */
+/* The single-threaded run's lifetimes once per thread, all threads at once: the same work
+ * mix, so the two rates compare. */
 static double all_threads_rate(const bench_case *c, int threads, int lifetimes)
 {
     int total = threads * lifetimes, failed = 0;
     double work = 0.0, t0 = now();
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : work, failed)
     for (int k = 0; k < total; k++) {
-        double r = lifetime(c, 2000 + (uint64_t)k);
+        double r = lifetime(c, FIRST_LAYOUT + (uint64_t)(k % lifetimes));
         if (r < 0)
             failed++;
         else

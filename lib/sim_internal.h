@@ -6,13 +6,19 @@
 #include "sim_geom.h"
 #include "sim_grid.h"
 
+/* A robot's body, read by its neighbours' sensors and moves: kept to 32 bytes, two to a
+ * cache line, which matters for large swarms. */
 typedef struct sim_robot {
     double x, y;
     double hx, hy;            /* heading as a unit vector: no trigonometry per step */
+} sim_robot;
+
+/* A robot's hold on a block, kept beside its body (same index). */
+typedef struct sim_grip {
     int block;                /* attached block or -1 */
     int waited;               /* steps spent attached to a block that does not move */
     int abandoned;            /* block given up waiting for, never joined again; or -1 */
-} sim_robot;
+} sim_grip;
 
 typedef struct sim_block {
     double x, y, half;
@@ -50,6 +56,7 @@ struct neatm_world {
     double query_radius;      /* what one robot's step can touch or see */
 
     sim_robot *robots;
+    sim_grip *grips;
     int n_robots, cap_robots;
     sim_block *blocks;
     int n_blocks, cap_blocks;

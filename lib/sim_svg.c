@@ -46,7 +46,7 @@ int neatm_world_svg(const neatm_world *w, FILE *out)
                     ss->type == NEATM_SENSOR_IR ? "#d62728" : "#1f77b4");
         }
         fprintf(out, "<circle class=\"robot\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\"/>\n",
-                SX(rb->x), SY(rb->y), r * px, rb->block >= 0 ? "#555" : "#222");
+                SX(rb->x), SY(rb->y), r * px, w->grips[i].block >= 0 ? "#555" : "#222");
         fprintf(out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#fff\" "
                      "stroke-width=\"%.2f\"/>\n",
                 SX(rb->x), SY(rb->y), SX(rb->x + rb->hx * r), SY(rb->y + rb->hy * r), r * px / 3);

@@ -101,6 +101,7 @@ void neatm_world_destroy(neatm_world *w)
     free(w->blocks);
     free(w->active);
     free(w->robots);
+    free(w->grips);
     free(w->near_robots);
     free(w->near_blocks);
     for (int t = 0; t < 2; t++) {
@@ -167,6 +168,7 @@ int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
     if (w->n_robots == w->cap_robots) {
         w->cap_robots = w->cap_robots ? 2 * w->cap_robots : 32;
         w->robots = neatm_xrealloc(w->robots, (size_t)w->cap_robots * sizeof *w->robots);
+        w->grips = neatm_xrealloc(w->grips, (size_t)w->cap_robots * sizeof *w->grips);
     }
     int i = w->n_robots++;
     sim_robot *r = &w->robots[i];
@@ -174,9 +176,9 @@ int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
     r->y = y;
     r->hx = cos(heading);
     r->hy = sin(heading);
-    r->block = -1;
-    r->waited = 0;
-    r->abandoned = -1;
+    w->grips[i].block = -1;
+    w->grips[i].waited = 0;
+    w->grips[i].abandoned = -1;
     file_object(w, &w->grid.robots, i, w->n_robots, x, y);
     return i;
 }
@@ -267,6 +269,7 @@ static void spatial_order(neatm_world *w)
     for (int i = 0; i < w->n_robots; i++)
         robots[i] = w->robots[keys[i].index];
     memcpy(w->robots, robots, (size_t)w->n_robots * sizeof *robots);
+    /* Freshly placed robots hold nothing: their grips need no permuting. */
     sim_block *blocks = neatm_xmalloc((size_t)(w->n_blocks ? w->n_blocks : 1) * sizeof *blocks);
     for (int k = 0; k < w->n_blocks; k++) {
         keys[k].key = z_order(w, w->blocks[k].x, w->blocks[k].y);
@@ -392,7 +395,7 @@ static double sweep_robot(const neatm_world *w, int i, double vx, double vy, int
         int j = w->near_robots[k];
         const sim_robot *o = &w->robots[j];
         if (fabs(o->x - me->x) > reach + 2 * r || fabs(o->y - me->y) > reach + 2 * r || j == i ||
-            (group >= 0 && o->block == group))
+            (group >= 0 && w->grips[j].block == group))
             continue;
         double tj = sweep_circle(me->x, me->y, vx, vy, o->x, o->y, 2 * r);
         if (tj < t)
@@ -444,7 +447,7 @@ static void try_attach(neatm_world *w, int i, int n_blocks)
     for (int k = 0; k < n_blocks; k++) {
         int b = w->near_blocks[k];
         const sim_block *o = &w->blocks[b];
-        if (o->gathered || o->n_attached >= block_needed(w, o) || me->abandoned == b)
+        if (o->gathered || o->n_attached >= block_needed(w, o) || w->grips[i].abandoned == b)
             continue;
         double d = square_distance(me->x, me->y, o->x, o->y, o->half) - w->radius;
         if (d > w->def.grip_distance)
@@ -470,8 +473,8 @@ static void try_attach(neatm_world *w, int i, int n_blocks)
         w->active[at] = best;
     }
     o->attached[o->n_attached++] = i;
-    me->block = best;
-    me->waited = 0;
+    w->grips[i].block = best;
+    w->grips[i].waited = 0;
 }
 
 static void robot_step(neatm_world *w, int i, neatm_controller_fn controller, void *ctx)
@@ -521,7 +524,7 @@ static double sweep_group(neatm_world *w, int k, double vx, double vy)
     }
     for (int q = 0; q < n_robots; q++) {
         int j = w->near_robots[q];
-        if (w->robots[j].block == k)
+        if (w->grips[j].block == k)
             continue;
         /* The block sweeping into a robot is the robot sweeping into the block backwards. */
         double tj = sweep_disc_square(w->robots[j].x, w->robots[j].y, -vx, -vy, w->radius, b->x,
@@ -559,8 +562,8 @@ static double move_group(neatm_world *w, int k, double vx, double vy)
 static void detach_all(sim_block *b, neatm_world *w)
 {
     for (int a = 0; a < b->n_attached; a++) {
-        w->robots[b->attached[a]].block = -1;
-        w->robots[b->attached[a]].waited = 0;
+        w->grips[b->attached[a]].block = -1;
+        w->grips[b->attached[a]].waited = 0;
     }
     b->n_attached = 0;
     b->sticky_side = -1;
@@ -615,7 +618,7 @@ static void wait_for_help(neatm_world *w, int k)
         return;
     int kept = 0;
     for (int a = 0; a < b->n_attached; a++) {
-        sim_robot *r = &w->robots[b->attached[a]];
+        sim_grip *r = &w->grips[b->attached[a]];
         if (++r->waited > w->def.wait_for_help) {
             r->block = -1;
             r->waited = 0;
@@ -639,7 +642,7 @@ void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx)
     if (neatm_world_done(w))
         return;
     for (int i = 0; i < w->n_robots; i++)
-        if (w->robots[i].block < 0)
+        if (w->grips[i].block < 0)
             robot_step(w, i, controller, ctx);
     /* Only blocks with robots on them can change; they stay in the list while they keep some. */
     int kept = 0;
@@ -692,7 +695,7 @@ const neatm_morphology *neatm_world_morphology(const neatm_world *w)
 neatm_robot_state neatm_world_robot(const neatm_world *w, int i)
 {
     const sim_robot *r = &w->robots[i];
-    neatm_robot_state s = {r->x, r->y, atan2(r->hy, r->hx), r->block};
+    neatm_robot_state s = {r->x, r->y, atan2(r->hy, r->hx), w->grips[i].block};
     return s;
 }
 
@@ -753,7 +756,7 @@ uint64_t neatm_world_hash(const neatm_world *w)
         h = fnv(h, &r->y, sizeof r->y);
         h = fnv(h, &r->hx, sizeof r->hx);
         h = fnv(h, &r->hy, sizeof r->hy);
-        h = fnv(h, &r->block, sizeof r->block);
+        h = fnv(h, &w->grips[i].block, sizeof w->grips[i].block);
     }
     for (int k = 0; k < w->n_blocks; k++) {
         const sim_block *b = &w->blocks[k];
