@@ -93,14 +93,14 @@ static double ray_circle(double ax, double ay, double ex, double ey, double cx, 
  * that meets the cone. */
 static int misses_cone(const cone *c, double dx, double dy, double r)
 {
-    return dx * -c->e1y + dy * c->e1x < -r || dx * c->e2y - dy * c->e2x < -r;
+    return (dx * -c->e1y + dy * c->e1x < -r) | (dx * c->e2y - dy * c->e2x < -r);
 }
 
 double cone_to_disc(const cone *c, double cx, double cy, double r)
 {
     double dx = cx - c->ax, dy = cy - c->ay;
     double d2 = dx * dx + dy * dy, reach = c->range + r;
-    if (d2 > reach * reach || misses_cone(c, dx, dy, r))
+    if ((d2 > reach * reach) | misses_cone(c, dx, dy, r)) /* one branch, mostly taken */
         return INFINITY;
     double len = sqrt(d2);
     double nearest = len - r;

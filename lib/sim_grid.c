@@ -5,6 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+static void init_layer(grid_layer *l, int cells)
+{
+    memset(l, 0, sizeof *l);
+    l->cells = neatm_xcalloc((size_t)cells, sizeof *l->cells);
+}
+
 void grid_init(grid *g, int enabled, double width, double height, double cell)
 {
     memset(g, 0, sizeof *g);
@@ -19,44 +25,24 @@ void grid_init(grid *g, int enabled, double width, double height, double cell)
             g->inv_cell = 1.0 / cell;
         }
     }
-    size_t heads = 2 * (size_t)g->nx * (size_t)g->ny;
-    g->heads = neatm_xmalloc(heads * sizeof *g->heads);
-    for (size_t c = 0; c < heads; c++)
-        g->heads[c] = -1;
-    g->robots.slot = 0;
-    g->blocks.slot = 1;
+    init_layer(&g->robots, g->nx * g->ny);
+    init_layer(&g->blocks, g->nx * g->ny);
 }
 
-static void free_list(grid_list *l)
+static void free_layer(grid_layer *l, int cells)
 {
-    free(l->next);
-    free(l->prev);
-    free(l->cell);
-    l->next = l->prev = l->cell = NULL;
-    l->cap = 0;
+    for (int c = 0; c < cells; c++)
+        free(l->cells[c].items);
+    free(l->cells);
+    free(l->cell_of);
+    free(l->slot_of);
+    memset(l, 0, sizeof *l);
 }
 
 void grid_free(grid *g)
 {
-    free(g->heads);
-    g->heads = NULL;
-    free_list(&g->robots);
-    free_list(&g->blocks);
-}
-
-void grid_reserve(grid_list *l, int n)
-{
-    if (n <= l->cap)
-        return;
-    int cap = l->cap ? l->cap : 16;
-    while (cap < n)
-        cap *= 2;
-    l->next = neatm_xrealloc(l->next, (size_t)cap * sizeof *l->next);
-    l->prev = neatm_xrealloc(l->prev, (size_t)cap * sizeof *l->prev);
-    l->cell = neatm_xrealloc(l->cell, (size_t)cap * sizeof *l->cell);
-    for (int i = l->cap; i < cap; i++)
-        l->cell[i] = -1;
-    l->cap = cap;
+    free_layer(&g->robots, g->nx * g->ny);
+    free_layer(&g->blocks, g->nx * g->ny);
 }
 
 static int clamp_index(int i, int n)
@@ -67,55 +53,80 @@ static int clamp_index(int i, int n)
 /* Truncation is floor here: negative coordinates clamp to cell 0 either way. */
 static int cell_index(const grid *g, double v, int n)
 {
-    return clamp_index((int)(v * g->inv_cell), n);
+    return g->enabled ? clamp_index((int)(v * g->inv_cell), n) : 0;
 }
 
-void grid_place(grid *g, grid_list *l, int i, double x, double y)
+static void reserve_objects(grid_layer *l, int index)
 {
-    int c = g->enabled ? cell_index(g, y, g->ny) * g->nx + cell_index(g, x, g->nx) : 0;
-    if (l->cell[i] == c)
+    if (index < l->cap)
         return;
-    if (l->cell[i] >= 0) { /* unlink from the old cell */
-        if (l->prev[i] >= 0)
-            l->next[l->prev[i]] = l->next[i];
-        else
-            g->heads[2 * l->cell[i] + l->slot] = l->next[i];
-        if (l->next[i] >= 0)
-            l->prev[l->next[i]] = l->prev[i];
-    }
-    int *head = &g->heads[2 * c + l->slot];
-    l->cell[i] = c;
-    l->prev[i] = -1;
-    l->next[i] = *head;
-    if (*head >= 0)
-        l->prev[*head] = i;
-    *head = i;
+    int cap = l->cap ? l->cap : 16;
+    while (cap <= index)
+        cap *= 2;
+    l->cell_of = neatm_xrealloc(l->cell_of, (size_t)cap * sizeof *l->cell_of);
+    l->slot_of = neatm_xrealloc(l->slot_of, (size_t)cap * sizeof *l->slot_of);
+    for (int i = l->cap; i < cap; i++)
+        l->cell_of[i] = -1;
+    l->cap = cap;
 }
 
-void grid_query(const grid *g, double x, double y, double radius, int total_robots,
-                int total_blocks, int *robots, int *n_robots, int *blocks, int *n_blocks)
+static void bucket_remove(grid_layer *l, int cell, int slot)
 {
-    if (!g->enabled) {
-        for (int i = 0; i < total_robots; i++)
-            robots[i] = i;
-        for (int i = 0; i < total_blocks; i++)
-            blocks[i] = i;
-        *n_robots = total_robots;
-        *n_blocks = total_blocks;
+    grid_bucket *b = &l->cells[cell];
+    b->items[slot] = b->items[--b->n]; /* the last entry fills the hole */
+    if (slot < b->n)
+        l->slot_of[b->items[slot].index] = slot;
+}
+
+static void bucket_add(grid_layer *l, int cell, const grid_entry *e)
+{
+    grid_bucket *b = &l->cells[cell];
+    if (b->n == b->cap) {
+        b->cap = b->cap ? 2 * b->cap : 4;
+        b->items = neatm_xrealloc(b->items, (size_t)b->cap * sizeof *b->items);
+    }
+    l->cell_of[e->index] = cell;
+    l->slot_of[e->index] = b->n;
+    b->items[b->n++] = *e;
+}
+
+void grid_place(grid *g, grid_layer *l, int index, double x, double y, double half)
+{
+    reserve_objects(l, index);
+    int c = cell_index(g, y, g->ny) * g->nx + cell_index(g, x, g->nx);
+    int old = l->cell_of[index];
+    if (old == c) {
+        grid_entry *e = &l->cells[c].items[l->slot_of[index]];
+        e->x = x;
+        e->y = y;
         return;
     }
-    int x0 = cell_index(g, x - radius, g->nx), x1 = cell_index(g, x + radius, g->nx);
-    int y0 = cell_index(g, y - radius, g->ny), y1 = cell_index(g, y + radius, g->ny);
-    int nr = 0, nb = 0;
+    if (old >= 0)
+        bucket_remove(l, old, l->slot_of[index]);
+    grid_entry e = {x, y, half, index};
+    bucket_add(l, c, &e);
+}
+
+static int collect(const grid *g, const grid_layer *l, int x0, int x1, int y0, int y1,
+                   grid_entry *out)
+{
+    int n = 0;
     for (int cy = y0; cy <= y1; cy++) {
-        const int *cell = &g->heads[2 * (cy * g->nx + x0)];
-        for (int cx = x0; cx <= x1; cx++, cell += 2) {
-            for (int i = cell[0]; i >= 0; i = g->robots.next[i])
-                robots[nr++] = i;
-            for (int k = cell[1]; k >= 0; k = g->blocks.next[k])
-                blocks[nb++] = k;
+        const grid_bucket *b = &l->cells[cy * g->nx + x0];
+        for (int cx = x0; cx <= x1; cx++, b++) {
+            if (b->n)
+                memcpy(out + n, b->items, (size_t)b->n * sizeof *out);
+            n += b->n;
         }
     }
-    *n_robots = nr;
-    *n_blocks = nb;
+    return n;
+}
+
+void grid_query(const grid *g, double x, double y, double radius, grid_entry *robots,
+                int *n_robots, grid_entry *blocks, int *n_blocks)
+{
+    int x0 = cell_index(g, x - radius, g->nx), x1 = cell_index(g, x + radius, g->nx);
+    int y0 = cell_index(g, y - radius, g->ny), y1 = cell_index(g, y + radius, g->ny);
+    *n_robots = collect(g, &g->robots, x0, x1, y0, y1, robots);
+    *n_blocks = collect(g, &g->blocks, x0, x1, y0, y1, blocks);
 }

@@ -67,7 +67,7 @@ struct neatm_world {
     double value_gathered, value_total;
 
     grid grid;
-    int *near_robots, *near_blocks;   /* query scratch */
+    grid_entry *near_robots, *near_blocks; /* query scratch */
     sim_seen seen[2];                 /* per sensor type */
     int scratch_robots, scratch_blocks; /* the scratch arrays' sizes */
     double *inputs;
@@ -75,8 +75,8 @@ struct neatm_world {
 
 /* Sensor values of robot i given the candidates near it (a superset of what it sees). Uses
  * the world's seen_* scratch. */
-void sim_sense(neatm_world *w, int i, const int *robots, int n_robots, const int *blocks,
-               int n_blocks, double *values);
+void sim_sense(neatm_world *w, int i, const grid_entry *robots, int n_robots,
+               const grid_entry *blocks, int n_blocks, double *values);
 /* Sizes the scratch arrays for the objects in the world. */
 void sim_reserve_scratch(neatm_world *w);
 /* Fills the world's scratch lists with what is near (x, y) within radius. */

@@ -50,33 +50,33 @@ static double response(int type, double d, double range)
 /* Copies of the positions each sensor type can reach, built once per robot step so that
  * every cone of that type loops over a short, contiguous list. */
 static void gather_reachable(const neatm_world *w, const sim_robot *me, int self, int type,
-                             const int *near_robots, int n_near_robots, const int *near_blocks,
-                             int n_near_blocks, sim_seen *out)
+                             const grid_entry *near_robots, int n_near_robots,
+                             const grid_entry *near_blocks, int n_near_blocks, sim_seen *out)
 {
     double r = w->radius, reach = 2.0 * r + w->morphology.range[type];
-    out->n_robots = out->n_blocks = 0;
+    /* Branch-free filters: write every candidate, keep it by advancing the count. Whether a
+     * neighbour is in reach is a coin toss for the branch predictor. */
+    int nr = 0, nb = 0;
     for (int k = 0; k < n_near_robots; k++) {
-        const sim_robot *o = &w->robots[near_robots[k]];
-        if (near_robots[k] != self && fabs(o->x - me->x) <= reach && fabs(o->y - me->y) <= reach) {
-            out->robot_xy[2 * out->n_robots] = o->x;
-            out->robot_xy[2 * out->n_robots + 1] = o->y;
-            out->n_robots++;
-        }
+        const grid_entry *o = &near_robots[k];
+        out->robot_xy[2 * nr] = o->x;
+        out->robot_xy[2 * nr + 1] = o->y;
+        nr += (o->index != self) & (fabs(o->x - me->x) <= reach) & (fabs(o->y - me->y) <= reach);
     }
     for (int k = 0; k < n_near_blocks; k++) {
-        const sim_block *o = &w->blocks[near_blocks[k]];
+        const grid_entry *o = &near_blocks[k];
         double gap = reach - r + 1.4142135623730951 * o->half;
-        if (fabs(o->x - me->x) <= gap && fabs(o->y - me->y) <= gap) {
-            out->block_xyh[3 * out->n_blocks] = o->x;
-            out->block_xyh[3 * out->n_blocks + 1] = o->y;
-            out->block_xyh[3 * out->n_blocks + 2] = o->half;
-            out->n_blocks++;
-        }
+        out->block_xyh[3 * nb] = o->x;
+        out->block_xyh[3 * nb + 1] = o->y;
+        out->block_xyh[3 * nb + 2] = o->half;
+        nb += (fabs(o->x - me->x) <= gap) & (fabs(o->y - me->y) <= gap);
     }
+    out->n_robots = nr;
+    out->n_blocks = nb;
 }
 
-void sim_sense(neatm_world *w, int i, const int *near_robots, int n_near_robots,
-               const int *near_blocks, int n_near_blocks, double *values)
+void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_robots,
+               const grid_entry *near_blocks, int n_near_blocks, double *values)
 {
     const sim_robot *me = &w->robots[i];
     double r = w->radius;

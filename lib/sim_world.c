@@ -155,12 +155,6 @@ static int square_free(const neatm_world *w, double x, double y, double h)
     return 1;
 }
 
-static void file_object(neatm_world *w, grid_list *l, int i, int n, double x, double y)
-{
-    grid_reserve(l, n);
-    grid_place(&w->grid, l, i, x, y);
-}
-
 int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
 {
     if (!disc_free(w, x, y))
@@ -179,7 +173,7 @@ int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
     w->grips[i].block = -1;
     w->grips[i].waited = 0;
     w->grips[i].abandoned = -1;
-    file_object(w, &w->grid.robots, i, w->n_robots, x, y);
+    grid_place(&w->grid, &w->grid.robots, i, x, y, w->radius);
     return i;
 }
 
@@ -207,7 +201,7 @@ int neatm_world_add_block(neatm_world *w, int type, double x, double y)
     b->attached = neatm_xmalloc((size_t)need * sizeof *b->attached);
     w->active = neatm_xrealloc(w->active, (size_t)w->cap_blocks * sizeof *w->active);
     w->value_total += w->def.block_value[type];
-    file_object(w, &w->grid.blocks, k, w->n_blocks, x, y);
+    grid_place(&w->grid, &w->grid.blocks, k, x, y, h);
     return k;
 }
 
@@ -283,9 +277,10 @@ static void spatial_order(neatm_world *w)
     grid_free(&w->grid);
     grid_init(&w->grid, w->def.spatial_hash, w->def.width, w->def.height, w->query_radius);
     for (int i = 0; i < w->n_robots; i++)
-        file_object(w, &w->grid.robots, i, w->n_robots, w->robots[i].x, w->robots[i].y);
+        grid_place(&w->grid, &w->grid.robots, i, w->robots[i].x, w->robots[i].y, w->radius);
     for (int k = 0; k < w->n_blocks; k++)
-        file_object(w, &w->grid.blocks, k, w->n_blocks, w->blocks[k].x, w->blocks[k].y);
+        grid_place(&w->grid, &w->grid.blocks, k, w->blocks[k].x, w->blocks[k].y,
+                   w->blocks[k].half);
     free(keys);
     free(robots);
     free(blocks);
@@ -347,19 +342,18 @@ void sim_reserve_scratch(neatm_world *w)
     w->scratch_robots = w->cap_robots;
     w->scratch_blocks = w->cap_blocks;
     size_t nr = (size_t)w->scratch_robots + 1, nb = (size_t)w->scratch_blocks + 1;
-    w->near_robots = neatm_xrealloc(w->near_robots, nr * sizeof(int));
+    w->near_robots = neatm_xrealloc(w->near_robots, nr * sizeof(grid_entry));
     for (int t = 0; t < 2; t++) {
         w->seen[t].robot_xy = neatm_xrealloc(w->seen[t].robot_xy, 2 * nr * sizeof(double));
         w->seen[t].block_xyh = neatm_xrealloc(w->seen[t].block_xyh, 3 * nb * sizeof(double));
     }
-    w->near_blocks = neatm_xrealloc(w->near_blocks, nb * sizeof(int));
+    w->near_blocks = neatm_xrealloc(w->near_blocks, nb * sizeof(grid_entry));
 }
 
 void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks)
 {
     sim_reserve_scratch(w);
-    grid_query(&w->grid, x, y, radius, w->n_robots, w->n_blocks, w->near_robots, n_robots,
-               w->near_blocks, n_blocks);
+    grid_query(&w->grid, x, y, radius, w->near_robots, n_robots, w->near_blocks, n_blocks);
 }
 
 /* How far along (vx, vy), as a fraction of it, a shape reaching e from (x, y) in each axis
@@ -392,8 +386,8 @@ static double sweep_robot(const neatm_world *w, int i, double vx, double vy, int
         w->def.height - r - me->y <= reach)
         t = wall_limit(me->x, me->y, vx, vy, r, w->def.width, w->def.height);
     for (int k = 0; k < n_robots; k++) {
-        int j = w->near_robots[k];
-        const sim_robot *o = &w->robots[j];
+        const grid_entry *o = &w->near_robots[k];
+        int j = o->index;
         if (fabs(o->x - me->x) > reach + 2 * r || fabs(o->y - me->y) > reach + 2 * r || j == i ||
             (group >= 0 && w->grips[j].block == group))
             continue;
@@ -402,10 +396,9 @@ static double sweep_robot(const neatm_world *w, int i, double vx, double vy, int
             t = tj;
     }
     for (int k = 0; k < n_blocks; k++) {
-        int b = w->near_blocks[k];
-        const sim_block *o = &w->blocks[b];
+        const grid_entry *o = &w->near_blocks[k];
         double gap = reach + r + o->half;
-        if (fabs(o->x - me->x) > gap || fabs(o->y - me->y) > gap || b == group)
+        if (fabs(o->x - me->x) > gap || fabs(o->y - me->y) > gap || o->index == group)
             continue;
         double tb = sweep_disc_square(me->x, me->y, vx, vy, r, o->x, o->y, o->half);
         if (tb < t)
@@ -445,12 +438,13 @@ static void try_attach(neatm_world *w, int i, int n_blocks)
     int best = -1;
     double best_d = 0.0;
     for (int k = 0; k < n_blocks; k++) {
-        int b = w->near_blocks[k];
+        const grid_entry *e = &w->near_blocks[k];
+        double d = square_distance(me->x, me->y, e->x, e->y, e->half) - w->radius;
+        if (d > w->def.grip_distance)
+            continue;
+        int b = e->index;
         const sim_block *o = &w->blocks[b];
         if (o->gathered || o->n_attached >= block_needed(w, o) || w->grips[i].abandoned == b)
-            continue;
-        double d = square_distance(me->x, me->y, o->x, o->y, o->half) - w->radius;
-        if (d > w->def.grip_distance)
             continue;
         if (o->sticky_side >= 0 && side_of(o, me->x, me->y) != o->sticky_side)
             continue;
@@ -498,7 +492,7 @@ static void robot_step(neatm_world *w, int i, neatm_controller_fn controller, vo
         double s = travel(sweep_robot(w, i, vx, vy, -1, n_robots, n_blocks), vx, vy);
         me->x += s * vx;
         me->y += s * vy;
-        grid_place(&w->grid, &w->grid.robots, i, me->x, me->y);
+        grid_place(&w->grid, &w->grid.robots, i, me->x, me->y, w->radius);
     }
     try_attach(w, i, n_blocks);
 }
@@ -514,21 +508,19 @@ static double sweep_group(neatm_world *w, int k, double vx, double vy)
     int n_robots, n_blocks;
     sim_near(w, b->x, b->y, radius, &n_robots, &n_blocks);
     for (int q = 0; q < n_blocks; q++) {
-        int j = w->near_blocks[q];
-        if (j == k)
+        const grid_entry *o = &w->near_blocks[q];
+        if (o->index == k)
             continue;
-        const sim_block *o = &w->blocks[j];
         double tj = sweep_box(b->x, b->y, vx, vy, o->x, o->y, h + o->half, h + o->half);
         if (tj < t)
             t = tj;
     }
     for (int q = 0; q < n_robots; q++) {
-        int j = w->near_robots[q];
-        if (w->grips[j].block == k)
+        const grid_entry *o = &w->near_robots[q];
+        if (w->grips[o->index].block == k)
             continue;
         /* The block sweeping into a robot is the robot sweeping into the block backwards. */
-        double tj = sweep_disc_square(w->robots[j].x, w->robots[j].y, -vx, -vy, w->radius, b->x,
-                                      b->y, h);
+        double tj = sweep_disc_square(o->x, o->y, -vx, -vy, w->radius, b->x, b->y, h);
         if (tj < t)
             t = tj;
     }
@@ -549,12 +541,12 @@ static double move_group(neatm_world *w, int k, double vx, double vy)
     sim_block *b = &w->blocks[k];
     b->x += s * vx;
     b->y += s * vy;
-    grid_place(&w->grid, &w->grid.blocks, k, b->x, b->y);
+    grid_place(&w->grid, &w->grid.blocks, k, b->x, b->y, b->half);
     for (int a = 0; a < b->n_attached; a++) {
         sim_robot *r = &w->robots[b->attached[a]];
         r->x += s * vx;
         r->y += s * vy;
-        grid_place(&w->grid, &w->grid.robots, b->attached[a], r->x, r->y);
+        grid_place(&w->grid, &w->grid.robots, b->attached[a], r->x, r->y, w->radius);
     }
     return s * sqrt(vx * vx + vy * vy);
 }
@@ -708,17 +700,17 @@ neatm_block_state neatm_world_block(const neatm_world *w, int k)
 
 void neatm_world_sense(neatm_world *w, int i, double *values)
 {
+    /* Outside the step loop: every object is a candidate. */
     sim_reserve_scratch(w);
-    /* Outside the step loop: every object is a candidate, no scratch of the world's used. */
-    int *robots = neatm_xmalloc((size_t)(w->n_robots + 1) * sizeof *robots);
-    int *blocks = neatm_xmalloc((size_t)(w->n_blocks + 1) * sizeof *blocks);
-    for (int j = 0; j < w->n_robots; j++)
-        robots[j] = j;
-    for (int k = 0; k < w->n_blocks; k++)
-        blocks[k] = k;
-    sim_sense(w, i, robots, w->n_robots, blocks, w->n_blocks, values);
-    free(robots);
-    free(blocks);
+    for (int j = 0; j < w->n_robots; j++) {
+        grid_entry e = {w->robots[j].x, w->robots[j].y, w->radius, j};
+        w->near_robots[j] = e;
+    }
+    for (int k = 0; k < w->n_blocks; k++) {
+        grid_entry e = {w->blocks[k].x, w->blocks[k].y, w->blocks[k].half, k};
+        w->near_blocks[k] = e;
+    }
+    sim_sense(w, i, w->near_robots, w->n_robots, w->near_blocks, w->n_blocks, values);
 }
 
 neatm_fitness neatm_world_fitness(const neatm_world *w)
