@@ -70,8 +70,9 @@ static const char usage_bench[] =
     "                fixed Khepera III-like morphology\n"
     "  env1_largest  the same with the largest NEAT-M body (10 sensors, range 1, FOV pi)\n"
     "  swarm_2000    2000 robots, 1500 blocks of environment 1's mix in a 10 x 10 arena\n"
-    "each on one thread (lifetimes repeated for at least S seconds, default 1) and with\n"
-    "every thread (--threads, default all cores) running independent lifetimes at once;\n"
+    "each on one thread (lifetimes repeated for at least S seconds, default 1; 0 for one)\n"
+    "and with"
+    " every thread (--threads, default all cores) running the same lifetimes at once;\n"
     "and network_activations_per_second for the fixed morphology's start network.\n";
 
 typedef struct cli_args {
@@ -244,7 +245,7 @@ static int cmd_bench(int argc, char **argv)
         if (i + 1 >= argc)
             return usage_error("bench", "%s needs a value", arg);
         long hi = slot == &steps ? 100000000L : 4096L;
-        if (parse_count(arg, argv[++i], slot == &threads ? 0 : 1, hi, slot))
+        if (parse_count(arg, argv[++i], slot == &steps ? 1 : 0, hi, slot))
             return EXIT_USAGE;
     }
     return bench_main((int)steps, (int)threads, (double)seconds, stdout);

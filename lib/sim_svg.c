@@ -39,7 +39,7 @@ int neatm_world_svg(const neatm_world *w, FILE *out)
             double e2x = rb->hx * ss->e2_x - rb->hy * ss->e2_y;
             double e2y = rb->hy * ss->e2_x + rb->hx * ss->e2_y;
             double R = ss->range * px;
-            fprintf(out, "<path class=\"cone\" d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 1 %.2f %.2f "
+            fprintf(out, "<path class=\"cone\" d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 %.2f %.2f "
                          "Z\" fill=\"%s\" fill-opacity=\"0.15\" stroke=\"none\"/>\n",
                     SX(ax), SY(ay), SX(ax) + e1x * R, SY(ay) - e1y * R, R, R,
                     SX(ax) + e2x * R, SY(ay) - e2y * R,

@@ -74,5 +74,18 @@ assert d['runs'] == 3 and len(d['records']) == 3
 check "--quiet prints nothing" bash -c "'$neatm' run '$src/specs/xor.spec' --runs 1 --quiet \
     --out '$tmp/q' 2>&1 | wc -c | grep -qx 0"
 
+check "bench prints the three cases as JSON" python3 -c "
+import json, subprocess
+out = subprocess.run(['$neatm', 'bench', '--steps', '50', '--seconds', '0', '--threads', '2'],
+                     capture_output=True, text=True, check=True).stdout
+d = json.loads(out)
+for case in ['env1_fixed', 'env1_largest', 'swarm_2000']:
+    c = d[case]
+    assert c['robot_steps_per_second'] > 0 and c['robot_steps_per_second_all_threads'] > 0, case
+    assert c['threads'] == 2, case
+assert d['network_activations_per_second'] > 0
+"
+check "bench refuses a bad flag" exits_with 2 "$neatm" bench --steps zero
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
