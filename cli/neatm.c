@@ -65,7 +65,7 @@ static const char usage_bench[] =
     "usage: neatm bench [--steps N] [--threads N] [--seconds S]\n"
     "\n"
     "Prints JSON with robot_steps_per_second for teams stepping through whole lifetimes of\n"
-    "N steps (default 10000), driven by random networks:\n"
+    "N steps (default 10000), driven by one random network (the same for all cases):\n"
     "  env1_fixed    the paper's environment 1 (5 medium, 10 large blocks), 20 robots on the\n"
     "                fixed Khepera III-like morphology\n"
     "  env1_largest  the same with the largest NEAT-M body (10 sensors, range 1, FOV pi)\n"
