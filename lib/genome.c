@@ -28,6 +28,7 @@ void neatm_genome_clear(neatm_genome *g)
 {
     g->n_nodes = 0;
     g->n_conns = 0;
+    g->n_sensors = 0;
     g->fitness = 0.0;
     g->score = 0.0;
     g->solved = 0;
@@ -82,6 +83,10 @@ void neatm_genome_copy(neatm_genome *dst, const neatm_genome *src)
         memcpy(dst->enabled, src->enabled, nc * sizeof *src->enabled);
         memcpy(dst->frozen, src->frozen, nc * sizeof *src->frozen);
     }
+    dst->n_sensors = src->n_sensors;
+    memcpy(dst->sensors, src->sensors, (size_t)src->n_sensors * sizeof *src->sensors);
+    memcpy(dst->fov, src->fov, sizeof dst->fov);
+    memcpy(dst->range, src->range, sizeof dst->range);
     dst->fitness = src->fitness;
     dst->score = src->score;
     dst->solved = src->solved;
@@ -153,6 +158,20 @@ void neatm_genome_remove_conn(neatm_genome *g, int i)
     memmove(g->enabled + i, g->enabled + i + 1, tail * sizeof *g->enabled);
     memmove(g->frozen + i, g->frozen + i + 1, tail * sizeof *g->frozen);
     g->n_conns--;
+}
+
+void neatm_genome_remove_node(neatm_genome *g, int id)
+{
+    for (int c = g->n_conns - 1; c >= 0; c--)
+        if (g->src[c] == id || g->dst[c] == id)
+            neatm_genome_remove_conn(g, c);
+    int at = neatm_genome_find_node(g, id);
+    if (at < 0)
+        return;
+    size_t tail = (size_t)(g->n_nodes - at - 1);
+    memmove(g->node_id + at, g->node_id + at + 1, tail * sizeof *g->node_id);
+    memmove(g->node_kind + at, g->node_kind + at + 1, tail * sizeof *g->node_kind);
+    g->n_nodes--;
 }
 
 int neatm_genome_find_link(const neatm_genome *g, int src, int dst)

@@ -13,6 +13,7 @@
 #define MAX_GENES 1000000
 
 static const char *kind_names[] = {"bias", "input", "hidden", "output"};
+static const char *sensor_names[] = {"ir", "ultrasonic"};
 
 int neatm_genome_write(const neatm_genome *g, FILE *out)
 {
@@ -25,6 +26,11 @@ int neatm_genome_write(const neatm_genome *g, FILE *out)
     for (int i = 0; i < g->n_conns; i++)
         fprintf(out, "%lld %d %d %a %d %d\n", (long long)g->innov[i], g->src[i], g->dst[i],
                 g->weight[i], g->enabled[i], g->frozen[i]);
+    fprintf(out, "sensors %d %a %a %a %a\n", g->n_sensors, g->fov[0], g->fov[1], g->range[0],
+            g->range[1]);
+    for (int i = 0; i < g->n_sensors; i++)
+        fprintf(out, "%d %s %a %a %d\n", g->sensors[i].id, sensor_names[g->sensors[i].type],
+                g->sensors[i].bearing, g->sensors[i].orientation, g->sensors[i].node);
     fprintf(out, "end\n");
     return ferror(out) ? -1 : 0;
 }
@@ -166,6 +172,51 @@ static int read_conns(reader *r, neatm_genome *g)
     return 0;
 }
 
+static int read_sensors(reader *r, neatm_genome *g)
+{
+    char *p, *end;
+    long long n;
+    if (next_line(r))
+        return -1;
+    if (strncmp(r->buf, "sensors ", 8) != 0)
+        return fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US'");
+    p = r->buf + 8;
+    if (parse_long(p, &end, 0, NEATM_MAX_SENSOR_GENES, &n) ||
+        parse_double(end, &end, &g->fov[0]) || parse_double(end, &end, &g->fov[1]) ||
+        parse_double(end, &end, &g->range[0]) || parse_double(end, &end, &g->range[1]) ||
+        !only_space(end))
+        return fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US' (N at most %d)",
+                    NEATM_MAX_SENSOR_GENES);
+    for (int t = 0; t < 2 && n > 0; t++)
+        if (!(g->fov[t] > 0.0 && g->fov[t] <= M_PI + 1e-12 && g->range[t] > 0.0))
+            return fail(r, "FOV must lie in (0, pi] and range be positive");
+    for (long long i = 0; i < n; i++) {
+        neatm_sensor_gene *sg = &g->sensors[i];
+        long long id, node;
+        if (next_line(r))
+            return -1;
+        if (parse_long(r->buf, &end, 0, INT32_MAX, &id) || *end != ' ')
+            return fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
+        p = end + 1;
+        sg->type = !strncmp(p, "ir ", 3) ? 0 : !strncmp(p, "ultrasonic ", 11) ? 1 : -1;
+        if (sg->type < 0)
+            return fail(r, "sensor type must be 'ir' or 'ultrasonic'");
+        p += sg->type == 0 ? 3 : 11;
+        if (parse_double(p, &end, &sg->bearing) || parse_double(end, &end, &sg->orientation) ||
+            parse_long(end, &end, 0, INT32_MAX, &node) || !only_space(end))
+            return fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
+        int k = neatm_genome_find_node(g, (int)node);
+        if (k < 0 || g->node_kind[k] != NEATM_NODE_INPUT)
+            return fail(r, "a sensor must drive an input node");
+        if (i > 0 && g->sensors[i - 1].node >= node)
+            return fail(r, "sensors must be listed by increasing node");
+        sg->id = (int)id;
+        sg->node = (int)node;
+        g->n_sensors = (int)i + 1;
+    }
+    return 0;
+}
+
 neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
 {
     reader r = {in, 0, {0}, err, err_size};
@@ -182,7 +233,7 @@ neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
         read_keyed_double(&r, "score", &g->score) || read_keyed_double(&r, "solved", &solved))
         goto bad;
     g->solved = solved != 0.0;
-    if (read_nodes(&r, g) || read_conns(&r, g))
+    if (read_nodes(&r, g) || read_conns(&r, g) || read_sensors(&r, g))
         goto bad;
     if (next_line(&r))
         goto bad;

@@ -1,5 +1,6 @@
 /* NEAT's genetic operators: innovations, start genome, mutation, crossover. */
 #include "neat_internal.h"
+#include "morph.h"
 #include "util.h"
 
 #include <stdlib.h>
@@ -83,6 +84,8 @@ static double clamp_weight(const neatm_neat_def *def, double w)
 void neat_start_genome(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                        neatm_genome *out)
 {
+    /* With a body, inputs are the ground sensor and the start sensors: the def's n_inputs is
+     * then set by the morphology. */
     int first_output = def->n_inputs + 1;
     neatm_genome_clear(out);
     neatm_genome_add_node(out, 0, NEATM_NODE_BIAS);
@@ -257,6 +260,7 @@ void neat_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng
         structural |= neat_mutate_remove_link(rng, g);
     if (!structural && neatm_rng_chance(rng, def->weight_mutation))
         neat_mutate_weights(def, rng, g);
+    morph_mutate(def, t, rng, g);
 }
 
 void neat_crossover(const neatm_neat_def *def, neatm_rng *rng, const neatm_genome *a,

@@ -1,5 +1,6 @@
 /* The NEAT generational loop: evaluation, speciation, fitness sharing, reproduction. */
 #include "neat_internal.h"
+#include "morph.h"
 #include "util.h"
 
 #include <math.h>
@@ -32,6 +33,36 @@ struct neatm_population {
     int best_index;
     int evaluated;
 };
+
+neatm_morph_def neatm_default_morph_def(void)
+{
+    /* Paper Table I where it speaks; DESIGN section 4 and our choices where it does not. */
+    neatm_morph_def m;
+    memset(&m, 0, sizeof m);
+    m.mode = NEATM_MORPH_NONE;
+    m.position_mutation = 0.1;
+    m.fov_range_mutation = 0.1;
+    m.number_mutation = 0.1;
+    m.position_dist = neatm_dist_make(NEATM_DIST_CAUCHY, 0.0, 5.0);
+    m.fov_range_dist = neatm_dist_make(NEATM_DIST_CAUCHY, 0.0, 5.0);
+    m.add_ir = 0.6;
+    m.new_link_density = 0.1;
+    m.weight_sigma[0] = 0.04;
+    m.weight_sigma[1] = 0.2;
+    m.start_sensors[0] = 1;
+    m.start_sensors[1] = 1;
+    m.max_sensors = 10;
+    m.min_spacing = 0.1;
+    m.fov_min = 0.01;
+    m.fov_max = M_PI;
+    m.range_min = 0.01;
+    m.range_max = 1.0;
+    m.c4 = 0.4;
+    m.c5 = 0.1;
+    m.c6 = 0.25;
+    m.c7 = 0.25;
+    return m;
+}
 
 neatm_neat_def neatm_default_neat_def(void)
 {
@@ -67,6 +98,7 @@ neatm_neat_def neatm_default_neat_def(void)
     d.add_link = 0.05;
     d.remove_link = 0.0;
     d.slope = 4.9;
+    d.morph = neatm_default_morph_def();
     return d;
 }
 
@@ -95,7 +127,10 @@ double neatm_compatibility(const neatm_neat_def *def, const neatm_genome *a,
     if (def->normalize == NEATM_NORMALIZE_NEAT && larger >= def->normalize_min_genes)
         n = (double)larger;
     double w = matching ? weight_diff / matching : 0.0;
-    return def->c1 * excess / n + def->c2 * disjoint / n + def->c3 * w;
+    double delta = def->c1 * excess / n + def->c2 * disjoint / n + def->c3 * w;
+    if (def->morph.mode != NEATM_MORPH_NONE)
+        delta += morph_distance(&def->morph, a, b); /* paper equation (1) */
+    return delta;
 }
 
 static species *add_species(neatm_population *pop, const neatm_genome *representative)
@@ -170,6 +205,9 @@ neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t se
 {
     neatm_population *pop = neatm_xcalloc(1, sizeof *pop);
     pop->def = *def;
+    if (def->morph.mode != NEATM_MORPH_NONE)
+        pop->def.n_inputs = morph_start_inputs(&def->morph);
+    def = &pop->def;
     pop->seed = seed;
     pop->rng = neatm_rng_derive(seed, 0x6E656174ull /* "neat" */, 0, 0);
     pop->size = def->population;
@@ -177,10 +215,12 @@ neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t se
     pop->next = neatm_xcalloc((size_t)pop->size, sizeof *pop->next);
     pop->species_of = neatm_xcalloc((size_t)pop->size, sizeof *pop->species_of);
     innovations_init(&pop->innovations, def->n_inputs + def->n_outputs + 1);
+    pop->innovations.next_sensor = def->n_inputs; /* past the start sensors' gene ids */
     for (int i = 0; i < pop->size; i++) {
         pop->genomes[i] = neatm_genome_create();
         pop->next[i] = neatm_genome_create();
         neat_start_genome(def, &pop->innovations, &pop->rng, pop->genomes[i]);
+        morph_start(def, &pop->rng, pop->genomes[i]);
     }
     pop->champion = neatm_genome_create();
     speciate(pop);

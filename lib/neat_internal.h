@@ -18,6 +18,7 @@ typedef struct neatm_innovations {
     int n, cap;
     int64_t next_innov;
     int next_node;
+    int next_sensor;        /* sensor gene ids, for NEAT-M's added sensors */
 } neatm_innovations;
 
 void innovations_init(neatm_innovations *t, int next_node);

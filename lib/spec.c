@@ -16,15 +16,19 @@ neatm_spec neatm_default_spec(void)
     s.threads = 0;
     s.stop_when_solved = 1;
     s.neat = neatm_default_neat_def();
+    s.epochs = 5;
+    s.sim = neatm_default_sim_def();
+    s.neatm = neatm_default_morph_def();
+    s.neatm_initial_density = 0.5;
     return s;
 }
 
 const char *neatm_method_name(neatm_method method)
 {
-    return method == NEATM_METHOD_NEAT ? "neat" : "?";
+    return method == NEATM_METHOD_NEAT ? "neat" : method == NEATM_METHOD_NEATM ? "neatm" : "?";
 }
 
 const char *neatm_task_name(neatm_task_kind task)
 {
-    return task == NEATM_TASK_XOR ? "xor" : "?";
+    return task == NEATM_TASK_XOR ? "xor" : task == NEATM_TASK_GATHERING ? "gathering" : "?";
 }

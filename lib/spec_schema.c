@@ -9,8 +9,8 @@
 #include <string.h>
 #include <strings.h>
 
-static const char *const task_names[] = {"xor", NULL};
-static const char *const method_names[] = {"neat", NULL};
+static const char *const task_names[] = {"xor", "gathering", NULL};
+static const char *const method_names[] = {"neat", "neatm", NULL};
 static const char *const bias_names[] = {"evolvable", "fixed", NULL};
 static const char *const normalize_names[] = {"neat", "none", NULL};
 
@@ -59,6 +59,48 @@ static const spec_key schema[] = {
     {"neat.add_link", SPEC_DOUBLE, AT(neat.add_link), 0, 1, 0, 0, NULL, ""},
     {"neat.remove_link", SPEC_DOUBLE, AT(neat.remove_link), 0, 1, 0, 0, NULL, ""},
     {"neat.slope", SPEC_DOUBLE, AT(neat.slope), 0, 1e6, 1, 0, NULL, ""},
+
+    {"epochs", SPEC_INT, AT(epochs), 1, 1000, 0, 0, NULL, "lifetimes per genome"},
+
+    {"sim.robots", SPEC_INT, AT(sim.robots), 1, 100000, 0, 0, NULL, ""},
+    {"sim.small_blocks", SPEC_INT, AT(sim.blocks[0]), 0, 100000, 0, 0, NULL, ""},
+    {"sim.medium_blocks", SPEC_INT, AT(sim.blocks[1]), 0, 100000, 0, 0, NULL, ""},
+    {"sim.large_blocks", SPEC_INT, AT(sim.blocks[2]), 0, 100000, 0, 0, NULL, ""},
+    {"sim.steps", SPEC_INT, AT(sim.steps), 1, BIG, 0, 0, NULL, ""},
+    {"sim.max_step", SPEC_DOUBLE, AT(sim.max_step), 0, 1, 1, 0, NULL, ""},
+    {"sim.robot_diameter", SPEC_DOUBLE, AT(sim.robot_diameter), 0, 0.1, 1, 0, NULL, ""},
+    {"sim.grip_distance", SPEC_DOUBLE, AT(sim.grip_distance), 0, 0.1, 0, 0, NULL, ""},
+    {"sim.wait_for_help", SPEC_INT, AT(sim.wait_for_help), -1, BIG, 0, 0, NULL, ""},
+    {"sim.robots_in_zone", SPEC_BOOL, AT(sim.robots_in_zone), 0, 0, 0, 0, NULL, ""},
+    {"sim.spatial_hash", SPEC_BOOL, AT(sim.spatial_hash), 0, 0, 0, 0, NULL, ""},
+
+    {"neatm.initial_density", SPEC_DOUBLE, AT(neatm_initial_density), 0, 1, 0, 0, NULL, ""},
+    {"neatm.position_mutation", SPEC_DOUBLE, AT(neatm.position_mutation), 0, 1, 0, 0, NULL, ""},
+    {"neatm.fov_range_mutation", SPEC_DOUBLE, AT(neatm.fov_range_mutation), 0, 1, 0, 0, NULL,
+     ""},
+    {"neatm.number_mutation", SPEC_DOUBLE, AT(neatm.number_mutation), 0, 1, 0, 0, NULL, ""},
+    {"neatm.position_dist", SPEC_DIST, AT(neatm.position_dist), 0, 0, 0, 0, NULL, ""},
+    {"neatm.fov_range_dist", SPEC_DIST, AT(neatm.fov_range_dist), 0, 0, 0, 0, NULL, ""},
+    {"neatm.add_ir", SPEC_DOUBLE, AT(neatm.add_ir), 0, 1, 0, 0, NULL, ""},
+    {"neatm.new_link_density", SPEC_DOUBLE, AT(neatm.new_link_density), 0, 1, 0, 0, NULL, ""},
+    {"neatm.ir_weight_sigma", SPEC_DOUBLE, AT(neatm.weight_sigma[0]), 0, 1e6, 0, 0, NULL, ""},
+    {"neatm.ultrasonic_weight_sigma", SPEC_DOUBLE, AT(neatm.weight_sigma[1]), 0, 1e6, 0, 0, NULL,
+     ""},
+    {"neatm.start_ir", SPEC_INT, AT(neatm.start_sensors[0]), 0, NEATM_MAX_SENSOR_GENES, 0, 0,
+     NULL, ""},
+    {"neatm.start_ultrasonic", SPEC_INT, AT(neatm.start_sensors[1]), 0, NEATM_MAX_SENSOR_GENES,
+     0, 0, NULL, ""},
+    {"neatm.max_sensors", SPEC_INT, AT(neatm.max_sensors), 1, NEATM_MAX_SENSOR_GENES, 0, 0, NULL,
+     ""},
+    {"neatm.min_spacing", SPEC_DOUBLE, AT(neatm.min_spacing), 0, M_PI, 0, 0, NULL, ""},
+    {"neatm.fov_min", SPEC_DOUBLE, AT(neatm.fov_min), 0, M_PI, 1, 0, NULL, ""},
+    {"neatm.fov_max", SPEC_DOUBLE, AT(neatm.fov_max), 0, M_PI + 1e-9, 1, 0, NULL, ""},
+    {"neatm.range_min", SPEC_DOUBLE, AT(neatm.range_min), 0, 1, 1, 0, NULL, ""},
+    {"neatm.range_max", SPEC_DOUBLE, AT(neatm.range_max), 0, 1, 1, 0, NULL, ""},
+    {"neatm.c4", SPEC_DOUBLE, AT(neatm.c4), 0, 1e6, 0, 0, NULL, ""},
+    {"neatm.c5", SPEC_DOUBLE, AT(neatm.c5), 0, 1e6, 0, 0, NULL, ""},
+    {"neatm.c6", SPEC_DOUBLE, AT(neatm.c6), 0, 1e6, 0, 0, NULL, ""},
+    {"neatm.c7", SPEC_DOUBLE, AT(neatm.c7), 0, 1e6, 0, 0, NULL, ""},
 };
 
 #define N_KEYS ((int)(sizeof schema / sizeof schema[0]))
@@ -137,9 +179,14 @@ static void bad_name(const spec_key *key, const spec_value *v, const char *s, ne
     char all[256];
     const char *close = NULL;
     list_names(key->names, all, sizeof all);
-    for (int i = 0; key->names[i]; i++)
-        if (spec_edit_distance(s, key->names[i]) <= 2)
+    int best = 3; /* suggest only names within two edits, the closest first */
+    for (int i = 0; key->names[i]; i++) {
+        int d = spec_edit_distance(s, key->names[i]);
+        if (d < best) {
+            best = d;
             close = key->names[i];
+        }
+    }
     if (close)
         diag_add(diag, v->file, v->line, v->col,
                  "'%s' is not a valid value for %s (did you mean '%s'? expected one of: %s)", s,
@@ -272,6 +319,16 @@ void spec_schema_apply(const spec_key *key, const spec_value *value, neatm_spec 
 
 void spec_schema_check(const neatm_spec *spec, const char *file, neatm_diag *diag)
 {
+    for (int m = 0; m < spec->n_methods; m++)
+        if (spec->methods[m] == NEATM_METHOD_NEATM && spec->task != NEATM_TASK_GATHERING)
+            diag_add(diag, file, 1, 1, "method neatm needs a body: use task: gathering");
+    const neatm_morph_def *n = &spec->neatm;
+    if (n->start_sensors[0] + n->start_sensors[1] < 1 ||
+        n->start_sensors[0] + n->start_sensors[1] > n->max_sensors)
+        diag_add(diag, file, 1, 1, "neatm.start_ir + neatm.start_ultrasonic must be 1 to "
+                                   "neatm.max_sensors (%d)", n->max_sensors);
+    if (n->fov_min > n->fov_max || n->range_min > n->range_max)
+        diag_add(diag, file, 1, 1, "neatm FOV and range limits: min must not exceed max");
     if (spec->neat.weight_min >= spec->neat.weight_max)
         diag_add(diag, file, 1, 1, "neat.weight_min (%g) must be below neat.weight_max (%g)",
                  spec->neat.weight_min, spec->neat.weight_max);
@@ -320,7 +377,8 @@ void neatm_spec_write(const neatm_spec *spec, FILE *out)
         const char *dot = strrchr(path, '.');
         size_t section_len = dot ? (size_t)(dot - path) : 0;
         if (section_len != open_len || strncmp(path, open, section_len) != 0) {
-            fprintf(out, "%.*s:\n", (int)section_len, path);
+            if (section_len > 0)
+                fprintf(out, "%.*s:\n", (int)section_len, path);
             open = path;
             open_len = section_len;
         }

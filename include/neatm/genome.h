@@ -12,7 +12,20 @@ typedef enum neatm_node_kind {
     NEATM_NODE_OUTPUT = 3
 } neatm_node_kind;
 
-/* Node genes are kept sorted by id, connection genes by innovation number. */
+#define NEATM_MAX_SENSOR_GENES 16
+
+/* A NEAT-M sensor gene: an evolvable cone sensor and the input node it drives. Types are
+ * 0 infrared, 1 ultrasonic (as neatm_sensor_type). */
+typedef struct neatm_sensor_gene {
+    int id;              /* historical marking: the same id means the same sensor */
+    int type;
+    double bearing;      /* [-pi, pi], wraps */
+    double orientation;  /* [-pi/2, pi/2], clamps */
+    int node;            /* its input node */
+} neatm_sensor_gene;
+
+/* Node genes are kept sorted by id, connection genes by innovation number, sensor genes by
+ * node id (so that network inputs, in node order, follow them). */
 typedef struct neatm_genome {
     int n_nodes, cap_nodes;
     int *node_id;
@@ -24,6 +37,12 @@ typedef struct neatm_genome {
     double *weight;
     uint8_t *enabled;
     uint8_t *frozen;         /* never mutated nor removed: the fixed bias links */
+
+    /* Morphology (NEAT-M and the fixed robots of NEAT); n_sensors 0 for other tasks. The
+     * lowest input node is then the ground sensor; FOV and range belong to each type. */
+    int n_sensors;
+    neatm_sensor_gene sensors[NEATM_MAX_SENSOR_GENES];
+    double fov[2], range[2];
 
     double fitness;          /* mean over the genome's trials, set by evaluation */
     double score;            /* task performance, set by evaluation */
@@ -43,6 +62,8 @@ int neatm_genome_add_node(neatm_genome *g, int id, neatm_node_kind kind);
 int neatm_genome_add_conn(neatm_genome *g, int64_t innov, int src, int dst, double weight,
                           int enabled, int frozen);
 void neatm_genome_remove_conn(neatm_genome *g, int index);
+/* Remove a node gene and every connection into or out of it. */
+void neatm_genome_remove_node(neatm_genome *g, int id);
 /* Index of the node with this id, or -1. */
 int neatm_genome_find_node(const neatm_genome *g, int id);
 /* Index of the connection src -> dst, or -1. */

@@ -17,6 +17,36 @@ typedef enum neatm_normalize {
     NEATM_NORMALIZE_NONE = 1
 } neatm_normalize;
 
+typedef enum neatm_morph_mode {
+    NEATM_MORPH_NONE = 0,     /* no sensor genes (XOR, your own tasks) */
+    NEATM_MORPH_FIXED = 1,    /* sensor genes copied from `fixed`, never mutated (NEAT) */
+    NEATM_MORPH_EVOLVE = 2    /* sensor genes evolve (NEAT-M, paper section II) */
+} neatm_morph_mode;
+
+/* The NEAT-M extension: operators, limits and the extra terms of the paper's equation (1). */
+typedef struct neatm_morph_def {
+    neatm_morph_mode mode;
+    double position_mutation;    /* p per offspring: one sensor's bearing or orientation */
+    double fov_range_mutation;   /* p per offspring: one type's FOV or range */
+    double number_mutation;      /* p per offspring: add or remove a sensor */
+    neatm_dist position_dist;    /* perturbation of bearing / orientation (radians) */
+    neatm_dist fov_range_dist;   /* perturbation of FOV (radians) / range (arena sides) */
+    double add_ir;               /* a new sensor is IR with this p, else ultrasonic */
+    double new_link_density;     /* new sensor -> each output and hidden node */
+    double weight_sigma[2];      /* new sensor links ~ N(0, sigma), per type */
+    int start_sensors[2];        /* NEAT-M start: how many IR and ultrasonic */
+    int max_sensors;
+    double min_spacing;          /* radians of rim between a new sensor and the others */
+    double fov_min, fov_max, range_min, range_max;
+    double c4, c5, c6, c7;       /* bearing, orientation, range, FOV coefficients */
+    int n_fixed;                 /* FIXED mode: the body */
+    struct {
+        int type;
+        double bearing, orientation;
+    } fixed[NEATM_MAX_SENSOR_GENES];
+    double fixed_fov[2], fixed_range[2];
+} neatm_morph_def;
+
 /* Everything NEAT needs to know; make one with neatm_default_neat_def(). */
 typedef struct neatm_neat_def {
     int n_inputs, n_outputs;
@@ -47,9 +77,12 @@ typedef struct neatm_neat_def {
     double interspecies;         /* probability a mate comes from another species */
     double add_node, add_link, remove_link;
     double slope;                /* sigmoid steepness */
+    neatm_morph_def morph;       /* mode NONE unless a task has a body */
 } neatm_neat_def;
 
 neatm_neat_def neatm_default_neat_def(void);
+/* NEAT-M's operators and limits from the paper's Table I, mode NONE. */
+neatm_morph_def neatm_default_morph_def(void);
 
 /* What an evaluation reports for one trial of one genome. */
 typedef struct neatm_eval {
@@ -99,7 +132,8 @@ int neatm_population_best_index(const neatm_population *pop);
 /* Best genome seen so far, over all evaluated generations. */
 const neatm_genome *neatm_population_champion(const neatm_population *pop);
 
-/* The compatibility distance delta_n between two genomes. */
+/* The compatibility distance: delta_n, plus the sensor terms of equation (1) when the def has
+ * a morphology. */
 double neatm_compatibility(const neatm_neat_def *def, const neatm_genome *a,
                            const neatm_genome *b);
 

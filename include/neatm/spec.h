@@ -4,6 +4,7 @@
 #define NEATM_SPEC_H
 
 #include "neatm/neat.h"
+#include "neatm/sim.h"
 
 #include <stdint.h>
 #include <stdio.h>
@@ -11,11 +12,13 @@
 #define NEATM_MAX_METHODS 2
 
 typedef enum neatm_task_kind {
-    NEATM_TASK_XOR = 0
+    NEATM_TASK_XOR = 0,
+    NEATM_TASK_GATHERING = 1     /* the paper's collective gathering task */
 } neatm_task_kind;
 
 typedef enum neatm_method {
-    NEATM_METHOD_NEAT = 0
+    NEATM_METHOD_NEAT = 0,       /* controllers only, on the fixed Khepera III-like body */
+    NEATM_METHOD_NEATM = 1       /* controllers and sensor morphology (NEAT-M) */
 } neatm_method;
 
 /* A resolved spec. Make one with neatm_default_spec() or neatm_spec_load(). */
@@ -30,6 +33,11 @@ typedef struct neatm_spec {
     int threads;             /* 0: all cores */
     int stop_when_solved;    /* end a run at the first generation with a solution */
     neatm_neat_def neat;
+    /* Gathering only. */
+    int epochs;              /* lifetimes per genome per generation; fitness is their mean */
+    neatm_sim_def sim;
+    neatm_morph_def neatm;   /* NEAT-M's operators (its mode is set per method) */
+    double neatm_initial_density; /* NEAT-M start links; NEAT starts fully connected */
 } neatm_spec;
 
 /* Messages collected while loading, each "FILE:LINE:COL: message". */

@@ -1,0 +1,26 @@
+/* NEAT-M's morphology operators, inside the library (and to the unit tests). */
+#ifndef NEATM_MORPH_H
+#define NEATM_MORPH_H
+
+#include "neat_internal.h"
+
+/* Input nodes the start genome has: the ground sensor and the start cone sensors (0 when the
+ * def has no morphology). */
+int morph_start_inputs(const neatm_morph_def *m);
+/* Sensor genes of a start genome whose input nodes 1.. already exist. */
+void morph_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g);
+/* The operators; each returns 1 if it changed the genome. */
+int morph_mutate_position(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g);
+int morph_mutate_fov_range(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g);
+int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                     neatm_genome *g);
+int morph_remove_sensor(neatm_rng *rng, neatm_genome *g);
+/* All three with their probabilities (EVOLVE mode only). */
+int morph_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                 neatm_genome *g);
+/* c4 B + c5 O + c6 R + c7 F of equation (1). */
+double morph_distance(const neatm_morph_def *m, const neatm_genome *a, const neatm_genome *b);
+/* A bearing brought back into [-pi, pi]. */
+double morph_wrap_bearing(double b);
+
+#endif
