@@ -9,6 +9,37 @@
 #include <stdlib.h>
 #include <string.h>
 
+neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method)
+{
+    const task_ops *task = task_for(spec->task);
+    neatm_neat_def def = spec->neat;
+    def.n_inputs = task->n_inputs;
+    def.n_outputs = task->n_outputs;
+    if (spec->task != NEATM_TASK_GATHERING)
+        return def;
+    def.trials = spec->epochs;
+    def.morph = spec->neatm;
+    if (method == NEATM_METHOD_NEATM) {
+        def.morph.mode = NEATM_MORPH_EVOLVE;
+        def.initial_density = spec->neatm_initial_density;
+        return def;
+    }
+    /* NEAT evolves controllers for the fixed Khepera III-like body, fully connected. */
+    neatm_morphology body = neatm_khepera_morphology();
+    def.morph.mode = NEATM_MORPH_FIXED;
+    def.morph.n_fixed = body.n_sensors;
+    for (int s = 0; s < body.n_sensors; s++) {
+        def.morph.fixed[s].type = body.sensors[s].type;
+        def.morph.fixed[s].bearing = body.sensors[s].bearing;
+        def.morph.fixed[s].orientation = body.sensors[s].orientation;
+    }
+    for (int t = 0; t < 2; t++) {
+        def.morph.fixed_fov[t] = body.fov[t];
+        def.morph.fixed_range[t] = body.range[t];
+    }
+    return def;
+}
+
 int neatm_spec_threads(const neatm_spec *spec)
 {
     return spec->threads > 0 ? spec->threads : omp_get_num_procs();
@@ -39,7 +70,7 @@ static void summarize_generation(const neatm_population *pop, generation_row *ro
 {
     int n = neatm_population_size(pop);
     double *fit = neatm_xmalloc((size_t)n * sizeof *fit);
-    double sum = 0.0, hidden = 0.0, conns = 0.0;
+    double sum = 0.0, hidden = 0.0, conns = 0.0, sensors[2] = {0, 0};
     int solved = 0;
     for (int i = 0; i < n; i++) {
         const neatm_genome *g = neatm_population_genome(pop, i);
@@ -48,8 +79,16 @@ static void summarize_generation(const neatm_population *pop, generation_row *ro
         hidden += neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
         conns += neatm_genome_count_enabled(g);
         solved += g->solved;
+        for (int s = 0; s < g->n_sensors; s++)
+            sensors[g->sensors[s].type] += 1.0;
     }
     const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));
+    for (int t = 0; t < 2; t++) {
+        row->mean_sensors[t] = sensors[t] / n;
+        row->best_sensors[t] = 0;
+        for (int s = 0; s < best->n_sensors; s++)
+            row->best_sensors[t] += best->sensors[s].type == t;
+    }
     row->generation = neatm_population_generation(pop);
     row->best_fitness = best->fitness;
     row->best_score = best->score;
@@ -92,9 +131,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
                    int *io_failed)
 {
     const task_ops *task = task_for(spec->task);
-    neatm_neat_def def = spec->neat;
-    def.n_inputs = task->n_inputs;
-    def.n_outputs = task->n_outputs;
+    neatm_neat_def def = neatm_experiment_def(spec, spec->methods[method]);
     uint64_t seed = neatm_seed_derive(spec->seed, (uint64_t)spec->methods[method],
                                       (uint64_t)run, 0);
     neatm_population *pop = neatm_population_create(&def, seed);
@@ -115,7 +152,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     long long evaluations = 0;
     for (int gen = 0; gen < spec->generations; gen++) {
         double t0 = neatm_now();
-        neatm_population_evaluate(pop, task->evaluate, NULL);
+        neatm_population_evaluate(pop, task->evaluate, (void *)&spec->sim);
         int size = neatm_population_size(pop);
         for (int i = 0; i < size && !rec->solved; i++) {
             const neatm_genome *g = neatm_population_genome(pop, i);

@@ -10,6 +10,8 @@ typedef struct generation_row {
     int species;
     int best_hidden;
     double mean_hidden, mean_connections;
+    double mean_sensors[2];      /* IR, ultrasonic: mean over the population */
+    int best_sensors[2];         /* of the best genome */
     long long evaluations;       /* genomes evaluated so far, this generation included */
     int solved;                  /* genomes of this generation that solve the task */
     double generation_seconds;   /* timing: evaluation and reproduction */

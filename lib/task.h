@@ -4,6 +4,7 @@
 #define NEATM_TASK_H
 
 #include "neatm/neat.h"
+#include "neatm/sim.h"
 #include "neatm/spec.h"
 
 typedef struct task_ops {
@@ -13,6 +14,14 @@ typedef struct task_ops {
 } task_ops;
 
 const task_ops *task_xor(void);
+const task_ops *task_gathering(void);
+
+/* Gathering helpers shared with replay: the body of a genome, the layout of an epoch, and one
+ * lifetime (keep: if not NULL, receives the world at its end, for pictures). */
+neatm_morphology gathering_morphology(const neatm_genome *g);
+uint64_t gathering_layout_seed(uint64_t run_seed, int generation, int epoch);
+neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g,
+                                 neatm_network *net, uint64_t layout_seed, neatm_world **keep);
 const task_ops *task_for(neatm_task_kind kind);
 
 #endif

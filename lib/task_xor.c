@@ -36,9 +36,5 @@ const task_ops *task_xor(void)
 
 const task_ops *task_for(neatm_task_kind kind)
 {
-    switch (kind) {
-    case NEATM_TASK_XOR:
-    default:
-        return task_xor();
-    }
+    return kind == NEATM_TASK_GATHERING ? task_gathering() : task_xor();
 }

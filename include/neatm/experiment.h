@@ -38,6 +38,10 @@ enum {
  * Interrupted, it writes what the finished runs produced and returns NEATM_RUN_INTERRUPTED. */
 int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *options);
 
+/* The NEAT definition a spec gives one method: the task's inputs and outputs, and for
+ * gathering the epochs and the body (evolved for neatm, the fixed Khepera one for neat). */
+neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method);
+
 /* The thread count a spec resolves to (threads: 0 means every core). */
 int neatm_spec_threads(const neatm_spec *spec);
 
