@@ -1,0 +1,317 @@
+/* NEAT-M's rules (paper section II, DESIGN section 4). */
+#include "helpers.h"
+#include "morph.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static neatm_neat_def evolve_def(void)
+{
+    neatm_neat_def def = neatm_default_neat_def();
+    def.n_outputs = 2;
+    def.bias = NEATM_BIAS_FIXED;
+    def.weight_min = -1;
+    def.weight_max = 1;
+    def.initial_density = 0.5;
+    def.morph.mode = NEATM_MORPH_EVOLVE;
+    def.n_inputs = morph_start_inputs(&def.morph);
+    return def;
+}
+
+/* A NEAT-M start genome, as a population would make it. */
+static neatm_genome *start(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng)
+{
+    neatm_genome *g = neatm_genome_create();
+    neat_start_genome(def, t, rng, g);
+    morph_start(def, rng, g);
+    return g;
+}
+
+START_TEST(start_genome_has_one_ir_one_ultrasonic_and_the_ground)
+{
+    neatm_neat_def def = evolve_def();
+    neatm_innovations t;
+    innovations_init(&t, def.n_inputs + def.n_outputs + 1);
+    neatm_rng rng = neatm_rng_seeded(3);
+    int links = 0, possible = 0;
+    for (int k = 0; k < 400; k++) {
+        neatm_genome *g = start(&def, &t, &rng);
+        ck_assert_int_eq(g->n_sensors, 2);
+        ck_assert_int_eq(g->sensors[0].type, 0);
+        ck_assert_int_eq(g->sensors[1].type, 1);
+        ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), 3); /* ground + 2 */
+        for (int s = 0; s < 2; s++) {
+            ck_assert(fabs(g->sensors[s].bearing) <= M_PI);
+            ck_assert(fabs(g->sensors[s].orientation) <= M_PI / 2);
+        }
+        for (int ty = 0; ty < 2; ty++) {
+            ck_assert(g->fov[ty] > 0 && g->fov[ty] <= M_PI);
+            ck_assert(g->range[ty] > 0 && g->range[ty] <= 1.0);
+        }
+        for (int c = 0; c < g->n_conns; c++)
+            links += !g->frozen[c];
+        possible += 3 * 2;
+        neatm_genome_destroy(g);
+    }
+    /* Initial density 0.5 of the input -> output links. */
+    ck_assert_double_eq_tol((double)links / possible, 0.5, 0.03);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(bearing_wraps_and_orientation_clamps)
+{
+    ck_assert_double_eq_tol(morph_wrap_bearing(M_PI + 0.5), -M_PI + 0.5, 1e-12);
+    ck_assert_double_eq_tol(morph_wrap_bearing(-M_PI - 0.25), M_PI - 0.25, 1e-12);
+    ck_assert_double_eq_tol(morph_wrap_bearing(0.3 + 6 * M_PI), 0.3, 1e-9);
+    ck_assert_double_eq(morph_wrap_bearing(1.0), 1.0);
+    neatm_neat_def def = evolve_def();
+    neatm_innovations t;
+    innovations_init(&t, 10);
+    neatm_rng rng = neatm_rng_seeded(4);
+    neatm_genome *g = start(&def, &t, &rng);
+    int at_limit = 0;
+    for (int k = 0; k < 5000; k++) {
+        morph_mutate_position(&def.morph, &rng, g);
+        for (int s = 0; s < g->n_sensors; s++) {
+            ck_assert(g->sensors[s].bearing >= -M_PI && g->sensors[s].bearing <= M_PI);
+            ck_assert(g->sensors[s].orientation >= -M_PI / 2 &&
+                      g->sensors[s].orientation <= M_PI / 2);
+            at_limit += fabs(g->sensors[s].orientation) == M_PI / 2;
+        }
+    }
+    ck_assert_int_gt(at_limit, 0); /* Cauchy(0, 5) often overshoots: clamped, not wrapped */
+    neatm_genome_destroy(g);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(fov_and_range_belong_to_the_type_and_stay_in_limits)
+{
+    neatm_neat_def def = evolve_def();
+    neatm_innovations t;
+    innovations_init(&t, 10);
+    neatm_rng rng = neatm_rng_seeded(5);
+    neatm_genome *g = start(&def, &t, &rng);
+    double before[2][2] = {{g->fov[0], g->range[0]}, {g->fov[1], g->range[1]}};
+    int changed[2] = {0, 0};
+    for (int k = 0; k < 2000; k++) {
+        morph_mutate_fov_range(&def.morph, &rng, g);
+        for (int ty = 0; ty < 2; ty++) {
+            ck_assert(g->fov[ty] >= def.morph.fov_min && g->fov[ty] <= M_PI);
+            ck_assert(g->range[ty] >= def.morph.range_min && g->range[ty] <= 1.0);
+            changed[ty] |= g->fov[ty] != before[ty][0] || g->range[ty] != before[ty][1];
+        }
+    }
+    ck_assert(changed[0] && changed[1]);
+    neatm_genome_destroy(g);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(sensor_number_stays_between_one_and_the_maximum_with_spacing)
+{
+    neatm_neat_def def = evolve_def();
+    def.morph.max_sensors = 7;
+    def.morph.min_spacing = 0.3;
+    neatm_innovations t;
+    innovations_init(&t, 10);
+    t.next_sensor = 2;
+    neatm_rng rng = neatm_rng_seeded(6);
+    neatm_genome *g = start(&def, &t, &rng);
+    for (int k = 0; k < 100; k++)
+        morph_add_sensor(&def, &t, &rng, g);
+    ck_assert_int_le(g->n_sensors, 7);
+    ck_assert_int_ge(g->n_sensors, 5);
+    ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), g->n_sensors + 1);
+    /* Sensors added by the operator keep their distance from all others. */
+    for (int i = 2; i < g->n_sensors; i++) {
+        for (int j = 0; j < i; j++) {
+            double d = fabs(morph_wrap_bearing(g->sensors[i].bearing - g->sensors[j].bearing));
+            ck_assert_double_ge(d, 0.3 - 1e-12);
+        }
+        ck_assert_int_gt(g->sensors[i].node, g->sensors[i - 1].node); /* node order */
+    }
+    for (int k = 0; k < 100; k++)
+        morph_remove_sensor(&rng, g);
+    ck_assert_int_eq(g->n_sensors, 1); /* never fewer than one evolvable sensor */
+    ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), 2);
+    /* No link is left from a removed sensor's node. */
+    for (int c = 0; c < g->n_conns; c++)
+        ck_assert_int_ge(neatm_genome_find_node(g, g->src[c]), 0);
+    neatm_genome_destroy(g);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(new_sensor_links_are_sparse_and_small)
+{
+    neatm_neat_def def = evolve_def();
+    def.morph.max_sensors = 16;
+    def.morph.min_spacing = 0.0;
+    neatm_innovations t;
+    innovations_init(&t, 10);
+    neatm_rng rng = neatm_rng_seeded(7);
+    int links[2] = {0, 0}, added[2] = {0, 0};
+    double sq[2] = {0, 0};
+    for (int k = 0; k < 3000; k++) {
+        neatm_genome *g = start(&def, &t, &rng);
+        if (!morph_add_sensor(&def, &t, &rng, g)) {
+            neatm_genome_destroy(g);
+            continue;
+        }
+        const neatm_sensor_gene *sg = &g->sensors[g->n_sensors - 1];
+        added[sg->type]++;
+        for (int c = 0; c < g->n_conns; c++) {
+            if (g->src[c] != sg->node)
+                continue;
+            links[sg->type]++;
+            sq[sg->type] += g->weight[c] * g->weight[c];
+        }
+        neatm_genome_destroy(g);
+    }
+    /* IR with p 0.6; each of the 2 outputs linked with p 0.1; weights N(0, 0.04) / N(0, 0.2). */
+    ck_assert_double_eq_tol((double)added[0] / (added[0] + added[1]), 0.6, 0.03);
+    for (int ty = 0; ty < 2; ty++)
+        ck_assert_double_eq_tol((double)links[ty] / (2.0 * added[ty]), 0.1, 0.02);
+    ck_assert_double_eq_tol(sqrt(sq[0] / links[0]), 0.04, 0.006);
+    ck_assert_double_eq_tol(sqrt(sq[1] / links[1]), 0.2, 0.03);
+    innovations_free(&t);
+}
+END_TEST
+
+static void set_sensor(neatm_genome *g, int s, int id, int type, double b, double o)
+{
+    g->sensors[s].id = id;
+    g->sensors[s].type = type;
+    g->sensors[s].bearing = b;
+    g->sensors[s].orientation = o;
+    g->sensors[s].node = 2 + s;
+}
+
+START_TEST(equation_1_matches_hand_computation)
+{
+    neatm_neat_def def = evolve_def();
+    neatm_genome *a = bare_genome(3, 2), *b = bare_genome(3, 2);
+    a->n_sensors = b->n_sensors = 2;
+    set_sensor(a, 0, 0, 0, 3.0, 0.5);
+    set_sensor(b, 0, 0, 0, -3.0, -0.5);  /* across the +-pi seam: 2pi - 6 apart */
+    set_sensor(a, 1, 1, 1, 0.0, 0.0);
+    set_sensor(b, 1, 1, 1, 1.0, 0.0);
+    a->fov[0] = 1.0; b->fov[0] = 2.0;     /* IR */
+    a->fov[1] = 0.5; b->fov[1] = 0.5;     /* ultrasonic */
+    a->range[0] = 0.2; b->range[0] = 0.6;
+    a->range[1] = 0.1; b->range[1] = 0.3;
+    /* No connection genes: delta_n = 0. Per matched pair, normalised to [0, 1]: */
+    double B = ((2 * M_PI - 6.0) / M_PI + 1.0 / M_PI) / 2;
+    double O = (1.0 / M_PI + 0.0) / 2;
+    double span_r = 1.0 - 0.01, span_f = M_PI - 0.01;
+    double R = (0.4 / span_r + 0.2 / span_r) / 2;
+    double F = (1.0 / span_f + 0.0) / 2;
+    double want = 0.4 * B + 0.1 * O + 0.25 * R + 0.25 * F;
+    ck_assert_double_eq_tol(neatm_compatibility(&def, a, b), want, 1e-12);
+    /* No sensor matched by id: those terms are 0, not a division by zero. */
+    b->sensors[0].id = 7;
+    b->sensors[1].id = 8;
+    ck_assert_double_eq(neatm_compatibility(&def, a, b), 0.0);
+    neatm_genome_destroy(a);
+    neatm_genome_destroy(b);
+}
+END_TEST
+
+static neatm_eval eval_bearing(void *ctx, neatm_network *net, const neatm_genome *g,
+                               neatm_trial *trial)
+{
+    double in[16] = {0}, out[2];
+    (void)ctx;
+    (void)trial;
+    in[1] = 0.5;
+    neatm_network_activate(net, in, out);
+    double f = out[0] + (g->n_sensors ? 0.1 * cos(g->sensors[0].bearing) : 0.0);
+    neatm_eval e = {f > 0 ? f : 0, 0, 0};
+    return e;
+}
+
+START_TEST(neat_never_changes_a_fixed_morphology)
+{
+    neatm_neat_def def = evolve_def();
+    neatm_morphology body = neatm_khepera_morphology();
+    def.morph.mode = NEATM_MORPH_FIXED;
+    def.morph.n_fixed = body.n_sensors;
+    for (int s = 0; s < body.n_sensors; s++) {
+        def.morph.fixed[s].type = body.sensors[s].type;
+        def.morph.fixed[s].bearing = body.sensors[s].bearing;
+        def.morph.fixed[s].orientation = body.sensors[s].orientation;
+    }
+    memcpy(def.morph.fixed_fov, body.fov, sizeof body.fov);
+    memcpy(def.morph.fixed_range, body.range, sizeof body.range);
+    def.initial_density = 1.0;
+    def.population = 30;
+    def.add_node = 0.3;
+    def.add_link = 0.3;
+    def.remove_link = 0.2;
+    neatm_population *pop = neatm_population_create(&def, 11);
+    for (int gen = 0; gen < 40; gen++) {
+        neatm_population_evaluate(pop, eval_bearing, NULL);
+        neatm_population_reproduce(pop);
+    }
+    int hidden = 0;
+    for (int i = 0; i < 30; i++) {
+        const neatm_genome *g = neatm_population_genome(pop, i);
+        ck_assert_int_eq(g->n_sensors, 6);
+        for (int s = 0; s < 6; s++) {
+            ck_assert_int_eq(g->sensors[s].type, body.sensors[s].type);
+            ck_assert(g->sensors[s].bearing == body.sensors[s].bearing);
+            ck_assert(g->sensors[s].orientation == 0.0);
+        }
+        ck_assert(g->fov[0] == 0.2 && g->fov[1] == 1.22);
+        ck_assert(g->range[0] == 0.05 && g->range[1] == 0.1);
+        ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), 7);
+        hidden += neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
+    }
+    ck_assert_int_gt(hidden, 0); /* the controllers did evolve */
+    neatm_population_destroy(pop);
+}
+END_TEST
+
+START_TEST(genome_file_keeps_the_body)
+{
+    neatm_neat_def def = evolve_def();
+    neatm_innovations t;
+    innovations_init(&t, 10);
+    neatm_rng rng = neatm_rng_seeded(8);
+    neatm_genome *g = start(&def, &t, &rng);
+    morph_add_sensor(&def, &t, &rng, g);
+    char *dir = make_temp_dir(), path[512], err[256];
+    snprintf(path, sizeof path, "%s/m.genome", dir);
+    ck_assert_int_eq(neatm_genome_save(g, path), 0);
+    neatm_genome *back = neatm_genome_load(path, err, sizeof err);
+    ck_assert_msg(back != NULL, "%s", err);
+    ck_assert_int_eq(back->n_sensors, g->n_sensors);
+    ck_assert(memcmp(back->sensors, g->sensors, (size_t)g->n_sensors * sizeof g->sensors[0]) == 0);
+    ck_assert(memcmp(back->fov, g->fov, sizeof g->fov) == 0);
+    ck_assert(memcmp(back->range, g->range, sizeof g->range) == 0);
+    neatm_genome_destroy(g);
+    neatm_genome_destroy(back);
+    innovations_free(&t);
+    free(dir);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("morph");
+    TCase *tc = tcase_create("morph");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, start_genome_has_one_ir_one_ultrasonic_and_the_ground);
+    tcase_add_test(tc, bearing_wraps_and_orientation_clamps);
+    tcase_add_test(tc, fov_and_range_belong_to_the_type_and_stay_in_limits);
+    tcase_add_test(tc, sensor_number_stays_between_one_and_the_maximum_with_spacing);
+    tcase_add_test(tc, new_sensor_links_are_sparse_and_small);
+    tcase_add_test(tc, equation_1_matches_hand_computation);
+    tcase_add_test(tc, neat_never_changes_a_fixed_morphology);
+    tcase_add_test(tc, genome_file_keeps_the_body);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}
