@@ -3,6 +3,7 @@
 
 #include "bench.h"
 
+#include <omp.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +22,9 @@ static const char usage_main[] =
     "  validate SPEC   check a spec; errors as FILE:LINE:COL: message (exit 2)\n"
     "  show SPEC       print the resolved spec as YAML, every default filled in\n"
     "  bench           simulator and network throughput, as JSON\n"
+    "  inspect GENOME  a genome's body and network in words (--dot, --svg FILE)\n"
+    "  replay GENOME --spec SPEC   re-evaluate a gathering genome (--svg FILE)\n"
+    "  summarize DIR   rebuild DIR/summary.json from its run folders\n"
     "  help [COMMAND]  this text, or a command's options\n"
     "\n"
     "options: --help, --version\n"
@@ -44,6 +48,8 @@ static const char usage_run[] =
     "  --out DIR          results folder (default results/<spec name>)\n"
     "  --set KEY=VALUE    set any spec key, e.g. --set neat.population=200\n"
     "  --quiet            no progress on stderr\n"
+    "  --only METHOD:RUN  run only that run (e.g. neatm:3), for spreading a spec's runs over\n"
+    "                     machines into one folder; the summary covers every finished run\n"
     "\n"
     "Progress goes to stderr: a live line on a terminal, one line per run otherwise.\n"
     "Ctrl-C stops after the current generation, keeping the finished runs (exit 130).\n"
@@ -60,6 +66,28 @@ static const char usage_show[] =
     "\n"
     "Prints the resolved spec as YAML: includes merged, overrides applied, every default\n"
     "filled in. Saved to a file, the output validates and shows the same.\n";
+
+static const char usage_inspect[] =
+    "usage: neatm inspect GENOME [--dot] [--svg FILE]\n"
+    "\n"
+    "Prints a genome's network and, for gathering genomes, its body in words. --dot prints\n"
+    "the network as a Graphviz digraph instead; --svg FILE draws the robot body with its\n"
+    "sensor cones (heading up).\n";
+
+static const char usage_replay[] =
+    "usage: neatm replay GENOME --spec SPEC [--seed N] [--generation G] [--svg FILE]\n"
+    "\n"
+    "Re-evaluates a gathering genome over the spec's epochs and prints its fitness. The\n"
+    "layouts are those of generation G of the run with seed N; both default to what the\n"
+    "run.txt beside the genome records (the generation the champion was found in), so the\n"
+    "fitness equals the one the run recorded. --svg FILE draws the end of the first\n"
+    "lifetime.\n";
+
+static const char usage_summarize[] =
+    "usage: neatm summarize DIR\n"
+    "\n"
+    "Rebuilds DIR/summary.json from DIR/spec.resolved.yaml and every finished run folder\n"
+    "DIR/METHOD/run-NN (for runs made with --only on several machines).\n";
 
 static const char usage_bench[] =
     "usage: neatm bench [--steps N] [--threads N] [--seconds S]\n"
@@ -82,6 +110,7 @@ typedef struct cli_args {
     char **owned;         /* override strings built from --runs and friends */
     int n_owned;
     const char *out_dir;
+    const char *only;
     int quiet;
 } cli_args;
 
@@ -160,6 +189,10 @@ static int parse_args(const char *command, const char *usage, int run_flags, int
             if (i + 1 >= argc)
                 return usage_error(command, "%s needs a folder", arg);
             a->out_dir = argv[++i];
+        } else if (run_flags && !strcmp(arg, "--only")) {
+            if (i + 1 >= argc)
+                return usage_error(command, "%s needs METHOD:RUN", arg);
+            a->only = argv[++i];
         } else if (run_flags && !strcmp(arg, "--quiet")) {
             a->quiet = 1;
         } else if (arg[0] == '-' && arg[1] != '\0') {
@@ -251,6 +284,234 @@ static int cmd_bench(int argc, char **argv)
     return bench_main((int)steps, (int)threads, (double)seconds, stdout);
 }
 
+/* Write a file through a temporary name, so a failure leaves nothing half-written. */
+static int write_file_atomically(const char *path, int (*draw)(FILE *, void *), void *ctx)
+{
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
+    FILE *out = fopen(tmp, "w");
+    if (!out) {
+        fprintf(stderr, "neatm: cannot write %s\n", path);
+        return -1;
+    }
+    int rc = draw(out, ctx);
+    rc |= fclose(out) != 0;
+    if (rc == 0)
+        rc = rename(tmp, path) != 0;
+    if (rc) {
+        remove(tmp);
+        fprintf(stderr, "neatm: could not write %s\n", path);
+    }
+    return rc ? -1 : 0;
+}
+
+static int draw_body(FILE *out, void *ctx)
+{
+    return neatm_morphology_svg(ctx, out);
+}
+
+static neatm_genome *load_genome_or_complain(const char *command, const char *path)
+{
+    char err[512];
+    neatm_genome *g = neatm_genome_load(path, err, sizeof err);
+    if (!g)
+        fprintf(stderr, "neatm %s: %s: %s\n", command, path, err);
+    return g;
+}
+
+static int cmd_inspect(int argc, char **argv)
+{
+    const char *path = NULL, *svg = NULL;
+    int dot = 0;
+    for (int i = 0; i < argc; i++) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            fputs(usage_inspect, stdout);
+            return 0;
+        } else if (!strcmp(argv[i], "--dot")) {
+            dot = 1;
+        } else if (!strcmp(argv[i], "--svg")) {
+            if (i + 1 >= argc)
+                return usage_error("inspect", "%s needs a file", argv[i]);
+            svg = argv[++i];
+        } else if (argv[i][0] == '-') {
+            return usage_error("inspect", "unknown option '%s'", argv[i]);
+        } else if (!path) {
+            path = argv[i];
+        } else {
+            return usage_error("inspect", "unexpected argument '%s'", argv[i]);
+        }
+    }
+    if (!path)
+        return usage_error("inspect", "%s", "missing GENOME");
+    neatm_genome *g = load_genome_or_complain("inspect", path);
+    if (!g)
+        return EXIT_USAGE;
+    int rc = 0;
+    if (svg) {
+        if (g->n_sensors == 0) {
+            fprintf(stderr, "neatm inspect: %s has no body to draw\n", path);
+            rc = EXIT_USAGE;
+        } else {
+            neatm_morphology body = neatm_genome_morphology(g);
+            rc = write_file_atomically(svg, draw_body, &body) ? 1 : 0;
+        }
+    }
+    if (rc == 0 && !svg)
+        rc = (dot ? neatm_genome_dot(g, stdout) : neatm_genome_describe(g, stdout)) ? 1 : 0;
+    else if (rc == 0 && dot)
+        rc = neatm_genome_dot(g, stdout) ? 1 : 0;
+    neatm_genome_destroy(g);
+    return rc;
+}
+
+/* The seed and generation a run.txt beside the genome records, if there is one. */
+static void recorded_origin(const char *genome_path, uint64_t *seed, int *generation)
+{
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s", genome_path);
+    char *slash = strrchr(dir, '/');
+    if (slash)
+        slash[1] = '\0';
+    else
+        dir[0] = '\0';
+    char path[4200];
+    snprintf(path, sizeof path, "%srun.txt", dir);
+    FILE *in = fopen(path, "r");
+    if (!in)
+        return;
+    char key[64];
+    char value[128];
+    while (fscanf(in, "%63s %127s", key, value) == 2) {
+        if (!strcmp(key, "seed"))
+            *seed = strtoull(value, NULL, 10);
+        else if (!strcmp(key, "best_generation"))
+            *generation = atoi(value);
+    }
+    fclose(in);
+}
+
+typedef struct replay_job {
+    const neatm_spec *spec;
+    const neatm_genome *genome;
+    uint64_t seed;
+    int generation;
+    neatm_replay_result result;
+    int rc;
+} replay_job;
+
+static int draw_replay(FILE *out, void *ctx)
+{
+    replay_job *job = ctx;
+    job->rc = neatm_replay(job->spec, job->genome, job->seed, job->generation, &job->result, out);
+    return job->rc;
+}
+
+static int cmd_replay(int argc, char **argv)
+{
+    cli_args a = {0};
+    const char *genome_path = NULL, *svg = NULL;
+    long long seed = -1, generation = -1;
+    for (int i = 0; i < argc; i++) {
+        const char *arg = argv[i];
+        int has_value = i + 1 < argc;
+        if (!strcmp(arg, "--help") || !strcmp(arg, "-h")) {
+            fputs(usage_replay, stdout);
+            return 0;
+        } else if (!strcmp(arg, "--spec") && has_value) {
+            a.spec_path = argv[++i];
+        } else if (!strcmp(arg, "--svg") && has_value) {
+            svg = argv[++i];
+        } else if (!strcmp(arg, "--set") && has_value) {
+            add_override(&a, argv[++i]);
+        } else if ((!strcmp(arg, "--seed") || !strcmp(arg, "--generation")) && has_value) {
+            char *end;
+            long long v = strtoll(argv[++i], &end, 10);
+            if (*end || v < 0) {
+                free_args(&a);
+                return usage_error("replay", "%s expects a non-negative integer", arg);
+            }
+            *(!strcmp(arg, "--seed") ? &seed : &generation) = v;
+        } else if (arg[0] == '-') {
+            free_args(&a);
+            return usage_error("replay", "unknown option or missing value '%s'", arg);
+        } else if (!genome_path) {
+            genome_path = arg;
+        } else {
+            free_args(&a);
+            return usage_error("replay", "unexpected argument '%s'", arg);
+        }
+    }
+    if (!genome_path || !a.spec_path) {
+        free_args(&a);
+        return usage_error("replay", "%s", "needs GENOME and --spec SPEC");
+    }
+    neatm_spec spec;
+    if (load_spec(&a, &spec)) {
+        free_args(&a);
+        return EXIT_USAGE;
+    }
+    free_args(&a);
+    if (spec.task != NEATM_TASK_GATHERING) {
+        fprintf(stderr, "neatm replay: %s is not a gathering spec\n", a.spec_path);
+        return EXIT_USAGE;
+    }
+    neatm_genome *g = load_genome_or_complain("replay", genome_path);
+    if (!g)
+        return EXIT_USAGE;
+    if (g->n_sensors == 0) {
+        fprintf(stderr, "neatm replay: %s has no body: not a gathering genome\n", genome_path);
+        neatm_genome_destroy(g);
+        return EXIT_USAGE;
+    }
+    uint64_t run_seed = 0;
+    int gen = 0;
+    recorded_origin(genome_path, &run_seed, &gen);
+    if (seed >= 0)
+        run_seed = (uint64_t)seed;
+    if (generation >= 0)
+        gen = (int)generation;
+    omp_set_num_threads(1);
+    replay_job job = {&spec, g, run_seed, gen, {0}, 0};
+    int rc = svg ? write_file_atomically(svg, draw_replay, &job) : draw_replay(NULL, &job);
+    if (rc == 0 && job.rc == 0) {
+        const neatm_replay_result *r = &job.result;
+        printf("fitness %.17g (raw %.6g of 120), task performance %.4g%%, over %d lifetimes "
+               "(seed %llu, generation %d)\n",
+               r->fitness, r->raw, r->task_performance, r->epochs,
+               (unsigned long long)run_seed, gen);
+        for (int k = 0; k < r->epochs; k++)
+            printf("  lifetime %d: %.4g%% gathered in %d steps\n", k + 1,
+                   r->epoch[k].task_performance, r->epoch[k].steps);
+        printf("recorded fitness %.17g: %s\n", g->fitness,
+               g->fitness == r->fitness ? "the same" : "different");
+    }
+    neatm_genome_destroy(g);
+    return rc || job.rc ? 1 : 0;
+}
+
+static int cmd_summarize(int argc, char **argv)
+{
+    if (argc == 1 && (!strcmp(argv[0], "--help") || !strcmp(argv[0], "-h"))) {
+        fputs(usage_summarize, stdout);
+        return 0;
+    }
+    if (argc != 1 || argv[0][0] == '-')
+        return usage_error("summarize", "%s", "expects exactly one DIR");
+    char path[4096];
+    snprintf(path, sizeof path, "%s/spec.resolved.yaml", argv[0]);
+    cli_args a = {0};
+    a.spec_path = path;
+    neatm_spec spec;
+    if (load_spec(&a, &spec))
+        return EXIT_USAGE;
+    if (neatm_experiment_summarize(&spec, argv[0], neatm_spec_threads(&spec))) {
+        fprintf(stderr, "neatm summarize: could not write %s/summary.json\n", argv[0]);
+        return 1;
+    }
+    printf("%s/summary.json\n", argv[0]);
+    return 0;
+}
+
 static volatile sig_atomic_t stop_requested = 0;
 
 static void on_signal(int sig)
@@ -332,8 +593,34 @@ static int cmd_run(int argc, char **argv)
     opt.progress = a.quiet ? NULL : show_progress;
     opt.progress_ctx = &display;
     opt.stop = &stop_requested;
-    install_signals();
-    rc = neatm_experiment_run(&spec, &opt);
+    if (a.only) {
+        char method[32];
+        int run;
+        char tail;
+        if (sscanf(a.only, "%31[^:]:%d%c", method, &run, &tail) != 2 || run < 0 ||
+            run >= spec.runs) {
+            fprintf(stderr, "neatm run: --only expects METHOD:RUN with RUN from 0 to %d, got "
+                            "'%s'\n", spec.runs - 1, a.only);
+            free_args(&a);
+            return EXIT_USAGE;
+        }
+        int known = 0;
+        for (int m = 0; m < spec.n_methods; m++)
+            known |= !strcmp(method, neatm_method_name(spec.methods[m]));
+        if (!known) {
+            fprintf(stderr, "neatm run: --only: the spec has no method '%s'\n", method);
+            free_args(&a);
+            return EXIT_USAGE;
+        }
+        opt.only_method = method;
+        opt.only_run = run;
+        rc = 0;
+        install_signals();
+        rc = neatm_experiment_run(&spec, &opt);
+    } else {
+        install_signals();
+        rc = neatm_experiment_run(&spec, &opt);
+    }
     if (display.drew_line)
         fputc('\n', stderr);
     if (rc == NEATM_RUN_INTERRUPTED)
@@ -367,6 +654,9 @@ int main(int argc, char **argv)
               : !strcmp(topic, "validate") ? usage_validate
               : !strcmp(topic, "show")     ? usage_show
               : !strcmp(topic, "bench")    ? usage_bench
+              : !strcmp(topic, "inspect")  ? usage_inspect
+              : !strcmp(topic, "replay")   ? usage_replay
+              : !strcmp(topic, "summarize") ? usage_summarize
                                            : usage_main,
               stdout);
         return 0;
@@ -379,6 +669,12 @@ int main(int argc, char **argv)
         return cmd_show(argc - 2, argv + 2);
     if (!strcmp(cmd, "bench"))
         return cmd_bench(argc - 2, argv + 2);
+    if (!strcmp(cmd, "inspect"))
+        return cmd_inspect(argc - 2, argv + 2);
+    if (!strcmp(cmd, "replay"))
+        return cmd_replay(argc - 2, argv + 2);
+    if (!strcmp(cmd, "summarize"))
+        return cmd_summarize(argc - 2, argv + 2);
     fprintf(stderr, "neatm: unknown command '%s' (see 'neatm --help')\n", cmd);
     return EXIT_USAGE;
 }

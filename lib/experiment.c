@@ -111,29 +111,38 @@ static char *run_dir(const char *out_dir, const neatm_spec *spec, int method, in
     return neatm_path_join(out_dir, leaf);
 }
 
-static int save_run_files(const char *dir, const run_state *st)
+/* The record last: a run folder with run.txt is complete. */
+static int save_run_files(const char *dir, const run_state *st, const run_record *rec,
+                          const char *method)
 {
     if (neatm_mkdirs(dir))
         return -1;
     char *csv = neatm_path_join(dir, "generations.csv");
     char *genome = neatm_path_join(dir, "champion.genome");
+    char *record = neatm_path_join(dir, "run.txt");
     int rc = write_generations_csv(csv, st->rows, st->n_rows);
     if (rc == 0 && st->has_champion)
         rc = neatm_genome_save(st->champion, genome);
+    if (rc == 0)
+        rc = write_run_record(record, rec, method);
     free(csv);
     free(genome);
+    free(record);
     return rc;
+}
+
+static uint64_t run_seed(const neatm_spec *spec, int method, int run)
+{
+    return neatm_seed_derive(spec->seed, (uint64_t)spec->methods[method], (uint64_t)run, 0);
 }
 
 /* One (method, run). Returns NEATM_RUN_OK, or NEATM_RUN_INTERRUPTED with the record unset. */
 static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int method, int run,
-                   int job, double t_start, run_record *rec, double **all_ms, int *n_all_ms,
-                   int *io_failed)
+                   int job, double t_start, run_record *rec, int *io_failed)
 {
     const task_ops *task = task_for(spec->task);
     neatm_neat_def def = neatm_experiment_def(spec, spec->methods[method]);
-    uint64_t seed = neatm_seed_derive(spec->seed, (uint64_t)spec->methods[method],
-                                      (uint64_t)run, 0);
+    uint64_t seed = run_seed(spec, method, run);
     neatm_population *pop = neatm_population_create(&def, seed);
     run_state st;
     memset(&st, 0, sizeof st);
@@ -176,7 +185,9 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         if (row->best_fitness > rec->best_fitness) {
             rec->best_fitness = row->best_fitness;
             rec->best_generation = gen;
+            rec->best_score = row->best_score;
         }
+        rec->final_mean_fitness = row->mean_fitness;
         int last = gen + 1 == spec->generations || (rec->solved && spec->stop_when_solved);
         if (!last)
             neatm_population_reproduce(pop);
@@ -195,7 +206,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
             p.run = run;
             p.runs = spec->runs;
             p.job = job;
-            p.jobs = spec->runs * spec->n_methods;
+            p.jobs = opt->only_method ? 1 : spec->runs * spec->n_methods;
             p.generation = gen;
             p.generations = spec->generations;
             p.best_fitness = rec->best_fitness;
@@ -216,12 +227,9 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
 
     if (!interrupted) {
         char *dir = run_dir(opt->out_dir, spec, method, run);
-        if (save_run_files(dir, &st))
+        if (save_run_files(dir, &st, rec, neatm_method_name(spec->methods[method])))
             *io_failed = 1;
         free(dir);
-        *all_ms = neatm_xrealloc(*all_ms, (size_t)(*n_all_ms + st.n_rows) * sizeof **all_ms);
-        memcpy(*all_ms + *n_all_ms, st.generation_ms, (size_t)st.n_rows * sizeof **all_ms);
-        *n_all_ms += st.n_rows;
     }
     free(st.rows);
     free(st.generation_ms);
@@ -246,6 +254,47 @@ static int write_resolved_spec(const char *out_dir, const neatm_spec *spec, int 
     return neatm_atomic_commit(&af);
 }
 
+int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads)
+{
+    int jobs = spec->runs * spec->n_methods, n = 0, n_ms = 0, rc = 0;
+    run_record *records = neatm_xcalloc((size_t)(jobs ? jobs : 1), sizeof *records);
+    double *all_ms = NULL;
+    for (int m = 0; m < spec->n_methods; m++) {
+        for (int r = 0; r < spec->runs; r++) {
+            char *folder = run_dir(dir, spec, m, r);
+            char *record = neatm_path_join(folder, "run.txt");
+            char *csv = neatm_path_join(folder, "generations.csv");
+            char method[64], err[512];
+            run_record rec;
+            memset(&rec, 0, sizeof rec);
+            /* Only complete runs of this spec count: a folder left by another seed does not. */
+            if (read_run_record(record, &rec, method, sizeof method, err, sizeof err) == 0 &&
+                rec.seed == run_seed(spec, m, r)) {
+                rec.method = m;
+                records[n++] = rec;
+                double *ms;
+                int k = read_generation_ms(csv, &ms);
+                if (k > 0) {
+                    all_ms = neatm_xrealloc(all_ms, (size_t)(n_ms + k) * sizeof *all_ms);
+                    memcpy(all_ms + n_ms, ms, (size_t)k * sizeof *ms);
+                    n_ms += k;
+                }
+                free(ms);
+            }
+            free(folder);
+            free(record);
+            free(csv);
+        }
+    }
+    char *path = neatm_path_join(dir, "summary.json");
+    if (write_summary_json(path, spec, threads, records, n, all_ms, n_ms, dir))
+        rc = -1;
+    free(path);
+    free(records);
+    free(all_ms);
+    return rc;
+}
+
 int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
 {
     int threads = neatm_spec_threads(spec);
@@ -253,25 +302,23 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
     if (neatm_mkdirs(opt->out_dir) || write_resolved_spec(opt->out_dir, spec, threads))
         return NEATM_RUN_IO_ERROR;
 
-    int jobs = spec->runs * spec->n_methods, done = 0, status = NEATM_RUN_OK, io_failed = 0;
-    run_record *records = neatm_xcalloc((size_t)jobs, sizeof *records);
-    double *all_ms = NULL;
-    int n_all_ms = 0;
+    int done = 0, status = NEATM_RUN_OK, io_failed = 0;
     double t_start = neatm_now();
     for (int m = 0; m < spec->n_methods && status == NEATM_RUN_OK; m++) {
+        const char *name = neatm_method_name(spec->methods[m]);
+        if (opt->only_method && strcmp(opt->only_method, name) != 0)
+            continue;
         for (int r = 0; r < spec->runs && status == NEATM_RUN_OK; r++) {
-            status = run_one(spec, opt, m, r, done, t_start, &records[done], &all_ms, &n_all_ms,
-                             &io_failed);
+            if (opt->only_method && r != opt->only_run)
+                continue;
+            run_record rec;
+            status = run_one(spec, opt, m, r, done, t_start, &rec, &io_failed);
             if (status == NEATM_RUN_OK)
                 done++;
         }
     }
-    char *path = neatm_path_join(opt->out_dir, "summary.json");
-    if (write_summary_json(path, spec, threads, records, done, all_ms, n_all_ms))
+    if (neatm_experiment_summarize(spec, opt->out_dir, threads))
         io_failed = 1;
-    free(path);
-    free(records);
-    free(all_ms);
     if (io_failed)
         return NEATM_RUN_IO_ERROR;
     return status;

@@ -41,6 +41,81 @@ int write_generations_csv(const char *path, const generation_row *rows, int n)
     return neatm_atomic_commit(&af);
 }
 
+int write_run_record(const char *path, const run_record *r, const char *method)
+{
+    neatm_atomic_file af;
+    if (neatm_atomic_open(&af, path))
+        return -1;
+    fprintf(af.fp, "neatm-run 1\nmethod %s\nrun %d\nseed %llu\ngenerations %d\nsolved %d\n"
+                   "evaluations %lld\nsolve_generation %d\nsolution_hidden %d\n"
+                   "best_fitness %a\nbest_generation %d\nbest_score %a\n"
+                   "final_mean_fitness %a\nms_per_generation %a\nend\n",
+            method, r->run, (unsigned long long)r->seed, r->generations, r->solved,
+            r->evaluations, r->solve_generation, r->solution_hidden, r->best_fitness,
+            r->best_generation, r->best_score, r->final_mean_fitness, r->ms_per_generation);
+    return neatm_atomic_commit(&af);
+}
+
+int read_run_record(const char *path, run_record *r, char *method, size_t method_size,
+                    char *err, size_t err_size)
+{
+    FILE *in = fopen(path, "r");
+    if (!in) {
+        snprintf(err, err_size, "%s: cannot open", path);
+        return -1;
+    }
+    char name[64] = "";
+    unsigned long long seed = 0;
+    int ok = fscanf(in, "neatm-run 1 method %63s run %d seed %llu generations %d solved %d "
+                        "evaluations %lld solve_generation %d solution_hidden %d "
+                        "best_fitness %la best_generation %d best_score %la "
+                        "final_mean_fitness %la ms_per_generation %la end",
+                    name, &r->run, &seed, &r->generations, &r->solved, &r->evaluations,
+                    &r->solve_generation, &r->solution_hidden, &r->best_fitness,
+                    &r->best_generation, &r->best_score, &r->final_mean_fitness,
+                    &r->ms_per_generation);
+    fclose(in);
+    if (ok != 13) {
+        snprintf(err, err_size, "%s: not a complete neatm run record (field %d)", path, ok + 1);
+        return -1;
+    }
+    r->seed = seed;
+    snprintf(method, method_size, "%s", name);
+    return 0;
+}
+
+int read_generation_ms(const char *path, double **ms)
+{
+    FILE *in = fopen(path, "r");
+    if (!in)
+        return -1;
+    char line[4096];
+    int n = 0, cap = 0, column = -1;
+    *ms = NULL;
+    if (fgets(line, sizeof line, in)) { /* find the column by its name */
+        int k = 0;
+        for (char *tok = strtok(line, ",\n"); tok; tok = strtok(NULL, ",\n"), k++)
+            if (strcmp(tok, "generation_seconds") == 0)
+                column = k;
+    }
+    while (column >= 0 && fgets(line, sizeof line, in)) {
+        char *p = line;
+        for (int k = 0; k < column && p; k++) {
+            p = strchr(p, ',');
+            p = p ? p + 1 : NULL;
+        }
+        if (!p)
+            break;
+        if (n == cap) {
+            cap = cap ? 2 * cap : 64;
+            *ms = neatm_xrealloc(*ms, (size_t)cap * sizeof **ms);
+        }
+        (*ms)[n++] = 1000.0 * strtod(p, NULL);
+    }
+    fclose(in);
+    return column >= 0 ? n : -1;
+}
+
 static void json_string(FILE *out, const char *s)
 {
     fputc('"', out);
@@ -69,7 +144,8 @@ static void write_aggregates(FILE *out, const run_record *records, int n, int me
                              double ms_per_generation, const char *indent)
 {
     int runs = 0, solved = 0;
-    double sum_evals = 0, sum_gens = 0, sum_hidden = 0, sum_best = 0;
+    double sum_evals = 0, sum_gens = 0, sum_hidden = 0, sum_best = 0, sum_final = 0;
+    double sum_score = 0, max_best = -INFINITY, max_score = -INFINITY;
     double *evals = neatm_xmalloc((size_t)(n ? n : 1) * sizeof *evals);
     for (int i = 0; i < n; i++) {
         const run_record *r = &records[i];
@@ -77,6 +153,10 @@ static void write_aggregates(FILE *out, const run_record *records, int n, int me
             continue;
         runs++;
         sum_best += r->best_fitness;
+        sum_final += r->final_mean_fitness;
+        sum_score += r->best_score;
+        max_best = r->best_fitness > max_best ? r->best_fitness : max_best;
+        max_score = r->best_score > max_score ? r->best_score : max_score;
         if (!r->solved)
             continue;
         evals[solved++] = (double)r->evaluations;
@@ -96,14 +176,47 @@ static void write_aggregates(FILE *out, const run_record *records, int n, int me
     json_number(out, sum_hidden / s);
     fprintf(out, ",\n%s\"mean_best_fitness\": ", indent);
     json_number(out, runs ? sum_best / runs : NAN);
+    fprintf(out, ",\n%s\"max_best_fitness\": ", indent);
+    json_number(out, runs ? max_best : NAN);
+    fprintf(out, ",\n%s\"mean_final_mean_fitness\": ", indent);
+    json_number(out, runs ? sum_final / runs : NAN);
+    fprintf(out, ",\n%s\"mean_best_task_performance\": ", indent);
+    json_number(out, runs ? sum_score / runs : NAN);
+    fprintf(out, ",\n%s\"max_best_task_performance\": ", indent);
+    json_number(out, runs ? max_score : NAN);
     fprintf(out, ",\n%s\"ms_per_generation\": ", indent);
     json_number(out, ms_per_generation);
     free(evals);
 }
 
+/* The run's champion.genome, in words: network size and body. */
+static void write_champion(FILE *out, const char *run_root, const neatm_spec *spec,
+                           const run_record *r)
+{
+    char leaf[96], err[256];
+    snprintf(leaf, sizeof leaf, "%s/run-%02d/champion.genome",
+             neatm_method_name(spec->methods[r->method]), r->run);
+    char *path = neatm_path_join(run_root, leaf);
+    neatm_genome *g = neatm_genome_load(path, err, sizeof err);
+    free(path);
+    if (!g)
+        return;
+    fprintf(out, ", \"champion\": {\"hidden_nodes\": %d, \"connections\": %d, \"sensors\": [",
+            neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN), neatm_genome_count_enabled(g));
+    for (int s = 0; s < g->n_sensors; s++) {
+        const neatm_sensor_gene *sg = &g->sensors[s];
+        fprintf(out, "%s{\"type\": \"%s\", \"bearing\": %.6g, \"orientation\": %.6g, "
+                     "\"fov\": %.6g, \"range\": %.6g}",
+                s ? ", " : "", sg->type ? "ultrasonic" : "ir", sg->bearing, sg->orientation,
+                g->fov[sg->type], g->range[sg->type]);
+    }
+    fprintf(out, "]}");
+    neatm_genome_destroy(g);
+}
+
 int write_summary_json(const char *path, const neatm_spec *spec, int threads,
                        const run_record *records, int n, const double *generation_ms,
-                       int n_generation_ms)
+                       int n_generation_ms, const char *run_root)
 {
     neatm_atomic_file af;
     if (neatm_atomic_open(&af, path))
@@ -145,8 +258,14 @@ int write_summary_json(const char *path, const neatm_spec *spec, int threads,
                 (unsigned long long)r->seed, r->generations, r->solved ? "true" : "false",
                 r->evaluations, r->solve_generation, r->solution_hidden);
         json_number(out, r->best_fitness);
-        fprintf(out, ", \"best_generation\": %d, \"ms_per_generation\": ", r->best_generation);
+        fprintf(out, ", \"best_generation\": %d, \"best_task_performance\": ",
+                r->best_generation);
+        json_number(out, r->best_score);
+        fprintf(out, ", \"final_mean_fitness\": ");
+        json_number(out, r->final_mean_fitness);
+        fprintf(out, ", \"ms_per_generation\": ");
         json_number(out, r->ms_per_generation);
+        write_champion(out, run_root, spec, r);
         fprintf(out, "}%s\n", i + 1 < n ? "," : "");
     }
     fprintf(out, "  ]\n}\n");

@@ -28,13 +28,23 @@ typedef struct run_record {
     int solution_hidden;         /* hidden nodes of the first solution */
     double best_fitness;
     int best_generation;
+    double best_score;           /* task performance of that best genome */
+    double final_mean_fitness;   /* mean fitness of the last generation */
     double ms_per_generation;    /* median */
 } run_record;
+
+/* DIR/METHOD/run-NN/run.txt: one run's record, so that a summary can be rebuilt from the run
+ * folders alone (runs spread over machines with --only, or `neatm summarize`). */
+int write_run_record(const char *path, const run_record *rec, const char *method);
+int read_run_record(const char *path, run_record *rec, char *method, size_t method_size,
+                    char *err, size_t err_size);
+/* The generation_seconds column of a generations.csv, in ms; returns the count or -1. */
+int read_generation_ms(const char *path, double **ms);
 
 int write_generations_csv(const char *path, const generation_row *rows, int n);
 int write_summary_json(const char *path, const neatm_spec *spec, int threads,
                        const run_record *records, int n, const double *generation_ms,
-                       int n_generation_ms);
+                       int n_generation_ms, const char *run_root);
 double median_of(double *values, int n); /* sorts values */
 
 #endif

@@ -3,7 +3,7 @@
 #   neatm run specs/quick.spec      about ten minutes on 2 cores
 include: table1.spec
 runs: 3
-generations: 30
+generations: 40
 epochs: 3
 sim:
   steps: 2000

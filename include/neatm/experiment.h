@@ -25,6 +25,8 @@ typedef struct neatm_run_options {
     neatm_progress_fn progress;          /* called after every generation; may be NULL */
     void *progress_ctx;
     volatile sig_atomic_t *stop;         /* when it becomes non-zero, stop at a safe point */
+    const char *only_method;             /* if set, run only (only_method, only_run) */
+    int only_run;
 } neatm_run_options;
 
 enum {
@@ -38,9 +40,31 @@ enum {
  * Interrupted, it writes what the finished runs produced and returns NEATM_RUN_INTERRUPTED. */
 int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *options);
 
+/* Rebuild DIR/summary.json from the complete run folders under DIR (those whose run.txt has
+ * the seed this spec gives them). Returns 0, or -1 if it cannot be written. */
+int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads);
+
 /* The NEAT definition a spec gives one method: the task's inputs and outputs, and for
  * gathering the epochs and the body (evolved for neatm, the fixed Khepera one for neat). */
 neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method);
+
+#define NEATM_MAX_REPLAY_EPOCHS 64
+
+typedef struct neatm_replay_result {
+    int epochs;
+    double fitness;              /* normalised, the mean over epochs: what a run records */
+    double raw;                  /* equation (2), mean over epochs */
+    double task_performance;
+    neatm_fitness epoch[NEATM_MAX_REPLAY_EPOCHS];
+} neatm_replay_result;
+
+/* Re-evaluate a gathering genome over the spec's epochs with the layouts generation
+ * `generation` of the run with seed run_seed used. svg: if not NULL, the end of the first
+ * lifetime is drawn there. Returns -1 if the spec or genome is not a gathering one. */
+int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
+                 int generation, neatm_replay_result *out, FILE *svg);
+/* The robot body a gathering genome describes. */
+neatm_morphology neatm_genome_morphology(const neatm_genome *g);
 
 /* The thread count a spec resolves to (threads: 0 means every core). */
 int neatm_spec_threads(const neatm_spec *spec);

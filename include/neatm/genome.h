@@ -76,6 +76,9 @@ int neatm_genome_write(const neatm_genome *g, FILE *out);
 /* Reads a genome; on failure returns NULL and writes a message naming the line to err. */
 neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size);
 int neatm_genome_save(const neatm_genome *g, const char *path);
+/* The genome in words (network size, body, connections), and as a Graphviz digraph. */
+int neatm_genome_describe(const neatm_genome *g, FILE *out);
+int neatm_genome_dot(const neatm_genome *g, FILE *out);
 neatm_genome *neatm_genome_load(const char *path, char *err, size_t err_size);
 
 #endif

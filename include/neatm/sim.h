@@ -121,5 +121,7 @@ uint64_t neatm_world_hash(const neatm_world *w);
 /* An SVG picture of the world: zone, blocks by type and state, robots with heading and
  * sensor cones (like the paper's Figure 1, right). */
 int neatm_world_svg(const neatm_world *w, FILE *out);
+/* A robot body with its sensor cones, heading up (like the paper's Figure 1, left). */
+int neatm_morphology_svg(const neatm_morphology *m, FILE *out);
 
 #endif

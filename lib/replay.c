@@ -1,0 +1,42 @@
+/* Re-evaluating a genome exactly as a run did: the same layouts, so the same fitness. */
+#include "neatm/neatm.h"
+#include "task.h"
+#include "util.h"
+
+#include <string.h>
+
+neatm_morphology neatm_genome_morphology(const neatm_genome *g)
+{
+    return gathering_morphology(g);
+}
+
+int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
+                 int generation, neatm_replay_result *out, FILE *svg)
+{
+    memset(out, 0, sizeof *out);
+    if (spec->task != NEATM_TASK_GATHERING || g->n_sensors == 0)
+        return -1;
+    neatm_network *net = neatm_network_compile(g, spec->neat.slope);
+    int epochs = spec->epochs < NEATM_MAX_REPLAY_EPOCHS ? spec->epochs : NEATM_MAX_REPLAY_EPOCHS;
+    double sum = 0.0, score = 0.0, raw = 0.0;
+    for (int k = 0; k < epochs; k++) {
+        neatm_world *end = NULL;
+        uint64_t seed = gathering_layout_seed(run_seed, generation, k);
+        neatm_fitness f = gathering_lifetime(&spec->sim, g, net, seed, svg && k == 0 ? &end : NULL);
+        out->epoch[k] = f;
+        sum += f.normalized;
+        raw += f.raw;
+        score += f.task_performance;
+        if (end) {
+            neatm_world_svg(end, svg);
+            neatm_world_destroy(end);
+        }
+    }
+    neatm_network_destroy(net);
+    /* The same sum in the same order as the population's evaluation: the same bits. */
+    out->epochs = epochs;
+    out->fitness = sum / epochs;
+    out->raw = raw / epochs;
+    out->task_performance = score / epochs;
+    return 0;
+}
