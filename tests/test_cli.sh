@@ -87,5 +87,65 @@ assert d['network_activations_per_second'] > 0
 "
 check "bench refuses a bad flag" exits_with 2 "$neatm" bench --steps zero
 
+# The gathering experiment, tiny: both methods, two runs each.
+cat >"$tmp/tiny.spec" <<EOF2
+include: $src/specs/table1.spec
+runs: 2
+generations: 3
+epochs: 2
+sim:
+  steps: 150
+  small_blocks: 4
+  medium_blocks: 2
+  large_blocks: 0
+neat:
+  population: 8
+EOF2
+check "tiny gathering run" "$neatm" run "$tmp/tiny.spec" --threads 2 --out "$tmp/g" --quiet
+for f in neatm/run-01/champion.genome neat/run-01/generations.csv neatm/run-00/run.txt; do
+    check "gathering run wrote $f" test -s "$tmp/g/$f"
+done
+check "generations.csv has the sensor columns" bash -c \
+    "head -1 '$tmp/g/neatm/run-00/generations.csv' | grep -q 'best_ir_sensors,best_ultrasonic_sensors'"
+check "summary records the champion's body" python3 -c "
+import json
+d = json.load(open('$tmp/g/summary.json'))
+assert set(d['methods']) == {'neatm', 'neat'}
+r = [r for r in d['records'] if r['method'] == 'neat'][0]
+assert len(r['champion']['sensors']) == 6, r
+assert all(k in r for k in ['best_fitness', 'best_generation', 'final_mean_fitness'])
+"
+check "replay gives the recorded fitness" bash -c \
+    "'$neatm' replay '$tmp/g/neatm/run-01/champion.genome' --spec '$tmp/tiny.spec' | grep -q ': the same$' &&
+     '$neatm' replay '$tmp/g/neat/run-00/champion.genome' --spec '$tmp/tiny.spec' | grep -q ': the same$'"
+check "replay draws the end of a lifetime" bash -c \
+    "'$neatm' replay '$tmp/g/neat/run-00/champion.genome' --spec '$tmp/tiny.spec' --svg '$tmp/end.svg' >/dev/null &&
+     grep -q 'class=\"robot\"' '$tmp/end.svg'"
+check "inspect describes the body" bash -c "'$neatm' inspect '$tmp/g/neat/run-00/champion.genome' | grep -q 'body: 3 IR and 3 ultrasonic'"
+check "inspect --dot is Graphviz" bash -c "'$neatm' inspect '$tmp/g/neatm/run-00/champion.genome' --dot | head -1 | grep -q '^digraph'"
+check "inspect --svg draws every sensor" bash -c \
+    "'$neatm' inspect '$tmp/g/neat/run-00/champion.genome' --svg '$tmp/body.svg' && [ \$(grep -c 'class=\"cone\"' '$tmp/body.svg') -eq 6 ]"
+printf 'neatm-genome 1\nfitness 0x0p+0\n' >"$tmp/broken.genome"
+check "a truncated genome is refused with its line" bash -c \
+    "'$neatm' inspect '$tmp/broken.genome' 2>&1 | grep -q 'line 3'; '$neatm' inspect '$tmp/broken.genome' >/dev/null 2>&1; [ \$? -eq 2 ]"
+
+# The same runs one by one with --only into another folder, then summarize: the same results.
+for job in neatm:0 neatm:1 neat:0 neat:1; do
+    check "--only $job" "$neatm" run "$tmp/tiny.spec" --only "$job" --threads 1 --out "$tmp/split" --quiet
+done
+check "summarize rebuilds the summary" "$neatm" summarize "$tmp/split"
+check "split runs equal the whole run (timing aside)" python3 -c "
+import json
+def strip(path):
+    d = json.load(open(path))
+    for r in d['records']:
+        r.pop('ms_per_generation')
+    return d['records']
+assert strip('$tmp/g/summary.json') == strip('$tmp/split/summary.json')
+"
+check "split champions are the same files" cmp "$tmp/g/neatm/run-01/champion.genome" "$tmp/split/neatm/run-01/champion.genome"
+check "--only refuses an unknown method" exits_with 2 "$neatm" run "$tmp/tiny.spec" --only foo:0 --out "$tmp/x2"
+check "--only refuses a run out of range" exits_with 2 "$neatm" run "$tmp/tiny.spec" --only neat:9 --out "$tmp/x2"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
