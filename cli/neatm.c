@@ -575,6 +575,26 @@ static void show_progress(void *ctx, const neatm_progress *p)
     fflush(stderr);
 }
 
+/* --only METHOD:RUN, checked against the spec. */
+static int parse_only(const char *text, const neatm_spec *spec, char *method, size_t size,
+                      int *run)
+{
+    char name[32], tail;
+    if (sscanf(text, "%31[^:]:%d%c", name, run, &tail) != 2 || *run < 0 || *run >= spec->runs) {
+        fprintf(stderr, "neatm run: --only expects METHOD:RUN with RUN from 0 to %d, got '%s'\n",
+                spec->runs - 1, text);
+        return -1;
+    }
+    for (int m = 0; m < spec->n_methods; m++) {
+        if (!strcmp(name, neatm_method_name(spec->methods[m]))) {
+            snprintf(method, size, "%s", name);
+            return 0;
+        }
+    }
+    fprintf(stderr, "neatm run: --only: the spec has no method '%s'\n", name);
+    return -1;
+}
+
 static int cmd_run(int argc, char **argv)
 {
     cli_args a = {0};
@@ -593,34 +613,16 @@ static int cmd_run(int argc, char **argv)
     opt.progress = a.quiet ? NULL : show_progress;
     opt.progress_ctx = &display;
     opt.stop = &stop_requested;
+    char only_method[32];
     if (a.only) {
-        char method[32];
-        int run;
-        char tail;
-        if (sscanf(a.only, "%31[^:]:%d%c", method, &run, &tail) != 2 || run < 0 ||
-            run >= spec.runs) {
-            fprintf(stderr, "neatm run: --only expects METHOD:RUN with RUN from 0 to %d, got "
-                            "'%s'\n", spec.runs - 1, a.only);
+        if (parse_only(a.only, &spec, only_method, sizeof only_method, &opt.only_run)) {
             free_args(&a);
             return EXIT_USAGE;
         }
-        int known = 0;
-        for (int m = 0; m < spec.n_methods; m++)
-            known |= !strcmp(method, neatm_method_name(spec.methods[m]));
-        if (!known) {
-            fprintf(stderr, "neatm run: --only: the spec has no method '%s'\n", method);
-            free_args(&a);
-            return EXIT_USAGE;
-        }
-        opt.only_method = method;
-        opt.only_run = run;
-        rc = 0;
-        install_signals();
-        rc = neatm_experiment_run(&spec, &opt);
-    } else {
-        install_signals();
-        rc = neatm_experiment_run(&spec, &opt);
+        opt.only_method = only_method;
     }
+    install_signals();
+    rc = neatm_experiment_run(&spec, &opt);
     if (display.drew_line)
         fputc('\n', stderr);
     if (rc == NEATM_RUN_INTERRUPTED)
