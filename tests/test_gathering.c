@@ -1,0 +1,120 @@
+/* The gathering task as NEAT and NEAT-M see it: bodies from genomes, shared layouts. */
+#include "helpers.h"
+#include "task.h"
+
+#include <math.h>
+#include <string.h>
+
+static neatm_spec tiny_spec(void)
+{
+    neatm_spec spec = neatm_default_spec();
+    spec.task = NEATM_TASK_GATHERING;
+    spec.n_methods = 2;
+    spec.methods[0] = NEATM_METHOD_NEATM;
+    spec.methods[1] = NEATM_METHOD_NEAT;
+    spec.epochs = 3;
+    spec.sim.steps = 300;
+    spec.sim.blocks[0] = 6;
+    spec.sim.blocks[1] = 2;
+    spec.sim.blocks[2] = 0;
+    spec.neat.population = 12;
+    spec.neat.bias = NEATM_BIAS_FIXED;
+    return spec;
+}
+
+START_TEST(every_genome_meets_the_same_layouts_in_a_generation)
+{
+    neatm_spec spec = tiny_spec();
+    neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEAT);
+    neatm_population *pop = neatm_population_create(&def, 5);
+    const neatm_genome *first = neatm_population_genome(pop, 0);
+    /* Evaluate one genome as if it sat at index 0 and at index 7: the k-th lifetime of every
+     * genome shares its layout, so the fitness cannot depend on the index. */
+    const task_ops *task = task_gathering();
+    neatm_network *net = neatm_network_compile(first, def.slope);
+    double by_index[2][3];
+    for (int at = 0; at < 2; at++) {
+        for (int k = 0; k < 3; k++) {
+            neatm_trial trial;
+            trial.run_seed = 77;
+            trial.generation = 4;
+            trial.genome_index = at ? 7 : 0;
+            trial.trial = k;
+            trial.rng = neatm_rng_derive(77, 4, (uint64_t)trial.genome_index, (uint64_t)k + 1);
+            by_index[at][k] = task->evaluate(&spec.sim, net, first, &trial).fitness;
+        }
+    }
+    for (int k = 0; k < 3; k++)
+        ck_assert(by_index[0][k] == by_index[1][k]);
+    /* ... while different lifetimes have different layouts. */
+    uint64_t a = gathering_layout_seed(77, 4, 0), b = gathering_layout_seed(77, 4, 1),
+             c = gathering_layout_seed(77, 5, 0);
+    ck_assert_uint_ne(a, b);
+    ck_assert_uint_ne(a, c);
+    neatm_network_destroy(net);
+    neatm_population_destroy(pop);
+}
+END_TEST
+
+START_TEST(methods_get_their_bodies)
+{
+    neatm_spec spec = tiny_spec();
+    neatm_neat_def neat = neatm_experiment_def(&spec, NEATM_METHOD_NEAT);
+    neatm_neat_def neatm = neatm_experiment_def(&spec, NEATM_METHOD_NEATM);
+    ck_assert_int_eq(neat.morph.mode, NEATM_MORPH_FIXED);
+    ck_assert_int_eq(neatm.morph.mode, NEATM_MORPH_EVOLVE);
+    ck_assert_int_eq(neat.trials, 3);
+    ck_assert_double_eq(neatm.initial_density, spec.neatm_initial_density);
+    neatm_population *p1 = neatm_population_create(&neat, 1), *p2 = neatm_population_create(&neatm, 1);
+    const neatm_genome *g1 = neatm_population_genome(p1, 0), *g2 = neatm_population_genome(p2, 0);
+    ck_assert_int_eq(g1->n_sensors, 6);
+    ck_assert_int_eq(g2->n_sensors, 2);
+    /* Fully connected NEAT: 7 inputs (ground + 6) to 2 outputs, plus the fixed bias links. */
+    ck_assert_int_eq(g1->n_conns, 7 * 2 + 2);
+    neatm_morphology body = gathering_morphology(g1), khepera = neatm_khepera_morphology();
+    ck_assert_int_eq(body.n_sensors, khepera.n_sensors);
+    for (int s = 0; s < body.n_sensors; s++) {
+        ck_assert_int_eq(body.sensors[s].type, khepera.sensors[s].type);
+        ck_assert(body.sensors[s].bearing == khepera.sensors[s].bearing);
+    }
+    neatm_population_destroy(p1);
+    neatm_population_destroy(p2);
+}
+END_TEST
+
+START_TEST(a_team_that_never_moves_scores_zero)
+{
+    /* Outputs pinned at 0.5 (all weights 0, no bias): no block can ever be gathered. */
+    neatm_spec spec = tiny_spec();
+    neatm_genome *g = bare_genome(7, 2);
+    neatm_morphology k = neatm_khepera_morphology();
+    g->n_sensors = 6;
+    for (int s = 0; s < 6; s++) {
+        g->sensors[s].id = s;
+        g->sensors[s].type = k.sensors[s].type;
+        g->sensors[s].bearing = k.sensors[s].bearing;
+        g->sensors[s].orientation = 0;
+        g->sensors[s].node = 2 + s;
+    }
+    memcpy(g->fov, k.fov, sizeof g->fov);
+    memcpy(g->range, k.range, sizeof g->range);
+    neatm_network *net = neatm_network_compile(g, 4.9);
+    neatm_fitness f = gathering_lifetime(&spec.sim, g, net, 3, NULL);
+    ck_assert_double_eq(f.raw, 0.0);
+    ck_assert_int_eq(f.steps, 300);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("gathering");
+    TCase *tc = tcase_create("gathering");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, every_genome_meets_the_same_layouts_in_a_generation);
+    tcase_add_test(tc, methods_get_their_bodies);
+    tcase_add_test(tc, a_team_that_never_moves_scores_zero);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}
