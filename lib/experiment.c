@@ -88,6 +88,8 @@ static void summarize_generation(const neatm_population *pop, generation_row *ro
         row->best_sensors[t] = 0;
         for (int s = 0; s < best->n_sensors; s++)
             row->best_sensors[t] += best->sensors[s].type == t;
+        row->best_fov[t] = best->n_sensors ? best->fov[t] : 0.0;
+        row->best_range[t] = best->n_sensors ? best->range[t] : 0.0;
     }
     row->generation = neatm_population_generation(pop);
     row->best_fitness = best->fitness;

@@ -28,14 +28,16 @@ int write_generations_csv(const char *path, const generation_row *rows, int n)
     fprintf(af.fp, "generation,best_fitness,mean_fitness,median_fitness,best_score,species,"
                    "best_hidden_nodes,mean_hidden_nodes,mean_connections,best_ir_sensors,"
                    "best_ultrasonic_sensors,mean_ir_sensors,mean_ultrasonic_sensors,"
+                   "best_ir_fov,best_ir_range,best_ultrasonic_fov,best_ultrasonic_range,"
                    "evaluations,solved,generation_seconds,wall_seconds\n");
     for (int i = 0; i < n; i++) {
         const generation_row *r = &rows[i];
-        fprintf(af.fp, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%d,%d,%.17g,%.17g,%lld,%d,"
-                       "%.6f,%.6f\n",
+        fprintf(af.fp, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%d,%d,%.17g,%.17g,"
+                       "%.17g,%.17g,%.17g,%.17g,%lld,%d,%.6f,%.6f\n",
                 r->generation, r->best_fitness, r->mean_fitness, r->median_fitness,
                 r->best_score, r->species, r->best_hidden, r->mean_hidden, r->mean_connections,
                 r->best_sensors[0], r->best_sensors[1], r->mean_sensors[0], r->mean_sensors[1],
+                r->best_fov[0], r->best_range[0], r->best_fov[1], r->best_range[1],
                 r->evaluations, r->solved, r->generation_seconds, r->wall_seconds);
     }
     return neatm_atomic_commit(&af);

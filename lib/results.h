@@ -12,6 +12,7 @@ typedef struct generation_row {
     double mean_hidden, mean_connections;
     double mean_sensors[2];      /* IR, ultrasonic: mean over the population */
     int best_sensors[2];         /* of the best genome */
+    double best_fov[2], best_range[2]; /* of the best genome, per type (0 without a body) */
     long long evaluations;       /* genomes evaluated so far, this generation included */
     int solved;                  /* genomes of this generation that solve the task */
     double generation_seconds;   /* timing: evaluation and reproduction */

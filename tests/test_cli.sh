@@ -144,7 +144,7 @@ def strip(path):
 assert strip('$tmp/g/summary.json') == strip('$tmp/split/summary.json')
 "
 check "split generations.csv equal the whole run's (timing aside)" bash -c \
-    "cmp <(cut -d, -f1-15 '$tmp/g/neat/run-00/generations.csv') <(cut -d, -f1-15 '$tmp/split/neat/run-00/generations.csv')"
+    "cmp <(cut -d, -f1-19 '$tmp/g/neat/run-00/generations.csv') <(cut -d, -f1-19 '$tmp/split/neat/run-00/generations.csv')"
 check "split champions are the same files" cmp "$tmp/g/neatm/run-01/champion.genome" "$tmp/split/neatm/run-01/champion.genome"
 check "--only refuses an unknown method" exits_with 2 "$neatm" run "$tmp/tiny.spec" --only foo:0 --out "$tmp/x2"
 check "--only refuses a run out of range" exits_with 2 "$neatm" run "$tmp/tiny.spec" --only neat:9 --out "$tmp/x2"

@@ -123,7 +123,7 @@ START_TEST(summary_counts_evaluations_up_to_the_first_solution)
         last--;
     int field = 0;
     char *p = last + 1;
-    while (field < 14)
+    while (field < 18)
         field += *p++ == ',';
     ck_assert_int_gt(atoi(p), 0);
     free(csv);
