@@ -237,6 +237,11 @@ int write_summary_json(const char *path, const neatm_spec *spec, int threads,
     fprintf(out, "  \"seed\": %llu,\n  \"threads\": %d,\n", (unsigned long long)spec->seed,
             threads);
     fprintf(out, "  \"population\": %d,\n", spec->neat.population);
+    if (spec->task == NEATM_TASK_GATHERING)
+        fprintf(out, "  \"blocks\": {\"small\": %d, \"medium\": %d, \"large\": %d},\n"
+                     "  \"generations\": %d,\n  \"epochs\": %d,\n  \"steps\": %d,\n",
+                spec->sim.blocks[0], spec->sim.blocks[1], spec->sim.blocks[2],
+                spec->generations, spec->epochs, spec->sim.steps);
     write_aggregates(out, records, n, -1, median_ms, "  ");
     fprintf(out, ",\n  \"methods\": {\n");
     for (int m = 0; m < spec->n_methods; m++) {

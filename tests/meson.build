@@ -14,3 +14,7 @@ endif
 test('cli', find_program('test_cli.sh'),
   args : [neatm_exe.full_path(), meson.project_source_root()],
   suite : 'unit', timeout : 300)
+
+test('analysis', find_program('test_analysis.sh'),
+  args : [neatm_exe.full_path(), meson.project_source_root()],
+  suite : 'unit', timeout : 300)
