@@ -5,6 +5,15 @@ set -euo pipefail
 cd "$(dirname "$0")"
 scripts/setup.sh
 
+# The HTML replay is tested in headless Chromium (Debian's package).
+if ! command -v chromium >/dev/null 2>&1; then
+    echo "test: installing chromium"
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium >/dev/null
+fi
+
 meson test -C build --print-errorlogs
 
 if [ ! -f build-sanitize/build.ninja ]; then

@@ -76,12 +76,14 @@ static const char usage_inspect[] =
 
 static const char usage_replay[] =
     "usage: neatm replay GENOME --spec SPEC [--seed N] [--generation G] [--svg FILE]\n"
+    "                    [--html FILE]\n"
     "\n"
     "Re-evaluates a gathering genome over the spec's epochs and prints its fitness. The\n"
     "layouts are those of generation G of the run with seed N; both default to what the\n"
     "run.txt beside the genome records (the generation the champion was found in), so the\n"
     "fitness equals the one the run recorded. --svg FILE draws the end of the first\n"
-    "lifetime.\n";
+    "lifetime; --html FILE writes one self-contained page (it works offline) that animates\n"
+    "that lifetime, with play, pause, speed and scrubbing.\n";
 
 static const char usage_summarize[] =
     "usage: neatm summarize DIR\n"
@@ -406,10 +408,16 @@ static int draw_replay(FILE *out, void *ctx)
     return job->rc;
 }
 
+static int draw_html(FILE *out, void *ctx)
+{
+    replay_job *job = ctx;
+    return neatm_replay_html(job->spec, job->genome, job->seed, job->generation, out);
+}
+
 static int cmd_replay(int argc, char **argv)
 {
     cli_args a = {0};
-    const char *genome_path = NULL, *svg = NULL;
+    const char *genome_path = NULL, *svg = NULL, *html = NULL;
     long long seed = -1, generation = -1;
     for (int i = 0; i < argc; i++) {
         const char *arg = argv[i];
@@ -421,6 +429,8 @@ static int cmd_replay(int argc, char **argv)
             a.spec_path = argv[++i];
         } else if (!strcmp(arg, "--svg") && has_value) {
             svg = argv[++i];
+        } else if (!strcmp(arg, "--html") && has_value) {
+            html = argv[++i];
         } else if (!strcmp(arg, "--set") && has_value) {
             add_override(&a, argv[++i]);
         } else if ((!strcmp(arg, "--seed") || !strcmp(arg, "--generation")) && has_value) {
@@ -473,6 +483,8 @@ static int cmd_replay(int argc, char **argv)
     omp_set_num_threads(1);
     replay_job job = {&spec, g, run_seed, gen, {0}, 0};
     int rc = svg ? write_file_atomically(svg, draw_replay, &job) : draw_replay(NULL, &job);
+    if (rc == 0 && job.rc == 0 && html)
+        rc = write_file_atomically(html, draw_html, &job);
     if (rc == 0 && job.rc == 0) {
         const neatm_replay_result *r = &job.result;
         printf("fitness %.17g (raw %.6g of 120), task performance %.4g%%, over %d lifetimes "

@@ -18,3 +18,7 @@ test('cli', find_program('test_cli.sh'),
 test('analysis', find_program('test_analysis.sh'),
   args : [neatm_exe.full_path(), meson.project_source_root()],
   suite : 'unit', timeout : 300)
+
+test('html', find_program('test_html.sh'),
+  args : [neatm_exe.full_path(), meson.project_source_root()],
+  suite : 'unit', timeout : 600)

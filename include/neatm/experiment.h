@@ -63,6 +63,9 @@ typedef struct neatm_replay_result {
  * lifetime is drawn there. Returns -1 if the spec or genome is not a gathering one. */
 int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                  int generation, neatm_replay_result *out, FILE *svg);
+/* The first of those lifetimes as one self-contained HTML page that animates it. */
+int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
+                      int generation, FILE *out);
 /* The robot body a gathering genome describes. */
 neatm_morphology neatm_genome_morphology(const neatm_genome *g);
 
