@@ -26,18 +26,23 @@ neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method)
     }
     /* NEAT evolves controllers for the fixed Khepera III-like body, fully connected. */
     neatm_morphology body = neatm_khepera_morphology();
-    def.morph.mode = NEATM_MORPH_FIXED;
-    def.morph.n_fixed = body.n_sensors;
-    for (int s = 0; s < body.n_sensors; s++) {
-        def.morph.fixed[s].type = body.sensors[s].type;
-        def.morph.fixed[s].bearing = body.sensors[s].bearing;
-        def.morph.fixed[s].orientation = body.sensors[s].orientation;
+    neatm_morph_fix_body(&def.morph, &body);
+    return def;
+}
+
+void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body)
+{
+    m->mode = NEATM_MORPH_FIXED;
+    m->n_fixed = body->n_sensors;
+    for (int s = 0; s < body->n_sensors; s++) {
+        m->fixed[s].type = body->sensors[s].type;
+        m->fixed[s].bearing = body->sensors[s].bearing;
+        m->fixed[s].orientation = body->sensors[s].orientation;
     }
     for (int t = 0; t < 2; t++) {
-        def.morph.fixed_fov[t] = body.fov[t];
-        def.morph.fixed_range[t] = body.range[t];
+        m->fixed_fov[t] = body->fov[t];
+        m->fixed_range[t] = body->range[t];
     }
-    return def;
 }
 
 int neatm_spec_threads(const neatm_spec *spec)

@@ -10,20 +10,6 @@
 
 #define MAX_FRAMES 1000
 
-typedef struct team_ctx {
-    neatm_network *net;
-    double inputs[NEATM_MAX_SENSORS + 1];
-} team_ctx;
-
-static void controller(void *ctx, int robot, const double *sensors, int n, double *out)
-{
-    team_ctx *t = ctx;
-    (void)robot;
-    t->inputs[0] = sensors[n - 1]; /* the ground sensor is the network's first input */
-    memcpy(t->inputs + 1, sensors, (size_t)(n - 1) * sizeof *sensors);
-    neatm_network_activate(t->net, t->inputs, out);
-}
-
 static void write_frame(FILE *out, const neatm_world *w, int first)
 {
     neatm_fitness f = neatm_world_fitness(w);
@@ -153,7 +139,7 @@ int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t ru
     neatm_world *w = neatm_world_create(&spec->sim, &body, seed, err, sizeof err);
     if (!w)
         return -1;
-    team_ctx team;
+    gathering_team team;
     team.net = neatm_network_compile(g, spec->neat.slope);
     const neatm_sim_def *d = &spec->sim;
     fputs(page_head, out);
@@ -175,7 +161,7 @@ int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t ru
     int stride = (d->steps + MAX_FRAMES - 1) / MAX_FRAMES;
     write_frame(out, w, 1);
     while (!neatm_world_done(w)) {
-        neatm_world_step(w, controller, &team);
+        neatm_world_step(w, gathering_controller, &team);
         if (neatm_world_steps(w) % stride == 0 || neatm_world_done(w))
             write_frame(out, w, 0);
     }

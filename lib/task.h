@@ -16,6 +16,14 @@ typedef struct task_ops {
 const task_ops *task_xor(void);
 const task_ops *task_gathering(void);
 
+/* A team's shared controller: the network of its genome, fed the simulator's sensor values in
+ * the network's input order (the ground sensor, node 1, first). */
+typedef struct gathering_team {
+    neatm_network *net;
+    double inputs[NEATM_MAX_SENSORS + 1];
+} gathering_team;
+void gathering_controller(void *team, int robot, const double *sensors, int n, double *out);
+
 /* Gathering helpers shared with replay: the body of a genome, the layout of an epoch, and one
  * lifetime (keep: if not NULL, receives the world at its end, for pictures). */
 neatm_morphology gathering_morphology(const neatm_genome *g);

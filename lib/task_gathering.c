@@ -23,16 +23,11 @@ neatm_morphology gathering_morphology(const neatm_genome *g)
     return m;
 }
 
-typedef struct team {
-    neatm_network *net;
-    double inputs[NEATM_MAX_SENSORS + 1];
-} team;
-
 /* The simulator lists the cone sensors then the ground sensor; the network's inputs are in
  * node order, where the ground sensor (node 1) comes first. */
-static void team_controller(void *ctx, int robot, const double *sensors, int n, double *out)
+void gathering_controller(void *ctx, int robot, const double *sensors, int n, double *out)
 {
-    team *t = ctx;
+    gathering_team *t = ctx;
     (void)robot;
     t->inputs[0] = sensors[n - 1];
     memcpy(t->inputs + 1, sensors, (size_t)(n - 1) * sizeof *sensors);
@@ -56,9 +51,9 @@ neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g
     neatm_world *w = neatm_world_create(sim, &body, layout_seed, err, sizeof err);
     if (!w)
         return f; /* the spec was validated; an arena too full to place is scored 0 */
-    team t;
+    gathering_team t;
     t.net = net;
-    neatm_world_run(w, team_controller, &t);
+    neatm_world_run(w, gathering_controller, &t);
     f = neatm_world_fitness(w);
     if (keep)
         *keep = w;

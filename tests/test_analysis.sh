@@ -10,19 +10,7 @@ if ! python3 -c "import numpy, scipy, matplotlib" 2>/dev/null; then
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-check() {
-    local name=$1
-    shift
-    if "$@" >"$tmp/out" 2>"$tmp/err"; then
-        passed=$((passed + 1))
-    else
-        failed=$((failed + 1))
-        echo "FAIL: $name"
-        sed 's/^/  /' "$tmp/out" "$tmp/err" | head -30
-    fi
-}
+. "$(dirname "$0")/lib.sh"
 
 for env in 1 3; do
     cat >"$tmp/env$env.spec" <<EOF2
@@ -77,5 +65,4 @@ check "a folder that is not a results folder is refused" bash -c \
     "! python3 '$src/analysis/figure2.py' '$tmp' --out '$tmp/x' 2>&1 | grep -q 'not a neatm results folder' && exit 1;
      ! python3 '$src/analysis/figure2.py' '$tmp' --out '$tmp/x' >/dev/null 2>&1"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

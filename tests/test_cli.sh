@@ -5,29 +5,7 @@ neatm=$1
 src=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-
-check() { # check NAME COMMAND...: the command must succeed
-    local name=$1
-    shift
-    if "$@" >"$tmp/out" 2>"$tmp/err"; then
-        passed=$((passed + 1))
-    else
-        failed=$((failed + 1))
-        echo "FAIL: $name"
-        sed 's/^/  out: /' "$tmp/out" | head -20
-        sed 's/^/  err: /' "$tmp/err" | head -20
-    fi
-}
-
-exits_with() { # exits_with CODE COMMAND...
-    local want=$1
-    shift
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    local got=$?
-    [ "$got" -eq "$want" ] || { echo "exit $got, wanted $want: $*" >&2; return 1; }
-}
+. "$(dirname "$0")/lib.sh"
 
 check "--help lists the commands" bash -c "'$neatm' --help | grep -q 'run SPEC'"
 check "run --help names every option" bash -c \
@@ -149,5 +127,4 @@ check "split champions are the same files" cmp "$tmp/g/neatm/run-01/champion.gen
 check "--only refuses an unknown method" exits_with 2 "$neatm" run "$tmp/tiny.spec" --only foo:0 --out "$tmp/x2"
 check "--only refuses a run out of range" exits_with 2 "$neatm" run "$tmp/tiny.spec" --only neat:9 --out "$tmp/x2"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

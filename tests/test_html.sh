@@ -11,19 +11,7 @@ if [ -z "$browser" ] || ! python3 -c "import matplotlib" 2>/dev/null; then
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-check() {
-    local name=$1
-    shift
-    if "$@" >"$tmp/out" 2>"$tmp/err"; then
-        passed=$((passed + 1))
-    else
-        failed=$((failed + 1))
-        echo "FAIL: $name"
-        sed 's/^/  /' "$tmp/out" "$tmp/err" | head -30
-    fi
-}
+. "$(dirname "$0")/lib.sh"
 cat >"$tmp/tiny.spec" <<EOF2
 include: $src/specs/table2_env3.spec
 runs: 1
@@ -69,5 +57,4 @@ assert a.std() > 0.02 and b.std() > 0.02, (a.std(), b.std())   # something is dr
 changed = np.abs(a - b).sum(axis=2) > 0.05
 assert changed.mean() > 0.0005, changed.mean()                  # and it moved
 "
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -237,15 +237,7 @@ START_TEST(neat_never_changes_a_fixed_morphology)
 {
     neatm_neat_def def = evolve_def();
     neatm_morphology body = neatm_khepera_morphology();
-    def.morph.mode = NEATM_MORPH_FIXED;
-    def.morph.n_fixed = body.n_sensors;
-    for (int s = 0; s < body.n_sensors; s++) {
-        def.morph.fixed[s].type = body.sensors[s].type;
-        def.morph.fixed[s].bearing = body.sensors[s].bearing;
-        def.morph.fixed[s].orientation = body.sensors[s].orientation;
-    }
-    memcpy(def.morph.fixed_fov, body.fov, sizeof body.fov);
-    memcpy(def.morph.fixed_range, body.range, sizeof body.range);
+    neatm_morph_fix_body(&def.morph, &body);
     def.initial_density = 1.0;
     def.population = 30;
     def.add_node = 0.3;

@@ -44,6 +44,9 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *option
  * the seed this spec gives them). Returns 0, or -1 if it cannot be written. */
 int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads);
 
+/* Set a morphology def to FIXED mode with this body (as NEAT runs on Khepera robots). */
+void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body);
+
 /* The NEAT definition a spec gives one method: the task's inputs and outputs, and for
  * gathering the epochs and the body (evolved for neatm, the fixed Khepera one for neat). */
 neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method);
