@@ -294,15 +294,24 @@ void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void
     pop->evaluated = 1;
 }
 
-static const neatm_population *sort_pop;
-
-static int by_fitness_desc(const void *x, const void *y)
+/* Members best first, ties by index: a total order, so any correct sort gives the same
+ * result. An insertion sort with the population at hand (qsort would need a global, and two
+ * populations may reproduce at once on different threads). */
+static void sort_members(const neatm_population *pop, int *members, int n)
 {
-    int a = *(const int *)x, b = *(const int *)y;
-    double fa = sort_pop->genomes[a]->fitness, fb = sort_pop->genomes[b]->fitness;
-    if (fa != fb)
-        return fa > fb ? -1 : 1;
-    return a - b;
+    for (int i = 1; i < n; i++) {
+        int m = members[i], j = i;
+        double f = pop->genomes[m]->fitness;
+        while (j > 0) {
+            int prev = members[j - 1];
+            double fp = pop->genomes[prev]->fitness;
+            if (fp > f || (fp == f && prev < m))
+                break;
+            members[j] = prev;
+            j--;
+        }
+        members[j] = m;
+    }
 }
 
 void neat_allocate_offspring(const double *share, int n, int total, int *out)
@@ -344,10 +353,9 @@ static void plan_offspring(neatm_population *pop)
     double *share = neatm_xmalloc((size_t)n * sizeof *share);
     int *count = neatm_xmalloc((size_t)n * sizeof *count);
     int best_species = pop->species_of[pop->best_index];
-    sort_pop = pop;
     for (int s = 0; s < n; s++) {
         species *sp = &pop->species[s];
-        qsort(sp->members, (size_t)sp->n_members, sizeof *sp->members, by_fitness_desc);
+        sort_members(pop, sp->members, sp->n_members);
         double top = pop->genomes[sp->members[0]]->fitness, sum = 0.0;
         if (top > sp->best_fitness) {
             sp->best_fitness = top;
