@@ -38,6 +38,8 @@ static const char usage_run[] =
     "  DIR/summary.json                   one record per (method, run), and aggregates\n"
     "  DIR/METHOD/run-NN/generations.csv  one row per generation\n"
     "  DIR/METHOD/run-NN/champion.genome  the best genome of the run\n"
+    "  DIR/METHOD/run-NN/run.txt          the run's record, written when it finishes\n"
+    "  DIR/METHOD/run-NN/checkpoint       its state after each generation, until it finishes\n"
     "Every file is written under a temporary name and renamed, so none is ever half-written.\n"
     "\n"
     "options:\n"
@@ -48,12 +50,16 @@ static const char usage_run[] =
     "  --out DIR          results folder (default results/<spec name>)\n"
     "  --set KEY=VALUE    set any spec key, e.g. --set neat.population=200\n"
     "  --quiet            no progress on stderr\n"
+    "  --resume           go on from each unfinished run's checkpoint, skip finished runs\n"
+    "                     (refused if the spec changed beyond runs, generations, threads)\n"
     "  --only METHOD:RUN  run only that run (e.g. neatm:3), for spreading a spec's runs over\n"
     "                     machines into one folder; the summary covers every finished run\n"
     "\n"
     "Progress goes to stderr: a live line on a terminal, one line per run otherwise.\n"
-    "Ctrl-C stops after the current generation, keeping the finished runs (exit 130).\n"
-    "exit status: 0 done, 1 could not write results, 2 bad spec or usage, 130 interrupted\n";
+    "Ctrl-C stops after the current generation with a valid checkpoint (exit 130); a\n"
+    "second Ctrl-C exits at once, leaving the last one. --resume goes on, bit for bit.\n"
+    "exit status: 0 done, 1 could not write results, 2 bad spec, usage or checkpoint,\n"
+    "130 interrupted\n";
 
 static const char usage_validate[] =
     "usage: neatm validate SPEC [--set KEY=VALUE]...\n"
@@ -114,6 +120,7 @@ typedef struct cli_args {
     const char *out_dir;
     const char *only;
     int quiet;
+    int resume;
 } cli_args;
 
 static void add_override(cli_args *a, const char *text)
@@ -195,6 +202,8 @@ static int parse_args(const char *command, const char *usage, int run_flags, int
             if (i + 1 >= argc)
                 return usage_error(command, "%s needs METHOD:RUN", arg);
             a->only = argv[++i];
+        } else if (run_flags && !strcmp(arg, "--resume")) {
+            a->resume = 1;
         } else if (run_flags && !strcmp(arg, "--quiet")) {
             a->quiet = 1;
         } else if (arg[0] == '-' && arg[1] != '\0') {
@@ -633,12 +642,19 @@ static int cmd_run(int argc, char **argv)
         }
         opt.only_method = only_method;
     }
+    char message[2048] = "";
+    opt.resume = a.resume;
+    opt.message = message;
+    opt.message_size = sizeof message;
     install_signals();
     rc = neatm_experiment_run(&spec, &opt);
     if (display.drew_line)
         fputc('\n', stderr);
     if (rc == NEATM_RUN_INTERRUPTED)
-        fprintf(stderr, "neatm run: interrupted; finished runs are in %s\n", opt.out_dir);
+        fprintf(stderr, "neatm run: interrupted; go on with: neatm run %s --resume%s%s\n",
+                a.spec_path, a.out_dir ? " --out " : "", a.out_dir ? a.out_dir : "");
+    else if (rc == NEATM_RUN_BAD_INPUT)
+        fprintf(stderr, "neatm run: %s\n", message);
     else if (rc != NEATM_RUN_OK)
         fprintf(stderr, "neatm run: could not write results to %s\n", opt.out_dir);
     else if (!a.quiet)

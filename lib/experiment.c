@@ -8,6 +8,7 @@
 #include <omp.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method)
 {
@@ -50,13 +51,6 @@ int neatm_spec_threads(const neatm_spec *spec)
     return spec->threads > 0 ? spec->threads : omp_get_num_procs();
 }
 
-typedef struct run_state {
-    generation_row *rows;
-    int n_rows;
-    double *generation_ms;
-    neatm_genome *champion;     /* solved beats unsolved, then higher fitness */
-    int has_champion;
-} run_state;
 
 static int better_champion(const neatm_genome *g, const neatm_genome *than)
 {
@@ -148,9 +142,12 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
                    int job, double t_start, run_record *rec, int *io_failed)
 {
     const task_ops *task = task_for(spec->task);
+    const char *method_name = neatm_method_name(spec->methods[method]);
     neatm_neat_def def = neatm_experiment_def(spec, spec->methods[method]);
     uint64_t seed = run_seed(spec, method, run);
-    neatm_population *pop = neatm_population_create(&def, seed);
+    char *dir = run_dir(opt->out_dir, spec, method, run);
+    char *checkpoint = neatm_path_join(dir, "checkpoint");
+    neatm_population *pop = NULL;
     run_state st;
     memset(&st, 0, sizeof st);
     st.rows = neatm_xmalloc((size_t)spec->generations * sizeof *st.rows);
@@ -163,10 +160,29 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     rec->solve_generation = -1;
     rec->best_fitness = -1.0;
 
-    double run_start = neatm_now();
-    int interrupted = 0;
     long long evaluations = 0;
-    for (int gen = 0; gen < spec->generations; gen++) {
+    if (opt->resume && access(checkpoint, F_OK) == 0) {
+        char err[600];
+        if (checkpoint_load(checkpoint, &def, spec->generations, &st, rec, &evaluations, &pop,
+                            err, sizeof err)) {
+            if (opt->message)
+                snprintf(opt->message, opt->message_size, "cannot resume: %s", err);
+            free(st.rows);
+            free(st.generation_ms);
+            neatm_genome_destroy(st.champion);
+            free(dir);
+            free(checkpoint);
+            return NEATM_RUN_BAD_INPUT;
+        }
+    } else {
+        pop = neatm_population_create(&def, seed);
+    }
+    if (neatm_mkdirs(dir))
+        *io_failed = 1;
+    /* Wall time goes on from where a resumed run stopped. */
+    double run_start = neatm_now() - (st.n_rows ? st.rows[st.n_rows - 1].wall_seconds : 0.0);
+    int interrupted = 0;
+    for (int gen = st.n_rows; gen < spec->generations; gen++) {
         double t0 = neatm_now();
         neatm_population_evaluate(pop, task->evaluate, (void *)&spec->sim);
         int size = neatm_population_size(pop);
@@ -205,8 +221,10 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         st.generation_ms[st.n_rows] = 1000.0 * (t1 - t0);
         st.n_rows++;
         rec->generations = st.n_rows;
+        /* After every generation but the last: what a resume starts from. */
+        if (!last && checkpoint_save(checkpoint, method_name, &st, rec, evaluations, pop))
+            *io_failed = 1;
 
-        interrupted = opt->stop && *opt->stop;
         if (opt->progress) {
             neatm_progress p;
             p.method = neatm_method_name(spec->methods[method]);
@@ -218,10 +236,13 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
             p.generations = spec->generations;
             p.best_fitness = rec->best_fitness;
             p.solved = rec->solved;
-            p.run_finished = last && !interrupted;
+            p.run_finished = last;
             p.elapsed_seconds = neatm_now() - t_start;
             opt->progress(opt->progress_ctx, &p);
         }
+        /* A stop (Ctrl-C, or asked for by the progress callback) takes effect here, after a
+         * finished generation and its checkpoint; a run at its last generation completes. */
+        interrupted = !last && opt->stop && *opt->stop;
         if (last || interrupted)
             break;
     }
@@ -233,11 +254,13 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     free(ms_copy);
 
     if (!interrupted) {
-        char *dir = run_dir(opt->out_dir, spec, method, run);
-        if (save_run_files(dir, &st, rec, neatm_method_name(spec->methods[method])))
+        if (save_run_files(dir, &st, rec, method_name))
             *io_failed = 1;
-        free(dir);
+        else
+            remove(checkpoint); /* run.txt now says the run is complete */
     }
+    free(dir);
+    free(checkpoint);
     free(st.rows);
     free(st.generation_ms);
     neatm_genome_destroy(st.champion);
@@ -259,6 +282,51 @@ static int write_resolved_spec(const char *out_dir, const neatm_spec *spec, int 
             NEATM_VERSION, spec->name);
     neatm_spec_write(&resolved, af.fp);
     return neatm_atomic_commit(&af);
+}
+
+/* A run folder with a run.txt of this spec's seed for that run is finished. */
+static int run_finished(const neatm_spec *spec, const char *out_dir, int method, int run)
+{
+    char *dir = run_dir(out_dir, spec, method, run);
+    char *record = neatm_path_join(dir, "run.txt");
+    char name[64], err[512];
+    run_record rec;
+    int finished = read_run_record(record, &rec, name, sizeof name, err, sizeof err) == 0 &&
+                   rec.seed == run_seed(spec, method, run);
+    free(dir);
+    free(record);
+    return finished;
+}
+
+/* Resuming under a different spec would mix two experiments: refuse, naming what changed
+ * (runs, generations and threads may change). */
+static int check_resumable(const neatm_spec *spec, const neatm_run_options *opt)
+{
+    char *path = neatm_path_join(opt->out_dir, "spec.resolved.yaml");
+    neatm_spec old;
+    neatm_diag diag = {0, NULL};
+    int rc = 0;
+    if (access(path, F_OK) == 0) {
+        if (neatm_spec_load(path, NULL, 0, &old, &diag)) {
+            if (opt->message)
+                snprintf(opt->message, opt->message_size, "cannot resume: %s does not load (%s)",
+                         path, diag.count ? diag.messages[0] : "?");
+            rc = -1;
+        } else {
+            static const char *const may_change[] = {"runs", "generations", "threads", NULL};
+            char changed[1024];
+            if (neatm_spec_diff(&old, spec, may_change, changed, sizeof changed) > 0) {
+                if (opt->message)
+                    snprintf(opt->message, opt->message_size,
+                             "cannot resume: the spec changed since the run started (%s); only "
+                             "runs, generations and threads may change", changed);
+                rc = -1;
+            }
+        }
+        neatm_diag_free(&diag);
+    }
+    free(path);
+    return rc;
 }
 
 int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads)
@@ -306,6 +374,8 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
 {
     int threads = neatm_spec_threads(spec);
     omp_set_num_threads(threads);
+    if (opt->resume && check_resumable(spec, opt))
+        return NEATM_RUN_BAD_INPUT;
     if (neatm_mkdirs(opt->out_dir) || write_resolved_spec(opt->out_dir, spec, threads))
         return NEATM_RUN_IO_ERROR;
 
@@ -319,6 +389,10 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
             if (opt->only_method && r != opt->only_run)
                 continue;
             run_record rec;
+            if (opt->resume && run_finished(spec, opt->out_dir, m, r)) {
+                done++;
+                continue;
+            }
             status = run_one(spec, opt, m, r, done, t_start, &rec, &io_failed);
             if (status == NEATM_RUN_OK)
                 done++;

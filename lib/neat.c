@@ -7,33 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct species {
-    int id;
-    neatm_genome *representative;
-    double best_fitness;       /* best ever, for stagnation */
-    int last_improved;         /* generation of that best */
-    int *members;              /* genome indices, sorted by fitness, best first */
-    int n_members, cap_members;
-    int offspring;
-} species;
-
-struct neatm_population {
-    neatm_neat_def def;
-    uint64_t seed;
-    neatm_rng rng;
-    int generation;
-    int size;
-    neatm_genome **genomes, **next;
-    int *species_of;
-    species *species;
-    int n_species, cap_species, next_species_id;
-    neatm_innovations innovations;
-    neatm_genome *champion;
-    int has_champion;
-    int best_index;
-    int evaluated;
-};
-
 neatm_morph_def neatm_default_morph_def(void)
 {
     /* Paper Table I where it speaks; DESIGN section 4 and our choices where it does not. */
@@ -487,4 +460,141 @@ int neatm_population_best_index(const neatm_population *pop)
 const neatm_genome *neatm_population_champion(const neatm_population *pop)
 {
     return pop->has_champion ? pop->champion : NULL;
+}
+
+/* The population's state as text. Doubles as C99 hex floats and the random state as hex, so
+ * a population read back continues bit for bit. */
+int neat_population_write(const neatm_population *pop, FILE *out)
+{
+    fprintf(out, "population 1\nseed %llu generation %d size %d\n",
+            (unsigned long long)pop->seed, pop->generation, pop->size);
+    fprintf(out, "rng %016llx %016llx %016llx %016llx\n", (unsigned long long)pop->rng.s[0],
+            (unsigned long long)pop->rng.s[1], (unsigned long long)pop->rng.s[2],
+            (unsigned long long)pop->rng.s[3]);
+    fprintf(out, "innovations %lld %d %d\n", (long long)pop->innovations.next_innov,
+            pop->innovations.next_node, pop->innovations.next_sensor);
+    fprintf(out, "species %d %d\n", pop->n_species, pop->next_species_id);
+    for (int s = 0; s < pop->n_species; s++) {
+        const species *sp = &pop->species[s];
+        fprintf(out, "species-record %d %a %d\n", sp->id, sp->best_fitness, sp->last_improved);
+        neatm_genome_write(sp->representative, out);
+    }
+    for (int i = 0; i < pop->size; i++) {
+        fprintf(out, "genome %d %d\n", i, pop->species_of[i]);
+        neatm_genome_write(pop->genomes[i], out);
+    }
+    fprintf(out, "champion %d\n", pop->has_champion);
+    if (pop->has_champion)
+        neatm_genome_write(pop->champion, out);
+    fprintf(out, "end-population\n");
+    return ferror(out) ? -1 : 0;
+}
+
+static int read_error(char *err, size_t size, const char *what)
+{
+    snprintf(err, size, "%s", what);
+    return -1;
+}
+
+/* Reads one genome, prefixing its error with what it was. */
+static neatm_genome *read_genome_part(FILE *in, const char *what, char *err, size_t size)
+{
+    char inner[256];
+    neatm_genome *g = neatm_genome_read(in, inner, sizeof inner);
+    if (!g)
+        snprintf(err, size, "%s: %s", what, inner);
+    return g;
+}
+
+neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char *err,
+                                       size_t err_size)
+{
+    unsigned long long seed, r[4];
+    long long next_innov;
+    int generation, size, next_node, next_sensor, n_species, next_species_id, has_champion;
+    if (fscanf(in, " population 1 seed %llu generation %d size %d", &seed, &generation,
+               &size) != 3 ||
+        fscanf(in, " rng %llx %llx %llx %llx", &r[0], &r[1], &r[2], &r[3]) != 4 ||
+        fscanf(in, " innovations %lld %d %d", &next_innov, &next_node, &next_sensor) != 3 ||
+        fscanf(in, " species %d %d ", &n_species, &next_species_id) != 2) {
+        read_error(err, err_size, "population header is missing or malformed");
+        return NULL;
+    }
+    if (size != def->population || generation < 0 || n_species < 1 || n_species > size ||
+        next_innov < 0 || next_node < 0 || next_sensor < 0) {
+        read_error(err, err_size, "population header does not fit the spec (size, counts)");
+        return NULL;
+    }
+    /* Build the shell the usual way (it allocates everything), then overwrite its state. */
+    neatm_population *pop = neatm_population_create(def, seed);
+    for (int s = 0; s < pop->n_species; s++)
+        free_species(&pop->species[s]);
+    pop->n_species = 0;
+    pop->generation = generation;
+    for (int k = 0; k < 4; k++)
+        pop->rng.s[k] = (uint64_t)r[k];
+    pop->innovations.next_innov = next_innov;
+    pop->innovations.next_node = next_node;
+    pop->innovations.next_sensor = next_sensor;
+    pop->innovations.n = 0;
+    for (int s = 0; s < n_species; s++) {
+        int id, last;
+        double best;
+        if (fscanf(in, " species-record %d %la %d ", &id, &best, &last) != 3) {
+            read_error(err, err_size, "species record is missing or malformed");
+            goto bad;
+        }
+        neatm_genome *rep = read_genome_part(in, "species representative", err, err_size);
+        if (!rep)
+            goto bad;
+        species *sp = add_species(pop, rep);
+        neatm_genome_destroy(rep);
+        sp->id = id;
+        sp->best_fitness = best;
+        sp->last_improved = last;
+    }
+    pop->next_species_id = next_species_id;
+    for (int i = 0; i < size; i++) {
+        int index, sp;
+        if (fscanf(in, " genome %d %d ", &index, &sp) != 2 || index != i || sp < 0 ||
+            sp >= n_species) {
+            read_error(err, err_size, "genome record is missing, out of order or names no species");
+            goto bad;
+        }
+        neatm_genome *g = read_genome_part(in, "population genome", err, err_size);
+        if (!g)
+            goto bad;
+        neatm_genome_copy(pop->genomes[i], g);
+        neatm_genome_destroy(g);
+        pop->species_of[i] = sp;
+        add_member(&pop->species[sp], i);
+    }
+    for (int s = 0; s < n_species; s++) {
+        if (pop->species[s].n_members == 0) {
+            read_error(err, err_size, "a species has no members");
+            goto bad;
+        }
+    }
+    if (fscanf(in, " champion %d ", &has_champion) != 1 || (has_champion != 0 && has_champion != 1)) {
+        read_error(err, err_size, "champion record is missing or malformed");
+        goto bad;
+    }
+    pop->has_champion = has_champion;
+    if (has_champion) {
+        neatm_genome *c = read_genome_part(in, "champion", err, err_size);
+        if (!c)
+            goto bad;
+        neatm_genome_copy(pop->champion, c);
+        neatm_genome_destroy(c);
+    }
+    char tail[32];
+    if (fscanf(in, " %31s", tail) != 1 || strcmp(tail, "end-population") != 0) {
+        read_error(err, err_size, "population does not end where it should");
+        goto bad;
+    }
+    pop->evaluated = 0;
+    return pop;
+bad:
+    neatm_population_destroy(pop);
+    return NULL;
 }

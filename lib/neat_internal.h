@@ -28,6 +28,33 @@ int64_t innovations_link(neatm_innovations *t, int src, int dst);
 void innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int64_t *innov_in,
                        int64_t *innov_out);
 
+typedef struct species {
+    int id;
+    neatm_genome *representative;
+    double best_fitness;       /* best ever, for stagnation */
+    int last_improved;         /* generation of that best */
+    int *members;              /* genome indices, sorted by fitness, best first */
+    int n_members, cap_members;
+    int offspring;
+} species;
+
+struct neatm_population {
+    neatm_neat_def def;
+    uint64_t seed;
+    neatm_rng rng;
+    int generation;
+    int size;
+    neatm_genome **genomes, **next;
+    int *species_of;
+    species *species;
+    int n_species, cap_species, next_species_id;
+    neatm_innovations innovations;
+    neatm_genome *champion;
+    int has_champion;
+    int best_index;
+    int evaluated;
+};
+
 /* The start genome: bias id 0, inputs 1..n, outputs n+1..n+m. */
 void neat_start_genome(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                        neatm_genome *out);
@@ -46,6 +73,12 @@ void neat_crossover(const neatm_neat_def *def, neatm_rng *rng, const neatm_genom
                     const neatm_genome *b, neatm_genome *child);
 /* Would src -> dst close a cycle through the genome's connections (enabled or not)? */
 int neat_creates_cycle(const neatm_genome *g, int src, int dst);
+
+/* A population's whole state as text (after reproduction, before evaluation), and back:
+ * reading it gives a population that goes on exactly as the written one would have. */
+int neat_population_write(const neatm_population *pop, FILE *out);
+neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char *err,
+                                       size_t err_size);
 
 /* How many offspring each species gets: in proportion to share[i], summing to exactly total; a
  * negative share gets none. Remainders go to the largest fractions, ties to the lower index. */

@@ -2,6 +2,7 @@
 #ifndef NEATM_RESULTS_H
 #define NEATM_RESULTS_H
 
+#include "neatm/neat.h"
 #include "neatm/spec.h"
 
 typedef struct generation_row {
@@ -33,6 +34,25 @@ typedef struct run_record {
     double final_mean_fitness;   /* mean fitness of the last generation */
     double ms_per_generation;    /* median */
 } run_record;
+
+typedef struct run_state {
+    generation_row *rows;
+    int n_rows;
+    double *generation_ms;
+    neatm_genome *champion;     /* solved beats unsolved, then higher fitness */
+    int has_champion;
+} run_state;
+
+/* DIR/METHOD/run-NN/checkpoint: everything a run needs to go on after its last finished
+ * generation (its rows, champion, record so far and the population), with a format version
+ * and a checksum; written through a temporary name each generation. */
+int checkpoint_save(const char *path, const char *method, const run_state *st,
+                    const run_record *rec, long long evaluations, const neatm_population *pop);
+/* Fills st (rows allocated for `capacity` generations), rec, evaluations and *pop. On failure
+ * returns -1 with a reason (naming the problem) in err. */
+int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, run_state *st,
+                    run_record *rec, long long *evaluations, neatm_population **pop, char *err,
+                    size_t err_size);
 
 /* DIR/METHOD/run-NN/run.txt: one run's record, so that a summary can be rebuilt from the run
  * folders alone (runs spread over machines with --only, or `neatm summarize`). */

@@ -387,3 +387,25 @@ void neatm_spec_write(const neatm_spec *spec, FILE *out)
         fprintf(out, "%s%s: %s\n", section_len ? "  " : "", dot ? dot + 1 : path, value);
     }
 }
+
+int neatm_spec_diff(const neatm_spec *a, const neatm_spec *b, const char *const *ignore,
+                    char *out, size_t out_size)
+{
+    int n = 0;
+    out[0] = '\0';
+    for (int i = 0; i < N_KEYS; i++) {
+        int skip = 0;
+        for (int k = 0; ignore && ignore[k]; k++)
+            skip |= strcmp(ignore[k], schema[i].path) == 0;
+        char va[256], vb[256];
+        format_value(&schema[i], a, va, sizeof va);
+        format_value(&schema[i], b, vb, sizeof vb);
+        if (skip || strcmp(va, vb) == 0)
+            continue;
+        size_t used = strlen(out);
+        snprintf(out + used, out_size - used, "%s%s: %s -> %s", n ? ", " : "", schema[i].path,
+                 va, vb);
+        n++;
+    }
+    return n;
+}

@@ -127,4 +127,40 @@ check "split champions are the same files" cmp "$tmp/g/neatm/run-01/champion.gen
 check "--only refuses an unknown method" exits_with 2 "$neatm" run "$tmp/tiny.spec" --only foo:0 --out "$tmp/x2"
 check "--only refuses a run out of range" exits_with 2 "$neatm" run "$tmp/tiny.spec" --only neat:9 --out "$tmp/x2"
 
+# Ctrl-C: exit 130 with valid checkpoints; --resume ends as an uninterrupted run would.
+long=(run "$src/specs/xor.spec" --runs 8 --generations 40 --set stop_when_solved=false --quiet)
+interrupt_then_resume() { # SIGNALS: how many Ctrl-C to send
+    "$neatm" "${long[@]}" --out "$tmp/sig$1" &
+    local pid=$!
+    for _ in $(seq 400); do # wait for the first checkpoint, at most 20 s
+        ls "$tmp/sig$1"/neat/run-*/checkpoint >/dev/null 2>&1 && break
+        sleep 0.05
+    done
+    for _ in $(seq "$1"); do kill -INT "$pid" 2>/dev/null; sleep 0.02; done
+    wait "$pid"
+    local rc=$?
+    [ "$rc" -eq 130 ] || { echo "exit $rc after Ctrl-C, wanted 130"; return 1; }
+    ls "$tmp/sig$1"/neat/run-*/checkpoint >/dev/null 2>&1 || { echo "no checkpoint"; return 1; }
+    ! find "$tmp/sig$1" -name '*.tmp.*' | grep -q . || { echo "temporary files left"; return 1; }
+    "$neatm" "${long[@]}" --out "$tmp/sig$1" --resume
+}
+check "uninterrupted long run" "$neatm" "${long[@]}" --out "$tmp/nosig"
+check "Ctrl-C, then --resume" interrupt_then_resume 1
+check "Ctrl-C twice (immediate exit), then --resume" interrupt_then_resume 2
+check "resumed runs equal the uninterrupted one" python3 -c "
+import json
+def records(d):
+    s = json.load(open(d + '/summary.json'))
+    for r in s['records']:
+        r.pop('ms_per_generation')
+    return s['records']
+whole = records('$tmp/nosig')
+assert len(whole) == 8
+assert records('$tmp/sig1') == whole
+assert records('$tmp/sig2') == whole
+"
+check "a resume refuses a changed spec and says what changed" bash -c \
+    "'$neatm' ${long[*]} --out '$tmp/sig1' --resume --set neat.c1=2 2>&1 | grep -q 'neat.c1: 1 -> 2';
+     '$neatm' ${long[*]} --out '$tmp/sig1' --resume --set neat.c1=2 >/dev/null 2>&1; [ \$? -eq 2 ]"
+
 finish

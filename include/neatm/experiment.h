@@ -27,11 +27,15 @@ typedef struct neatm_run_options {
     volatile sig_atomic_t *stop;         /* when it becomes non-zero, stop at a safe point */
     const char *only_method;             /* if set, run only (only_method, only_run) */
     int only_run;
+    int resume;                          /* go on from checkpoints; skip finished runs */
+    char *message;                       /* receives a reason when a run is refused */
+    size_t message_size;
 } neatm_run_options;
 
 enum {
     NEATM_RUN_OK = 0,
     NEATM_RUN_IO_ERROR = 1,
+    NEATM_RUN_BAD_INPUT = 2,             /* a checkpoint or results folder cannot be resumed */
     NEATM_RUN_INTERRUPTED = 130
 };
 

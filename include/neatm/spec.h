@@ -57,6 +57,11 @@ int neatm_spec_load(const char *path, const char *const *overrides, int n_overri
 /* The resolved spec as YAML, every key present; loading it gives the same spec back. */
 void neatm_spec_write(const neatm_spec *spec, FILE *out);
 
+/* The keys whose values differ between two specs, comma-separated into out, leaving out the
+ * keys listed in ignore (NULL-terminated). Returns how many differ. */
+int neatm_spec_diff(const neatm_spec *a, const neatm_spec *b, const char *const *ignore,
+                    char *out, size_t out_size);
+
 const char *neatm_method_name(neatm_method method);
 const char *neatm_task_name(neatm_task_kind task);
 

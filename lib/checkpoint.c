@@ -1,0 +1,200 @@
+/* Checkpoints: a run's whole state after a finished generation, so that it can go on exactly
+ * as if it had never stopped. Text with a version line and an FNV-1a checksum at the end; a
+ * truncated, corrupted or foreign file is refused with a reason, never half-read. */
+#include "neat_internal.h"
+#include "results.h"
+#include "util.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define CHECKPOINT_MAGIC "neatm-checkpoint 1"
+#define MAX_CHECKPOINT_BYTES (1024L * 1024L * 1024L)
+
+static uint64_t fnv1a(const char *p, size_t n)
+{
+    uint64_t h = 0xCBF29CE484222325ull;
+    for (size_t i = 0; i < n; i++) {
+        h ^= (unsigned char)p[i];
+        h *= 0x100000001B3ull;
+    }
+    return h;
+}
+
+static void write_row(FILE *out, const generation_row *r)
+{
+    fprintf(out, "%d %a %a %a %a %d %d %a %a %d %d %a %a %a %a %a %a %lld %d %a %a\n",
+            r->generation, r->best_fitness, r->mean_fitness, r->median_fitness, r->best_score,
+            r->species, r->best_hidden, r->mean_hidden, r->mean_connections, r->best_sensors[0],
+            r->best_sensors[1], r->mean_sensors[0], r->mean_sensors[1], r->best_fov[0],
+            r->best_range[0], r->best_fov[1], r->best_range[1], r->evaluations, r->solved,
+            r->generation_seconds, r->wall_seconds);
+}
+
+static int read_row(FILE *in, generation_row *r)
+{
+    return fscanf(in, " %d %la %la %la %la %d %d %la %la %d %d %la %la %la %la %la %la %lld %d "
+                      "%la %la",
+                  &r->generation, &r->best_fitness, &r->mean_fitness, &r->median_fitness,
+                  &r->best_score, &r->species, &r->best_hidden, &r->mean_hidden,
+                  &r->mean_connections, &r->best_sensors[0], &r->best_sensors[1],
+                  &r->mean_sensors[0], &r->mean_sensors[1], &r->best_fov[0], &r->best_range[0],
+                  &r->best_fov[1], &r->best_range[1], &r->evaluations, &r->solved,
+                  &r->generation_seconds, &r->wall_seconds) == 21
+               ? 0
+               : -1;
+}
+
+int checkpoint_save(const char *path, const char *method, const run_state *st,
+                    const run_record *rec, long long evaluations, const neatm_population *pop)
+{
+    char *body = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&body, &len);
+    if (!mem)
+        return -1;
+    fprintf(mem, "%s\nrun %s %d %llu\nevaluations %lld\n", CHECKPOINT_MAGIC, method, rec->run,
+            (unsigned long long)rec->seed, evaluations);
+    fprintf(mem, "record %d %lld %d %d %a %d %a %a\n", rec->solved, rec->evaluations,
+            rec->solve_generation, rec->solution_hidden, rec->best_fitness,
+            rec->best_generation, rec->best_score, rec->final_mean_fitness);
+    fprintf(mem, "rows %d\n", st->n_rows);
+    for (int i = 0; i < st->n_rows; i++)
+        write_row(mem, &st->rows[i]);
+    fprintf(mem, "run-champion %d\n", st->has_champion);
+    if (st->has_champion)
+        neatm_genome_write(st->champion, mem);
+    neat_population_write(pop, mem);
+    int failed = ferror(mem) != 0;
+    failed |= fclose(mem) != 0;
+    neatm_atomic_file af;
+    if (failed || neatm_atomic_open(&af, path)) {
+        free(body);
+        return -1;
+    }
+    fwrite(body, 1, len, af.fp);
+    fprintf(af.fp, "checksum %016llx\n", (unsigned long long)fnv1a(body, len));
+    free(body);
+    return neatm_atomic_commit(&af);
+}
+
+/* The whole file, checked: its size, its checksum line, its magic. */
+static char *read_verified(const char *path, size_t *body_len, char *err, size_t err_size)
+{
+    FILE *in = fopen(path, "rb");
+    if (!in) {
+        snprintf(err, err_size, "%s: cannot open: %s", path, strerror(errno));
+        return NULL;
+    }
+    long size = -1;
+    if (fseek(in, 0, SEEK_END) == 0)
+        size = ftell(in);
+    rewind(in);
+    if (size < 0 || size > MAX_CHECKPOINT_BYTES) {
+        snprintf(err, err_size, "%s: too large or unreadable to be a checkpoint", path);
+        fclose(in);
+        return NULL;
+    }
+    char *data = neatm_xmalloc((size_t)size + 1);
+    size_t got = fread(data, 1, (size_t)size, in);
+    fclose(in);
+    data[got] = '\0';
+    if (got < strlen(CHECKPOINT_MAGIC) || strncmp(data, CHECKPOINT_MAGIC "\n",
+                                                   strlen(CHECKPOINT_MAGIC) + 1) != 0) {
+        snprintf(err, err_size, "%s: not a neatm checkpoint of this version (expected '%s')",
+                 path, CHECKPOINT_MAGIC);
+        free(data);
+        return NULL;
+    }
+    /* The checksum is the last line; everything before it is what it covers. */
+    char *line = got >= 26 ? data + got - 26 : NULL;
+    unsigned long long want;
+    char tail;
+    if (!line || (line > data && line[-1] != '\n') ||
+        sscanf(line, "checksum %16llx%c", &want, &tail) != 2 || tail != '\n') {
+        snprintf(err, err_size, "%s: truncated (no checksum at the end)", path);
+        free(data);
+        return NULL;
+    }
+    size_t len = (size_t)(line - data);
+    if (fnv1a(data, len) != want) {
+        snprintf(err, err_size, "%s: corrupted (checksum mismatch)", path);
+        free(data);
+        return NULL;
+    }
+    *body_len = len;
+    return data;
+}
+
+int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, run_state *st,
+                    run_record *rec, long long *evaluations, neatm_population **pop, char *err,
+                    size_t err_size)
+{
+    size_t len;
+    char *data = read_verified(path, &len, err, err_size);
+    if (!data)
+        return -1;
+    FILE *in = fmemopen(data, len, "r");
+    char method[64], inner[400];
+    unsigned long long seed;
+    int rows = -1, has_champion = -1, run;
+    int ok = fscanf(in, CHECKPOINT_MAGIC " run %63s %d %llu evaluations %lld", method, &run,
+                    &seed, evaluations) == 4 &&
+             fscanf(in, " record %d %lld %d %d %la %d %la %la", &rec->solved, &rec->evaluations,
+                    &rec->solve_generation, &rec->solution_hidden, &rec->best_fitness,
+                    &rec->best_generation, &rec->best_score, &rec->final_mean_fitness) == 8 &&
+             fscanf(in, " rows %d", &rows) == 1 && rows >= 0 && rows <= capacity;
+    if (!ok) {
+        snprintf(err, err_size, "%s: malformed header (or more generations than the spec has)",
+                 path);
+        goto bad;
+    }
+    if (seed != rec->seed || run != rec->run) {
+        snprintf(err, err_size, "%s: belongs to another run (seed or run number differ)", path);
+        goto bad;
+    }
+    for (int i = 0; i < rows; i++) {
+        if (read_row(in, &st->rows[i])) {
+            snprintf(err, err_size, "%s: generation row %d is malformed", path, i);
+            goto bad;
+        }
+        st->generation_ms[i] = 1000.0 * st->rows[i].generation_seconds;
+    }
+    st->n_rows = rows;
+    rec->generations = rows;
+    if (fscanf(in, " run-champion %d ", &has_champion) != 1 || has_champion < 0 ||
+        has_champion > 1) {
+        snprintf(err, err_size, "%s: malformed run champion", path);
+        goto bad;
+    }
+    st->has_champion = has_champion;
+    if (has_champion) {
+        neatm_genome *c = neatm_genome_read(in, inner, sizeof inner);
+        if (!c) {
+            snprintf(err, err_size, "%s: run champion: %s", path, inner);
+            goto bad;
+        }
+        neatm_genome_copy(st->champion, c);
+        neatm_genome_destroy(c);
+    }
+    *pop = neat_population_read(def, in, inner, sizeof inner);
+    if (!*pop) {
+        snprintf(err, err_size, "%s: %s", path, inner);
+        goto bad;
+    }
+    if ((*pop)->generation != rows) {
+        snprintf(err, err_size, "%s: its population is not at the generation after its rows",
+                 path);
+        neatm_population_destroy(*pop);
+        *pop = NULL;
+        goto bad;
+    }
+    fclose(in);
+    free(data);
+    return 0;
+bad:
+    fclose(in);
+    free(data);
+    return -1;
+}

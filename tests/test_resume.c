@@ -1,0 +1,289 @@
+/* Nothing lost: a run stopped at any generation and resumed ends exactly as one that never
+ * stopped; broken checkpoints and changed specs are refused with a reason. */
+#include "helpers.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+typedef struct stopper {
+    volatile sig_atomic_t flag;
+    int at_job, at_generation;
+} stopper;
+
+static void stop_at(void *ctx, const neatm_progress *p)
+{
+    stopper *s = ctx;
+    if (p->job == s->at_job && p->generation == s->at_generation)
+        s->flag = 1;
+}
+
+/* Records where a resumed run picks up: the first progress report it makes. */
+typedef struct first_report {
+    int seen, job, generation;
+} first_report;
+
+static void note_first(void *ctx, const neatm_progress *p)
+{
+    first_report *f = ctx;
+    if (!f->seen) {
+        f->seen = 1;
+        f->job = p->job;
+        f->generation = p->generation;
+    }
+}
+
+static int resume_watching(const neatm_spec *spec, const char *dir, first_report *f)
+{
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    opt.resume = 1;
+    opt.progress = note_first;
+    opt.progress_ctx = f;
+    return neatm_experiment_run(spec, &opt);
+}
+
+static neatm_spec xor_spec(void)
+{
+    neatm_spec spec = neatm_default_spec();
+    spec.runs = 2;
+    spec.generations = 12;
+    spec.stop_when_solved = 0;
+    spec.threads = 2;
+    spec.seed = 5;
+    return spec;
+}
+
+static neatm_spec gathering_spec(void)
+{
+    neatm_spec spec = xor_spec();
+    spec.task = NEATM_TASK_GATHERING;
+    spec.n_methods = 2;
+    spec.methods[0] = NEATM_METHOD_NEATM;
+    spec.methods[1] = NEATM_METHOD_NEAT;
+    spec.generations = 4;
+    spec.epochs = 2;
+    spec.sim.steps = 150;
+    spec.sim.blocks[0] = 4;
+    spec.sim.blocks[1] = 2;
+    spec.sim.blocks[2] = 0;
+    spec.neat.population = 10;
+    spec.neat.bias = NEATM_BIAS_FIXED;
+    return spec;
+}
+
+static int run(const neatm_spec *spec, const char *dir, stopper *s, int resume, char *message)
+{
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    opt.resume = resume;
+    opt.message = message;
+    opt.message_size = 1024;
+    if (s) {
+        opt.stop = &s->flag;
+        opt.progress = stop_at;
+        opt.progress_ctx = s;
+    }
+    return neatm_experiment_run(spec, &opt);
+}
+
+static char *path_in(const char *dir, const char *leaf)
+{
+    char *p = malloc(strlen(dir) + strlen(leaf) + 2);
+    sprintf(p, "%s/%s", dir, leaf);
+    return p;
+}
+
+/* generations.csv without its two timing columns. */
+static char *csv_without_timing(const char *path)
+{
+    char *text = read_text(path), *out = malloc(strlen(text) + 1), *w = out;
+    for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
+        char *cut = line + strlen(line);
+        for (int commas = 0; cut > line && commas < 2;)
+            commas += *--cut == ',';
+        memcpy(w, line, (size_t)(cut - line));
+        w += cut - line;
+        *w++ = '\n';
+    }
+    *w = '\0';
+    free(text);
+    return out;
+}
+
+static void assert_same_run(const char *a, const char *b, const char *run)
+{
+    char leaf[128];
+    snprintf(leaf, sizeof leaf, "%s/champion.genome", run);
+    char *pa = path_in(a, leaf), *pb = path_in(b, leaf);
+    char *ga = read_text(pa), *gb = read_text(pb);
+    ck_assert_msg(ga && gb, "missing %s", leaf);
+    ck_assert_str_eq(ga, gb);
+    free(pa);
+    free(pb);
+    free(ga);
+    free(gb);
+    snprintf(leaf, sizeof leaf, "%s/generations.csv", run);
+    pa = path_in(a, leaf);
+    pb = path_in(b, leaf);
+    char *ca = csv_without_timing(pa), *cb = csv_without_timing(pb);
+    ck_assert_str_eq(ca, cb);
+    snprintf(leaf, sizeof leaf, "%s/checkpoint", run);
+    char *left = path_in(b, leaf);
+    ck_assert_msg(access(left, F_OK) != 0, "a finished run keeps its checkpoint");
+    free(left);
+    free(pa);
+    free(pb);
+    free(ca);
+    free(cb);
+}
+
+START_TEST(a_resumed_run_equals_an_uninterrupted_one)
+{
+    char *root = make_temp_dir(), message[1024];
+    char *whole = path_in(root, "whole");
+    neatm_spec spec = xor_spec();
+    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_RUN_OK);
+    /* Stop in the first run at its start, middle and one before its end, and in the second. */
+    int points[][2] = {{0, 0}, {0, 5}, {0, 10}, {1, 3}};
+    for (int k = 0; k < 4; k++) {
+        char leaf[32];
+        snprintf(leaf, sizeof leaf, "split%d", k);
+        char *split = path_in(root, leaf);
+        stopper s = {0, points[k][0], points[k][1]};
+        ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_RUN_INTERRUPTED);
+        char ck[128];
+        snprintf(ck, sizeof ck, "neat/run-%02d/checkpoint", points[k][0]);
+        char *checkpoint = path_in(split, ck);
+        ck_assert_msg(access(checkpoint, F_OK) == 0, "no checkpoint after a stop");
+        free(checkpoint);
+        first_report f = {0, 0, 0};
+        ck_assert_int_eq(resume_watching(&spec, split, &f), NEATM_RUN_OK);
+        /* It went on from the checkpoint (not from scratch): its first generation is the one
+         * after the stop, in the stopped run; finished runs were skipped. */
+        ck_assert_int_eq(f.job, points[k][0]);
+        ck_assert_int_eq(f.generation, points[k][1] + 1);
+        assert_same_run(whole, split, "neat/run-00");
+        assert_same_run(whole, split, "neat/run-01");
+        free(split);
+    }
+    free(whole);
+    free(root);
+}
+END_TEST
+
+START_TEST(gathering_with_bodies_resumes_exactly)
+{
+    char *root = make_temp_dir(), message[1024];
+    char *whole = path_in(root, "whole"), *split = path_in(root, "split");
+    neatm_spec spec = gathering_spec();
+    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_RUN_OK);
+    stopper s = {0, 1, 1}; /* neatm run 1, after generation 1 */
+    ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    first_report f = {0, 0, 0};
+    ck_assert_int_eq(resume_watching(&spec, split, &f), NEATM_RUN_OK);
+    ck_assert_int_eq(f.generation, 2);
+    assert_same_run(whole, split, "neatm/run-00");
+    assert_same_run(whole, split, "neatm/run-01");
+    assert_same_run(whole, split, "neat/run-01");
+    free(whole);
+    free(split);
+    free(root);
+}
+END_TEST
+
+/* Make a stopped run, hand its checkpoint to damage(), and return the resume's message. */
+static int resume_after(void (*damage)(const char *path), char *message)
+{
+    char *root = make_temp_dir();
+    neatm_spec spec = xor_spec();
+    stopper s = {0, 0, 4};
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    char *checkpoint = path_in(root, "neat/run-00/checkpoint");
+    damage(checkpoint);
+    int rc = run(&spec, root, NULL, 1, message);
+    free(checkpoint);
+    free(root);
+    return rc;
+}
+
+static void flip_a_byte(const char *path)
+{
+    char *text = read_text(path);
+    text[strlen(text) / 2] ^= 0x04;
+    write_text(path, text);
+    free(text);
+}
+
+static void truncate_it(const char *path)
+{
+    char *text = read_text(path);
+    text[strlen(text) * 2 / 3] = '\0';
+    write_text(path, text);
+    free(text);
+}
+
+static void other_version(const char *path)
+{
+    char *text = read_text(path);
+    text[strlen("neatm-checkpoint ")] = '7';
+    write_text(path, text);
+    free(text);
+}
+
+static void empty_it(const char *path)
+{
+    write_text(path, "");
+}
+
+START_TEST(broken_checkpoints_are_refused_with_a_reason)
+{
+    char message[1024];
+    ck_assert_int_eq(resume_after(flip_a_byte, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "checksum"));
+    ck_assert_int_eq(resume_after(truncate_it, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "truncated"));
+    ck_assert_int_eq(resume_after(other_version, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "not a neatm checkpoint of this version"));
+    ck_assert_int_eq(resume_after(empty_it, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "checkpoint"));
+}
+END_TEST
+
+START_TEST(a_changed_spec_is_refused_naming_the_change)
+{
+    char *root = make_temp_dir(), message[1024];
+    neatm_spec spec = xor_spec();
+    stopper s = {0, 0, 2};
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    neatm_spec changed = spec;
+    changed.neat.c1 = 2.0;
+    ck_assert_int_eq(run(&changed, root, NULL, 1, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "neat.c1: 1 -> 2"));
+    /* More generations, more runs, other threads: allowed. */
+    neatm_spec longer = spec;
+    longer.generations = 14;
+    longer.runs = 3;
+    longer.threads = 1;
+    ck_assert_int_eq(run(&longer, root, NULL, 1, message), NEATM_RUN_OK);
+    char *csv = path_in(root, "neat/run-02/generations.csv");
+    ck_assert_ptr_nonnull(read_text(csv));
+    free(csv);
+    free(root);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("resume");
+    TCase *tc = tcase_create("resume");
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, a_resumed_run_equals_an_uninterrupted_one);
+    tcase_add_test(tc, gathering_with_bodies_resumes_exactly);
+    tcase_add_test(tc, broken_checkpoints_are_refused_with_a_reason);
+    tcase_add_test(tc, a_changed_spec_is_refused_naming_the_change);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}
