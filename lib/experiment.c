@@ -5,7 +5,9 @@
 #include "task.h"
 #include "util.h"
 
+#ifdef _OPENMP
 #include <omp.h>
+#endif
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -48,7 +50,11 @@ void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body)
 
 int neatm_spec_threads(const neatm_spec *spec)
 {
+#ifdef _OPENMP
     return spec->threads > 0 ? spec->threads : omp_get_num_procs();
+#else
+    return 1; /* built without OpenMP: one thread, the same results */
+#endif
 }
 
 
@@ -373,7 +379,9 @@ int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int thre
 int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
 {
     int threads = neatm_spec_threads(spec);
+#ifdef _OPENMP
     omp_set_num_threads(threads);
+#endif
     if (opt->resume && check_resumable(spec, opt))
         return NEATM_RUN_BAD_INPUT;
     if (neatm_mkdirs(opt->out_dir) || write_resolved_spec(opt->out_dir, spec, threads))

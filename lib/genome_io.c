@@ -15,7 +15,38 @@
 static const char *kind_names[] = {"bias", "input", "hidden", "output"};
 static const char *sensor_names[] = {"ir", "ultrasonic"};
 
+static uint64_t fnv1a(uint64_t h, const char *p, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        h ^= (unsigned char)p[i];
+        h *= 0x100000001B3ull;
+    }
+    return h;
+}
+
+#define FNV_OFFSET 0xCBF29CE484222325ull
+
+static int write_body(const neatm_genome *g, FILE *out);
+
+/* The genome, then a checksum line over everything before it. */
 int neatm_genome_write(const neatm_genome *g, FILE *out)
+{
+    char *body = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&body, &len);
+    if (!mem)
+        return -1;
+    int failed = write_body(g, mem) != 0;
+    failed |= fclose(mem) != 0;
+    if (!failed) {
+        fwrite(body, 1, len, out);
+        fprintf(out, "checksum %016llx\n", (unsigned long long)fnv1a(FNV_OFFSET, body, len));
+    }
+    free(body);
+    return failed || ferror(out) ? -1 : 0;
+}
+
+static int write_body(const neatm_genome *g, FILE *out)
 {
     fprintf(out, "%s\n", GENOME_MAGIC);
     fprintf(out, "fitness %a\nscore %a\nsolved %d\n", g->fitness, g->score, g->solved);
@@ -41,6 +72,7 @@ typedef struct reader {
     char buf[512];
     char *err;
     size_t err_size;
+    uint64_t hash;           /* FNV-1a of every line read so far, newlines included */
 } reader;
 
 static int fail(reader *r, const char *fmt, ...)
@@ -62,6 +94,7 @@ static int next_line(reader *r)
     size_t n = strlen(r->buf);
     if (n == sizeof r->buf - 1 && r->buf[n - 1] != '\n')
         return fail(r, "line too long");
+    r->hash = fnv1a(r->hash, r->buf, n);
     if (n && r->buf[n - 1] == '\n')
         r->buf[--n] = '\0';
     return 0;
@@ -219,7 +252,7 @@ static int read_sensors(reader *r, neatm_genome *g)
 
 neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
 {
-    reader r = {in, 0, {0}, err, err_size};
+    reader r = {in, 0, {0}, err, err_size, FNV_OFFSET};
     double solved;
     err[0] = '\0';
     neatm_genome *g = neatm_genome_create();
@@ -239,6 +272,19 @@ neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
         goto bad;
     if (strcmp(r.buf, "end") != 0) {
         fail(&r, "expected 'end'");
+        goto bad;
+    }
+    uint64_t body_hash = r.hash;
+    unsigned long long want;
+    char tail;
+    if (next_line(&r))
+        goto bad;
+    if (sscanf(r.buf, "checksum %16llx%c", &want, &tail) != 1) {
+        fail(&r, "expected 'checksum' (truncated genome?)");
+        goto bad;
+    }
+    if (want != body_hash) {
+        fail(&r, "checksum mismatch: the genome file is corrupted");
         goto bad;
     }
     return g;

@@ -8,6 +8,7 @@
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <yaml.h>
 
 #define MAX_INCLUDE_DEPTH 32
@@ -213,6 +214,16 @@ static void load_file(loader *ld, const char *path, const char *written, const c
 {
     char real[PATH_MAX];
     const char *file = keep_file_name(ld, path);
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        /* A FIFO or a device (include: /dev/zero) would never end. */
+        if (from_file)
+            diag_add(ld->diag, from_file, from_line, from_col,
+                     "cannot include '%s': not a regular file", written);
+        else
+            diag_add(ld->diag, path, 1, 1, "not a regular file");
+        return;
+    }
     FILE *in = fopen(path, "rb");
     if (!in || !realpath(path, real)) {
         int e = errno;

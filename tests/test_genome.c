@@ -124,6 +124,22 @@ START_TEST(truncated_and_broken_files_are_refused_with_the_line)
 }
 END_TEST
 
+START_TEST(a_corrupted_genome_fails_its_checksum)
+{
+    neatm_genome *g = sample_genome();
+    char text[4096];
+    FILE *f = fmemopen(text, sizeof text, "w");
+    neatm_genome_write(g, f);
+    fclose(f);
+    /* Change one digit of a weight: still a well-formed genome, but not the one written. */
+    char *w = strstr(text, "0x1.5555");
+    ck_assert_ptr_nonnull(w);
+    w[4] = '6';
+    ck_assert_ptr_nonnull(strstr(read_error(text), "checksum mismatch"));
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("genome");
@@ -131,6 +147,7 @@ int main(void)
     tcase_add_test(tc, genes_stay_sorted);
     tcase_add_test(tc, text_round_trip_is_exact);
     tcase_add_test(tc, truncated_and_broken_files_are_refused_with_the_line);
+    tcase_add_test(tc, a_corrupted_genome_fails_its_checksum);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

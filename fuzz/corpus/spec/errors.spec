@@ -1,0 +1,3 @@
+include: nope.spec
+neat: {population: 1}
+runs: [1, 2]

@@ -1,0 +1,35 @@
+# XOR, the NEAT paper's section 4.1 benchmark (Stanley & Miikkulainen 2002).
+# neatm run specs/xor.spec --runs 100
+task: xor
+methods: [neat]
+runs: 10
+generations: 300          # a run ends at its first solution; this only caps a failed one
+seed: 1
+stop_when_solved: true
+
+neat:
+  population: 150           # NEAT paper 4.1
+  initial_density: 1.0      # start fully connected, no hidden nodes (NEAT)
+  weight_init: uniform(-2, 2)     # our tuning on this benchmark (docs/xor.md)
+  weight_min: -8            # NEAT's own code caps weights at +-8
+  weight_max: 8
+  bias: evolvable           # the bias is an ordinary input here
+  c1: 1.0                   # NEAT paper 4.1
+  c2: 1.0
+  c3: 0.4
+  compat_threshold: 3.0
+  normalize: neat           # N = 1 under 20 genes, so it does not matter for XOR
+  stagnation: 15            # NEAT paper 4.1
+  elitism_min_size: 5       # champion of each species over 5 members copied unchanged
+  survival_threshold: 0.2   # NEAT's own code
+  weight_mutation: 0.8      # NEAT paper 4.1
+  weight_perturb: 0.9       # each weight perturbed with p 0.9, else replaced
+  weight_perturb_dist: uniform(-6, 6)  # "uniformly perturbed" (NEAT 4.1); width our tuning
+  disable_inherit: 0.75     # NEAT paper 4.1
+  mutation_only: 0.25
+  mate_only: 0.2            # NEAT's own code
+  interspecies: 0.001
+  add_node: 0.03
+  add_link: 0.05
+  remove_link: 0.0
+  slope: 4.9

@@ -1,0 +1,40 @@
+/* libFuzzer harness: the checkpoint reader on arbitrary bytes (a population of 6, XOR). */
+#include "neatm/neatm.h"
+#include "results.h"
+#include "util.h"
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    char path[64], err[600];
+    snprintf(path, sizeof path, "/tmp/neatm-fuzz-%ld.checkpoint", (long)getpid());
+    FILE *f = fopen(path, "wb");
+    if (!f)
+        return 0;
+    fwrite(data, 1, size, f);
+    fclose(f);
+    neatm_neat_def def = neatm_default_neat_def();
+    def.population = 6;
+    run_state st;
+    memset(&st, 0, sizeof st);
+    st.rows = neatm_xmalloc(50 * sizeof *st.rows);
+    st.generation_ms = neatm_xmalloc(50 * sizeof *st.generation_ms);
+    st.champion = neatm_genome_create();
+    run_record rec;
+    memset(&rec, 0, sizeof rec);
+    rec.seed = 42;
+    long long evaluations;
+    neatm_population *pop = NULL;
+    if (checkpoint_load(path, &def, 50, &st, &rec, &evaluations, &pop, err, sizeof err) == 0)
+        neatm_population_destroy(pop);
+    free(st.rows);
+    free(st.generation_ms);
+    neatm_genome_destroy(st.champion);
+    remove(path);
+    return 0;
+}
