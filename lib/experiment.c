@@ -10,6 +10,7 @@
 #endif
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <unistd.h>
 
 neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method)
@@ -138,6 +139,24 @@ static int save_run_files(const char *dir, const run_state *st, const run_record
     return rc;
 }
 
+/* A process killed while writing leaves NAME.tmp.PID files behind (the real files are
+ * whole): a resume clears them. */
+static void remove_stale_temporaries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        if (strstr(e->d_name, ".tmp.")) {
+            char *path = neatm_path_join(dir, e->d_name);
+            remove(path);
+            free(path);
+        }
+    }
+    closedir(d);
+}
+
 static uint64_t run_seed(const neatm_spec *spec, int method, int run)
 {
     return neatm_seed_derive(spec->seed, (uint64_t)spec->methods[method], (uint64_t)run, 0);
@@ -167,6 +186,8 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     rec->best_fitness = -1.0;
 
     long long evaluations = 0;
+    if (opt->resume)
+        remove_stale_temporaries(dir);
     if (opt->resume && access(checkpoint, F_OK) == 0) {
         char err[600];
         if (checkpoint_load(checkpoint, &def, spec->generations, &st, rec, &evaluations, &pop,

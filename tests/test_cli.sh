@@ -144,7 +144,24 @@ interrupt_then_resume() { # SIGNALS: how many Ctrl-C to send
     ! find "$tmp/sig$1" -name '*.tmp.*' | grep -q . || { echo "temporary files left"; return 1; }
     "$neatm" "${long[@]}" --out "$tmp/sig$1" --resume
 }
+# kill -9 at some moment: every file is whole (old or new), and --resume still ends the same.
+killed_then_resume() {
+    "$neatm" "${long[@]}" --out "$tmp/kill" &
+    local pid=$!
+    for _ in $(seq 400); do
+        ls "$tmp/kill"/neat/run-0[1-9]/checkpoint >/dev/null 2>&1 && break
+        sleep 0.05
+    done
+    kill -9 "$pid"
+    wait "$pid" 2>/dev/null
+    for g in "$tmp"/kill/neat/run-*/champion.genome; do
+        [ -e "$g" ] && { "$neatm" inspect "$g" >/dev/null || { echo "broken $g"; return 1; }; }
+    done
+    "$neatm" "${long[@]}" --out "$tmp/kill" --resume || return 1
+    ! find "$tmp/kill" -name '*.tmp.*' | grep -q . || { echo "temporary files left"; return 1; }
+}
 check "uninterrupted long run" "$neatm" "${long[@]}" --out "$tmp/nosig"
+check "kill -9, then --resume" killed_then_resume
 check "Ctrl-C, then --resume" interrupt_then_resume 1
 check "Ctrl-C twice (immediate exit), then --resume" interrupt_then_resume 2
 check "resumed runs equal the uninterrupted one" python3 -c "
@@ -158,6 +175,7 @@ whole = records('$tmp/nosig')
 assert len(whole) == 8
 assert records('$tmp/sig1') == whole
 assert records('$tmp/sig2') == whole
+assert records('$tmp/kill') == whole
 "
 check "a resume refuses a changed spec and says what changed" bash -c \
     "'$neatm' ${long[*]} --out '$tmp/sig1' --resume --set neat.c1=2 2>&1 | grep -q 'neat.c1: 1 -> 2';
