@@ -56,3 +56,21 @@ neatm_genome *bare_genome(int n_in, int n_out)
         neatm_genome_add_node(g, n_in + 1 + o, NEATM_NODE_OUTPUT);
     return g;
 }
+
+neatm_spec tiny_gathering_spec(int population, int epochs, int steps)
+{
+    neatm_spec spec = neatm_default_spec();
+    spec.task = NEATM_TASK_GATHERING;
+    spec.n_methods = 2;
+    spec.methods[0] = NEATM_METHOD_NEATM;
+    spec.methods[1] = NEATM_METHOD_NEAT;
+    spec.stop_when_solved = 0;
+    spec.epochs = epochs;
+    spec.sim.steps = steps;
+    spec.sim.blocks[0] = 6;
+    spec.sim.blocks[1] = 2;
+    spec.sim.blocks[2] = 0;
+    spec.neat.population = population;
+    spec.neat.bias = NEATM_BIAS_FIXED;
+    return spec;
+}

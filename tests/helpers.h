@@ -13,6 +13,8 @@ char *make_temp_dir(void);
 char *read_text(const char *path);
 /* Write text to path. */
 void write_text(const char *path, const char *text);
+/* A small gathering spec (both methods, 6 small and 2 medium blocks, short lifetimes). */
+neatm_spec tiny_gathering_spec(int population, int epochs, int steps);
 /* A genome: bias 0, inputs 1..n_in, outputs after; no connections. */
 neatm_genome *bare_genome(int n_in, int n_out);
 

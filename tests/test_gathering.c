@@ -7,19 +7,7 @@
 
 static neatm_spec tiny_spec(void)
 {
-    neatm_spec spec = neatm_default_spec();
-    spec.task = NEATM_TASK_GATHERING;
-    spec.n_methods = 2;
-    spec.methods[0] = NEATM_METHOD_NEATM;
-    spec.methods[1] = NEATM_METHOD_NEAT;
-    spec.epochs = 3;
-    spec.sim.steps = 300;
-    spec.sim.blocks[0] = 6;
-    spec.sim.blocks[1] = 2;
-    spec.sim.blocks[2] = 0;
-    spec.neat.population = 12;
-    spec.neat.bias = NEATM_BIAS_FIXED;
-    return spec;
+    return tiny_gathering_spec(12, 3, 300);
 }
 
 START_TEST(every_genome_meets_the_same_layouts_in_a_generation)

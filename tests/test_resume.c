@@ -57,19 +57,11 @@ static neatm_spec xor_spec(void)
 
 static neatm_spec gathering_spec(void)
 {
-    neatm_spec spec = xor_spec();
-    spec.task = NEATM_TASK_GATHERING;
-    spec.n_methods = 2;
-    spec.methods[0] = NEATM_METHOD_NEATM;
-    spec.methods[1] = NEATM_METHOD_NEAT;
+    neatm_spec spec = tiny_gathering_spec(10, 2, 150);
+    spec.runs = 2;
     spec.generations = 4;
-    spec.epochs = 2;
-    spec.sim.steps = 150;
-    spec.sim.blocks[0] = 4;
-    spec.sim.blocks[1] = 2;
-    spec.sim.blocks[2] = 0;
-    spec.neat.population = 10;
-    spec.neat.bias = NEATM_BIAS_FIXED;
+    spec.threads = 2;
+    spec.seed = 5;
     return spec;
 }
 
