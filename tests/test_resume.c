@@ -261,7 +261,9 @@ START_TEST(a_changed_spec_is_refused_naming_the_change)
     longer.threads = 1;
     ck_assert_int_eq(run(&longer, root, NULL, 1, message), NEATM_RUN_OK);
     char *csv = path_in(root, "neat/run-02/generations.csv");
-    ck_assert_ptr_nonnull(read_text(csv));
+    char *text = read_text(csv);
+    ck_assert_ptr_nonnull(text);
+    free(text);
     free(csv);
     free(root);
 }
