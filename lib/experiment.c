@@ -405,6 +405,8 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
 #endif
     if (opt->resume && check_resumable(spec, opt))
         return NEATM_RUN_BAD_INPUT;
+    if (opt->resume)
+        remove_stale_temporaries(opt->out_dir);
     if (neatm_mkdirs(opt->out_dir) || write_resolved_spec(opt->out_dir, spec, threads))
         return NEATM_RUN_IO_ERROR;
 

@@ -141,8 +141,14 @@ interrupt_then_resume() { # SIGNALS: how many Ctrl-C to send
     local rc=$?
     [ "$rc" -eq 130 ] || { echo "exit $rc after Ctrl-C, wanted 130"; return 1; }
     ls "$tmp/sig$1"/neat/run-*/checkpoint >/dev/null 2>&1 || { echo "no checkpoint"; return 1; }
+    # A graceful stop leaves no temporary file; an immediate exit may (the real files are
+    # whole), and the resume clears it.
+    if [ "$1" -eq 1 ] && find "$tmp/sig$1" -name '*.tmp.*' | grep -q .; then
+        echo "temporary files left by a graceful stop"
+        return 1
+    fi
+    "$neatm" "${long[@]}" --out "$tmp/sig$1" --resume || return 1
     ! find "$tmp/sig$1" -name '*.tmp.*' | grep -q . || { echo "temporary files left"; return 1; }
-    "$neatm" "${long[@]}" --out "$tmp/sig$1" --resume
 }
 # kill -9 at some moment: every file is whole (old or new), and --resume still ends the same.
 killed_then_resume() {
