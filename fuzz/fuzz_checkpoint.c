@@ -1,4 +1,6 @@
-/* libFuzzer harness: the checkpoint reader on arbitrary bytes (a population of 6, XOR). */
+/* libFuzzer harness: the checkpoint reader on arbitrary bytes (a population of 6, XOR). Inputs
+ * whose first byte is odd are taken as a checkpoint's body and given a correct checksum, so
+ * that the fuzzer also gets past the checksum into the parser; the others go in as they are. */
 #include "neatm/neatm.h"
 #include "results.h"
 #include "util.h"
@@ -16,7 +18,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FILE *f = fopen(path, "wb");
     if (!f)
         return 0;
-    fwrite(data, 1, size, f);
+    if (size > 0 && (data[0] & 1)) {
+        uint64_t h = 0xCBF29CE484222325ull;
+        for (size_t i = 1; i < size; i++) {
+            h ^= data[i];
+            h *= 0x100000001B3ull;
+        }
+        fwrite(data + 1, 1, size - 1, f);
+        fprintf(f, "checksum %016llx\n", (unsigned long long)h);
+    } else {
+        fwrite(data, 1, size, f);
+    }
     fclose(f);
     neatm_neat_def def = neatm_default_neat_def();
     def.population = 6;
