@@ -651,8 +651,8 @@ static int cmd_run(int argc, char **argv)
     if (display.drew_line)
         fputc('\n', stderr);
     if (rc == NEATM_RUN_INTERRUPTED)
-        fprintf(stderr, "neatm run: interrupted; go on with: neatm run %s --resume%s%s\n",
-                a.spec_path, a.out_dir ? " --out " : "", a.out_dir ? a.out_dir : "");
+        fprintf(stderr, "neatm run: interrupted; checkpoints are in %s: the same command "
+                        "with --resume goes on from there\n", opt.out_dir);
     else if (rc == NEATM_RUN_BAD_INPUT)
         fprintf(stderr, "neatm run: %s\n", message);
     else if (rc != NEATM_RUN_OK)
