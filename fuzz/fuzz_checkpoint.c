@@ -19,11 +19,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (!f)
         return 0;
     if (size > 0 && (data[0] & 1)) {
-        uint64_t h = 0xCBF29CE484222325ull;
-        for (size_t i = 1; i < size; i++) {
-            h ^= data[i];
-            h *= 0x100000001B3ull;
-        }
+        uint64_t h = neatm_fnv1a(NEATM_FNV_OFFSET, data + 1, size - 1);
         fwrite(data + 1, 1, size - 1, f);
         fprintf(f, "checksum %016llx\n", (unsigned long long)h);
     } else {

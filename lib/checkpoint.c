@@ -12,16 +12,6 @@
 #define CHECKPOINT_MAGIC "neatm-checkpoint 1"
 #define MAX_CHECKPOINT_BYTES (1024L * 1024L * 1024L)
 
-static uint64_t fnv1a(const char *p, size_t n)
-{
-    uint64_t h = 0xCBF29CE484222325ull;
-    for (size_t i = 0; i < n; i++) {
-        h ^= (unsigned char)p[i];
-        h *= 0x100000001B3ull;
-    }
-    return h;
-}
-
 static void write_row(FILE *out, const generation_row *r)
 {
     fprintf(out, "%d %a %a %a %a %d %d %a %a %d %d %a %a %a %a %a %a %lld %d %a %a\n",
@@ -74,7 +64,7 @@ int checkpoint_save(const char *path, const char *method, const run_state *st,
         return -1;
     }
     fwrite(body, 1, len, af.fp);
-    fprintf(af.fp, "checksum %016llx\n", (unsigned long long)fnv1a(body, len));
+    fprintf(af.fp, "checksum %016llx\n", (unsigned long long)neatm_fnv1a(NEATM_FNV_OFFSET, body, len));
     free(body);
     return neatm_atomic_commit(&af);
 }
@@ -118,7 +108,7 @@ static char *read_verified(const char *path, size_t *body_len, char *err, size_t
         return NULL;
     }
     size_t len = (size_t)(line - data);
-    if (fnv1a(data, len) != want) {
+    if (neatm_fnv1a(NEATM_FNV_OFFSET, data, len) != want) {
         snprintf(err, err_size, "%s: corrupted (checksum mismatch)", path);
         free(data);
         return NULL;

@@ -15,17 +15,6 @@
 static const char *kind_names[] = {"bias", "input", "hidden", "output"};
 static const char *sensor_names[] = {"ir", "ultrasonic"};
 
-static uint64_t fnv1a(uint64_t h, const char *p, size_t n)
-{
-    for (size_t i = 0; i < n; i++) {
-        h ^= (unsigned char)p[i];
-        h *= 0x100000001B3ull;
-    }
-    return h;
-}
-
-#define FNV_OFFSET 0xCBF29CE484222325ull
-
 static int write_body(const neatm_genome *g, FILE *out);
 
 /* The genome, then a checksum line over everything before it. */
@@ -40,7 +29,7 @@ int neatm_genome_write(const neatm_genome *g, FILE *out)
     failed |= fclose(mem) != 0;
     if (!failed) {
         fwrite(body, 1, len, out);
-        fprintf(out, "checksum %016llx\n", (unsigned long long)fnv1a(FNV_OFFSET, body, len));
+        fprintf(out, "checksum %016llx\n", (unsigned long long)neatm_fnv1a(NEATM_FNV_OFFSET, body, len));
     }
     free(body);
     return failed || ferror(out) ? -1 : 0;
@@ -94,7 +83,7 @@ static int next_line(reader *r)
     size_t n = strlen(r->buf);
     if (n == sizeof r->buf - 1 && r->buf[n - 1] != '\n')
         return fail(r, "line too long");
-    r->hash = fnv1a(r->hash, r->buf, n);
+    r->hash = neatm_fnv1a(r->hash, r->buf, n);
     if (n && r->buf[n - 1] == '\n')
         r->buf[--n] = '\0';
     return 0;
@@ -252,7 +241,7 @@ static int read_sensors(reader *r, neatm_genome *g)
 
 neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
 {
-    reader r = {in, 0, {0}, err, err_size, FNV_OFFSET};
+    reader r = {in, 0, {0}, err, err_size, NEATM_FNV_OFFSET};
     double solved;
     err[0] = '\0';
     neatm_genome *g = neatm_genome_create();

@@ -728,34 +728,24 @@ neatm_fitness neatm_world_fitness(const neatm_world *w)
     return f;
 }
 
-static uint64_t fnv(uint64_t h, const void *p, size_t n)
-{
-    const unsigned char *c = p;
-    for (size_t i = 0; i < n; i++) {
-        h ^= c[i];
-        h *= 0x100000001B3ull;
-    }
-    return h;
-}
-
 uint64_t neatm_world_hash(const neatm_world *w)
 {
-    uint64_t h = 0xCBF29CE484222325ull;
-    h = fnv(h, &w->step, sizeof w->step);
+    uint64_t h = NEATM_FNV_OFFSET;
+    h = neatm_fnv1a(h, &w->step, sizeof w->step);
     for (int i = 0; i < w->n_robots; i++) {
         const sim_robot *r = &w->robots[i];
-        h = fnv(h, &r->x, sizeof r->x);
-        h = fnv(h, &r->y, sizeof r->y);
-        h = fnv(h, &r->hx, sizeof r->hx);
-        h = fnv(h, &r->hy, sizeof r->hy);
-        h = fnv(h, &w->grips[i].block, sizeof w->grips[i].block);
+        h = neatm_fnv1a(h, &r->x, sizeof r->x);
+        h = neatm_fnv1a(h, &r->y, sizeof r->y);
+        h = neatm_fnv1a(h, &r->hx, sizeof r->hx);
+        h = neatm_fnv1a(h, &r->hy, sizeof r->hy);
+        h = neatm_fnv1a(h, &w->grips[i].block, sizeof w->grips[i].block);
     }
     for (int k = 0; k < w->n_blocks; k++) {
         const sim_block *b = &w->blocks[k];
-        h = fnv(h, &b->x, sizeof b->x);
-        h = fnv(h, &b->y, sizeof b->y);
-        h = fnv(h, &b->gathered, sizeof b->gathered);
-        h = fnv(h, &b->n_attached, sizeof b->n_attached);
+        h = neatm_fnv1a(h, &b->x, sizeof b->x);
+        h = neatm_fnv1a(h, &b->y, sizeof b->y);
+        h = neatm_fnv1a(h, &b->gathered, sizeof b->gathered);
+        h = neatm_fnv1a(h, &b->n_attached, sizeof b->n_attached);
     }
     return h;
 }

@@ -121,6 +121,16 @@ int neatm_mkdirs(const char *path)
     return rc;
 }
 
+uint64_t neatm_fnv1a(uint64_t h, const void *p, size_t n)
+{
+    const unsigned char *c = p;
+    for (size_t i = 0; i < n; i++) {
+        h ^= c[i];
+        h *= 0x100000001B3ull;
+    }
+    return h;
+}
+
 double neatm_now(void)
 {
     struct timespec ts;

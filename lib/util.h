@@ -3,6 +3,7 @@
 #define NEATM_UTIL_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 
 void *neatm_xmalloc(size_t size);
@@ -28,6 +29,11 @@ char *neatm_path_join(const char *a, const char *b);
 
 /* mkdir -p. Returns 0 on success. */
 int neatm_mkdirs(const char *path);
+
+/* FNV-1a over n bytes, continuing from h (start from NEATM_FNV_OFFSET): the checksums of
+ * genome and checkpoint files, and the world hash. */
+#define NEATM_FNV_OFFSET 0xCBF29CE484222325ull
+uint64_t neatm_fnv1a(uint64_t h, const void *p, size_t n);
 
 /* Monotonic wall clock in seconds. */
 double neatm_now(void);
