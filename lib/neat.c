@@ -264,7 +264,6 @@ void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void
         neatm_genome_copy(pop->champion, best);
         pop->has_champion = 1;
     }
-    pop->evaluated = 1;
 }
 
 /* Members best first, ties by index: a total order, so any correct sort gives the same
@@ -418,7 +417,6 @@ void neatm_population_reproduce(neatm_population *pop)
         pop->genomes[i]->solved = 0;
     }
     pop->generation++;
-    pop->evaluated = 0;
     speciate(pop);
 }
 
@@ -592,7 +590,6 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
         read_error(err, err_size, "population does not end where it should");
         goto bad;
     }
-    pop->evaluated = 0;
     return pop;
 bad:
     neatm_population_destroy(pop);

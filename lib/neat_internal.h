@@ -52,7 +52,6 @@ struct neatm_population {
     neatm_genome *champion;
     int has_champion;
     int best_index;
-    int evaluated;
 };
 
 /* The start genome: bias id 0, inputs 1..n, outputs n+1..n+m. */
