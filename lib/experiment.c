@@ -66,12 +66,6 @@ static int better_champion(const neatm_genome *g, const neatm_genome *than)
     return g->fitness > than->fitness;
 }
 
-static int compare_by_fitness(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 static void summarize_generation(const neatm_population *pop, generation_row *row)
 {
     int n = neatm_population_size(pop);
@@ -102,8 +96,7 @@ static void summarize_generation(const neatm_population *pop, generation_row *ro
     row->best_score = best->score;
     row->best_hidden = neatm_genome_count_nodes(best, NEATM_NODE_HIDDEN);
     row->mean_fitness = sum / n;
-    qsort(fit, (size_t)n, sizeof *fit, compare_by_fitness);
-    row->median_fitness = n % 2 ? fit[n / 2] : 0.5 * (fit[n / 2 - 1] + fit[n / 2]);
+    row->median_fitness = median_of(fit, n);
     row->species = neatm_population_species_count(pop);
     row->mean_hidden = hidden / n;
     row->mean_connections = conns / n;
