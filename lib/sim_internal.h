@@ -73,6 +73,24 @@ struct neatm_world {
     double *inputs;
 };
 
+/* A sensor's cone on a robot: the body-frame directions rotated by the heading (a complex
+ * product, no trigonometry). */
+static inline cone sim_robot_cone(const sim_robot *me, const sim_sensor *ss, double radius)
+{
+    cone c;
+    c.ax = me->x + radius * (me->hx * ss->rim_x - me->hy * ss->rim_y);
+    c.ay = me->y + radius * (me->hy * ss->rim_x + me->hx * ss->rim_y);
+    c.ux = me->hx * ss->axis_x - me->hy * ss->axis_y;
+    c.uy = me->hy * ss->axis_x + me->hx * ss->axis_y;
+    c.e1x = me->hx * ss->e1_x - me->hy * ss->e1_y;
+    c.e1y = me->hy * ss->e1_x + me->hx * ss->e1_y;
+    c.e2x = me->hx * ss->e2_x - me->hy * ss->e2_y;
+    c.e2y = me->hy * ss->e2_x + me->hx * ss->e2_y;
+    c.cos_half = ss->cos_half;
+    c.range = ss->range;
+    return c;
+}
+
 /* Sensor values of robot i given the candidates near it (a superset of what it sees). Uses
  * the world's seen_* scratch. */
 void sim_sense(neatm_world *w, int i, const grid_entry *robots, int n_robots,

@@ -97,18 +97,7 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
         values[s] = 0.0;
         if (list->n_robots == 0 && list->n_blocks == 0 && !near_wall)
             continue; /* nothing in reach: no need to build the cone */
-        /* Rotate the body-frame directions by the heading (a complex product). */
-        cone c;
-        c.ax = me->x + r * (me->hx * ss->rim_x - me->hy * ss->rim_y);
-        c.ay = me->y + r * (me->hy * ss->rim_x + me->hx * ss->rim_y);
-        c.ux = me->hx * ss->axis_x - me->hy * ss->axis_y;
-        c.uy = me->hy * ss->axis_x + me->hx * ss->axis_y;
-        c.e1x = me->hx * ss->e1_x - me->hy * ss->e1_y;
-        c.e1y = me->hy * ss->e1_x + me->hx * ss->e1_y;
-        c.e2x = me->hx * ss->e2_x - me->hy * ss->e2_y;
-        c.e2y = me->hy * ss->e2_x + me->hx * ss->e2_y;
-        c.cos_half = ss->cos_half;
-        c.range = ss->range;
+        cone c = sim_robot_cone(me, ss, r);
         double d = near_wall ? cone_to_walls(&c, w->def.width, w->def.height) : INFINITY;
         for (int k = 0; k < list->n_robots; k++) {
             double dj = cone_to_disc(&c, list->robot_xy[2 * k], list->robot_xy[2 * k + 1], r);

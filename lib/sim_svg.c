@@ -32,17 +32,12 @@ int neatm_world_svg(const neatm_world *w, FILE *out)
         const sim_robot *rb = &w->robots[i];
         for (int s = 0; s < w->morphology.n_sensors; s++) {
             const sim_sensor *ss = &w->sensors[s];
-            double ax = rb->x + r * (rb->hx * ss->rim_x - rb->hy * ss->rim_y);
-            double ay = rb->y + r * (rb->hy * ss->rim_x + rb->hx * ss->rim_y);
-            double e1x = rb->hx * ss->e1_x - rb->hy * ss->e1_y;
-            double e1y = rb->hy * ss->e1_x + rb->hx * ss->e1_y;
-            double e2x = rb->hx * ss->e2_x - rb->hy * ss->e2_y;
-            double e2y = rb->hy * ss->e2_x + rb->hx * ss->e2_y;
+            cone c = sim_robot_cone(rb, ss, r);
             double R = ss->range * px;
             fprintf(out, "<path class=\"cone\" d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 %.2f %.2f "
                          "Z\" fill=\"%s\" fill-opacity=\"0.15\" stroke=\"none\"/>\n",
-                    SX(ax), SY(ay), SX(ax) + e1x * R, SY(ay) - e1y * R, R, R,
-                    SX(ax) + e2x * R, SY(ay) - e2y * R,
+                    SX(c.ax), SY(c.ay), SX(c.ax) + c.e1x * R, SY(c.ay) - c.e1y * R, R, R,
+                    SX(c.ax) + c.e2x * R, SY(c.ay) - c.e2y * R,
                     ss->type == NEATM_SENSOR_IR ? "#d62728" : "#1f77b4");
         }
         fprintf(out, "<circle class=\"robot\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\"/>\n",
