@@ -9,6 +9,8 @@
 int run_suite(Suite *s);
 /* A fresh empty temporary directory (mkdtemp); caller frees the string. */
 char *make_temp_dir(void);
+/* rm -r dir: tests leave nothing in the temporary folder. */
+void remove_tree(const char *dir);
 /* Whole file as a string, or NULL; caller frees. */
 char *read_text(const char *path);
 /* Write text to path. */

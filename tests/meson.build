@@ -9,6 +9,10 @@ if check_dep.found()
     test(name, exe, suite : 'unit', env : ['CK_FORK=no'],
       workdir : meson.current_build_dir(), timeout : 120)
   endforeach
+  golden = executable('test_golden', 'test_golden.c', 'helpers.c',
+    dependencies : [neatm_static_dep, check_dep])
+  test('golden', golden, args : [meson.project_source_root()], suite : 'unit',
+    env : ['CK_FORK=no'], timeout : 600)
 endif
 
 test('cli', find_program('test_cli.sh'),
