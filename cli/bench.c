@@ -48,10 +48,13 @@ static void network_controller(void *ctx, int robot, const double *sensors, int 
 #define NETWORK_SEED 7
 #define FIRST_LAYOUT 1000
 
+#define MAX_BODIES 20
+
 typedef struct bench_case {
     const char *name;
     neatm_sim_def def;
-    neatm_morphology morphology;
+    int n_bodies;                 /* lifetime k uses body k % n_bodies */
+    neatm_morphology bodies[MAX_BODIES];
 } bench_case;
 
 static neatm_morphology largest_morphology(void)
@@ -68,16 +71,62 @@ static neatm_morphology largest_morphology(void)
     return m;
 }
 
+/* The bodies of NEAT-M's generation 0, drawn as a run draws them (the Table I defaults, a
+ * fixed seed): random sensor positions, FOV and range anywhere in their limits. */
+static int start_bodies(neatm_morphology *bodies, int n)
+{
+    neatm_spec spec = neatm_default_spec();
+    spec.task = NEATM_TASK_GATHERING;
+    spec.neat.population = n;
+    neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEATM);
+    neatm_population *pop = neatm_population_create(&def, 20151207);
+    if (!pop)
+        return -1;
+    for (int i = 0; i < n; i++)
+        bodies[i] = neatm_genome_morphology(neatm_population_genome(pop, i));
+    neatm_population_destroy(pop);
+    return 0;
+}
+
+/* An evolved NEAT-M body, copied here so that the case never changes: the champion of
+ * `neatm run specs/quick.spec --only neatm:0 --generations 25` at commit 0c6424d (task
+ * performance 63%): four IR sensors of range 1 and FOV 56 degrees, two ultrasonic of range
+ * 0.88. Evolution drives NEAT-M's bodies toward such long ranges. */
+static neatm_morphology evolved_morphology(void)
+{
+    static const neatm_sensor sensors[] = {
+        {NEATM_SENSOR_IR, 0x1.ca5c5798b0458p+0, -0x1.91c7dd274e0dp-4},
+        {NEATM_SENSOR_ULTRASONIC, -0x1.52abeac173065p+1, -0x1.15603750ca246p+0},
+        {NEATM_SENSOR_IR, -0x1.dc089a069ad81p+0, -0x1.c39f71030eabep-1},
+        {NEATM_SENSOR_ULTRASONIC, 0x1.4b301ab2b14d2p+1, 0x1.488d34b14fe58p+0},
+        {NEATM_SENSOR_IR, -0x1.89c2e0da1929p+1, -0x1.fca55eb1edb18p-2},
+        {NEATM_SENSOR_IR, 0x1.3888bbaf1883ap+1, -0x1.23bd0815f6accp-1},
+    };
+    neatm_morphology m;
+    memset(&m, 0, sizeof m);
+    m.n_sensors = (int)(sizeof sensors / sizeof sensors[0]);
+    memcpy(m.sensors, sensors, sizeof sensors);
+    m.fov[NEATM_SENSOR_IR] = 0x1.f59be13f89f86p-1;
+    m.range[NEATM_SENSOR_IR] = 0x1p+0;
+    m.fov[NEATM_SENSOR_ULTRASONIC] = 0x1.47ae147ae147bp-7;
+    m.range[NEATM_SENSOR_ULTRASONIC] = 0x1.c19f7b34025b5p-1;
+    return m;
+}
+
+static void one_body(bench_case *c, const char *name, neatm_sim_def def, neatm_morphology m)
+{
+    c->name = name;
+    c->def = def;
+    c->n_bodies = 1;
+    c->bodies[0] = m;
+}
+
 static int make_cases(bench_case *cases, int steps)
 {
     neatm_sim_def env1 = neatm_default_sim_def();
     env1.steps = steps;
-    cases[0].name = "env1_fixed";
-    cases[0].def = env1;
-    cases[0].morphology = neatm_khepera_morphology();
-    cases[1].name = "env1_largest";
-    cases[1].def = env1;
-    cases[1].morphology = largest_morphology();
+    one_body(&cases[0], "env1_fixed", env1, neatm_khepera_morphology());
+    one_body(&cases[1], "env1_largest", env1, largest_morphology());
     /* The paper's density a hundred times over: ten times the side, zone and counts scaled. */
     neatm_sim_def swarm = env1;
     swarm.width = swarm.height = 10.0;
@@ -88,24 +137,30 @@ static int make_cases(bench_case *cases, int steps)
     swarm.blocks[0] = 0;
     swarm.blocks[1] = 500;
     swarm.blocks[2] = 1000;
-    cases[2].name = "swarm_2000";
-    cases[2].def = swarm;
-    cases[2].morphology = neatm_khepera_morphology();
-    return 3;
+    one_body(&cases[2], "swarm_2000", swarm, neatm_khepera_morphology());
+    cases[3].name = "env1_start_bodies";
+    cases[3].def = env1;
+    cases[3].n_bodies = MAX_BODIES;
+    if (start_bodies(cases[3].bodies, MAX_BODIES))
+        return -1;
+    one_body(&cases[4], "env1_evolved", env1, evolved_morphology());
+    return 5;
 }
 
 /* One whole lifetime; returns robot-steps, or -1 if the world could not be made. */
-static double lifetime(const bench_case *c, uint64_t seed)
+static double lifetime(const bench_case *c, int k)
 {
     char err[200];
-    neatm_world *w = neatm_world_create(&c->def, &c->morphology, seed, err, sizeof err);
+    const neatm_morphology *body = &c->bodies[k % c->n_bodies];
+    neatm_world *w = neatm_world_create(&c->def, body, FIRST_LAYOUT + (uint64_t)k, err,
+                                        sizeof err);
     if (!w) {
         fprintf(stderr, "neatm bench: %s: %s\n", c->name, err);
         return -1.0;
     }
     /* One random network for every case and lifetime, so that cases differ only in their
      * world: the same controller behaves alike, and costs compare. */
-    neatm_network *net = random_network(neatm_morphology_inputs(&c->morphology), NETWORK_SEED);
+    neatm_network *net = random_network(neatm_morphology_inputs(body), NETWORK_SEED);
     int steps = neatm_world_run(w, network_controller, net);
     double robot_steps = (double)steps * neatm_world_robot_count(w);
     neatm_network_destroy(net);
@@ -119,7 +174,7 @@ static double single_thread_rate(const bench_case *c, double min_seconds, int *l
     double t0 = now(), work = 0.0;
     int n = 0;
     do {
-        double r = lifetime(c, FIRST_LAYOUT + (uint64_t)n);
+        double r = lifetime(c, n);
         if (r < 0)
             return -1.0;
         work += r;
@@ -137,7 +192,7 @@ static double all_threads_rate(const bench_case *c, int threads, int lifetimes)
     double work = 0.0, t0 = now();
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : work, failed)
     for (int k = 0; k < total; k++) {
-        double r = lifetime(c, FIRST_LAYOUT + (uint64_t)(k % lifetimes));
+        double r = lifetime(c, k % lifetimes);
         if (r < 0)
             failed++;
         else
@@ -167,14 +222,27 @@ static double network_rate(double min_seconds)
     return sink == -1.0 ? 0.0 : rate; /* sink keeps the loop from being optimised away */
 }
 
-int bench_main(int steps, int threads, double min_seconds, FILE *out)
+int bench_main(int steps, int threads, double min_seconds, const char *only_case, FILE *out)
 {
-    bench_case cases[3];
+    static bench_case cases[5];
     int n = make_cases(cases, steps);
+    if (n < 0) {
+        fprintf(stderr, "neatm bench: cannot draw NEAT-M's start bodies\n");
+        return 1;
+    }
+    int found = 0;
+    for (int i = 0; i < n; i++)
+        found |= !only_case || !strcmp(only_case, cases[i].name);
+    if (!found) {
+        fprintf(stderr, "neatm bench: no case named '%s'\n", only_case);
+        return 2;
+    }
     if (threads <= 0)
         threads = omp_get_num_procs();
     fprintf(out, "{\n  \"steps_per_lifetime\": %d,\n", steps);
     for (int i = 0; i < n; i++) {
+        if (only_case && strcmp(only_case, cases[i].name))
+            continue;
         int lifetimes = 1;
         fprintf(stderr, "bench: %s...\n", cases[i].name);
         double one = single_thread_rate(&cases[i], min_seconds, &lifetimes);

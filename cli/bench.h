@@ -6,7 +6,8 @@
 
 /* Runs every case with lifetimes of `steps` steps, single-threaded (repeating lifetimes for
  * at least min_seconds) and with `threads` threads (0: all cores); prints JSON to out.
- * Returns 0, or 1 if a case could not be set up. */
-int bench_main(int steps, int threads, double min_seconds, FILE *out);
+ * only_case: if not NULL, the one case to run. Returns 0, 1 if a case could not be set up, or
+ * 2 if there is no case of that name. */
+int bench_main(int steps, int threads, double min_seconds, const char *only_case, FILE *out);
 
 #endif

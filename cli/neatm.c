@@ -98,7 +98,7 @@ static const char usage_summarize[] =
     "DIR/METHOD/run-NN (for runs made with --only on several machines).\n";
 
 static const char usage_bench[] =
-    "usage: neatm bench [--steps N] [--threads N] [--seconds S]\n"
+    "usage: neatm bench [--steps N] [--threads N] [--seconds S] [--case NAME]\n"
     "\n"
     "Prints JSON with robot_steps_per_second for teams stepping through whole lifetimes of\n"
     "N steps (default 10000), driven by one random network (the same for all cases):\n"
@@ -106,10 +106,15 @@ static const char usage_bench[] =
     "                fixed Khepera III-like morphology\n"
     "  env1_largest  the same with the largest NEAT-M body (10 sensors, range 1, FOV pi)\n"
     "  swarm_2000    2000 robots, 1500 blocks of environment 1's mix in a 10 x 10 arena\n"
+    "  env1_start_bodies  environment 1 with NEAT-M's generation-0 bodies (a fixed set of\n"
+    "                20, one per lifetime in turn)\n"
+    "  env1_evolved  environment 1 with an evolved NEAT-M champion's body (long range, wide\n"
+    "                FOV)\n"
     "each on one thread (lifetimes repeated for at least S seconds, default 1; 0 for one)\n"
     "and with"
     " every thread (--threads, default all cores) running the same lifetimes at once;\n"
-    "and network_activations_per_second for the fixed morphology's start network.\n";
+    "and network_activations_per_second for the fixed morphology's start network.\n"
+    "--case NAME runs that case alone.\n";
 
 typedef struct cli_args {
     const char *spec_path;
@@ -274,11 +279,18 @@ static int parse_count(const char *flag, const char *text, long lo, long hi, lon
 static int cmd_bench(int argc, char **argv)
 {
     long steps = 10000, threads = 0, seconds = 1;
+    const char *only_case = NULL;
     for (int i = 0; i < argc; i++) {
         const char *arg = argv[i];
         if (!strcmp(arg, "--help") || !strcmp(arg, "-h")) {
             fputs(usage_bench, stdout);
             return 0;
+        }
+        if (!strcmp(arg, "--case")) {
+            if (i + 1 >= argc)
+                return usage_error("bench", "%s needs a value", arg);
+            only_case = argv[++i];
+            continue;
         }
         long *slot = !strcmp(arg, "--steps")     ? &steps
                      : !strcmp(arg, "--threads") ? &threads
@@ -292,7 +304,7 @@ static int cmd_bench(int argc, char **argv)
         if (parse_count(arg, argv[++i], slot == &steps ? 1 : 0, hi, slot))
             return EXIT_USAGE;
     }
-    return bench_main((int)steps, (int)threads, (double)seconds, stdout);
+    return bench_main((int)steps, (int)threads, (double)seconds, only_case, stdout);
 }
 
 /* Write a file through a temporary name, so a failure leaves nothing half-written. */

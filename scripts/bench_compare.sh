@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# Speed of the working tree against a reference commit, side by side in one go, so that the
+# ratios are taken on one machine in one state of load:
+#   scripts/bench_compare.sh REF [--seconds S] [--generations G] [--threads T] [--no-run]
+# builds REF (in a temporary worktree) and the working tree (release), runs both benches
+# (single thread and all threads), then one short paper-scale run of each method
+# (specs/table2_env1.spec --only METHOD:0 --generations G, T threads) with each build, and
+# prints every rate with the ratio new / ref. Cases the reference does not have print "-".
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ $# -ge 1 ] || { echo "usage: scripts/bench_compare.sh REF [--seconds S] [--generations G] [--threads T] [--no-run]" >&2; exit 2; }
+ref=$1
+shift
+seconds=2 generations=2 threads=2 paper_runs=1
+while [ $# -gt 0 ]; do
+    case $1 in
+        --seconds) seconds=$2; shift 2 ;;
+        --generations) generations=$2; shift 2 ;;
+        --threads) threads=$2; shift 2 ;;
+        --no-run) paper_runs=0; shift ;;
+        *) echo "bench_compare: unknown option '$1'" >&2; exit 2 ;;
+    esac
+done
+git rev-parse --verify -q "$ref^{commit}" >/dev/null || { echo "bench_compare: no commit '$ref'" >&2; exit 2; }
+
+work=$(mktemp -d)
+cleanup() {
+    git worktree remove --force "$work/ref" >/dev/null 2>&1 || true
+    rm -rf "$work"
+}
+trap cleanup EXIT INT TERM
+
+echo "bench_compare: building $ref and the working tree" >&2
+git worktree add -q --detach "$work/ref" "$ref"
+meson setup "$work/ref/build" "$work/ref" --buildtype=release -Dtests=false >/dev/null
+ninja -C "$work/ref/build" >/dev/null
+meson setup "$work/new" . --buildtype=release -Dtests=false >/dev/null
+ninja -C "$work/new" >/dev/null
+ref_bin=$work/ref/build/cli/neatm
+new_bin=$work/new/cli/neatm
+
+echo "bench_compare: benches ($seconds s a case)" >&2
+"$ref_bin" bench --seconds "$seconds" --threads "$threads" 2>/dev/null >"$work/ref.json"
+"$new_bin" bench --seconds "$seconds" --threads "$threads" 2>/dev/null >"$work/new.json"
+
+# Wall seconds of one generation: the median of generation_seconds over the run's rows.
+paper_generation() {
+    local bin=$1 method=$2 out=$3
+    "$bin" run specs/table2_env1.spec --only "$method:0" --generations "$generations" \
+        --threads "$threads" --out "$out" --quiet >/dev/null 2>&1
+    python3 - "$out/$method/run-00/generations.csv" <<'EOF'
+import csv, statistics, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+print(statistics.median(float(r["generation_seconds"]) for r in rows))
+EOF
+}
+: >"$work/paper.txt"
+if [ "$paper_runs" -eq 1 ]; then
+    for method in neat neatm; do
+        echo "bench_compare: paper-scale $method generation, $generations generations" >&2
+        r=$(paper_generation "$ref_bin" "$method" "$work/ref-$method")
+        n=$(paper_generation "$new_bin" "$method" "$work/new-$method")
+        echo "$method $r $n" >>"$work/paper.txt"
+    done
+fi
+
+python3 - "$ref" "$work/ref.json" "$work/new.json" "$work/paper.txt" "$threads" <<'EOF'
+import json, sys
+ref_name, ref_path, new_path, paper_path, threads = sys.argv[1:]
+ref, new = json.load(open(ref_path)), json.load(open(new_path))
+print(f"{'case':<20} {'ref M/s':>9} {'new M/s':>9} {'new/ref':>8}   "
+      f"{'ref ' + threads + 'T':>9} {'new ' + threads + 'T':>9} {'new/ref':>8} {'new ' + threads + 'T/1T':>9}")
+for name, n in new.items():
+    if not isinstance(n, dict):
+        continue
+    r = ref.get(name)
+    one, allt = n["robot_steps_per_second"] / 1e6, n["robot_steps_per_second_all_threads"] / 1e6
+    if r:
+        r1, ra = r["robot_steps_per_second"] / 1e6, r["robot_steps_per_second_all_threads"] / 1e6
+        print(f"{name:<20} {r1:9.2f} {one:9.2f} {one / r1:8.2f}x  {ra:9.2f} {allt:9.2f} {allt / ra:8.2f}x {allt / one:9.2f}")
+    else:
+        print(f"{name:<20} {'-':>9} {one:9.2f} {'-':>8}   {'-':>9} {allt:9.2f} {'-':>8} {allt / one:9.2f}")
+r, n = ref["network_activations_per_second"] / 1e6, new["network_activations_per_second"] / 1e6
+print(f"{'network activations':<20} {r:9.2f} {n:9.2f} {n / r:8.2f}x")
+fixed = new["env1_fixed"]["robot_steps_per_second"]
+for name in ("env1_largest", "env1_start_bodies", "env1_evolved", "swarm_2000"):
+    if name in new:
+        print(f"  {name} / env1_fixed (new, one thread): {new[name]['robot_steps_per_second'] / fixed:.2f}")
+for line in open(paper_path):
+    method, rs, ns = line.split()
+    rs, ns = float(rs), float(ns)
+    print(f"paper-scale generation, {method:<5} ({threads} threads): ref {rs:7.2f} s, new {ns:7.2f} s, {rs / ns:5.2f}x faster")
+EOF
