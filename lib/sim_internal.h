@@ -38,12 +38,18 @@ typedef struct sim_sensor {
     double cos_half, range;
 } sim_sensor;
 
-/* Positions one sensor type can reach from the robot being stepped (scratch). */
-typedef struct sim_seen {
-    int n_robots, n_blocks;
-    double *robot_xy;         /* x, y per robot */
-    double *block_xyh;        /* x, y, half side per block */
-} sim_seen;
+/* What one robot's cones may see this step (scratch), as parallel arrays: each candidate's
+ * position, a block's half side (negative for a robot) and a lower bound on its distance from
+ * any point of the robot's rim, so that a cone whose best distance is below the bound can skip
+ * it. order[] lists them near to far by bound (in bins), later_min[k] is the smallest bound
+ * from order[k] on: a cone's scan stops where that exceeds its best. */
+typedef struct sim_candidates {
+    int n;
+    double *x, *y, *half, *bound;
+    unsigned char *bin;
+    int *order;
+    double *later_min;
+} sim_candidates;
 
 struct neatm_world {
     neatm_sim_def def;
@@ -53,7 +59,10 @@ struct neatm_world {
     double radius;
     double max_range;         /* the longest sensor */
     double max_half;          /* the largest block's half side */
-    double query_radius;      /* what one robot's step can touch or see */
+    double query_radius;      /* what one robot's step can touch, or see unless sense_all */
+    double order_cell;        /* the cell of the Z-order that numbers a fresh layout */
+    int sense_all;            /* sensors reach so far that they scan every object, not the
+                               * grid, whose cells are then sized for moves alone */
 
     sim_robot *robots;
     sim_grip *grips;
@@ -68,7 +77,7 @@ struct neatm_world {
 
     grid grid;
     grid_entry *near_robots, *near_blocks; /* query scratch */
-    sim_seen seen[2];                 /* per sensor type */
+    sim_candidates seen;              /* what the stepped robot's sensors may see */
     int scratch_robots, scratch_blocks; /* the scratch arrays' sizes */
     double *inputs;
 };
@@ -91,8 +100,8 @@ static inline cone sim_robot_cone(const sim_robot *me, const sim_sensor *ss, dou
     return c;
 }
 
-/* Sensor values of robot i given the candidates near it (a superset of what it sees). Uses
- * the world's seen_* scratch. */
+/* Sensor values of robot i given the objects near it (a superset of what it sees; ignored
+ * when the world senses all objects). Uses the world's `seen` scratch. */
 void sim_sense(neatm_world *w, int i, const grid_entry *robots, int n_robots,
                const grid_entry *blocks, int n_blocks, double *values);
 /* Sizes the scratch arrays for the objects in the world. */

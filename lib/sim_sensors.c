@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 neatm_morphology neatm_khepera_morphology(void)
 {
@@ -47,32 +48,104 @@ static double response(int type, double d, double range)
     return q * q;
 }
 
-/* Copies of the positions each sensor type can reach, built once per robot step so that
- * every cone of that type loops over a short, contiguous list. */
-static void gather_reachable(const neatm_world *w, const sim_robot *me, int self, int type,
-                             const grid_entry *near_robots, int n_near_robots,
-                             const grid_entry *near_blocks, int n_near_blocks, sim_seen *out)
+/* Bounds may undercut the exact distances by this much: rounding can never make a cone skip
+ * something it would have seen. */
+#define BOUND_SLACK 1e-9
+/* With more than SORT_MIN_CANDIDATES candidates and at least SORT_MIN_SENSORS cones to share
+ * the work, candidates are ordered near to far in SENSE_BINS bins of bound (a counting sort);
+ * otherwise cones scan them as they come. */
+#define SORT_MIN_CANDIDATES 8
+#define SORT_MIN_SENSORS 3
+#define SENSE_BINS 32
+
+/* Everything near robot `self` that some sensor of it may reach, with the lower bound on its
+ * distance from any apex on the rim: centre distance less the robot's radius and the object's
+ * bounding radius. What lies beyond the longest range reads 0 in every sensor and is left out. */
+static void gather_candidates(neatm_world *w, const sim_robot *me, int self,
+                              const grid_entry *near_robots, int n_near_robots,
+                              const grid_entry *near_blocks, int n_near_blocks)
 {
-    double r = w->radius, reach = 2.0 * r + w->morphology.range[type];
-    /* Branch-free filters: write every candidate, keep it by advancing the count. Whether a
-     * neighbour is in reach is a coin toss for the branch predictor. */
-    int nr = 0, nb = 0;
+    sim_candidates *seen = &w->seen;
+    double r = w->radius, reach = w->max_range;
+    /* Branch-free filters: write every candidate, keep it by advancing the count. */
+    int n = 0;
+    if (w->sense_all) {
+        for (int j = 0; j < w->n_robots; j++) {
+            const sim_robot *o = &w->robots[j];
+            double dx = o->x - me->x, dy = o->y - me->y;
+            seen->x[n] = o->x;
+            seen->y[n] = o->y;
+            seen->half[n] = -1.0;
+            seen->bound[n] = sqrt(dx * dx + dy * dy) - 2.0 * r - BOUND_SLACK;
+            n += j != self;
+        }
+        for (int b = 0; b < w->n_blocks; b++) {
+            const sim_block *o = &w->blocks[b];
+            double dx = o->x - me->x, dy = o->y - me->y;
+            double bound = sqrt(dx * dx + dy * dy) - r - 1.4142135623730951 * o->half - BOUND_SLACK;
+            seen->x[n] = o->x;
+            seen->y[n] = o->y;
+            seen->half[n] = o->half;
+            seen->bound[n] = bound;
+            n += bound <= reach;
+        }
+        seen->n = n;
+        return;
+    }
     for (int k = 0; k < n_near_robots; k++) {
         const grid_entry *o = &near_robots[k];
-        out->robot_xy[2 * nr] = o->x;
-        out->robot_xy[2 * nr + 1] = o->y;
-        nr += (o->index != self) & (fabs(o->x - me->x) <= reach) & (fabs(o->y - me->y) <= reach);
+        double dx = o->x - me->x, dy = o->y - me->y;
+        double bound = sqrt(dx * dx + dy * dy) - 2.0 * r - BOUND_SLACK;
+        seen->x[n] = o->x;
+        seen->y[n] = o->y;
+        seen->half[n] = -1.0;
+        seen->bound[n] = bound;
+        n += (o->index != self) & (bound <= reach);
     }
     for (int k = 0; k < n_near_blocks; k++) {
         const grid_entry *o = &near_blocks[k];
-        double gap = reach - r + 1.4142135623730951 * o->half;
-        out->block_xyh[3 * nb] = o->x;
-        out->block_xyh[3 * nb + 1] = o->y;
-        out->block_xyh[3 * nb + 2] = o->half;
-        nb += (fabs(o->x - me->x) <= gap) & (fabs(o->y - me->y) <= gap);
+        double dx = o->x - me->x, dy = o->y - me->y;
+        double bound = sqrt(dx * dx + dy * dy) - r - 1.4142135623730951 * o->half - BOUND_SLACK;
+        seen->x[n] = o->x;
+        seen->y[n] = o->y;
+        seen->half[n] = o->half;
+        seen->bound[n] = bound;
+        n += bound <= reach;
     }
-    out->n_robots = nr;
-    out->n_blocks = nb;
+    seen->n = n;
+}
+
+/* Near to far, so that each cone stops at the first bound above its best distance; or, with
+ * few cones to share the sorting, as they came (every bound then counts as 0 for stopping). */
+static void order_candidates(sim_candidates *seen, double reach, int sorted)
+{
+    int n = seen->n;
+    if (!sorted) {
+        for (int k = 0; k < n; k++) {
+            seen->order[k] = k;
+            seen->later_min[k] = -INFINITY;
+        }
+        return;
+    }
+    int start[SENSE_BINS + 1] = {0};
+    double per_bin = SENSE_BINS / (reach > 0.0 ? reach : 1.0);
+    for (int k = 0; k < n; k++) {
+        double bound = seen->bound[k];
+        int b = bound > 0.0 ? (int)(bound * per_bin) : 0;
+        b = b < SENSE_BINS ? b : SENSE_BINS - 1;
+        seen->bin[k] = (unsigned char)b;
+        start[b + 1]++;
+    }
+    for (int b = 0; b < SENSE_BINS; b++)
+        start[b + 1] += start[b];
+    for (int k = 0; k < n; k++)
+        seen->order[start[seen->bin[k]]++] = k;
+    double least = INFINITY;
+    for (int k = n - 1; k >= 0; k--) {
+        double bound = seen->bound[seen->order[k]];
+        least = bound < least ? bound : least;
+        seen->later_min[k] = least;
+    }
 }
 
 void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_robots,
@@ -80,35 +153,42 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
 {
     const sim_robot *me = &w->robots[i];
     double r = w->radius;
-    sim_seen *seen = w->seen;
-    int used[2] = {0, 0};
-    for (int s = 0; s < w->morphology.n_sensors; s++)
-        used[w->sensors[s].type] = 1;
-    for (int t = 0; t < 2; t++)
-        if (used[t])
-            gather_reachable(w, me, i, t, near_robots, n_near_robots, near_blocks, n_near_blocks,
-                             &seen[t]);
-    double wall_reach = r + w->max_range;
-    int near_wall = me->x <= wall_reach || me->y <= wall_reach ||
-                    w->def.width - me->x <= wall_reach || w->def.height - me->y <= wall_reach;
+    gather_candidates(w, me, i, near_robots, n_near_robots, near_blocks, n_near_blocks);
+    order_candidates(&w->seen, w->max_range,
+                     w->seen.n > SORT_MIN_CANDIDATES && w->morphology.n_sensors >= SORT_MIN_SENSORS);
+    const sim_candidates *seen = &w->seen;
+    /* How close any apex on the rim comes to a wall, and to the nearest candidate. */
+    double wall_gap = me->x < me->y ? me->x : me->y;
+    if (w->def.width - me->x < wall_gap)
+        wall_gap = w->def.width - me->x;
+    if (w->def.height - me->y < wall_gap)
+        wall_gap = w->def.height - me->y;
+    wall_gap -= r + BOUND_SLACK;
+    double nearest = INFINITY;
+    for (int k = 0; k < seen->n; k++)
+        nearest = seen->bound[k] < nearest ? seen->bound[k] : nearest;
     for (int s = 0; s < w->morphology.n_sensors; s++) {
         const sim_sensor *ss = &w->sensors[s];
-        const sim_seen *list = &seen[ss->type];
+        int near_wall = wall_gap <= ss->range;
         values[s] = 0.0;
-        if (list->n_robots == 0 && list->n_blocks == 0 && !near_wall)
+        if (nearest > ss->range && !near_wall)
             continue; /* nothing in reach: no need to build the cone */
         cone c = sim_robot_cone(me, ss, r);
         double d = near_wall ? cone_to_walls(&c, w->def.width, w->def.height) : INFINITY;
-        for (int k = 0; k < list->n_robots; k++) {
-            double dj = cone_to_disc(&c, list->robot_xy[2 * k], list->robot_xy[2 * k + 1], r);
-            if (dj < d)
-                d = dj;
-        }
-        for (int k = 0; k < list->n_blocks; k++) {
-            const double *b = &list->block_xyh[3 * k];
-            double db = cone_to_square(&c, b[0], b[1], b[2]);
-            if (db < d)
-                d = db;
+        /* Beyond the range every distance reads 0: nothing there needs to be looked at. */
+        double limit = d < ss->range ? d : ss->range;
+        for (int k = 0; k < seen->n && seen->later_min[k] <= limit; k++) {
+            int j = seen->order[k];
+            if (seen->bound[j] > limit)
+                continue;
+            double dk = seen->half[j] < 0.0 ? cone_to_disc(&c, seen->x[j], seen->y[j], r)
+                                            : cone_to_square(&c, seen->x[j], seen->y[j],
+                                                             seen->half[j]);
+            if (dk < d) {
+                d = dk;
+                if (d < limit)
+                    limit = d;
+            }
         }
         values[s] = response(ss->type, d, ss->range);
     }

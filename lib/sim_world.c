@@ -81,7 +81,14 @@ static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology
      * the size of the thing touched (objects are filed by centre). */
     double reach = w->radius + w->max_range;
     double move = def->max_step + def->grip_distance;
-    w->query_radius = (reach > move ? reach : move) + 2.0 * w->radius + 1.5 * w->max_half;
+    double around = 2.0 * w->radius + 1.5 * w->max_half;
+    w->query_radius = (reach > move ? reach : move) + around;
+    w->order_cell = w->query_radius;
+    /* Sensors that see across most of the arena would leave a grid of their size too coarse
+     * to pay (grid_init's rule): they scan every object instead, and the grid serves moves. */
+    w->sense_all = ceil(def->width / w->query_radius) < 4 || ceil(def->height / w->query_radius) < 4;
+    if (w->sense_all)
+        w->query_radius = move + around;
     grid_init(&w->grid, def->spatial_hash, def->width, def->height, w->query_radius);
     w->inputs = neatm_xcalloc((size_t)w->n_inputs, sizeof *w->inputs);
     return w;
@@ -104,10 +111,14 @@ void neatm_world_destroy(neatm_world *w)
     free(w->grips);
     free(w->near_robots);
     free(w->near_blocks);
-    for (int t = 0; t < 2; t++) {
-        free(w->seen[t].robot_xy);
-        free(w->seen[t].block_xyh);
-    }
+    sim_candidates *seen = &w->seen;
+    free(seen->x);
+    free(seen->y);
+    free(seen->half);
+    free(seen->bound);
+    free(seen->bin);
+    free(seen->order);
+    free(seen->later_min);
     free(w->inputs);
     grid_free(&w->grid);
     free(w);
@@ -224,7 +235,7 @@ static int disc_meets_zone(const neatm_sim_def *d, double x, double y, double r)
  * keys. */
 static uint64_t z_order(const neatm_world *w, double x, double y)
 {
-    double cell = w->query_radius;
+    double cell = w->order_cell;
     uint32_t cx = (uint32_t)(x / cell), cy = (uint32_t)(y / cell);
     uint64_t key = 0;
     for (int bit = 0; bit < 32; bit++) {
@@ -343,11 +354,16 @@ void sim_reserve_scratch(neatm_world *w)
     w->scratch_blocks = w->cap_blocks;
     size_t nr = (size_t)w->scratch_robots + 1, nb = (size_t)w->scratch_blocks + 1;
     w->near_robots = neatm_xrealloc(w->near_robots, nr * sizeof(grid_entry));
-    for (int t = 0; t < 2; t++) {
-        w->seen[t].robot_xy = neatm_xrealloc(w->seen[t].robot_xy, 2 * nr * sizeof(double));
-        w->seen[t].block_xyh = neatm_xrealloc(w->seen[t].block_xyh, 3 * nb * sizeof(double));
-    }
     w->near_blocks = neatm_xrealloc(w->near_blocks, nb * sizeof(grid_entry));
+    size_t n_seen = nr + nb;
+    sim_candidates *seen = &w->seen;
+    seen->x = neatm_xrealloc(seen->x, n_seen * sizeof *seen->x);
+    seen->y = neatm_xrealloc(seen->y, n_seen * sizeof *seen->y);
+    seen->half = neatm_xrealloc(seen->half, n_seen * sizeof *seen->half);
+    seen->bound = neatm_xrealloc(seen->bound, n_seen * sizeof *seen->bound);
+    seen->bin = neatm_xrealloc(seen->bin, n_seen * sizeof *seen->bin);
+    seen->order = neatm_xrealloc(seen->order, n_seen * sizeof *seen->order);
+    seen->later_min = neatm_xrealloc(seen->later_min, n_seen * sizeof *seen->later_min);
 }
 
 void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks)
