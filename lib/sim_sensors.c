@@ -76,8 +76,9 @@ static void gather_candidates(neatm_world *w, const sim_robot *me, int self,
             seen->x[n] = o->x;
             seen->y[n] = o->y;
             seen->half[n] = -1.0;
-            seen->bound[n] = sqrt(dx * dx + dy * dy) - 2.0 * r - BOUND_SLACK;
-            n += j != self;
+            double bound = sqrt(dx * dx + dy * dy) - 2.0 * r - BOUND_SLACK;
+            seen->bound[n] = bound;
+            n += (j != self) & (bound <= reach);
         }
         for (int b = 0; b < w->n_blocks; b++) {
             const sim_block *o = &w->blocks[b];
@@ -115,18 +116,10 @@ static void gather_candidates(neatm_world *w, const sim_robot *me, int self,
     seen->n = n;
 }
 
-/* Near to far, so that each cone stops at the first bound above its best distance; or, with
- * few cones to share the sorting, as they came (every bound then counts as 0 for stopping). */
-static void order_candidates(sim_candidates *seen, double reach, int sorted)
+/* Near to far, so that each cone stops at the first bound above its best distance. */
+static void order_candidates(sim_candidates *seen, double reach)
 {
     int n = seen->n;
-    if (!sorted) {
-        for (int k = 0; k < n; k++) {
-            seen->order[k] = k;
-            seen->later_min[k] = -INFINITY;
-        }
-        return;
-    }
     int start[SENSE_BINS + 1] = {0};
     double per_bin = SENSE_BINS / (reach > 0.0 ? reach : 1.0);
     for (int k = 0; k < n; k++) {
@@ -148,15 +141,42 @@ static void order_candidates(sim_candidates *seen, double reach, int sorted)
     }
 }
 
+/* The distance from the apex to the nearest candidate inside the cone, or d if none is nearer;
+ * candidates whose bound exceeds limit are skipped (the answer then only needs to be right up
+ * to limit). sorted: scan them in `order`, stopping where later_min exceeds the limit. */
+static double nearest_in_cone(const sim_candidates *seen, int sorted, const cone *c, double r,
+                              double d, double limit)
+{
+    int n = seen->n;
+    for (int k = 0; k < n; k++) {
+        int j = k;
+        if (sorted) {
+            if (seen->later_min[k] > limit)
+                break;
+            j = seen->order[k];
+        }
+        if (seen->bound[j] > limit)
+            continue;
+        double dj = seen->half[j] < 0.0 ? cone_to_disc(c, seen->x[j], seen->y[j], r)
+                                        : cone_to_square(c, seen->x[j], seen->y[j], seen->half[j]);
+        if (dj < d) {
+            d = dj;
+            limit = d < limit ? d : limit;
+        }
+    }
+    return d;
+}
+
 void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_robots,
                const grid_entry *near_blocks, int n_near_blocks, double *values)
 {
     const sim_robot *me = &w->robots[i];
     double r = w->radius;
     gather_candidates(w, me, i, near_robots, n_near_robots, near_blocks, n_near_blocks);
-    order_candidates(&w->seen, w->max_range,
-                     w->seen.n > SORT_MIN_CANDIDATES && w->morphology.n_sensors >= SORT_MIN_SENSORS);
     const sim_candidates *seen = &w->seen;
+    int sorted = seen->n > SORT_MIN_CANDIDATES && w->morphology.n_sensors >= SORT_MIN_SENSORS;
+    if (sorted)
+        order_candidates(&w->seen, w->max_range);
     /* How close any apex on the rim comes to a wall, and to the nearest candidate. */
     double wall_gap = me->x < me->y ? me->x : me->y;
     if (w->def.width - me->x < wall_gap)
@@ -176,20 +196,7 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
         cone c = sim_robot_cone(me, ss, r);
         double d = near_wall ? cone_to_walls(&c, w->def.width, w->def.height) : INFINITY;
         /* Beyond the range every distance reads 0: nothing there needs to be looked at. */
-        double limit = d < ss->range ? d : ss->range;
-        for (int k = 0; k < seen->n && seen->later_min[k] <= limit; k++) {
-            int j = seen->order[k];
-            if (seen->bound[j] > limit)
-                continue;
-            double dk = seen->half[j] < 0.0 ? cone_to_disc(&c, seen->x[j], seen->y[j], r)
-                                            : cone_to_square(&c, seen->x[j], seen->y[j],
-                                                             seen->half[j]);
-            if (dk < d) {
-                d = dk;
-                if (d < limit)
-                    limit = d;
-            }
-        }
+        d = nearest_in_cone(seen, sorted, &c, r, d, d < ss->range ? d : ss->range);
         values[s] = response(ss->type, d, ss->range);
     }
     const neatm_sim_def *def = &w->def;

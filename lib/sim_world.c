@@ -68,6 +68,13 @@ static void set_sensors(neatm_world *w, const neatm_morphology *m)
     }
 }
 
+/* Cells as large as a query when sensing uses the grid; twice a move's query when it serves
+ * moves alone, so that a query mostly visits four sparse cells, not nine. */
+static double grid_cell(const neatm_world *w)
+{
+    return w->sense_all ? 2.0 * w->query_radius : w->query_radius;
+}
+
 static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology *m)
 {
     neatm_world *w = neatm_xcalloc(1, sizeof *w);
@@ -89,7 +96,7 @@ static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology
     w->sense_all = ceil(def->width / w->query_radius) < 4 || ceil(def->height / w->query_radius) < 4;
     if (w->sense_all)
         w->query_radius = move + around;
-    grid_init(&w->grid, def->spatial_hash, def->width, def->height, w->query_radius);
+    grid_init(&w->grid, def->spatial_hash, def->width, def->height, grid_cell(w));
     w->inputs = neatm_xcalloc((size_t)w->n_inputs, sizeof *w->inputs);
     return w;
 }
@@ -286,7 +293,7 @@ static void spatial_order(neatm_world *w)
     memcpy(w->blocks, blocks, (size_t)w->n_blocks * sizeof *blocks);
     /* File everything again under its new index. */
     grid_free(&w->grid);
-    grid_init(&w->grid, w->def.spatial_hash, w->def.width, w->def.height, w->query_radius);
+    grid_init(&w->grid, w->def.spatial_hash, w->def.width, w->def.height, grid_cell(w));
     for (int i = 0; i < w->n_robots; i++)
         grid_place(&w->grid, &w->grid.robots, i, w->robots[i].x, w->robots[i].y, w->radius);
     for (int k = 0; k < w->n_blocks; k++)
