@@ -91,6 +91,8 @@ int neatm_genome_dot(const neatm_genome *g, FILE *out)
 
 int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
 {
+    if (!m || !out || neatm_morphology_check(m, NULL, 0))
+        return -1;
     /* The body 100 px across in a 400 px square; cones drawn to a display length that grows
      * with range (true ranges are up to 250 body widths). */
     const double c = 200, body = 50;

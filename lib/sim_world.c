@@ -1,5 +1,6 @@
 /* The gathering world: placement, one step of robots and blocks, fitness. */
 #include "sim_internal.h"
+#include "sim_check.h"
 #include "neatm/rng.h"
 #include "util.h"
 
@@ -103,6 +104,8 @@ static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology
 
 neatm_world *neatm_world_create_empty(const neatm_sim_def *def, const neatm_morphology *m)
 {
+    if (sim_check_defs(def, m, NULL, 0))
+        return NULL;
     return world_alloc(def, m);
 }
 
@@ -307,6 +310,8 @@ static void spatial_order(neatm_world *w)
 neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
                                 uint64_t seed, char *err, size_t err_size)
 {
+    if (sim_check_defs(def, m, err, err_size))
+        return NULL;
     enum { ATTEMPTS = 100000 };
     neatm_world *w = world_alloc(def, m);
     neatm_rng rng = neatm_rng_derive(seed, 0x6C61796F7574ull /* "layout" */, 0, 0);

@@ -1,6 +1,8 @@
 /* The collective gathering simulator (paper sections III-IV, DESIGN section 5): a continuous,
  * kinematic 2D world of disc robots and square blocks. It knows nothing of NEAT: a controller
- * is any function from sensor values to two motor outputs. */
+ * is any function from sensor values to two motor outputs.
+ *
+ * A def or morphology outside the limits noted on its fields is refused, never simulated. */
 #ifndef NEATM_SIM_H
 #define NEATM_SIM_H
 
@@ -16,17 +18,17 @@ typedef enum neatm_sensor_type {
 
 typedef struct neatm_sensor {
     neatm_sensor_type type;
-    double bearing;      /* position on the rim, radians from the heading, [-pi, pi] */
-    double orientation;  /* facing, radians from the outward normal there, [-pi/2, pi/2] */
+    double bearing;      /* position on the rim, radians from the heading, [-pi, pi]; finite */
+    double orientation;  /* facing, radians from the outward normal there, [-pi/2, pi/2]; finite */
 } neatm_sensor;
 
 /* A robot body: its cone sensors, with one FOV and one range per sensor type, plus the ground
  * sensor (always present, reported after the cone sensors). */
 typedef struct neatm_morphology {
-    int n_sensors;
+    int n_sensors;       /* [0, NEATM_MAX_SENSORS] */
     neatm_sensor sensors[NEATM_MAX_SENSORS];
-    double fov[2];       /* per type, (0, pi] */
-    double range[2];     /* per type, (0, 1] of the environment size */
+    double fov[2];       /* per type, (0, pi] (pi + 1e-9 for pi written out); types in use only */
+    double range[2];     /* per type, (0, 1] of the environment size; types in use only */
 } neatm_morphology;
 
 /* The fixed Khepera III-like body (DESIGN 4): ultrasonic at 0, +90, -90 degrees, IR at +40,
@@ -34,22 +36,29 @@ typedef struct neatm_morphology {
 neatm_morphology neatm_khepera_morphology(void);
 /* Inputs a controller receives: one per cone sensor, then the ground sensor. */
 int neatm_morphology_inputs(const neatm_morphology *m);
+/* Is m a body the simulator accepts? 0 if so; else -1 and the reason, naming the field (e.g.
+ * "fov[0] = 0 is out of range: must be in (0, 3.14159]"), in err. err may be NULL. */
+int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size);
 
 enum { NEATM_BLOCK_SMALL = 0, NEATM_BLOCK_MEDIUM = 1, NEATM_BLOCK_LARGE = 2 };
 
+/* The limits neatm_sim_def_check holds a def to are noted on its fields. */
 typedef struct neatm_sim_def {
-    double width, height;                    /* the arena, [0, width] x [0, height] */
-    double zone_x0, zone_y0, zone_x1, zone_y1; /* the gathering zone */
-    int robots;
-    int blocks[3];                           /* how many small, medium, large */
-    double block_size[3];                    /* side lengths */
-    int block_needed[3];                     /* robots needed to move one */
-    double block_value[3];
-    double robot_diameter;
-    double grip_distance;                    /* attach when this close to a block */
-    double max_step;                         /* d_max, distance per step */
-    int steps;                               /* lifetime */
-    int wait_for_help;                       /* steps an attached robot waits; < 0: forever */
+    double width, height;                    /* the arena, [0, width] x [0, height]; finite, > 0,
+                                              * at most 1e6 robot diameters */
+    double zone_x0, zone_y0, zone_x1, zone_y1; /* the gathering zone: 0 <= zone_x0 < zone_x1
+                                              * <= width, 0 <= zone_y0 < zone_y1 <= height */
+    int robots;                              /* [0, 100000] */
+    int blocks[3];                           /* how many small, medium, large; [0, 100000] */
+    double block_size[3];                    /* side lengths; > 0, fits the arena */
+    int block_needed[3];                     /* robots needed to move one; [1, 100000] */
+    double block_value[3];                   /* [0, 1e9] */
+    double robot_diameter;                   /* (0, 0.1], fits the arena */
+    double grip_distance;                    /* attach when this close to a block; [0, 0.1] */
+    double max_step;                         /* d_max, distance per step; (0, 1] */
+    int steps;                               /* lifetime; [1, 1e9] */
+    int wait_for_help;                       /* steps an attached robot waits; -1: forever;
+                                              * [-1, 1e9] */
     int robots_in_zone;                      /* place robots inside the zone, not outside */
     int spatial_hash;                        /* use the grid; results are the same without */
 } neatm_sim_def;
@@ -57,6 +66,9 @@ typedef struct neatm_sim_def {
 /* Paper Table I: unit square, zone 0.5 x 0.1 on the south wall, 20 robots, environment 1's
  * blocks (0 small, 5 medium, 10 large), 10000 steps. */
 neatm_sim_def neatm_default_sim_def(void);
+/* Is def a world the simulator can run? 0 if so; else -1 and the reason, naming the field (e.g.
+ * "robot_diameter = -1 is out of range: must be in (0, 0.1]"), in err. err may be NULL. */
+int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size);
 
 typedef struct neatm_world neatm_world;
 
@@ -66,11 +78,13 @@ typedef void (*neatm_controller_fn)(void *ctx, int robot, const double *sensors,
                                     double *outputs);
 
 /* A world with robots and blocks placed at random from seed, non-overlapping, blocks outside
- * the zone and robots outside it (or inside, per def). NULL if they cannot be placed; then
- * err says why. def and morphology are copied. */
+ * the zone and robots outside it (or inside, per def). NULL if def or m is NULL or fails its
+ * check, or if they cannot be placed; then err says why (err may be NULL if err_size is 0).
+ * def and morphology are copied. */
 neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
                                 uint64_t seed, char *err, size_t err_size);
-/* A world with nothing in it, for placing by hand. */
+/* A world with nothing in it, for placing by hand. NULL if def or m is NULL or fails its check
+ * (neatm_sim_def_check and neatm_morphology_check say why). */
 neatm_world *neatm_world_create_empty(const neatm_sim_def *def, const neatm_morphology *m);
 void neatm_world_destroy(neatm_world *w);
 /* Place by hand; return the new index, or -1 if it would overlap something or a wall. */
@@ -121,7 +135,8 @@ uint64_t neatm_world_hash(const neatm_world *w);
 /* An SVG picture of the world: zone, blocks by type and state, robots with heading and
  * sensor cones (like the paper's Figure 1, right). */
 int neatm_world_svg(const neatm_world *w, FILE *out);
-/* A robot body with its sensor cones, heading up (like the paper's Figure 1, left). */
+/* A robot body with its sensor cones, heading up (like the paper's Figure 1, left). -1 on a
+ * write error, a NULL argument or a morphology that fails its check. */
 int neatm_morphology_svg(const neatm_morphology *m, FILE *out);
 
 #endif

@@ -1,0 +1,194 @@
+/* Checks at the simulator's public boundary: defs, bodies, poses and indices. Every test is
+ * written so that NaN fails it. */
+#include "sim_check.h"
+#include "sim_internal.h"
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+
+typedef struct limit {
+    double min, max;
+    int min_open, max_open;
+} limit;
+
+static int within(double x, const limit *l)
+{
+    int low = l->min_open ? x > l->min : x >= l->min;
+    int high = l->max_open ? x < l->max : x <= l->max;
+    return low && high;
+}
+
+/* Writes the reason when there is room for one; always -1. */
+static int refuse(char *err, size_t err_size, const char *fmt, ...)
+{
+    if (err && err_size > 0) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err, err_size, fmt, ap);
+        va_end(ap);
+    }
+    return -1;
+}
+
+static int check_value(const char *name, double x, const limit *l, char *err, size_t err_size)
+{
+    if (within(x, l))
+        return 0;
+    if (isinf(l->min) && isinf(l->max))
+        return refuse(err, err_size, "%s = %g is not a finite number", name, x);
+    return refuse(err, err_size, "%s = %g is out of range: must be in %s%g, %g%s", name, x,
+                  l->min_open ? "(" : "[", l->min, l->max, l->max_open ? ")" : "]");
+}
+
+/* A bounded field of neatm_sim_def, by name as the reasons give it. */
+typedef struct def_field {
+    const char *name;
+    size_t offset;
+    int is_int;
+    limit bounds;
+} def_field;
+
+#define INT_FIELD(name, member, lim) {name, offsetof(neatm_sim_def, member), 1, {lim}}
+#define REAL_FIELD(name, member, lim) {name, offsetof(neatm_sim_def, member), 0, {lim}}
+
+static const def_field def_fields[] = {
+    REAL_FIELD("width", width, SIM_LIMIT_ARENA),
+    REAL_FIELD("height", height, SIM_LIMIT_ARENA),
+    REAL_FIELD("zone_x0", zone_x0, SIM_LIMIT_FINITE),
+    REAL_FIELD("zone_y0", zone_y0, SIM_LIMIT_FINITE),
+    REAL_FIELD("zone_x1", zone_x1, SIM_LIMIT_FINITE),
+    REAL_FIELD("zone_y1", zone_y1, SIM_LIMIT_FINITE),
+    INT_FIELD("robots", robots, SIM_LIMIT_COUNT),
+    INT_FIELD("blocks[0]", blocks[0], SIM_LIMIT_COUNT),
+    INT_FIELD("blocks[1]", blocks[1], SIM_LIMIT_COUNT),
+    INT_FIELD("blocks[2]", blocks[2], SIM_LIMIT_COUNT),
+    REAL_FIELD("block_size[0]", block_size[0], SIM_LIMIT_BLOCK_SIZE),
+    REAL_FIELD("block_size[1]", block_size[1], SIM_LIMIT_BLOCK_SIZE),
+    REAL_FIELD("block_size[2]", block_size[2], SIM_LIMIT_BLOCK_SIZE),
+    INT_FIELD("block_needed[0]", block_needed[0], SIM_LIMIT_BLOCK_NEEDED),
+    INT_FIELD("block_needed[1]", block_needed[1], SIM_LIMIT_BLOCK_NEEDED),
+    INT_FIELD("block_needed[2]", block_needed[2], SIM_LIMIT_BLOCK_NEEDED),
+    REAL_FIELD("block_value[0]", block_value[0], SIM_LIMIT_BLOCK_VALUE),
+    REAL_FIELD("block_value[1]", block_value[1], SIM_LIMIT_BLOCK_VALUE),
+    REAL_FIELD("block_value[2]", block_value[2], SIM_LIMIT_BLOCK_VALUE),
+    REAL_FIELD("robot_diameter", robot_diameter, SIM_LIMIT_ROBOT_DIAMETER),
+    REAL_FIELD("grip_distance", grip_distance, SIM_LIMIT_GRIP_DISTANCE),
+    REAL_FIELD("max_step", max_step, SIM_LIMIT_MAX_STEP),
+    INT_FIELD("steps", steps, SIM_LIMIT_STEPS),
+    INT_FIELD("wait_for_help", wait_for_help, SIM_LIMIT_WAIT_FOR_HELP),
+};
+
+#define N_DEF_FIELDS ((int)(sizeof def_fields / sizeof def_fields[0]))
+
+static int check_fields(const neatm_sim_def *def, char *err, size_t err_size)
+{
+    for (int i = 0; i < N_DEF_FIELDS; i++) {
+        const def_field *f = &def_fields[i];
+        const char *slot = (const char *)def + f->offset;
+        double x = f->is_int ? *(const int *)slot : *(const double *)slot;
+        if (check_value(f->name, x, &f->bounds, err, err_size))
+            return -1;
+    }
+    return 0;
+}
+
+static int check_zone_axis(const char *lo_name, double lo, const char *hi_name, double hi,
+                           const char *side_name, double side, char *err, size_t err_size)
+{
+    if (0.0 <= lo && lo < hi && hi <= side)
+        return 0;
+    return refuse(err, err_size, "%s = %g, %s = %g: the zone must have 0 <= %s < %s <= %s (%g)",
+                  lo_name, lo, hi_name, hi, lo_name, hi_name, side_name, side);
+}
+
+/* The rules between fields, once each field is within its limits. */
+static int check_layout(const neatm_sim_def *d, char *err, size_t err_size)
+{
+    if (check_zone_axis("zone_x0", d->zone_x0, "zone_x1", d->zone_x1, "width", d->width, err,
+                        err_size) ||
+        check_zone_axis("zone_y0", d->zone_y0, "zone_y1", d->zone_y1, "height", d->height, err,
+                        err_size))
+        return -1;
+    double shorter = d->width < d->height ? d->width : d->height;
+    if (d->robot_diameter > shorter)
+        return refuse(err, err_size, "robot_diameter = %g does not fit the arena (%g x %g)",
+                      d->robot_diameter, d->width, d->height);
+    for (int t = 0; t < 3; t++)
+        if (d->block_size[t] > shorter)
+            return refuse(err, err_size, "block_size[%d] = %g does not fit the arena (%g x %g)",
+                          t, d->block_size[t], d->width, d->height);
+    /* Grid cells are at least a robot across, and a cell index must fit 32 bits (the layout's
+     * Z-order keys): a million diameters leaves room to spare. */
+    int wide = d->width >= d->height;
+    double longer = wide ? d->width : d->height;
+    if (longer > 1e6 * d->robot_diameter)
+        return refuse(err, err_size, "%s = %g spans more than 1e6 robot diameters "
+                                     "(robot_diameter = %g)",
+                      wide ? "width" : "height", longer, d->robot_diameter);
+    return 0;
+}
+
+int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size)
+{
+    if (!def)
+        return refuse(err, err_size, "the sim def is NULL");
+    if (check_fields(def, err, err_size))
+        return -1;
+    return check_layout(def, err, err_size);
+}
+
+static const limit fov_limit = {SIM_LIMIT_FOV};
+static const limit range_limit = {SIM_LIMIT_RANGE};
+static const limit finite_limit = {SIM_LIMIT_FINITE};
+
+static int check_sensor(const neatm_sensor *s, int i, char *err, size_t err_size)
+{
+    char name[64];
+    int type = (int)s->type;
+    if (type != NEATM_SENSOR_IR && type != NEATM_SENSOR_ULTRASONIC)
+        return refuse(err, err_size, "sensors[%d].type = %d is not a sensor type "
+                                     "(%d IR, %d ultrasonic)",
+                      i, type, NEATM_SENSOR_IR, NEATM_SENSOR_ULTRASONIC);
+    snprintf(name, sizeof name, "sensors[%d].bearing", i);
+    if (check_value(name, s->bearing, &finite_limit, err, err_size))
+        return -1;
+    snprintf(name, sizeof name, "sensors[%d].orientation", i);
+    return check_value(name, s->orientation, &finite_limit, err, err_size);
+}
+
+int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size)
+{
+    if (!m)
+        return refuse(err, err_size, "the morphology is NULL");
+    const limit count = {0, NEATM_MAX_SENSORS, 0, 0};
+    if (check_value("n_sensors", m->n_sensors, &count, err, err_size))
+        return -1;
+    int used[2] = {0, 0};
+    for (int s = 0; s < m->n_sensors; s++) {
+        if (check_sensor(&m->sensors[s], s, err, err_size))
+            return -1;
+        used[m->sensors[s].type] = 1;
+    }
+    /* Only the types some sensor has: the others' FOV and range are never read. */
+    for (int t = 0; t < 2; t++) {
+        char name[16];
+        if (!used[t])
+            continue;
+        snprintf(name, sizeof name, "fov[%d]", t);
+        if (check_value(name, m->fov[t], &fov_limit, err, err_size))
+            return -1;
+        snprintf(name, sizeof name, "range[%d]", t);
+        if (check_value(name, m->range[t], &range_limit, err, err_size))
+            return -1;
+    }
+    return 0;
+}
+
+int sim_check_defs(const neatm_sim_def *def, const neatm_morphology *m, char *err,
+                   size_t err_size)
+{
+    if (neatm_sim_def_check(def, err, err_size))
+        return -1;
+    return neatm_morphology_check(m, err, err_size);
+}
