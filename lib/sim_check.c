@@ -192,3 +192,43 @@ int sim_check_defs(const neatm_sim_def *def, const neatm_morphology *m, char *er
         return -1;
     return neatm_morphology_check(m, err, err_size);
 }
+
+int sim_pose_ok(double x, double y, double heading)
+{
+    return isfinite(x) && isfinite(y) && isfinite(heading);
+}
+
+int sim_block_ok(int type, double x, double y)
+{
+    return type >= NEATM_BLOCK_SMALL && type <= NEATM_BLOCK_LARGE && isfinite(x) && isfinite(y);
+}
+
+int sim_has_robot(const neatm_world *w, int i)
+{
+    return w && i >= 0 && i < w->n_robots;
+}
+
+int sim_has_block(const neatm_world *w, int k)
+{
+    return w && k >= 0 && k < w->n_blocks;
+}
+
+neatm_robot_state sim_no_robot(void)
+{
+    neatm_robot_state s = {NAN, NAN, NAN, -1};
+    return s;
+}
+
+neatm_block_state sim_no_block(void)
+{
+    neatm_block_state s = {NAN, NAN, -1, 0, 0, -1};
+    return s;
+}
+
+void sim_no_sense(const neatm_world *w, double *values)
+{
+    if (!w || !values)
+        return;
+    for (int s = 0; s < w->n_inputs; s++)
+        values[s] = NAN;
+}

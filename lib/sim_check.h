@@ -28,4 +28,16 @@
 /* Both neatm_sim_def_check and neatm_morphology_check: 0, or -1 with the first reason. */
 int sim_check_defs(const neatm_sim_def *def, const neatm_morphology *m, char *err,
                    size_t err_size);
+/* May a robot be placed at this pose, a block of this type at (x, y)? */
+int sim_pose_ok(double x, double y, double heading);
+int sim_block_ok(int type, double x, double y);
+/* Is i a robot (k a block) of w? Never for a NULL world. */
+int sim_has_robot(const neatm_world *w, int i);
+int sim_has_block(const neatm_world *w, int k);
+/* What the accessors answer for an index outside the world (or a NULL world). */
+neatm_robot_state sim_no_robot(void);
+neatm_block_state sim_no_block(void);
+/* NaN for every sensor value; writes nothing when w or values is NULL. */
+void sim_no_sense(const neatm_world *w, double *values);
+
 #endif

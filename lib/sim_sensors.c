@@ -31,7 +31,7 @@ neatm_morphology neatm_khepera_morphology(void)
 
 int neatm_morphology_inputs(const neatm_morphology *m)
 {
-    return m->n_sensors + 1;
+    return m ? m->n_sensors + 1 : 0;
 }
 
 /* Response curves (DESIGN 5): ultrasonic linear, IR a bounded inverse square. */

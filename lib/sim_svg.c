@@ -7,6 +7,8 @@ static const char *block_fill[3] = {"#f2c14e", "#f78154", "#b33f62"};
 
 int neatm_world_svg(const neatm_world *w, FILE *out)
 {
+    if (!w || !out)
+        return -1;
     const neatm_sim_def *d = &w->def;
     double px = 800.0 / (d->width > d->height ? d->width : d->height); /* pixels per unit */
     double W = d->width * px, H = d->height * px;

@@ -178,6 +178,8 @@ static int square_free(const neatm_world *w, double x, double y, double h)
 
 int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
 {
+    if (!w || !sim_pose_ok(x, y, heading))
+        return -1;
     if (!disc_free(w, x, y))
         return -1;
     if (w->n_robots == w->cap_robots) {
@@ -200,7 +202,7 @@ int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
 
 int neatm_world_add_block(neatm_world *w, int type, double x, double y)
 {
-    if (type < 0 || type > 2)
+    if (!w || !sim_block_ok(type, x, y))
         return -1;
     double h = 0.5 * w->def.block_size[type];
     if (!square_free(w, x, y, h))
@@ -654,11 +656,15 @@ static void wait_for_help(neatm_world *w, int k)
 
 int neatm_world_done(const neatm_world *w)
 {
+    if (!w)
+        return 1;
     return w->step >= w->def.steps || (w->n_blocks > 0 && w->n_gathered == w->n_blocks);
 }
 
 void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx)
 {
+    if (!w || !controller)
+        return;
     if (neatm_world_done(w))
         return;
     for (int i = 0; i < w->n_robots; i++)
@@ -682,6 +688,8 @@ void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx)
 
 int neatm_world_run(neatm_world *w, neatm_controller_fn controller, void *ctx)
 {
+    if (!w || !controller)
+        return -1;
     while (!neatm_world_done(w))
         neatm_world_step(w, controller, ctx);
     return w->step;
@@ -689,31 +697,33 @@ int neatm_world_run(neatm_world *w, neatm_controller_fn controller, void *ctx)
 
 int neatm_world_robot_count(const neatm_world *w)
 {
-    return w->n_robots;
+    return w ? w->n_robots : 0;
 }
 
 int neatm_world_block_count(const neatm_world *w)
 {
-    return w->n_blocks;
+    return w ? w->n_blocks : 0;
 }
 
 int neatm_world_steps(const neatm_world *w)
 {
-    return w->step;
+    return w ? w->step : 0;
 }
 
 const neatm_sim_def *neatm_world_def(const neatm_world *w)
 {
-    return &w->def;
+    return w ? &w->def : NULL;
 }
 
 const neatm_morphology *neatm_world_morphology(const neatm_world *w)
 {
-    return &w->morphology;
+    return w ? &w->morphology : NULL;
 }
 
 neatm_robot_state neatm_world_robot(const neatm_world *w, int i)
 {
+    if (!sim_has_robot(w, i))
+        return sim_no_robot();
     const sim_robot *r = &w->robots[i];
     neatm_robot_state s = {r->x, r->y, atan2(r->hy, r->hx), w->grips[i].block};
     return s;
@@ -721,6 +731,8 @@ neatm_robot_state neatm_world_robot(const neatm_world *w, int i)
 
 neatm_block_state neatm_world_block(const neatm_world *w, int k)
 {
+    if (!sim_has_block(w, k))
+        return sim_no_block();
     const sim_block *b = &w->blocks[k];
     neatm_block_state s = {b->x, b->y, b->type, b->gathered, b->n_attached, b->sticky_side};
     return s;
@@ -728,6 +740,10 @@ neatm_block_state neatm_world_block(const neatm_world *w, int k)
 
 void neatm_world_sense(neatm_world *w, int i, double *values)
 {
+    if (!values || !sim_has_robot(w, i)) {
+        sim_no_sense(w, values);
+        return;
+    }
     /* Outside the step loop: every object is a candidate. */
     sim_reserve_scratch(w);
     for (int j = 0; j < w->n_robots; j++) {
@@ -744,6 +760,9 @@ void neatm_world_sense(neatm_world *w, int i, double *values)
 neatm_fitness neatm_world_fitness(const neatm_world *w)
 {
     neatm_fitness f;
+    memset(&f, 0, sizeof f);
+    if (!w)
+        return f;
     f.value_gathered = w->value_gathered;
     f.value_total = w->value_total;
     f.steps = w->step;
@@ -758,6 +777,8 @@ neatm_fitness neatm_world_fitness(const neatm_world *w)
 
 uint64_t neatm_world_hash(const neatm_world *w)
 {
+    if (!w)
+        return 0;
     uint64_t h = NEATM_FNV_OFFSET;
     h = neatm_fnv1a(h, &w->step, sizeof w->step);
     for (int i = 0; i < w->n_robots; i++) {

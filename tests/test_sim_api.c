@@ -2,6 +2,7 @@
  * NULL is refused with a reason that names the field, never simulated. One case per attack. */
 #include "helpers.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -215,6 +216,143 @@ START_TEST(null_defs_are_refused)
 }
 END_TEST
 
+static neatm_world *empty_world(void)
+{
+    neatm_sim_def d = neatm_default_sim_def();
+    neatm_morphology m = neatm_khepera_morphology();
+    return neatm_world_create_empty(&d, &m);
+}
+
+/* A pose with one non-finite coordinate: refused, the world stays empty. */
+static const double bad_poses[][3] = {
+    {NAN, 0.5, 0.0}, {0.5, NAN, 0.0}, {0.5, 0.5, NAN},
+    {INFINITY, 0.5, 0.0}, {0.5, -INFINITY, 0.0}, {0.5, 0.5, INFINITY},
+};
+
+#define N_BAD_POSES ((int)(sizeof bad_poses / sizeof bad_poses[0]))
+
+START_TEST(a_robot_at_a_non_finite_pose_is_refused)
+{
+    neatm_world *w = empty_world();
+    const double *p = bad_poses[_i];
+    ck_assert_int_eq(neatm_world_add_robot(w, p[0], p[1], p[2]), -1);
+    ck_assert_int_eq(neatm_world_robot_count(w), 0);
+    neatm_world_destroy(w);
+}
+END_TEST
+
+/* A block of an unknown type or at a non-finite place: refused, the world stays empty. */
+static const struct {
+    int type;
+    double x, y;
+} bad_blocks[] = {
+    {-1, 0.5, 0.5}, {3, 0.5, 0.5}, {INT_MAX, 0.5, 0.5},
+    {0, NAN, 0.5}, {1, 0.5, NAN}, {2, INFINITY, 0.5}, {0, 0.5, -INFINITY},
+};
+
+#define N_BAD_BLOCKS ((int)(sizeof bad_blocks / sizeof bad_blocks[0]))
+
+START_TEST(a_block_of_unknown_type_or_at_a_non_finite_place_is_refused)
+{
+    neatm_world *w = empty_world();
+    ck_assert_int_eq(neatm_world_add_block(w, bad_blocks[_i].type, bad_blocks[_i].x,
+                                           bad_blocks[_i].y), -1);
+    ck_assert_int_eq(neatm_world_block_count(w), 0);
+    neatm_world_destroy(w);
+}
+END_TEST
+
+static void expect_no_robot(neatm_robot_state r)
+{
+    ck_assert(isnan(r.x) && isnan(r.y) && isnan(r.heading));
+    ck_assert_int_eq(r.block, -1);
+}
+
+static void expect_no_block(neatm_block_state b)
+{
+    ck_assert(isnan(b.x) && isnan(b.y));
+    ck_assert_int_eq(b.type, -1);
+    ck_assert_int_eq(b.gathered, 0);
+    ck_assert_int_eq(b.attached, 0);
+    ck_assert_int_eq(b.sticky_side, -1);
+}
+
+/* Indices just outside and far outside a world of two robots and two blocks. */
+static const int bad_indices[] = {-1, 2, INT_MIN, INT_MAX, 1000};
+
+#define N_BAD_INDICES ((int)(sizeof bad_indices / sizeof bad_indices[0]))
+
+START_TEST(an_index_outside_the_world_reads_nothing)
+{
+    neatm_world *w = empty_world();
+    ck_assert_int_eq(neatm_world_add_robot(w, 0.5, 0.5, 0.0), 0);
+    ck_assert_int_eq(neatm_world_add_robot(w, 0.6, 0.5, 0.0), 1);
+    ck_assert_int_eq(neatm_world_add_block(w, 0, 0.3, 0.5), 0);
+    ck_assert_int_eq(neatm_world_add_block(w, 1, 0.3, 0.7), 1);
+    int i = bad_indices[_i];
+    expect_no_robot(neatm_world_robot(w, i));
+    expect_no_block(neatm_world_block(w, i));
+    double v[NEATM_MAX_SENSORS + 1];
+    neatm_world_sense(w, i, v);
+    for (int s = 0; s < neatm_morphology_inputs(neatm_world_morphology(w)); s++)
+        ck_assert_msg(isnan(v[s]), "value %d is %g", s, v[s]);
+    neatm_world_destroy(w);
+}
+END_TEST
+
+static void never_called(void *ctx, int robot, const double *sensors, int n, double *out)
+{
+    (void)ctx;
+    (void)robot;
+    (void)sensors;
+    (void)n;
+    (void)out;
+    ck_abort_msg("a controller was called for a NULL world");
+}
+
+START_TEST(a_null_world_gets_the_documented_answer_everywhere)
+{
+    neatm_world_destroy(NULL);
+    ck_assert_int_eq(neatm_world_add_robot(NULL, 0.5, 0.5, 0.0), -1);
+    ck_assert_int_eq(neatm_world_add_block(NULL, 0, 0.5, 0.5), -1);
+    neatm_world_step(NULL, never_called, NULL);
+    ck_assert_int_eq(neatm_world_run(NULL, never_called, NULL), -1);
+    ck_assert_int_eq(neatm_world_done(NULL), 1);
+    ck_assert_int_eq(neatm_world_robot_count(NULL), 0);
+    ck_assert_int_eq(neatm_world_block_count(NULL), 0);
+    ck_assert_int_eq(neatm_world_steps(NULL), 0);
+    expect_no_robot(neatm_world_robot(NULL, 0));
+    expect_no_block(neatm_world_block(NULL, 0));
+    double v[2] = {7.0, 7.0};
+    neatm_world_sense(NULL, 0, v);
+    ck_assert(v[0] == 7.0 && v[1] == 7.0); /* nothing written */
+    neatm_fitness f = neatm_world_fitness(NULL);
+    ck_assert(f.raw == 0.0 && f.normalized == 0.0 && f.task_performance == 0.0);
+    ck_assert(f.value_gathered == 0.0 && f.value_total == 0.0);
+    ck_assert(f.steps == 0 && f.all_gathered == 0);
+    ck_assert_ptr_null(neatm_world_def(NULL));
+    ck_assert_ptr_null(neatm_world_morphology(NULL));
+    ck_assert_uint_eq(neatm_world_hash(NULL), 0);
+    ck_assert_int_eq(neatm_morphology_inputs(NULL), 0);
+    FILE *devnull = fopen("/dev/null", "w");
+    ck_assert_int_eq(neatm_world_svg(NULL, devnull), -1);
+    ck_assert_int_eq(neatm_morphology_svg(NULL, devnull), -1);
+    fclose(devnull);
+
+    /* A real world with a NULL controller, output stream or values. */
+    neatm_world *w = empty_world();
+    ck_assert_int_eq(neatm_world_add_robot(w, 0.5, 0.5, 0.0), 0);
+    neatm_world_step(w, NULL, NULL);
+    ck_assert_int_eq(neatm_world_steps(w), 0);
+    ck_assert_int_eq(neatm_world_run(w, NULL, NULL), -1);
+    neatm_world_sense(w, 0, NULL);
+    ck_assert_int_eq(neatm_world_svg(w, NULL), -1);
+    neatm_morphology m = neatm_khepera_morphology();
+    ck_assert_int_eq(neatm_morphology_svg(&m, NULL), -1);
+    neatm_world_destroy(w);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("sim_api");
@@ -225,6 +363,11 @@ int main(void)
     tcase_add_loop_test(tc, a_bad_morphology_is_refused_naming_the_field, 0, N_MORPH_ATTACKS);
     tcase_add_test(tc, fov_and_range_of_an_unused_type_are_not_read);
     tcase_add_test(tc, null_defs_are_refused);
+    tcase_add_loop_test(tc, a_robot_at_a_non_finite_pose_is_refused, 0, N_BAD_POSES);
+    tcase_add_loop_test(tc, a_block_of_unknown_type_or_at_a_non_finite_place_is_refused, 0,
+                        N_BAD_BLOCKS);
+    tcase_add_loop_test(tc, an_index_outside_the_world_reads_nothing, 0, N_BAD_INDICES);
+    tcase_add_test(tc, a_null_world_gets_the_documented_answer_everywhere);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

@@ -2,7 +2,10 @@
  * kinematic 2D world of disc robots and square blocks. It knows nothing of NEAT: a controller
  * is any function from sensor values to two motor outputs.
  *
- * A def or morphology outside the limits noted on its fields is refused, never simulated. */
+ * Bad input is refused at the boundary, never simulated: a def or morphology outside the limits
+ * noted on its fields, a non-finite position, an unknown type. A NULL world (or other NULL
+ * pointer) and an index outside [0, count) are refused too, with the value each function
+ * documents; nothing reads past the world's arrays. */
 #ifndef NEATM_SIM_H
 #define NEATM_SIM_H
 
@@ -34,7 +37,7 @@ typedef struct neatm_morphology {
 /* The fixed Khepera III-like body (DESIGN 4): ultrasonic at 0, +90, -90 degrees, IR at +40,
  * -40, 180 degrees, all facing outward; IR FOV 0.2 rad range 0.05, ultrasonic 1.22 rad 0.1. */
 neatm_morphology neatm_khepera_morphology(void);
-/* Inputs a controller receives: one per cone sensor, then the ground sensor. */
+/* Inputs a controller receives: one per cone sensor, then the ground sensor. 0 for NULL. */
 int neatm_morphology_inputs(const neatm_morphology *m);
 /* Is m a body the simulator accepts? 0 if so; else -1 and the reason, naming the field (e.g.
  * "fov[0] = 0 is out of range: must be in (0, 3.14159]"), in err. err may be NULL. */
@@ -86,15 +89,19 @@ neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology
 /* A world with nothing in it, for placing by hand. NULL if def or m is NULL or fails its check
  * (neatm_sim_def_check and neatm_morphology_check say why). */
 neatm_world *neatm_world_create_empty(const neatm_sim_def *def, const neatm_morphology *m);
+/* Does nothing for NULL. */
 void neatm_world_destroy(neatm_world *w);
-/* Place by hand; return the new index, or -1 if it would overlap something or a wall. */
+/* Place by hand; return the new index, or -1 if it would overlap something or a wall, if a
+ * coordinate or the heading is not finite, if type is not a block type, or if w is NULL. */
 int neatm_world_add_robot(neatm_world *w, double x, double y, double heading);
 int neatm_world_add_block(neatm_world *w, int type, double x, double y);
 
-/* One step of every robot and block. */
+/* One step of every robot and block; nothing for a NULL world or controller. */
 void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx);
-/* Steps until the lifetime ends or every block is gathered; returns the steps taken. */
+/* Steps until the lifetime ends or every block is gathered; returns the steps taken, or -1
+ * for a NULL world or controller. */
 int neatm_world_run(neatm_world *w, neatm_controller_fn controller, void *ctx);
+/* 1 when the lifetime is over or every block is in, and for a NULL world (nothing to step). */
 int neatm_world_done(const neatm_world *w);
 
 typedef struct neatm_robot_state {
@@ -119,21 +126,28 @@ typedef struct neatm_fitness {
     int all_gathered;
 } neatm_fitness;
 
+/* Counts and steps elapsed; 0 for a NULL world. */
 int neatm_world_robot_count(const neatm_world *w);
 int neatm_world_block_count(const neatm_world *w);
 int neatm_world_steps(const neatm_world *w);
+/* An index outside [0, count), or a NULL world, gives NaN coordinates and heading, and -1 for
+ * the robot's block and the block's type and sticky side (0 attached, not gathered). */
 neatm_robot_state neatm_world_robot(const neatm_world *w, int robot);
 neatm_block_state neatm_world_block(const neatm_world *w, int block);
-/* The sensor values robot would read now: neatm_morphology_inputs() of them. */
+/* The sensor values robot would read now: neatm_morphology_inputs() of them. A robot index
+ * outside [0, count) gives NaN for every value; a NULL world or values writes nothing. */
 void neatm_world_sense(neatm_world *w, int robot, double *values);
+/* All zero for a NULL world. */
 neatm_fitness neatm_world_fitness(const neatm_world *w);
+/* The world's copies; NULL for a NULL world. */
 const neatm_sim_def *neatm_world_def(const neatm_world *w);
 const neatm_morphology *neatm_world_morphology(const neatm_world *w);
-/* A 64-bit hash of every position, heading and attachment: equal states, equal hashes. */
+/* A 64-bit hash of every position, heading and attachment: equal states, equal hashes. 0 for
+ * a NULL world. */
 uint64_t neatm_world_hash(const neatm_world *w);
 
 /* An SVG picture of the world: zone, blocks by type and state, robots with heading and
- * sensor cones (like the paper's Figure 1, right). */
+ * sensor cones (like the paper's Figure 1, right). -1 on a write error or a NULL argument. */
 int neatm_world_svg(const neatm_world *w, FILE *out);
 /* A robot body with its sensor cones, heading up (like the paper's Figure 1, left). -1 on a
  * write error, a NULL argument or a morphology that fails its check. */
