@@ -1,5 +1,6 @@
 #include "spec_schema.h"
 #include "spec_internal.h"
+#include "sim_check.h"
 #include "util.h"
 
 #include <ctype.h>
@@ -62,15 +63,17 @@ static const spec_key schema[] = {
 
     {"epochs", SPEC_INT, AT(epochs), 1, 1000, 0, 0, NULL, "lifetimes per genome"},
 
-    {"sim.robots", SPEC_INT, AT(sim.robots), 1, 100000, 0, 0, NULL, ""},
-    {"sim.small_blocks", SPEC_INT, AT(sim.blocks[0]), 0, 100000, 0, 0, NULL, ""},
-    {"sim.medium_blocks", SPEC_INT, AT(sim.blocks[1]), 0, 100000, 0, 0, NULL, ""},
-    {"sim.large_blocks", SPEC_INT, AT(sim.blocks[2]), 0, 100000, 0, 0, NULL, ""},
-    {"sim.steps", SPEC_INT, AT(sim.steps), 1, BIG, 0, 0, NULL, ""},
-    {"sim.max_step", SPEC_DOUBLE, AT(sim.max_step), 0, 1, 1, 0, NULL, ""},
-    {"sim.robot_diameter", SPEC_DOUBLE, AT(sim.robot_diameter), 0, 0.1, 1, 0, NULL, ""},
-    {"sim.grip_distance", SPEC_DOUBLE, AT(sim.grip_distance), 0, 0.1, 0, 0, NULL, ""},
-    {"sim.wait_for_help", SPEC_INT, AT(sim.wait_for_help), -1, BIG, 0, 0, NULL, ""},
+    /* The simulator's limits come from its own table (sim_check.h): a spec that loads runs. */
+    {"sim.robots", SPEC_INT, AT(sim.robots), SIM_LIMIT_COUNT, NULL, ""},
+    {"sim.small_blocks", SPEC_INT, AT(sim.blocks[0]), SIM_LIMIT_COUNT, NULL, ""},
+    {"sim.medium_blocks", SPEC_INT, AT(sim.blocks[1]), SIM_LIMIT_COUNT, NULL, ""},
+    {"sim.large_blocks", SPEC_INT, AT(sim.blocks[2]), SIM_LIMIT_COUNT, NULL, ""},
+    {"sim.steps", SPEC_INT, AT(sim.steps), SIM_LIMIT_STEPS, NULL, ""},
+    {"sim.max_step", SPEC_DOUBLE, AT(sim.max_step), SIM_LIMIT_MAX_STEP, NULL, ""},
+    {"sim.robot_diameter", SPEC_DOUBLE, AT(sim.robot_diameter), SIM_LIMIT_ROBOT_DIAMETER, NULL,
+     ""},
+    {"sim.grip_distance", SPEC_DOUBLE, AT(sim.grip_distance), SIM_LIMIT_GRIP_DISTANCE, NULL, ""},
+    {"sim.wait_for_help", SPEC_INT, AT(sim.wait_for_help), SIM_LIMIT_WAIT_FOR_HELP, NULL, ""},
     {"sim.robots_in_zone", SPEC_BOOL, AT(sim.robots_in_zone), 0, 0, 0, 0, NULL, ""},
     {"sim.spatial_hash", SPEC_BOOL, AT(sim.spatial_hash), 0, 0, 0, 0, NULL, ""},
 
@@ -93,10 +96,10 @@ static const spec_key schema[] = {
     {"neatm.max_sensors", SPEC_INT, AT(neatm.max_sensors), 1, NEATM_MAX_SENSOR_GENES, 0, 0, NULL,
      ""},
     {"neatm.min_spacing", SPEC_DOUBLE, AT(neatm.min_spacing), 0, M_PI, 0, 0, NULL, ""},
-    {"neatm.fov_min", SPEC_DOUBLE, AT(neatm.fov_min), 0, M_PI, 1, 0, NULL, ""},
-    {"neatm.fov_max", SPEC_DOUBLE, AT(neatm.fov_max), 0, M_PI + 1e-9, 1, 0, NULL, ""},
-    {"neatm.range_min", SPEC_DOUBLE, AT(neatm.range_min), 0, 1, 1, 0, NULL, ""},
-    {"neatm.range_max", SPEC_DOUBLE, AT(neatm.range_max), 0, 1, 1, 0, NULL, ""},
+    {"neatm.fov_min", SPEC_DOUBLE, AT(neatm.fov_min), SIM_LIMIT_FOV, NULL, ""},
+    {"neatm.fov_max", SPEC_DOUBLE, AT(neatm.fov_max), SIM_LIMIT_FOV, NULL, ""},
+    {"neatm.range_min", SPEC_DOUBLE, AT(neatm.range_min), SIM_LIMIT_RANGE, NULL, ""},
+    {"neatm.range_max", SPEC_DOUBLE, AT(neatm.range_max), SIM_LIMIT_RANGE, NULL, ""},
     {"neatm.c4", SPEC_DOUBLE, AT(neatm.c4), 0, 1e6, 0, 0, NULL, ""},
     {"neatm.c5", SPEC_DOUBLE, AT(neatm.c5), 0, 1e6, 0, 0, NULL, ""},
     {"neatm.c6", SPEC_DOUBLE, AT(neatm.c6), 0, 1e6, 0, 0, NULL, ""},
@@ -332,6 +335,10 @@ void spec_schema_check(const neatm_spec *spec, const char *file, neatm_diag *dia
     if (spec->neat.weight_min >= spec->neat.weight_max)
         diag_add(diag, file, 1, 1, "neat.weight_min (%g) must be below neat.weight_max (%g)",
                  spec->neat.weight_min, spec->neat.weight_max);
+    /* The rules between sim fields (each key alone is in range by now). */
+    char reason[256];
+    if (neatm_sim_def_check(&spec->sim, reason, sizeof reason))
+        diag_add(diag, file, 1, 1, "sim: %s", reason);
 }
 
 static void format_value(const spec_key *key, const neatm_spec *spec, char *buf, size_t size)

@@ -1,10 +1,13 @@
 /* The simulator's public boundary (Box2D's B2_CHECK_DEF): a bad def, body, position, index or
  * NULL is refused with a reason that names the field, never simulated. One case per attack. */
 #include "helpers.h"
+#include "spec_schema.h"
+#include "util.h"
 
 #include <limits.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* One bad value written into a default def: the check must refuse it naming field. */
@@ -353,6 +356,82 @@ START_TEST(a_null_world_gets_the_documented_answer_everywhere)
 }
 END_TEST
 
+/* The spec keys that set a bounded simulator field, and where in the def or body. */
+static const char *const sim_keys[] = {
+    "sim.robots", "sim.small_blocks", "sim.medium_blocks", "sim.large_blocks", "sim.steps",
+    "sim.max_step", "sim.robot_diameter", "sim.grip_distance", "sim.wait_for_help",
+};
+static const char *const body_keys[] = {
+    "neatm.fov_min", "neatm.fov_max", "neatm.range_min", "neatm.range_max",
+};
+
+/* Does the simulator take v for the spec key's field? */
+static int sim_takes(const spec_key *key, double v)
+{
+    neatm_spec spec = neatm_default_spec();
+    char *slot = (char *)&spec + key->offset;
+    if (key->type == SPEC_INT)
+        *(int *)slot = (int)v;
+    else
+        *(double *)slot = v;
+    return neatm_sim_def_check(&spec.sim, NULL, 0) == 0;
+}
+
+/* Does the simulator take v as every sensor's FOV (or range)? */
+static int body_takes(const spec_key *key, double v)
+{
+    neatm_morphology m = neatm_khepera_morphology();
+    double *slot = strstr(key->path, "fov") ? m.fov : m.range;
+    slot[0] = slot[1] = v;
+    return neatm_morphology_check(&m, NULL, 0) == 0;
+}
+
+/* At and beyond each bound, the simulator answers as the spec schema does. */
+static void expect_same_bounds(const spec_key *key, int (*takes)(const spec_key *, double))
+{
+    double below = key->type == SPEC_INT ? key->min - 1 : nextafter(key->min, -INFINITY);
+    double above = key->type == SPEC_INT ? key->max + 1 : nextafter(key->max, INFINITY);
+    ck_assert_msg(takes(key, key->min) == !key->min_open, "%s at its min %g", key->path, key->min);
+    ck_assert_msg(takes(key, key->max) == !key->max_open, "%s at its max %g", key->path, key->max);
+    ck_assert_msg(!takes(key, below), "%s below its min", key->path);
+    ck_assert_msg(!takes(key, above), "%s above its max", key->path);
+}
+
+START_TEST(the_spec_schema_and_the_simulator_share_their_limits)
+{
+    for (size_t k = 0; k < sizeof sim_keys / sizeof sim_keys[0]; k++) {
+        const spec_key *key = spec_schema_find(sim_keys[k]);
+        ck_assert_ptr_nonnull(key);
+        expect_same_bounds(key, sim_takes);
+    }
+    for (size_t k = 0; k < sizeof body_keys / sizeof body_keys[0]; k++) {
+        const spec_key *key = spec_schema_find(body_keys[k]);
+        ck_assert_ptr_nonnull(key);
+        expect_same_bounds(key, body_takes);
+    }
+}
+END_TEST
+
+/* A value each key allows alone, but the def as a whole does not: the loader says so. */
+START_TEST(the_spec_loader_runs_the_sim_def_check)
+{
+    char *dir = make_temp_dir();
+    char *path = neatm_path_join(dir, "t.spec");
+    write_text(path, "task: gathering\n");
+    const char *overrides[] = {"sim.robot_diameter=1e-7"}; /* 1e7 robots across */
+    neatm_spec spec;
+    neatm_diag diag = {0, NULL};
+    ck_assert_int_eq(neatm_spec_load(path, overrides, 1, &spec, &diag), -1);
+    ck_assert_int_eq(diag.count, 1);
+    ck_assert_msg(strstr(diag.messages[0], "robot_diameter"), "got '%s'", diag.messages[0]);
+    neatm_diag_free(&diag);
+    ck_assert_int_eq(neatm_spec_load(path, NULL, 0, &spec, &diag), 0);
+    remove_tree(dir);
+    free(path);
+    free(dir);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("sim_api");
@@ -368,6 +447,8 @@ int main(void)
                         N_BAD_BLOCKS);
     tcase_add_loop_test(tc, an_index_outside_the_world_reads_nothing, 0, N_BAD_INDICES);
     tcase_add_test(tc, a_null_world_gets_the_documented_answer_everywhere);
+    tcase_add_test(tc, the_spec_schema_and_the_simulator_share_their_limits);
+    tcase_add_test(tc, the_spec_loader_runs_the_sim_def_check);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

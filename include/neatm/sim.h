@@ -70,7 +70,8 @@ typedef struct neatm_sim_def {
  * blocks (0 small, 5 medium, 10 large), 10000 steps. */
 neatm_sim_def neatm_default_sim_def(void);
 /* Is def a world the simulator can run? 0 if so; else -1 and the reason, naming the field (e.g.
- * "robot_diameter = -1 is out of range: must be in (0, 0.1]"), in err. err may be NULL. */
+ * "robot_diameter = -1 is out of range: must be in (0, 0.1]"), in err. err may be NULL. The
+ * spec loader runs it, so a spec that loads always makes a valid def. */
 int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size);
 
 typedef struct neatm_world neatm_world;
