@@ -113,11 +113,10 @@ static int collect(const grid *g, const grid_layer *l, int x0, int x1, int y0, i
     int n = 0;
     for (int cy = y0; cy <= y1; cy++) {
         const grid_bucket *b = &l->cells[cy * g->nx + x0];
-        for (int cx = x0; cx <= x1; cx++, b++) {
-            if (b->n)
-                memcpy(out + n, b->items, (size_t)b->n * sizeof *out);
-            n += b->n;
-        }
+        /* Buckets hold a few entries: a plain loop beats a call to memcpy per bucket. */
+        for (int cx = x0; cx <= x1; cx++, b++)
+            for (int k = 0; k < b->n; k++)
+                out[n++] = b->items[k];
     }
     return n;
 }
