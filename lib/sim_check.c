@@ -75,6 +75,8 @@ static const def_field def_fields[] = {
     REAL_FIELD("robot_diameter", robot_diameter, SIM_LIMIT_ROBOT_DIAMETER),
     REAL_FIELD("grip_distance", grip_distance, SIM_LIMIT_GRIP_DISTANCE),
     REAL_FIELD("max_step", max_step, SIM_LIMIT_MAX_STEP),
+    INT_FIELD("motion", motion, SIM_LIMIT_MOTION),
+    REAL_FIELD("wheel_base", wheel_base, SIM_LIMIT_WHEEL_BASE),
     INT_FIELD("steps", steps, SIM_LIMIT_STEPS),
     INT_FIELD("wait_for_help", wait_for_help, SIM_LIMIT_WAIT_FOR_HELP),
 };

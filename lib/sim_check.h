@@ -20,6 +20,8 @@
 #define SIM_LIMIT_ROBOT_DIAMETER 0, 0.1, 1, 0      /* (then: fits the arena) */
 #define SIM_LIMIT_GRIP_DISTANCE 0, 0.1, 0, 0
 #define SIM_LIMIT_MAX_STEP 0, 1, 1, 0
+#define SIM_LIMIT_MOTION 0, 1, 0, 0                /* a neatm_motion */
+#define SIM_LIMIT_WHEEL_BASE 0, 0.1, 1, 0
 #define SIM_LIMIT_STEPS 1, 1e9, 0, 0
 #define SIM_LIMIT_WAIT_FOR_HELP -1, 1e9, 0, 0      /* -1: forever */
 #define SIM_LIMIT_FOV 0, M_PI + 1e-9, 1, 0         /* pi, with room for pi written in decimal */

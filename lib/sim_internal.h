@@ -25,6 +25,10 @@ typedef struct sim_block {
     int type;
     int gathered;
     int sticky_side;          /* -1, or 0 east, 1 north, 2 west, 3 south */
+    int slide;                /* while its straight way is blocked: slide east (+1), west (-1),
+                               * or 0 not sliding; reversed once at most (docs/model.md 4) */
+    int slide_reversed;
+    double best_distance;     /* the closest it has come to its target since robots took it */
     int n_attached;
     int *attached;            /* block_needed[type] slots */
 } sim_block;
@@ -61,8 +65,8 @@ struct neatm_world {
     double max_half;          /* the largest block's half side */
     double query_radius;      /* what one robot's step can touch, or see unless sense_all */
     double order_cell;        /* the cell of the Z-order that numbers a fresh layout */
-    int sense_all;            /* sensors reach so far that they scan every object, not the
-                               * grid, whose cells are then sized for moves alone */
+    int sense_all;            /* sensors reach so far that they scan every object, not a grid
+                               * query, and the grid's cells are sized for moves alone */
 
     sim_robot *robots;
     sim_grip *grips;
@@ -100,8 +104,8 @@ static inline cone sim_robot_cone(const sim_robot *me, const sim_sensor *ss, dou
     return c;
 }
 
-/* Sensor values of robot i given the objects near it (a superset of what it sees; ignored
- * when the world senses all objects). Uses the world's `seen` scratch. */
+/* Sensor values of robot i given the objects near it (a superset of what it sees), or, with
+ * NULL lists, every object of the world. Uses the world's `seen` scratch only. */
 void sim_sense(neatm_world *w, int i, const grid_entry *robots, int n_robots,
                const grid_entry *blocks, int n_blocks, double *values);
 /* Sizes the scratch arrays for the objects in the world. */

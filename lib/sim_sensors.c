@@ -69,7 +69,7 @@ static void gather_candidates(neatm_world *w, const sim_robot *me, int self,
     double r = w->radius, reach = w->max_range;
     /* Branch-free filters: write every candidate, keep it by advancing the count. */
     int n = 0;
-    if (w->sense_all) {
+    if (!near_robots) {
         for (int j = 0; j < w->n_robots; j++) {
             const sim_robot *o = &w->robots[j];
             double dx = o->x - me->x, dy = o->y - me->y;

@@ -36,6 +36,8 @@ neatm_sim_def neatm_default_sim_def(void)
     d.robot_diameter = 0.004;
     d.grip_distance = 0.002;
     d.max_step = 0.013;
+    d.motion = NEATM_MOTION_DIFFERENTIAL;
+    d.wheel_base = 0.75 * d.robot_diameter;
     d.steps = 10000;
     d.wait_for_help = -1;
     d.robots_in_zone = 0;
@@ -219,6 +221,9 @@ int neatm_world_add_block(neatm_world *w, int type, double x, double y)
     b->type = type;
     b->gathered = 0;
     b->sticky_side = -1;
+    b->slide = 0;
+    b->slide_reversed = 0;
+    b->best_distance = INFINITY;
     b->n_attached = 0;
     int need = w->def.block_needed[type] > 0 ? w->def.block_needed[type] : 1;
     b->attached = neatm_xmalloc((size_t)need * sizeof *b->attached);
@@ -489,6 +494,9 @@ static void try_attach(neatm_world *w, int i, int n_blocks)
     if (o->sticky_side < 0)
         o->sticky_side = side_of(o, me->x, me->y);
     if (o->n_attached == 0) { /* it becomes active: insert in index order */
+        o->best_distance = INFINITY; /* a new group starts its own way to the zone */
+        o->slide = 0;
+        o->slide_reversed = 0;
         int at = w->n_active++;
         while (at > 0 && w->active[at - 1] > best) {
             w->active[at] = w->active[at - 1];
@@ -501,24 +509,62 @@ static void try_attach(neatm_world *w, int i, int n_blocks)
     w->grips[i].waited = 0;
 }
 
+/* Two wheel motors (docs/model.md 2): the wheels travel vL and vR; the robot turns by
+ * w = (vR - vL) / wheel_base and moves along the chord of that arc. The heading turns now,
+ * whether or not contact then cuts the move short. Sets the move (vx, vy). */
+static void differential_motion(const neatm_world *w, sim_robot *me, const double *out,
+                                double *vx, double *vy)
+{
+    double d = w->def.max_step;
+    double left = d * (2.0 * out[0] - 1.0), right = d * (2.0 * out[1] - 1.0);
+    double forward = 0.5 * (left + right), half = 0.5 * (right - left) / w->def.wheel_base;
+    double c = cos(half), s = sin(half);
+    double chord = half != 0.0 ? forward * s / half : forward;
+    /* The chord points half way round the turn; the heading goes all the way. */
+    double mx = me->hx * c - me->hy * s, my = me->hy * c + me->hx * s;
+    *vx = chord * mx;
+    *vy = chord * my;
+    double hx = mx * c - my * s, hy = my * c + mx * s, len = sqrt(hx * hx + hy * hy);
+    me->hx = hx / len; /* renormalised: rounding must not shrink the heading over a lifetime */
+    me->hy = hy / len;
+}
+
+/* The earlier model, for comparison only: the displacement is in the robot's frame (forward,
+ * left) and the robot turns to face its motion. */
+static void vector_motion(const neatm_world *w, sim_robot *me, const double *out, double *vx,
+                          double *vy)
+{
+    double lx = w->def.max_step * (out[0] - 0.5), ly = w->def.max_step * (out[1] - 0.5);
+    *vx = 0.0;
+    *vy = 0.0;
+    if (lx == 0.0 && ly == 0.0)
+        return;
+    *vx = me->hx * lx - me->hy * ly;
+    *vy = me->hy * lx + me->hx * ly;
+    double len = sqrt(*vx * *vx + *vy * *vy);
+    me->hx = *vx / len;
+    me->hy = *vy / len;
+}
+
 static void robot_step(neatm_world *w, int i, neatm_controller_fn controller, void *ctx)
 {
     sim_robot *me = &w->robots[i];
     int n_robots, n_blocks;
     sim_near(w, me->x, me->y, w->query_radius, &n_robots, &n_blocks);
-    sim_sense(w, i, w->near_robots, n_robots, w->near_blocks, n_blocks, w->inputs);
+    if (w->sense_all)
+        sim_sense(w, i, NULL, 0, NULL, 0, w->inputs);
+    else
+        sim_sense(w, i, w->near_robots, n_robots, w->near_blocks, n_blocks, w->inputs);
     double out[2] = {0.5, 0.5};
     controller(ctx, i, w->inputs, w->n_inputs, out);
     for (int k = 0; k < 2; k++) /* a controller's garbage must not break the world */
         out[k] = isnan(out[k]) ? 0.5 : out[k] < 0.0 ? 0.0 : out[k] > 1.0 ? 1.0 : out[k];
-    double lx = w->def.max_step * (out[0] - 0.5), ly = w->def.max_step * (out[1] - 0.5);
-    if (lx != 0.0 || ly != 0.0) {
-        /* The displacement is in the robot's frame (forward, left); the robot turns to face
-         * its motion. */
-        double vx = me->hx * lx - me->hy * ly, vy = me->hy * lx + me->hx * ly;
-        double len = sqrt(vx * vx + vy * vy);
-        me->hx = vx / len;
-        me->hy = vy / len;
+    double vx, vy;
+    if (w->def.motion == NEATM_MOTION_VECTOR)
+        vector_motion(w, me, out, &vx, &vy);
+    else
+        differential_motion(w, me, out, &vx, &vy);
+    if (vx != 0.0 || vy != 0.0) {
         double s = travel(sweep_robot(w, i, vx, vy, -1, n_robots, n_blocks), vx, vy);
         me->x += s * vx;
         me->y += s * vy;
@@ -562,12 +608,9 @@ static double sweep_group(neatm_world *w, int k, double vx, double vy)
     return t > 0.0 ? t : 0.0;
 }
 
-/* Try to move block k and its robots by (vx, vy); returns the distance moved. */
-static double move_group(neatm_world *w, int k, double vx, double vy)
+/* Move block k and its robots by the fraction s of (vx, vy). */
+static void shift_group(neatm_world *w, int k, double s, double vx, double vy)
 {
-    double s = travel(sweep_group(w, k, vx, vy), vx, vy);
-    if (s <= 0.0)
-        return 0.0;
     sim_block *b = &w->blocks[k];
     b->x += s * vx;
     b->y += s * vy;
@@ -578,6 +621,15 @@ static double move_group(neatm_world *w, int k, double vx, double vy)
         r->y += s * vy;
         grid_place(&w->grid, &w->grid.robots, b->attached[a], r->x, r->y, w->radius);
     }
+}
+
+/* Try to move block k and its robots by (vx, vy); returns the distance moved. */
+static double move_group(neatm_world *w, int k, double vx, double vy)
+{
+    double s = travel(sweep_group(w, k, vx, vy), vx, vy);
+    if (s <= 0.0)
+        return 0.0;
+    shift_group(w, k, s, vx, vy);
     return s * sqrt(vx * vx + vy * vy);
 }
 
@@ -604,8 +656,31 @@ static double clamp_to(double v, double lo, double hi)
     return v < lo ? lo : v > hi ? hi : v;
 }
 
+/* One sideways step of a block whose straight way is blocked: on in the direction it slides,
+ * toward the zone's middle when it starts, the other way once when blocked; blocked both ways
+ * (slide 0, reversed), it stays until its straight way opens. */
+static void slide_block(neatm_world *w, int k)
+{
+    sim_block *b = &w->blocks[k];
+    const neatm_sim_def *d = &w->def;
+    if (b->slide == 0) {
+        if (b->slide_reversed)
+            return;
+        b->slide = b->x <= 0.5 * (d->zone_x0 + d->zone_x1) ? 1 : -1;
+    }
+    if (move_group(w, k, b->slide * d->max_step, 0.0) > 0.0)
+        return;
+    b->slide = b->slide_reversed ? 0 : -b->slide;
+    b->slide_reversed = 1;
+    if (b->slide != 0 && move_group(w, k, b->slide * d->max_step, 0.0) <= 0.0)
+        b->slide = 0;
+}
+
 /* Enough robots: push toward the nearest place where the block lies wholly inside the zone
- * (a margin inside it), sliding sideways toward the zone's middle when the way is blocked. */
+ * (a margin inside it). When that way is blocked, slide sideways, first toward the zone's
+ * middle, keeping the direction while the way stays blocked and reversing it once at most;
+ * blocked both ways, the group stays. So a group makes progress or stays where it is: it never
+ * oscillates (docs/model.md 4). */
 static void push_block(neatm_world *w, int k)
 {
     const neatm_sim_def *d = &w->def;
@@ -616,12 +691,18 @@ static void push_block(neatm_world *w, int k)
     double dx = tx - b->x, dy = ty - b->y, len = sqrt(dx * dx + dy * dy);
     if (len > 0.0) {
         double step = len < d->max_step ? len : d->max_step;
-        double moved = move_group(w, k, dx / len * step, dy / len * step);
-        if (moved < 1e-6 * step) {
-            double mid = 0.5 * (d->zone_x0 + d->zone_x1);
-            double dir = b->x <= mid ? 1.0 : -1.0;
-            if (move_group(w, k, dir * d->max_step, 0.0) <= 0.0)
-                move_group(w, k, -dir * d->max_step, 0.0);
+        double vx = dx / len * step, vy = dy / len * step;
+        double s = travel(sweep_group(w, k, vx, vy), vx, vy);
+        /* Straight on only if it comes closer than ever: a block that slid away and would
+         * come straight back has found no way round, and stays. */
+        double left = len - s * step;
+        if (s * step >= 1e-6 * step && left < b->best_distance - 1e-9) {
+            shift_group(w, k, s, vx, vy);
+            b->best_distance = left;
+            b->slide = 0; /* the way is open again */
+            b->slide_reversed = 0;
+        } else {
+            slide_block(w, k);
         }
     }
     if (inside_zone(d, b)) {
@@ -744,17 +825,10 @@ void neatm_world_sense(neatm_world *w, int i, double *values)
         sim_no_sense(w, values);
         return;
     }
-    /* Outside the step loop: every object is a candidate. */
+    /* Every object is a candidate, so the step's own neighbour lists stay as they are: a
+     * controller may call this in the middle of a step. */
     sim_reserve_scratch(w);
-    for (int j = 0; j < w->n_robots; j++) {
-        grid_entry e = {w->robots[j].x, w->robots[j].y, w->radius, j};
-        w->near_robots[j] = e;
-    }
-    for (int k = 0; k < w->n_blocks; k++) {
-        grid_entry e = {w->blocks[k].x, w->blocks[k].y, w->blocks[k].half, k};
-        w->near_blocks[k] = e;
-    }
-    sim_sense(w, i, w->near_robots, w->n_robots, w->near_blocks, w->n_blocks, values);
+    sim_sense(w, i, NULL, 0, NULL, 0, values);
 }
 
 neatm_fitness neatm_world_fitness(const neatm_world *w)

@@ -14,6 +14,7 @@ static const char *const task_names[] = {"xor", "gathering", NULL};
 static const char *const method_names[] = {"neat", "neatm", NULL};
 static const char *const bias_names[] = {"evolvable", "fixed", NULL};
 static const char *const normalize_names[] = {"neat", "none", NULL};
+static const char *const motion_names[] = {"differential", "vector", NULL}; /* neatm_motion */
 
 #define AT(field) offsetof(neatm_spec, field)
 #define BIG 1e9
@@ -70,6 +71,10 @@ static const spec_key schema[] = {
     {"sim.large_blocks", SPEC_INT, AT(sim.blocks[2]), SIM_LIMIT_COUNT, NULL, ""},
     {"sim.steps", SPEC_INT, AT(sim.steps), SIM_LIMIT_STEPS, NULL, ""},
     {"sim.max_step", SPEC_DOUBLE, AT(sim.max_step), SIM_LIMIT_MAX_STEP, NULL, ""},
+    {"sim.motion", SPEC_ENUM, AT(sim.motion), 0, 0, 0, 0, motion_names,
+     "differential: two wheel motors (docs/model.md 2); vector: the earlier model, for comparison"},
+    {"sim.wheel_base", SPEC_DOUBLE, AT(sim.wheel_base), SIM_LIMIT_WHEEL_BASE, NULL,
+     "distance between the two wheels (differential motion)"},
     {"sim.robot_diameter", SPEC_DOUBLE, AT(sim.robot_diameter), SIM_LIMIT_ROBOT_DIAMETER, NULL,
      ""},
     {"sim.grip_distance", SPEC_DOUBLE, AT(sim.grip_distance), SIM_LIMIT_GRIP_DISTANCE, NULL, ""},

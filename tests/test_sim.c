@@ -13,15 +13,15 @@ static neatm_sim_def empty_def(void)
     return d;
 }
 
-/* Full speed ahead: o1 = 1 gives d_max/2 forward, o2 = 0.5 no sideways motion. */
+/* Straight ahead at d_max/2: both wheels at 2 * 0.75 - 1 = half speed. */
 static void forward(void *ctx, int robot, const double *sensors, int n, double *out)
 {
     (void)ctx;
     (void)robot;
     (void)sensors;
     (void)n;
-    out[0] = 1.0;
-    out[1] = 0.5;
+    out[0] = 0.75;
+    out[1] = 0.75;
 }
 
 static void run_steps(neatm_world *w, int n, neatm_controller_fn f)

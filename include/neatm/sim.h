@@ -45,6 +45,16 @@ int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size
 
 enum { NEATM_BLOCK_SMALL = 0, NEATM_BLOCK_MEDIUM = 1, NEATM_BLOCK_LARGE = 2 };
 
+/* How a robot's two outputs move it (docs/model.md, 2). */
+typedef enum neatm_motion {
+    /* Two wheel motors: o1, o2 drive the left and right wheels at max_step * (2o - 1); the robot
+     * moves along the chord of the arc and turns by (vR - vL) / wheel_base. The default. */
+    NEATM_MOTION_DIFFERENTIAL = 0,
+    /* The earlier model, for comparison only: displacement max_step * (o1 - 0.5, o2 - 0.5) in
+     * the robot's frame, the robot turning to face it. */
+    NEATM_MOTION_VECTOR = 1
+} neatm_motion;
+
 /* The limits neatm_sim_def_check holds a def to are noted on its fields. */
 typedef struct neatm_sim_def {
     double width, height;                    /* the arena, [0, width] x [0, height]; finite, > 0,
@@ -59,6 +69,8 @@ typedef struct neatm_sim_def {
     double robot_diameter;                   /* (0, 0.1], fits the arena */
     double grip_distance;                    /* attach when this close to a block; [0, 0.1] */
     double max_step;                         /* d_max, distance per step; (0, 1] */
+    int motion;                              /* a neatm_motion */
+    double wheel_base;                       /* distance between the wheels; (0, 0.1] */
     int steps;                               /* lifetime; [1, 1e9] */
     int wait_for_help;                       /* steps an attached robot waits; -1: forever;
                                               * [-1, 1e9] */
