@@ -127,6 +127,9 @@ int neatm_genome_add_node(neatm_genome *g, int id, neatm_node_kind kind)
 int neatm_genome_add_conn(neatm_genome *g, int64_t innov, int src, int dst, double weight,
                           int enabled, int frozen)
 {
+    /* A link to a node that is not there would send the network compiler out of bounds. */
+    if (neatm_genome_find_node(g, src) < 0 || neatm_genome_find_node(g, dst) < 0)
+        return -1;
     reserve_conns(g, g->n_conns + 1);
     int at = g->n_conns;
     while (at > 0 && g->innov[at - 1] > innov)

@@ -4,6 +4,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+START_TEST(a_link_to_a_missing_node_is_refused)
+{
+    neatm_genome *g = bare_genome(1, 1);
+    ck_assert_int_eq(neatm_genome_add_conn(g, 0, 1, 99, 1.0, 1, 0), -1);
+    ck_assert_int_eq(neatm_genome_add_conn(g, 1, 99, 2, 1.0, 1, 0), -1);
+    ck_assert_int_eq(g->n_conns, 0);
+    ck_assert_int_eq(neatm_genome_add_conn(g, 2, 1, 2, 1.0, 1, 0), 0);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 static neatm_genome *sample_genome(void)
 {
     neatm_genome *g = bare_genome(2, 1);
@@ -145,6 +156,7 @@ int main(void)
     Suite *s = suite_create("genome");
     TCase *tc = tcase_create("genome");
     tcase_add_test(tc, genes_stay_sorted);
+    tcase_add_test(tc, a_link_to_a_missing_node_is_refused);
     tcase_add_test(tc, text_round_trip_is_exact);
     tcase_add_test(tc, truncated_and_broken_files_are_refused_with_the_line);
     tcase_add_test(tc, a_corrupted_genome_fails_its_checksum);

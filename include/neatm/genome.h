@@ -58,7 +58,8 @@ void neatm_genome_clear(neatm_genome *g);
 
 /* Insert a node gene, keeping ids sorted; returns its index, or -1 if the id exists. */
 int neatm_genome_add_node(neatm_genome *g, int id, neatm_node_kind kind);
-/* Insert a connection gene, keeping innovations sorted; returns its index. */
+/* Insert a connection gene, keeping innovations sorted; returns its index, or -1 (and adds
+ * nothing) if src or dst names no node of the genome. */
 int neatm_genome_add_conn(neatm_genome *g, int64_t innov, int src, int dst, double weight,
                           int enabled, int frozen);
 void neatm_genome_remove_conn(neatm_genome *g, int index);
