@@ -73,6 +73,13 @@ void neat_crossover(const neatm_neat_def *def, neatm_rng *rng, const neatm_genom
 /* Would src -> dst close a cycle through the genome's connections (enabled or not)? */
 int neat_creates_cycle(const neatm_genome *g, int src, int dst);
 
+/* Kahn's algorithm over the links with live[c] set (src_index, dst_index: their node
+ * indices): node indices in topological order, those with no live link in first by index,
+ * then in the order they become free. Returns how many it ordered; fewer than n_nodes means
+ * the rest lie on or behind a cycle. O(nodes + links). */
+int neat_topological_order(const neatm_genome *g, const uint8_t *live, const int *src_index,
+                           const int *dst_index, int *order);
+
 /* A population's whole state as text (after reproduction, before evaluation), and back:
  * reading it gives a population that goes on exactly as the written one would have. */
 int neat_population_write(const neatm_population *pop, FILE *out);

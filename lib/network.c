@@ -1,53 +1,88 @@
-#include "neatm/network.h"
+#include "neat_internal.h"
 #include "util.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* Topological order of the computed nodes by Kahn's algorithm, ties by node index so the
- * order (and with it every floating-point sum) is the same on every machine. */
-static int topological_order(const neatm_genome *g, const int *conn_dst_index, int *order)
+/* Per node, the links that leave it (or enter it), in link order: offsets first[i] ..
+ * first[i + 1] into link[]. Built once, so walking a node's links costs only those links. */
+typedef struct adjacency {
+    int *first;
+    int *link;
+} adjacency;
+
+static adjacency adjacency_build(int n_nodes, int n_links, const uint8_t *live, const int *end)
+{
+    adjacency a;
+    a.first = neatm_xcalloc((size_t)n_nodes + 1, sizeof *a.first);
+    a.link = neatm_xmalloc((size_t)(n_links ? n_links : 1) * sizeof *a.link);
+    for (int c = 0; c < n_links; c++)
+        if (live[c])
+            a.first[end[c] + 1]++;
+    for (int i = 0; i < n_nodes; i++)
+        a.first[i + 1] += a.first[i];
+    int *next = neatm_xmalloc((size_t)(n_nodes ? n_nodes : 1) * sizeof *next);
+    memcpy(next, a.first, (size_t)n_nodes * sizeof *next);
+    for (int c = 0; c < n_links; c++)
+        if (live[c])
+            a.link[next[end[c]]++] = c;
+    free(next);
+    return a;
+}
+
+static void adjacency_free(adjacency *a)
+{
+    free(a->first);
+    free(a->link);
+}
+
+int neat_topological_order(const neatm_genome *g, const uint8_t *live, const int *src_index,
+                           const int *dst_index, int *order)
 {
     int n = g->n_nodes, count = 0;
+    adjacency out = adjacency_build(n, g->n_conns, live, src_index);
     int *indegree = neatm_xcalloc((size_t)n, sizeof *indegree);
-    int *queue = neatm_xmalloc((size_t)n * sizeof *queue);
-    int head = 0, tail = 0;
     for (int c = 0; c < g->n_conns; c++)
-        if (g->enabled[c])
-            indegree[conn_dst_index[c]]++;
+        if (live[c])
+            indegree[dst_index[c]]++;
+    /* order[] doubles as Kahn's queue: what is dequeued stays in place, in order. */
     for (int i = 0; i < n; i++)
         if (indegree[i] == 0)
-            queue[tail++] = i;
-    while (head < tail) {
-        int i = queue[head++];
-        int kind = g->node_kind[i];
-        if (kind == NEATM_NODE_HIDDEN || kind == NEATM_NODE_OUTPUT)
             order[count++] = i;
-        for (int c = 0; c < g->n_conns; c++) {
-            if (!g->enabled[c] || g->src[c] != g->node_id[i])
-                continue;
-            if (--indegree[conn_dst_index[c]] == 0)
-                queue[tail++] = conn_dst_index[c];
-        }
+    for (int head = 0; head < count; head++) {
+        int i = order[head];
+        for (int j = out.first[i]; j < out.first[i + 1]; j++)
+            if (--indegree[dst_index[out.link[j]]] == 0)
+                order[count++] = dst_index[out.link[j]];
     }
     free(indegree);
-    free(queue);
+    adjacency_free(&out);
     return count;
+}
+
+static int is_computed(const neatm_genome *g, int i)
+{
+    return g->node_kind[i] == NEATM_NODE_HIDDEN || g->node_kind[i] == NEATM_NODE_OUTPUT;
 }
 
 neatm_network *neatm_network_compile(const neatm_genome *g, double slope)
 {
     neatm_network *net = neatm_xcalloc(1, sizeof *net);
-    int n = g->n_nodes;
-    int *slot_of = neatm_xmalloc((size_t)n * sizeof *slot_of);
-    int *dst_index = neatm_xmalloc((size_t)(g->n_conns ? g->n_conns : 1) * sizeof *dst_index);
-    int *order = neatm_xmalloc((size_t)n * sizeof *order);
-    int *src_index = neatm_xmalloc((size_t)(g->n_conns ? g->n_conns : 1) * sizeof *src_index);
+    int n = g->n_nodes, n_links = g->n_conns;
+    size_t link_slots = (size_t)(n_links ? n_links : 1);
+    int *slot_of = neatm_xmalloc((size_t)(n ? n : 1) * sizeof *slot_of);
+    int *order = neatm_xmalloc((size_t)(n ? n : 1) * sizeof *order);
+    int *src_index = neatm_xmalloc(link_slots * sizeof *src_index);
+    int *dst_index = neatm_xmalloc(link_slots * sizeof *dst_index);
+    uint8_t *live = neatm_xmalloc(link_slots);
 
-    for (int c = 0; c < g->n_conns; c++) {
-        dst_index[c] = neatm_genome_find_node(g, g->dst[c]);
+    /* Only enabled links between nodes that exist take part: a link naming a missing node
+     * (possible only in a genome edited by hand) is ignored rather than followed. */
+    for (int c = 0; c < n_links; c++) {
         src_index[c] = neatm_genome_find_node(g, g->src[c]);
+        dst_index[c] = neatm_genome_find_node(g, g->dst[c]);
+        live[c] = g->enabled[c] && src_index[c] >= 0 && dst_index[c] >= 0;
     }
     net->n_inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
     net->n_outputs = neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT);
@@ -59,19 +94,27 @@ neatm_network *neatm_network_compile(const neatm_genome *g, double slope)
         else if (g->node_kind[i] == NEATM_NODE_INPUT)
             slot_of[i] = next_slot++;
     }
-    net->n_computed = topological_order(g, dst_index, order);
+    /* Kahn's order, ties by node index, so the order (and with it every floating-point sum)
+     * is the same on every machine; nodes on a cycle are left out. */
+    int ordered = neat_topological_order(g, live, src_index, dst_index, order);
+    for (int k = 0; k < ordered; k++)
+        if (is_computed(g, order[k]))
+            order[net->n_computed++] = order[k];
     for (int k = 0; k < net->n_computed; k++)
         slot_of[order[k]] = next_slot++;
     net->n_slots = next_slot;
 
+    /* Each computed node sums its incoming links in link order. */
+    adjacency in = adjacency_build(n, n_links, live, dst_index);
     net->first_in = neatm_xmalloc((size_t)(net->n_computed + 1) * sizeof *net->first_in);
-    net->in_slot = neatm_xmalloc((size_t)(g->n_conns ? g->n_conns : 1) * sizeof *net->in_slot);
-    net->in_weight = neatm_xmalloc((size_t)(g->n_conns ? g->n_conns : 1) * sizeof *net->in_weight);
+    net->in_slot = neatm_xmalloc(link_slots * sizeof *net->in_slot);
+    net->in_weight = neatm_xmalloc(link_slots * sizeof *net->in_weight);
     int m = 0;
     for (int k = 0; k < net->n_computed; k++) {
         net->first_in[k] = m;
-        for (int c = 0; c < g->n_conns; c++) {
-            if (!g->enabled[c] || dst_index[c] != order[k] || slot_of[src_index[c]] < 0)
+        for (int j = in.first[order[k]]; j < in.first[order[k] + 1]; j++) {
+            int c = in.link[j];
+            if (slot_of[src_index[c]] < 0)
                 continue;
             net->in_slot[m] = slot_of[src_index[c]];
             net->in_weight[m] = g->weight[c];
@@ -79,6 +122,7 @@ neatm_network *neatm_network_compile(const neatm_genome *g, double slope)
         }
     }
     net->first_in[net->n_computed] = m;
+    adjacency_free(&in);
 
     net->output_slot = neatm_xmalloc((size_t)(net->n_outputs ? net->n_outputs : 1) *
                                      sizeof *net->output_slot);
@@ -89,9 +133,10 @@ neatm_network *neatm_network_compile(const neatm_genome *g, double slope)
     net->value = neatm_xcalloc((size_t)net->n_slots, sizeof *net->value);
     net->slope = slope;
     free(slot_of);
-    free(dst_index);
-    free(src_index);
     free(order);
+    free(src_index);
+    free(dst_index);
+    free(live);
     return net;
 }
 

@@ -1,6 +1,7 @@
 #include "helpers.h"
 
 #include <math.h>
+#include <unistd.h>
 
 static double sigmoid(double x)
 {
@@ -66,6 +67,54 @@ START_TEST(unconnected_output_is_half)
 }
 END_TEST
 
+START_TEST(links_to_missing_nodes_are_ignored)
+{
+    /* Arrays edited by hand past neatm_genome_add_conn: links from node 9 and into node 8,
+     * neither of which exists. */
+    neatm_genome *g = bare_genome(1, 1);
+    neatm_genome_add_conn(g, 0, 1, 2, 0.7, 1, 0);
+    neatm_genome_add_conn(g, 1, 1, 2, 0.0, 1, 0);
+    neatm_genome_add_conn(g, 2, 1, 2, 0.0, 1, 0);
+    g->src[1] = 9;
+    g->dst[2] = 8;
+    neatm_network *net = neatm_network_compile(g, 4.9);
+    double in = 1.0, out;
+    neatm_network_activate(net, &in, &out);
+    ck_assert_double_eq_tol(out, sigmoid(0.7), 1e-15);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+/* A chain input -> hidden -> ... -> output of a million nodes: compiling takes time in
+ * proportion to nodes + links. A quadratic compiler would need some 10^12 steps (hours); the
+ * watchdog, far above the second or so this takes even under ASan, turns that into a failure. */
+START_TEST(a_million_node_chain_compiles_in_linear_work)
+{
+    enum { NODES = 1000000 };
+    alarm(60);
+    neatm_genome *g = bare_genome(1, 1);
+    int prev = 1;
+    for (int id = 3; id < NODES; id++) {
+        neatm_genome_add_node(g, id, NEATM_NODE_HIDDEN);
+        neatm_genome_add_conn(g, id, prev, id, 1.0, 1, 0);
+        prev = id;
+    }
+    neatm_genome_add_conn(g, NODES, prev, 2, 1.0, 1, 0);
+    ck_assert_int_eq(g->n_nodes, NODES);
+    neatm_network *net = neatm_network_compile(g, 4.9);
+    ck_assert_int_eq(net->n_computed, NODES - 2);
+    double in = 0.3, out, want = in;
+    for (int k = 0; k < NODES - 2; k++)
+        want = sigmoid(want);
+    neatm_network_activate(net, &in, &out);
+    ck_assert(out == want);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+    alarm(0);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("network");
@@ -73,6 +122,8 @@ int main(void)
     tcase_add_test(tc, output_matches_a_hand_computed_network);
     tcase_add_test(tc, outputs_come_in_node_id_order);
     tcase_add_test(tc, unconnected_output_is_half);
+    tcase_add_test(tc, links_to_missing_nodes_are_ignored);
+    tcase_add_test(tc, a_million_node_chain_compiles_in_linear_work);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }
