@@ -41,8 +41,7 @@ static neatm_network *random_network(int n_inputs, uint64_t seed)
 static void network_controller(void *ctx, int robot, const double *sensors, int n, double *out)
 {
     (void)robot;
-    (void)n;
-    neatm_network_activate(ctx, sensors, out);
+    neatm_network_activate(ctx, sensors, n, out, 2);
 }
 
 #define NETWORK_SEED 7
@@ -212,7 +211,7 @@ static double network_rate(double min_seconds)
     do {
         for (int k = 0; k < 100000; k++) {
             in[k % n] = (k & 255) / 255.0;
-            neatm_network_activate(net, in, out);
+            neatm_network_activate(net, in, n, out, 2);
             sink += out[0];
         }
         count += 100000;

@@ -489,8 +489,9 @@ static int cmd_replay(int argc, char **argv)
     neatm_genome *g = load_genome_or_complain("replay", genome_path);
     if (!g)
         return EXIT_USAGE;
-    if (g->n_sensors == 0) {
-        fprintf(stderr, "neatm replay: %s has no body: not a gathering genome\n", genome_path);
+    char why[256];
+    if (neatm_replay_check(g, why, sizeof why)) {
+        fprintf(stderr, "neatm replay: %s cannot drive a gathering team: %s\n", genome_path, why);
         neatm_genome_destroy(g);
         return EXIT_USAGE;
     }

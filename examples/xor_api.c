@@ -17,8 +17,8 @@ static neatm_eval evaluate_xor(void *ctx, neatm_network *net, const neatm_genome
     (void)g;
     (void)trial;
     for (int i = 0; i < 4; i++) {
-        double out;
-        neatm_network_activate(net, in[i], &out);
+        double out = 0.5;
+        neatm_network_activate(net, in[i], 2, &out, 1);
         error += fabs(out - want[i]);
         right += (out > 0.5) == (want[i] > 0.5);
     }

@@ -20,7 +20,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         neatm_network *net = neatm_network_compile(g, 4.9);
         double inputs[64] = {0}, outputs[64];
         if (net->n_inputs <= 64 && net->n_outputs <= 64)
-            neatm_network_activate(net, inputs, outputs);
+            neatm_network_activate(net, inputs, net->n_inputs, outputs, net->n_outputs);
         neatm_network_destroy(net);
         neatm_genome_destroy(g);
     }

@@ -161,6 +161,10 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, r
     st->has_champion = has_champion;
     if (has_champion) {
         neatm_genome *c = neatm_genome_read(in, inner, sizeof inner);
+        if (c && neat_genome_fits(def, c, inner, sizeof inner)) {
+            neatm_genome_destroy(c);
+            c = NULL;
+        }
         if (!c) {
             snprintf(err, err_size, "%s: run champion: %s", path, inner);
             goto bad;

@@ -1,6 +1,8 @@
-#include "neatm/genome.h"
+#include "neat_internal.h"
 #include "util.h"
 
+#include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -199,4 +201,174 @@ int neatm_genome_count_enabled(const neatm_genome *g)
     for (int i = 0; i < g->n_conns; i++)
         n += g->enabled[i];
     return n;
+}
+
+/* Whole-genome invariants (see the header). Each part names the first problem it finds. */
+
+static int complain(char *err, size_t err_size, const char *fmt, ...)
+{
+    if (err && err_size) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err, err_size, fmt, ap);
+        va_end(ap);
+    }
+    return -1;
+}
+
+static int check_nodes(const neatm_genome *g, char *err, size_t err_size)
+{
+    if (g->n_nodes < 1 || g->node_kind[0] != NEATM_NODE_BIAS)
+        return complain(err, err_size, "the first node must be the bias");
+    for (int i = 0; i < g->n_nodes; i++) {
+        if (g->node_kind[i] > NEATM_NODE_OUTPUT)
+            return complain(err, err_size, "node %d is of an unknown kind (%d)", g->node_id[i],
+                            g->node_kind[i]);
+        if (i > 0 && g->node_kind[i] == NEATM_NODE_BIAS)
+            return complain(err, err_size, "node %d is a second bias", g->node_id[i]);
+        if (g->node_id[i] < 0 || (i > 0 && g->node_id[i] <= g->node_id[i - 1]))
+            return complain(err, err_size, "node ids must be non-negative, increasing and "
+                                           "unique (node %d at place %d)", g->node_id[i], i);
+    }
+    if (neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT) < 1)
+        return complain(err, err_size, "the genome has no output node");
+    return 0;
+}
+
+static int compare_int64(const void *a, const void *b)
+{
+    int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+    return (x > y) - (x < y);
+}
+
+/* Two genes for the same link (src, dst): sorted keys side by side, O(links log links). */
+static int check_no_twin_links(const neatm_genome *g, char *err, size_t err_size)
+{
+    int64_t *key = neatm_xmalloc((size_t)(g->n_conns ? g->n_conns : 1) * sizeof *key);
+    for (int c = 0; c < g->n_conns; c++)
+        key[c] = ((int64_t)g->src[c] << 32) | (int64_t)g->dst[c];
+    qsort(key, (size_t)g->n_conns, sizeof *key, compare_int64);
+    int twin = -1;
+    for (int c = 1; c < g->n_conns && twin < 0; c++)
+        if (key[c] == key[c - 1])
+            twin = c;
+    int64_t k = twin >= 0 ? key[twin] : 0;
+    free(key);
+    if (twin >= 0)
+        return complain(err, err_size, "two connection genes link node %d to node %d",
+                        (int)(k >> 32), (int)(k & 0xFFFFFFFF));
+    return 0;
+}
+
+/* Node ids are valid here (check_nodes passed), so find_node's binary search is too. */
+static int check_links(const neatm_genome *g, char *err, size_t err_size)
+{
+    for (int c = 0; c < g->n_conns; c++) {
+        long long innov = (long long)g->innov[c];
+        if (g->innov[c] < 0 || (c > 0 && g->innov[c] <= g->innov[c - 1]))
+            return complain(err, err_size, "innovation numbers must be non-negative, "
+                                           "increasing and unique (%lld)", innov);
+        int s = neatm_genome_find_node(g, g->src[c]), d = neatm_genome_find_node(g, g->dst[c]);
+        if (s < 0 || d < 0)
+            return complain(err, err_size, "connection %lld names a node that does not exist",
+                            innov);
+        if (g->node_kind[d] != NEATM_NODE_HIDDEN && g->node_kind[d] != NEATM_NODE_OUTPUT)
+            return complain(err, err_size, "connection %lld goes into the bias or an input",
+                            innov);
+        if (g->node_kind[s] == NEATM_NODE_OUTPUT)
+            return complain(err, err_size, "connection %lld comes out of an output", innov);
+        if (!isfinite(g->weight[c]))
+            return complain(err, err_size, "connection %lld has a weight that is not finite",
+                            innov);
+        if (g->enabled[c] > 1 || g->frozen[c] > 1)
+            return complain(err, err_size, "connection %lld has flags other than 0 or 1",
+                            innov);
+    }
+    return check_no_twin_links(g, err, err_size);
+}
+
+/* Over every link, enabled or not, as mutation checks before adding one. */
+static int check_acyclic(const neatm_genome *g, char *err, size_t err_size)
+{
+    size_t links = (size_t)(g->n_conns ? g->n_conns : 1);
+    int *src_index = neatm_xmalloc(links * sizeof *src_index);
+    int *dst_index = neatm_xmalloc(links * sizeof *dst_index);
+    int *order = neatm_xmalloc((size_t)g->n_nodes * sizeof *order);
+    uint8_t *live = neatm_xmalloc(links);
+    for (int c = 0; c < g->n_conns; c++) {
+        src_index[c] = neatm_genome_find_node(g, g->src[c]);
+        dst_index[c] = neatm_genome_find_node(g, g->dst[c]);
+        live[c] = 1;
+    }
+    int ordered = neat_topological_order(g, live, src_index, dst_index, order);
+    free(src_index);
+    free(dst_index);
+    free(order);
+    free(live);
+    if (ordered < g->n_nodes)
+        return complain(err, err_size, "the connections form a cycle");
+    return 0;
+}
+
+/* A tolerance for angles written as the limit itself (pi, pi/2) after a round trip. */
+#define ANGLE_SLACK 1e-9
+
+static int check_sensor(const neatm_genome *g, int s, int ground, char *err, size_t err_size)
+{
+    const neatm_sensor_gene *sg = &g->sensors[s];
+    if (sg->type != 0 && sg->type != 1)
+        return complain(err, err_size, "sensor %d is of an unknown type (%d)", s, sg->type);
+    if (sg->id < 0)
+        return complain(err, err_size, "sensor %d has a negative id", s);
+    if (!(fabs(sg->bearing) <= M_PI + ANGLE_SLACK) ||
+        !(fabs(sg->orientation) <= M_PI / 2 + ANGLE_SLACK))
+        return complain(err, err_size, "sensor %d: bearing must lie in [-pi, pi] and "
+                                       "orientation in [-pi/2, pi/2]", s);
+    int k = neatm_genome_find_node(g, sg->node);
+    if (k < 0 || g->node_kind[k] != NEATM_NODE_INPUT || k == ground)
+        return complain(err, err_size, "sensor %d must drive an input node other than the "
+                                       "ground sensor's", s);
+    if (s > 0 && g->sensors[s - 1].node >= sg->node)
+        return complain(err, err_size, "sensors must be listed by increasing node");
+    return 0;
+}
+
+static int check_sensors(const neatm_genome *g, char *err, size_t err_size)
+{
+    if (g->n_sensors < 0 || g->n_sensors > NEATM_MAX_SENSOR_GENES)
+        return complain(err, err_size, "%d sensors: at most %d", g->n_sensors,
+                        NEATM_MAX_SENSOR_GENES);
+    if (g->n_sensors == 0)
+        return 0;
+    int ground = 0;
+    while (g->node_kind[ground] != NEATM_NODE_INPUT && ground + 1 < g->n_nodes)
+        ground++;
+    for (int s = 0; s < g->n_sensors; s++)
+        if (check_sensor(g, s, ground, err, err_size))
+            return -1;
+    int inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
+    if (inputs != g->n_sensors + 1)
+        return complain(err, err_size, "a body of %d sensors needs %d inputs (the ground "
+                                       "sensor, then one per sensor), not %d",
+                        g->n_sensors, g->n_sensors + 1, inputs);
+    for (int t = 0; t < 2; t++)
+        if (!(g->fov[t] > 0.0 && g->fov[t] <= M_PI + ANGLE_SLACK && g->range[t] > 0.0 &&
+              g->range[t] <= 1.0))
+            return complain(err, err_size, "FOV must lie in (0, pi] and range in (0, 1]");
+    return 0;
+}
+
+int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
+                       size_t err_size)
+{
+    if (check_nodes(g, err, err_size) || check_links(g, err, err_size) ||
+        check_acyclic(g, err, err_size) || check_sensors(g, err, err_size))
+        return -1;
+    int inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
+    int outputs = neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT);
+    if (n_inputs > 0 && inputs != n_inputs)
+        return complain(err, err_size, "%d inputs where the task has %d", inputs, n_inputs);
+    if (n_outputs > 0 && outputs != n_outputs)
+        return complain(err, err_size, "%d outputs where the task has %d", outputs, n_outputs);
+    return 0;
 }

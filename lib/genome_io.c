@@ -209,9 +209,6 @@ static int read_sensors(reader *r, neatm_genome *g)
         !only_space(end))
         return fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US' (N at most %d)",
                     NEATM_MAX_SENSOR_GENES);
-    for (int t = 0; t < 2 && n > 0; t++)
-        if (!(g->fov[t] > 0.0 && g->fov[t] <= M_PI + 1e-12 && g->range[t] > 0.0))
-            return fail(r, "FOV must lie in (0, pi] and range be positive");
     for (long long i = 0; i < n; i++) {
         neatm_sensor_gene *sg = &g->sensors[i];
         long long id, node;
@@ -274,6 +271,12 @@ neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
     }
     if (want != body_hash) {
         fail(&r, "checksum mismatch: the genome file is corrupted");
+        goto bad;
+    }
+    /* Well-formed line by line is not enough: the whole must hold together. */
+    char why[200];
+    if (neatm_genome_check(g, 0, 0, why, sizeof why)) {
+        snprintf(err, err_size, "not a valid genome: %s", why);
         goto bad;
     }
     return g;

@@ -494,11 +494,28 @@ static int read_error(char *err, size_t size, const char *what)
     return -1;
 }
 
+int neat_genome_fits(const neatm_neat_def *def, const neatm_genome *g, char *err,
+                     size_t err_size)
+{
+    int has_body = def->morph.mode != NEATM_MORPH_NONE;
+    if (has_body != (g->n_sensors > 0)) {
+        snprintf(err, err_size, has_body ? "it has no body, the spec's genomes have one"
+                                         : "it has a body, the spec's genomes have none");
+        return -1;
+    }
+    return neatm_genome_check(g, has_body ? 0 : def->n_inputs, def->n_outputs, err, err_size);
+}
+
 /* Reads one genome, prefixing its error with what it was. */
-static neatm_genome *read_genome_part(FILE *in, const char *what, char *err, size_t size)
+static neatm_genome *read_genome_part(const neatm_neat_def *def, FILE *in, const char *what,
+                                      char *err, size_t size)
 {
     char inner[256];
     neatm_genome *g = neatm_genome_read(in, inner, sizeof inner);
+    if (g && neat_genome_fits(def, g, inner, sizeof inner)) {
+        neatm_genome_destroy(g);
+        g = NULL;
+    }
     if (!g)
         snprintf(err, size, "%s: %s", what, inner);
     return g;
@@ -542,7 +559,7 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
             read_error(err, err_size, "species record is missing or malformed");
             goto bad;
         }
-        neatm_genome *rep = read_genome_part(in, "species representative", err, err_size);
+        neatm_genome *rep = read_genome_part(def, in, "species representative", err, err_size);
         if (!rep)
             goto bad;
         species *sp = add_species(pop, rep);
@@ -559,7 +576,7 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
             read_error(err, err_size, "genome record is missing, out of order or names no species");
             goto bad;
         }
-        neatm_genome *g = read_genome_part(in, "population genome", err, err_size);
+        neatm_genome *g = read_genome_part(def, in, "population genome", err, err_size);
         if (!g)
             goto bad;
         neatm_genome_copy(pop->genomes[i], g);
@@ -579,7 +596,7 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
     }
     pop->has_champion = has_champion;
     if (has_champion) {
-        neatm_genome *c = read_genome_part(in, "champion", err, err_size);
+        neatm_genome *c = read_genome_part(def, in, "champion", err, err_size);
         if (!c)
             goto bad;
         neatm_genome_copy(pop->champion, c);

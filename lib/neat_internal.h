@@ -80,6 +80,12 @@ int neat_creates_cycle(const neatm_genome *g, int src, int dst);
 int neat_topological_order(const neatm_genome *g, const uint8_t *live, const int *src_index,
                            const int *dst_index, int *order);
 
+/* Whether a genome read from outside fits a population of this def: valid
+ * (neatm_genome_check), with the def's outputs, and its inputs, or a body if the def has one.
+ * Returns 0, or -1 with why in err. */
+int neat_genome_fits(const neatm_neat_def *def, const neatm_genome *g, char *err,
+                     size_t err_size);
+
 /* A population's whole state as text (after reproduction, before evaluation), and back:
  * reading it gives a population that goes on exactly as the written one would have. */
 int neat_population_write(const neatm_population *pop, FILE *out);

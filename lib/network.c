@@ -152,8 +152,11 @@ void neatm_network_destroy(neatm_network *net)
     free(net);
 }
 
-void neatm_network_activate(neatm_network *net, const double *inputs, double *outputs)
+int neatm_network_activate(neatm_network *net, const double *inputs, int n_inputs,
+                           double *outputs, int n_outputs)
 {
+    if (n_inputs != net->n_inputs || n_outputs != net->n_outputs)
+        return -1;
     double *v = net->value;
     v[0] = 1.0;
     for (int i = 0; i < net->n_inputs; i++)
@@ -167,4 +170,5 @@ void neatm_network_activate(neatm_network *net, const double *inputs, double *ou
     }
     for (int o = 0; o < net->n_outputs; o++)
         outputs[o] = net->output_slot[o] >= 0 ? v[net->output_slot[o]] : 0.5;
+    return 0;
 }

@@ -10,11 +10,21 @@ neatm_morphology neatm_genome_morphology(const neatm_genome *g)
     return gathering_morphology(g);
 }
 
+int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size)
+{
+    if (g->n_sensors == 0) {
+        snprintf(err, err_size, "it has no body: not a gathering genome");
+        return -1;
+    }
+    return neatm_genome_check(g, 0, task_gathering()->n_outputs, err, err_size);
+}
+
 int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                  int generation, neatm_replay_result *out, FILE *svg)
 {
+    char err[200];
     memset(out, 0, sizeof *out);
-    if (spec->task != NEATM_TASK_GATHERING || g->n_sensors == 0)
+    if (spec->task != NEATM_TASK_GATHERING || neatm_replay_check(g, err, sizeof err))
         return -1;
     neatm_network *net = neatm_network_compile(g, spec->neat.slope);
     int epochs = spec->epochs < NEATM_MAX_REPLAY_EPOCHS ? spec->epochs : NEATM_MAX_REPLAY_EPOCHS;

@@ -131,10 +131,10 @@ static const char page_script[] =
 int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                       int generation, FILE *out)
 {
-    if (spec->task != NEATM_TASK_GATHERING || g->n_sensors == 0)
+    char err[200];
+    if (spec->task != NEATM_TASK_GATHERING || neatm_replay_check(g, err, sizeof err))
         return -1;
     neatm_morphology body = gathering_morphology(g);
-    char err[200];
     uint64_t seed = gathering_layout_seed(run_seed, generation, 0);
     neatm_world *w = neatm_world_create(&spec->sim, &body, seed, err, sizeof err);
     if (!w)

@@ -31,7 +31,8 @@ void gathering_controller(void *ctx, int robot, const double *sensors, int n, do
     (void)robot;
     t->inputs[0] = sensors[n - 1];
     memcpy(t->inputs + 1, sensors, (size_t)(n - 1) * sizeof *sensors);
-    neatm_network_activate(t->net, t->inputs, out);
+    /* A network of another shape is refused: the robot keeps its neutral outputs. */
+    neatm_network_activate(t->net, t->inputs, n, out, 2);
 }
 
 uint64_t gathering_layout_seed(uint64_t run_seed, int generation, int epoch)

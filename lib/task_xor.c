@@ -14,8 +14,8 @@ static neatm_eval evaluate_xor(void *ctx, neatm_network *net, const neatm_genome
     (void)g;
     (void)trial;
     for (int i = 0; i < 4; i++) {
-        double out;
-        neatm_network_activate(net, in[i], &out);
+        double out = 0.5; /* undecided, should the network not fit the task */
+        neatm_network_activate(net, in[i], 2, &out, 1);
         distance += fabs(out - want[i]);
         right += (out > 0.5) == (want[i] > 0.5);
     }

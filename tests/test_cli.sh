@@ -103,6 +103,34 @@ check "inspect describes the body" bash -c "'$neatm' inspect '$tmp/g/neat/run-00
 check "inspect --dot is Graphviz" bash -c "'$neatm' inspect '$tmp/g/neatm/run-00/champion.genome' --dot | head -1 | grep -q '^digraph'"
 check "inspect --svg draws every sensor" bash -c \
     "'$neatm' inspect '$tmp/g/neat/run-00/champion.genome' --svg '$tmp/body.svg' && [ \$(grep -c 'class=\"cone\"' '$tmp/body.svg') -eq 6 ]"
+# Well-formed lines and a right checksum, but a network that does not fit the body: one node
+# gene more, the checksum recomputed as the writer does (FNV-1a of everything before it).
+with_extra_node() { # GENOME OUT "ID KIND"
+    python3 - "$@" <<'EOF2'
+import sys
+src, out, node = sys.argv[1:4]
+body = open(src).read().split('\n')
+body = body[:body.index('end') + 1]
+at = next(i for i, line in enumerate(body) if line.startswith('nodes '))
+n = int(body[at].split()[1])
+body[at] = 'nodes %d' % (n + 1)
+body.insert(at + 1 + n, node)
+text = '\n'.join(body) + '\n'
+h = 0xcbf29ce484222325
+for b in text.encode():
+    h = ((h ^ b) * 0x100000001b3) & 0xffffffffffffffff
+open(out, 'w').write(text + 'checksum %016x\n' % h)
+EOF2
+}
+with_extra_node "$tmp/g/neat/run-00/champion.genome" "$tmp/more_inputs.genome" "999999 input"
+with_extra_node "$tmp/g/neat/run-00/champion.genome" "$tmp/more_outputs.genome" "999999 output"
+check "replay refuses a genome with more inputs than its sensors + 1" bash -c \
+    "'$neatm' replay '$tmp/more_inputs.genome' --spec '$tmp/tiny.spec' 2>&1 | grep -q 'needs 7 inputs';
+     '$neatm' replay '$tmp/more_inputs.genome' --spec '$tmp/tiny.spec' >/dev/null 2>&1; [ \$? -eq 2 ]"
+check "inspect refuses it too" exits_with 2 "$neatm" inspect "$tmp/more_inputs.genome"
+check "replay refuses a genome with more outputs than the two motors" bash -c \
+    "'$neatm' replay '$tmp/more_outputs.genome' --spec '$tmp/tiny.spec' 2>&1 | grep -q '3 outputs where the task has 2';
+     '$neatm' replay '$tmp/more_outputs.genome' --spec '$tmp/tiny.spec' >/dev/null 2>&1; [ \$? -eq 2 ]"
 printf 'neatm-genome 1\nfitness 0x0p+0\n' >"$tmp/broken.genome"
 check "a truncated genome is refused with its line" bash -c \
     "'$neatm' inspect '$tmp/broken.genome' 2>&1 | grep -q 'line 3'; '$neatm' inspect '$tmp/broken.genome' >/dev/null 2>&1; [ \$? -eq 2 ]"

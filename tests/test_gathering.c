@@ -95,6 +95,23 @@ START_TEST(a_team_that_never_moves_scores_zero)
 }
 END_TEST
 
+START_TEST(a_network_that_does_not_fit_the_body_is_not_run)
+{
+    /* 40 inputs and 3 outputs, where the simulator has 2 sensor values (one sensor and the
+     * ground) and 2 motors: run, the network would read and write past both. */
+    neatm_genome *g = bare_genome(40, 3);
+    for (int o = 0; o < 3; o++)
+        neatm_genome_add_conn(g, o, 0, 41 + o, 1.0, 1, 0);
+    gathering_team team;
+    team.net = neatm_network_compile(g, 4.9);
+    double sensors[2] = {0.3, 0.7}, out[3] = {0.5, 0.5, 0.25};
+    gathering_controller(&team, 0, sensors, 2, out);
+    ck_assert(out[0] == 0.5 && out[1] == 0.5 && out[2] == 0.25); /* the robot stays put */
+    neatm_network_destroy(team.net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("gathering");
@@ -103,6 +120,7 @@ int main(void)
     tcase_add_test(tc, every_genome_meets_the_same_layouts_in_a_generation);
     tcase_add_test(tc, methods_get_their_bodies);
     tcase_add_test(tc, a_team_that_never_moves_scores_zero);
+    tcase_add_test(tc, a_network_that_does_not_fit_the_body_is_not_run);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

@@ -1,5 +1,6 @@
 #include "helpers.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -135,6 +136,118 @@ START_TEST(truncated_and_broken_files_are_refused_with_the_line)
 }
 END_TEST
 
+/* Bias 0, ground 1, sensor input 2, outputs 3 and 4, hidden 5: valid, with a body. */
+static neatm_genome *body_genome(void)
+{
+    neatm_genome *g = bare_genome(2, 2);
+    neatm_genome_add_node(g, 5, NEATM_NODE_HIDDEN);
+    neatm_genome_add_conn(g, 0, 0, 3, -1.0, 1, 1);
+    neatm_genome_add_conn(g, 1, 2, 5, 0.5, 1, 0);
+    neatm_genome_add_conn(g, 2, 5, 4, 0.25, 0, 0);
+    g->n_sensors = 1;
+    g->sensors[0] = (neatm_sensor_gene){0, 1, M_PI, -M_PI / 2, 2};
+    g->fov[0] = g->fov[1] = M_PI;
+    g->range[0] = g->range[1] = 1.0;
+    return g;
+}
+
+/* One broken invariant per case, and a word of what the check must say about it. */
+static const char *break_invariant(neatm_genome *g, int how)
+{
+    switch (how) {
+    case 0: neatm_genome_add_node(g, 9, NEATM_NODE_INPUT); return "needs 2 inputs";
+    case 1: neatm_genome_add_node(g, 9, NEATM_NODE_BIAS); return "second bias";
+    case 2: g->node_kind[0] = NEATM_NODE_HIDDEN; return "first node must be the bias";
+    case 3: g->node_id[2] = 1; return "increasing and unique";
+    case 4: g->node_kind[4] = 7; return "unknown kind";
+    case 5: g->node_kind[3] = g->node_kind[4] = NEATM_NODE_HIDDEN; return "no output";
+    case 6: g->dst[1] = 77; return "does not exist";
+    case 7: g->innov[1] = 0; return "innovation numbers";
+    case 8: neatm_genome_add_conn(g, 9, 2, 5, 1.0, 0, 0); return "two connection genes";
+    case 9: neatm_genome_add_conn(g, 9, 5, 2, 1.0, 1, 0); return "into the bias or an input";
+    case 10: neatm_genome_add_conn(g, 9, 3, 4, 1.0, 1, 0); return "out of an output";
+    case 11: g->weight[2] = NAN; return "not finite";
+    case 12: g->enabled[2] = 2; return "flags";
+    case 13:
+        neatm_genome_add_node(g, 6, NEATM_NODE_HIDDEN);
+        neatm_genome_add_conn(g, 9, 5, 6, 1.0, 1, 0);
+        neatm_genome_add_conn(g, 10, 6, 5, 1.0, 0, 0); /* disabled, still a loop */
+        return "cycle";
+    case 14: g->sensors[0].type = 2; return "unknown type";
+    case 15: g->sensors[0].bearing = NAN; return "bearing";
+    case 16: g->sensors[0].orientation = 2.0; return "orientation";
+    case 17: g->sensors[0].node = 1; return "other than the ground";
+    case 18: g->sensors[0].node = 5; return "must drive an input";
+    case 19: g->fov[1] = 3.5; return "FOV";
+    case 20: g->range[0] = INFINITY; return "range";
+    case 21: g->n_sensors = NEATM_MAX_SENSOR_GENES + 1; return "at most";
+    default: return NULL;
+    }
+}
+
+START_TEST(the_check_names_each_broken_invariant)
+{
+    char err[200];
+    neatm_genome *g = body_genome();
+    ck_assert_msg(neatm_genome_check(g, 0, 0, err, sizeof err) == 0, "%s", err);
+    ck_assert_int_eq(neatm_genome_check(g, 2, 2, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_genome_check(g, 0, 3, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "2 outputs where the task has 3"));
+    ck_assert_int_eq(neatm_genome_check(g, 3, 0, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "2 inputs where the task has 3"));
+    neatm_genome_destroy(g);
+    for (int how = 0;; how++) {
+        g = body_genome();
+        const char *says = break_invariant(g, how);
+        if (!says) {
+            neatm_genome_destroy(g);
+            break;
+        }
+        err[0] = '\0';
+        ck_assert_msg(neatm_genome_check(g, 0, 0, err, sizeof err) == -1, "case %d passed", how);
+        ck_assert_msg(strstr(err, says) != NULL, "case %d: '%s' does not say '%s'", how, err,
+                      says);
+        neatm_genome_destroy(g);
+    }
+}
+END_TEST
+
+/* The genome text of g, checksum and all, as neatm_genome_write makes it. */
+static char *written(const neatm_genome *g)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    neatm_genome_write(g, f);
+    fclose(f);
+    return text;
+}
+
+START_TEST(a_well_formed_checksummed_but_invalid_genome_is_refused)
+{
+    /* More inputs than sensors + 1: the network would read past the simulator's inputs. */
+    neatm_genome *g = body_genome();
+    for (int id = 10; id < 50; id++)
+        neatm_genome_add_node(g, id, NEATM_NODE_INPUT);
+    char *text = written(g);
+    char *err = read_error(text);
+    ck_assert_msg(strstr(err, "not a valid genome") && strstr(err, "needs 2 inputs"), "%s", err);
+    free(text);
+    neatm_genome_destroy(g);
+    /* A valid one still reads. */
+    g = body_genome();
+    text = written(g);
+    FILE *f = fmemopen(text, strlen(text), "r");
+    char why[256];
+    neatm_genome *back = neatm_genome_read(f, why, sizeof why);
+    fclose(f);
+    ck_assert_msg(back != NULL, "%s", why);
+    neatm_genome_destroy(back);
+    free(text);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(a_corrupted_genome_fails_its_checksum)
 {
     neatm_genome *g = sample_genome();
@@ -160,6 +273,8 @@ int main(void)
     tcase_add_test(tc, text_round_trip_is_exact);
     tcase_add_test(tc, truncated_and_broken_files_are_refused_with_the_line);
     tcase_add_test(tc, a_corrupted_genome_fails_its_checksum);
+    tcase_add_test(tc, the_check_names_each_broken_invariant);
+    tcase_add_test(tc, a_well_formed_checksummed_but_invalid_genome_is_refused);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

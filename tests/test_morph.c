@@ -223,11 +223,11 @@ END_TEST
 static neatm_eval eval_bearing(void *ctx, neatm_network *net, const neatm_genome *g,
                                neatm_trial *trial)
 {
-    double in[16] = {0}, out[2];
+    double in[NEATM_MAX_SENSORS + 1] = {0}, out[2];
     (void)ctx;
     (void)trial;
     in[1] = 0.5;
-    neatm_network_activate(net, in, out);
+    ck_assert_int_eq(neatm_network_activate(net, in, net->n_inputs, out, 2), 0);
     double f = out[0] + (g->n_sensors ? 0.1 * cos(g->sensors[0].bearing) : 0.0);
     neatm_eval e = {f > 0 ? f : 0, 0, 0};
     return e;

@@ -252,7 +252,7 @@ static neatm_eval eval_sum(void *ctx, neatm_network *net, const neatm_genome *g,
     (void)ctx;
     (void)g;
     (void)trial;
-    neatm_network_activate(net, in, &out);
+    ck_assert_int_eq(neatm_network_activate(net, in, 2, &out, 1), 0);
     neatm_eval e = {out, out, 0};
     return e;
 }

@@ -26,14 +26,14 @@ START_TEST(output_matches_a_hand_computed_network)
     ck_assert_int_eq(net->n_inputs, 2);
     ck_assert_int_eq(net->n_outputs, 1);
     double in[2] = {0.25, 0.9}, out;
-    neatm_network_activate(net, in, &out);
+    ck_assert_int_eq(neatm_network_activate(net, in, 2, &out, 1), 0);
     double h4 = sigmoid(1.5 * 0.25 - 0.8 * 0.9);
     double h5 = sigmoid(2.0 * h4 + 0.3);
     double want = sigmoid(-0.5 + 0.7 * 0.25 - 1.2 * h5);
     ck_assert_double_eq_tol(out, want, 1e-15);
     /* Activation keeps no state: the same inputs give the same output. */
     double again;
-    neatm_network_activate(net, in, &again);
+    ck_assert_int_eq(neatm_network_activate(net, in, 2, &again, 1), 0);
     ck_assert(out == again);
     neatm_network_destroy(net);
     neatm_genome_destroy(g);
@@ -47,7 +47,7 @@ START_TEST(outputs_come_in_node_id_order)
     neatm_genome_add_conn(g, 1, 1, 2, -1.0, 1, 0); /* to the first */
     neatm_network *net = neatm_network_compile(g, 4.9);
     double in = 1.0, out[2];
-    neatm_network_activate(net, &in, out);
+    ck_assert_int_eq(neatm_network_activate(net, &in, 1, out, 2), 0);
     ck_assert_double_eq_tol(out[0], sigmoid(-1.0), 1e-15);
     ck_assert_double_eq_tol(out[1], sigmoid(1.0), 1e-15);
     neatm_network_destroy(net);
@@ -60,8 +60,26 @@ START_TEST(unconnected_output_is_half)
     neatm_genome *g = bare_genome(1, 1);
     neatm_network *net = neatm_network_compile(g, 4.9);
     double in = 1.0, out;
-    neatm_network_activate(net, &in, &out);
+    ck_assert_int_eq(neatm_network_activate(net, &in, 1, &out, 1), 0);
     ck_assert_double_eq(out, 0.5);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(buffers_of_another_size_are_refused)
+{
+    neatm_genome *g = bare_genome(1, 1);
+    neatm_genome_add_conn(g, 0, 0, 2, 1.0, 1, 0);
+    neatm_network *net = neatm_network_compile(g, 4.9);
+    double in[2] = {1.0, 1.0}, out[2] = {-1.0, -1.0};
+    ck_assert_int_eq(neatm_network_activate(net, in, 2, out, 1), -1);
+    ck_assert_int_eq(neatm_network_activate(net, in, 1, out, 2), -1);
+    ck_assert_int_eq(neatm_network_activate(net, in, 0, out, 1), -1);
+    ck_assert(out[0] == -1.0 && out[1] == -1.0);
+    ck_assert_int_eq(neatm_network_activate(net, in, 1, out, 1), 0);
+    ck_assert_double_eq_tol(out[0], sigmoid(1.0), 1e-15);
+    ck_assert(out[1] == -1.0);
     neatm_network_destroy(net);
     neatm_genome_destroy(g);
 }
@@ -79,7 +97,7 @@ START_TEST(links_to_missing_nodes_are_ignored)
     g->dst[2] = 8;
     neatm_network *net = neatm_network_compile(g, 4.9);
     double in = 1.0, out;
-    neatm_network_activate(net, &in, &out);
+    ck_assert_int_eq(neatm_network_activate(net, &in, 1, &out, 1), 0);
     ck_assert_double_eq_tol(out, sigmoid(0.7), 1e-15);
     neatm_network_destroy(net);
     neatm_genome_destroy(g);
@@ -107,7 +125,7 @@ START_TEST(a_million_node_chain_compiles_in_linear_work)
     double in = 0.3, out, want = in;
     for (int k = 0; k < NODES - 2; k++)
         want = sigmoid(want);
-    neatm_network_activate(net, &in, &out);
+    ck_assert_int_eq(neatm_network_activate(net, &in, 1, &out, 1), 0);
     ck_assert(out == want);
     neatm_network_destroy(net);
     neatm_genome_destroy(g);
@@ -122,6 +140,7 @@ int main(void)
     tcase_add_test(tc, output_matches_a_hand_computed_network);
     tcase_add_test(tc, outputs_come_in_node_id_order);
     tcase_add_test(tc, unconnected_output_is_half);
+    tcase_add_test(tc, buffers_of_another_size_are_refused);
     tcase_add_test(tc, links_to_missing_nodes_are_ignored);
     tcase_add_test(tc, a_million_node_chain_compiles_in_linear_work);
     suite_add_tcase(s, tc);

@@ -1,6 +1,7 @@
 /* Nothing lost: a run stopped at any generation and resumed ends exactly as one that never
  * stopped; broken checkpoints and changed specs are refused with a reason. */
 #include "helpers.h"
+#include "util.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -230,6 +231,51 @@ static void empty_it(const char *path)
     write_text(path, "");
 }
 
+/* Make the checksums right again after an edit, as the writers make them: each genome's
+ * over its lines up to "end", then the file's over everything before its last line. The
+ * digits are rewritten in place (they keep their width). */
+static void reseal(char *text)
+{
+    for (char *g = strstr(text, "neatm-genome 1\n"); g; g = strstr(g + 1, "neatm-genome 1\n")) {
+        char *sum = strstr(g, "\nend\nchecksum ") + strlen("\nend\n");
+        char hex[17];
+        snprintf(hex, sizeof hex, "%016llx",
+                 (unsigned long long)neatm_fnv1a(NEATM_FNV_OFFSET, g, (size_t)(sum - g)));
+        memcpy(sum + strlen("checksum "), hex, 16);
+    }
+    char *last = text + strlen(text) - 1; /* the final newline */
+    while (last > text && last[-1] != '\n')
+        last--;
+    char hex[17];
+    snprintf(hex, sizeof hex, "%016llx",
+             (unsigned long long)neatm_fnv1a(NEATM_FNV_OFFSET, text, (size_t)(last - text)));
+    memcpy(last + strlen("checksum "), hex, 16);
+}
+
+/* The first population genome with one input node more: 3 inputs where XOR has 2. */
+static void add_an_input(const char *path)
+{
+    char *text = read_text(path);
+    char *nodes = strstr(strstr(text, "\ngenome 0 "), "\nnodes ") + 1;
+    char *conns = strstr(nodes, "\nconns ") + 1;
+    int n = atoi(nodes + strlen("nodes "));
+    char *out = malloc(strlen(text) + 64);
+    sprintf(out, "%.*snodes %d%.*s999999 input\n%s", (int)(nodes - text), text, n + 1,
+            (int)(conns - strchr(nodes, '\n')), strchr(nodes, '\n'), conns);
+    reseal(out);
+    write_text(path, out);
+    free(out);
+    free(text);
+}
+
+START_TEST(a_checkpoint_genome_that_does_not_fit_the_task_is_refused)
+{
+    char message[1024];
+    ck_assert_int_eq(resume_after(add_an_input, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_msg(strstr(message, "3 inputs where the task has 2") != NULL, "%s", message);
+}
+END_TEST
+
 START_TEST(broken_checkpoints_are_refused_with_a_reason)
 {
     char message[1024];
@@ -278,6 +324,7 @@ int main(void)
     tcase_add_test(tc, gathering_with_bodies_resumes_exactly);
     tcase_add_test(tc, broken_checkpoints_are_refused_with_a_reason);
     tcase_add_test(tc, a_changed_spec_is_refused_naming_the_change);
+    tcase_add_test(tc, a_checkpoint_genome_that_does_not_fit_the_task_is_refused);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

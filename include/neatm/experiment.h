@@ -65,9 +65,13 @@ typedef struct neatm_replay_result {
     neatm_fitness epoch[NEATM_MAX_REPLAY_EPOCHS];
 } neatm_replay_result;
 
+/* Whether a genome can drive a gathering team: a body, and a valid network of its sensors + 1
+ * inputs and the two motor outputs (neatm_genome_check). Returns 0, or -1 with why in err. */
+int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size);
 /* Re-evaluate a gathering genome over the spec's epochs with the layouts generation
  * `generation` of the run with seed run_seed used. svg: if not NULL, the end of the first
- * lifetime is drawn there. Returns -1 if the spec or genome is not a gathering one. */
+ * lifetime is drawn there. Returns -1 if the spec or genome is not a gathering one (for the
+ * genome, neatm_replay_check says why). */
 int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                  int generation, neatm_replay_result *out, FILE *svg);
 /* The first of those lifetimes as one self-contained HTML page that animates it. */

@@ -72,9 +72,22 @@ int neatm_genome_find_link(const neatm_genome *g, int src, int dst);
 int neatm_genome_count_nodes(const neatm_genome *g, neatm_node_kind kind);
 int neatm_genome_count_enabled(const neatm_genome *g);
 
+/* Every invariant the library relies on, so that a genome from outside (a file, a checkpoint,
+ * a caller's code) can be compiled and run safely: node ids increasing and unique, kinds in
+ * range, the bias first and alone, at least one output; connections between existing nodes,
+ * into hidden or output nodes and not out of outputs, none twice, innovation numbers
+ * increasing, finite weights, no cycle; sensor genes of known type with angles in their
+ * limits, each driving its own input node other than the ground sensor (the lowest input),
+ * sensors + 1 inputs in all, FOV in (0, pi] and range in (0, 1]. n_inputs and n_outputs are
+ * what the caller's task needs, or 0 when any will do. Returns 0, or -1 with the first
+ * problem in err (err may be NULL). */
+int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
+                       size_t err_size);
+
 /* Text format, "neatm-genome 1": exact round trip (weights as C99 hex floats). */
 int neatm_genome_write(const neatm_genome *g, FILE *out);
-/* Reads a genome; on failure returns NULL and writes a message naming the line to err. */
+/* Reads a genome and checks it (neatm_genome_check with any number of inputs and outputs); on
+ * failure returns NULL and writes a message to err, naming the line where there is one. */
 neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size);
 int neatm_genome_save(const neatm_genome *g, const char *path);
 /* The genome in words (network size, body, connections), and as a Graphviz digraph. */

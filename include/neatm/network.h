@@ -22,7 +22,10 @@ typedef struct neatm_network {
  * nodes. The genome must be acyclic (mutation keeps it so). */
 neatm_network *neatm_network_compile(const neatm_genome *g, double slope);
 void neatm_network_destroy(neatm_network *net);
-/* inputs: n_inputs values; outputs: n_outputs values written. */
-void neatm_network_activate(neatm_network *net, const double *inputs, double *outputs);
+/* One pass: n_inputs values in, n_outputs values out. Both counts are the caller's buffer
+ * sizes and must be the network's (net->n_inputs, net->n_outputs); on a mismatch it returns
+ * -1 and touches nothing, else 0. */
+int neatm_network_activate(neatm_network *net, const double *inputs, int n_inputs,
+                           double *outputs, int n_outputs);
 
 #endif
