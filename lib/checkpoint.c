@@ -117,6 +117,19 @@ static char *read_verified(const char *path, size_t *body_len, char *err, size_t
     return data;
 }
 
+/* Every generation evaluates the whole population, and the record points into the rows: a
+ * checkpoint whose counts say otherwise was not written by a run (and would overflow them). */
+static int counts_fit(const neatm_neat_def *def, int rows, long long evaluations,
+                      const run_record *rec)
+{
+    int last = rows > 0 ? rows - 1 : 0;
+    return evaluations == (long long)rows * def->population && rec->evaluations >= 0 &&
+           rec->evaluations <= evaluations && (rec->solved == 0 || rec->solved == 1) &&
+           rec->solve_generation >= -1 && rec->solve_generation <= last &&
+           rec->best_generation >= 0 && rec->best_generation <= last &&
+           rec->solution_hidden >= 0;
+}
+
 int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, run_state *st,
                     run_record *rec, long long *evaluations, neatm_population **pop, char *err,
                     size_t err_size)
@@ -142,6 +155,11 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, r
     }
     if (seed != rec->seed || run != rec->run) {
         snprintf(err, err_size, "%s: belongs to another run (seed or run number differ)", path);
+        goto bad;
+    }
+    if (!counts_fit(def, rows, *evaluations, rec)) {
+        snprintf(err, err_size, "%s: its evaluations or record do not fit its %d generations",
+                 path, rows);
         goto bad;
     }
     for (int i = 0; i < rows; i++) {

@@ -3,6 +3,7 @@
 #include "morph.h"
 #include "util.h"
 
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 
@@ -120,7 +121,8 @@ int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng 
                      neatm_genome *g)
 {
     const neatm_morph_def *m = &def->morph;
-    if (g->n_sensors >= m->max_sensors || g->n_sensors >= NEATM_MAX_SENSOR_GENES)
+    if (g->n_sensors >= m->max_sensors || g->n_sensors >= NEATM_MAX_SENSOR_GENES ||
+        t->next_node == INT_MAX || t->next_sensor == INT_MAX) /* ids used up: see mutation.c */
         return 0;
     int type = neatm_rng_chance(rng, m->add_ir) ? 0 : 1;
     double bearing = free_bearing(m, rng, g);
@@ -143,7 +145,7 @@ int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng 
             continue;
         double w = neatm_rng_gaussian(rng, 0.0, m->weight_sigma[type]);
         w = clamp(w, def->weight_min, def->weight_max);
-        neatm_genome_add_conn(g, innovations_link(t, node, dst), node, dst, w, 1, 0);
+        neat_add_new_link(g, t, node, dst, w, 0);
     }
     return 1;
 }

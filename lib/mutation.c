@@ -3,6 +3,7 @@
 #include "morph.h"
 #include "util.h"
 
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -44,10 +45,20 @@ static innovation_entry *push_entry(neatm_innovations *t)
     return e;
 }
 
+/* Counters are checked, never overflowed: at the end of their range (after some 10^18
+ * innovations or 2^31 node ids, or sooner from a crafted checkpoint) a mutation that needs a
+ * new number is skipped instead. */
+static int innovations_left(const neatm_innovations *t, int64_t needed)
+{
+    return t->next_innov <= INT64_MAX - needed;
+}
+
 int64_t innovations_link(neatm_innovations *t, int src, int dst)
 {
     innovation_entry *e = find_entry(t, 0, src, dst);
     if (!e) {
+        if (!innovations_left(t, 1))
+            return -1;
         e = push_entry(t);
         e->key_a = src;
         e->key_b = dst;
@@ -56,11 +67,13 @@ int64_t innovations_link(neatm_innovations *t, int src, int dst)
     return e->innov_in;
 }
 
-void innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int64_t *innov_in,
-                       int64_t *innov_out)
+int innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int64_t *innov_in,
+                      int64_t *innov_out)
 {
     innovation_entry *e = find_entry(t, 1, conn_innov, 0);
     if (!e) {
+        if (!innovations_left(t, 2) || t->next_node == INT_MAX)
+            return -1;
         e = push_entry(t);
         e->is_split = 1;
         e->key_a = conn_innov;
@@ -71,6 +84,7 @@ void innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int6
     *node = e->node;
     *innov_in = e->innov_in;
     *innov_out = e->innov_out;
+    return 0;
 }
 
 /* Below this many connection genes, add-node prefers old links (see neat_mutate_add_node). */
@@ -79,6 +93,16 @@ void innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int6
 static double clamp_weight(const neatm_neat_def *def, double w)
 {
     return w < def->weight_min ? def->weight_min : w > def->weight_max ? def->weight_max : w;
+}
+
+int neat_add_new_link(neatm_genome *g, neatm_innovations *t, int src, int dst, double weight,
+                      int frozen)
+{
+    int64_t innov = innovations_link(t, src, dst);
+    if (innov < 0)
+        return 0;
+    neatm_genome_add_conn(g, innov, src, dst, weight, 1, frozen);
+    return 1;
 }
 
 void neat_start_genome(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
@@ -97,14 +121,13 @@ void neat_start_genome(const neatm_neat_def *def, neatm_innovations *t, neatm_rn
         for (int i = 0; i <= def->n_inputs; i++) {
             int dst = first_output + o;
             if (i == 0 && def->bias == NEATM_BIAS_FIXED) {
-                neatm_genome_add_conn(out, innovations_link(t, 0, dst), 0, dst, def->bias_weight,
-                                      1, 1);
+                neat_add_new_link(out, t, 0, dst, def->bias_weight, 1);
                 continue;
             }
             /* Draw both numbers always, so the stream does not depend on the density. */
             double w = clamp_weight(def, neatm_dist_sample(&def->weight_init, rng));
             if (neatm_rng_chance(rng, def->initial_density))
-                neatm_genome_add_conn(out, innovations_link(t, i, dst), i, dst, w, 1, 0);
+                neat_add_new_link(out, t, i, dst, w, 0);
         }
     }
 }
@@ -142,8 +165,8 @@ int neat_mutate_add_node(const neatm_neat_def *def, neatm_innovations *t, neatm_
     }
     int node;
     int64_t innov_in, innov_out;
-    innovations_split(t, g->innov[c], &node, &innov_in, &innov_out);
-    if (neatm_genome_find_node(g, node) >= 0)
+    if (innovations_split(t, g->innov[c], &node, &innov_in, &innov_out) ||
+        neatm_genome_find_node(g, node) >= 0)
         return 0;
     int src = g->src[c], dst = g->dst[c];
     double w = g->weight[c];
@@ -209,8 +232,7 @@ int neat_mutate_add_link(const neatm_neat_def *def, neatm_innovations *t, neatm_
         if (neatm_genome_find_link(g, src, dst) >= 0 || neat_creates_cycle(g, src, dst))
             continue;
         double w = clamp_weight(def, neatm_dist_sample(&def->weight_init, rng));
-        neatm_genome_add_conn(g, innovations_link(t, src, dst), src, dst, w, 1, 0);
-        return 1;
+        return neat_add_new_link(g, t, src, dst, w, 0);
     }
     return 0;
 }

@@ -3,6 +3,7 @@
 #include "morph.h"
 #include "util.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -114,7 +115,10 @@ static species *add_species(neatm_population *pop, const neatm_genome *represent
     }
     species *s = &pop->species[pop->n_species++];
     memset(s, 0, sizeof *s);
-    s->id = pop->next_species_id++;
+    /* Species ids only label species: at the end of their range they repeat, never overflow. */
+    s->id = pop->next_species_id;
+    if (pop->next_species_id < INT_MAX)
+        pop->next_species_id++;
     s->representative = neatm_genome_create();
     neatm_genome_copy(s->representative, representative);
     s->best_fitness = -INFINITY;
@@ -521,6 +525,34 @@ static neatm_genome *read_genome_part(const neatm_neat_def *def, FILE *in, const
     return g;
 }
 
+/* Far above what a run reaches (a million new links a generation for 10^12 generations),
+ * far below where the counter would overflow. */
+#define MAX_READ_INNOVATION (INT64_MAX / 2)
+
+/* Every id a genome uses was handed out by the counters, so each lies below its counter. */
+static int genome_below_counters(const neatm_genome *g, const neatm_innovations *t)
+{
+    if (g->n_nodes && g->node_id[g->n_nodes - 1] >= t->next_node)
+        return 0;
+    if (g->n_conns && g->innov[g->n_conns - 1] >= t->next_innov)
+        return 0;
+    for (int s = 0; s < g->n_sensors; s++)
+        if (g->sensors[s].id >= t->next_sensor)
+            return 0;
+    return 1;
+}
+
+static int counters_above_ids(const neatm_population *pop)
+{
+    const neatm_innovations *t = &pop->innovations;
+    int ok = !pop->has_champion || genome_below_counters(pop->champion, t);
+    for (int i = 0; i < pop->size && ok; i++)
+        ok = genome_below_counters(pop->genomes[i], t);
+    for (int s = 0; s < pop->n_species && ok; s++)
+        ok = genome_below_counters(pop->species[s].representative, t);
+    return ok;
+}
+
 neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char *err,
                                        size_t err_size)
 {
@@ -536,8 +568,12 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
         return NULL;
     }
     if (size != def->population || generation < 0 || n_species < 1 || n_species > size ||
-        next_innov < 0 || next_node < 0 || next_sensor < 0) {
+        next_innov < 0 || next_node < 0 || next_sensor < 0 || next_species_id < 0) {
         read_error(err, err_size, "population header does not fit the spec (size, counts)");
+        return NULL;
+    }
+    if (next_innov > MAX_READ_INNOVATION) {
+        read_error(err, err_size, "innovation counter beyond what any run reaches");
         return NULL;
     }
     /* Build the shell the usual way (it allocates everything), then overwrite its state. */
@@ -557,6 +593,12 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
         double best;
         if (fscanf(in, " species-record %d %la %d ", &id, &best, &last) != 3) {
             read_error(err, err_size, "species record is missing or malformed");
+            goto bad;
+        }
+        /* Stagnation counts generation - last: both in range, so it cannot overflow. */
+        if (id < 0 || isnan(best) || last < 0 || last > generation) {
+            read_error(err, err_size, "species record does not fit the population (id, "
+                                      "fitness, or generation last improved)");
             goto bad;
         }
         neatm_genome *rep = read_genome_part(def, in, "species representative", err, err_size);
@@ -605,6 +647,10 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
     char tail[32];
     if (fscanf(in, " %31s", tail) != 1 || strcmp(tail, "end-population") != 0) {
         read_error(err, err_size, "population does not end where it should");
+        goto bad;
+    }
+    if (!counters_above_ids(pop)) {
+        read_error(err, err_size, "innovation counters below the numbers its genomes use");
         goto bad;
     }
     return pop;

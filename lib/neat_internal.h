@@ -24,9 +24,15 @@ typedef struct neatm_innovations {
 void innovations_init(neatm_innovations *t, int next_node);
 void innovations_free(neatm_innovations *t);
 void innovations_new_generation(neatm_innovations *t);
+/* The innovation number of link src -> dst, or -1 if the counter is at its end. */
 int64_t innovations_link(neatm_innovations *t, int src, int dst);
-void innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int64_t *innov_in,
-                       int64_t *innov_out);
+/* The node and innovations of a split of conn_innov: 0, or -1 if the counters are at their end. */
+int innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int64_t *innov_in,
+                      int64_t *innov_out);
+/* Add an enabled link src -> dst with its innovation number; returns 1, or 0 (nothing added)
+ * if the innovation counter is at its end. */
+int neat_add_new_link(neatm_genome *g, neatm_innovations *t, int src, int dst, double weight,
+                      int frozen);
 
 typedef struct species {
     int id;

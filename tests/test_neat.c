@@ -1,6 +1,7 @@
 #include "helpers.h"
 #include "neat_internal.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -47,6 +48,35 @@ START_TEST(innovations_are_shared_within_a_generation)
     ck_assert_int_gt(in2, out1);
     neatm_genome_destroy(a);
     neatm_genome_destroy(b);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(counters_at_their_end_skip_the_mutation)
+{
+    neatm_neat_def def = small_def();
+    neatm_innovations t;
+    innovations_init(&t, 4);
+    t.next_innov = INT64_MAX;
+    ck_assert_int_eq(innovations_link(&t, 1, 3), -1);
+    int node;
+    int64_t in, out;
+    ck_assert_int_eq(innovations_split(&t, 0, &node, &in, &out), -1);
+    t.next_innov = 10;
+    t.next_node = INT_MAX;
+    ck_assert_int_eq(innovations_split(&t, 0, &node, &in, &out), -1);
+    ck_assert_int_eq(t.next_node, INT_MAX);
+    /* The operators then leave the genome as it was. */
+    neatm_genome *g = bare_genome(2, 1);
+    neatm_genome_add_conn(g, 0, 1, 3, 0.5, 1, 0);
+    neatm_rng rng = neatm_rng_seeded(4);
+    ck_assert_int_eq(neat_mutate_add_node(&def, &t, &rng, g), 0);
+    t.next_innov = INT64_MAX;
+    ck_assert_int_eq(neat_mutate_add_link(&def, &t, &rng, g), 0);
+    ck_assert_int_eq(g->n_nodes, 4);
+    ck_assert_int_eq(g->n_conns, 1);
+    ck_assert(g->enabled[0]);
+    neatm_genome_destroy(g);
     innovations_free(&t);
 }
 END_TEST
@@ -390,6 +420,7 @@ int main(void)
     TCase *tc = tcase_create("neat");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, innovations_are_shared_within_a_generation);
+    tcase_add_test(tc, counters_at_their_end_skip_the_mutation);
     tcase_add_test(tc, add_node_splits_with_weights_one_and_old);
     tcase_add_test(tc, add_link_never_makes_a_cycle);
     tcase_add_test(tc, crossover_aligns_by_innovation);

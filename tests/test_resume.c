@@ -252,6 +252,44 @@ static void reseal(char *text)
     memcpy(last + strlen("checksum "), hex, 16);
 }
 
+/* text with the line that starts with prefix (the first after `after`) replaced by line. */
+static char *with_line(const char *text, const char *after, const char *prefix, const char *line)
+{
+    char key[128];
+    snprintf(key, sizeof key, "\n%s", prefix);
+    const char *at = strstr(strstr(text, after), key) + 1, *end = strchr(at, '\n');
+    char *out = malloc(strlen(text) + strlen(line) + 2);
+    sprintf(out, "%.*s%s%s", (int)(at - text), text, line, end);
+    return out;
+}
+
+/* What edit_and_reseal does to a checkpoint: up to three lines replaced. */
+static const char *edits[3][3];
+
+static void edit_and_reseal(const char *path)
+{
+    char *text = read_text(path);
+    for (int k = 0; k < 3 && edits[k][0]; k++) {
+        char *edited = with_line(text, edits[k][0], edits[k][1], edits[k][2]);
+        free(text);
+        text = edited;
+    }
+    reseal(text);
+    write_text(path, text);
+    free(text);
+}
+
+/* A stopped run whose checkpoint has one line replaced, checksums right, then resumed. */
+static int resume_with_line(const char *after, const char *prefix, const char *line,
+                            char *message)
+{
+    memset(edits, 0, sizeof edits);
+    edits[0][0] = after;
+    edits[0][1] = prefix;
+    edits[0][2] = line;
+    return resume_after(edit_and_reseal, message);
+}
+
 /* The first population genome with one input node more: 3 inputs where XOR has 2. */
 static void add_an_input(const char *path)
 {
@@ -273,6 +311,67 @@ START_TEST(a_checkpoint_genome_that_does_not_fit_the_task_is_refused)
     char message[1024];
     ck_assert_int_eq(resume_after(add_an_input, message), NEATM_RUN_BAD_INPUT);
     ck_assert_msg(strstr(message, "3 inputs where the task has 2") != NULL, "%s", message);
+}
+END_TEST
+
+START_TEST(counters_that_would_overflow_are_refused)
+{
+    char message[1024];
+    ck_assert_int_eq(resume_with_line("run ", "evaluations ", "evaluations 9223372036854775807",
+                                      message),
+                     NEATM_RUN_BAD_INPUT);
+    ck_assert_msg(strstr(message, "evaluations") != NULL, "%s", message);
+    ck_assert_int_eq(resume_with_line("population 1", "innovations ",
+                                      "innovations 9223372036854775807 9 9", message),
+                     NEATM_RUN_BAD_INPUT);
+    ck_assert_msg(strstr(message, "innovation") != NULL, "%s", message);
+    ck_assert_int_eq(resume_with_line("population 1", "species-record ",
+                                      "species-record 0 0x1p+1000 -2147483648", message),
+                     NEATM_RUN_BAD_INPUT);
+    ck_assert_msg(strstr(message, "species") != NULL, "%s", message);
+    ck_assert_int_eq(resume_with_line("run ", "record ",
+                                      "record 1 1 2147483647 0 0x1p+0 0 0x0p+0 0x0p+0", message),
+                     NEATM_RUN_BAD_INPUT);
+    ck_assert_msg(strstr(message, "record") != NULL, "%s", message);
+}
+END_TEST
+
+/* Node and species ids at the top of their range: a run goes on without overflowing them
+ * (under UBSan an overflow stops the test), and the run's files read back valid. */
+START_TEST(ids_at_the_end_of_their_range_do_not_overflow)
+{
+    char *root = make_temp_dir(), message[1024];
+    neatm_spec spec = xor_spec();
+    spec.neat.add_node = 0.5; /* plenty of new nodes after the resume */
+    stopper s = {0, 0, 4};
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    char *checkpoint = path_in(root, "neat/run-00/checkpoint");
+    char *text = read_text(checkpoint), innov[64], species[64];
+    long long next_innov;
+    int next_node, next_sensor, n_species, next_species;
+    ck_assert_int_eq(sscanf(strstr(text, "\ninnovations "), " innovations %lld %d %d",
+                            &next_innov, &next_node, &next_sensor), 3);
+    ck_assert_int_eq(sscanf(strstr(text, "\nspecies "), " species %d %d", &n_species,
+                            &next_species), 2);
+    free(text);
+    snprintf(innov, sizeof innov, "innovations %lld 2147483646 %d", next_innov, next_sensor);
+    snprintf(species, sizeof species, "species %d 2147483647", n_species);
+    memset(edits, 0, sizeof edits);
+    edits[0][0] = edits[1][0] = "population 1";
+    edits[0][1] = "innovations ";
+    edits[0][2] = innov;
+    edits[1][1] = "species ";
+    edits[1][2] = species;
+    edit_and_reseal(checkpoint);
+    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_RUN_OK);
+    char *champion = path_in(root, "neat/run-00/champion.genome"), err[256];
+    neatm_genome *g = neatm_genome_load(champion, err, sizeof err);
+    ck_assert_msg(g != NULL, "%s", err);
+    neatm_genome_destroy(g);
+    free(champion);
+    free(checkpoint);
+    remove_tree(root);
+    free(root);
 }
 END_TEST
 
@@ -325,6 +424,8 @@ int main(void)
     tcase_add_test(tc, broken_checkpoints_are_refused_with_a_reason);
     tcase_add_test(tc, a_changed_spec_is_refused_naming_the_change);
     tcase_add_test(tc, a_checkpoint_genome_that_does_not_fit_the_task_is_refused);
+    tcase_add_test(tc, counters_that_would_overflow_are_refused);
+    tcase_add_test(tc, ids_at_the_end_of_their_range_do_not_overflow);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }
