@@ -33,6 +33,8 @@ int main(void)
     def.n_outputs = 1;
     def.population = 150;
     neatm_population *pop = neatm_population_create(&def, 42);
+    if (!pop)
+        return 1; /* neatm_neat_def_check would say why */
     for (int gen = 0; gen < 200; gen++) {
         neatm_population_evaluate(pop, evaluate_xor, NULL);
         const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));

@@ -181,21 +181,24 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     long long evaluations = 0;
     if (opt->resume)
         remove_stale_temporaries(dir);
+    char err[600];
+    const char *failed = "cannot resume";
     if (opt->resume && access(checkpoint, F_OK) == 0) {
-        char err[600];
-        if (checkpoint_load(checkpoint, &def, spec->generations, &st, rec, &evaluations, &pop,
-                            err, sizeof err)) {
-            if (opt->message)
-                snprintf(opt->message, opt->message_size, "cannot resume: %s", err);
-            free(st.rows);
-            free(st.generation_ms);
-            neatm_genome_destroy(st.champion);
-            free(dir);
-            free(checkpoint);
-            return NEATM_RUN_BAD_INPUT;
-        }
-    } else {
-        pop = neatm_population_create(&def, seed);
+        checkpoint_load(checkpoint, &def, spec->generations, &st, rec, &evaluations, &pop, err,
+                        sizeof err);
+    } else if (!(pop = neatm_population_create(&def, seed))) {
+        failed = "bad NEAT definition"; /* a valid spec makes a valid def: a bug, said plainly */
+        neatm_neat_def_check(&def, err, sizeof err);
+    }
+    if (!pop) {
+        if (opt->message)
+            snprintf(opt->message, opt->message_size, "%s: %s", failed, err);
+        free(st.rows);
+        free(st.generation_ms);
+        neatm_genome_destroy(st.champion);
+        free(dir);
+        free(checkpoint);
+        return NEATM_RUN_BAD_INPUT;
     }
     if (neatm_mkdirs(dir))
         *io_failed = 1;

@@ -2,7 +2,6 @@
 #include "util.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -205,33 +204,22 @@ int neatm_genome_count_enabled(const neatm_genome *g)
 
 /* Whole-genome invariants (see the header). Each part names the first problem it finds. */
 
-static int complain(char *err, size_t err_size, const char *fmt, ...)
-{
-    if (err && err_size) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err, err_size, fmt, ap);
-        va_end(ap);
-    }
-    return -1;
-}
-
 static int check_nodes(const neatm_genome *g, char *err, size_t err_size)
 {
     if (g->n_nodes < 1 || g->node_kind[0] != NEATM_NODE_BIAS)
-        return complain(err, err_size, "the first node must be the bias");
+        return neatm_error(err, err_size, "the first node must be the bias");
     for (int i = 0; i < g->n_nodes; i++) {
         if (g->node_kind[i] > NEATM_NODE_OUTPUT)
-            return complain(err, err_size, "node %d is of an unknown kind (%d)", g->node_id[i],
-                            g->node_kind[i]);
+            return neatm_error(err, err_size, "node %d is of an unknown kind (%d)", g->node_id[i],
+                               g->node_kind[i]);
         if (i > 0 && g->node_kind[i] == NEATM_NODE_BIAS)
-            return complain(err, err_size, "node %d is a second bias", g->node_id[i]);
+            return neatm_error(err, err_size, "node %d is a second bias", g->node_id[i]);
         if (g->node_id[i] < 0 || (i > 0 && g->node_id[i] <= g->node_id[i - 1]))
-            return complain(err, err_size, "node ids must be non-negative, increasing and "
-                                           "unique (node %d at place %d)", g->node_id[i], i);
+            return neatm_error(err, err_size, "node ids must be non-negative, increasing and "
+                                              "unique (node %d at place %d)", g->node_id[i], i);
     }
     if (neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT) < 1)
-        return complain(err, err_size, "the genome has no output node");
+        return neatm_error(err, err_size, "the genome has no output node");
     return 0;
 }
 
@@ -255,8 +243,8 @@ static int check_no_twin_links(const neatm_genome *g, char *err, size_t err_size
     int64_t k = twin >= 0 ? key[twin] : 0;
     free(key);
     if (twin >= 0)
-        return complain(err, err_size, "two connection genes link node %d to node %d",
-                        (int)(k >> 32), (int)(k & 0xFFFFFFFF));
+        return neatm_error(err, err_size, "two connection genes link node %d to node %d",
+                           (int)(k >> 32), (int)(k & 0xFFFFFFFF));
     return 0;
 }
 
@@ -266,23 +254,23 @@ static int check_links(const neatm_genome *g, char *err, size_t err_size)
     for (int c = 0; c < g->n_conns; c++) {
         long long innov = (long long)g->innov[c];
         if (g->innov[c] < 0 || (c > 0 && g->innov[c] <= g->innov[c - 1]))
-            return complain(err, err_size, "innovation numbers must be non-negative, "
-                                           "increasing and unique (%lld)", innov);
+            return neatm_error(err, err_size, "innovation numbers must be non-negative, "
+                                              "increasing and unique (%lld)", innov);
         int s = neatm_genome_find_node(g, g->src[c]), d = neatm_genome_find_node(g, g->dst[c]);
         if (s < 0 || d < 0)
-            return complain(err, err_size, "connection %lld names a node that does not exist",
-                            innov);
+            return neatm_error(err, err_size, "connection %lld names a node that does not exist",
+                               innov);
         if (g->node_kind[d] != NEATM_NODE_HIDDEN && g->node_kind[d] != NEATM_NODE_OUTPUT)
-            return complain(err, err_size, "connection %lld goes into the bias or an input",
-                            innov);
+            return neatm_error(err, err_size, "connection %lld goes into the bias or an input",
+                               innov);
         if (g->node_kind[s] == NEATM_NODE_OUTPUT)
-            return complain(err, err_size, "connection %lld comes out of an output", innov);
+            return neatm_error(err, err_size, "connection %lld comes out of an output", innov);
         if (!isfinite(g->weight[c]))
-            return complain(err, err_size, "connection %lld has a weight that is not finite",
-                            innov);
+            return neatm_error(err, err_size, "connection %lld has a weight that is not finite",
+                               innov);
         if (g->enabled[c] > 1 || g->frozen[c] > 1)
-            return complain(err, err_size, "connection %lld has flags other than 0 or 1",
-                            innov);
+            return neatm_error(err, err_size, "connection %lld has flags other than 0 or 1",
+                               innov);
     }
     return check_no_twin_links(g, err, err_size);
 }
@@ -306,7 +294,7 @@ static int check_acyclic(const neatm_genome *g, char *err, size_t err_size)
     free(order);
     free(live);
     if (ordered < g->n_nodes)
-        return complain(err, err_size, "the connections form a cycle");
+        return neatm_error(err, err_size, "the connections form a cycle");
     return 0;
 }
 
@@ -317,27 +305,27 @@ static int check_sensor(const neatm_genome *g, int s, int ground, char *err, siz
 {
     const neatm_sensor_gene *sg = &g->sensors[s];
     if (sg->type != 0 && sg->type != 1)
-        return complain(err, err_size, "sensor %d is of an unknown type (%d)", s, sg->type);
+        return neatm_error(err, err_size, "sensor %d is of an unknown type (%d)", s, sg->type);
     if (sg->id < 0)
-        return complain(err, err_size, "sensor %d has a negative id", s);
+        return neatm_error(err, err_size, "sensor %d has a negative id", s);
     if (!(fabs(sg->bearing) <= M_PI + ANGLE_SLACK) ||
         !(fabs(sg->orientation) <= M_PI / 2 + ANGLE_SLACK))
-        return complain(err, err_size, "sensor %d: bearing must lie in [-pi, pi] and "
-                                       "orientation in [-pi/2, pi/2]", s);
+        return neatm_error(err, err_size, "sensor %d: bearing must lie in [-pi, pi] and "
+                                          "orientation in [-pi/2, pi/2]", s);
     int k = neatm_genome_find_node(g, sg->node);
     if (k < 0 || g->node_kind[k] != NEATM_NODE_INPUT || k == ground)
-        return complain(err, err_size, "sensor %d must drive an input node other than the "
-                                       "ground sensor's", s);
+        return neatm_error(err, err_size, "sensor %d must drive an input node other than the "
+                                          "ground sensor's", s);
     if (s > 0 && g->sensors[s - 1].node >= sg->node)
-        return complain(err, err_size, "sensors must be listed by increasing node");
+        return neatm_error(err, err_size, "sensors must be listed by increasing node");
     return 0;
 }
 
 static int check_sensors(const neatm_genome *g, char *err, size_t err_size)
 {
     if (g->n_sensors < 0 || g->n_sensors > NEATM_MAX_SENSOR_GENES)
-        return complain(err, err_size, "%d sensors: at most %d", g->n_sensors,
-                        NEATM_MAX_SENSOR_GENES);
+        return neatm_error(err, err_size, "%d sensors: at most %d", g->n_sensors,
+                           NEATM_MAX_SENSOR_GENES);
     if (g->n_sensors == 0)
         return 0;
     int ground = 0;
@@ -348,13 +336,13 @@ static int check_sensors(const neatm_genome *g, char *err, size_t err_size)
             return -1;
     int inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
     if (inputs != g->n_sensors + 1)
-        return complain(err, err_size, "a body of %d sensors needs %d inputs (the ground "
-                                       "sensor, then one per sensor), not %d",
-                        g->n_sensors, g->n_sensors + 1, inputs);
+        return neatm_error(err, err_size, "a body of %d sensors needs %d inputs (the ground "
+                                          "sensor, then one per sensor), not %d",
+                           g->n_sensors, g->n_sensors + 1, inputs);
     for (int t = 0; t < 2; t++)
         if (!(g->fov[t] > 0.0 && g->fov[t] <= M_PI + ANGLE_SLACK && g->range[t] > 0.0 &&
               g->range[t] <= 1.0))
-            return complain(err, err_size, "FOV must lie in (0, pi] and range in (0, 1]");
+            return neatm_error(err, err_size, "FOV must lie in (0, pi] and range in (0, 1]");
     return 0;
 }
 
@@ -367,8 +355,8 @@ int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char 
     int inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
     int outputs = neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT);
     if (n_inputs > 0 && inputs != n_inputs)
-        return complain(err, err_size, "%d inputs where the task has %d", inputs, n_inputs);
+        return neatm_error(err, err_size, "%d inputs where the task has %d", inputs, n_inputs);
     if (n_outputs > 0 && outputs != n_outputs)
-        return complain(err, err_size, "%d outputs where the task has %d", outputs, n_outputs);
+        return neatm_error(err, err_size, "%d outputs where the task has %d", outputs, n_outputs);
     return 0;
 }

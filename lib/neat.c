@@ -178,8 +178,141 @@ static void speciate(neatm_population *pop)
             pop->species_of[pop->species[s].members[m]] = s;
 }
 
+/* Limits that keep every size a population computes (genomes x trials, node ids) in an int. */
+#define MAX_POPULATION 1000000
+#define MAX_TRIALS 1000000
+#define MAX_NETWORK_ENDS 1000000
+
+typedef struct named_value {
+    const char *name;
+    double value;
+} named_value;
+
+static int check_probabilities(const named_value *p, int n, char *err, size_t err_size)
+{
+    for (int i = 0; i < n; i++)
+        if (!(p[i].value >= 0.0 && p[i].value <= 1.0))
+            return neatm_error(err, err_size, "%s (%g) must be a probability in [0, 1]",
+                               p[i].name, p[i].value);
+    return 0;
+}
+
+static int check_finite(const named_value *v, int n, char *err, size_t err_size)
+{
+    for (int i = 0; i < n; i++)
+        if (!isfinite(v[i].value))
+            return neatm_error(err, err_size, "%s must be a finite number", v[i].name);
+    return 0;
+}
+
+#define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
+
+/* The body part of a def: sensor counts within the genome's sensor genes, limits in range. */
+static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
+{
+    if (m->mode == NEATM_MORPH_NONE)
+        return 0;
+    if (m->mode == NEATM_MORPH_FIXED) {
+        if (m->n_fixed < 1 || m->n_fixed > NEATM_MAX_SENSOR_GENES)
+            return neatm_error(err, err_size, "a fixed body needs 1 to %d sensors",
+                               NEATM_MAX_SENSOR_GENES);
+        for (int s = 0; s < m->n_fixed; s++)
+            if ((m->fixed[s].type != 0 && m->fixed[s].type != 1) ||
+                !isfinite(m->fixed[s].bearing) || !isfinite(m->fixed[s].orientation))
+                return neatm_error(err, err_size, "fixed sensor %d: unknown type or angles "
+                                                  "that are not finite", s);
+        for (int t = 0; t < 2; t++)
+            if (!(m->fixed_fov[t] > 0.0 && m->fixed_fov[t] <= M_PI + 1e-9) ||
+                !(m->fixed_range[t] > 0.0 && m->fixed_range[t] <= 1.0))
+                return neatm_error(err, err_size, "a fixed body's FOV must lie in (0, pi] and "
+                                                  "its range in (0, 1]");
+        return 0;
+    }
+    if (m->mode != NEATM_MORPH_EVOLVE)
+        return neatm_error(err, err_size, "unknown morphology mode %d", (int)m->mode);
+    int start = m->start_sensors[0] + m->start_sensors[1];
+    if (m->max_sensors < 1 || m->max_sensors > NEATM_MAX_SENSOR_GENES ||
+        m->start_sensors[0] < 0 || m->start_sensors[1] < 0 || start < 1 ||
+        start > m->max_sensors)
+        return neatm_error(err, err_size, "start sensors must be 1 to max_sensors, and "
+                                          "max_sensors 1 to %d", NEATM_MAX_SENSOR_GENES);
+    if (!(m->fov_min > 0.0 && m->fov_min <= m->fov_max && m->fov_max <= M_PI + 1e-9) ||
+        !(m->range_min > 0.0 && m->range_min <= m->range_max && m->range_max <= 1.0))
+        return neatm_error(err, err_size, "FOV limits must lie in (0, pi] and range limits in "
+                                          "(0, 1], min not above max");
+    named_value p[] = {{"position_mutation", m->position_mutation},
+                       {"fov_range_mutation", m->fov_range_mutation},
+                       {"number_mutation", m->number_mutation},
+                       {"add_ir", m->add_ir},
+                       {"new_link_density", m->new_link_density}};
+    named_value v[] = {{"position_dist", m->position_dist.a},
+                       {"position_dist", m->position_dist.b},
+                       {"fov_range_dist", m->fov_range_dist.a},
+                       {"fov_range_dist", m->fov_range_dist.b},
+                       {"ir_weight_sigma", m->weight_sigma[0]},
+                       {"ultrasonic_weight_sigma", m->weight_sigma[1]},
+                       {"min_spacing", m->min_spacing},
+                       {"c4", m->c4}, {"c5", m->c5}, {"c6", m->c6}, {"c7", m->c7}};
+    if (check_probabilities(p, COUNT(p), err, err_size) ||
+        check_finite(v, COUNT(v), err, err_size))
+        return -1;
+    return 0;
+}
+
+int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
+{
+    if (def->population < 1 || def->population > MAX_POPULATION)
+        return neatm_error(err, err_size, "population (%d) must be 1 to %d", def->population,
+                           MAX_POPULATION);
+    if (def->trials < 0 || def->trials > MAX_TRIALS)
+        return neatm_error(err, err_size, "trials (%d) must be 0 (one) to %d", def->trials,
+                           MAX_TRIALS);
+    if ((long long)def->population * (def->trials ? def->trials : 1) > INT_MAX)
+        return neatm_error(err, err_size, "population x trials must fit in an int");
+    /* With a body, the inputs are the ground sensor and the start sensors. */
+    if ((def->morph.mode == NEATM_MORPH_NONE &&
+         (def->n_inputs < 1 || def->n_inputs > MAX_NETWORK_ENDS)) ||
+        def->n_outputs < 1 || def->n_outputs > MAX_NETWORK_ENDS)
+        return neatm_error(err, err_size, "inputs (%d) and outputs (%d) must be 1 to %d",
+                           def->n_inputs, def->n_outputs, MAX_NETWORK_ENDS);
+    if (def->bias != NEATM_BIAS_EVOLVABLE && def->bias != NEATM_BIAS_FIXED)
+        return neatm_error(err, err_size, "unknown bias mode %d", (int)def->bias);
+    if (def->normalize != NEATM_NORMALIZE_NEAT && def->normalize != NEATM_NORMALIZE_NONE)
+        return neatm_error(err, err_size, "unknown normalize mode %d", (int)def->normalize);
+    named_value p[] = {{"initial_density", def->initial_density},
+                       {"survival_threshold", def->survival_threshold},
+                       {"weight_mutation", def->weight_mutation},
+                       {"weight_perturb", def->weight_perturb},
+                       {"disable_inherit", def->disable_inherit},
+                       {"mutation_only", def->mutation_only},
+                       {"mate_only", def->mate_only},
+                       {"interspecies", def->interspecies},
+                       {"add_node", def->add_node},
+                       {"add_link", def->add_link},
+                       {"remove_link", def->remove_link}};
+    named_value v[] = {{"bias_weight", def->bias_weight},
+                       {"weight_init", def->weight_init.a},
+                       {"weight_init", def->weight_init.b},
+                       {"weight_min", def->weight_min},
+                       {"weight_max", def->weight_max},
+                       {"c1", def->c1}, {"c2", def->c2}, {"c3", def->c3},
+                       {"compat_threshold", def->compat_threshold},
+                       {"weight_perturb_dist", def->weight_perturb_dist.a},
+                       {"weight_perturb_dist", def->weight_perturb_dist.b},
+                       {"slope", def->slope}};
+    if (check_probabilities(p, COUNT(p), err, err_size) ||
+        check_finite(v, COUNT(v), err, err_size))
+        return -1;
+    if (def->weight_min > def->weight_max)
+        return neatm_error(err, err_size, "weight_min (%g) must not exceed weight_max (%g)",
+                           def->weight_min, def->weight_max);
+    return check_morph_def(&def->morph, err, err_size);
+}
+
 neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed)
 {
+    if (neatm_neat_def_check(def, NULL, 0))
+        return NULL;
     neatm_population *pop = neatm_xcalloc(1, sizeof *pop);
     pop->def = *def;
     if (def->morph.mode != NEATM_MORPH_NONE)
@@ -578,6 +711,10 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
     }
     /* Build the shell the usual way (it allocates everything), then overwrite its state. */
     neatm_population *pop = neatm_population_create(def, seed);
+    if (!pop) {
+        neatm_neat_def_check(def, err, err_size);
+        return NULL;
+    }
     for (int s = 0; s < pop->n_species; s++)
         free_species(&pop->species[s]);
     pop->n_species = 0;

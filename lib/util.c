@@ -1,6 +1,7 @@
 #include "util.h"
 
 #include <errno.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -129,6 +130,17 @@ uint64_t neatm_fnv1a(uint64_t h, const void *p, size_t n)
         h *= 0x100000001B3ull;
     }
     return h;
+}
+
+int neatm_error(char *err, size_t err_size, const char *fmt, ...)
+{
+    if (err && err_size) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err, err_size, fmt, ap);
+        va_end(ap);
+    }
+    return -1;
 }
 
 double neatm_now(void)

@@ -35,6 +35,10 @@ int neatm_mkdirs(const char *path);
 #define NEATM_FNV_OFFSET 0xCBF29CE484222325ull
 uint64_t neatm_fnv1a(uint64_t h, const void *p, size_t n);
 
+/* printf into err (when err is not NULL and err_size not 0); returns -1, for
+ * `return neatm_error(err, size, "...", ...);` in checks that explain a refusal. */
+int neatm_error(char *err, size_t err_size, const char *fmt, ...);
+
 /* Monotonic wall clock in seconds. */
 double neatm_now(void);
 

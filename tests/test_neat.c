@@ -414,6 +414,60 @@ START_TEST(fixed_bias_is_never_mutated)
 }
 END_TEST
 
+/* One bad field per case, and a word of what the check must say about it. */
+static const char *break_def(neatm_neat_def *def, int how)
+{
+    switch (how) {
+    case 0: def->population = 0; return "population";
+    case 1: def->population = -3; return "population";
+    case 2: def->n_inputs = 0; return "inputs";
+    case 3: def->n_outputs = 0; return "outputs";
+    case 4: def->add_node = 1.5; return "add_node";
+    case 5: def->mate_only = NAN; return "mate_only";
+    case 6: def->slope = INFINITY; return "slope";
+    case 7: def->weight_init.b = NAN; return "weight_init";
+    case 8: def->weight_min = 3.0; def->weight_max = 2.0; return "weight_min";
+    case 9: def->trials = -1; return "trials";
+    case 10: def->population = 100000; def->trials = 100000; return "fit in an int";
+    case 11:
+        def->morph.mode = NEATM_MORPH_EVOLVE;
+        def->morph.start_sensors[0] = NEATM_MAX_SENSOR_GENES + 1;
+        def->morph.max_sensors = NEATM_MAX_SENSOR_GENES + 1;
+        return "start sensors";
+    case 12: def->morph.mode = NEATM_MORPH_EVOLVE; def->morph.add_ir = -0.1; return "add_ir";
+    case 13: def->morph.mode = NEATM_MORPH_FIXED; def->morph.n_fixed = 0; return "fixed body";
+    default: return NULL;
+    }
+}
+
+START_TEST(a_bad_def_makes_no_population_and_says_why)
+{
+    char err[200];
+    neatm_neat_def def = small_def();
+    ck_assert_msg(neatm_neat_def_check(&def, err, sizeof err) == 0, "%s", err);
+    for (int how = 0;; how++) {
+        def = small_def();
+        const char *says = break_def(&def, how);
+        if (!says)
+            break;
+        ck_assert_msg(neatm_population_create(&def, 1) == NULL, "case %d made one", how);
+        err[0] = '\0';
+        ck_assert_int_eq(neatm_neat_def_check(&def, err, sizeof err), -1);
+        ck_assert_msg(strstr(err, says) != NULL, "case %d: '%s' does not say '%s'", how, err,
+                      says);
+    }
+    /* A population of one is still a population. */
+    def = small_def();
+    def.population = 1;
+    neatm_population *pop = neatm_population_create(&def, 1);
+    ck_assert_ptr_nonnull(pop);
+    neatm_population_evaluate(pop, eval_sum, NULL);
+    neatm_population_reproduce(pop);
+    ck_assert_int_eq(neatm_population_size(pop), 1);
+    neatm_population_destroy(pop);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("neat");
@@ -421,6 +475,7 @@ int main(void)
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, innovations_are_shared_within_a_generation);
     tcase_add_test(tc, counters_at_their_end_skip_the_mutation);
+    tcase_add_test(tc, a_bad_def_makes_no_population_and_says_why);
     tcase_add_test(tc, add_node_splits_with_weights_one_and_old);
     tcase_add_test(tc, add_link_never_makes_a_cycle);
     tcase_add_test(tc, crossover_aligns_by_innovation);

@@ -109,7 +109,13 @@ typedef neatm_eval (*neatm_evaluate_fn)(void *ctx, neatm_network *net, const nea
 
 typedef struct neatm_population neatm_population;
 
-/* A start population (generation 0), speciated. The def is copied. */
+/* Whether a def can make a population: population 1 to 10^6, inputs (without a body) and
+ * outputs at least 1, probabilities in [0, 1], every number finite, weight_min <= weight_max,
+ * enums known, and a body within the sensor limits. Returns 0, or -1 with the first problem
+ * in err (err may be NULL). */
+int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size);
+/* A start population (generation 0), speciated. The def is copied. NULL if the def fails
+ * neatm_neat_def_check (which says why). */
 neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed);
 void neatm_population_destroy(neatm_population *pop);
 
