@@ -1,7 +1,9 @@
 /* libFuzzer harness: the checkpoint reader on arbitrary bytes (a population of 6, XOR). Inputs
- * whose first byte is odd are taken as a checkpoint's body and given a correct checksum, so
- * that the fuzzer also gets past the checksum into the parser; the others go in as they are. */
+ * whose first byte is odd are taken as a checkpoint's body and given correct checksums, its
+ * own and its genomes' (reseal.h), so that the fuzzer also gets past them into the parsers;
+ * the others go in as they are. */
 #include "neatm/neatm.h"
+#include "reseal.h"
 #include "results.h"
 #include "util.h"
 
@@ -18,13 +20,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FILE *f = fopen(path, "wb");
     if (!f)
         return 0;
-    if (size > 0 && (data[0] & 1)) {
-        uint64_t h = neatm_fnv1a(NEATM_FNV_OFFSET, data + 1, size - 1);
-        fwrite(data + 1, 1, size - 1, f);
-        fprintf(f, "checksum %016llx\n", (unsigned long long)h);
-    } else {
-        fwrite(data, 1, size, f);
-    }
+    size_t len;
+    char *text = resealed(data, size, 1, &len);
+    fwrite(text, 1, len, f);
+    free(text);
     fclose(f);
     neatm_neat_def def = neatm_default_neat_def();
     def.population = 6;

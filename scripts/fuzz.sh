@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # Fuzz the readers of every file neatm takes (spec, genome, checkpoint) with libFuzzer under
-# ASan + UBSan, each for SECONDS (default 60), starting from the corpora in fuzz/corpus/.
+# ASan + UBSan, each for SECONDS (default 60), starting from the corpora in fuzz/corpus/. The
+# genome harness also checks that whatever the reader accepts holds the whole-genome
+# invariants (it compiles and activates safely with its stated sizes); see fuzz/fuzz_genome.c.
+# Every target runs even if one fails; crashing inputs land in build-fuzz/artifacts/TARGET/, and
+# the script exits non-zero naming the targets that found something.
 #   scripts/fuzz.sh [SECONDS] [spec|genome|checkpoint ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,11 +17,23 @@ out=build-fuzz
 mkdir -p "$out"
 flags=(-std=c99 -D_XOPEN_SOURCE=700 -g -O1 -ffp-contract=off -fsanitize=fuzzer,address,undefined
        -fno-sanitize-recover=undefined -Wno-unknown-pragmas -Iinclude -Ilib)
+found=()
 for t in "${targets[@]}"; do
     clang "${flags[@]}" "fuzz/fuzz_$t.c" lib/*.c -lyaml -lm -o "$out/fuzz_$t"
-    mkdir -p "$out/corpus_$t"
+    mkdir -p "$out/corpus_$t" "$out/artifacts/$t"
+    options=(-max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048
+             -print_final_stats=1 -artifact_prefix="$out/artifacts/$t/")
+    # The genome dictionary serves the checkpoint too: its genomes are in the same format.
+    case $t in genome | checkpoint) options+=(-dict=fuzz/genome.dict) ;; esac
     echo "fuzz: $t for ${seconds}s"
     # New inputs go to a scratch corpus; the committed seeds stay as they are.
-    "$out/fuzz_$t" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
-        -print_final_stats=1 "$out/corpus_$t" "fuzz/corpus/$t" 2>&1 | tail -n 14
+    if ! "$out/fuzz_$t" "${options[@]}" "$out/corpus_$t" "fuzz/corpus/$t" >"$out/fuzz_$t.log" 2>&1; then
+        found+=("$t")
+    fi
+    tail -n 14 "$out/fuzz_$t.log"
 done
+if [ ${#found[@]} -gt 0 ]; then
+    echo "fuzz: found something in: ${found[*]} (inputs in $out/artifacts/, logs in $out/)"
+    exit 1
+fi
+echo "fuzz: nothing found"
