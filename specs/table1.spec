@@ -1,8 +1,8 @@
-# The paper's Table I (Nitschke & Nitschke... "The Benefits of Adaptive Behavior and Morphology
-# for Cooperation in Robot Teams", SSCI 2015) and DESIGN.md's decisions where the paper is
-# silent. Included by the table2_env*.spec files, which set the block distribution.
+# Table I of the paper "The Benefits of Adaptive Behavior and Morphology for Cooperation in
+# Robot Teams" (IEEE SSCI 2015), and docs/model.md's decisions where the paper is silent.
+# Included by the table2_env*.spec files, which set the block distribution.
 # Sources: (T1) Table I, (II-x)/(IV-x) paper sections, (NEAT) Stanley & Miikkulainen 2002,
-# (orig) the authors' implementation as DESIGN.md reports it, (ours) our choice.
+# (orig) the authors' implementation as docs/model.md reports it, (ours) our choice.
 task: gathering
 methods: [neatm, neat]
 runs: 20                      # T1: simulation runs
