@@ -1,5 +1,5 @@
-/* NEAT-M's morphology genes (paper section II, DESIGN section 4): the start body, the three
- * operators and the sensor terms of equation (1). */
+/* NEAT-M's morphology genes (paper section II, docs/model.md section 7, NEAT-M): the start
+ * body, the three operators and the sensor terms of equation (1). */
 #include "morph.h"
 #include "util.h"
 

@@ -10,7 +10,8 @@
 
 neatm_morph_def neatm_default_morph_def(void)
 {
-    /* Paper Table I where it speaks; DESIGN section 4 and our choices where it does not. */
+    /* Paper Table I where it speaks; docs/model.md section 7, NEAT-M, and our choices where
+     * it does not. */
     neatm_morph_def m;
     memset(&m, 0, sizeof m);
     m.mode = NEATM_MORPH_NONE;

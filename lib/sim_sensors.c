@@ -34,7 +34,8 @@ int neatm_morphology_inputs(const neatm_morphology *m)
     return m ? m->n_sensors + 1 : 0;
 }
 
-/* Response curves (DESIGN 5): ultrasonic linear, IR a bounded inverse square. */
+/* Response curves (docs/model.md section 3, Sensors): ultrasonic linear, IR a bounded inverse
+ * square. */
 static double response(int type, double d, double range)
 {
     if (d > range)

@@ -1,4 +1,4 @@
-/* NEAT-M's rules (paper section II, DESIGN section 4). */
+/* NEAT-M's rules (paper section II, docs/model.md section 7, NEAT-M). */
 #include "helpers.h"
 #include "morph.h"
 

@@ -1,4 +1,5 @@
-/* Running a spec: every method, `runs` times each, with the files of DESIGN section 6. */
+/* Running a spec: every method, `runs` times each, with the files of docs/model.md section 8
+ * (The experiment). */
 #ifndef NEATM_EXPERIMENT_H
 #define NEATM_EXPERIMENT_H
 

@@ -1,6 +1,6 @@
-/* The collective gathering simulator (paper sections III-IV, DESIGN section 5): a continuous,
- * kinematic 2D world of disc robots and square blocks. It knows nothing of NEAT: a controller
- * is any function from sensor values to two motor outputs.
+/* The collective gathering simulator (paper sections III-IV, docs/model.md sections 1-5): a
+ * continuous, kinematic 2D world of disc robots and square blocks. It knows nothing of NEAT:
+ * a controller is any function from sensor values to two motor outputs.
  *
  * Bad input is refused at the boundary, never simulated: a def or morphology outside the limits
  * noted on its fields, a non-finite position, an unknown type. A NULL world (or other NULL
@@ -34,8 +34,9 @@ typedef struct neatm_morphology {
     double range[2];     /* per type, (0, 1] of the environment size; types in use only */
 } neatm_morphology;
 
-/* The fixed Khepera III-like body (DESIGN 4): ultrasonic at 0, +90, -90 degrees, IR at +40,
- * -40, 180 degrees, all facing outward; IR FOV 0.2 rad range 0.05, ultrasonic 1.22 rad 0.1. */
+/* The fixed Khepera III-like body (docs/model.md section 3, Sensors): ultrasonic at 0, +90,
+ * -90 degrees, IR at +40, -40, 180 degrees, all facing outward; IR FOV 0.2 rad range 0.05,
+ * ultrasonic 1.22 rad 0.1. */
 neatm_morphology neatm_khepera_morphology(void);
 /* Inputs a controller receives: one per cone sensor, then the ground sensor. 0 for NULL. */
 int neatm_morphology_inputs(const neatm_morphology *m);
