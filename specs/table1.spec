@@ -15,6 +15,8 @@ sim:
   robots: 20                  # T1: robot team size
   steps: 10000                # T1: iterations per epoch
   max_step: 0.013             # T1: maximum robot movement per iteration
+  motion: differential        # IV-C "two wheel motors"; orig: outputs are the wheel commands
+  wheel_base: 0.003           # orig: wheels at 0.75 of the radius each side of the centre
   robot_diameter: 0.004       # T1: robot size
   grip_distance: 0.002        # T1: gripping distance
   wait_for_help: -1           # T1: "remaining lifetime" (-1: wait until help comes)
