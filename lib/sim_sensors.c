@@ -62,6 +62,21 @@ static double response(int type, double d, double range)
 /* Everything near robot `self` that some sensor of it may reach, with the lower bound on its
  * distance from any apex on the rim: centre distance less the robot's radius and the object's
  * bounding radius. What lies beyond the longest range reads 0 in every sensor and is left out. */
+/* Writes the candidate at (x, y) into slot n: half is a block's half side, or negative for a
+ * robot of radius r. Returns whether it is within reach, i.e. whether to keep it. */
+static int put_candidate(sim_candidates *seen, int n, const sim_robot *me, double r,
+                         double reach, double x, double y, double half)
+{
+    double dx = x - me->x, dy = y - me->y;
+    double extent = half < 0.0 ? r : 1.4142135623730951 * half; /* the object's bounding radius */
+    double bound = sqrt(dx * dx + dy * dy) - r - extent - BOUND_SLACK;
+    seen->x[n] = x;
+    seen->y[n] = y;
+    seen->half[n] = half;
+    seen->bound[n] = bound;
+    return bound <= reach;
+}
+
 static void gather_candidates(neatm_world *w, const sim_robot *me, int self,
                               const grid_entry *near_robots, int n_near_robots,
                               const grid_entry *near_blocks, int n_near_blocks)
@@ -71,48 +86,19 @@ static void gather_candidates(neatm_world *w, const sim_robot *me, int self,
     /* Branch-free filters: write every candidate, keep it by advancing the count. */
     int n = 0;
     if (!near_robots) {
-        for (int j = 0; j < w->n_robots; j++) {
-            const sim_robot *o = &w->robots[j];
-            double dx = o->x - me->x, dy = o->y - me->y;
-            seen->x[n] = o->x;
-            seen->y[n] = o->y;
-            seen->half[n] = -1.0;
-            double bound = sqrt(dx * dx + dy * dy) - 2.0 * r - BOUND_SLACK;
-            seen->bound[n] = bound;
-            n += (j != self) & (bound <= reach);
-        }
-        for (int b = 0; b < w->n_blocks; b++) {
-            const sim_block *o = &w->blocks[b];
-            double dx = o->x - me->x, dy = o->y - me->y;
-            double bound = sqrt(dx * dx + dy * dy) - r - 1.4142135623730951 * o->half - BOUND_SLACK;
-            seen->x[n] = o->x;
-            seen->y[n] = o->y;
-            seen->half[n] = o->half;
-            seen->bound[n] = bound;
-            n += bound <= reach;
-        }
-        seen->n = n;
-        return;
-    }
-    for (int k = 0; k < n_near_robots; k++) {
-        const grid_entry *o = &near_robots[k];
-        double dx = o->x - me->x, dy = o->y - me->y;
-        double bound = sqrt(dx * dx + dy * dy) - 2.0 * r - BOUND_SLACK;
-        seen->x[n] = o->x;
-        seen->y[n] = o->y;
-        seen->half[n] = -1.0;
-        seen->bound[n] = bound;
-        n += (o->index != self) & (bound <= reach);
-    }
-    for (int k = 0; k < n_near_blocks; k++) {
-        const grid_entry *o = &near_blocks[k];
-        double dx = o->x - me->x, dy = o->y - me->y;
-        double bound = sqrt(dx * dx + dy * dy) - r - 1.4142135623730951 * o->half - BOUND_SLACK;
-        seen->x[n] = o->x;
-        seen->y[n] = o->y;
-        seen->half[n] = o->half;
-        seen->bound[n] = bound;
-        n += bound <= reach;
+        for (int j = 0; j < w->n_robots; j++)
+            n += (j != self) &
+                 put_candidate(seen, n, me, r, reach, w->robots[j].x, w->robots[j].y, -1.0);
+        for (int b = 0; b < w->n_blocks; b++)
+            n += put_candidate(seen, n, me, r, reach, w->blocks[b].x, w->blocks[b].y,
+                               w->blocks[b].half);
+    } else {
+        for (int k = 0; k < n_near_robots; k++)
+            n += (near_robots[k].index != self) &
+                 put_candidate(seen, n, me, r, reach, near_robots[k].x, near_robots[k].y, -1.0);
+        for (int k = 0; k < n_near_blocks; k++)
+            n += put_candidate(seen, n, me, r, reach, near_blocks[k].x, near_blocks[k].y,
+                               near_blocks[k].half);
     }
     seen->n = n;
 }
