@@ -25,6 +25,21 @@ exits_with() {
     [ "$got" -eq "$want" ] || { echo "exit $got, wanted $want: $*" >&2; return 1; }
 }
 
+# exits_saying CODE PATTERN COMMAND...: the command must exit with CODE and say PATTERN (a
+# grep pattern) on stderr.
+exits_saying() {
+    local want=$1 pattern=$2
+    shift 2
+    "$@" >"$tmp/said.out" 2>"$tmp/said.err"
+    local got=$?
+    [ "$got" -eq "$want" ] || { echo "exit $got, wanted $want: $*" >&2; cat "$tmp/said.err" >&2; return 1; }
+    grep -q -- "$pattern" "$tmp/said.err" || {
+        echo "stderr does not say '$pattern': $*" >&2
+        cat "$tmp/said.err" >&2
+        return 1
+    }
+}
+
 finish() {
     echo "$passed passed, $failed failed"
     [ "$failed" -eq 0 ]

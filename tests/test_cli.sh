@@ -11,9 +11,8 @@ check "--help lists the commands" bash -c "'$neatm' --help | grep -q 'run SPEC'"
 check "run --help names every option" bash -c \
     "'$neatm' run --help | grep -q -- '--generations' && '$neatm' run --help | grep -q -- '--set KEY=VALUE'"
 check "unknown command exits 2" exits_with 2 "$neatm" frobnicate
-check "unknown option exits 2 and names it" bash -c \
-    "! '$neatm' run '$src/specs/xor.spec' --frob 2>&1 >/dev/null | grep -q -- --frob && exit 1;
-     '$neatm' run '$src/specs/xor.spec' --frob >/dev/null 2>&1; [ \$? -eq 2 ]"
+check "unknown option exits 2 and names it" exits_saying 2 "'--frob'" \
+    "$neatm" run "$src/specs/xor.spec" --frob
 check "missing spec argument exits 2" exits_with 2 "$neatm" run
 
 printf 'runs: 2\nneat:\n  popluation: 10\n  c1: x\n' >"$tmp/bad.spec"
@@ -132,8 +131,8 @@ check "replay refuses a genome with more outputs than the two motors" bash -c \
     "'$neatm' replay '$tmp/more_outputs.genome' --spec '$tmp/tiny.spec' 2>&1 | grep -q '3 outputs where the task has 2';
      '$neatm' replay '$tmp/more_outputs.genome' --spec '$tmp/tiny.spec' >/dev/null 2>&1; [ \$? -eq 2 ]"
 printf 'neatm-genome 1\nfitness 0x0p+0\n' >"$tmp/broken.genome"
-check "a truncated genome is refused with its line" bash -c \
-    "'$neatm' inspect '$tmp/broken.genome' 2>&1 | grep -q 'line 3'; '$neatm' inspect '$tmp/broken.genome' >/dev/null 2>&1; [ \$? -eq 2 ]"
+check "a truncated genome is refused with its line" exits_saying 2 'broken.genome: line 3' \
+    "$neatm" inspect "$tmp/broken.genome"
 
 # The same runs one by one with --only into another folder, then summarize: the same results.
 for job in neatm:0 neatm:1 neat:0 neat:1; do
@@ -211,8 +210,7 @@ assert records('$tmp/sig1') == whole
 assert records('$tmp/sig2') == whole
 assert records('$tmp/kill') == whole
 "
-check "a resume refuses a changed spec and says what changed" bash -c \
-    "'$neatm' ${long[*]} --out '$tmp/sig1' --resume --set neat.c1=2 2>&1 | grep -q 'neat.c1: 1 -> 2';
-     '$neatm' ${long[*]} --out '$tmp/sig1' --resume --set neat.c1=2 >/dev/null 2>&1; [ \$? -eq 2 ]"
+check "a resume refuses a changed spec and says what changed" exits_saying 2 'neat.c1: 1 -> 2' \
+    "$neatm" "${long[@]}" --out "$tmp/sig1" --resume --set neat.c1=2
 
 finish

@@ -385,7 +385,8 @@ START_TEST(broken_checkpoints_are_refused_with_a_reason)
     ck_assert_int_eq(resume_after(other_version, message), NEATM_RUN_BAD_INPUT);
     ck_assert_ptr_nonnull(strstr(message, "not a neatm checkpoint of this version"));
     ck_assert_int_eq(resume_after(empty_it, message), NEATM_RUN_BAD_INPUT);
-    ck_assert_ptr_nonnull(strstr(message, "checkpoint"));
+    /* The reason, not the path (which says "checkpoint" too). */
+    ck_assert_ptr_nonnull(strstr(message, "not a neatm checkpoint"));
 }
 END_TEST
 
