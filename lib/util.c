@@ -1,9 +1,14 @@
 #include "util.h"
 
+#include <ctype.h>
+#include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -46,20 +51,60 @@ char *neatm_xstrdup(const char *s)
     return d;
 }
 
+/* This host's name as it goes into temporary names and lock files: no '/' or spaces. */
+static void this_host(char *host, size_t size)
+{
+    if (gethostname(host, size) != 0)
+        host[0] = '\0';
+    host[size - 1] = '\0';
+    for (char *c = host; *c; c++)
+        if (!isalnum((unsigned char)*c) && *c != '-' && *c != '_' && *c != '.')
+            *c = '_';
+    if (!host[0])
+        snprintf(host, size, "localhost");
+}
+
+#define TEMPORARY_MARK ".neatm-tmp."
+
+/* DIR/.NAME.neatm-tmp.HOST.PID.COUNTER, newly allocated. */
+static char *temporary_name(const char *path)
+{
+    static unsigned long counter;
+    char host[64];
+    this_host(host, sizeof host);
+    const char *slash = strrchr(path, '/');
+    int dir_len = slash ? (int)(slash - path) + 1 : 0;
+    size_t n = strlen(path) + strlen(host) + 64;
+    char *tmp = neatm_xmalloc(n);
+    snprintf(tmp, n, "%.*s.%s" TEMPORARY_MARK "%s.%ld.%lu", dir_len, path, path + dir_len, host,
+             (long)getpid(), ++counter);
+    return tmp;
+}
+
 int neatm_atomic_open(neatm_atomic_file *af, const char *path)
 {
-    size_t n = strlen(path);
     af->path = neatm_xstrdup(path);
-    af->tmp_path = neatm_xmalloc(n + 32);
-    snprintf(af->tmp_path, n + 32, "%s.tmp.%ld", path, (long)getpid());
-    af->fp = fopen(af->tmp_path, "w");
-    if (!af->fp) {
-        free(af->path);
+    af->fp = NULL;
+    /* O_EXCL: never write into something already there; a name left by a dead process with
+     * this PID (or taken by another thread) just moves the counter on. */
+    int reason = EEXIST;
+    for (int attempt = 0; attempt < 100 && reason == EEXIST; attempt++) {
+        af->tmp_path = temporary_name(path);
+        int fd = open(af->tmp_path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0 && (af->fp = fdopen(fd, "w")) != NULL)
+            return 0;
+        reason = errno; /* EEXIST: a name clash, try the next */
+        if (fd >= 0) {
+            close(fd);
+            remove(af->tmp_path);
+        }
         free(af->tmp_path);
-        af->path = af->tmp_path = NULL;
-        return -1;
+        af->tmp_path = NULL;
     }
-    return 0;
+    free(af->path);
+    af->path = NULL;
+    errno = reason;
+    return -1;
 }
 
 static void atomic_free(neatm_atomic_file *af)
@@ -70,27 +115,286 @@ static void atomic_free(neatm_atomic_file *af)
     af->fp = NULL;
 }
 
+/* A rename is only durable once the folder holding it is synced. */
+static int sync_folder_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    char *dir = slash ? neatm_xstrdup(path) : neatm_xstrdup(".");
+    if (slash)
+        dir[slash == path ? 1 : slash - path] = '\0';
+    int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    free(dir);
+    if (fd < 0)
+        return -1;
+    /* Some file systems cannot sync a folder (EINVAL): nothing more can be done there. */
+    int rc = fsync(fd) != 0 && errno != EINVAL ? -1 : 0;
+    int e = errno;
+    close(fd);
+    errno = e;
+    return rc;
+}
+
 int neatm_atomic_commit(neatm_atomic_file *af)
 {
-    int failed = ferror(af->fp) != 0;
-    failed |= fflush(af->fp) != 0;
-    failed |= fsync(fileno(af->fp)) != 0;
-    failed |= fclose(af->fp) != 0;
-    if (!failed)
-        failed = rename(af->tmp_path, af->path) != 0;
-    if (failed)
+    errno = 0;
+    int failed = fflush(af->fp) != 0 || ferror(af->fp) != 0 || fsync(fileno(af->fp)) != 0;
+    int reason = failed ? (errno ? errno : EIO) : 0;
+    if (fclose(af->fp) != 0 && !failed) {
+        failed = 1;
+        reason = errno;
+    }
+    if (!failed && rename(af->tmp_path, af->path) != 0) {
+        failed = 1;
+        reason = errno;
+    }
+    if (failed) {
         remove(af->tmp_path);
+    } else if (sync_folder_of(af->path) != 0) {
+        failed = 1;
+        reason = errno;
+    }
     atomic_free(af);
+    errno = reason;
     return failed ? -1 : 0;
 }
 
 void neatm_atomic_abort(neatm_atomic_file *af)
 {
+    int e = errno;
     if (af->fp)
         fclose(af->fp);
     if (af->tmp_path)
         remove(af->tmp_path);
     atomic_free(af);
+    errno = e;
+}
+
+int neatm_atomic_write(const char *path, const void *data, size_t len)
+{
+    neatm_atomic_file af;
+    if (neatm_atomic_open(&af, path))
+        return -1;
+    fwrite(data, 1, len, af.fp);
+    return neatm_atomic_commit(&af);
+}
+
+static int all_digits(const char *s, size_t max_len)
+{
+    size_t n = strlen(s);
+    if (n == 0 || n > max_len)
+        return 0;
+    for (; *s; s++)
+        if (!isdigit((unsigned char)*s))
+            return 0;
+    return 1;
+}
+
+/* Is name a temporary of this host's whose process is gone? */
+static int dead_temporary(const char *name, const char *host)
+{
+    const char *mark = NULL;
+    for (const char *m = strstr(name, TEMPORARY_MARK); m; m = strstr(m + 1, TEMPORARY_MARK))
+        mark = m;
+    if (name[0] != '.' || !mark)
+        return 0;
+    char tail[256]; /* HOST.PID.COUNTER */
+    snprintf(tail, sizeof tail, "%s", mark + strlen(TEMPORARY_MARK));
+    char *counter = strrchr(tail, '.');
+    if (!counter || !all_digits(counter + 1, 20))
+        return 0;
+    *counter = '\0';
+    char *pid_text = strrchr(tail, '.');
+    if (!pid_text || !all_digits(pid_text + 1, 9))
+        return 0;
+    *pid_text = '\0';
+    long pid = strtol(pid_text + 1, NULL, 10);
+    if (strcmp(tail, host) != 0 || pid <= 0 || pid == (long)getpid())
+        return 0;
+    return kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+}
+
+void neatm_remove_dead_temporaries(const char *dir)
+{
+    char host[64];
+    this_host(host, sizeof host);
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        if (dead_temporary(e->d_name, host)) {
+            char *path = neatm_path_join(dir, e->d_name);
+            remove(path);
+            free(path);
+        }
+    }
+    closedir(d);
+}
+
+/* O_NONBLOCK: opening a FIFO must not wait for a writer; then only a regular file is kept. */
+static int open_regular(const char *path, char *err, size_t err_size)
+{
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) {
+        snprintf(err, err_size, "cannot open: %s", strerror(errno));
+        return -1;
+    }
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        snprintf(err, err_size, "not a regular file");
+        close(fd);
+        errno = EINVAL;
+        return -1;
+    }
+    int flags = fcntl(fd, F_GETFL);
+    if (flags >= 0)
+        fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+    return fd;
+}
+
+FILE *neatm_fopen_regular(const char *path, char *err, size_t err_size)
+{
+    int fd = open_regular(path, err, err_size);
+    if (fd < 0)
+        return NULL;
+    FILE *in = fdopen(fd, "r");
+    if (!in) {
+        snprintf(err, err_size, "cannot open: %s", strerror(errno));
+        close(fd);
+    }
+    return in;
+}
+
+char *neatm_read_regular(const char *path, size_t max_bytes, size_t *len, char *err,
+                         size_t err_size)
+{
+    int fd = open_regular(path, err, err_size);
+    if (fd < 0)
+        return NULL;
+    size_t cap = 4096, n = 0;
+    char *data = neatm_xmalloc(cap + 1);
+    for (;;) {
+        if (n == cap) {
+            if (cap > max_bytes)
+                break;
+            cap *= 2;
+            data = neatm_xrealloc(data, cap + 1);
+        }
+        ssize_t got = read(fd, data + n, cap - n);
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got < 0) {
+            snprintf(err, err_size, "cannot read: %s", strerror(errno));
+            close(fd);
+            free(data);
+            return NULL;
+        }
+        if (got == 0)
+            break;
+        n += (size_t)got;
+    }
+    close(fd);
+    if (n > max_bytes) {
+        snprintf(err, err_size, "larger than %zu bytes", max_bytes);
+        free(data);
+        return NULL;
+    }
+    data[n] = '\0';
+    *len = n;
+    return data;
+}
+
+#define CHECKSUM_LINE_BYTES 26 /* "checksum " + 16 hex digits + "\n" */
+
+int neatm_write_checksummed(const char *path, const char *body, size_t len)
+{
+    neatm_atomic_file af;
+    if (neatm_atomic_open(&af, path))
+        return -1;
+    fwrite(body, 1, len, af.fp);
+    fprintf(af.fp, "checksum %016llx\n",
+            (unsigned long long)neatm_fnv1a(NEATM_FNV_OFFSET, body, len));
+    return neatm_atomic_commit(&af);
+}
+
+char *neatm_read_checksummed(const char *path, const char *magic, const char *what,
+                             size_t max_bytes, size_t *body_len, char *err, size_t err_size)
+{
+    char reason[256];
+    size_t got;
+    char *data = neatm_read_regular(path, max_bytes, &got, reason, sizeof reason);
+    if (!data) {
+        snprintf(err, err_size, "%s: %s", path, reason);
+        return NULL;
+    }
+    size_t magic_len = strlen(magic);
+    if (got == 0) {
+        snprintf(err, err_size, "%s: empty (not a neatm %s)", path, what);
+    } else if (got <= magic_len || strncmp(data, magic, magic_len) != 0 ||
+               data[magic_len] != '\n') {
+        snprintf(err, err_size, "%s: not a neatm %s of this version (expected '%s')", path, what,
+                 magic);
+    } else {
+        /* The checksum is the last line; everything before it is what it covers. */
+        char *line = got >= CHECKSUM_LINE_BYTES ? data + got - CHECKSUM_LINE_BYTES : NULL;
+        unsigned long long want;
+        char tail;
+        if (!line || (line > data && line[-1] != '\n') ||
+            sscanf(line, "checksum %16llx%c", &want, &tail) != 2 || tail != '\n') {
+            snprintf(err, err_size, "%s: truncated (no checksum at the end)", path);
+        } else if (neatm_fnv1a(NEATM_FNV_OFFSET, data, (size_t)(line - data)) != want) {
+            snprintf(err, err_size, "%s: corrupted (checksum mismatch)", path);
+        } else {
+            *body_len = (size_t)(line - data);
+            *line = '\0';
+            return data;
+        }
+    }
+    free(data);
+    return NULL;
+}
+
+int neatm_lock_file(const char *path, int exclusive, char *holder, size_t holder_size)
+{
+    int fd = open(path, O_RDWR | O_CREAT | O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0666);
+    if (fd < 0)
+        return -2;
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        errno = EINVAL;
+        return -2;
+    }
+    if (flock(fd, (exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
+        int e = errno;
+        ssize_t n = e == EWOULDBLOCK ? pread(fd, holder, holder_size - 1, 0) : -1;
+        holder[n > 0 ? n : 0] = '\0';
+        holder[strcspn(holder, "\n")] = '\0';
+        close(fd);
+        errno = e;
+        return e == EWOULDBLOCK ? -1 : -2;
+    }
+    /* Who holds it: an exclusive holder says; a shared one clears what an earlier one said. */
+    if (ftruncate(fd, 0) == 0 && exclusive) {
+        char host[64], line[128];
+        this_host(host, sizeof host);
+        int n = snprintf(line, sizeof line, "pid %ld on %s\n", (long)getpid(), host);
+        if (pwrite(fd, line, (size_t)n, 0) != n) {
+            /* Only the message of a refused process would lack the holder. */
+        }
+    }
+    return fd;
+}
+
+void neatm_unlock_file(int fd)
+{
+    if (fd < 0)
+        return;
+    /* The holder's pid and host would be stale once it lets go. */
+    if (ftruncate(fd, 0) != 0) {
+        /* Harmless: only a refused process reads them, and only while someone holds it. */
+    }
+    close(fd);
 }
 
 char *neatm_path_join(const char *a, const char *b)

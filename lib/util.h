@@ -12,17 +12,49 @@ void *neatm_xrealloc(void *p, size_t size);
 char *neatm_xstrdup(const char *s);
 
 /* A file written under a temporary name and renamed into place on commit, so a reader (or a
- * crash) only ever sees the old complete file or the new complete one. */
+ * crash) only ever sees the old complete file or the new complete one. The temporary is
+ * DIR/.NAME.neatm-tmp.HOST.PID.COUNTER: recognisably neatm's, and whose. */
 typedef struct neatm_atomic_file {
     FILE *fp;
     char *path;
     char *tmp_path;
 } neatm_atomic_file;
 
+/* On failure these return -1 with errno saying why (EFBIG, ENOSPC, ...). */
 int neatm_atomic_open(neatm_atomic_file *af, const char *path);
-/* Flush, fsync, rename. Returns 0 on success; on failure the target is untouched. */
+/* Flush, fsync, rename, fsync the folder (so that the rename survives a crash). On failure
+ * the target is untouched and the temporary removed. */
 int neatm_atomic_commit(neatm_atomic_file *af);
 void neatm_atomic_abort(neatm_atomic_file *af);
+/* len bytes, atomically. */
+int neatm_atomic_write(const char *path, const void *data, size_t len);
+
+/* Remove the temporaries in dir that neatm processes provably left dead: named by this host
+ * and a process that no longer exists. Live ones, other hosts' and any other file stay. */
+void neatm_remove_dead_temporaries(const char *dir);
+
+/* Readers open regular files only: a FIFO or a device would block or never end. fopen with
+ * the reason (without the path) in err on failure. */
+FILE *neatm_fopen_regular(const char *path, char *err, size_t err_size);
+/* The whole regular file, NUL-terminated, refused above max_bytes; NULL with the reason. */
+char *neatm_read_regular(const char *path, size_t max_bytes, size_t *len, char *err,
+                         size_t err_size);
+
+/* Files that end in a line "checksum HEX", the FNV-1a of everything before it (checkpoints,
+ * run records): body then that line, atomically. */
+int neatm_write_checksummed(const char *path, const char *body, size_t len);
+/* Read one back, checked: a regular file of at most max_bytes, its first line magic, its
+ * checksum. Returns the body (NUL-terminated after body_len bytes) or NULL with "PATH: reason"
+ * in err; `what` names the kind of file in messages. */
+char *neatm_read_checksummed(const char *path, const char *magic, const char *what,
+                             size_t max_bytes, size_t *body_len, char *err, size_t err_size);
+
+/* An advisory lock (flock) on the file at path, created if missing: shared or exclusive,
+ * never waiting. An exclusive holder writes its pid and host into the file. Returns the
+ * descriptor to keep, -1 if another process holds a conflicting lock (holder then receives
+ * what it wrote, or "" for shared holders), or -2 with errno if the file cannot be opened. */
+int neatm_lock_file(const char *path, int exclusive, char *holder, size_t holder_size);
+void neatm_unlock_file(int fd);
 
 /* "a/b", newly allocated. */
 char *neatm_path_join(const char *a, const char *b);
