@@ -3,6 +3,7 @@
 
 #include "bench.h"
 
+#include <errno.h>
 #include <omp.h>
 #include <signal.h>
 #include <stdio.h>
@@ -38,9 +39,13 @@ static const char usage_run[] =
     "  DIR/summary.json                   one record per (method, run), and aggregates\n"
     "  DIR/METHOD/run-NN/generations.csv  one row per generation\n"
     "  DIR/METHOD/run-NN/champion.genome  the best genome of the run\n"
-    "  DIR/METHOD/run-NN/run.txt          the run's record, written when it finishes\n"
+    "  DIR/METHOD/run-NN/run.txt          the run's record, written when it finishes, with the\n"
+    "                                     checksums of the two files above and its own\n"
     "  DIR/METHOD/run-NN/checkpoint       its state after each generation, until it finishes\n"
-    "Every file is written under a temporary name and renamed, so none is ever half-written.\n"
+    "Every file is written under a temporary name (.NAME.neatm-tmp.HOST.PID.N) and renamed, so\n"
+    "none is ever half-written. The folder is locked (DIR/.neatm-lock): a second run into it\n"
+    "is refused; --only runs share it and each locks its own run folder. A write that fails\n"
+    "stops the run at once, naming the file and the reason.\n"
     "\n"
     "options:\n"
     "  --runs N           runs per method (spec key `runs`)\n"
@@ -51,15 +56,18 @@ static const char usage_run[] =
     "  --set KEY=VALUE    set any spec key, e.g. --set neat.population=200\n"
     "  --quiet            no progress on stderr\n"
     "  --resume           go on from each unfinished run's checkpoint, skip finished runs\n"
-    "                     (refused if the spec changed beyond runs, generations, threads)\n"
+    "                     (refused if the spec changed beyond runs, generations, threads, or\n"
+    "                     a run folder is another spec's or corrupted)\n"
     "  --only METHOD:RUN  run only that run (e.g. neatm:3), for spreading a spec's runs over\n"
-    "                     machines into one folder; the summary covers every finished run\n"
+    "                     machines into one folder; then `neatm summarize DIR` writes the\n"
+    "                     summary of every finished run\n"
     "\n"
     "Progress goes to stderr: a live line on a terminal, one line per run otherwise.\n"
-    "Ctrl-C stops after the current generation with a valid checkpoint (exit 130); a\n"
-    "second Ctrl-C exits at once, leaving the last one. --resume goes on, bit for bit.\n"
-    "exit status: 0 done, 1 could not write results, 2 bad spec, usage or checkpoint,\n"
-    "130 interrupted\n";
+    "Ctrl-C stops after the current generation with a valid checkpoint (after the current\n"
+    "run if that was its last generation; exit 130); a second Ctrl-C exits at once, leaving\n"
+    "the last one. --resume goes on, bit for bit.\n"
+    "exit status: 0 done, 1 could not write results, 2 bad spec, usage, checkpoint or run\n"
+    "folder, 3 the folder is in use by another neatm, 130 interrupted\n";
 
 static const char usage_validate[] =
     "usage: neatm validate SPEC [--set KEY=VALUE]...\n"
@@ -95,7 +103,8 @@ static const char usage_summarize[] =
     "usage: neatm summarize DIR\n"
     "\n"
     "Rebuilds DIR/summary.json from DIR/spec.resolved.yaml and every finished run folder\n"
-    "DIR/METHOD/run-NN (for runs made with --only on several machines).\n";
+    "DIR/METHOD/run-NN (for runs made with --only on several machines). A run folder of\n"
+    "another spec, or whose files do not match their checksums, is left out with a warning.\n";
 
 static const char usage_bench[] =
     "usage: neatm bench [--steps N] [--threads N] [--seconds S] [--case NAME]\n"
@@ -387,8 +396,9 @@ static int cmd_inspect(int argc, char **argv)
     return rc;
 }
 
-/* The seed and generation a run.txt beside the genome records, if there is one. */
-static void recorded_origin(const char *genome_path, uint64_t *seed, int *generation)
+/* The seed and generation the run.txt beside the genome records, if there is one. Returns -1
+ * (having said why) if there is one that does not verify. */
+static int recorded_origin(const char *genome_path, uint64_t *seed, int *generation)
 {
     char dir[4096];
     snprintf(dir, sizeof dir, "%s", genome_path);
@@ -397,20 +407,12 @@ static void recorded_origin(const char *genome_path, uint64_t *seed, int *genera
         slash[1] = '\0';
     else
         dir[0] = '\0';
-    char path[4200];
+    char path[4200], err[512];
     snprintf(path, sizeof path, "%srun.txt", dir);
-    FILE *in = fopen(path, "r");
-    if (!in)
-        return;
-    char key[64];
-    char value[128];
-    while (fscanf(in, "%63s %127s", key, value) == 2) {
-        if (!strcmp(key, "seed"))
-            *seed = strtoull(value, NULL, 10);
-        else if (!strcmp(key, "best_generation"))
-            *generation = atoi(value);
-    }
-    fclose(in);
+    if (neatm_run_origin(path, seed, generation, err, sizeof err) >= 0)
+        return 0;
+    fprintf(stderr, "neatm replay: %s (or give --seed and --generation)\n", err);
+    return -1;
 }
 
 typedef struct replay_job {
@@ -497,7 +499,10 @@ static int cmd_replay(int argc, char **argv)
     }
     uint64_t run_seed = 0;
     int gen = 0;
-    recorded_origin(genome_path, &run_seed, &gen);
+    if ((seed < 0 || generation < 0) && recorded_origin(genome_path, &run_seed, &gen)) {
+        neatm_genome_destroy(g);
+        return EXIT_USAGE;
+    }
     if (seed >= 0)
         run_seed = (uint64_t)seed;
     if (generation >= 0)
@@ -531,15 +536,16 @@ static int cmd_summarize(int argc, char **argv)
     }
     if (argc != 1 || argv[0][0] == '-')
         return usage_error("summarize", "%s", "expects exactly one DIR");
-    char path[4096];
-    snprintf(path, sizeof path, "%s/spec.resolved.yaml", argv[0]);
-    cli_args a = {0};
-    a.spec_path = path;
     neatm_spec spec;
-    if (load_spec(&a, &spec))
+    neatm_diag diag = {0, NULL};
+    if (neatm_experiment_spec(argv[0], &spec, &diag)) {
+        neatm_diag_print(&diag, stderr);
+        neatm_diag_free(&diag);
         return EXIT_USAGE;
-    if (neatm_experiment_summarize(&spec, argv[0], neatm_spec_threads(&spec))) {
-        fprintf(stderr, "neatm summarize: could not write %s/summary.json\n", argv[0]);
+    }
+    if (neatm_experiment_summarize(&spec, argv[0], neatm_spec_threads(&spec), stderr)) {
+        fprintf(stderr, "neatm summarize: cannot write %s/summary.json: %s\n", argv[0],
+                strerror(errno));
         return 1;
     }
     printf("%s/summary.json\n", argv[0]);
@@ -666,7 +672,7 @@ static int cmd_run(int argc, char **argv)
     if (rc == NEATM_RUN_INTERRUPTED)
         fprintf(stderr, "neatm run: interrupted; checkpoints are in %s: the same command "
                         "with --resume goes on from there\n", opt.out_dir);
-    else if (rc == NEATM_RUN_BAD_INPUT)
+    else if (rc != NEATM_RUN_OK && message[0])
         fprintf(stderr, "neatm run: %s\n", message);
     else if (rc != NEATM_RUN_OK)
         fprintf(stderr, "neatm run: could not write results to %s\n", opt.out_dir);
@@ -678,6 +684,9 @@ static int cmd_run(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    /* Past `ulimit -f` a write then fails with EFBIG, reported with the file's name, instead
+     * of the process dying silently. */
+    signal(SIGXFSZ, SIG_IGN);
     if (argc < 2) {
         fputs(usage_main, stderr);
         return EXIT_USAGE;

@@ -9,8 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define CHECKPOINT_MAGIC "neatm-checkpoint 1"
-#define MAX_CHECKPOINT_BYTES (1024L * 1024L * 1024L)
+#define CHECKPOINT_MAGIC "neatm-checkpoint 2"
+#define MAX_CHECKPOINT_BYTES ((size_t)1 << 30)
 
 static void write_row(FILE *out, const generation_row *r)
 {
@@ -44,8 +44,9 @@ int checkpoint_save(const char *path, const char *method, const run_state *st,
     FILE *mem = open_memstream(&body, &len);
     if (!mem)
         return -1;
-    fprintf(mem, "%s\nrun %s %d %llu\nevaluations %lld\n", CHECKPOINT_MAGIC, method, rec->run,
-            (unsigned long long)rec->seed, evaluations);
+    fprintf(mem, "%s\nrun %s %d %llu\nspec %016llx\nevaluations %lld\n", CHECKPOINT_MAGIC,
+            method, rec->run, (unsigned long long)rec->seed,
+            (unsigned long long)rec->spec_fingerprint, evaluations);
     fprintf(mem, "record %d %lld %d %d %a %d %a %a\n", rec->solved, rec->evaluations,
             rec->solve_generation, rec->solution_hidden, rec->best_fitness,
             rec->best_generation, rec->best_score, rec->final_mean_fitness);
@@ -58,63 +59,11 @@ int checkpoint_save(const char *path, const char *method, const run_state *st,
     neat_population_write(pop, mem);
     int failed = ferror(mem) != 0;
     failed |= fclose(mem) != 0;
-    neatm_atomic_file af;
-    if (failed || neatm_atomic_open(&af, path)) {
-        free(body);
-        return -1;
-    }
-    fwrite(body, 1, len, af.fp);
-    fprintf(af.fp, "checksum %016llx\n", (unsigned long long)neatm_fnv1a(NEATM_FNV_OFFSET, body, len));
+    int rc = failed ? -1 : neatm_write_checksummed(path, body, len);
+    int e = errno;
     free(body);
-    return neatm_atomic_commit(&af);
-}
-
-/* The whole file, checked: its size, its checksum line, its magic. */
-static char *read_verified(const char *path, size_t *body_len, char *err, size_t err_size)
-{
-    FILE *in = fopen(path, "rb");
-    if (!in) {
-        snprintf(err, err_size, "%s: cannot open: %s", path, strerror(errno));
-        return NULL;
-    }
-    long size = -1;
-    if (fseek(in, 0, SEEK_END) == 0)
-        size = ftell(in);
-    rewind(in);
-    if (size < 0 || size > MAX_CHECKPOINT_BYTES) {
-        snprintf(err, err_size, "%s: too large or unreadable to be a checkpoint", path);
-        fclose(in);
-        return NULL;
-    }
-    char *data = neatm_xmalloc((size_t)size + 1);
-    size_t got = fread(data, 1, (size_t)size, in);
-    fclose(in);
-    data[got] = '\0';
-    if (got < strlen(CHECKPOINT_MAGIC) || strncmp(data, CHECKPOINT_MAGIC "\n",
-                                                   strlen(CHECKPOINT_MAGIC) + 1) != 0) {
-        snprintf(err, err_size, "%s: not a neatm checkpoint of this version (expected '%s')",
-                 path, CHECKPOINT_MAGIC);
-        free(data);
-        return NULL;
-    }
-    /* The checksum is the last line; everything before it is what it covers. */
-    char *line = got >= 26 ? data + got - 26 : NULL;
-    unsigned long long want;
-    char tail;
-    if (!line || (line > data && line[-1] != '\n') ||
-        sscanf(line, "checksum %16llx%c", &want, &tail) != 2 || tail != '\n') {
-        snprintf(err, err_size, "%s: truncated (no checksum at the end)", path);
-        free(data);
-        return NULL;
-    }
-    size_t len = (size_t)(line - data);
-    if (neatm_fnv1a(NEATM_FNV_OFFSET, data, len) != want) {
-        snprintf(err, err_size, "%s: corrupted (checksum mismatch)", path);
-        free(data);
-        return NULL;
-    }
-    *body_len = len;
-    return data;
+    errno = e;
+    return rc;
 }
 
 /* Every generation evaluates the whole population, and the record points into the rows: a
@@ -135,15 +84,16 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, r
                     size_t err_size)
 {
     size_t len;
-    char *data = read_verified(path, &len, err, err_size);
+    char *data = neatm_read_checksummed(path, CHECKPOINT_MAGIC, "checkpoint",
+                                        MAX_CHECKPOINT_BYTES, &len, err, err_size);
     if (!data)
         return -1;
     FILE *in = fmemopen(data, len, "r");
     char method[64], inner[400];
-    unsigned long long seed;
+    unsigned long long seed, fingerprint;
     int rows = -1, has_champion = -1, run;
-    int ok = fscanf(in, CHECKPOINT_MAGIC " run %63s %d %llu evaluations %lld", method, &run,
-                    &seed, evaluations) == 4 &&
+    int ok = fscanf(in, CHECKPOINT_MAGIC " run %63s %d %llu spec %16llx evaluations %lld", method,
+                    &run, &seed, &fingerprint, evaluations) == 5 &&
              fscanf(in, " record %d %lld %d %d %la %d %la %la", &rec->solved, &rec->evaluations,
                     &rec->solve_generation, &rec->solution_hidden, &rec->best_fitness,
                     &rec->best_generation, &rec->best_score, &rec->final_mean_fitness) == 8 &&
@@ -155,6 +105,11 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, r
     }
     if (seed != rec->seed || run != rec->run) {
         snprintf(err, err_size, "%s: belongs to another run (seed or run number differ)", path);
+        goto bad;
+    }
+    if (fingerprint != rec->spec_fingerprint) {
+        snprintf(err, err_size, "%s: made by another spec (fingerprint %016llx, this spec's is "
+                 "%016llx)", path, fingerprint, (unsigned long long)rec->spec_fingerprint);
         goto bad;
     }
     if (!counts_fit(def, rows, *evaluations, rec)) {

@@ -8,9 +8,10 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-#include <dirent.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method)
@@ -112,42 +113,81 @@ static char *run_dir(const char *out_dir, const neatm_spec *spec, int method, in
     return neatm_path_join(out_dir, leaf);
 }
 
-/* The record last: a run folder with run.txt is complete. */
-static int save_run_files(const char *dir, const run_state *st, const run_record *rec,
-                          const char *method)
+#define LOCK_NAME ".neatm-lock"
+
+/* The keys a resume may change: the fingerprint and the changed-spec check leave them out. */
+static const char *const may_change[] = {"runs", "generations", "threads", NULL};
+
+static int is_key_line(const char *line, const char *const *keys)
+{
+    for (int k = 0; keys[k]; k++) {
+        size_t n = strlen(keys[k]);
+        if (strncmp(line, keys[k], n) == 0 && line[n] == ':')
+            return 1;
+    }
+    return 0;
+}
+
+/* FNV-1a of the spec as neatm_spec_write puts it, without the (top-level) lines of the keys
+ * that may change: what every checkpoint and run.txt carries, so that a folder's runs are
+ * known to be of one experiment even without spec.resolved.yaml. */
+static uint64_t spec_fingerprint(const neatm_spec *spec)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&text, &len);
+    if (!mem) {
+        perror("neatm: open_memstream");
+        abort();
+    }
+    neatm_spec_write(spec, mem);
+    fclose(mem);
+    uint64_t h = NEATM_FNV_OFFSET;
+    for (const char *line = text; *line;) {
+        const char *end = strchr(line, '\n');
+        size_t n = end ? (size_t)(end - line) + 1 : strlen(line);
+        if (!is_key_line(line, may_change))
+            h = neatm_fnv1a(h, line, n);
+        line += n;
+    }
+    free(text);
+    return h;
+}
+
+/* A failed write ends the experiment at once, naming the file and the system's reason. */
+static int write_failed(const neatm_run_options *opt, const char *path)
+{
+    int reason = errno ? errno : EIO;
+    if (opt->message)
+        snprintf(opt->message, opt->message_size, "cannot write %s: %s", path,
+                 strerror(reason));
+    return NEATM_RUN_IO_ERROR;
+}
+
+/* The record last: a run folder with run.txt is complete, and run.txt holds the checksums of
+ * the files written before it. */
+static int save_run_files(const char *dir, const run_state *st, run_record *rec,
+                          const char *method, const neatm_run_options *opt)
 {
     if (neatm_mkdirs(dir))
-        return -1;
+        return write_failed(opt, dir);
     char *csv = neatm_path_join(dir, "generations.csv");
     char *genome = neatm_path_join(dir, "champion.genome");
     char *record = neatm_path_join(dir, "run.txt");
-    int rc = write_generations_csv(csv, st->rows, st->n_rows);
-    if (rc == 0 && st->has_champion)
-        rc = neatm_genome_save(st->champion, genome);
-    if (rc == 0)
-        rc = write_run_record(record, rec, method);
+    const char *failed = NULL;
+    rec->has_champion = st->has_champion;
+    if (write_generations_csv(csv, st->rows, st->n_rows, &rec->csv_checksum))
+        failed = csv;
+    else if (st->has_champion &&
+             save_champion_genome(genome, st->champion, &rec->champion_checksum))
+        failed = genome;
+    else if (write_run_record(record, rec, method))
+        failed = record;
+    int rc = failed ? write_failed(opt, failed) : NEATM_RUN_OK;
     free(csv);
     free(genome);
     free(record);
     return rc;
-}
-
-/* A process killed while writing leaves NAME.tmp.PID files behind (the real files are
- * whole): a resume clears them. */
-static void remove_stale_temporaries(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d)
-        return;
-    struct dirent *e;
-    while ((e = readdir(d)) != NULL) {
-        if (strstr(e->d_name, ".tmp.")) {
-            char *path = neatm_path_join(dir, e->d_name);
-            remove(path);
-            free(path);
-        }
-    }
-    closedir(d);
 }
 
 static uint64_t run_seed(const neatm_spec *spec, int method, int run)
@@ -155,9 +195,10 @@ static uint64_t run_seed(const neatm_spec *spec, int method, int run)
     return neatm_seed_derive(spec->seed, (uint64_t)spec->methods[method], (uint64_t)run, 0);
 }
 
-/* One (method, run). Returns NEATM_RUN_OK, or NEATM_RUN_INTERRUPTED with the record unset. */
+/* One (method, run). Returns NEATM_RUN_OK, NEATM_RUN_INTERRUPTED with the record unset, or
+ * the failure (message set): a checkpoint that does not load, the first write that fails. */
 static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int method, int run,
-                   int job, double t_start, run_record *rec, int *io_failed)
+                   int job, double t_start, uint64_t fingerprint, run_record *rec)
 {
     const task_ops *task = task_for(spec->task);
     const char *method_name = neatm_method_name(spec->methods[method]);
@@ -175,12 +216,11 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     rec->method = method;
     rec->run = run;
     rec->seed = seed;
+    rec->spec_fingerprint = fingerprint;
     rec->solve_generation = -1;
     rec->best_fitness = -1.0;
 
     long long evaluations = 0;
-    if (opt->resume)
-        remove_stale_temporaries(dir);
     char err[600];
     const char *failed = "cannot resume";
     if (opt->resume && access(checkpoint, F_OK) == 0) {
@@ -189,6 +229,11 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     } else if (!(pop = neatm_population_create(&def, seed))) {
         failed = "bad NEAT definition"; /* a valid spec makes a valid def: a bug, said plainly */
         neatm_neat_def_check(&def, err, sizeof err);
+    } else {
+        /* Started again from scratch: an older run.txt here no longer tells of this folder. */
+        char *record = neatm_path_join(dir, "run.txt");
+        remove(record);
+        free(record);
     }
     if (!pop) {
         if (opt->message)
@@ -200,12 +245,11 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         free(checkpoint);
         return NEATM_RUN_BAD_INPUT;
     }
-    if (neatm_mkdirs(dir))
-        *io_failed = 1;
+    int status = neatm_mkdirs(dir) ? write_failed(opt, dir) : NEATM_RUN_OK;
     /* Wall time goes on from where a resumed run stopped. */
     double run_start = neatm_now() - (st.n_rows ? st.rows[st.n_rows - 1].wall_seconds : 0.0);
     int interrupted = 0;
-    for (int gen = st.n_rows; gen < spec->generations; gen++) {
+    for (int gen = st.n_rows; gen < spec->generations && status == NEATM_RUN_OK; gen++) {
         double t0 = neatm_now();
         neatm_population_evaluate(pop, task->evaluate, (void *)&spec->sim);
         int size = neatm_population_size(pop);
@@ -245,8 +289,10 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         st.n_rows++;
         rec->generations = st.n_rows;
         /* After every generation but the last: what a resume starts from. */
-        if (!last && checkpoint_save(checkpoint, method_name, &st, rec, evaluations, pop))
-            *io_failed = 1;
+        if (!last && checkpoint_save(checkpoint, method_name, &st, rec, evaluations, pop)) {
+            status = write_failed(opt, checkpoint);
+            break;
+        }
 
         if (opt->progress) {
             neatm_progress p;
@@ -276,10 +322,9 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     rec->ms_per_generation = median_of(ms_copy, st.n_rows);
     free(ms_copy);
 
-    if (!interrupted) {
-        if (save_run_files(dir, &st, rec, method_name))
-            *io_failed = 1;
-        else
+    if (status == NEATM_RUN_OK && !interrupted) {
+        status = save_run_files(dir, &st, rec, method_name, opt);
+        if (status == NEATM_RUN_OK)
             remove(checkpoint); /* run.txt now says the run is complete */
     }
     free(dir);
@@ -288,37 +333,83 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     free(st.generation_ms);
     neatm_genome_destroy(st.champion);
     neatm_population_destroy(pop);
-    return interrupted ? NEATM_RUN_INTERRUPTED : NEATM_RUN_OK;
+    return status == NEATM_RUN_OK && interrupted ? NEATM_RUN_INTERRUPTED : status;
 }
 
-static int write_resolved_spec(const char *out_dir, const neatm_spec *spec, int threads)
+/* The first line of spec.resolved.yaml names the spec it was resolved from. */
+static int write_resolved_spec(const char *path, const neatm_spec *spec, int threads)
 {
-    char *path = neatm_path_join(out_dir, "spec.resolved.yaml");
     neatm_atomic_file af;
-    int rc = neatm_atomic_open(&af, path);
-    free(path);
-    if (rc)
+    if (neatm_atomic_open(&af, path))
         return -1;
     neatm_spec resolved = *spec;
     resolved.threads = threads;
-    fprintf(af.fp, "# neatm %s: the resolved spec '%s', every default filled in\n",
-            NEATM_VERSION, spec->name);
+    fprintf(af.fp, "# neatm %s: the resolved spec '", NEATM_VERSION);
+    for (const char *c = spec->name; *c; c++)
+        fputc((unsigned char)*c < 0x20 ? '?' : *c, af.fp); /* one line, whatever the name */
+    fprintf(af.fp, "', every default filled in\n");
     neatm_spec_write(&resolved, af.fp);
     return neatm_atomic_commit(&af);
 }
 
-/* A run folder with a run.txt of this spec's seed for that run is finished. */
-static int run_finished(const neatm_spec *spec, const char *out_dir, int method, int run)
+int neatm_experiment_spec(const char *dir, neatm_spec *spec, neatm_diag *diag)
 {
-    char *dir = run_dir(out_dir, spec, method, run);
+    char *path = neatm_path_join(dir, "spec.resolved.yaml");
+    int rc = neatm_spec_load(path, NULL, 0, spec, diag);
+    char err[256], line[512];
+    FILE *in = rc == 0 ? neatm_fopen_regular(path, err, sizeof err) : NULL;
+    if (in && fgets(line, sizeof line, in)) {
+        char *open = strchr(line, '\''), *close = strrchr(line, '\'');
+        if (strncmp(line, "# neatm ", 8) == 0 && open && close > open)
+            snprintf(spec->name, sizeof spec->name, "%.*s", (int)(close - open - 1), open + 1);
+    }
+    if (in)
+        fclose(in);
+    free(path);
+    return rc;
+}
+
+/* Does rec (read from path, in the folder of (m, r)) belong to this spec's run (m, r)? */
+static int check_identity(const neatm_spec *spec, uint64_t fingerprint, int m, int r,
+                          const run_record *rec, const char *method, const char *path,
+                          char *err, size_t err_size)
+{
+    if (rec->spec_fingerprint != fingerprint) {
+        snprintf(err, err_size, "%s: made by another spec (fingerprint %016llx, this spec's is "
+                 "%016llx)", path, (unsigned long long)rec->spec_fingerprint,
+                 (unsigned long long)fingerprint);
+        return -1;
+    }
+    if (strcmp(method, neatm_method_name(spec->methods[m])) != 0 || rec->run != r ||
+        rec->seed != run_seed(spec, m, r)) {
+        snprintf(err, err_size, "%s: belongs to another run (method, run number or seed "
+                 "differ)", path);
+        return -1;
+    }
+    return 0;
+}
+
+/* Is (m, r) finished in out_dir: a run.txt of this spec for that run, with its files intact?
+ * Returns 1 (and the record), 0 if there is no run.txt, -1 with the reason in err. */
+static int finished_run(const neatm_spec *spec, uint64_t fingerprint, const char *out_dir,
+                        int m, int r, run_record *rec, char *err, size_t err_size)
+{
+    char *dir = run_dir(out_dir, spec, m, r);
     char *record = neatm_path_join(dir, "run.txt");
-    char name[64], err[512];
-    run_record rec;
-    int finished = read_run_record(record, &rec, name, sizeof name, err, sizeof err) == 0 &&
-                   rec.seed == run_seed(spec, method, run);
+    struct stat st;
+    int state = 0;
+    if (lstat(record, &st) == 0 || errno != ENOENT) {
+        char method[64];
+        state = read_run_record(record, rec, method, sizeof method, err, err_size) == 0 &&
+                        check_identity(spec, fingerprint, m, r, rec, method, record, err,
+                                       err_size) == 0 &&
+                        verify_run_files(dir, rec, err, err_size) == 0
+                    ? 1
+                    : -1;
+    }
     free(dir);
     free(record);
-    return finished;
+    return state;
 }
 
 /* Resuming under a different spec would mix two experiments: refuse, naming what changed
@@ -328,22 +419,21 @@ static int check_resumable(const neatm_spec *spec, const neatm_run_options *opt)
     char *path = neatm_path_join(opt->out_dir, "spec.resolved.yaml");
     neatm_spec old;
     neatm_diag diag = {0, NULL};
-    int rc = 0;
+    int rc = NEATM_RUN_OK;
     if (access(path, F_OK) == 0) {
-        if (neatm_spec_load(path, NULL, 0, &old, &diag)) {
+        if (neatm_experiment_spec(opt->out_dir, &old, &diag)) {
             if (opt->message)
                 snprintf(opt->message, opt->message_size, "cannot resume: %s does not load (%s)",
                          path, diag.count ? diag.messages[0] : "?");
-            rc = -1;
+            rc = NEATM_RUN_BAD_INPUT;
         } else {
-            static const char *const may_change[] = {"runs", "generations", "threads", NULL};
             char changed[1024];
             if (neatm_spec_diff(&old, spec, may_change, changed, sizeof changed) > 0) {
                 if (opt->message)
                     snprintf(opt->message, opt->message_size,
                              "cannot resume: the spec changed since the run started (%s); only "
                              "runs, generations and threads may change", changed);
-                rc = -1;
+                rc = NEATM_RUN_BAD_INPUT;
             }
         }
         neatm_diag_free(&diag);
@@ -352,45 +442,219 @@ static int check_resumable(const neatm_spec *spec, const neatm_run_options *opt)
     return rc;
 }
 
-int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads)
+static int in_scope(const neatm_spec *spec, const neatm_run_options *opt, int m, int r)
 {
-    int jobs = spec->runs * spec->n_methods, n = 0, n_ms = 0, rc = 0;
+    return !opt->only_method ||
+           (strcmp(opt->only_method, neatm_method_name(spec->methods[m])) == 0 &&
+            r == opt->only_run);
+}
+
+/* Does the checkpoint of (m, r) load, and is it this spec's? -1 with the reason if not. */
+static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m, int r,
+                            const char *checkpoint, char *err, size_t err_size)
+{
+    neatm_neat_def def = neatm_experiment_def(spec, spec->methods[m]);
+    run_state st;
+    memset(&st, 0, sizeof st);
+    st.rows = neatm_xmalloc((size_t)spec->generations * sizeof *st.rows);
+    st.generation_ms = neatm_xmalloc((size_t)spec->generations * sizeof *st.generation_ms);
+    st.champion = neatm_genome_create();
+    run_record rec;
+    memset(&rec, 0, sizeof rec);
+    rec.run = r;
+    rec.seed = run_seed(spec, m, r);
+    rec.spec_fingerprint = fingerprint;
+    long long evaluations;
+    neatm_population *pop = NULL;
+    int rc = checkpoint_load(checkpoint, &def, spec->generations, &st, &rec, &evaluations, &pop,
+                             err, err_size);
+    neatm_population_destroy(pop);
+    neatm_genome_destroy(st.champion);
+    free(st.rows);
+    free(st.generation_ms);
+    return rc;
+}
+
+/* Before a resume runs anything, every run folder it covers is finished and intact, has a
+ * checkpoint of this spec that loads, or is not started: anything else (another
+ * experiment's run, a corrupted file, a FIFO) refuses the whole resume. On the way, the
+ * temporaries of dead neatm processes go. */
+static int check_run_folders(const neatm_spec *spec, const neatm_run_options *opt,
+                             uint64_t fingerprint)
+{
+    neatm_remove_dead_temporaries(opt->out_dir);
+    int status = NEATM_RUN_OK;
+    for (int m = 0; m < spec->n_methods && status == NEATM_RUN_OK; m++) {
+        for (int r = 0; r < spec->runs && status == NEATM_RUN_OK; r++) {
+            if (!in_scope(spec, opt, m, r))
+                continue;
+            char *dir = run_dir(opt->out_dir, spec, m, r);
+            char *checkpoint = neatm_path_join(dir, "checkpoint");
+            char err[800];
+            run_record rec;
+            struct stat st;
+            neatm_remove_dead_temporaries(dir);
+            int state = finished_run(spec, fingerprint, opt->out_dir, m, r, &rec, err,
+                                     sizeof err);
+            if (state == 0 && (lstat(checkpoint, &st) == 0 || errno != ENOENT))
+                state = checkpoint_loads(spec, fingerprint, m, r, checkpoint, err, sizeof err);
+            if (state < 0) {
+                if (opt->message)
+                    snprintf(opt->message, opt->message_size, "cannot resume: %s (move %s away "
+                             "to run it again)", err, dir);
+                status = NEATM_RUN_BAD_INPUT;
+            }
+            free(dir);
+            free(checkpoint);
+        }
+    }
+    return status;
+}
+
+int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads,
+                               FILE *warnings)
+{
+    uint64_t fingerprint = spec_fingerprint(spec);
+    int jobs = spec->runs * spec->n_methods, n = 0, n_ms = 0;
     run_record *records = neatm_xcalloc((size_t)(jobs ? jobs : 1), sizeof *records);
     double *all_ms = NULL;
     for (int m = 0; m < spec->n_methods; m++) {
         for (int r = 0; r < spec->runs; r++) {
-            char *folder = run_dir(dir, spec, m, r);
-            char *record = neatm_path_join(folder, "run.txt");
-            char *csv = neatm_path_join(folder, "generations.csv");
-            char method[64], err[512];
+            char err[800];
             run_record rec;
             memset(&rec, 0, sizeof rec);
-            /* Only complete runs of this spec count: a folder left by another seed does not. */
-            if (read_run_record(record, &rec, method, sizeof method, err, sizeof err) == 0 &&
-                rec.seed == run_seed(spec, m, r)) {
-                rec.method = m;
-                records[n++] = rec;
-                double *ms;
-                int k = read_generation_ms(csv, &ms);
-                if (k > 0) {
-                    all_ms = neatm_xrealloc(all_ms, (size_t)(n_ms + k) * sizeof *all_ms);
-                    memcpy(all_ms + n_ms, ms, (size_t)k * sizeof *ms);
-                    n_ms += k;
-                }
-                free(ms);
+            /* Only complete, intact runs of this spec count. */
+            int state = finished_run(spec, fingerprint, dir, m, r, &rec, err, sizeof err);
+            if (state < 0 && warnings)
+                fprintf(warnings, "warning: left out of the summary: %s\n", err);
+            if (state <= 0)
+                continue;
+            rec.method = m;
+            records[n++] = rec;
+            char *folder = run_dir(dir, spec, m, r);
+            char *csv = neatm_path_join(folder, "generations.csv");
+            double *ms;
+            int k = read_generation_ms(csv, &ms);
+            if (k > 0) {
+                all_ms = neatm_xrealloc(all_ms, (size_t)(n_ms + k) * sizeof *all_ms);
+                memcpy(all_ms + n_ms, ms, (size_t)k * sizeof *ms);
+                n_ms += k;
             }
+            free(ms);
             free(folder);
-            free(record);
             free(csv);
         }
     }
     char *path = neatm_path_join(dir, "summary.json");
-    if (write_summary_json(path, spec, threads, records, n, all_ms, n_ms, dir))
-        rc = -1;
+    int rc = write_summary_json(path, spec, threads, records, n, all_ms, n_ms, dir);
+    int e = errno;
     free(path);
     free(records);
     free(all_ms);
+    errno = e;
     return rc;
+}
+
+int neatm_run_origin(const char *run_txt, uint64_t *seed, int *best_generation, char *err,
+                     size_t err_size)
+{
+    struct stat st;
+    if (lstat(run_txt, &st) != 0 && errno == ENOENT)
+        return 1;
+    run_record rec;
+    char method[64];
+    if (read_run_record(run_txt, &rec, method, sizeof method, err, err_size))
+        return -1;
+    *seed = rec.seed;
+    *best_generation = rec.best_generation;
+    return 0;
+}
+
+typedef struct results_lock {
+    int folder, run; /* descriptors of the lock files, -1 if not held */
+} results_lock;
+
+static int refuse_busy(const neatm_run_options *opt, const char *what, const char *holder)
+{
+    if (opt->message && holder[0])
+        snprintf(opt->message, opt->message_size, "cannot run: %s is in use by another neatm "
+                 "(%s); wait for it to end or use another --out", what, holder);
+    else if (opt->message)
+        snprintf(opt->message, opt->message_size, "cannot run: %s is in use by neatm --only "
+                 "runs; a run of the whole spec needs it alone", what);
+    return NEATM_RUN_BUSY;
+}
+
+/* Two processes writing one results folder would mix their files. A run of the whole spec
+ * holds DIR/.neatm-lock alone; an --only run shares it with the other --only runs and holds
+ * its run folder's .neatm-lock alone, so that an array of --only jobs goes in parallel. */
+static int lock_results(const neatm_run_options *opt, results_lock *lock)
+{
+    lock->folder = lock->run = -1;
+    char holder[160];
+    char *path = neatm_path_join(opt->out_dir, LOCK_NAME);
+    lock->folder = neatm_lock_file(path, !opt->only_method, holder, sizeof holder);
+    int status = lock->folder == -1   ? refuse_busy(opt, opt->out_dir, holder)
+                 : lock->folder == -2 ? write_failed(opt, path)
+                                      : NEATM_RUN_OK;
+    free(path);
+    if (status != NEATM_RUN_OK || !opt->only_method)
+        return status;
+    char leaf[64];
+    snprintf(leaf, sizeof leaf, "%s/run-%02d", opt->only_method, opt->only_run);
+    char *dir = neatm_path_join(opt->out_dir, leaf);
+    path = neatm_path_join(dir, LOCK_NAME);
+    if (neatm_mkdirs(dir)) {
+        status = write_failed(opt, dir);
+    } else {
+        lock->run = neatm_lock_file(path, 1, holder, sizeof holder);
+        status = lock->run == -1   ? refuse_busy(opt, dir, holder)
+                 : lock->run == -2 ? write_failed(opt, path)
+                                   : NEATM_RUN_OK;
+    }
+    free(dir);
+    free(path);
+    return status;
+}
+
+static void unlock_results(results_lock *lock)
+{
+    neatm_unlock_file(lock->run);
+    neatm_unlock_file(lock->folder);
+}
+
+/* Every (method, run) in scope, in order. A stop request is honoured between runs too. */
+static int run_jobs(const neatm_spec *spec, const neatm_run_options *opt, uint64_t fingerprint)
+{
+    int done = 0, status = NEATM_RUN_OK;
+    double t_start = neatm_now();
+    for (int m = 0; m < spec->n_methods && status == NEATM_RUN_OK; m++) {
+        for (int r = 0; r < spec->runs && status == NEATM_RUN_OK; r++) {
+            if (!in_scope(spec, opt, m, r))
+                continue;
+            run_record rec;
+            char err[800];
+            if (opt->resume &&
+                finished_run(spec, fingerprint, opt->out_dir, m, r, &rec, err, sizeof err) == 1) {
+                /* A kill between run.txt and the checkpoint's removal leaves both. */
+                char *dir = run_dir(opt->out_dir, spec, m, r);
+                char *checkpoint = neatm_path_join(dir, "checkpoint");
+                remove(checkpoint);
+                free(dir);
+                free(checkpoint);
+                done++;
+                continue;
+            }
+            if (opt->stop && *opt->stop) {
+                status = NEATM_RUN_INTERRUPTED;
+                break;
+            }
+            status = run_one(spec, opt, m, r, done, t_start, fingerprint, &rec);
+            if (status == NEATM_RUN_OK)
+                done++;
+        }
+    }
+    return status;
 }
 
 int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
@@ -399,35 +663,30 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
 #ifdef _OPENMP
     omp_set_num_threads(threads);
 #endif
-    if (opt->resume && check_resumable(spec, opt))
-        return NEATM_RUN_BAD_INPUT;
-    if (opt->resume)
-        remove_stale_temporaries(opt->out_dir);
-    if (neatm_mkdirs(opt->out_dir) || write_resolved_spec(opt->out_dir, spec, threads))
-        return NEATM_RUN_IO_ERROR;
-
-    int done = 0, status = NEATM_RUN_OK, io_failed = 0;
-    double t_start = neatm_now();
-    for (int m = 0; m < spec->n_methods && status == NEATM_RUN_OK; m++) {
-        const char *name = neatm_method_name(spec->methods[m]);
-        if (opt->only_method && strcmp(opt->only_method, name) != 0)
-            continue;
-        for (int r = 0; r < spec->runs && status == NEATM_RUN_OK; r++) {
-            if (opt->only_method && r != opt->only_run)
-                continue;
-            run_record rec;
-            if (opt->resume && run_finished(spec, opt->out_dir, m, r)) {
-                done++;
-                continue;
-            }
-            status = run_one(spec, opt, m, r, done, t_start, &rec, &io_failed);
-            if (status == NEATM_RUN_OK)
-                done++;
-        }
+    if (opt->message && opt->message_size)
+        opt->message[0] = '\0';
+    uint64_t fingerprint = spec_fingerprint(spec);
+    if (neatm_mkdirs(opt->out_dir))
+        return write_failed(opt, opt->out_dir);
+    results_lock lock;
+    int status = lock_results(opt, &lock);
+    if (status == NEATM_RUN_OK && opt->resume)
+        status = check_resumable(spec, opt);
+    if (status == NEATM_RUN_OK && opt->resume)
+        status = check_run_folders(spec, opt, fingerprint);
+    char *resolved = neatm_path_join(opt->out_dir, "spec.resolved.yaml");
+    if (status == NEATM_RUN_OK && write_resolved_spec(resolved, spec, threads))
+        status = write_failed(opt, resolved);
+    free(resolved);
+    if (status == NEATM_RUN_OK)
+        status = run_jobs(spec, opt, fingerprint);
+    /* An --only run leaves summary.json to `neatm summarize`: parallel jobs never race on it. */
+    if ((status == NEATM_RUN_OK || status == NEATM_RUN_INTERRUPTED) && !opt->only_method) {
+        char *summary = neatm_path_join(opt->out_dir, "summary.json");
+        if (neatm_experiment_summarize(spec, opt->out_dir, threads, NULL))
+            status = write_failed(opt, summary);
+        free(summary);
     }
-    if (neatm_experiment_summarize(spec, opt->out_dir, threads))
-        io_failed = 1;
-    if (io_failed)
-        return NEATM_RUN_IO_ERROR;
+    unlock_results(&lock);
     return status;
 }

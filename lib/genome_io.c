@@ -299,11 +299,9 @@ int neatm_genome_save(const neatm_genome *g, const char *path)
 
 neatm_genome *neatm_genome_load(const char *path, char *err, size_t err_size)
 {
-    FILE *in = fopen(path, "r");
-    if (!in) {
-        snprintf(err, err_size, "cannot open: %s", strerror(errno));
+    FILE *in = neatm_fopen_regular(path, err, err_size);
+    if (!in)
         return NULL;
-    }
     neatm_genome *g = neatm_genome_read(in, err, err_size);
     fclose(in);
     return g;

@@ -2,6 +2,7 @@
 #include "neatm/neatm.h"
 #include "util.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,80 +21,174 @@ double median_of(double *values, int n)
     return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-int write_generations_csv(const char *path, const generation_row *rows, int n)
+#define MAX_RUN_FILE_BYTES ((size_t)1 << 30)
+#define RUN_MAGIC "neatm-run 2"
+
+/* Text built in memory, so that its checksum is that of exactly the bytes written. */
+static int write_with_checksum(const char *path, char *text, size_t len, uint64_t *checksum)
 {
-    neatm_atomic_file af;
-    if (neatm_atomic_open(&af, path))
+    *checksum = neatm_fnv1a(NEATM_FNV_OFFSET, text, len);
+    int rc = neatm_atomic_write(path, text, len);
+    int e = errno;
+    free(text);
+    errno = e;
+    return rc;
+}
+
+int write_generations_csv(const char *path, const generation_row *rows, int n,
+                          uint64_t *checksum)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&text, &len);
+    if (!out)
         return -1;
-    fprintf(af.fp, "generation,best_fitness,mean_fitness,median_fitness,best_score,species,"
-                   "best_hidden_nodes,mean_hidden_nodes,mean_connections,best_ir_sensors,"
-                   "best_ultrasonic_sensors,mean_ir_sensors,mean_ultrasonic_sensors,"
-                   "best_ir_fov,best_ir_range,best_ultrasonic_fov,best_ultrasonic_range,"
-                   "evaluations,solved,generation_seconds,wall_seconds\n");
+    fprintf(out, "generation,best_fitness,mean_fitness,median_fitness,best_score,species,"
+                 "best_hidden_nodes,mean_hidden_nodes,mean_connections,best_ir_sensors,"
+                 "best_ultrasonic_sensors,mean_ir_sensors,mean_ultrasonic_sensors,"
+                 "best_ir_fov,best_ir_range,best_ultrasonic_fov,best_ultrasonic_range,"
+                 "evaluations,solved,generation_seconds,wall_seconds\n");
     for (int i = 0; i < n; i++) {
         const generation_row *r = &rows[i];
-        fprintf(af.fp, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%d,%d,%.17g,%.17g,"
-                       "%.17g,%.17g,%.17g,%.17g,%lld,%d,%.6f,%.6f\n",
+        fprintf(out, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%d,%d,%.17g,%.17g,"
+                     "%.17g,%.17g,%.17g,%.17g,%lld,%d,%.6f,%.6f\n",
                 r->generation, r->best_fitness, r->mean_fitness, r->median_fitness,
                 r->best_score, r->species, r->best_hidden, r->mean_hidden, r->mean_connections,
                 r->best_sensors[0], r->best_sensors[1], r->mean_sensors[0], r->mean_sensors[1],
                 r->best_fov[0], r->best_range[0], r->best_fov[1], r->best_range[1],
                 r->evaluations, r->solved, r->generation_seconds, r->wall_seconds);
     }
-    return neatm_atomic_commit(&af);
+    if (fclose(out) != 0) {
+        free(text);
+        return -1;
+    }
+    return write_with_checksum(path, text, len, checksum);
+}
+
+int save_champion_genome(const char *path, const neatm_genome *g, uint64_t *checksum)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&text, &len);
+    if (!out)
+        return -1;
+    int failed = neatm_genome_write(g, out) != 0;
+    failed |= fclose(out) != 0;
+    if (failed) {
+        free(text);
+        return -1;
+    }
+    return write_with_checksum(path, text, len, checksum);
 }
 
 int write_run_record(const char *path, const run_record *r, const char *method)
 {
-    neatm_atomic_file af;
-    if (neatm_atomic_open(&af, path))
+    char *body = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&body, &len);
+    if (!out)
         return -1;
-    fprintf(af.fp, "neatm-run 1\nmethod %s\nrun %d\nseed %llu\ngenerations %d\nsolved %d\n"
-                   "evaluations %lld\nsolve_generation %d\nsolution_hidden %d\n"
-                   "best_fitness %a\nbest_generation %d\nbest_score %a\n"
-                   "final_mean_fitness %a\nms_per_generation %a\nend\n",
-            method, r->run, (unsigned long long)r->seed, r->generations, r->solved,
-            r->evaluations, r->solve_generation, r->solution_hidden, r->best_fitness,
-            r->best_generation, r->best_score, r->final_mean_fitness, r->ms_per_generation);
-    return neatm_atomic_commit(&af);
+    char champion[24] = "none";
+    if (r->has_champion)
+        snprintf(champion, sizeof champion, "%016llx", (unsigned long long)r->champion_checksum);
+    fprintf(out, RUN_MAGIC "\nmethod %s\nrun %d\nseed %llu\nspec %016llx\ngenerations %d\n"
+                 "solved %d\nevaluations %lld\nsolve_generation %d\nsolution_hidden %d\n"
+                 "best_fitness %a\nbest_generation %d\nbest_score %a\n"
+                 "final_mean_fitness %a\nms_per_generation %a\n"
+                 "generations.csv %016llx\nchampion.genome %s\nend\n",
+            method, r->run, (unsigned long long)r->seed, (unsigned long long)r->spec_fingerprint,
+            r->generations, r->solved, r->evaluations, r->solve_generation, r->solution_hidden,
+            r->best_fitness, r->best_generation, r->best_score, r->final_mean_fitness,
+            r->ms_per_generation, (unsigned long long)r->csv_checksum, champion);
+    if (fclose(out) != 0) {
+        free(body);
+        return -1;
+    }
+    int rc = neatm_write_checksummed(path, body, len);
+    int e = errno;
+    free(body);
+    errno = e;
+    return rc;
 }
 
 int read_run_record(const char *path, run_record *r, char *method, size_t method_size,
                     char *err, size_t err_size)
 {
-    FILE *in = fopen(path, "r");
-    if (!in) {
-        snprintf(err, err_size, "%s: cannot open", path);
+    size_t len;
+    char *body = neatm_read_checksummed(path, RUN_MAGIC, "run record", MAX_RUN_FILE_BYTES, &len,
+                                        err, err_size);
+    if (!body)
         return -1;
-    }
-    char name[64] = "";
-    unsigned long long seed = 0;
-    int ok = fscanf(in, "neatm-run 1 method %63s run %d seed %llu generations %d solved %d "
-                        "evaluations %lld solve_generation %d solution_hidden %d "
-                        "best_fitness %la best_generation %d best_score %la "
-                        "final_mean_fitness %la ms_per_generation %la end",
-                    name, &r->run, &seed, &r->generations, &r->solved, &r->evaluations,
-                    &r->solve_generation, &r->solution_hidden, &r->best_fitness,
-                    &r->best_generation, &r->best_score, &r->final_mean_fitness,
-                    &r->ms_per_generation);
-    fclose(in);
-    if (ok != 13) {
-        snprintf(err, err_size, "%s: not a complete neatm run record (field %d)", path, ok + 1);
+    char name[64] = "", champion[24] = "";
+    unsigned long long seed = 0, fingerprint = 0, csv = 0;
+    int end = -1;
+    int ok = sscanf(body, RUN_MAGIC " method %63s run %d seed %llu spec %16llx generations %d "
+                          "solved %d evaluations %lld solve_generation %d solution_hidden %d "
+                          "best_fitness %la best_generation %d best_score %la "
+                          "final_mean_fitness %la ms_per_generation %la generations.csv %16llx "
+                          "champion.genome %20s end%n",
+                    name, &r->run, &seed, &fingerprint, &r->generations, &r->solved,
+                    &r->evaluations, &r->solve_generation, &r->solution_hidden,
+                    &r->best_fitness, &r->best_generation, &r->best_score,
+                    &r->final_mean_fitness, &r->ms_per_generation, &csv, champion, &end);
+    char *hex_end = NULL;
+    unsigned long long champion_sum = strtoull(champion, &hex_end, 16);
+    int champion_ok = !strcmp(champion, "none") || (strlen(champion) == 16 && !*hex_end);
+    free(body);
+    if (ok != 16 || end < 0 || !champion_ok) {
+        snprintf(err, err_size, "%s: not a complete neatm run record (field %d)", path,
+                 ok < 16 ? ok + 1 : 16);
         return -1;
     }
     r->seed = seed;
+    r->spec_fingerprint = fingerprint;
+    r->csv_checksum = csv;
+    r->has_champion = strcmp(champion, "none") != 0;
+    r->champion_checksum = r->has_champion ? champion_sum : 0;
     snprintf(method, method_size, "%s", name);
     return 0;
 }
 
+/* leaf in dir must exist (or not, if !expected) with this checksum. */
+static int verify_file(const char *dir, const char *leaf, int expected, uint64_t checksum,
+                       char *err, size_t err_size)
+{
+    char *path = neatm_path_join(dir, leaf), reason[256];
+    size_t len;
+    char *data = expected ? neatm_read_regular(path, MAX_RUN_FILE_BYTES, &len, reason,
+                                               sizeof reason)
+                          : NULL;
+    int rc = 0;
+    if (expected && !data) {
+        snprintf(err, err_size, "%s: %s", path, reason);
+        rc = -1;
+    } else if (data && neatm_fnv1a(NEATM_FNV_OFFSET, data, len) != checksum) {
+        snprintf(err, err_size, "%s: corrupted (its checksum is not the one run.txt records)",
+                 path);
+        rc = -1;
+    }
+    free(data);
+    free(path);
+    return rc;
+}
+
+int verify_run_files(const char *dir, const run_record *rec, char *err, size_t err_size)
+{
+    if (verify_file(dir, "generations.csv", 1, rec->csv_checksum, err, err_size))
+        return -1;
+    return verify_file(dir, "champion.genome", rec->has_champion, rec->champion_checksum, err,
+                       err_size);
+}
+
 int read_generation_ms(const char *path, double **ms)
 {
-    FILE *in = fopen(path, "r");
+    char err[256];
+    *ms = NULL;
+    FILE *in = neatm_fopen_regular(path, err, sizeof err);
     if (!in)
         return -1;
     char line[4096];
     int n = 0, cap = 0, column = -1;
-    *ms = NULL;
     if (fgets(line, sizeof line, in)) { /* find the column by its name */
         int k = 0;
         for (char *tok = strtok(line, ",\n"); tok; tok = strtok(NULL, ",\n"), k++)

@@ -33,6 +33,11 @@ typedef struct run_record {
     double best_score;           /* task performance of that best genome */
     double final_mean_fitness;   /* mean fitness of the last generation */
     double ms_per_generation;    /* median */
+    uint64_t spec_fingerprint;   /* of the spec the run was made with (spec_fingerprint) */
+    /* The files beside run.txt, as written: FNV-1a of each. */
+    uint64_t csv_checksum;
+    int has_champion;
+    uint64_t champion_checksum;
 } run_record;
 
 typedef struct run_state {
@@ -55,14 +60,22 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, r
                     size_t err_size);
 
 /* DIR/METHOD/run-NN/run.txt: one run's record, so that a summary can be rebuilt from the run
- * folders alone (runs spread over machines with --only, or `neatm summarize`). */
+ * folders alone (runs spread over machines with --only, or `neatm summarize`). It carries
+ * the spec's fingerprint, the checksums of generations.csv and champion.genome, and its own. */
 int write_run_record(const char *path, const run_record *rec, const char *method);
+/* Read and verify one (its checksum; not yet the files it names). On failure -1 with
+ * "PATH: reason" in err. */
 int read_run_record(const char *path, run_record *rec, char *method, size_t method_size,
                     char *err, size_t err_size);
+/* The files of the run folder dir are those rec names: -1 with "PATH: reason" if not. */
+int verify_run_files(const char *dir, const run_record *rec, char *err, size_t err_size);
 /* The generation_seconds column of a generations.csv, in ms; returns the count or -1. */
 int read_generation_ms(const char *path, double **ms);
 
-int write_generations_csv(const char *path, const generation_row *rows, int n);
+/* Write generations.csv and champion.genome, each giving back the checksum run.txt records. */
+int write_generations_csv(const char *path, const generation_row *rows, int n,
+                          uint64_t *checksum);
+int save_champion_genome(const char *path, const neatm_genome *g, uint64_t *checksum);
 int write_summary_json(const char *path, const neatm_spec *spec, int threads,
                        const run_record *records, int n, const double *generation_ms,
                        int n_generation_ms, const char *run_root);

@@ -4,7 +4,7 @@ set -u
 neatm=$1
 src=$2
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap 'umount "$tmp/full" 2>/dev/null; rm -rf "$tmp"' EXIT
 . "$(dirname "$0")/lib.sh"
 
 check "--help lists the commands" bash -c "'$neatm' --help | grep -q 'run SPEC'"
@@ -37,7 +37,7 @@ cp "$tmp/err" "$tmp/run.err"
 for f in spec.resolved.yaml summary.json neat/run-00/generations.csv neat/run-02/champion.genome; do
     check "run wrote $f" test -s "$tmp/run/$f"
 done
-check "no temporary files left" bash -c "! find '$tmp/run' -name '*.tmp.*' | grep -q ."
+check "no temporary files left" bash -c "! find '$tmp/run' -name '*neatm-tmp*' | grep -q ."
 check "non-tty progress is a line per run" bash -c "[ \$(grep -c '^neat run' '$tmp/run.err') -eq 3 ]"
 check "resolved spec validates" "$neatm" validate "$tmp/run/spec.resolved.yaml"
 check "summary is JSON with the XOR fields" python3 -c "
@@ -138,7 +138,12 @@ check "a truncated genome is refused with its line" exits_saying 2 'broken.genom
 for job in neatm:0 neatm:1 neat:0 neat:1; do
     check "--only $job" "$neatm" run "$tmp/tiny.spec" --only "$job" --threads 1 --out "$tmp/split" --quiet
 done
+check "--only runs leave summary.json to summarize" test ! -e "$tmp/split/summary.json"
 check "summarize rebuilds the summary" "$neatm" summarize "$tmp/split"
+check "summarize names the spec the folder was made with" python3 -c "
+import json
+assert json.load(open('$tmp/split/summary.json'))['spec'] == 'tiny'
+"
 check "split runs equal the whole run (timing aside)" python3 -c "
 import json
 def strip(path):
@@ -153,6 +158,111 @@ check "split generations.csv equal the whole run's (timing aside)" bash -c \
 check "split champions are the same files" cmp "$tmp/g/neatm/run-01/champion.genome" "$tmp/split/neatm/run-01/champion.genome"
 check "--only refuses an unknown method" exits_with 2 "$neatm" run "$tmp/tiny.spec" --only foo:0 --out "$tmp/x2"
 check "--only refuses a run out of range" exits_with 2 "$neatm" run "$tmp/tiny.spec" --only neat:9 --out "$tmp/x2"
+
+# Finished runs are checked: run.txt carries its own checksum and those of its files.
+cp -r "$tmp/split" "$tmp/damaged"
+sed -i 's/^best_fitness 0x1\.\(.\)/best_fitness 0x1.f\1/' "$tmp/damaged/neat/run-01/run.txt"
+check "summarize leaves out a corrupted run, saying so" exits_saying 0 \
+    "damaged/neat/run-01/run.txt: corrupted (checksum mismatch)" "$neatm" summarize "$tmp/damaged"
+check "a resume refuses a corrupted run" exits_saying 2 "run-01/run.txt: corrupted" \
+    "$neatm" run "$tmp/tiny.spec" --out "$tmp/damaged" --resume --quiet
+
+# FIFOs where neatm reads a file: refused at once, never waited on (timeout: a watchdog).
+mkfifo "$tmp/fifo.genome"
+check "inspect refuses a FIFO" exits_saying 2 "fifo.genome: not a regular file" \
+    timeout -k 5 60 "$neatm" inspect "$tmp/fifo.genome"
+check "replay refuses a FIFO" exits_saying 2 "fifo.genome: not a regular file" \
+    timeout -k 5 60 "$neatm" replay "$tmp/fifo.genome" --spec "$tmp/tiny.spec"
+cp -r "$tmp/split" "$tmp/fifo"
+rm "$tmp/fifo/neat/run-00/run.txt"
+mkfifo "$tmp/fifo/neat/run-00/run.txt"
+check "a resume refuses a FIFO run.txt" exits_saying 2 "run-00/run.txt: not a regular file" \
+    timeout -k 5 60 "$neatm" run "$tmp/tiny.spec" --out "$tmp/fifo" --resume --quiet
+
+# An array of --only jobs at once into one folder, each with --resume: they all succeed, and
+# only their own temporaries are theirs to remove (a user's notes.tmp.txt stays).
+par=(run "$src/specs/xor.spec" --runs 6 --generations 30 --set stop_when_solved=false --quiet
+     --threads 1)
+parallel_only_jobs() {
+    local out=$tmp/par pids=() failed=0
+    mkdir -p "$out/neat/run-02"
+    echo mine >"$out/notes.tmp.txt"
+    echo mine >"$out/neat/run-02/notes.tmp.txt"
+    for r in 0 1 2 3 4 5; do
+        "$neatm" "${par[@]}" --only "neat:$r" --resume --out "$out" 2>"$tmp/par.$r.err" &
+        pids+=($!)
+    done
+    for p in "${pids[@]}"; do wait "$p" || failed=$((failed + 1)); done
+    [ "$failed" -eq 0 ] || { echo "$failed of 6 jobs failed"; cat "$tmp"/par.*.err; return 1; }
+    [ ! -e "$out/summary.json" ] || { echo "an --only job wrote summary.json"; return 1; }
+    [ -e "$out/notes.tmp.txt" ] && [ -e "$out/neat/run-02/notes.tmp.txt" ] ||
+        { echo "a user's notes.tmp.txt was removed"; return 1; }
+    "$neatm" summarize "$out" >/dev/null
+}
+check "parallel --only --resume jobs into one folder" parallel_only_jobs
+check "a whole run for them" "$neatm" "${par[@]}" --out "$tmp/par-whole"
+check "their summary equals the whole run's (timing aside)" python3 -c "
+import json
+def records(d):
+    s = json.load(open(d + '/summary.json'))
+    for r in s['records']:
+        r.pop('ms_per_generation')
+    return s['records']
+assert len(records('$tmp/par-whole')) == 6
+assert records('$tmp/par') == records('$tmp/par-whole')
+"
+
+# A write that fails ends the run at once, naming the file and the reason.
+write_fails_at_once() { # DIR REASON
+    "$neatm" run "$src/specs/xor.spec" --runs 2 --generations 30 --set stop_when_solved=false \
+        --threads 1 --out "$1" 2>"$tmp/full.err"
+    local rc=$?
+    [ "$rc" -eq 1 ] || { echo "exit $rc, wanted 1"; cat "$tmp/full.err"; return 1; }
+    grep -q "cannot write $1/.*: $2" "$tmp/full.err" ||
+        { echo "does not say 'cannot write FILE: $2'"; cat "$tmp/full.err"; return 1; }
+    ! grep -q '^neat run' "$tmp/full.err" ||
+        { echo "went on after the failed write"; cat "$tmp/full.err"; return 1; }
+}
+beyond_ulimit() { (ulimit -f 8 && write_fails_at_once "$tmp/big" 'File too large'); }
+check "past ulimit -f: EFBIG, not a silent SIGXFSZ" beyond_ulimit
+mkdir "$tmp/full"
+if mount -t tmpfs -o size=200k neatm-test "$tmp/full" 2>/dev/null; then
+    check "on a full file system: ENOSPC, at once" write_fails_at_once "$tmp/full/run" \
+        'No space left on device'
+    umount "$tmp/full"
+else
+    echo "skipped: the full file system check (cannot mount a small tmpfs here)"
+fi
+
+# The folder is synced after each rename, so that a crash cannot undo a committed file.
+synced_after_rename() {
+    # LeakSanitizer cannot run under ptrace.
+    ASAN_OPTIONS=${ASAN_OPTIONS:-}:detect_leaks=0 strace -f -y -e trace=rename,renameat,renameat2,fsync -o "$tmp/strace.log" \
+        "$neatm" run "$src/specs/xor.spec" --runs 1 --generations 3 --quiet --out "$tmp/synced" ||
+        return 1
+    python3 - "$tmp/strace.log" <<'EOF2'
+import re, sys, os
+renames = synced = 0
+expect = {}  # pid -> the folder whose fsync must come next
+for line in open(sys.argv[1]):
+    pid = line.split()[0]
+    m = re.search(r'rename(?:at2?)?\(.*"([^"]*)"(?:, \w+)?\) = 0', line)
+    if m:
+        renames += 1
+        expect[pid] = os.path.dirname(m.group(1))
+        continue
+    m = re.search(r'fsync\(\d+<([^>]*)>\)', line)
+    if m and pid in expect:
+        assert m.group(1) == expect.pop(pid), line
+        synced += 1
+assert renames > 3 and synced == renames, (renames, synced)
+EOF2
+}
+if strace -o /dev/null true 2>/dev/null; then
+    check "every rename is followed by an fsync of its folder" synced_after_rename
+else
+    echo "skipped: the folder sync check (no strace here)"
+fi
 
 # Ctrl-C: exit 130 with valid checkpoints; --resume ends as an uninterrupted run would.
 long=(run "$src/specs/xor.spec" --runs 8 --generations 40 --set stop_when_solved=false --quiet)
@@ -170,12 +280,12 @@ interrupt_then_resume() { # SIGNALS: how many Ctrl-C to send
     ls "$tmp/sig$1"/neat/run-*/checkpoint >/dev/null 2>&1 || { echo "no checkpoint"; return 1; }
     # A graceful stop leaves no temporary file; an immediate exit may (the real files are
     # whole), and the resume clears it.
-    if [ "$1" -eq 1 ] && find "$tmp/sig$1" -name '*.tmp.*' | grep -q .; then
+    if [ "$1" -eq 1 ] && find "$tmp/sig$1" -name '*neatm-tmp*' | grep -q .; then
         echo "temporary files left by a graceful stop"
         return 1
     fi
     "$neatm" "${long[@]}" --out "$tmp/sig$1" --resume || return 1
-    ! find "$tmp/sig$1" -name '*.tmp.*' | grep -q . || { echo "temporary files left"; return 1; }
+    ! find "$tmp/sig$1" -name '*neatm-tmp*' | grep -q . || { echo "temporary files left"; return 1; }
 }
 # kill -9 at some moment: every file is whole (old or new), and --resume still ends the same.
 killed_then_resume() {
@@ -191,7 +301,7 @@ killed_then_resume() {
         [ -e "$g" ] && { "$neatm" inspect "$g" >/dev/null || { echo "broken $g"; return 1; }; }
     done
     "$neatm" "${long[@]}" --out "$tmp/kill" --resume || return 1
-    ! find "$tmp/kill" -name '*.tmp.*' | grep -q . || { echo "temporary files left"; return 1; }
+    ! find "$tmp/kill" -name '*neatm-tmp*' | grep -q . || { echo "temporary files left"; return 1; }
 }
 check "uninterrupted long run" "$neatm" "${long[@]}" --out "$tmp/nosig"
 check "kill -9, then --resume" killed_then_resume
@@ -212,5 +322,27 @@ assert records('$tmp/kill') == whole
 "
 check "a resume refuses a changed spec and says what changed" exits_saying 2 'neat.c1: 1 -> 2' \
     "$neatm" "${long[@]}" --out "$tmp/sig1" --resume --set neat.c1=2
+
+# Two runs into one folder: the second is refused, naming the folder and the holder, and
+# writes nothing.
+two_runs_into_one_folder() {
+    "$neatm" "${long[@]}" --out "$tmp/busy" &
+    local pid=$! rc=0
+    for _ in $(seq 400); do # wait for the first checkpoint, at most 20 s
+        ls "$tmp/busy"/neat/run-*/checkpoint >/dev/null 2>&1 && break
+        sleep 0.05
+    done
+    exits_saying 3 "$tmp/busy is in use by another neatm (pid $pid on " \
+        "$neatm" "${long[@]}" --seed 9 --out "$tmp/busy" || rc=1
+    exits_saying 3 "$tmp/busy is in use" "$neatm" "${long[@]}" --only neat:7 --out "$tmp/busy" ||
+        rc=1
+    grep -q '^seed: 1$' "$tmp/busy/spec.resolved.yaml" ||
+        { echo "the refused run rewrote spec.resolved.yaml"; rc=1; }
+    [ ! -e "$tmp/busy/neat/run-07" ] || { echo "the refused --only run wrote its folder"; rc=1; }
+    kill -INT "$pid"
+    wait "$pid"
+    return $rc
+}
+check "a second run into a folder in use is refused" two_runs_into_one_folder
 
 finish

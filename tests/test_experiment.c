@@ -4,6 +4,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static char *path_in(const char *dir, const char *leaf)
 {
@@ -160,6 +161,134 @@ START_TEST(a_stop_request_keeps_only_finished_runs)
 }
 END_TEST
 
+
+static void stop_at_once(void *ctx, const neatm_progress *p)
+{
+    (void)p;
+    *(volatile sig_atomic_t *)ctx = 1;
+}
+
+START_TEST(a_stop_in_a_runs_last_generation_ends_the_experiment_after_that_run)
+{
+    char *dir = make_temp_dir();
+    neatm_spec spec = neatm_default_spec();
+    spec.runs = 3;
+    spec.generations = 1; /* every generation is a run's last */
+    spec.threads = 1;
+    volatile sig_atomic_t stop = 0;
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    opt.stop = &stop;
+    opt.progress = stop_at_once;
+    opt.progress_ctx = (void *)&stop;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_INTERRUPTED);
+    char *finished = path_in(dir, "neat/run-00/run.txt"), *next = path_in(dir, "neat/run-01");
+    ck_assert_msg(access(finished, F_OK) == 0, "the run in its last generation did not finish");
+    ck_assert_msg(access(next, F_OK) != 0, "the next run started after the stop");
+    free(finished);
+    free(next);
+    remove_tree(dir);
+    free(dir);
+}
+END_TEST
+
+/* A second experiment started into the same folder while the first runs (from the first's
+ * progress callback: the same process, but its own lock file descriptions, as another
+ * process would have). */
+typedef struct intruder {
+    neatm_spec spec;
+    const char *dir;
+    const char *only_method; /* NULL: the whole spec */
+    int only_run;
+    int tried, status;
+    char message[1024];
+} intruder;
+
+static void intrude(void *ctx, const neatm_progress *p)
+{
+    (void)p;
+    intruder *in = ctx;
+    if (in->tried++)
+        return;
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = in->dir;
+    opt.only_method = in->only_method;
+    opt.only_run = in->only_run;
+    opt.message = in->message;
+    opt.message_size = sizeof in->message;
+    in->status = neatm_experiment_run(&in->spec, &opt);
+}
+
+/* Run (holder_only, 0), or the whole spec, into dir; start the intruder during it. */
+static int run_with_intruder(const char *dir, const char *holder_only, intruder *in)
+{
+    neatm_spec spec = neatm_default_spec();
+    spec.runs = 2;
+    spec.generations = 3;
+    spec.threads = 1;
+    spec.stop_when_solved = 0;
+    in->spec = spec;
+    in->spec.seed = 77;
+    in->dir = dir;
+    in->tried = 0;
+    in->message[0] = '\0';
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    opt.only_method = holder_only;
+    opt.only_run = 0;
+    opt.progress = intrude;
+    opt.progress_ctx = in;
+    return neatm_experiment_run(&spec, &opt);
+}
+
+START_TEST(a_folder_in_use_is_refused)
+{
+    char *dir = make_temp_dir(), holder[64];
+    snprintf(holder, sizeof holder, "pid %ld on ", (long)getpid());
+    intruder in;
+    memset(&in, 0, sizeof in);
+    /* Two runs of the whole spec: the second is refused, naming the folder and its holder,
+     * and writes nothing (spec.resolved.yaml stays the first's, seed 1). */
+    ck_assert_int_eq(run_with_intruder(dir, NULL, &in), NEATM_RUN_OK);
+    ck_assert_int_eq(in.status, NEATM_RUN_BUSY);
+    ck_assert_ptr_nonnull(strstr(in.message, dir));
+    ck_assert_ptr_nonnull(strstr(in.message, holder));
+    char *resolved = path_in(dir, "spec.resolved.yaml"), *text = read_text(resolved);
+    ck_assert_ptr_nonnull(strstr(text, "\nseed: 1\n"));
+    free(text);
+    /* --only against a whole-spec run: refused. */
+    in.only_method = "neat";
+    in.only_run = 1;
+    ck_assert_int_eq(run_with_intruder(dir, NULL, &in), NEATM_RUN_OK);
+    ck_assert_int_eq(in.status, NEATM_RUN_BUSY);
+    /* --only beside --only: another run goes in parallel, the same run is refused. */
+    in.spec.seed = 1;
+    ck_assert_int_eq(run_with_intruder(dir, "neat", &in), NEATM_RUN_OK);
+    ck_assert_int_eq(in.status, NEATM_RUN_OK);
+    in.only_run = 0;
+    ck_assert_int_eq(run_with_intruder(dir, "neat", &in), NEATM_RUN_OK);
+    ck_assert_int_eq(in.status, NEATM_RUN_BUSY);
+    ck_assert_ptr_nonnull(strstr(in.message, "neat/run-00"));
+    ck_assert_ptr_nonnull(strstr(in.message, holder));
+    /* A whole-spec run beside --only runs: refused. */
+    in.only_method = NULL;
+    ck_assert_int_eq(run_with_intruder(dir, "neat", &in), NEATM_RUN_OK);
+    ck_assert_int_eq(in.status, NEATM_RUN_BUSY);
+    ck_assert_ptr_nonnull(strstr(in.message, "--only"));
+    /* Once the holder is gone the folder is free again. */
+    ck_assert_int_eq(run_with_intruder(dir, NULL, &in), NEATM_RUN_OK);
+    in.tried = 0;
+    intrude(&in, NULL);
+    ck_assert_int_eq(in.status, NEATM_RUN_OK);
+    free(resolved);
+    remove_tree(dir);
+    free(dir);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("experiment");
@@ -168,6 +297,8 @@ int main(void)
     tcase_add_test(tc, same_seed_same_results_for_any_thread_count);
     tcase_add_test(tc, summary_counts_evaluations_up_to_the_first_solution);
     tcase_add_test(tc, a_stop_request_keeps_only_finished_runs);
+    tcase_add_test(tc, a_stop_in_a_runs_last_generation_ends_the_experiment_after_that_run);
+    tcase_add_test(tc, a_folder_in_use_is_refused);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

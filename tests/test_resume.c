@@ -3,8 +3,11 @@
 #include "helpers.h"
 #include "util.h"
 
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 typedef struct stopper {
@@ -385,8 +388,7 @@ START_TEST(broken_checkpoints_are_refused_with_a_reason)
     ck_assert_int_eq(resume_after(other_version, message), NEATM_RUN_BAD_INPUT);
     ck_assert_ptr_nonnull(strstr(message, "not a neatm checkpoint of this version"));
     ck_assert_int_eq(resume_after(empty_it, message), NEATM_RUN_BAD_INPUT);
-    /* The reason, not the path (which says "checkpoint" too). */
-    ck_assert_ptr_nonnull(strstr(message, "not a neatm checkpoint"));
+    ck_assert_ptr_nonnull(strstr(message, "empty (not a neatm checkpoint)"));
 }
 END_TEST
 
@@ -415,6 +417,225 @@ START_TEST(a_changed_spec_is_refused_naming_the_change)
 }
 END_TEST
 
+
+static int exists(const char *dir, const char *leaf)
+{
+    char *path = path_in(dir, leaf);
+    int yes = access(path, F_OK) == 0;
+    free(path);
+    return yes;
+}
+
+/* The summary's warnings, written to a string. */
+static char *summarize_warnings(const neatm_spec *spec, const char *dir)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&text, &len);
+    ck_assert_int_eq(neatm_experiment_summarize(spec, dir, 1, out), 0);
+    fclose(out);
+    return text;
+}
+
+START_TEST(another_experiments_runs_are_refused)
+{
+    char *root = make_temp_dir(), message[1024];
+    neatm_spec a = xor_spec();
+    ck_assert_int_eq(run(&a, root, NULL, 0, message), NEATM_RUN_OK);
+    /* B, another population, starts into the same folder and is stopped in its first run:
+     * A's finished runs are not B's. */
+    neatm_spec b = a;
+    b.neat.population = 50;
+    stopper s = {0, 0, 2};
+    ck_assert_int_eq(run(&b, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&b, root, NULL, 1, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "run-01/run.txt: made by another spec"));
+    /* The summary leaves them out, saying why. */
+    char *warnings = summarize_warnings(&b, root);
+    ck_assert_ptr_nonnull(strstr(warnings, "run-01/run.txt: made by another spec"));
+    char *summary_path = path_in(root, "summary.json"), *summary = read_text(summary_path);
+    ck_assert_ptr_nonnull(strstr(summary, "\"runs\": 0"));
+    free(summary);
+    free(summary_path);
+    free(warnings);
+    remove_tree(root);
+    free(root);
+
+    /* Without spec.resolved.yaml a changed spec is still refused, by the fingerprints. */
+    root = make_temp_dir();
+    stopper again = {0, 0, 2};
+    ck_assert_int_eq(run(&a, root, &again, 0, message), NEATM_RUN_INTERRUPTED);
+    char *resolved = path_in(root, "spec.resolved.yaml");
+    ck_assert_int_eq(remove(resolved), 0);
+    neatm_spec changed = a;
+    changed.neat.c1 = 2.0;
+    ck_assert_int_eq(run(&changed, root, NULL, 1, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "run-00/checkpoint: made by another spec"));
+    /* while what may change still may. */
+    neatm_spec longer = a;
+    longer.generations = 13;
+    longer.threads = 1;
+    ck_assert_int_eq(run(&longer, root, NULL, 1, message), NEATM_RUN_OK);
+    free(resolved);
+    remove_tree(root);
+    free(root);
+}
+END_TEST
+
+static void change_a_hex_digit(const char *path)
+{
+    char *text = read_text(path), *digit = strstr(text, "best_fitness 0x1.");
+    ck_assert_ptr_nonnull(digit);
+    digit += strlen("best_fitness 0x1.");
+    *digit = *digit == '9' ? 'a' : *digit == 'f' ? 'e' : (char)(*digit + 1);
+    write_text(path, text);
+    free(text);
+}
+
+/* A finished run, then leaf of its first run damaged: the resume's verdict. */
+static int resume_finished_after(void (*damage)(const char *path), const char *leaf,
+                                 char *message, char **warnings)
+{
+    char *root = make_temp_dir();
+    neatm_spec spec = xor_spec();
+    ck_assert_int_eq(run(&spec, root, NULL, 0, message), NEATM_RUN_OK);
+    char *path = path_in(root, leaf);
+    damage(path);
+    int rc = run(&spec, root, NULL, 1, message);
+    *warnings = summarize_warnings(&spec, root);
+    free(path);
+    remove_tree(root);
+    free(root);
+    return rc;
+}
+
+START_TEST(corrupted_finished_runs_are_refused)
+{
+    char message[1024], *warnings;
+    ck_assert_int_eq(resume_finished_after(change_a_hex_digit, "neat/run-00/run.txt", message,
+                                           &warnings),
+                     NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "run-00/run.txt: corrupted (checksum mismatch)"));
+    ck_assert_ptr_nonnull(strstr(warnings, "run-00/run.txt: corrupted (checksum mismatch)"));
+    free(warnings);
+    ck_assert_int_eq(resume_finished_after(flip_a_byte, "neat/run-00/champion.genome", message,
+                                           &warnings),
+                     NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "run-00/champion.genome: corrupted"));
+    ck_assert_ptr_nonnull(strstr(warnings, "run-00/champion.genome: corrupted"));
+    free(warnings);
+    ck_assert_int_eq(resume_finished_after(flip_a_byte, "neat/run-01/generations.csv", message,
+                                           &warnings),
+                     NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "run-01/generations.csv: corrupted"));
+    ck_assert_ptr_nonnull(strstr(warnings, "run-01/generations.csv: corrupted"));
+    free(warnings);
+}
+END_TEST
+
+START_TEST(a_finished_runs_leftover_checkpoint_is_removed)
+{
+    char *root = make_temp_dir(), message[1024];
+    neatm_spec spec = xor_spec();
+    spec.runs = 1;
+    stopper s = {0, 0, 4};
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    char *checkpoint = path_in(root, "neat/run-00/checkpoint");
+    char *saved = read_text(checkpoint);
+    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_RUN_OK);
+    char *record = path_in(root, "neat/run-00/run.txt"), *finished = read_text(record);
+    /* As a kill between run.txt's rename and the checkpoint's removal leaves it. */
+    write_text(checkpoint, saved);
+    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_RUN_OK);
+    ck_assert_msg(access(checkpoint, F_OK) != 0, "the leftover checkpoint stays");
+    char *after = read_text(record);
+    ck_assert_str_eq(after, finished);
+    free(after);
+    free(finished);
+    free(record);
+    free(saved);
+    free(checkpoint);
+    remove_tree(root);
+    free(root);
+}
+END_TEST
+
+static void make_fifo(const char *path)
+{
+    remove(path);
+    ck_assert_int_eq(mkfifo(path, 0600), 0);
+}
+
+START_TEST(fifos_are_refused_not_waited_on)
+{
+    alarm(60); /* watchdog: a reader blocked on a FIFO never returns */
+    char message[1024], *warnings;
+    ck_assert_int_eq(resume_finished_after(make_fifo, "neat/run-00/run.txt", message, &warnings),
+                     NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "run-00/run.txt: not a regular file"));
+    free(warnings);
+    ck_assert_int_eq(resume_after(make_fifo, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "run-00/checkpoint: not a regular file"));
+    char *root = make_temp_dir(), *fifo = path_in(root, "g.genome"), err[256];
+    make_fifo(fifo);
+    ck_assert_ptr_null(neatm_genome_load(fifo, err, sizeof err));
+    ck_assert_str_eq(err, "not a regular file");
+    uint64_t seed;
+    int generation;
+    char *record = path_in(root, "run.txt");
+    make_fifo(record);
+    ck_assert_int_eq(neatm_run_origin(record, &seed, &generation, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "not a regular file"));
+    free(record);
+    free(fifo);
+    remove_tree(root);
+    free(root);
+    alarm(0);
+}
+END_TEST
+
+static void touch(const char *dir, const char *leaf)
+{
+    char *path = path_in(dir, leaf);
+    write_text(path, "x");
+    free(path);
+}
+
+START_TEST(a_resume_removes_only_dead_temporaries_of_this_host)
+{
+    char *root = make_temp_dir(), message[1024], host[64] = "";
+    neatm_spec spec = xor_spec();
+    stopper s = {0, 0, 2};
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(gethostname(host, sizeof host - 1), 0);
+    pid_t child = fork(); /* a PID surely dead: that of a child that exited and was reaped */
+    if (child == 0)
+        _exit(0);
+    ck_assert_int_eq(waitpid(child, NULL, 0), child);
+    char dead[200], live[200], elsewhere[200];
+    snprintf(dead, sizeof dead, "neat/run-00/.checkpoint.neatm-tmp.%s.%ld.3", host, (long)child);
+    snprintf(live, sizeof live, "neat/run-00/.checkpoint.neatm-tmp.%s.%ld.3", host,
+             (long)getppid());
+    snprintf(elsewhere, sizeof elsewhere, "neat/run-00/.checkpoint.neatm-tmp.%s-other.%ld.3",
+             host, (long)child);
+    const char *users[] = {"notes.tmp.txt", "neat/run-00/notes.tmp.txt",
+                           "neat/run-00/checkpoint.tmp.12"};
+    touch(root, dead);
+    touch(root, live);
+    touch(root, elsewhere);
+    for (int i = 0; i < 3; i++)
+        touch(root, users[i]);
+    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_RUN_OK);
+    ck_assert_msg(!exists(root, dead), "a dead process's temporary stays");
+    ck_assert_msg(exists(root, live), "a live process's temporary is removed");
+    ck_assert_msg(exists(root, elsewhere), "another host's temporary is removed");
+    for (int i = 0; i < 3; i++)
+        ck_assert_msg(exists(root, users[i]), "%s is removed", users[i]);
+    remove_tree(root);
+    free(root);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("resume");
@@ -427,6 +648,11 @@ int main(void)
     tcase_add_test(tc, a_checkpoint_genome_that_does_not_fit_the_task_is_refused);
     tcase_add_test(tc, counters_that_would_overflow_are_refused);
     tcase_add_test(tc, ids_at_the_end_of_their_range_do_not_overflow);
+    tcase_add_test(tc, another_experiments_runs_are_refused);
+    tcase_add_test(tc, corrupted_finished_runs_are_refused);
+    tcase_add_test(tc, a_finished_runs_leftover_checkpoint_is_removed);
+    tcase_add_test(tc, fifos_are_refused_not_waited_on);
+    tcase_add_test(tc, a_resume_removes_only_dead_temporaries_of_this_host);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

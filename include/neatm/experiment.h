@@ -35,19 +35,36 @@ typedef struct neatm_run_options {
 
 enum {
     NEATM_RUN_OK = 0,
-    NEATM_RUN_IO_ERROR = 1,
+    NEATM_RUN_IO_ERROR = 1,              /* a write failed: the message names file and reason */
     NEATM_RUN_BAD_INPUT = 2,             /* a checkpoint or results folder cannot be resumed */
+    NEATM_RUN_BUSY = 3,                  /* another neatm process is writing the folder */
     NEATM_RUN_INTERRUPTED = 130
 };
 
-/* Run the experiment and write DIR/spec.resolved.yaml, DIR/summary.json and, per run,
- * DIR/METHOD/run-NN/{generations.csv,champion.genome}, every file through a temporary name.
- * Interrupted, it writes what the finished runs produced and returns NEATM_RUN_INTERRUPTED. */
+/* Run the experiment and write DIR/spec.resolved.yaml, DIR/summary.json (not with
+ * only_method: `neatm summarize` writes it then) and, per run,
+ * DIR/METHOD/run-NN/{generations.csv,champion.genome,run.txt}, every file through a temporary
+ * name. The folder is locked (DIR/.neatm-lock; with only_method, shared, and the run
+ * folder's alone). Every checkpoint and run.txt carries the spec's fingerprint and a resume
+ * refuses a foreign or corrupted one. Interrupted (also between runs), it writes what the
+ * finished runs produced and returns NEATM_RUN_INTERRUPTED. */
 int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *options);
 
-/* Rebuild DIR/summary.json from the complete run folders under DIR (those whose run.txt has
- * the seed this spec gives them). Returns 0, or -1 if it cannot be written. */
-int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads);
+/* Rebuild DIR/summary.json from the finished run folders under DIR: those whose run.txt and
+ * files verify and carry this spec's fingerprint. A run folder left out for another reason
+ * than being unfinished (another spec's, corrupted) gets a line in warnings, if not NULL.
+ * Returns 0, or -1 with errno if summary.json cannot be written. */
+int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads,
+                               FILE *warnings);
+
+/* DIR/spec.resolved.yaml, the spec a results folder was made with, under the name of the spec
+ * it was resolved from. Returns 0, or -1 with the errors in diag. */
+int neatm_experiment_spec(const char *dir, neatm_spec *spec, neatm_diag *diag);
+
+/* The run seed and best generation a run.txt records, its checksum verified. Returns 0, 1 if
+ * there is no such file, or -1 with the reason in err. */
+int neatm_run_origin(const char *run_txt, uint64_t *seed, int *best_generation, char *err,
+                     size_t err_size);
 
 /* Set a morphology def to FIXED mode with this body (as NEAT runs on Khepera robots). */
 void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body);
