@@ -35,7 +35,7 @@ neatm_sim_def neatm_default_sim_def(void)
     }
     d.robot_diameter = 0.004;
     d.grip_distance = 0.002;
-    d.max_step = 0.013;
+    d.max_step = 0.0013; /* docs/model.md 2.6: the sensitivity study's choice; Table I: 0.013 */
     d.motion = NEATM_MOTION_DIFFERENTIAL;
     d.wheel_base = 0.75 * d.robot_diameter;
     d.steps = 10000;

@@ -14,7 +14,9 @@ epochs: 5                     # T1: epochs (team lifetimes) per generation
 sim:
   robots: 20                  # T1: robot team size
   steps: 10000                # T1: iterations per epoch
-  max_step: 0.013             # T1: maximum robot movement per iteration
+  max_step: 0.0013            # ours, from the sensitivity study (docs/results/sensitivity/):
+                              # Table I's 0.013 lets random start teams gather most blocks;
+                              # `--set sim.max_step=0.013` restores it
   motion: differential        # IV-C "two wheel motors"; orig: outputs are the wheel commands
   wheel_base: 0.003           # orig: wheels at 0.75 of the radius each side of the centre
   robot_diameter: 0.004       # T1: robot size

@@ -50,6 +50,7 @@ START_TEST(the_default_model_is_two_wheel_motors)
 {
     neatm_sim_def d = neatm_default_sim_def();
     ck_assert_int_eq(d.motion, NEATM_MOTION_DIFFERENTIAL);
+    ck_assert_double_eq(d.max_step, 0.0013); /* docs/model.md 2.6: the study's choice */
     ck_assert_double_eq_tol(d.wheel_base, 0.75 * d.robot_diameter, EXACT);
 }
 END_TEST

@@ -17,6 +17,7 @@ static neatm_world *empty_world(neatm_sim_def d)
 {
     d.robots = 0;
     d.blocks[0] = d.blocks[1] = d.blocks[2] = 0;
+    d.max_step = 0.013; /* Table I's d_max: the scenarios' distances are worked out for it */
     neatm_morphology m = neatm_khepera_morphology();
     return neatm_world_create_empty(&d, &m);
 }

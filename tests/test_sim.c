@@ -10,6 +10,7 @@ static neatm_sim_def empty_def(void)
     neatm_sim_def d = neatm_default_sim_def();
     d.robots = 0;
     d.blocks[0] = d.blocks[1] = d.blocks[2] = 0;
+    d.max_step = 0.013; /* Table I's d_max: the scenarios' distances are worked out for it */
     return d;
 }
 

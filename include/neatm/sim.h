@@ -79,7 +79,8 @@ typedef struct neatm_sim_def {
     int spatial_hash;                        /* use the grid; results are the same without */
 } neatm_sim_def;
 
-/* Paper Table I: unit square, zone 0.5 x 0.1 on the south wall, 20 robots, environment 1's
+/* Paper Table I, with two wheel motors and d_max 0.0013 (Table I: 0.013; docs/model.md 2.6):
+ * unit square, zone 0.5 x 0.1 on the south wall, 20 robots, environment 1's
  * blocks (0 small, 5 medium, 10 large), 10000 steps. */
 neatm_sim_def neatm_default_sim_def(void);
 /* Is def a world the simulator can run? 0 if so; else -1 and the reason, naming the field (e.g.
