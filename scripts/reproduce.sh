@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 out=${1:-docs/results/runs}
 neatm=${NEATM:-build/cli/neatm}
 scale=(--runs "${RUNS:-10}" --generations "${GENERATIONS:-20}" --set neat.population="${POPULATION:-100}"
-       --set epochs="${EPOCHS:-2}" --set sim.steps="${STEPS:-2000}")
+       --set epochs="${EPOCHS:-2}" --set sim.steps="${STEPS:-3000}")
 for env in 1 2 3; do
     "$neatm" run "specs/table2_env$env.spec" "${scale[@]}" --out "$out/env$env" --resume --quiet
 done
