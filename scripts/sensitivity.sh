@@ -13,9 +13,13 @@ neatm=${NEATM:-build/cli/neatm}
 # The scale: the same for every setting (see the README there for what it is against the paper).
 scale=(--runs "${RUNS:-4}" --generations "${GENERATIONS:-15}" --set neat.population="${POPULATION:-30}"
        --set epochs="${EPOCHS:-2}" --set sim.steps="${STEPS:-3000}")
+# The model every setting departs from: two wheel motors at Table I's d_max (the study chose
+# the spec default, 0.0013, from its results), waiting for help forever, robots outside the zone.
+base=(--set sim.motion=differential --set sim.max_step=0.013 --set sim.wait_for_help=-1
+      --set sim.robots_in_zone=false)
 # name | the --set that makes it (empty: the default model)
 settings=(
-    "default|"
+    "default|"   # the base model itself
     "vector|sim.motion=vector"
     "max_step_0.0013|sim.max_step=0.0013"
     "wait_500|sim.wait_for_help=500"
@@ -34,7 +38,7 @@ for entry in "${settings[@]}"; do
         mkdir -p "$dir"
         touch "$dir/.running"
         echo "sensitivity: $name env$env" >&2
-        "$neatm" run "specs/table2_env$env.spec" "${scale[@]}" "${extra[@]}" --out "$dir" \
+        "$neatm" run "specs/table2_env$env.spec" "${scale[@]}" "${base[@]}" "${extra[@]}" --out "$dir" \
             --resume --quiet
         rm -f "$dir/.running"
     done
