@@ -85,6 +85,7 @@ START_TEST(same_seed_same_results_for_any_thread_count)
     free(t1);
     free(one);
     free(two);
+    remove_tree(dir);
     free(dir);
 }
 END_TEST
@@ -131,6 +132,7 @@ START_TEST(summary_counts_evaluations_up_to_the_first_solution)
     free(csv_path);
     free(summary);
     free(summary_path);
+    remove_tree(dir);
     free(dir);
 }
 END_TEST
@@ -157,6 +159,7 @@ START_TEST(a_stop_request_keeps_only_finished_runs)
     free(run_dir);
     free(summary);
     free(summary_path);
+    remove_tree(dir);
     free(dir);
 }
 END_TEST

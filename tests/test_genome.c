@@ -92,6 +92,7 @@ START_TEST(text_round_trip_is_exact)
     ck_assert_str_eq(text1, text2);
     neatm_genome_destroy(g);
     neatm_genome_destroy(back);
+    remove_tree(dir);
     free(dir);
 }
 END_TEST

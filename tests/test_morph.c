@@ -287,6 +287,7 @@ START_TEST(genome_file_keeps_the_body)
     neatm_genome_destroy(g);
     neatm_genome_destroy(back);
     innovations_free(&t);
+    remove_tree(dir);
     free(dir);
 }
 END_TEST

@@ -166,6 +166,7 @@ START_TEST(a_resumed_run_equals_an_uninterrupted_one)
         free(split);
     }
     free(whole);
+    remove_tree(root);
     free(root);
 }
 END_TEST
@@ -186,6 +187,7 @@ START_TEST(gathering_with_bodies_resumes_exactly)
     assert_same_run(whole, split, "neat/run-01");
     free(whole);
     free(split);
+    remove_tree(root);
     free(root);
 }
 END_TEST
@@ -201,6 +203,7 @@ static int resume_after(void (*damage)(const char *path), char *message)
     damage(checkpoint);
     int rc = run(&spec, root, NULL, 1, message);
     free(checkpoint);
+    remove_tree(root);
     free(root);
     return rc;
 }
@@ -413,6 +416,7 @@ START_TEST(a_changed_spec_is_refused_naming_the_change)
     ck_assert_ptr_nonnull(text);
     free(text);
     free(csv);
+    remove_tree(root);
     free(root);
 }
 END_TEST

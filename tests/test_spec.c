@@ -14,6 +14,7 @@ static void setup(void)
 
 static void teardown(void)
 {
+    remove_tree(dir);
     free(dir);
 }
 
