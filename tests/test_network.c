@@ -31,10 +31,13 @@ START_TEST(output_matches_a_hand_computed_network)
     double h5 = sigmoid(2.0 * h4 + 0.3);
     double want = sigmoid(-0.5 + 0.7 * 0.25 - 1.2 * h5);
     ck_assert_double_eq_tol(out, want, 1e-15);
-    /* Activation keeps no state: the same inputs give the same output. */
-    double again;
-    ck_assert_int_eq(neatm_network_activate(net, in, 2, &again, 1), 0);
-    ck_assert(out == again);
+    ck_assert_double_eq_tol(out, 7.51595469713217553e-4, 1e-15); /* the same, by hand */
+    /* Activation keeps no state: other inputs in between change nothing. */
+    double other[2] = {5.0, -5.0};
+    ck_assert_int_eq(neatm_network_activate(net, other, 2, &out, 1), 0);
+    ck_assert_double_gt(fabs(out - want), 0.1);
+    ck_assert_int_eq(neatm_network_activate(net, in, 2, &out, 1), 0);
+    ck_assert_double_eq_tol(out, 7.51595469713217553e-4, 1e-15);
     neatm_network_destroy(net);
     neatm_genome_destroy(g);
 }
@@ -48,8 +51,25 @@ START_TEST(outputs_come_in_node_id_order)
     neatm_network *net = neatm_network_compile(g, 4.9);
     double in = 1.0, out[2];
     ck_assert_int_eq(neatm_network_activate(net, &in, 1, out, 2), 0);
-    ck_assert_double_eq_tol(out[0], sigmoid(-1.0), 1e-15);
-    ck_assert_double_eq_tol(out[1], sigmoid(1.0), 1e-15);
+    /* 1 / (1 + e^(-+4.9)), by hand. */
+    ck_assert_double_eq_tol(out[0], 0.00739154134428197304, 1e-15);
+    ck_assert_double_eq_tol(out[1], 0.992608458655718027, 1e-15);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(the_slope_is_the_compiled_one)
+{
+    neatm_genome *g = bare_genome(1, 1);
+    neatm_genome_add_conn(g, 0, 1, 2, 1.0, 1, 0);
+    neatm_network *net = neatm_network_compile(g, 1.0);
+    double in = 1.0, out;
+    ck_assert_int_eq(neatm_network_activate(net, &in, 1, &out, 1), 0);
+    ck_assert_double_eq_tol(out, 0.731058578630004879, 1e-15); /* 1 / (1 + e^-1) */
+    in = 0.5;
+    ck_assert_int_eq(neatm_network_activate(net, &in, 1, &out, 1), 0);
+    ck_assert_double_eq_tol(out, 0.622459331201854565, 1e-15); /* 1 / (1 + e^-0.5) */
     neatm_network_destroy(net);
     neatm_genome_destroy(g);
 }
@@ -139,6 +159,7 @@ int main(void)
     TCase *tc = tcase_create("network");
     tcase_add_test(tc, output_matches_a_hand_computed_network);
     tcase_add_test(tc, outputs_come_in_node_id_order);
+    tcase_add_test(tc, the_slope_is_the_compiled_one);
     tcase_add_test(tc, unconnected_output_is_half);
     tcase_add_test(tc, buffers_of_another_size_are_refused);
     tcase_add_test(tc, links_to_missing_nodes_are_ignored);
