@@ -247,13 +247,14 @@ START_TEST(fitness_is_equation_2)
     neatm_world *w = scene(d);
     neatm_world_add_block(w, 0, 0.5, 0.2);
     neatm_world_add_robot(w, 0.5, 0.2 + 0.005 + 0.004, -M_PI / 2);
-    int steps = neatm_world_run(w, forward, NULL);
-    ck_assert_int_lt(steps, 1000);
-    ck_assert_int_gt(steps, 5);
+    /* Step 1 the robot closes the 0.002 gap and grips; from then the block goes d_max = 0.013
+     * a step toward y = 0.1 - 1.25 * 0.005 and is in once its top is at 0.1: after 9 pushes
+     * (0.2 - 8 * 0.013 = 0.096 is still out by 0.001). */
+    ck_assert_int_eq(neatm_world_run(w, forward, NULL), 9);
     neatm_fitness f = neatm_world_fitness(w);
     ck_assert(f.all_gathered);
-    ck_assert_double_eq_tol(f.raw, 100.0 + 20.0 * (1.0 - steps / 1000.0), 1e-12);
-    ck_assert_double_eq_tol(f.normalized, f.raw / 120.0, 1e-12);
+    ck_assert_double_eq_tol(f.raw, 100.0 + 20.0 * (1.0 - 9 / 1000.0), 1e-12); /* 119.82 */
+    ck_assert_double_eq_tol(f.normalized, 119.82 / 120.0, 1e-12);
     ck_assert_double_eq(f.task_performance, 100.0);
     neatm_world_destroy(w);
 
@@ -268,6 +269,50 @@ START_TEST(fitness_is_equation_2)
     ck_assert_double_eq_tol(f.raw, 100.0 / 3.0, 1e-12);
     ck_assert_double_eq_tol(f.task_performance, 100.0 / 3.0, 1e-12);
     neatm_world_destroy(w);
+}
+END_TEST
+
+/* Fixed motor outputs, from ctx. */
+static void constant(void *ctx, int robot, const double *sensors, int n, double *out)
+{
+    const double *o = ctx;
+    (void)robot;
+    (void)sensors;
+    (void)n;
+    out[0] = o[0];
+    out[1] = o[1];
+}
+
+/* One step of a lone robot at (0.5, 0.5) with heading h and motor outputs o. */
+static neatm_robot_state one_step(double h, double o0, double o1)
+{
+    neatm_world *w = scene(empty_def());
+    neatm_world_add_robot(w, 0.5, 0.5, h);
+    double o[2] = {o0, o1};
+    neatm_world_step(w, constant, o);
+    neatm_robot_state r = neatm_world_robot(w, 0);
+    neatm_world_destroy(w);
+    return r;
+}
+
+START_TEST(the_second_output_moves_sideways_and_the_robot_faces_its_motion)
+{
+    /* o2 = 1: d_max / 2 = 0.0065 to the robot's left, now facing there. */
+    neatm_robot_state r = one_step(0.0, 0.5, 1.0);
+    ck_assert_double_eq_tol(r.x, 0.5, 1e-15);
+    ck_assert_double_eq_tol(r.y, 0.5065, 1e-15);
+    ck_assert_double_eq_tol(r.heading, M_PI / 2, 1e-12);
+    /* Forward and right alike: 0.00325 each way, heading -45 degrees. */
+    r = one_step(0.0, 0.75, 0.25);
+    ck_assert_double_eq_tol(r.x, 0.50325, 1e-15);
+    ck_assert_double_eq_tol(r.y, 0.49675, 1e-15);
+    ck_assert_double_eq_tol(r.heading, -M_PI / 4, 1e-12);
+    /* Facing north, 0.0065 forward and 0.00325 left: to (-0.00325, 0.0065), heading
+     * atan2(2, -1) = 2.0344439357957027. */
+    r = one_step(M_PI / 2, 1.0, 0.75);
+    ck_assert_double_eq_tol(r.x, 0.49675, 1e-15);
+    ck_assert_double_eq_tol(r.y, 0.5065, 1e-15);
+    ck_assert_double_eq_tol(r.heading, 2.0344439357957027, 1e-12);
 }
 END_TEST
 
@@ -410,6 +455,7 @@ int main(void)
     tcase_add_test(tc, a_sensor_sees_inside_its_cone_only);
     tcase_add_test(tc, walls_are_seen_and_the_ground_sensor_reads_the_zone);
     tcase_add_test(tc, fitness_is_equation_2);
+    tcase_add_test(tc, the_second_output_moves_sideways_and_the_robot_faces_its_motion);
     tcase_add_test(tc, a_robot_gives_up_waiting_after_wait_for_help);
     tcase_add_test(tc, random_layouts_are_valid_and_reproducible);
     tcase_add_test(tc, same_trajectory_with_the_hash_on_or_off);
