@@ -359,27 +359,128 @@ static neatm_eval eval_flat(void *ctx, neatm_network *net, const neatm_genome *g
     return e;
 }
 
+/* Which species the rule must starve this generation: no better top fitness for `stagnation`
+ * generations (counting this one's), and not holding the population's best genome. */
+static int must_starve(const neatm_population *pop, int s)
+{
+    const species *sp = &pop->species[s];
+    double top = -INFINITY;
+    for (int m = 0; m < sp->n_members; m++)
+        if (pop->genomes[sp->members[m]]->fitness > top)
+            top = pop->genomes[sp->members[m]]->fitness;
+    int last = top > sp->best_fitness ? pop->generation : sp->last_improved;
+    return pop->generation - last >= pop->def.stagnation;
+}
+
 START_TEST(stagnant_species_die_except_the_best)
 {
     neatm_neat_def def = small_def();
     def.population = 60;
     def.stagnation = 5;
-    def.compat_threshold = 0.5; /* many species */
+    def.compat_threshold = 2.0; /* a few species a generation */
     def.add_link = 0.5;
+    def.bias = NEATM_BIAS_FIXED; /* a frozen gene, to tag each species' children with */
+    def.interspecies = 0.0;      /* so that every child has parents of one species */
     neatm_population *pop = neatm_population_create(&def, 8);
-    int most = 0;
-    for (int gen = 0; gen < 30; gen++) {
+    int checked = 0;
+    for (int gen = 0; gen < 30 && !checked; gen++) {
         neatm_population_evaluate(pop, eval_flat, NULL);
         int n = neatm_population_species_count(pop);
-        most = n > most ? n : most;
+        int best = neatm_population_species_of(pop, neatm_population_best_index(pop));
+        int doomed[64], starved = 0;
+        ck_assert_int_le(n, 64);
+        for (int s = 0; s < n; s++) {
+            doomed[s] = s != best && must_starve(pop, s);
+            starved += doomed[s];
+        }
+        /* Wait for a generation with starving species and a stagnant best one. */
+        if (starved == 0 || !must_starve(pop, best)) {
+            neatm_population_reproduce(pop);
+            continue;
+        }
+        /* Tag every genome with its species in the frozen bias weight (gene 0), which
+         * crossover and mutation copy unchanged: the next generation tells whose children it
+         * holds. */
+        for (int i = 0; i < def.population; i++)
+            pop->genomes[i]->weight[0] = 100.0 + neatm_population_species_of(pop, i);
         neatm_population_reproduce(pop);
+        int children[64] = {0};
+        for (int i = 0; i < def.population; i++) {
+            ck_assert(pop->genomes[i]->frozen[0]);
+            children[(int)pop->genomes[i]->weight[0] - 100]++;
+        }
+        for (int s = 0; s < n; s++) {
+            if (doomed[s])
+                ck_assert_msg(children[s] == 0, "stagnant species %d had %d children", s,
+                              children[s]);
+            else
+                ck_assert_msg(children[s] > 0, "species %d had no children", s);
+        }
+        checked = 1;
     }
-    /* Without improvement every species ages out but the one holding the best genome; its
-     * offspring re-speciate, so a few small ones can be alive at a time. */
-    ck_assert_int_gt(most, 5);
-    neatm_population_evaluate(pop, eval_flat, NULL);
-    ck_assert_int_lt(neatm_population_species_count(pop), most);
+    ck_assert_msg(checked, "no generation with stagnant species and a stagnant best one");
     neatm_population_destroy(pop);
+}
+END_TEST
+
+START_TEST(weights_stay_within_their_bounds)
+{
+    /* Start weights U(-2, 2) and perturbations U(-6, 6) overshoot [-1.5, 1] often: every
+     * weight stays inside, the bounds themselves are reached (clamped, not redrawn), and so
+     * is the inside. (Not below 1: add-node gives its new in-link weight 1 unclamped.) */
+    neatm_neat_def def = small_def();
+    def.weight_min = -1.5;
+    def.weight_max = 1.0;
+    neatm_innovations t;
+    innovations_init(&t, 4);
+    neatm_rng rng = neatm_rng_seeded(12);
+    neatm_genome *g = neatm_genome_create();
+    int at_min = 0, at_max = 0, inside = 0;
+    for (int k = 0; k < 300; k++) {
+        neat_start_genome(&def, &t, &rng, g);
+        if (k % 2)
+            neat_mutate_weights(&def, &rng, g);
+        for (int i = 0; i < 5; i++)
+            neat_mutate_add_node(&def, &t, &rng, g);
+        for (int i = 0; i < 5; i++)
+            neat_mutate_add_link(&def, &t, &rng, g);
+        for (int c = 0; c < g->n_conns; c++) {
+            ck_assert_double_ge(g->weight[c], -1.5);
+            ck_assert_double_le(g->weight[c], 1.0);
+            at_min += g->weight[c] == -1.5;
+            at_max += g->weight[c] == 1.0;
+            inside += g->weight[c] > -1.5 && g->weight[c] < 1.0;
+        }
+    }
+    ck_assert_int_gt(at_min, 100);
+    ck_assert_int_gt(at_max, 100);
+    ck_assert_int_gt(inside, 100);
+    neatm_genome_destroy(g);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(weight_mutation_perturbs_or_replaces)
+{
+    neatm_neat_def def = small_def();
+    def.weight_perturb_dist = neatm_dist_make(NEATM_DIST_UNIFORM, 0.25, 0.25); /* always +0.25 */
+    def.weight_init = neatm_dist_make(NEATM_DIST_UNIFORM, 3.0, 3.0);           /* always 3 */
+    neatm_genome *g = bare_genome(2, 1);
+    neatm_genome_add_conn(g, 0, 0, 3, -1.0, 1, 1); /* frozen: never touched */
+    neatm_genome_add_conn(g, 1, 1, 3, 0.5, 1, 0);
+    neatm_genome_add_conn(g, 2, 2, 3, 7.9, 1, 0);
+    neatm_rng rng = neatm_rng_seeded(3);
+    def.weight_perturb = 1.0;
+    neat_mutate_weights(&def, &rng, g);
+    ck_assert_double_eq(g->weight[0], -1.0);
+    ck_assert_double_eq(g->weight[1], 0.75);
+    ck_assert_double_eq(g->weight[2], 8.0); /* 8.15, clamped to weight_max */
+    def.weight_perturb = 0.0;
+    neat_mutate_weights(&def, &rng, g);
+    ck_assert_double_eq(g->weight[0], -1.0);
+    ck_assert_double_eq(g->weight[1], 3.0);
+    ck_assert_double_eq(g->weight[2], 3.0);
+    neatm_genome_destroy(g);
 }
 END_TEST
 
@@ -483,6 +584,8 @@ int main(void)
     tcase_add_test(tc, offspring_allocation_is_exact);
     tcase_add_test(tc, population_size_is_exact_and_champions_survive);
     tcase_add_test(tc, stagnant_species_die_except_the_best);
+    tcase_add_test(tc, weights_stay_within_their_bounds);
+    tcase_add_test(tc, weight_mutation_perturbs_or_replaces);
     tcase_add_test(tc, fixed_bias_is_never_mutated);
     suite_add_tcase(s, tc);
     return run_suite(s);
