@@ -1,5 +1,6 @@
 /* The gathering task as NEAT and NEAT-M see it: bodies from genomes, shared layouts. */
 #include "helpers.h"
+#include "neat_internal.h"
 #include "task.h"
 
 #include <math.h>
@@ -10,37 +11,103 @@ static neatm_spec tiny_spec(void)
     return tiny_gathering_spec(12, 3, 300);
 }
 
+/* A genome with the Khepera body and no links: bias 0, ground 1, cone sensors 2..7 in the
+ * body's order, outputs 8 and 9. */
+static neatm_genome *khepera_genome(void)
+{
+    neatm_genome *g = bare_genome(7, 2);
+    neatm_morphology k = neatm_khepera_morphology();
+    g->n_sensors = 6;
+    for (int s = 0; s < 6; s++) {
+        g->sensors[s].id = s;
+        g->sensors[s].type = k.sensors[s].type;
+        g->sensors[s].bearing = k.sensors[s].bearing;
+        g->sensors[s].orientation = 0;
+        g->sensors[s].node = 2 + s;
+    }
+    memcpy(g->fov, k.fov, sizeof g->fov);
+    memcpy(g->range, k.range, sizeof g->range);
+    return g;
+}
+
+/* Full speed ahead on a slow left curve: the team sweeps the arena and gathers a small block
+ * in a number of steps that depends on the layout. */
+static neatm_genome *curving_genome(void)
+{
+    neatm_genome *g = khepera_genome();
+    neatm_genome_add_conn(g, 0, 0, 8, 1.0, 1, 0);
+    neatm_genome_add_conn(g, 1, 0, 9, 0.01, 1, 0);
+    return g;
+}
+
+static neatm_eval evaluate_nothing(void *ctx, neatm_network *net, const neatm_genome *g,
+                                   neatm_trial *trial)
+{
+    neatm_eval e = {0, 0, 0};
+    (void)ctx;
+    (void)net;
+    (void)g;
+    (void)trial;
+    return e;
+}
+
 START_TEST(every_genome_meets_the_same_layouts_in_a_generation)
 {
-    neatm_spec spec = tiny_spec();
+    /* One small block and time to gather it: the fitness (with its time bonus) tells
+     * layouts apart. */
+    neatm_spec spec = tiny_gathering_spec(12, 3, 1000);
+    spec.sim.blocks[0] = 1;
+    spec.sim.blocks[1] = 0;
     neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEAT);
-    neatm_population *pop = neatm_population_create(&def, 5);
-    const neatm_genome *first = neatm_population_genome(pop, 0);
-    /* Evaluate one genome as if it sat at index 0 and at index 7: the k-th lifetime of every
-     * genome shares its layout, so the fitness cannot depend on the index. */
-    const task_ops *task = task_gathering();
-    neatm_network *net = neatm_network_compile(first, def.slope);
-    double by_index[2][3];
-    for (int at = 0; at < 2; at++) {
-        for (int k = 0; k < 3; k++) {
-            neatm_trial trial;
-            trial.run_seed = 77;
-            trial.generation = 4;
-            trial.genome_index = at ? 7 : 0;
-            trial.trial = k;
-            trial.rng = neatm_rng_derive(77, 4, (uint64_t)trial.genome_index, (uint64_t)k + 1);
-            by_index[at][k] = task->evaluate(&spec.sim, net, first, &trial).fitness;
-        }
+    neatm_population *pop = neatm_population_create(&def, 77);
+    neatm_population_evaluate(pop, evaluate_nothing, NULL);
+    neatm_population_reproduce(pop); /* generation 1: the generation reaches the layouts */
+    neatm_genome *g = curving_genome();
+    neatm_network *net = neatm_network_compile(g, def.slope);
+    /* Its three lifetimes of generation 1, one by one: three different layouts. */
+    double life[3], sum = 0.0;
+    for (int k = 0; k < 3; k++) {
+        life[k] = gathering_lifetime(&spec.sim, g, net, gathering_layout_seed(77, 1, k), NULL)
+                      .normalized;
+        sum += life[k];
     }
-    for (int k = 0; k < 3; k++)
-        ck_assert(by_index[0][k] == by_index[1][k]);
-    /* ... while different lifetimes have different layouts. */
+    ck_assert_double_gt(life[0], 0.5);
+    ck_assert(life[0] != life[1] && life[1] != life[2] && life[0] != life[2]);
+    /* The same genome at index 0 and 7 of the population gets the mean of exactly those:
+     * the k-th lifetime of every genome shares one layout, and the lifetimes differ. */
+    neatm_genome_copy(pop->genomes[0], g);
+    neatm_genome_copy(pop->genomes[7], g);
+    neatm_population_evaluate(pop, task_gathering()->evaluate, &spec.sim);
+    ck_assert_double_eq(neatm_population_genome(pop, 0)->fitness, sum / 3);
+    ck_assert_double_eq(neatm_population_genome(pop, 7)->fitness, sum / 3);
+    /* ... and another generation has other layouts. */
     uint64_t a = gathering_layout_seed(77, 4, 0), b = gathering_layout_seed(77, 4, 1),
              c = gathering_layout_seed(77, 5, 0);
     ck_assert_uint_ne(a, b);
     ck_assert_uint_ne(a, c);
     neatm_network_destroy(net);
+    neatm_genome_destroy(g);
     neatm_population_destroy(pop);
+}
+END_TEST
+
+START_TEST(the_ground_sensor_is_network_input_1)
+{
+    /* The simulator reports the cone sensors, then the ground; the network's input 1 (node
+     * 1) is the ground and inputs 2..7 the cone sensors in body order. */
+    neatm_genome *g = khepera_genome();
+    neatm_genome_add_conn(g, 0, 1, 8, 1.0, 1, 0);  /* ground -> first output */
+    neatm_genome_add_conn(g, 1, 2, 9, 1.0, 1, 0);  /* first cone sensor -> second output */
+    neatm_genome_add_conn(g, 2, 7, 9, -2.0, 1, 0); /* last cone sensor -> second output */
+    gathering_team team;
+    team.net = neatm_network_compile(g, 4.9);
+    const double sensors[7] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 1.0};
+    double out[2];
+    gathering_controller(&team, 0, sensors, 7, out);
+    ck_assert_double_eq_tol(out[0], 0.992608458655718027, 1e-15);  /* 1/(1+e^-4.9) */
+    ck_assert_double_eq_tol(out[1], 0.00454125624583087365, 1e-15); /* 4.9 (0.1 - 1.2) */
+    neatm_network_destroy(team.net);
+    neatm_genome_destroy(g);
 }
 END_TEST
 
@@ -74,18 +141,7 @@ START_TEST(a_team_that_never_moves_scores_zero)
 {
     /* Outputs pinned at 0.5 (all weights 0, no bias): no block can ever be gathered. */
     neatm_spec spec = tiny_spec();
-    neatm_genome *g = bare_genome(7, 2);
-    neatm_morphology k = neatm_khepera_morphology();
-    g->n_sensors = 6;
-    for (int s = 0; s < 6; s++) {
-        g->sensors[s].id = s;
-        g->sensors[s].type = k.sensors[s].type;
-        g->sensors[s].bearing = k.sensors[s].bearing;
-        g->sensors[s].orientation = 0;
-        g->sensors[s].node = 2 + s;
-    }
-    memcpy(g->fov, k.fov, sizeof g->fov);
-    memcpy(g->range, k.range, sizeof g->range);
+    neatm_genome *g = khepera_genome();
     neatm_network *net = neatm_network_compile(g, 4.9);
     neatm_fitness f = gathering_lifetime(&spec.sim, g, net, 3, NULL);
     ck_assert_double_eq(f.raw, 0.0);
@@ -118,6 +174,7 @@ int main(void)
     TCase *tc = tcase_create("gathering");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, every_genome_meets_the_same_layouts_in_a_generation);
+    tcase_add_test(tc, the_ground_sensor_is_network_input_1);
     tcase_add_test(tc, methods_get_their_bodies);
     tcase_add_test(tc, a_team_that_never_moves_scores_zero);
     tcase_add_test(tc, a_network_that_does_not_fit_the_body_is_not_run);
