@@ -92,9 +92,15 @@ r = [r for r in d['records'] if r['method'] == 'neat'][0]
 assert len(r['champion']['sensors']) == 6, r
 assert all(k in r for k in ['best_fitness', 'best_generation', 'final_mean_fitness'])
 "
-check "replay gives the recorded fitness" bash -c \
-    "'$neatm' replay '$tmp/g/neatm/run-01/champion.genome' --spec '$tmp/tiny.spec' | grep -q ': the same$' &&
-     '$neatm' replay '$tmp/g/neat/run-00/champion.genome' --spec '$tmp/tiny.spec' | grep -q ': the same$'"
+# replays_recorded GENOME: replay matches a recorded fitness that is not 0 (0 = 0 proves nothing).
+replays_recorded() {
+    local out
+    out=$("$neatm" replay "$1" --spec "$tmp/tiny.spec") || return 1
+    echo "$out" | grep -q '^recorded fitness .*: the same$' || { echo "$out"; return 1; }
+    ! echo "$out" | grep -q '^recorded fitness 0:' || { echo "recorded fitness 0: $1"; return 1; }
+}
+check "replay gives the recorded fitness (NEAT-M)" replays_recorded "$tmp/g/neatm/run-00/champion.genome"
+check "replay gives the recorded fitness (NEAT)" replays_recorded "$tmp/g/neat/run-00/champion.genome"
 check "replay draws the end of a lifetime" bash -c \
     "'$neatm' replay '$tmp/g/neat/run-00/champion.genome' --spec '$tmp/tiny.spec' --svg '$tmp/end.svg' >/dev/null &&
      grep -q 'class=\"robot\"' '$tmp/end.svg'"
