@@ -269,8 +269,9 @@ START_TEST(offspring_allocation_is_exact)
     double even[3] = {0, 0, 0};
     int out[3];
     neat_allocate_offspring(even, 3, 7, out);
-    ck_assert_int_eq(out[0] + out[1] + out[2], 7);
-    ck_assert_int_ge(out[2], 2);
+    ck_assert_int_eq(out[0], 3); /* equal remainders: the lower index first */
+    ck_assert_int_eq(out[1], 2);
+    ck_assert_int_eq(out[2], 2);
 }
 END_TEST
 
@@ -307,6 +308,7 @@ START_TEST(population_size_is_exact_and_champions_survive)
     def.add_link = 0.3;
     neatm_population *pop = neatm_population_create(&def, 123);
     neatm_genome **champs = calloc(200, sizeof *champs);
+    double best_ever = 0.0;
     for (int gen = 0; gen < 40; gen++) {
         ck_assert_int_eq(neatm_population_generation(pop), gen);
         ck_assert_int_eq(neatm_population_size(pop), 97);
@@ -317,6 +319,8 @@ START_TEST(population_size_is_exact_and_champions_survive)
         }
         ck_assert_int_eq(members, 97);
         neatm_population_evaluate(pop, eval_sum, NULL);
+        double best = neatm_population_genome(pop, neatm_population_best_index(pop))->fitness;
+        best_ever = best > best_ever ? best : best_ever;
         /* The champion of every species over 5 members must reappear unchanged. */
         int n_champs = 0;
         for (int s = 0; s < neatm_population_species_count(pop); s++) {
@@ -342,6 +346,7 @@ START_TEST(population_size_is_exact_and_champions_survive)
     }
     const neatm_genome *champion = neatm_population_champion(pop);
     ck_assert_ptr_nonnull(champion);
+    ck_assert_double_eq(champion->fitness, best_ever); /* the best of every generation */
     ck_assert_double_gt(champion->fitness, 0.9);
     free(champs);
     neatm_population_destroy(pop);
@@ -484,6 +489,158 @@ START_TEST(weight_mutation_perturbs_or_replaces)
 }
 END_TEST
 
+/* Fitness rises with the genome's index: 1.00, 1.01, ... */
+static neatm_eval eval_by_index(void *ctx, neatm_network *net, const neatm_genome *g,
+                                neatm_trial *trial)
+{
+    (void)ctx;
+    (void)net;
+    (void)g;
+    neatm_eval e = {1.0 + 0.01 * trial->genome_index, 0, 0};
+    return e;
+}
+
+START_TEST(parents_come_from_the_top_of_their_species)
+{
+    neatm_neat_def def = small_def();
+    def.population = 50;
+    def.compat_threshold = 1e9; /* one species */
+    def.bias = NEATM_BIAS_FIXED;
+    neatm_population *pop = neatm_population_create(&def, 21);
+    for (int gen = 0; gen < 5; gen++) {
+        neatm_population_evaluate(pop, eval_by_index, NULL);
+        ck_assert_int_eq(neatm_population_species_count(pop), 1);
+        /* Tag each genome with its index in the frozen bias weight, which children copy from
+         * their fitter parent: survival_threshold 0.2 lets only the best 10 (40..49) breed. */
+        for (int i = 0; i < def.population; i++)
+            pop->genomes[i]->weight[0] = i;
+        neatm_population_reproduce(pop);
+        for (int i = 0; i < def.population; i++)
+            ck_assert_double_ge(pop->genomes[i]->weight[0], 40.0);
+    }
+    neatm_population_destroy(pop);
+}
+END_TEST
+
+/* The population's text, newly allocated. */
+static char *population_text(const neatm_population *pop)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    ck_assert_int_eq(neat_population_write(pop, f), 0);
+    fclose(f);
+    return text;
+}
+
+START_TEST(a_population_read_back_writes_the_same_text)
+{
+    /* Some generations in, species have histories and the random state has moved: reading
+     * the text back must keep all of it. */
+    neatm_neat_def def = small_def();
+    def.compat_threshold = 1.0;
+    neatm_population *pop = neatm_population_create(&def, 31);
+    for (int gen = 0; gen < 12; gen++) {
+        neatm_population_evaluate(pop, eval_sum, NULL);
+        neatm_population_reproduce(pop);
+    }
+    char *text = population_text(pop), err[256];
+    FILE *in = fmemopen(text, strlen(text), "r");
+    neatm_population *back = neat_population_read(&def, in, err, sizeof err);
+    fclose(in);
+    ck_assert_msg(back != NULL, "%s", err);
+    int improved_late = 0;
+    for (int s = 0; s < pop->n_species; s++)
+        improved_late += pop->species[s].last_improved > 0;
+    ck_assert_int_gt(improved_late, 0); /* the history is worth keeping */
+    char *again = population_text(back);
+    ck_assert_str_eq(again, text);
+    free(text);
+    free(again);
+    neatm_population_destroy(pop);
+    neatm_population_destroy(back);
+}
+END_TEST
+
+START_TEST(add_node_never_splits_a_bias_link)
+{
+    /* A node fed only by the bias is a constant: the bias link (evolvable here) is never
+     * split, so a genome with no other enabled link cannot grow a node. */
+    neatm_neat_def def = small_def();
+    neatm_innovations t;
+    innovations_init(&t, 4);
+    neatm_genome *g = bare_genome(2, 1);
+    neatm_genome_add_conn(g, 0, 0, 3, 0.5, 1, 0);
+    neatm_genome_add_conn(g, 1, 1, 3, 0.5, 0, 0); /* disabled */
+    t.next_innov = 2;
+    neatm_rng rng = neatm_rng_seeded(6);
+    for (int k = 0; k < 50; k++)
+        ck_assert_int_eq(neat_mutate_add_node(&def, &t, &rng, g), 0);
+    ck_assert_int_eq(g->n_conns, 2);
+    neatm_genome_destroy(g);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(add_link_never_starts_at_an_output)
+{
+    /* With two outputs, output -> output would close no cycle: it must still not be made. */
+    neatm_neat_def def = small_def();
+    def.n_outputs = 2;
+    def.initial_density = 0.0;
+    neatm_innovations t;
+    innovations_init(&t, 5);
+    neatm_rng rng = neatm_rng_seeded(10);
+    neatm_genome *g = neatm_genome_create();
+    int added = 0;
+    for (int k = 0; k < 100; k++) {
+        neat_start_genome(&def, &t, &rng, g);
+        for (int i = 0; i < 4; i++)
+            added += neat_mutate_add_link(&def, &t, &rng, g);
+        for (int c = 0; c < g->n_conns; c++) {
+            int src = neatm_genome_find_node(g, g->src[c]);
+            ck_assert_int_ne(g->node_kind[src], NEATM_NODE_OUTPUT);
+        }
+    }
+    ck_assert_int_gt(added, 300);
+    neatm_genome_destroy(g);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(a_structural_mutation_leaves_the_weights)
+{
+    /* NEAT tries a new node with the weights that made its parent good: an add-node, even
+     * with weight mutation certain, changes no weight of the old genes. */
+    neatm_neat_def def = small_def();
+    def.add_node = 1.0;
+    def.weight_mutation = 1.0;
+    neatm_innovations t;
+    innovations_init(&t, 4);
+    neatm_rng rng = neatm_rng_seeded(14);
+    neatm_genome *g = neatm_genome_create(), *before = neatm_genome_create();
+    int grown = 0;
+    for (int k = 0; k < 100; k++) {
+        neat_start_genome(&def, &t, &rng, g);
+        neatm_genome_copy(before, g);
+        neat_mutate(&def, &t, &rng, g);
+        if (g->n_conns == before->n_conns)
+            continue; /* no link was picked to split: then the weights may mutate */
+        grown++;
+        for (int i = 0; i < before->n_conns; i++) {
+            int c = 0;
+            while (g->innov[c] != before->innov[i])
+                c++;
+            ck_assert_double_eq(g->weight[c], before->weight[i]);
+        }
+    }
+    ck_assert_int_gt(grown, 50);
+    neatm_genome_destroy(g);
+    neatm_genome_destroy(before);
+    innovations_free(&t);
+}
+END_TEST
+
 START_TEST(fixed_bias_is_never_mutated)
 {
     neatm_neat_def def = small_def();
@@ -586,6 +743,11 @@ int main(void)
     tcase_add_test(tc, stagnant_species_die_except_the_best);
     tcase_add_test(tc, weights_stay_within_their_bounds);
     tcase_add_test(tc, weight_mutation_perturbs_or_replaces);
+    tcase_add_test(tc, parents_come_from_the_top_of_their_species);
+    tcase_add_test(tc, a_population_read_back_writes_the_same_text);
+    tcase_add_test(tc, add_node_never_splits_a_bias_link);
+    tcase_add_test(tc, add_link_never_starts_at_an_output);
+    tcase_add_test(tc, a_structural_mutation_leaves_the_weights);
     tcase_add_test(tc, fixed_bias_is_never_mutated);
     suite_add_tcase(s, tc);
     return run_suite(s);
