@@ -263,6 +263,8 @@ START_TEST(fitness_is_equation_2)
     neatm_world_add_block(w, 0, 0.5, 0.2);
     neatm_world_add_block(w, 1, 0.9, 0.9);
     neatm_world_add_robot(w, 0.5, 0.2 + 0.005 + 0.004, -M_PI / 2);
+    run_steps(w, 9, forward); /* the small one is in, as above: still no time bonus */
+    ck_assert_double_eq_tol(neatm_world_fitness(w).raw, 100.0 / 3.0, 1e-12);
     ck_assert_int_eq(neatm_world_run(w, forward, NULL), 1000);
     f = neatm_world_fitness(w);
     ck_assert(!f.all_gathered);
@@ -313,6 +315,13 @@ START_TEST(the_second_output_moves_sideways_and_the_robot_faces_its_motion)
     ck_assert_double_eq_tol(r.x, 0.49675, 1e-15);
     ck_assert_double_eq_tol(r.y, 0.5065, 1e-15);
     ck_assert_double_eq_tol(r.heading, 2.0344439357957027, 1e-12);
+    /* Outputs outside [0, 1] count as the nearest bound (3 -> 1, -2 -> 0); NaN as 0.5. */
+    r = one_step(0.0, 3.0, -2.0);
+    ck_assert_double_eq_tol(r.x, 0.5065, 1e-15);
+    ck_assert_double_eq_tol(r.y, 0.4935, 1e-15);
+    r = one_step(0.0, NAN, 0.5);
+    ck_assert_double_eq(r.x, 0.5);
+    ck_assert_double_eq(r.y, 0.5);
 }
 END_TEST
 
@@ -323,9 +332,11 @@ START_TEST(a_robot_gives_up_waiting_after_wait_for_help)
     neatm_world *w = scene(d);
     neatm_world_add_block(w, 1, 0.5, 0.5);
     neatm_world_add_robot(w, 0.5 - 0.0075 - 0.004, 0.5, 0.0);
-    run_steps(w, 2, forward);
+    /* It grips in step 1 and waits from then on: 10 steps of waiting are allowed, the 11th
+     * is one too many. */
+    run_steps(w, 10, forward);
     ck_assert_int_eq(neatm_world_robot(w, 0).block, 0);
-    run_steps(w, 12, forward);
+    run_steps(w, 1, forward);
     ck_assert_int_eq(neatm_world_robot(w, 0).block, -1);
     run_steps(w, 20, forward); /* still pressed against it: it does not join again */
     ck_assert_int_eq(neatm_world_robot(w, 0).block, -1);
@@ -417,6 +428,66 @@ START_TEST(same_trajectory_with_the_hash_on_or_off)
 }
 END_TEST
 
+START_TEST(no_more_robots_attach_than_a_block_needs)
+{
+    /* Three robots reach the west side of a medium block (2 needed) in the same step: the
+     * third, last in index order, finds it full. */
+    neatm_world *w = scene(empty_def());
+    neatm_world_add_block(w, 1, 0.5, 0.5);
+    for (int k = 0; k < 3; k++)
+        ck_assert_int_eq(neatm_world_add_robot(w, 0.5 - 0.0075 - 0.003, 0.495 + 0.005 * k, 0.0), k);
+    run_steps(w, 1, forward);
+    ck_assert_int_eq(neatm_world_block(w, 0).attached, 2);
+    ck_assert_int_eq(neatm_world_robot(w, 0).block, 0);
+    ck_assert_int_eq(neatm_world_robot(w, 1).block, 0);
+    ck_assert_int_eq(neatm_world_robot(w, 2).block, -1);
+    neatm_world_destroy(w);
+}
+END_TEST
+
+START_TEST(each_sensor_type_has_its_own_range_and_fov)
+{
+    /* An IR (range 0.05, FOV 0.2) and an ultrasonic sensor (0.1, 1.0), both straight ahead
+     * at the rim point (0.502, 0.5). */
+    neatm_sim_def d = empty_def();
+    neatm_morphology m = one_sensor(NEATM_SENSOR_IR, 0.2, 0.05);
+    m.n_sensors = 2;
+    m.sensors[1] = m.sensors[0];
+    m.sensors[1].type = NEATM_SENSOR_ULTRASONIC;
+    m.fov[NEATM_SENSOR_ULTRASONIC] = 1.0;
+    m.range[NEATM_SENSOR_ULTRASONIC] = 0.1;
+    /* A robot 0.07 ahead: past the IR range, inside the ultrasonic one. */
+    neatm_world *w = neatm_world_create_empty(&d, &m);
+    neatm_world_add_robot(w, 0.5, 0.5, 0.0);
+    neatm_world_add_robot(w, 0.502 + 0.07 + 0.002, 0.5, 0.0);
+    ck_assert_double_eq(read_sensor(w, 0, 0), 0.0);
+    ck_assert_double_eq_tol(read_sensor(w, 0, 1), 1.0 - 0.07 / 0.1, 1e-12);
+    neatm_world_destroy(w);
+    /* A robot 0.03 away, 0.3 rad off the axis (its disc subtends 0.0625): outside the IR
+     * cone (half 0.1), inside the ultrasonic one (half 0.5). */
+    w = neatm_world_create_empty(&d, &m);
+    neatm_world_add_robot(w, 0.5, 0.5, 0.0);
+    neatm_world_add_robot(w, 0.502 + 0.032 * cos(0.3), 0.5 + 0.032 * sin(0.3), 0.0);
+    ck_assert_double_eq(read_sensor(w, 0, 0), 0.0);
+    ck_assert_double_eq_tol(read_sensor(w, 0, 1), 1.0 - 0.03 / 0.1, 1e-12);
+    neatm_world_destroy(w);
+}
+END_TEST
+
+START_TEST(a_robot_does_not_see_itself)
+{
+    /* A sensor facing along the rim (orientation pi/2) with a wide cone looks across its own
+     * body: alone in the arena it reads nothing. */
+    neatm_sim_def d = empty_def();
+    neatm_morphology m = one_sensor(NEATM_SENSOR_ULTRASONIC, 1.0, 0.1);
+    m.sensors[0].orientation = M_PI / 2;
+    neatm_world *w = neatm_world_create_empty(&d, &m);
+    neatm_world_add_robot(w, 0.5, 0.5, 0.0);
+    ck_assert_double_eq(read_sensor(w, 0, 0), 0.0);
+    neatm_world_destroy(w);
+}
+END_TEST
+
 START_TEST(svg_draws_every_object)
 {
     neatm_sim_def d = neatm_default_sim_def();
@@ -459,6 +530,9 @@ int main(void)
     tcase_add_test(tc, a_robot_gives_up_waiting_after_wait_for_help);
     tcase_add_test(tc, random_layouts_are_valid_and_reproducible);
     tcase_add_test(tc, same_trajectory_with_the_hash_on_or_off);
+    tcase_add_test(tc, no_more_robots_attach_than_a_block_needs);
+    tcase_add_test(tc, each_sensor_type_has_its_own_range_and_fov);
+    tcase_add_test(tc, a_robot_does_not_see_itself);
     tcase_add_test(tc, svg_draws_every_object);
     suite_add_tcase(s, tc);
     return run_suite(s);
