@@ -265,6 +265,23 @@ START_TEST(a_corrupted_genome_fails_its_checksum)
 }
 END_TEST
 
+START_TEST(a_genome_that_breaks_the_rules_is_refused_with_the_line)
+{
+#define HEAD "neatm-genome 1\nfitness 0\nscore 0\nsolved 0\n"
+#define NODES "nodes 4\n0 bias\n1 input\n2 output\n3 hidden\n"
+    ck_assert_ptr_nonnull(strstr(read_error(HEAD "nodes 2\n1 input\n0 bias\n"),
+                                 "line 7: node ids must be increasing"));
+    ck_assert_ptr_nonnull(strstr(read_error(HEAD NODES "conns 1\n0 2 3 0x1p+0 1 0\n"),
+                                 "line 11: connection goes into an input or out of an output"));
+    ck_assert_ptr_nonnull(strstr(read_error(HEAD NODES "conns 0\n"
+                                            "sensors 1 0x1p-1 0x1p-1 0x1p-1 0x1p-1\n"
+                                            "0 ir 0x0p+0 0x0p+0 2\n"),
+                                 "line 12: a sensor must drive an input node"));
+#undef HEAD
+#undef NODES
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("genome");
@@ -276,6 +293,7 @@ int main(void)
     tcase_add_test(tc, a_corrupted_genome_fails_its_checksum);
     tcase_add_test(tc, the_check_names_each_broken_invariant);
     tcase_add_test(tc, a_well_formed_checksummed_but_invalid_genome_is_refused);
+    tcase_add_test(tc, a_genome_that_breaks_the_rules_is_refused_with_the_line);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }
