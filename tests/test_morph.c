@@ -181,6 +181,35 @@ START_TEST(new_sensor_links_are_sparse_and_small)
 }
 END_TEST
 
+START_TEST(new_sensor_links_keep_the_weight_bounds)
+{
+    /* Ultrasonic links are N(0, 0.2): with bounds +-0.05 most are clamped, to the bound. */
+    neatm_neat_def def = evolve_def();
+    def.weight_min = -0.05;
+    def.weight_max = 0.05;
+    def.morph.add_ir = 0.0;
+    def.morph.new_link_density = 1.0;
+    def.morph.min_spacing = 0.0;
+    neatm_innovations t;
+    innovations_init(&t, 10);
+    neatm_rng rng = neatm_rng_seeded(9);
+    int at_bound = 0;
+    for (int k = 0; k < 50; k++) {
+        neatm_genome *g = start(&def, &t, &rng);
+        ck_assert(morph_add_sensor(&def, &t, &rng, g));
+        for (int c = 0; c < g->n_conns; c++) {
+            if (g->src[c] != g->sensors[g->n_sensors - 1].node)
+                continue;
+            ck_assert_double_le(fabs(g->weight[c]), 0.05);
+            at_bound += fabs(g->weight[c]) == 0.05;
+        }
+        neatm_genome_destroy(g);
+    }
+    ck_assert_int_gt(at_bound, 50);
+    innovations_free(&t);
+}
+END_TEST
+
 static void set_sensor(neatm_genome *g, int s, int id, int type, double b, double o)
 {
     g->sensors[s].id = id;
@@ -256,6 +285,7 @@ START_TEST(neat_never_changes_a_fixed_morphology)
             ck_assert_int_eq(g->sensors[s].type, body.sensors[s].type);
             ck_assert(g->sensors[s].bearing == body.sensors[s].bearing);
             ck_assert(g->sensors[s].orientation == 0.0);
+            ck_assert_int_eq(g->sensors[s].node, 2 + s); /* input 1 is the ground sensor */
         }
         ck_assert(g->fov[0] == 0.2 && g->fov[1] == 1.22);
         ck_assert(g->range[0] == 0.05 && g->range[1] == 0.1);
@@ -302,6 +332,7 @@ int main(void)
     tcase_add_test(tc, fov_and_range_belong_to_the_type_and_stay_in_limits);
     tcase_add_test(tc, sensor_number_stays_between_one_and_the_maximum_with_spacing);
     tcase_add_test(tc, new_sensor_links_are_sparse_and_small);
+    tcase_add_test(tc, new_sensor_links_keep_the_weight_bounds);
     tcase_add_test(tc, equation_1_matches_hand_computation);
     tcase_add_test(tc, neat_never_changes_a_fixed_morphology);
     tcase_add_test(tc, genome_file_keeps_the_body);
