@@ -1,7 +1,9 @@
 /* End to end through the library: a run writes its files, and the thread count changes no
  * result. */
 #include "helpers.h"
+#include "task.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -33,6 +35,51 @@ static char *without_timing(const char *csv)
     }
     *w = '\0';
     return out;
+}
+
+/* A run of XOR worked out again from its population, as the runner should report it. */
+typedef struct replayed {
+    long long evaluations;   /* up to and including the first solved genome, or all */
+    int solve_generation;    /* -1: none */
+    double best;             /* the best fitness of any generation */
+    double mean[8];          /* the first generations' mean fitness */
+} replayed;
+
+static replayed replay_xor_run(const neatm_spec *spec, uint64_t seed)
+{
+    neatm_neat_def def = neatm_experiment_def(spec, NEATM_METHOD_NEAT);
+    neatm_population *pop = neatm_population_create(&def, seed);
+    replayed r = {0, -1, -INFINITY, {0}};
+    for (int gen = 0; gen < spec->generations && r.solve_generation < 0; gen++) {
+        neatm_population_evaluate(pop, task_xor()->evaluate, NULL);
+        double sum = 0.0;
+        for (int i = 0; i < def.population; i++) {
+            const neatm_genome *g = neatm_population_genome(pop, i);
+            sum += g->fitness;
+            r.best = g->fitness > r.best ? g->fitness : r.best;
+            if (g->solved && r.solve_generation < 0) {
+                r.solve_generation = gen;
+                r.evaluations += i + 1;
+            }
+        }
+        if (gen < 8)
+            r.mean[gen] = sum / def.population;
+        if (r.solve_generation < 0)
+            r.evaluations += def.population;
+        neatm_population_reproduce(pop);
+    }
+    neatm_population_destroy(pop);
+    return r;
+}
+
+/* The first record's seed in a summary. */
+static uint64_t first_record_seed(const char *summary)
+{
+    unsigned long long seed = 0;
+    const char *rec = strstr(summary, "\"records\"");
+    ck_assert_ptr_nonnull(rec);
+    ck_assert_int_eq(sscanf(strstr(rec, "\"seed\": "), "\"seed\": %llu", &seed), 1);
+    return seed;
 }
 
 static char *run_xor(int threads, const char *dir)
@@ -104,19 +151,27 @@ START_TEST(summary_counts_evaluations_up_to_the_first_solution)
     char *summary_path = path_in(dir, "summary.json");
     char *summary = read_text(summary_path);
     ck_assert_ptr_nonnull(strstr(summary, "\"solved_runs\": 3"));
-    /* Each record's evaluations lie inside its solving generation. */
+    /* Each record's evaluations lie inside its solving generation, the last it ran. */
     const char *rec = summary;
+    long long first_evals = -1;
     int checked = 0;
-    while ((rec = strstr(rec, "\"evaluations\": ")) != NULL) {
+    while ((rec = strstr(rec, "\"generations\": ")) != NULL) {
         long long evals;
-        int gen;
-        sscanf(rec, "\"evaluations\": %lld, \"solve_generation\": %d", &evals, &gen);
+        int gens, gen;
+        ck_assert_int_eq(sscanf(rec, "\"generations\": %d, \"solved\": true, \"evaluations\": "
+                                     "%lld, \"solve_generation\": %d", &gens, &evals, &gen), 3);
         ck_assert_int_gt(evals, (long long)gen * 150);
         ck_assert_int_le(evals, (long long)(gen + 1) * 150);
+        ck_assert_int_eq(gens, gen + 1);
+        first_evals = first_evals < 0 ? evals : first_evals;
         rec++;
         checked++;
     }
     ck_assert_int_eq(checked, 3);
+    /* Run 0's count, worked out again: up to and including its first solved genome. */
+    replayed r = replay_xor_run(&spec, first_record_seed(summary));
+    ck_assert_int_ge(r.solve_generation, 0);
+    ck_assert_int_eq(first_evals, r.evaluations);
     /* The run stopped at its solution: generations.csv's last row says solved. */
     char *csv_path = path_in(dir, "neat/run-00/generations.csv");
     char *csv = read_text(csv_path);
@@ -130,6 +185,55 @@ START_TEST(summary_counts_evaluations_up_to_the_first_solution)
     ck_assert_int_gt(atoi(p), 0);
     free(csv);
     free(csv_path);
+    free(summary);
+    free(summary_path);
+    remove_tree(dir);
+    free(dir);
+}
+END_TEST
+
+/* Column `field` (0 = the first) of a CSV line. */
+static double csv_field(const char *line, int field)
+{
+    for (int f = 0; f < field; f++)
+        line = strchr(line, ',') + 1;
+    return strtod(line, NULL);
+}
+
+START_TEST(a_run_reports_what_its_population_did)
+{
+    /* Four generations of XOR solve nothing: the champion is the best genome of them all,
+     * and each row's mean fitness is its generation's mean. */
+    char *dir = make_temp_dir();
+    neatm_spec spec = neatm_default_spec();
+    spec.runs = 1;
+    spec.generations = 4;
+    spec.seed = 7;
+    spec.threads = 1;
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    char *summary_path = path_in(dir, "summary.json");
+    char *summary = read_text(summary_path);
+    replayed r = replay_xor_run(&spec, first_record_seed(summary));
+    ck_assert_int_eq(r.solve_generation, -1);
+    char *genome_path = path_in(dir, "neat/run-00/champion.genome"), err[256];
+    neatm_genome *champion = neatm_genome_load(genome_path, err, sizeof err);
+    ck_assert_msg(champion != NULL, "%s", err);
+    ck_assert_double_eq(champion->fitness, r.best);
+    char *csv_path = path_in(dir, "neat/run-00/generations.csv");
+    char *csv = read_text(csv_path);
+    const char *line = strchr(csv, '\n') + 1; /* past the header */
+    for (int gen = 0; gen < 4; gen++) {
+        ck_assert_int_eq((int)csv_field(line, 0), gen);
+        ck_assert_double_eq_tol(csv_field(line, 2), r.mean[gen], 1e-12);
+        line = strchr(line, '\n') + 1;
+    }
+    neatm_genome_destroy(champion);
+    free(csv);
+    free(csv_path);
+    free(genome_path);
     free(summary);
     free(summary_path);
     remove_tree(dir);
@@ -299,6 +403,7 @@ int main(void)
     tcase_set_timeout(tc, 100);
     tcase_add_test(tc, same_seed_same_results_for_any_thread_count);
     tcase_add_test(tc, summary_counts_evaluations_up_to_the_first_solution);
+    tcase_add_test(tc, a_run_reports_what_its_population_did);
     tcase_add_test(tc, a_stop_request_keeps_only_finished_runs);
     tcase_add_test(tc, a_stop_in_a_runs_last_generation_ends_the_experiment_after_that_run);
     tcase_add_test(tc, a_folder_in_use_is_refused);
