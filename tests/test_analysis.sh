@@ -8,8 +8,10 @@ if ! python3 -c "import numpy, scipy, matplotlib" 2>/dev/null; then
     echo "numpy, scipy or matplotlib missing: pip install -r analysis/requirements.txt"
     exit 77 # meson: skipped (test.sh installs them)
 fi
-tmp=$(mktemp -d)
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/neatm-test-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
+trap 'exit 130' INT # a signal's exit runs the EXIT trap too (meson stops a test with TERM)
+trap 'exit 143' TERM
 . "$(dirname "$0")/lib.sh"
 
 for env in 1 3; do

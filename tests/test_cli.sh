@@ -3,8 +3,10 @@
 set -u
 neatm=$1
 src=$2
-tmp=$(mktemp -d)
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/neatm-test-XXXXXX")
 trap 'umount "$tmp/full" 2>/dev/null; rm -rf "$tmp"' EXIT
+trap 'exit 130' INT # a signal's exit runs the EXIT trap too (meson stops a test with TERM)
+trap 'exit 143' TERM
 . "$(dirname "$0")/lib.sh"
 
 check "--help lists the commands" bash -c "'$neatm' --help | grep -q 'run SPEC'"

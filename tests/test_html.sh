@@ -9,8 +9,10 @@ if [ -z "$browser" ] || ! python3 -c "import matplotlib" 2>/dev/null; then
     echo "chromium or matplotlib missing (test.sh installs them)"
     exit 77 # meson: skipped
 fi
-tmp=$(mktemp -d)
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/neatm-test-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
+trap 'exit 130' INT # a signal's exit runs the EXIT trap too (meson stops a test with TERM)
+trap 'exit 143' TERM
 . "$(dirname "$0")/lib.sh"
 cat >"$tmp/tiny.spec" <<EOF2
 include: $src/specs/table2_env3.spec
