@@ -109,6 +109,21 @@ static char *csv_without_timing(const char *path)
     return out;
 }
 
+/* run.txt without its timing line. */
+static char *record_without_timing(const char *path)
+{
+    char *text = read_text(path);
+    ck_assert_msg(text != NULL, "missing %s", path);
+    char *out = malloc(strlen(text) + 1), *w = out;
+    for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
+        if (strncmp(line, "ms_per_generation ", 18) == 0)
+            continue;
+        w += sprintf(w, "%s\n", line);
+    }
+    free(text);
+    return out;
+}
+
 static void assert_same_run(const char *a, const char *b, const char *run)
 {
     char leaf[128];
@@ -126,6 +141,14 @@ static void assert_same_run(const char *a, const char *b, const char *run)
     pb = path_in(b, leaf);
     char *ca = csv_without_timing(pa), *cb = csv_without_timing(pb);
     ck_assert_str_eq(ca, cb);
+    snprintf(leaf, sizeof leaf, "%s/run.txt", run); /* the record, every bit of it */
+    char *ra = path_in(a, leaf), *rb = path_in(b, leaf);
+    char *ta = record_without_timing(ra), *tb = record_without_timing(rb);
+    ck_assert_str_eq(ta, tb);
+    free(ra);
+    free(rb);
+    free(ta);
+    free(tb);
     snprintf(leaf, sizeof leaf, "%s/checkpoint", run);
     char *left = path_in(b, leaf);
     ck_assert_msg(access(left, F_OK) != 0, "a finished run keeps its checkpoint");
