@@ -74,6 +74,7 @@ generations: 3
 epochs: 2
 sim:
   steps: 150
+  max_step: 0.013   # Table I's: teams gather something in 150 steps, so replays compare non-zero fitness
   small_blocks: 4
   medium_blocks: 2
   large_blocks: 0
@@ -131,13 +132,11 @@ EOF2
 }
 with_extra_node "$tmp/g/neat/run-00/champion.genome" "$tmp/more_inputs.genome" "999999 input"
 with_extra_node "$tmp/g/neat/run-00/champion.genome" "$tmp/more_outputs.genome" "999999 output"
-check "replay refuses a genome with more inputs than its sensors + 1" bash -c \
-    "'$neatm' replay '$tmp/more_inputs.genome' --spec '$tmp/tiny.spec' 2>&1 | grep -q 'needs 7 inputs';
-     '$neatm' replay '$tmp/more_inputs.genome' --spec '$tmp/tiny.spec' >/dev/null 2>&1; [ \$? -eq 2 ]"
+check "replay refuses a genome with more inputs than its sensors + 1" exits_saying 2 'needs 7 inputs' \
+    "$neatm" replay "$tmp/more_inputs.genome" --spec "$tmp/tiny.spec"
 check "inspect refuses it too" exits_with 2 "$neatm" inspect "$tmp/more_inputs.genome"
-check "replay refuses a genome with more outputs than the two motors" bash -c \
-    "'$neatm' replay '$tmp/more_outputs.genome' --spec '$tmp/tiny.spec' 2>&1 | grep -q '3 outputs where the task has 2';
-     '$neatm' replay '$tmp/more_outputs.genome' --spec '$tmp/tiny.spec' >/dev/null 2>&1; [ \$? -eq 2 ]"
+check "replay refuses a genome with more outputs than the two motors" exits_saying 2 \
+    '3 outputs where the task has 2' "$neatm" replay "$tmp/more_outputs.genome" --spec "$tmp/tiny.spec"
 printf 'neatm-genome 1\nfitness 0x0p+0\n' >"$tmp/broken.genome"
 check "a truncated genome is refused with its line" exits_saying 2 'broken.genome: line 3' \
     "$neatm" inspect "$tmp/broken.genome"

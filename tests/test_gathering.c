@@ -30,13 +30,13 @@ static neatm_genome *khepera_genome(void)
     return g;
 }
 
-/* Full speed ahead on a slow left curve: the team sweeps the arena and gathers a small block
- * in a number of steps that depends on the layout. */
+/* Nearly full speed on a slow right curve (the left wheel a little faster): the team sweeps
+ * the arena and gathers a small block in a number of steps that depends on the layout. */
 static neatm_genome *curving_genome(void)
 {
     neatm_genome *g = khepera_genome();
     neatm_genome_add_conn(g, 0, 0, 8, 1.0, 1, 0);
-    neatm_genome_add_conn(g, 1, 0, 9, 0.01, 1, 0);
+    neatm_genome_add_conn(g, 1, 0, 9, 0.9, 1, 0);
     return g;
 }
 
@@ -58,6 +58,7 @@ START_TEST(every_genome_meets_the_same_layouts_in_a_generation)
     neatm_spec spec = tiny_gathering_spec(12, 3, 1000);
     spec.sim.blocks[0] = 1;
     spec.sim.blocks[1] = 0;
+    spec.sim.max_step = 0.013; /* Table I's: a lifetime of 1000 steps sweeps the arena */
     neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEAT);
     neatm_population *pop = neatm_population_create(&def, 77);
     neatm_population_evaluate(pop, evaluate_nothing, NULL);

@@ -116,7 +116,9 @@ static char *record_without_timing(const char *path)
     ck_assert_msg(text != NULL, "missing %s", path);
     char *out = malloc(strlen(text) + 1), *w = out;
     for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
-        if (strncmp(line, "ms_per_generation ", 18) == 0)
+        /* The timing, and the checksums that cover it (generations.csv's timing columns). */
+        if (strncmp(line, "ms_per_generation ", 18) == 0 ||
+            strncmp(line, "generations.csv ", 16) == 0 || strncmp(line, "checksum ", 9) == 0)
             continue;
         w += sprintf(w, "%s\n", line);
     }

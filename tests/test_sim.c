@@ -285,10 +285,13 @@ static void constant(void *ctx, int robot, const double *sensors, int n, double 
     out[1] = o[1];
 }
 
-/* One step of a lone robot at (0.5, 0.5) with heading h and motor outputs o. */
+/* One step of a lone robot at (0.5, 0.5) with heading h and motor outputs o, under the
+ * earlier (vector) motion model, which these cases pin; tests/test_motion.c has the default. */
 static neatm_robot_state one_step(double h, double o0, double o1)
 {
-    neatm_world *w = scene(empty_def());
+    neatm_sim_def d = empty_def();
+    d.motion = NEATM_MOTION_VECTOR;
+    neatm_world *w = scene(d);
     neatm_world_add_robot(w, 0.5, 0.5, h);
     double o[2] = {o0, o1};
     neatm_world_step(w, constant, o);
