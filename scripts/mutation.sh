@@ -103,7 +103,7 @@ mutant W1 network.c 's/exp(-net->slope \* sum)/exp(-4.9 * sum)/' \
     "slope fixed at 4.9"
 mutant W2 network.c 's/v\[0\] = 1.0;/v[0] = 0.0;/' \
     "bias input 0"
-mutant W3 network.c 's/if (!g->enabled\[c\] || dst_index\[c\] != order\[k\]/if (dst_index[c] != order[k]/' \
+mutant W3 network.c 's/live\[c\] = g->enabled\[c\] \&\& /live[c] = /' \
     "disabled links count"
 mutant W4 network.c 's/v\[net->output_slot\[o\]\] : 0.5;/v[net->output_slot[o]] : 0.0;/' \
     "unconnected-output fallback 0"
@@ -115,8 +115,18 @@ mutant S2 sim_world.c 's/lx = w->def.max_step \* (out\[0\] - 0.5), ly = w->def.m
     "motor outputs swapped"
 mutant S3 sim_world.c 's/out\[k\] = isnan(out\[k\]) ? 0.5 : out\[k\] < 0.0 ? 0.0 : out\[k\] > 1.0 ? 1.0 : out\[k\];/out[k] = isnan(out[k]) ? 0.5 : out[k];/' \
     "motor outputs not clamped to [0, 1]"
-mutant S4 sim_world.c 's/me->hx = vx \/ len;/(void)len;/; s/^        me->hy = vy \/ len;$//' \
-    "robot does not turn to face its motion"
+mutant S4 sim_world.c 's/^    me->hx = hx \/ len;.*$/    (void)len;/; s/^    me->hy = hy \/ len;$//' \
+    "the heading does not turn (two wheel motors)"
+mutant S4b sim_world.c 's/double left = d \* (2.0 \* out\[0\] - 1.0), right = d \* (2.0 \* out\[1\] - 1.0);/double left = d * (2.0 * out[0] - 1.0), right = d * (2.0 * 0.5 - 1.0);/' \
+    "the right wheel ignored (two wheel motors)"
+mutant S4c sim_world.c 's/double left = d \* (2.0 \* out\[0\] - 1.0), right = d \* (2.0 \* out\[1\] - 1.0);/double left = d * (2.0 * out[1] - 1.0), right = d * (2.0 * out[0] - 1.0);/' \
+    "wheels swapped (two wheel motors)"
+mutant S4e sim_world.c 's/if (s \* step >= 1e-6 \* step \&\& left < b->best_distance - 1e-9) {/if (s * step >= 1e-6 * step) {/' \
+    "a pushed block may come straight back the way it slid (livelock)"
+mutant S4f sim_world.c 's/    if (b->slide == 0) {$/    if (1) {/' \
+    "the slide direction chosen afresh every step (livelock)"
+mutant S4d sim_world.c 's/double chord = half != 0.0 ? forward \* s \/ half : forward;/double chord = forward;/' \
+    "the arc's chord taken as long as the arc"
 mutant S5 sim_world.c 's/b->y - b->half >= d->zone_y0 \&\& b->y + b->half <= d->zone_y1;/b->y >= d->zone_y0 \&\& b->y <= d->zone_y1;/' \
     "a block half inside the zone counts as gathered"
 mutant S6 sim_world.c 's/double bonus = f.all_gathered ? 20.0 \* (1.0 - (double)w->step \/ w->def.steps) : 0.0;/double bonus = 20.0 * (1.0 - (double)w->step \/ w->def.steps);/' \
@@ -144,7 +154,7 @@ mutant E2 sim_sensors.c 's/double d0 = 0.05 \* range;/double d0 = 0.1 * range;/'
     "IR saturation distance doubled"
 mutant E3 sim_sensors.c 's/values\[w->morphology.n_sensors\] = in_zone ? 1.0 : 0.0;/values[w->morphology.n_sensors] = 0.0 * in_zone;/' \
     "ground sensor always 0"
-mutant E4 sim_sensors.c 's/nr += (o->index != self) \&/nr += (o->index != self || 1) \&/' \
+mutant E4 sim_sensors.c 's/n += (j != self) \&/n += (j != self || 1) \&/; s/n += (near_robots\[k\].index != self) \&/n += (near_robots[k].index != self || 1) \&/' \
     "a robot sees itself"
 mutant E5 sim_sensors.c 's/double d = near_wall ? cone_to_walls(\&c, w->def.width, w->def.height) : INFINITY;/double d = INFINITY;/' \
     "walls unseen"
@@ -193,8 +203,8 @@ mutant X4 experiment.c 's/rec->evaluations = evaluations + i + 1;/rec->evaluatio
 mutant X5 experiment.c 's/row->mean_fitness = sum \/ n;/row->mean_fitness = sum;/' \
     "mean fitness is the sum"
 
-mutant C1 checkpoint.c 's/if (neatm_fnv1a(NEATM_FNV_OFFSET, data, len) != want)/if (0 \&\& neatm_fnv1a(NEATM_FNV_OFFSET, data, len) != want)/' \
-    "checkpoint checksum not checked"
+mutant C1 util.c 's/} else if (neatm_fnv1a(NEATM_FNV_OFFSET, data, (size_t)(line - data)) != want) {/} else if (0 \&\& neatm_fnv1a(NEATM_FNV_OFFSET, data, (size_t)(line - data)) != want) {/' \
+    "checkpoint and run.txt checksums not checked"
 mutant C2 checkpoint.c 's/"record %d %lld %d %d %a %d %a %a\\n"/"record %d %lld %d %d %g %d %g %g\\n"/' \
     "run record checkpointed rounded"
 
