@@ -18,6 +18,11 @@ void spec_format_dist(const neatm_dist *d, char *buf, size_t size);
 /* Levenshtein distance, for did-you-mean suggestions. */
 int spec_edit_distance(const char *a, const char *b);
 
+/* s as a message quotes it: whole if short, else its start and "...", so that a huge value
+ * cannot push the reason out of the message. Returns buf. */
+#define SPEC_EXCERPT_SIZE 64
+const char *spec_excerpt(const char *s, char buf[SPEC_EXCERPT_SIZE]);
+
 void diag_add(neatm_diag *diag, const char *file, int line, int col, const char *fmt, ...);
 
 #endif

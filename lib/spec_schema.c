@@ -195,13 +195,15 @@ static void bad_name(const spec_key *key, const spec_value *v, const char *s, ne
             close = key->names[i];
         }
     }
+    char shown[SPEC_EXCERPT_SIZE];
+    spec_excerpt(s, shown);
     if (close)
         diag_add(diag, v->file, v->line, v->col,
-                 "'%s' is not a valid value for %s (did you mean '%s'? expected one of: %s)", s,
-                 key->path, close, all);
+                 "'%s' is not a valid value for %s (did you mean '%s'? expected one of: %s)",
+                 shown, key->path, close, all);
     else
         diag_add(diag, v->file, v->line, v->col,
-                 "'%s' is not a valid value for %s (expected one of: %s)", s, key->path, all);
+                 "'%s' is not a valid value for %s (expected one of: %s)", shown, key->path, all);
 }
 
 static int check_range(const spec_key *key, const spec_value *v, double x, neatm_diag *diag)
@@ -210,11 +212,12 @@ static int check_range(const spec_key *key, const spec_value *v, double x, neatm
     int high = key->max_open ? x >= key->max : x > key->max;
     if (!low && !high)
         return 0;
-    char lo[32], hi[32];
+    char lo[32], hi[32], shown[SPEC_EXCERPT_SIZE];
     spec_format_double(key->min, lo, sizeof lo);
     spec_format_double(key->max, hi, sizeof hi);
     diag_add(diag, v->file, v->line, v->col, "%s = %s is out of range: must be in %s%s, %s%s",
-             key->path, v->items[0], key->min_open ? "(" : "[", lo, hi, key->max_open ? ")" : "]");
+             key->path, spec_excerpt(v->items[0], shown), key->min_open ? "(" : "[", lo, hi,
+             key->max_open ? ")" : "]");
     return -1;
 }
 
@@ -223,13 +226,19 @@ static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *s
 {
     char *slot = (char *)spec + key->offset;
     const char *s = v->items[0];
-    char err[256];
+    char err[256], shown[SPEC_EXCERPT_SIZE];
+    spec_excerpt(s, shown);
     double x;
     switch (key->type) {
     case SPEC_INT:
-        if (spec_parse_number(s, &x, err, sizeof err) || x != floor(x)) {
+        if (spec_parse_number(s, &x, err, sizeof err)) {
+            diag_add(diag, v->file, v->line, v->col, "%s expects an integer, got '%s' (%s)",
+                     key->path, shown, err);
+            return;
+        }
+        if (x != floor(x)) {
             diag_add(diag, v->file, v->line, v->col, "%s expects an integer, got '%s'",
-                     key->path, s);
+                     key->path, shown);
             return;
         }
         if (check_range(key, v, x, diag) == 0)
@@ -241,7 +250,7 @@ static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *s
         unsigned long long u = strtoull(s, &end, 10);
         if (!isdigit((unsigned char)s[0]) || *end != '\0' || errno == ERANGE) {
             diag_add(diag, v->file, v->line, v->col,
-                     "%s expects a non-negative integer below 2^64, got '%s'", key->path, s);
+                     "%s expects a non-negative integer below 2^64, got '%s'", key->path, shown);
             return;
         }
         *(uint64_t *)slot = (uint64_t)u;
@@ -250,7 +259,7 @@ static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *s
     case SPEC_DOUBLE:
         if (spec_parse_number(s, &x, err, sizeof err)) {
             diag_add(diag, v->file, v->line, v->col, "%s expects a number, got '%s' (%s)",
-                     key->path, s, err);
+                     key->path, shown, err);
             return;
         }
         if (check_range(key, v, x, diag) == 0)
@@ -263,7 +272,7 @@ static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *s
             *(int *)slot = 0;
         else
             diag_add(diag, v->file, v->line, v->col, "%s expects true or false, got '%s'",
-                     key->path, s);
+                     key->path, shown);
         return;
     case SPEC_ENUM: {
         int k = find_name(key->names, s);
@@ -275,7 +284,7 @@ static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *s
     }
     case SPEC_DIST:
         if (spec_parse_dist(s, (neatm_dist *)slot, err, sizeof err))
-            diag_add(diag, v->file, v->line, v->col, "%s: %s, got '%s'", key->path, err, s);
+            diag_add(diag, v->file, v->line, v->col, "%s: %s, got '%s'", key->path, err, shown);
         return;
     case SPEC_METHODS:
         return;
@@ -300,7 +309,7 @@ static void apply_methods(const spec_key *key, const spec_value *v, neatm_spec *
         for (int j = 0; j < i; j++) {
             if ((int)chosen[j] == k) {
                 diag_add(diag, v->file, v->line, v->col, "%s lists '%s' twice", key->path,
-                         v->items[i]);
+                         key->names[k]);
                 return;
             }
         }

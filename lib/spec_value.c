@@ -9,11 +9,16 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Signs and parentheses nest by recursion: past this depth a value is refused, not a stack
+ * overflow. No real value needs more than a few levels. */
+#define MAX_EXPRESSION_DEPTH 64
+
 typedef struct parser {
     const char *p;
     char *err;
     size_t err_size;
     int failed;
+    int depth;                   /* signs and parentheses open around the current factor */
 } parser;
 
 static void skip_space(parser *ps)
@@ -31,6 +36,18 @@ static double fail(parser *ps, const char *msg)
 }
 
 static double parse_sum(parser *ps);
+static double parse_factor(parser *ps);
+
+/* One level deeper for a sign or a parenthesis: its factor (or sum) parsed, or a failure. */
+static double parse_nested(parser *ps, double (*parse)(parser *))
+{
+    if (ps->depth == MAX_EXPRESSION_DEPTH)
+        return fail(ps, "expression nested deeper than 64 levels of signs or parentheses");
+    ps->depth++;
+    double v = parse(ps);
+    ps->depth--;
+    return v;
+}
 
 /* factor := ('+'|'-') factor | '(' sum ')' | 'pi' | number ['deg'] */
 static double parse_factor(parser *ps)
@@ -39,12 +56,14 @@ static double parse_factor(parser *ps)
     if (*ps->p == '-' || *ps->p == '+') {
         int negative = *ps->p == '-';
         ps->p++;
-        double v = parse_factor(ps);
+        double v = parse_nested(ps, parse_factor);
         return negative ? -v : v;
     }
     if (*ps->p == '(') {
         ps->p++;
-        double v = parse_sum(ps);
+        double v = parse_nested(ps, parse_sum);
+        if (ps->failed)
+            return 0.0;
         skip_space(ps);
         if (*ps->p != ')')
             return fail(ps, "missing ')'");
@@ -77,7 +96,7 @@ static double parse_factor(parser *ps)
 static double parse_product(parser *ps)
 {
     double v = parse_factor(ps);
-    for (;;) {
+    while (!ps->failed) {
         skip_space(ps);
         char op = *ps->p;
         if (op != '*' && op != '/')
@@ -88,12 +107,13 @@ static double parse_product(parser *ps)
             return fail(ps, "division by zero");
         v = op == '*' ? v * rhs : v / rhs;
     }
+    return v;
 }
 
 static double parse_sum(parser *ps)
 {
     double v = parse_product(ps);
-    for (;;) {
+    while (!ps->failed) {
         skip_space(ps);
         char op = *ps->p;
         if (op != '+' && op != '-')
@@ -102,11 +122,12 @@ static double parse_sum(parser *ps)
         double rhs = parse_product(ps);
         v = op == '+' ? v + rhs : v - rhs;
     }
+    return v;
 }
 
 int spec_parse_number(const char *text, double *out, char *err, size_t err_size)
 {
-    parser ps = {text, err, err_size, 0};
+    parser ps = {text, err, err_size, 0, 0};
     double v = parse_sum(&ps);
     skip_space(&ps);
     if (!ps.failed && *ps.p != '\0')
@@ -240,6 +261,17 @@ int spec_edit_distance(const char *a, const char *b)
     int d = row[m];
     free(row);
     return d;
+}
+
+const char *spec_excerpt(const char *s, char buf[SPEC_EXCERPT_SIZE])
+{
+    size_t n = strlen(s);
+    if (n < SPEC_EXCERPT_SIZE) {
+        memcpy(buf, s, n + 1);
+        return buf;
+    }
+    snprintf(buf, SPEC_EXCERPT_SIZE, "%.*s...", SPEC_EXCERPT_SIZE - 4, s);
+    return buf;
 }
 
 void diag_add(neatm_diag *diag, const char *file, int line, int col, const char *fmt, ...)

@@ -26,6 +26,24 @@ check "bad spec writes nothing" test ! -e "$tmp/bad-out"
 check "bad --runs value exits 2" exits_with 2 "$neatm" run "$src/specs/xor.spec" --runs x --out "$tmp/x"
 check "bad --runs writes nothing" test ! -e "$tmp/x"
 
+# Hostile input: refused at its place with exit 2, quickly, and nothing written.
+refused_at() { # WANT ARGS...: neatm ARGS exits 2 and its first message matches WANT
+    local want=$1
+    shift
+    "$neatm" "$@" >"$tmp/refused.out" 2>"$tmp/refused.err"
+    local rc=$?
+    [ "$rc" -eq 2 ] || { echo "exit $rc, wanted 2"; head -c 300 "$tmp/refused.err"; return 1; }
+    head -1 "$tmp/refused.err" | grep -q -- "$want" || { head -c 300 "$tmp/refused.err"; return 1; }
+}
+repeat() { printf "%${2}s" '' | tr ' ' "$1"; } # CHAR COUNT
+check "130,000 signs in --set are refused, not a crash" refused_at \
+    '^--set:1:6: runs expects an integer, got .* (expression nested deeper than 64 levels' \
+    validate "$src/specs/xor.spec" --set "runs=$(repeat - 130000)1"
+check "130,000 parentheses in --set are refused" refused_at \
+    '^--set:1:9: neat.c1 expects a number, got .* (expression nested deeper than 64 levels' \
+    run "$src/specs/xor.spec" --out "$tmp/deep-out" --set "neat.c1=$(repeat '(' 130000)1"
+check "refused specs write nothing" test ! -e "$tmp/deep-out"
+
 check "validate accepts the shipped xor spec" "$neatm" validate "$src/specs/xor.spec"
 check "show output validates" bash -c "'$neatm' show '$src/specs/xor.spec' >'$tmp/shown.spec' &&
     '$neatm' validate '$tmp/shown.spec'"

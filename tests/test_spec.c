@@ -242,6 +242,74 @@ START_TEST(show_output_loads_back_to_the_same_spec)
 }
 END_TEST
 
+/* text repeated n times, then tail: a spec or value too big to write out by hand. */
+static char *repeated(const char *head, const char *text, int n, const char *tail)
+{
+    size_t h = strlen(head), t = strlen(text);
+    char *s = malloc(h + t * (size_t)n + strlen(tail) + 1);
+    strcpy(s, head);
+    for (int i = 0; i < n; i++)
+        memcpy(s + h + t * (size_t)i, text, t);
+    strcpy(s + h + t * (size_t)n, tail);
+    return s;
+}
+
+START_TEST(deep_expressions_are_refused_not_a_stack_overflow)
+{
+    char err[128];
+    double v;
+    /* 64 levels of signs or parentheses are fine, the 65th is refused. */
+    char *signs = repeated("", "-", 64, "1");
+    ck_assert_int_eq(spec_parse_number(signs, &v, err, sizeof err), 0);
+    ck_assert_double_eq(v, 1.0);
+    free(signs);
+    char *open = repeated("", "(", 64, "2"), *both = repeated(open, ")", 64, "");
+    ck_assert_int_eq(spec_parse_number(both, &v, err, sizeof err), 0);
+    ck_assert_double_eq(v, 2.0);
+    free(open);
+    free(both);
+    char *deeper = repeated("", "(-", 33, "1");
+    ck_assert_int_ne(spec_parse_number(deeper, &v, err, sizeof err), 0);
+    ck_assert_ptr_nonnull(strstr(err, "nested deeper than 64 levels"));
+    free(deeper);
+    /* A million of either once overflowed the stack. */
+    const char *starts[] = {"-", "(", "+"};
+    for (int i = 0; i < 3; i++) {
+        char *deep = repeated("", starts[i], 1000000, "1");
+        ck_assert_int_ne(spec_parse_number(deep, &v, err, sizeof err), 0);
+        ck_assert_ptr_nonnull(strstr(err, "nested deeper than 64 levels"));
+        ck_assert_int_ne(spec_parse_dist(deep, &(neatm_dist){0}, err, sizeof err), 0);
+        free(deep);
+    }
+    /* Through --set, as the command line gives it: one message, at the value. */
+    char *path = spec_file("t.spec", "runs: 2\n");
+    char *set = repeated("neat.c1=", "-", 130000, "1");
+    const char *overrides[] = {set};
+    neatm_spec s;
+    neatm_diag d = {0};
+    ck_assert_int_eq(neatm_spec_load(path, overrides, 1, &s, &d), -1);
+    ck_assert_int_eq(d.count, 1);
+    ck_assert_msg(strncmp(d.messages[0], "--set:1:9: neat.c1 expects a number", 35) == 0 &&
+                      strstr(d.messages[0], "(expression nested deeper than 64 levels") &&
+                      strlen(d.messages[0]) < 200,
+                  "got '%.300s'", d.messages[0]);
+    neatm_diag_free(&d);
+    free(set);
+    free(path);
+}
+END_TEST
+
+START_TEST(a_huge_value_is_quoted_short)
+{
+    char *text = repeated("runs: ", "x", 5000, "\n");
+    expect_error(text, 1, 7, "...' (expected a number)");
+    neatm_diag d = load(text, NULL);
+    ck_assert_int_lt((int)strlen(d.messages[0]), 200);
+    neatm_diag_free(&d);
+    free(text);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("spec");
@@ -259,6 +327,8 @@ int main(void)
     tcase_add_test(tc, missing_and_cyclic_includes_are_errors);
     tcase_add_test(tc, overrides_apply_last_and_are_checked);
     tcase_add_test(tc, show_output_loads_back_to_the_same_spec);
+    tcase_add_test(tc, deep_expressions_are_refused_not_a_stack_overflow);
+    tcase_add_test(tc, a_huge_value_is_quoted_short);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }
