@@ -235,11 +235,12 @@ static int parse_args(const char *command, const char *usage, int run_flags, int
 
 static int load_spec(const cli_args *a, neatm_spec *spec)
 {
-    neatm_diag diag = {0, NULL};
+    neatm_diag diag = {0};
     if (neatm_spec_load(a->spec_path, a->overrides, a->n_overrides, spec, &diag) == 0)
         return 0;
     neatm_diag_print(&diag, stderr);
-    fprintf(stderr, "%d error%s in %s\n", diag.count, diag.count == 1 ? "" : "s", a->spec_path);
+    int errors = diag.count + diag.omitted;
+    fprintf(stderr, "%d error%s in %s\n", errors, errors == 1 ? "" : "s", a->spec_path);
     neatm_diag_free(&diag);
     return -1;
 }
@@ -537,7 +538,7 @@ static int cmd_summarize(int argc, char **argv)
     if (argc != 1 || argv[0][0] == '-')
         return usage_error("summarize", "%s", "expects exactly one DIR");
     neatm_spec spec;
-    neatm_diag diag = {0, NULL};
+    neatm_diag diag = {0};
     if (neatm_experiment_spec(argv[0], &spec, &diag)) {
         neatm_diag_print(&diag, stderr);
         neatm_diag_free(&diag);

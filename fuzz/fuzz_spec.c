@@ -16,7 +16,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fwrite(data, 1, size, f);
     fclose(f);
     neatm_spec spec;
-    neatm_diag diag = {0, NULL};
+    neatm_diag diag = {0};
     if (neatm_spec_load(path, NULL, 0, &spec, &diag) == 0) {
         FILE *out = fopen("/dev/null", "w");
         neatm_spec_write(&spec, out); /* what loads must also print */

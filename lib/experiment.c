@@ -418,7 +418,7 @@ static int check_resumable(const neatm_spec *spec, const neatm_run_options *opt)
 {
     char *path = neatm_path_join(opt->out_dir, "spec.resolved.yaml");
     neatm_spec old;
-    neatm_diag diag = {0, NULL};
+    neatm_diag diag = {0};
     int rc = NEATM_RUN_OK;
     if (access(path, F_OK) == 0) {
         if (neatm_experiment_spec(opt->out_dir, &old, &diag)) {

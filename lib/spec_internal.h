@@ -23,6 +23,13 @@ int spec_edit_distance(const char *a, const char *b);
 #define SPEC_EXCERPT_SIZE 64
 const char *spec_excerpt(const char *s, char buf[SPEC_EXCERPT_SIZE]);
 
+/* Adds "FILE:LINE:COL: message"; past NEATM_DIAG_MAX_MESSAGES it only counts the error. */
 void diag_add(neatm_diag *diag, const char *file, int line, int col, const char *fmt, ...);
+/* No more messages will be kept: work that only improves a message can be skipped. */
+int diag_full(const neatm_diag *diag);
+
+/* For tests: how many key comparisons the loader's duplicate-key check has made so far, to
+ * bound its work (n log n in the keys of a mapping, not n^2). */
+unsigned long long spec_load_key_comparisons(void);
 
 #endif

@@ -102,7 +102,8 @@ static int read_value(loader *ld, yaml_document_t *doc, yaml_node_t *node, const
         for (int i = 0; i < n; i++) {
             yaml_node_t *item = yaml_document_get_node(doc, it[i]);
             if (!item || item->type != YAML_SCALAR_NODE) {
-                diag_add(ld->diag, file, mark_line(item->start_mark), mark_col(item->start_mark),
+                yaml_mark_t at = item ? item->start_mark : node->start_mark;
+                diag_add(ld->diag, file, mark_line(at), mark_col(at),
                          "%s: list items must be plain values", path);
                 free_value(out);
                 return -1;
@@ -115,14 +116,64 @@ static int read_value(loader *ld, yaml_document_t *doc, yaml_node_t *node, const
     return -1;
 }
 
-static void report_unknown(loader *ld, const char *file, yaml_mark_t m, const char *path)
+static void report_unknown(loader *ld, const char *file, int line, int col, const char *path)
 {
-    const char *close = spec_schema_suggest(path);
+    /* Past the messages kept, the error is only counted: no suggestion to look for. */
+    const char *close = diag_full(ld->diag) ? NULL : spec_schema_suggest(path);
+    char shown[SPEC_EXCERPT_SIZE];
+    spec_excerpt(path, shown);
     if (close)
-        diag_add(ld->diag, file, mark_line(m), mark_col(m),
-                 "unknown key '%s' (did you mean '%s'?)", path, close);
+        diag_add(ld->diag, file, line, col, "unknown key '%s' (did you mean '%s'?)", shown,
+                 close);
     else
-        diag_add(ld->diag, file, mark_line(m), mark_col(m), "unknown key '%s'", path);
+        diag_add(ld->diag, file, line, col, "unknown key '%s'", shown);
+}
+
+/* One key of a mapping, for finding repeated ones by sorting. */
+typedef struct key_ref {
+    const unsigned char *text;
+    size_t len;
+    int index;                   /* its pair's place in the mapping */
+} key_ref;
+
+static unsigned long long key_comparisons;
+
+unsigned long long spec_load_key_comparisons(void)
+{
+    return key_comparisons;
+}
+
+/* By text, then by place, so the first of equal keys sorts first. */
+static int compare_keys(const void *a, const void *b)
+{
+    const key_ref *x = a, *y = b;
+    key_comparisons++;
+    int c = memcmp(x->text, y->text, x->len < y->len ? x->len : y->len);
+    if (c == 0)
+        c = (x->len > y->len) - (x->len < y->len);
+    if (c == 0)
+        c = (x->index > y->index) - (x->index < y->index);
+    return c;
+}
+
+/* duplicate[i] = 1 for every pair whose key repeats an earlier key of the mapping: n log n,
+ * so that a mapping of a million keys takes no 10^12 comparisons. */
+static char *find_duplicates(yaml_document_t *doc, const yaml_node_pair_t *pairs, int n)
+{
+    char *duplicate = neatm_xcalloc((size_t)(n ? n : 1), 1);
+    key_ref *keys = neatm_xmalloc((size_t)(n ? n : 1) * sizeof *keys);
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        yaml_node_t *k = yaml_document_get_node(doc, pairs[i].key);
+        if (k->type == YAML_SCALAR_NODE)
+            keys[m++] = (key_ref){k->data.scalar.value, k->data.scalar.length, i};
+    }
+    qsort(keys, (size_t)m, sizeof *keys, compare_keys);
+    for (int i = 1; i < m; i++)
+        if (keys[i].len == keys[i - 1].len && !memcmp(keys[i].text, keys[i - 1].text, keys[i].len))
+            duplicate[keys[i].index] = 1;
+    free(keys);
+    return duplicate;
 }
 
 static void flatten(loader *ld, yaml_document_t *doc, yaml_node_t *map, const char *prefix,
@@ -130,6 +181,7 @@ static void flatten(loader *ld, yaml_document_t *doc, yaml_node_t *map, const ch
 {
     yaml_node_pair_t *pairs = map->data.mapping.pairs.start;
     int n = (int)(map->data.mapping.pairs.top - pairs);
+    char *duplicate = find_duplicates(doc, pairs, n);
     for (int i = 0; i < n; i++) {
         yaml_node_t *k = yaml_document_get_node(doc, pairs[i].key);
         yaml_node_t *v = yaml_document_get_node(doc, pairs[i].value);
@@ -139,22 +191,15 @@ static void flatten(loader *ld, yaml_document_t *doc, yaml_node_t *map, const ch
             continue;
         }
         char *name = scalar_text(k);
-        int duplicate = 0;
-        for (int j = 0; j < i && !duplicate; j++) {
-            yaml_node_t *earlier = yaml_document_get_node(doc, pairs[j].key);
-            duplicate = earlier->type == YAML_SCALAR_NODE &&
-                        earlier->data.scalar.length == k->data.scalar.length &&
-                        !memcmp(earlier->data.scalar.value, k->data.scalar.value,
-                                k->data.scalar.length);
-        }
         size_t len = strlen(prefix) + strlen(name) + 2;
         char *path = neatm_xmalloc(len);
         snprintf(path, len, "%s%s%s", prefix, *prefix ? "." : "", name);
         const spec_key *key = spec_schema_find(path);
         spec_value value;
-        if (duplicate) {
+        char shown[SPEC_EXCERPT_SIZE];
+        if (duplicate[i]) {
             diag_add(ld->diag, file, mark_line(k->start_mark), mark_col(k->start_mark),
-                     "duplicate key '%s'", path);
+                     "duplicate key '%s'", spec_excerpt(path, shown));
         } else if (!*prefix && strcmp(name, "include") == 0) {
             /* handled before the other keys */
         } else if (key) {
@@ -167,11 +212,12 @@ static void flatten(loader *ld, yaml_document_t *doc, yaml_node_t *map, const ch
                 diag_add(ld->diag, file, mark_line(v->start_mark), mark_col(v->start_mark),
                          "'%s' is a section: expected a mapping of its keys", path);
         } else {
-            report_unknown(ld, file, k->start_mark, path);
+            report_unknown(ld, file, mark_line(k->start_mark), mark_col(k->start_mark), path);
         }
         free(path);
         free(name);
     }
+    free(duplicate);
 }
 
 static void load_file(loader *ld, const char *path, const char *written, const char *from_file,
@@ -290,8 +336,10 @@ static void load_override(loader *ld, const char *text)
 {
     const char *file = keep_file_name(ld, "--set");
     const char *eq = strchr(text, '=');
+    char shown[SPEC_EXCERPT_SIZE];
     if (!eq || eq == text) {
-        diag_add(ld->diag, file, 1, 1, "expected KEY=VALUE, got '%s'", text);
+        diag_add(ld->diag, file, 1, 1, "expected KEY=VALUE, got '%s'",
+                 spec_excerpt(text, shown));
         return;
     }
     char *path = neatm_xmalloc((size_t)(eq - text) + 1);
@@ -299,11 +347,7 @@ static void load_override(loader *ld, const char *text)
     path[eq - text] = '\0';
     const spec_key *key = spec_schema_find(path);
     if (!key) {
-        const char *close = spec_schema_suggest(path);
-        if (close)
-            diag_add(ld->diag, file, 1, 1, "unknown key '%s' (did you mean '%s'?)", path, close);
-        else
-            diag_add(ld->diag, file, 1, 1, "unknown key '%s'", path);
+        report_unknown(ld, file, 1, 1, path);
         free(path);
         return;
     }

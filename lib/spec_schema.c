@@ -134,15 +134,21 @@ const char *spec_schema_suggest(const char *path)
 {
     const char *best = NULL;
     int best_d = 0;
+    size_t n = strlen(path);
+    int limit = n / 3 > 2 ? (int)(n / 3) : 2;
     for (int i = 0; i < N_KEYS; i++) {
+        /* The distance is at least the difference in length: a key too long or too short to
+         * be within the limit is not worth the quadratic comparison (nor is a huge path). */
+        size_t m = strlen(schema[i].path);
+        if ((n > m ? n - m : m - n) > (size_t)limit)
+            continue;
         int d = spec_edit_distance(path, schema[i].path);
         if (!best || d < best_d) {
             best = schema[i].path;
             best_d = d;
         }
     }
-    int limit = (int)strlen(path) / 3;
-    return best && best_d <= (limit > 2 ? limit : 2) ? best : NULL;
+    return best && best_d <= limit ? best : NULL;
 }
 
 static const char *type_word(spec_type t)

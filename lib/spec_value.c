@@ -274,8 +274,17 @@ const char *spec_excerpt(const char *s, char buf[SPEC_EXCERPT_SIZE])
     return buf;
 }
 
+int diag_full(const neatm_diag *diag)
+{
+    return diag->count >= NEATM_DIAG_MAX_MESSAGES;
+}
+
 void diag_add(neatm_diag *diag, const char *file, int line, int col, const char *fmt, ...)
 {
+    if (diag_full(diag)) {
+        diag->omitted++; /* counted, not kept: a million bad keys cost no million messages */
+        return;
+    }
     char msg[1024];
     va_list ap;
     int n = snprintf(msg, sizeof msg, "%s:%d:%d: ", file, line, col);
@@ -294,10 +303,14 @@ void neatm_diag_free(neatm_diag *diag)
     free(diag->messages);
     diag->messages = NULL;
     diag->count = 0;
+    diag->omitted = 0;
 }
 
 void neatm_diag_print(const neatm_diag *diag, FILE *out)
 {
     for (int i = 0; i < diag->count; i++)
         fprintf(out, "%s\n", diag->messages[i]);
+    if (diag->omitted)
+        fprintf(out, "... and %d more error%s (only the first %d are listed)\n", diag->omitted,
+                diag->omitted == 1 ? "" : "s", diag->count);
 }

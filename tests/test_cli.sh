@@ -42,6 +42,11 @@ check "130,000 signs in --set are refused, not a crash" refused_at \
 check "130,000 parentheses in --set are refused" refused_at \
     '^--set:1:9: neat.c1 expects a number, got .* (expression nested deeper than 64 levels' \
     run "$src/specs/xor.spec" --out "$tmp/deep-out" --set "neat.c1=$(repeat '(' 130000)1"
+seq 200000 | sed 's/^/k/; s/$/: 1/' >"$tmp/keys.spec"
+check "200,000 unknown keys: 50 messages and the count" bash -c \
+    "'$neatm' validate '$tmp/keys.spec' 2>'$tmp/keys.err'; [ \$? -eq 2 ] &&
+     [ \$(wc -l <'$tmp/keys.err') -eq 52 ] && tail -1 '$tmp/keys.err' | grep -qx '200000 errors in .*keys.spec' &&
+     grep -q '^... and 199950 more errors' '$tmp/keys.err'"
 check "refused specs write nothing" test ! -e "$tmp/deep-out"
 
 check "validate accepts the shipped xor spec" "$neatm" validate "$src/specs/xor.spec"

@@ -40,7 +40,7 @@ static void run_case(const char *name, int threads, const char *const *files, in
     char spec_path[4096];
     snprintf(spec_path, sizeof spec_path, "%s/tests/golden/%s.spec", source_root, name);
     neatm_spec spec;
-    neatm_diag diag = {0, NULL};
+    neatm_diag diag = {0};
     int loaded = neatm_spec_load(spec_path, NULL, 0, &spec, &diag);
     if (loaded)
         neatm_diag_print(&diag, stderr);

@@ -420,7 +420,7 @@ START_TEST(the_spec_loader_runs_the_sim_def_check)
     write_text(path, "task: gathering\n");
     const char *overrides[] = {"sim.robot_diameter=1e-7"}; /* 1e7 robots across */
     neatm_spec spec;
-    neatm_diag diag = {0, NULL};
+    neatm_diag diag = {0};
     ck_assert_int_eq(neatm_spec_load(path, overrides, 1, &spec, &diag), -1);
     ck_assert_int_eq(diag.count, 1);
     ck_assert_msg(strstr(diag.messages[0], "robot_diameter"), "got '%s'", diag.messages[0]);

@@ -30,7 +30,7 @@ static char *spec_file(const char *name, const char *text)
 static neatm_diag load(const char *text, neatm_spec *out)
 {
     char *path = spec_file("t.spec", text);
-    neatm_diag diag = {0, NULL};
+    neatm_diag diag = {0};
     neatm_spec spec;
     neatm_spec_load(path, NULL, 0, out ? out : &spec, &diag);
     free(path);
@@ -195,7 +195,7 @@ START_TEST(overrides_apply_last_and_are_checked)
     char *path = spec_file("t.spec", "runs: 2\n");
     const char *good[] = {"runs=5", "neat.population=200", "methods=[neat]"};
     neatm_spec s;
-    neatm_diag d = {0, NULL};
+    neatm_diag d = {0};
     ck_assert_int_eq(neatm_spec_load(path, good, 3, &s, &d), 0);
     ck_assert_int_eq(s.runs, 5);
     ck_assert_int_eq(s.neat.population, 200);
@@ -224,7 +224,7 @@ START_TEST(show_output_loads_back_to_the_same_spec)
     neatm_spec_write(&s, f);
     fclose(f);
     neatm_spec back;
-    neatm_diag d2 = {0, NULL};
+    neatm_diag d2 = {0};
     ck_assert_int_eq(neatm_spec_load(path, NULL, 0, &back, &d2), 0);
     /* Same text out, and the values that went through formatting are bit-identical. */
     char *first = read_text(path);
@@ -252,6 +252,15 @@ static char *repeated(const char *head, const char *text, int n, const char *tai
         memcpy(s + h + t * (size_t)i, text, t);
     strcpy(s + h + t * (size_t)n, tail);
     return s;
+}
+
+/* The message of d that contains words, or NULL. */
+static const char *message_with(const neatm_diag *d, const char *words)
+{
+    for (int i = 0; i < d->count; i++)
+        if (strstr(d->messages[i], words))
+            return d->messages[i];
+    return NULL;
 }
 
 START_TEST(deep_expressions_are_refused_not_a_stack_overflow)
@@ -299,6 +308,50 @@ START_TEST(deep_expressions_are_refused_not_a_stack_overflow)
 }
 END_TEST
 
+START_TEST(many_unknown_keys_cost_n_log_n_and_few_messages)
+{
+    /* The duplicate check sorts a mapping's keys: n log n comparisons, not n^2 / 2. */
+    enum { N = 20000 };
+    char *text = malloc((size_t)N * 16);
+    size_t len = 0;
+    for (int i = 0; i < N; i++)
+        len += (size_t)sprintf(text + len, "k%d: 1\n", i);
+    unsigned long long before = spec_load_key_comparisons();
+    neatm_diag d = load(text, NULL);
+    unsigned long long made = spec_load_key_comparisons() - before;
+    ck_assert_msg(made < 20ull * N, "%llu comparisons for %d keys", made, N); /* log2 N ~ 14 */
+    /* The first NEATM_DIAG_MAX_MESSAGES are kept, every other one counted. */
+    ck_assert_int_eq(d.count, NEATM_DIAG_MAX_MESSAGES);
+    ck_assert_int_eq(d.count + d.omitted, N);
+    ck_assert_ptr_nonnull(strstr(d.messages[0], "t.spec:1:1: unknown key 'k0'"));
+    neatm_diag_free(&d);
+    free(text);
+    /* 200,000 took minutes; the test's timeout is the watchdog. */
+    enum { BIG = 200000 };
+    text = malloc((size_t)BIG * 16);
+    len = 0;
+    for (int i = 0; i < BIG; i++)
+        len += (size_t)sprintf(text + len, "neat.k%d: 1\n", i);
+    d = load(text, NULL);
+    ck_assert_int_eq(d.count, NEATM_DIAG_MAX_MESSAGES);
+    ck_assert_int_eq(d.count + d.omitted, BIG);
+    neatm_diag_free(&d);
+    free(text);
+}
+END_TEST
+
+START_TEST(duplicate_keys_are_found_in_any_order)
+{
+    expect_error("runs: 1\nseed: 2\nruns: 3\n", 3, 1, "duplicate key 'runs'");
+    expect_error("neat:\n  c2: 1\n  c1: 2\n  c2: 3\n", 4, 3, "duplicate key 'neat.c2'");
+    neatm_diag d = load("zz: 1\naa: 2\nzz: 3\nzz: 4\n", NULL);
+    ck_assert_int_eq(d.count, 4);
+    ck_assert_ptr_nonnull(message_with(&d, "t.spec:3:1: duplicate key 'zz'"));
+    ck_assert_ptr_nonnull(message_with(&d, "t.spec:4:1: duplicate key 'zz'"));
+    neatm_diag_free(&d);
+}
+END_TEST
+
 START_TEST(a_huge_value_is_quoted_short)
 {
     char *text = repeated("runs: ", "x", 5000, "\n");
@@ -329,6 +382,8 @@ int main(void)
     tcase_add_test(tc, show_output_loads_back_to_the_same_spec);
     tcase_add_test(tc, deep_expressions_are_refused_not_a_stack_overflow);
     tcase_add_test(tc, a_huge_value_is_quoted_short);
+    tcase_add_test(tc, many_unknown_keys_cost_n_log_n_and_few_messages);
+    tcase_add_test(tc, duplicate_keys_are_found_in_any_order);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

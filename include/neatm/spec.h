@@ -40,10 +40,13 @@ typedef struct neatm_spec {
     double neatm_initial_density; /* NEAT-M start links; NEAT starts fully connected */
 } neatm_spec;
 
-/* Messages collected while loading, each "FILE:LINE:COL: message". */
+/* Messages collected while loading, each "FILE:LINE:COL: message": the first
+ * NEATM_DIAG_MAX_MESSAGES errors are kept, the others only counted. */
+#define NEATM_DIAG_MAX_MESSAGES 50
 typedef struct neatm_diag {
-    int count;
+    int count;               /* messages kept */
     char **messages;
+    int omitted;             /* errors found beyond those kept */
 } neatm_diag;
 
 void neatm_diag_free(neatm_diag *diag);
