@@ -13,6 +13,13 @@
 
 #define MAX_INCLUDE_DEPTH 32
 #define MAX_SPEC_BYTES (16 * 1024 * 1024)
+/* YAML nested deeper than this is refused before libyaml builds it: its scanner does work
+ * proportional to the open flow collections for every token, quadratic in the depth, and a
+ * spec needs two levels. */
+#define MAX_YAML_DEPTH 64
+/* libyaml's loader looks every anchor and alias up among the anchors so far, quadratic in
+ * their number; a spec has some 70 keys, so more than this is no spec. */
+#define MAX_YAML_ANCHORS 1000
 
 typedef struct leaf {
     const spec_key *key;
@@ -254,6 +261,130 @@ static void load_includes(loader *ld, yaml_document_t *doc, yaml_node_t *root, c
     }
 }
 
+/* YAML text to parse, and where its messages point: FILE:LINE:COL, or for a --set value
+ * (set_col > 0, its column after "KEY=") --set:1:COL, as its command-line argument is one line. */
+typedef struct yaml_source {
+    const char *file;
+    const unsigned char *text;
+    size_t len;
+    int set_col;
+    const char *prefix;          /* "" for a file, "KEY: " for a --set value */
+} yaml_source;
+
+static int source_line(const yaml_source *src, yaml_mark_t m)
+{
+    return src->set_col ? 1 : mark_line(m);
+}
+
+static int source_col(const yaml_source *src, yaml_mark_t m)
+{
+    if (!src->set_col)
+        return mark_col(m);
+    return src->set_col + (m.line == 0 ? (int)m.column : 0);
+}
+
+static int event_anchors(const yaml_event_t *e)
+{
+    switch (e->type) {
+    case YAML_ALIAS_EVENT:
+        return 1;
+    case YAML_SCALAR_EVENT:
+        return e->data.scalar.anchor != NULL;
+    case YAML_SEQUENCE_START_EVENT:
+        return e->data.sequence_start.anchor != NULL;
+    case YAML_MAPPING_START_EVENT:
+        return e->data.mapping_start.anchor != NULL;
+    default:
+        return 0;
+    }
+}
+
+/* A pass over the events, which libyaml makes in time linear in the text, refusing what would
+ * make its loader slow (nesting deeper than MAX_YAML_DEPTH, more than MAX_YAML_ANCHORS anchors
+ * and aliases) and a second document, which the load would silently ignore. Syntax errors are
+ * left to the load, which reports them. Returns 0 if src may be loaded. */
+static int yaml_precheck(loader *ld, const yaml_source *src)
+{
+    yaml_parser_t parser;
+    yaml_event_t e;
+    yaml_parser_initialize(&parser);
+    yaml_parser_set_input_string(&parser, src->text, src->len);
+    int depth = 0, anchors = 0, documents = 0, rc = 0, done = 0;
+    while (!done && rc == 0 && yaml_parser_parse(&parser, &e)) {
+        int line = source_line(src, e.start_mark), col = source_col(src, e.start_mark);
+        anchors += event_anchors(&e);
+        if (e.type == YAML_SEQUENCE_START_EVENT || e.type == YAML_MAPPING_START_EVENT)
+            depth++;
+        else if (e.type == YAML_SEQUENCE_END_EVENT || e.type == YAML_MAPPING_END_EVENT)
+            depth--;
+        else if (e.type == YAML_DOCUMENT_START_EVENT)
+            documents++;
+        done = e.type == YAML_STREAM_END_EVENT;
+        if (depth > MAX_YAML_DEPTH) {
+            diag_add(ld->diag, src->file, line, col,
+                     "%sYAML nested deeper than %d levels (a spec needs two)", src->prefix,
+                     MAX_YAML_DEPTH);
+            rc = -1;
+        } else if (anchors > MAX_YAML_ANCHORS) {
+            diag_add(ld->diag, src->file, line, col, "%smore than %d YAML anchors and aliases",
+                     src->prefix, MAX_YAML_ANCHORS);
+            rc = -1;
+        } else if (documents > 1) {
+            diag_add(ld->diag, src->file, line, col,
+                     "%sa second YAML document: a spec is one document", src->prefix);
+            rc = -1;
+        }
+        yaml_event_delete(&e);
+    }
+    yaml_parser_delete(&parser);
+    return rc;
+}
+
+/* src as a YAML document, or -1 with the reason reported. */
+static int parse_yaml(loader *ld, const yaml_source *src, yaml_document_t *doc)
+{
+    if (yaml_precheck(ld, src))
+        return -1;
+    yaml_parser_t parser;
+    yaml_parser_initialize(&parser);
+    yaml_parser_set_input_string(&parser, src->text, src->len);
+    int ok = yaml_parser_load(&parser, doc);
+    if (!ok) {
+        yaml_mark_t m = parser.problem_mark;
+        diag_add(ld->diag, src->file, source_line(src, m), source_col(src, m),
+                 "%sYAML syntax error: %s%s%s%s", src->prefix,
+                 parser.problem ? parser.problem : "?", parser.context ? " (" : "",
+                 parser.context ? parser.context : "", parser.context ? ")" : "");
+    }
+    yaml_parser_delete(&parser);
+    return ok ? 0 : -1;
+}
+
+/* The whole of an open spec file, or NULL if it is larger than a spec may be. */
+static unsigned char *read_spec_text(loader *ld, FILE *in, const char *file, size_t *len)
+{
+    long size = fseek(in, 0, SEEK_END) == 0 ? ftell(in) : -1;
+    if (size > MAX_SPEC_BYTES) {
+        diag_add(ld->diag, file, 1, 1, "spec larger than %d bytes", MAX_SPEC_BYTES);
+        return NULL;
+    }
+    rewind(in);
+    size_t cap = size > 0 ? (size_t)size : 0; /* what fits: a file growing meanwhile is cut */
+    unsigned char *text = neatm_xmalloc(cap + 1);
+    *len = fread(text, 1, cap, in);
+    return text;
+}
+
+static void report_at_include(loader *ld, const char *from_file, int from_line, int from_col,
+                              const char *path, const char *msg, const char *written)
+{
+    if (from_file)
+        diag_add(ld->diag, from_file, from_line, from_col, "cannot include '%s': %s", written,
+                 msg);
+    else
+        diag_add(ld->diag, path, 1, 1, "cannot open spec: %s", msg);
+}
+
 /* written: the path as the include line spells it, for messages. */
 static void load_file(loader *ld, const char *path, const char *written, const char *from_file,
                       int from_line, int from_col)
@@ -263,21 +394,14 @@ static void load_file(loader *ld, const char *path, const char *written, const c
     struct stat st;
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
         /* A FIFO or a device (include: /dev/zero) would never end. */
-        if (from_file)
-            diag_add(ld->diag, from_file, from_line, from_col,
-                     "cannot include '%s': not a regular file", written);
-        else
-            diag_add(ld->diag, path, 1, 1, "not a regular file");
+        report_at_include(ld, from_file, from_line, from_col, path, "not a regular file",
+                          written);
         return;
     }
     FILE *in = fopen(path, "rb");
     if (!in || !realpath(path, real)) {
         int e = errno;
-        if (from_file)
-            diag_add(ld->diag, from_file, from_line, from_col, "cannot include '%s': %s", written,
-                     strerror(e));
-        else
-            diag_add(ld->diag, path, 1, 1, "cannot open spec: %s", strerror(e));
+        report_at_include(ld, from_file, from_line, from_col, path, strerror(e), written);
         if (in)
             fclose(in);
         return;
@@ -295,27 +419,15 @@ static void load_file(loader *ld, const char *path, const char *written, const c
         fclose(in);
         return;
     }
-    if (fseek(in, 0, SEEK_END) == 0 && ftell(in) > MAX_SPEC_BYTES) {
-        diag_add(ld->diag, file, 1, 1, "spec larger than %d bytes", MAX_SPEC_BYTES);
-        fclose(in);
+    size_t len = 0;
+    unsigned char *text = read_spec_text(ld, in, file, &len);
+    fclose(in);
+    if (!text)
         return;
-    }
-    rewind(in);
     ld->stack[ld->depth++] = neatm_xstrdup(real);
-
-    yaml_parser_t parser;
+    yaml_source src = {file, text, len, 0, ""};
     yaml_document_t doc;
-    yaml_parser_initialize(&parser);
-    yaml_parser_set_input_file(&parser, in);
-    if (!yaml_parser_load(&parser, &doc)) {
-        if (parser.context)
-            diag_add(ld->diag, file, mark_line(parser.problem_mark), mark_col(parser.problem_mark),
-                     "YAML syntax error: %s (%s)", parser.problem ? parser.problem : "?",
-                     parser.context);
-        else
-            diag_add(ld->diag, file, mark_line(parser.problem_mark), mark_col(parser.problem_mark),
-                     "YAML syntax error: %s", parser.problem ? parser.problem : "?");
-    } else {
+    if (parse_yaml(ld, &src, &doc) == 0) {
         yaml_node_t *root = yaml_document_get_root_node(&doc);
         if (root && root->type == YAML_MAPPING_NODE) {
             load_includes(ld, &doc, root, file);
@@ -326,8 +438,7 @@ static void load_file(loader *ld, const char *path, const char *written, const c
         }
         yaml_document_delete(&doc);
     }
-    yaml_parser_delete(&parser);
-    fclose(in);
+    free(text);
     free(ld->stack[--ld->depth]);
 }
 
@@ -352,14 +463,11 @@ static void load_override(loader *ld, const char *text)
         return;
     }
     int value_col = (int)(eq - text) + 2;
-    yaml_parser_t parser;
+    char *prefix = neatm_xmalloc(strlen(path) + 3);
+    sprintf(prefix, "%s: ", path);
+    yaml_source src = {file, (const unsigned char *)(eq + 1), strlen(eq + 1), value_col, prefix};
     yaml_document_t doc;
-    yaml_parser_initialize(&parser);
-    yaml_parser_set_input_string(&parser, (const unsigned char *)(eq + 1), strlen(eq + 1));
-    if (!yaml_parser_load(&parser, &doc)) {
-        diag_add(ld->diag, file, 1, value_col + (int)parser.problem_mark.column,
-                 "%s: YAML syntax error in value: %s", path, parser.problem ? parser.problem : "?");
-    } else {
+    if (parse_yaml(ld, &src, &doc) == 0) {
         yaml_node_t *root = yaml_document_get_root_node(&doc);
         spec_value value;
         if (!root) {
@@ -371,7 +479,7 @@ static void load_override(loader *ld, const char *text)
         }
         yaml_document_delete(&doc);
     }
-    yaml_parser_delete(&parser);
+    free(prefix);
     free(path);
 }
 

@@ -42,6 +42,9 @@ check "130,000 signs in --set are refused, not a crash" refused_at \
 check "130,000 parentheses in --set are refused" refused_at \
     '^--set:1:9: neat.c1 expects a number, got .* (expression nested deeper than 64 levels' \
     run "$src/specs/xor.spec" --out "$tmp/deep-out" --set "neat.c1=$(repeat '(' 130000)1"
+{ printf 'runs: '; repeat '[' 100000; echo; } >"$tmp/deep.spec"
+check "YAML nested 100,000 deep is refused at the 65th level" refused_at \
+    "deep.spec:1:70: YAML nested deeper than 64 levels" run "$tmp/deep.spec" --out "$tmp/deep-out"
 seq 200000 | sed 's/^/k/; s/$/: 1/' >"$tmp/keys.spec"
 check "200,000 unknown keys: 50 messages and the count" bash -c \
     "'$neatm' validate '$tmp/keys.spec' 2>'$tmp/keys.err'; [ \$? -eq 2 ] &&

@@ -308,6 +308,32 @@ START_TEST(deep_expressions_are_refused_not_a_stack_overflow)
 }
 END_TEST
 
+START_TEST(deep_yaml_is_refused_at_its_place)
+{
+    /* The root mapping is one level: the 64th '[' (column 6 + 63) is the 65th. */
+    char *open = repeated("runs: ", "[", 100000, "1"), *text = repeated(open, "]", 100000, "\n");
+    expect_error(text, 1, 70, "YAML nested deeper than 64 levels");
+    free(open);
+    free(text);
+    char *block = repeated("neat:\n", "- ", 100, "1\n");
+    expect_error(block, 2, 127, "YAML nested deeper than 64 levels");
+    free(block);
+    /* In a --set value the value itself is the root: the 65th '[' is at 6 + 64. */
+    char *path = spec_file("t.spec", "runs: 2\n");
+    char *set = repeated("runs=", "[", 100000, "");
+    const char *overrides[] = {set};
+    neatm_spec s;
+    neatm_diag d = {0};
+    ck_assert_int_eq(neatm_spec_load(path, overrides, 1, &s, &d), -1);
+    ck_assert_int_eq(d.count, 1);
+    ck_assert_msg(strstr(d.messages[0], "--set:1:70: runs: YAML nested deeper than 64"),
+                  "got '%s'", d.messages[0]);
+    neatm_diag_free(&d);
+    free(set);
+    free(path);
+}
+END_TEST
+
 START_TEST(many_unknown_keys_cost_n_log_n_and_few_messages)
 {
     /* The duplicate check sorts a mapping's keys: n log n comparisons, not n^2 / 2. */
@@ -352,6 +378,23 @@ START_TEST(duplicate_keys_are_found_in_any_order)
 }
 END_TEST
 
+START_TEST(anchors_are_capped_and_one_document_read)
+{
+    neatm_spec s;
+    neatm_diag d = load("neat:\n  c1: &c 2\n  c2: *c\n", &s);
+    ck_assert_int_eq(d.count, 0);
+    ck_assert_double_eq(s.neat.c2, 2.0);
+    char *text = malloc(1001 * 24);
+    size_t len = 0;
+    for (int i = 0; i < 1001; i++)
+        len += (size_t)sprintf(text + len, "k%d: &a%d 1\n", i, i);
+    expect_error(text, 1001, 8, "more than 1000 YAML anchors and aliases");
+    free(text);
+    /* A second document used to be ignored without a word. */
+    expect_error("runs: 1\n---\nruns: 2\n", 2, 1, "a second YAML document");
+}
+END_TEST
+
 START_TEST(a_huge_value_is_quoted_short)
 {
     char *text = repeated("runs: ", "x", 5000, "\n");
@@ -384,6 +427,8 @@ int main(void)
     tcase_add_test(tc, a_huge_value_is_quoted_short);
     tcase_add_test(tc, many_unknown_keys_cost_n_log_n_and_few_messages);
     tcase_add_test(tc, duplicate_keys_are_found_in_any_order);
+    tcase_add_test(tc, deep_yaml_is_refused_at_its_place);
+    tcase_add_test(tc, anchors_are_capped_and_one_document_read);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }
