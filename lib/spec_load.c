@@ -13,6 +13,9 @@
 
 #define MAX_INCLUDE_DEPTH 32
 #define MAX_SPEC_BYTES (16 * 1024 * 1024)
+/* Includes may name a file more than once (that is no cycle), so a few short files could
+ * otherwise make one load read exponentially many: this caps the files read per load. */
+#define MAX_SPEC_FILES 1000
 /* YAML nested deeper than this is refused before libyaml builds it: its scanner does work
  * proportional to the open flow collections for every token, quadratic in the depth, and a
  * spec needs two levels. */
@@ -31,6 +34,7 @@ typedef struct loader {
     int n_leaves, cap_leaves;
     char **files;            /* names used in messages, owned here */
     int n_files;
+    int files_read;          /* spec files opened so far, includes counted */
     char *stack[MAX_INCLUDE_DEPTH]; /* real paths of the files being read, for cycles */
     int depth;
     neatm_diag *diag;
@@ -390,6 +394,14 @@ static void load_file(loader *ld, const char *path, const char *written, const c
                       int from_line, int from_col)
 {
     char real[PATH_MAX];
+    if (ld->files_read >= MAX_SPEC_FILES) {
+        if (ld->files_read++ == MAX_SPEC_FILES) /* once: the rest would repeat it */
+            diag_add(ld->diag, from_file, from_line, from_col,
+                     "cannot include '%s': a spec may read at most %d files with its includes",
+                     written, MAX_SPEC_FILES);
+        return;
+    }
+    ld->files_read++;
     const char *file = keep_file_name(ld, path);
     struct stat st;
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {

@@ -395,6 +395,29 @@ START_TEST(anchors_are_capped_and_one_document_read)
 }
 END_TEST
 
+START_TEST(includes_cannot_multiply_the_files_read)
+{
+    /* f0 includes f1 ten times, f1 includes f2 ten times...: no cycle, 10^4 files. */
+    char name[32], text[256];
+    for (int level = 0; level < 4; level++) {
+        snprintf(text, sizeof text, "include: [");
+        for (int k = 0; k < 10; k++)
+            snprintf(text + strlen(text), sizeof text - strlen(text), "%sf%d.spec", k ? ", " : "",
+                     level + 1);
+        strcat(text, "]\n");
+        snprintf(name, sizeof name, "f%d.spec", level);
+        free(spec_file(name, text));
+    }
+    free(spec_file("f4.spec", "runs: 2\n"));
+    neatm_diag d = load("include: f0.spec\n", NULL);
+    ck_assert_int_eq(d.count, 1);
+    ck_assert_msg(strstr(d.messages[0], "cannot include 'f4.spec': a spec may read at most 1000"),
+                  "got '%s'", d.messages[0]);
+    ck_assert_ptr_nonnull(strstr(d.messages[0], "f3.spec:1:10:"));
+    neatm_diag_free(&d);
+}
+END_TEST
+
 START_TEST(a_huge_value_is_quoted_short)
 {
     char *text = repeated("runs: ", "x", 5000, "\n");
@@ -429,6 +452,7 @@ int main(void)
     tcase_add_test(tc, duplicate_keys_are_found_in_any_order);
     tcase_add_test(tc, deep_yaml_is_refused_at_its_place);
     tcase_add_test(tc, anchors_are_capped_and_one_document_read);
+    tcase_add_test(tc, includes_cannot_multiply_the_files_read);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }
