@@ -209,8 +209,8 @@ static int parse_args(const char *command, const char *usage, int run_flags, int
         if (matched)
             continue;
         if (run_flags && !strcmp(arg, "--out")) {
-            if (i + 1 >= argc)
-                return usage_error(command, "%s needs a folder", arg);
+            if (i + 1 >= argc || argv[i + 1][0] == '\0')
+                return usage_error(command, "%s needs a folder (got an empty path)", arg);
             a->out_dir = argv[++i];
         } else if (run_flags && !strcmp(arg, "--only")) {
             if (i + 1 >= argc)

@@ -407,20 +407,28 @@ char *neatm_path_join(const char *a, const char *b)
 
 int neatm_mkdirs(const char *path)
 {
+    if (path[0] == '\0') {
+        errno = ENOENT; /* as mkdir("") says */
+        return -1;
+    }
     char *p = neatm_xstrdup(path);
     int rc = 0;
-    for (char *c = p + 1; ; c++) {
+    /* Each prefix ending before a '/' (the root itself is not made), then the whole path. */
+    for (char *c = p + 1; rc == 0; c++) {
         if (*c == '/' || *c == '\0') {
             char saved = *c;
             *c = '\0';
-            if (mkdir(p, 0777) != 0 && errno != EEXIST) {
+            if (mkdir(p, 0777) != 0 && errno != EEXIST)
                 rc = -1;
-                break;
-            }
             *c = saved;
             if (saved == '\0')
                 break;
         }
+    }
+    struct stat st;
+    if (rc == 0 && (stat(path, &st) != 0 || !S_ISDIR(st.st_mode))) {
+        errno = ENOTDIR; /* mkdir said EEXIST for a file of that name */
+        rc = -1;
     }
     free(p);
     return rc;

@@ -59,7 +59,8 @@ void neatm_unlock_file(int fd);
 /* "a/b", newly allocated. */
 char *neatm_path_join(const char *a, const char *b);
 
-/* mkdir -p. Returns 0 on success. */
+/* mkdir -p. Returns 0 if path is a folder now, else -1 with errno (ENOENT for "", ENOTDIR for
+ * a file of that name). */
 int neatm_mkdirs(const char *path);
 
 /* FNV-1a over n bytes, continuing from h (start from NEATM_FNV_OFFSET): the checksums of

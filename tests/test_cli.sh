@@ -51,6 +51,11 @@ check "200,000 unknown keys: 50 messages and the count" bash -c \
      [ \$(wc -l <'$tmp/keys.err') -eq 52 ] && tail -1 '$tmp/keys.err' | grep -qx '200000 errors in .*keys.spec' &&
      grep -q '^... and 199950 more errors' '$tmp/keys.err'"
 check "refused specs write nothing" test ! -e "$tmp/deep-out"
+mkdir "$tmp/cwd"
+check "--out '' is refused (it once overflowed the heap)" bash -c \
+    "cd '$tmp/cwd' && '$neatm' run '$src/specs/xor.spec' --out '' --quiet 2>&1 | grep -q -- '--out needs a folder';
+     cd '$tmp/cwd' && '$neatm' run '$src/specs/xor.spec' --out '' --quiet >/dev/null 2>&1; [ \$? -eq 2 ]"
+check "--out '' writes nothing" bash -c "[ -z \"\$(ls -A '$tmp/cwd')\" ]"
 
 check "validate accepts the shipped xor spec" "$neatm" validate "$src/specs/xor.spec"
 check "show output validates" bash -c "'$neatm' show '$src/specs/xor.spec' >'$tmp/shown.spec' &&

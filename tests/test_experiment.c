@@ -2,10 +2,13 @@
  * result. */
 #include "helpers.h"
 #include "task.h"
+#include "util.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static char *path_in(const char *dir, const char *leaf)
@@ -396,6 +399,30 @@ START_TEST(a_folder_in_use_is_refused)
 }
 END_TEST
 
+START_TEST(mkdirs_makes_folders_and_refuses_what_is_none)
+{
+    char *dir = make_temp_dir();
+    char *deep = path_in(dir, "a/b/c/");
+    struct stat st;
+    ck_assert_int_eq(neatm_mkdirs(deep), 0);
+    ck_assert(stat(deep, &st) == 0 && S_ISDIR(st.st_mode));
+    ck_assert_int_eq(neatm_mkdirs(deep), 0); /* already there */
+    ck_assert_int_eq(neatm_mkdirs("/"), 0);
+    /* "" once read past its end (an ASan heap-buffer-overflow). */
+    ck_assert_int_eq(neatm_mkdirs(""), -1);
+    ck_assert_int_eq(errno, ENOENT);
+    /* A file of that name is no folder, though mkdir says EEXIST. */
+    char *file = path_in(dir, "file");
+    write_text(file, "x");
+    ck_assert_int_eq(neatm_mkdirs(file), -1);
+    ck_assert_int_eq(errno, ENOTDIR);
+    free(file);
+    free(deep);
+    remove_tree(dir);
+    free(dir);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("experiment");
@@ -407,6 +434,7 @@ int main(void)
     tcase_add_test(tc, a_stop_request_keeps_only_finished_runs);
     tcase_add_test(tc, a_stop_in_a_runs_last_generation_ends_the_experiment_after_that_run);
     tcase_add_test(tc, a_folder_in_use_is_refused);
+    tcase_add_test(tc, mkdirs_makes_folders_and_refuses_what_is_none);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }
