@@ -117,14 +117,14 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, r
                  path, rows);
         goto bad;
     }
-    for (int i = 0; i < rows; i++) {
-        if (read_row(in, &st->rows[i])) {
-            snprintf(err, err_size, "%s: generation row %d is malformed", path, i);
+    for (st->n_rows = 0; st->n_rows < rows; st->n_rows++) {
+        generation_row *row = run_state_reserve_row(st);
+        if (read_row(in, row)) {
+            snprintf(err, err_size, "%s: generation row %d is malformed", path, st->n_rows);
             goto bad;
         }
-        st->generation_ms[i] = 1000.0 * st->rows[i].generation_seconds;
+        st->generation_ms[st->n_rows] = 1000.0 * row->generation_seconds;
     }
-    st->n_rows = rows;
     rec->generations = rows;
     if (fscanf(in, " run-champion %d ", &has_champion) != 1 || has_champion < 0 ||
         has_champion > 1) {

@@ -209,8 +209,6 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     neatm_population *pop = NULL;
     run_state st;
     memset(&st, 0, sizeof st);
-    st.rows = neatm_xmalloc((size_t)spec->generations * sizeof *st.rows);
-    st.generation_ms = neatm_xmalloc((size_t)spec->generations * sizeof *st.generation_ms);
     st.champion = neatm_genome_create();
     memset(rec, 0, sizeof *rec);
     rec->method = method;
@@ -270,7 +268,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
                 st.has_champion = 1;
             }
         }
-        generation_row *row = &st.rows[st.n_rows];
+        generation_row *row = run_state_reserve_row(&st);
         summarize_generation(pop, row);
         if (row->best_fitness > rec->best_fitness) {
             rec->best_fitness = row->best_fitness;

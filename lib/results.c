@@ -21,6 +21,17 @@ double median_of(double *values, int n)
     return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+generation_row *run_state_reserve_row(run_state *st)
+{
+    if (st->n_rows == st->cap_rows) {
+        st->cap_rows = st->cap_rows ? 2 * st->cap_rows : 64;
+        st->rows = neatm_xrealloc(st->rows, (size_t)st->cap_rows * sizeof *st->rows);
+        st->generation_ms = neatm_xrealloc(st->generation_ms,
+                                           (size_t)st->cap_rows * sizeof *st->generation_ms);
+    }
+    return &st->rows[st->n_rows];
+}
+
 #define MAX_RUN_FILE_BYTES ((size_t)1 << 30)
 #define RUN_MAGIC "neatm-run 2"
 

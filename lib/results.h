@@ -41,19 +41,24 @@ typedef struct run_record {
 } run_record;
 
 typedef struct run_state {
-    generation_row *rows;
-    int n_rows;
-    double *generation_ms;
+    generation_row *rows;        /* grown by run_state_reserve_row */
+    int n_rows, cap_rows;
+    double *generation_ms;       /* one per row */
     neatm_genome *champion;     /* solved beats unsolved, then higher fitness */
     int has_champion;
 } run_state;
+
+/* Room for one more row, rows[n_rows] (and generation_ms[n_rows]), which it returns; n_rows is
+ * left to the caller. Rows grow as generations are made, so a run takes memory for the
+ * generations it makes, not for the spec's cap. */
+generation_row *run_state_reserve_row(run_state *st);
 
 /* DIR/METHOD/run-NN/checkpoint: everything a run needs to go on after its last finished
  * generation (its rows, champion, record so far and the population), with a format version
  * and a checksum; written through a temporary name each generation. */
 int checkpoint_save(const char *path, const char *method, const run_state *st,
                     const run_record *rec, long long evaluations, const neatm_population *pop);
-/* Fills st (rows allocated for `capacity` generations), rec, evaluations and *pop. On failure
+/* Fills st (its rows, at most `capacity` of them), rec, evaluations and *pop. On failure
  * returns -1 with a reason (naming the problem) in err. */
 int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, run_state *st,
                     run_record *rec, long long *evaluations, neatm_population **pop, char *err,

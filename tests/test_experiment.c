@@ -5,6 +5,7 @@
 #include "util.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -399,6 +400,28 @@ START_TEST(a_folder_in_use_is_refused)
 }
 END_TEST
 
+START_TEST(a_huge_generation_cap_costs_only_the_generations_made)
+{
+    /* Rows used to be allocated for the cap up front: INT_MAX of them is 300 GB. Past the
+     * schema here (which stops at 10^5), as a library user may; the run ends at its solution. */
+    char *dir = make_temp_dir();
+    neatm_spec spec = neatm_default_spec();
+    spec.generations = INT_MAX;
+    spec.threads = 1;
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    char *summary_path = path_in(dir, "summary.json");
+    char *summary = read_text(summary_path);
+    ck_assert_ptr_nonnull(strstr(summary, "\"solved_runs\": 1"));
+    free(summary);
+    free(summary_path);
+    remove_tree(dir);
+    free(dir);
+}
+END_TEST
+
 START_TEST(mkdirs_makes_folders_and_refuses_what_is_none)
 {
     char *dir = make_temp_dir();
@@ -434,6 +457,7 @@ int main(void)
     tcase_add_test(tc, a_stop_request_keeps_only_finished_runs);
     tcase_add_test(tc, a_stop_in_a_runs_last_generation_ends_the_experiment_after_that_run);
     tcase_add_test(tc, a_folder_in_use_is_refused);
+    tcase_add_test(tc, a_huge_generation_cap_costs_only_the_generations_made);
     tcase_add_test(tc, mkdirs_makes_folders_and_refuses_what_is_none);
     suite_add_tcase(s, tc);
     return run_suite(s);
