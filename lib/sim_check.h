@@ -13,7 +13,8 @@
  * schema's rows for the same fields, so that a spec that loads always makes a world. */
 #define SIM_LIMIT_ARENA 0, INFINITY, 1, 1          /* width, height: finite, > 0 */
 #define SIM_LIMIT_FINITE -INFINITY, INFINITY, 1, 1 /* the zone's corners (then: in the arena) */
-#define SIM_LIMIT_COUNT 0, 100000, 0, 0            /* robots, blocks of one type */
+#define SIM_LIMIT_COUNT 0, 10000, 0, 0             /* robots, blocks of one type: each robot
+                                                    * senses the others every step (paper: 20, 15) */
 #define SIM_LIMIT_BLOCK_SIZE 0, INFINITY, 1, 1     /* (then: fits the arena) */
 #define SIM_LIMIT_BLOCK_NEEDED 1, 100000, 0, 0     /* no more than the most robots */
 #define SIM_LIMIT_BLOCK_VALUE 0, 1e9, 0, 0         /* the total stays finite */
@@ -22,8 +23,8 @@
 #define SIM_LIMIT_MAX_STEP 0, 1, 1, 0
 #define SIM_LIMIT_MOTION 0, 1, 0, 0                /* a neatm_motion */
 #define SIM_LIMIT_WHEEL_BASE 0, 0.1, 1, 0
-#define SIM_LIMIT_STEPS 1, 1e9, 0, 0
-#define SIM_LIMIT_WAIT_FOR_HELP -1, 1e9, 0, 0      /* -1: forever */
+#define SIM_LIMIT_STEPS 1, 1e6, 0, 0               /* the paper: 10^4 */
+#define SIM_LIMIT_WAIT_FOR_HELP -1, 1e6, 0, 0      /* -1: forever */
 #define SIM_LIMIT_FOV 0, M_PI + 1e-9, 1, 0         /* pi, with room for pi written in decimal */
 #define SIM_LIMIT_RANGE 0, 1, 1, 0
 

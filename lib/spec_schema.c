@@ -17,21 +17,42 @@ static const char *const normalize_names[] = {"neat", "none", NULL};
 static const char *const motion_names[] = {"differential", "vector", NULL}; /* neatm_motion */
 
 #define AT(field) offsetof(neatm_spec, field)
-#define BIG 1e9
+
+/* Upper limits: what validates must also run, so every count is capped by what it costs (the
+ * paper's values lie far inside):
+ *   MAX_RUNS         one folder and one summary record per run.
+ *   MAX_GENERATIONS  rows grow as generations are made, but each one stays in memory and in
+ *                    generations.csv, and each checkpoint (rewritten after every generation)
+ *                    holds all rows so far. The paper runs 250.
+ *   MAX_POPULATION   every genome is allocated up front and evaluated every generation: 10^5
+ *                    XOR genomes take some 200 MB. The paper uses 100.
+ *   MAX_EPOCHS       lifetimes per genome per generation, each a slot of the generation's
+ *                    results: with MAX_POPULATION at most 10^7 slots (240 MB). The paper: 5.
+ *   sim.*            the simulator's own table (sim_check.h), which the C API holds defs to.
+ *   MAX_THRESHOLD    counts only compared with (stagnation, normalisation, elitism): they cost
+ *                    nothing, and past any real size they all mean "never".
+ * Real-valued weights and coefficients stay within 1e6, which keeps every product finite. */
+#define MAX_RUNS 100000
+#define MAX_GENERATIONS 100000
+#define MAX_POPULATION 100000
+#define MAX_EPOCHS 100
+#define MAX_THRESHOLD 1e9
 
 /* Sections stay contiguous: the YAML writer opens a mapping when the prefix changes. */
 static const spec_key schema[] = {
     {"task", SPEC_ENUM, AT(task), 0, 0, 0, 0, task_names, "what is evolved"},
     {"methods", SPEC_METHODS, AT(methods), 0, 0, 0, 0, method_names,
      "methods run side by side"},
-    {"runs", SPEC_INT, AT(runs), 1, 100000, 0, 0, NULL, "independent runs per method"},
-    {"generations", SPEC_INT, AT(generations), 1, BIG, 0, 0, NULL, "generations per run"},
+    {"runs", SPEC_INT, AT(runs), 1, MAX_RUNS, 0, 0, NULL, "independent runs per method"},
+    {"generations", SPEC_INT, AT(generations), 1, MAX_GENERATIONS, 0, 0, NULL,
+     "generations per run"},
     {"seed", SPEC_SEED, AT(seed), 0, 0, 0, 0, NULL, "master seed"},
+    /* OpenMP threads, each with its own worlds; more than cores only costs memory. */
     {"threads", SPEC_INT, AT(threads), 0, 4096, 0, 0, NULL, "0: all cores"},
     {"stop_when_solved", SPEC_BOOL, AT(stop_when_solved), 0, 0, 0, 0, NULL,
      "end a run at its first solution"},
 
-    {"neat.population", SPEC_INT, AT(neat.population), 2, 1000000, 0, 0, NULL, ""},
+    {"neat.population", SPEC_INT, AT(neat.population), 2, MAX_POPULATION, 0, 0, NULL, ""},
     {"neat.initial_density", SPEC_DOUBLE, AT(neat.initial_density), 0, 1, 0, 0, NULL, ""},
     {"neat.weight_init", SPEC_DIST, AT(neat.weight_init), 0, 0, 0, 0, NULL, ""},
     {"neat.weight_min", SPEC_DOUBLE, AT(neat.weight_min), -1e6, 1e6, 0, 0, NULL, ""},
@@ -43,10 +64,11 @@ static const spec_key schema[] = {
     {"neat.c3", SPEC_DOUBLE, AT(neat.c3), 0, 1e6, 0, 0, NULL, ""},
     {"neat.compat_threshold", SPEC_DOUBLE, AT(neat.compat_threshold), 0, 1e6, 1, 0, NULL, ""},
     {"neat.normalize", SPEC_ENUM, AT(neat.normalize), 0, 0, 0, 0, normalize_names, ""},
-    {"neat.normalize_min_genes", SPEC_INT, AT(neat.normalize_min_genes), 1, BIG, 0, 0, NULL,
+    {"neat.normalize_min_genes", SPEC_INT, AT(neat.normalize_min_genes), 1, MAX_THRESHOLD, 0, 0,
+     NULL, ""},
+    {"neat.stagnation", SPEC_INT, AT(neat.stagnation), 1, MAX_THRESHOLD, 0, 0, NULL, ""},
+    {"neat.elitism_min_size", SPEC_INT, AT(neat.elitism_min_size), 0, MAX_THRESHOLD, 0, 0, NULL,
      ""},
-    {"neat.stagnation", SPEC_INT, AT(neat.stagnation), 1, BIG, 0, 0, NULL, ""},
-    {"neat.elitism_min_size", SPEC_INT, AT(neat.elitism_min_size), 0, BIG, 0, 0, NULL, ""},
     {"neat.survival_threshold", SPEC_DOUBLE, AT(neat.survival_threshold), 0, 1, 1, 0, NULL,
      ""},
     {"neat.weight_mutation", SPEC_DOUBLE, AT(neat.weight_mutation), 0, 1, 0, 0, NULL, ""},
@@ -62,7 +84,7 @@ static const spec_key schema[] = {
     {"neat.remove_link", SPEC_DOUBLE, AT(neat.remove_link), 0, 1, 0, 0, NULL, ""},
     {"neat.slope", SPEC_DOUBLE, AT(neat.slope), 0, 1e6, 1, 0, NULL, ""},
 
-    {"epochs", SPEC_INT, AT(epochs), 1, 1000, 0, 0, NULL, "lifetimes per genome"},
+    {"epochs", SPEC_INT, AT(epochs), 1, MAX_EPOCHS, 0, 0, NULL, "lifetimes per genome"},
 
     /* The simulator's limits come from its own table (sim_check.h): a spec that loads runs. */
     {"sim.robots", SPEC_INT, AT(sim.robots), SIM_LIMIT_COUNT, NULL, ""},
@@ -219,8 +241,13 @@ static int check_range(const spec_key *key, const spec_value *v, double x, neatm
     if (!low && !high)
         return 0;
     char lo[32], hi[32], shown[SPEC_EXCERPT_SIZE];
-    spec_format_double(key->min, lo, sizeof lo);
-    spec_format_double(key->max, hi, sizeof hi);
+    if (key->type == SPEC_INT) { /* [1, 100000], not [1, 1e+05] */
+        snprintf(lo, sizeof lo, "%.0f", key->min);
+        snprintf(hi, sizeof hi, "%.0f", key->max);
+    } else {
+        spec_format_double(key->min, lo, sizeof lo);
+        spec_format_double(key->max, hi, sizeof hi);
+    }
     diag_add(diag, v->file, v->line, v->col, "%s = %s is out of range: must be in %s%s, %s%s",
              key->path, spec_excerpt(v->items[0], shown), key->min_open ? "(" : "[", lo, hi,
              key->max_open ? ")" : "]");

@@ -50,6 +50,9 @@ check "200,000 unknown keys: 50 messages and the count" bash -c \
     "'$neatm' validate '$tmp/keys.spec' 2>'$tmp/keys.err'; [ \$? -eq 2 ] &&
      [ \$(wc -l <'$tmp/keys.err') -eq 52 ] && tail -1 '$tmp/keys.err' | grep -qx '200000 errors in .*keys.spec' &&
      grep -q '^... and 199950 more errors' '$tmp/keys.err'"
+check "generations: 1e9 is refused (it once asked for 152 GB)" refused_at \
+    '^--set:1:13: generations = 1e9 is out of range: must be in \[1, 100000\]' \
+    run "$src/specs/xor.spec" --out "$tmp/deep-out" --set generations=1e9
 check "refused specs write nothing" test ! -e "$tmp/deep-out"
 mkdir "$tmp/cwd"
 check "--out '' is refused (it once overflowed the heap)" bash -c \

@@ -394,7 +394,11 @@ START_TEST(random_layouts_are_valid_and_reproducible)
     neatm_world_destroy(b);
     neatm_world_destroy(c);
 
-    d.robots = 100000;
+    d.robots = 10000; /* the most a def may have, and more than the arena holds */
+    d.width = d.height = 0.3;
+    d.zone_x0 = 0.05;
+    d.zone_x1 = 0.25;
+    d.zone_y1 = 0.05;
     ck_assert_ptr_null(neatm_world_create(&d, &m, 1, err, sizeof err));
     ck_assert_ptr_nonnull(strstr(err, "cannot place robot"));
 }

@@ -418,6 +418,23 @@ START_TEST(includes_cannot_multiply_the_files_read)
 }
 END_TEST
 
+START_TEST(limits_admit_only_what_can_run)
+{
+    /* generations: 1e9 validated, then asked for 152 GB of rows up front. */
+    expect_error("generations: 1e9\n", 1, 14, "generations = 1e9 is out of range: must be in [1, 100000]");
+    expect_error("neat:\n  population: 1000000\n", 2, 15, "[2, 100000]");
+    expect_error("epochs: 101\n", 1, 9, "[1, 100]");
+    expect_error("sim:\n  steps: 1e9\n", 2, 10, "[1, 1000000]");
+    expect_error("sim:\n  robots: 100000\n", 2, 11, "[0, 10000]");
+    expect_error("sim:\n  large_blocks: 100000\n", 2, 17, "[0, 10000]");
+    expect_error("sim:\n  wait_for_help: 1e9\n", 2, 18, "[-1, 1000000]");
+    neatm_spec s;
+    neatm_diag d = load("generations: 100000\nepochs: 100\nneat:\n  population: 100000\n", &s);
+    ck_assert_int_eq(d.count, 0);
+    ck_assert_int_eq(s.generations, 100000);
+}
+END_TEST
+
 START_TEST(a_huge_value_is_quoted_short)
 {
     char *text = repeated("runs: ", "x", 5000, "\n");
@@ -453,6 +470,7 @@ int main(void)
     tcase_add_test(tc, deep_yaml_is_refused_at_its_place);
     tcase_add_test(tc, anchors_are_capped_and_one_document_read);
     tcase_add_test(tc, includes_cannot_multiply_the_files_read);
+    tcase_add_test(tc, limits_admit_only_what_can_run);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

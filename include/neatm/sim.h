@@ -62,8 +62,8 @@ typedef struct neatm_sim_def {
                                               * at most 1e6 robot diameters */
     double zone_x0, zone_y0, zone_x1, zone_y1; /* the gathering zone: 0 <= zone_x0 < zone_x1
                                               * <= width, 0 <= zone_y0 < zone_y1 <= height */
-    int robots;                              /* [0, 100000] */
-    int blocks[3];                           /* how many small, medium, large; [0, 100000] */
+    int robots;                              /* [0, 10000] */
+    int blocks[3];                           /* how many small, medium, large; [0, 10000] */
     double block_size[3];                    /* side lengths; > 0, fits the arena */
     int block_needed[3];                     /* robots needed to move one; [1, 100000] */
     double block_value[3];                   /* [0, 1e9] */
@@ -72,9 +72,9 @@ typedef struct neatm_sim_def {
     double max_step;                         /* d_max, distance per step; (0, 1] */
     int motion;                              /* a neatm_motion */
     double wheel_base;                       /* distance between the wheels; (0, 0.1] */
-    int steps;                               /* lifetime; [1, 1e9] */
+    int steps;                               /* lifetime; [1, 1e6] */
     int wait_for_help;                       /* steps an attached robot waits; -1: forever;
-                                              * [-1, 1e9] */
+                                              * [-1, 1e6] */
     int robots_in_zone;                      /* place robots inside the zone, not outside */
     int spatial_hash;                        /* use the grid; results are the same without */
 } neatm_sim_def;
