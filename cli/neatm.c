@@ -519,9 +519,12 @@ static int cmd_replay(int argc, char **argv)
                "(seed %llu, generation %d)\n",
                r->fitness, r->raw, r->task_performance, r->epochs,
                (unsigned long long)run_seed, gen);
-        for (int k = 0; k < r->epochs; k++)
+        int listed = r->epochs < NEATM_MAX_REPLAY_EPOCHS ? r->epochs : NEATM_MAX_REPLAY_EPOCHS;
+        for (int k = 0; k < listed; k++)
             printf("  lifetime %d: %.4g%% gathered in %d steps\n", k + 1,
                    r->epoch[k].task_performance, r->epoch[k].steps);
+        if (listed < r->epochs)
+            printf("  (lifetimes %d to %d counted above, not listed)\n", listed + 1, r->epochs);
         printf("recorded fitness %.17g: %s\n", g->fitness,
                g->fitness == r->fitness ? "the same" : "different");
     }

@@ -27,13 +27,15 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
     if (spec->task != NEATM_TASK_GATHERING || neatm_replay_check(g, err, sizeof err))
         return -1;
     neatm_network *net = neatm_network_compile(g, spec->neat.slope);
-    int epochs = spec->epochs < NEATM_MAX_REPLAY_EPOCHS ? spec->epochs : NEATM_MAX_REPLAY_EPOCHS;
+    /* Every epoch counts, as in the run; only the first ones are kept in detail. */
+    int epochs = spec->epochs;
     double sum = 0.0, score = 0.0, raw = 0.0;
     for (int k = 0; k < epochs; k++) {
         neatm_world *end = NULL;
         uint64_t seed = gathering_layout_seed(run_seed, generation, k);
         neatm_fitness f = gathering_lifetime(&spec->sim, g, net, seed, svg && k == 0 ? &end : NULL);
-        out->epoch[k] = f;
+        if (k < NEATM_MAX_REPLAY_EPOCHS)
+            out->epoch[k] = f;
         sum += f.normalized;
         raw += f.raw;
         score += f.task_performance;

@@ -138,6 +138,13 @@ replays_recorded() {
 }
 check "replay gives the recorded fitness (NEAT-M)" replays_recorded "$tmp/g/neatm/run-00/champion.genome"
 check "replay gives the recorded fitness (NEAT)" replays_recorded "$tmp/g/neat/run-00/champion.genome"
+# More epochs than a replay lists (64): every one still counts, as in the run.
+printf 'include: tiny.spec\nepochs: 70\ngenerations: 1\n' >"$tmp/many.spec"
+check "run with 70 epochs" "$neatm" run "$tmp/many.spec" --only neat:0 --threads 2 --out "$tmp/many" --quiet
+check "replay over 70 epochs gives the recorded fitness" bash -c \
+    "'$neatm' replay '$tmp/many/neat/run-00/champion.genome' --spec '$tmp/many.spec' >'$tmp/many.txt' &&
+     grep -q ': the same$' '$tmp/many.txt' && grep -q 'over 70 lifetimes' '$tmp/many.txt' &&
+     grep -q 'lifetimes 65 to 70 counted above, not listed' '$tmp/many.txt'"
 check "replay draws the end of a lifetime" bash -c \
     "'$neatm' replay '$tmp/g/neat/run-00/champion.genome' --spec '$tmp/tiny.spec' --svg '$tmp/end.svg' >/dev/null &&
      grep -q 'class=\"robot\"' '$tmp/end.svg'"

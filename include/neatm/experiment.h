@@ -73,14 +73,15 @@ void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body);
  * gathering the epochs and the body (evolved for neatm, the fixed Khepera one for neat). */
 neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method);
 
+/* How many lifetimes a replay keeps in detail; its fitness covers every epoch. */
 #define NEATM_MAX_REPLAY_EPOCHS 64
 
 typedef struct neatm_replay_result {
-    int epochs;
+    int epochs;                  /* the spec's: every one is lived and counted */
     double fitness;              /* normalised, the mean over epochs: what a run records */
     double raw;                  /* equation (2), mean over epochs */
     double task_performance;
-    neatm_fitness epoch[NEATM_MAX_REPLAY_EPOCHS];
+    neatm_fitness epoch[NEATM_MAX_REPLAY_EPOCHS]; /* the first min(epochs, 64) lifetimes */
 } neatm_replay_result;
 
 /* Whether a genome can drive a gathering team: a body, and a valid network of its sensors + 1
