@@ -495,6 +495,15 @@ static void load_override(loader *ld, const char *text)
     free(path);
 }
 
+static const spec_value *locate_leaf(void *ctx, const spec_key *key)
+{
+    const loader *ld = ctx;
+    for (int i = 0; i < ld->n_leaves; i++)
+        if (ld->leaves[i].key == key)
+            return &ld->leaves[i].value;
+    return NULL;
+}
+
 static void spec_name_from_path(const char *path, char *name, size_t size)
 {
     const char *base = strrchr(path, '/');
@@ -519,8 +528,10 @@ int neatm_spec_load(const char *path, const char *const *overrides, int n_overri
     spec_name_from_path(path, spec.name, sizeof spec.name);
     for (int i = 0; i < ld.n_leaves; i++)
         spec_schema_apply(ld.leaves[i].key, &ld.leaves[i].value, &spec, diag);
-    if (diag->count == 0)
-        spec_schema_check(&spec, path, diag);
+    if (diag->count == 0) {
+        spec_where where = {path, locate_leaf, &ld};
+        spec_schema_check(&spec, &where, diag);
+    }
 
     for (int i = 0; i < ld.n_leaves; i++)
         free_value(&ld.leaves[i].value);

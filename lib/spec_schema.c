@@ -6,6 +6,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -367,25 +368,56 @@ void spec_schema_apply(const spec_key *key, const spec_value *value, neatm_spec 
     apply_scalar(key, value, spec, diag);
 }
 
-void spec_schema_check(const neatm_spec *spec, const char *file, neatm_diag *diag)
+/* A check of several keys fails: the message goes to the first of keys that the spec sets
+ * (so it points at a line to change), else to the top of the spec. */
+static void report_keys(const spec_where *where, const char *const *keys, neatm_diag *diag,
+                        const char *fmt, ...)
 {
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    for (int i = 0; keys[i]; i++) {
+        const spec_value *v = where->locate(where->ctx, spec_schema_find(keys[i]));
+        if (v) {
+            diag_add(diag, v->file, v->line, v->col, "%s", msg);
+            return;
+        }
+    }
+    diag_add(diag, where->file, 1, 1, "%s", msg);
+}
+
+void spec_schema_check(const neatm_spec *spec, const spec_where *where, neatm_diag *diag)
+{
+    static const char *const method_keys[] = {"methods", "task", NULL};
+    static const char *const sensor_keys[] = {"neatm.start_ir", "neatm.start_ultrasonic",
+                                              "neatm.max_sensors", NULL};
+    static const char *const limit_keys[] = {"neatm.fov_min", "neatm.fov_max",
+                                             "neatm.range_min", "neatm.range_max", NULL};
+    static const char *const weight_keys[] = {"neat.weight_min", "neat.weight_max", NULL};
     for (int m = 0; m < spec->n_methods; m++)
         if (spec->methods[m] == NEATM_METHOD_NEATM && spec->task != NEATM_TASK_GATHERING)
-            diag_add(diag, file, 1, 1, "method neatm needs a body: use task: gathering");
+            report_keys(where, method_keys, diag,
+                        "method neatm needs a body: use task: gathering");
     const neatm_morph_def *n = &spec->neatm;
     if (n->start_sensors[0] + n->start_sensors[1] < 1 ||
         n->start_sensors[0] + n->start_sensors[1] > n->max_sensors)
-        diag_add(diag, file, 1, 1, "neatm.start_ir + neatm.start_ultrasonic must be 1 to "
-                                   "neatm.max_sensors (%d)", n->max_sensors);
+        report_keys(where, sensor_keys, diag,
+                    "neatm.start_ir + neatm.start_ultrasonic must be 1 to neatm.max_sensors (%d)",
+                    n->max_sensors);
     if (n->fov_min > n->fov_max || n->range_min > n->range_max)
-        diag_add(diag, file, 1, 1, "neatm FOV and range limits: min must not exceed max");
+        report_keys(where, limit_keys, diag,
+                    "neatm FOV and range limits: min must not exceed max");
     if (spec->neat.weight_min >= spec->neat.weight_max)
-        diag_add(diag, file, 1, 1, "neat.weight_min (%g) must be below neat.weight_max (%g)",
-                 spec->neat.weight_min, spec->neat.weight_max);
+        report_keys(where, weight_keys, diag,
+                    "neat.weight_min (%g) must be below neat.weight_max (%g)",
+                    spec->neat.weight_min, spec->neat.weight_max);
     /* The rules between sim fields (each key alone is in range by now). */
+    static const char *const sim_keys[] = {"sim.robot_diameter", "sim.robots", NULL};
     char reason[256];
     if (neatm_sim_def_check(&spec->sim, reason, sizeof reason))
-        diag_add(diag, file, 1, 1, "sim: %s", reason);
+        report_keys(where, sim_keys, diag, "sim: %s", reason);
 }
 
 static void format_value(const spec_key *key, const neatm_spec *spec, char *buf, size_t size)

@@ -43,7 +43,16 @@ const char *spec_schema_suggest(const char *path);
 /* Convert and range-check a value into spec; errors go to diag at the value's mark. */
 void spec_schema_apply(const spec_key *key, const spec_value *value, neatm_spec *spec,
                        neatm_diag *diag);
-/* Checks that involve several keys, after all are applied. */
-void spec_schema_check(const neatm_spec *spec, const char *file, neatm_diag *diag);
+/* Where the spec set each key, for the messages of checks that involve several. */
+typedef struct spec_where {
+    const char *file;            /* the spec, for what no key of it set */
+    /* The value the spec gave key, or NULL if it kept the default. */
+    const spec_value *(*locate)(void *ctx, const spec_key *key);
+    void *ctx;
+} spec_where;
+
+/* Checks that involve several keys, after all are applied; each message points at the value
+ * of one of the keys involved. */
+void spec_schema_check(const neatm_spec *spec, const spec_where *where, neatm_diag *diag);
 
 #endif

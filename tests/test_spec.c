@@ -435,6 +435,15 @@ START_TEST(limits_admit_only_what_can_run)
 }
 END_TEST
 
+START_TEST(checks_of_several_keys_point_at_one_of_them)
+{
+    expect_error("runs: 2\nneat:\n  weight_min: 3\n  weight_max: 2\n", 3, 15,
+                 "neat.weight_min (3) must be below neat.weight_max (2)");
+    expect_error("runs: 2\nmethods: [neat, neatm]\n", 2, 10, "method neatm needs a body");
+    expect_error("neatm:\n  max_sensors: 2\n  start_ir: 3\n", 3, 13, "neatm.start_ir +");
+}
+END_TEST
+
 START_TEST(a_huge_value_is_quoted_short)
 {
     char *text = repeated("runs: ", "x", 5000, "\n");
@@ -464,13 +473,14 @@ int main(void)
     tcase_add_test(tc, overrides_apply_last_and_are_checked);
     tcase_add_test(tc, show_output_loads_back_to_the_same_spec);
     tcase_add_test(tc, deep_expressions_are_refused_not_a_stack_overflow);
-    tcase_add_test(tc, a_huge_value_is_quoted_short);
+    tcase_add_test(tc, deep_yaml_is_refused_at_its_place);
     tcase_add_test(tc, many_unknown_keys_cost_n_log_n_and_few_messages);
     tcase_add_test(tc, duplicate_keys_are_found_in_any_order);
-    tcase_add_test(tc, deep_yaml_is_refused_at_its_place);
     tcase_add_test(tc, anchors_are_capped_and_one_document_read);
     tcase_add_test(tc, includes_cannot_multiply_the_files_read);
     tcase_add_test(tc, limits_admit_only_what_can_run);
+    tcase_add_test(tc, checks_of_several_keys_point_at_one_of_them);
+    tcase_add_test(tc, a_huge_value_is_quoted_short);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }
