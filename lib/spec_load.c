@@ -83,6 +83,28 @@ static int mark_col(yaml_mark_t m)
     return (int)m.column + 1;
 }
 
+/* YAML text to parse, and where its messages point: FILE:LINE:COL, or for a --set value
+ * (set_col > 0, its column after "KEY=") --set:1:COL, as its command-line argument is one line. */
+typedef struct yaml_source {
+    const char *file;
+    const unsigned char *text;
+    size_t len;
+    int set_col;
+    const char *prefix;          /* "" for a file, "KEY: " for a --set value */
+} yaml_source;
+
+static int source_line(const yaml_source *src, yaml_mark_t m)
+{
+    return src->set_col ? 1 : mark_line(m);
+}
+
+static int source_col(const yaml_source *src, yaml_mark_t m)
+{
+    if (!src->set_col)
+        return mark_col(m);
+    return src->set_col + (m.line == 0 ? (int)m.column : 0);
+}
+
 static char *scalar_text(yaml_node_t *node)
 {
     char *s = neatm_xmalloc(node->data.scalar.length + 1);
@@ -92,13 +114,13 @@ static char *scalar_text(yaml_node_t *node)
 }
 
 /* A value node into a spec_value: a scalar, or a sequence of scalars. */
-static int read_value(loader *ld, yaml_document_t *doc, yaml_node_t *node, const char *file,
-                      const char *path, spec_value *out)
+static int read_value(loader *ld, yaml_document_t *doc, yaml_node_t *node,
+                      const yaml_source *src, const char *path, spec_value *out)
 {
     memset(out, 0, sizeof *out);
-    out->file = file;
-    out->line = mark_line(node->start_mark);
-    out->col = mark_col(node->start_mark);
+    out->file = src->file;
+    out->line = source_line(src, node->start_mark);
+    out->col = source_col(src, node->start_mark);
     if (node->type == YAML_SCALAR_NODE) {
         out->n_items = 1;
         out->items = neatm_xmalloc(sizeof(char *));
@@ -114,7 +136,7 @@ static int read_value(loader *ld, yaml_document_t *doc, yaml_node_t *node, const
             yaml_node_t *item = yaml_document_get_node(doc, it[i]);
             if (!item || item->type != YAML_SCALAR_NODE) {
                 yaml_mark_t at = item ? item->start_mark : node->start_mark;
-                diag_add(ld->diag, file, mark_line(at), mark_col(at),
+                diag_add(ld->diag, src->file, source_line(src, at), source_col(src, at),
                          "%s: list items must be plain values", path);
                 free_value(out);
                 return -1;
@@ -123,7 +145,7 @@ static int read_value(loader *ld, yaml_document_t *doc, yaml_node_t *node, const
         }
         return 0;
     }
-    diag_add(ld->diag, file, out->line, out->col, "%s expects a value, got a mapping", path);
+    diag_add(ld->diag, src->file, out->line, out->col, "%s expects a value, got a mapping", path);
     return -1;
 }
 
@@ -188,8 +210,9 @@ static char *find_duplicates(yaml_document_t *doc, const yaml_node_pair_t *pairs
 }
 
 static void flatten(loader *ld, yaml_document_t *doc, yaml_node_t *map, const char *prefix,
-                    const char *file)
+                    const yaml_source *src)
 {
+    const char *file = src->file;
     yaml_node_pair_t *pairs = map->data.mapping.pairs.start;
     int n = (int)(map->data.mapping.pairs.top - pairs);
     char *duplicate = find_duplicates(doc, pairs, n);
@@ -214,11 +237,11 @@ static void flatten(loader *ld, yaml_document_t *doc, yaml_node_t *map, const ch
         } else if (!*prefix && strcmp(name, "include") == 0) {
             /* handled before the other keys */
         } else if (key) {
-            if (read_value(ld, doc, v, file, path, &value) == 0)
+            if (read_value(ld, doc, v, src, path, &value) == 0)
                 set_leaf(ld, key, value);
         } else if (spec_schema_is_section(path)) {
             if (v->type == YAML_MAPPING_NODE)
-                flatten(ld, doc, v, path, file);
+                flatten(ld, doc, v, path, src);
             else
                 diag_add(ld->diag, file, mark_line(v->start_mark), mark_col(v->start_mark),
                          "'%s' is a section: expected a mapping of its keys", path);
@@ -234,8 +257,10 @@ static void flatten(loader *ld, yaml_document_t *doc, yaml_node_t *map, const ch
 static void load_file(loader *ld, const char *path, const char *written, const char *from_file,
                       int from_line, int from_col);
 
-static void load_includes(loader *ld, yaml_document_t *doc, yaml_node_t *root, const char *file)
+static void load_includes(loader *ld, yaml_document_t *doc, yaml_node_t *root,
+                          const yaml_source *src)
 {
+    const char *file = src->file;
     yaml_node_pair_t *pairs = root->data.mapping.pairs.start;
     int n = (int)(root->data.mapping.pairs.top - pairs);
     for (int i = 0; i < n; i++) {
@@ -244,8 +269,7 @@ static void load_includes(loader *ld, yaml_document_t *doc, yaml_node_t *root, c
             memcmp(k->data.scalar.value, "include", 7) != 0)
             continue;
         spec_value v;
-        if (read_value(ld, doc, yaml_document_get_node(doc, pairs[i].value), file, "include",
-                       &v))
+        if (read_value(ld, doc, yaml_document_get_node(doc, pairs[i].value), src, "include", &v))
             return;
         /* Included paths are relative to the including file's directory. */
         const char *slash = strrchr(file, '/');
@@ -263,28 +287,6 @@ static void load_includes(loader *ld, yaml_document_t *doc, yaml_node_t *root, c
         free_value(&v);
         return;
     }
-}
-
-/* YAML text to parse, and where its messages point: FILE:LINE:COL, or for a --set value
- * (set_col > 0, its column after "KEY=") --set:1:COL, as its command-line argument is one line. */
-typedef struct yaml_source {
-    const char *file;
-    const unsigned char *text;
-    size_t len;
-    int set_col;
-    const char *prefix;          /* "" for a file, "KEY: " for a --set value */
-} yaml_source;
-
-static int source_line(const yaml_source *src, yaml_mark_t m)
-{
-    return src->set_col ? 1 : mark_line(m);
-}
-
-static int source_col(const yaml_source *src, yaml_mark_t m)
-{
-    if (!src->set_col)
-        return mark_col(m);
-    return src->set_col + (m.line == 0 ? (int)m.column : 0);
 }
 
 static int event_anchors(const yaml_event_t *e)
@@ -442,8 +444,8 @@ static void load_file(loader *ld, const char *path, const char *written, const c
     if (parse_yaml(ld, &src, &doc) == 0) {
         yaml_node_t *root = yaml_document_get_root_node(&doc);
         if (root && root->type == YAML_MAPPING_NODE) {
-            load_includes(ld, &doc, root, file);
-            flatten(ld, &doc, root, "", file);
+            load_includes(ld, &doc, root, &src);
+            flatten(ld, &doc, root, "", &src);
         } else if (root && !(root->type == YAML_SCALAR_NODE && root->data.scalar.length == 0)) {
             diag_add(ld->diag, file, mark_line(root->start_mark), mark_col(root->start_mark),
                      "a spec must be a mapping of keys to values");
@@ -484,9 +486,7 @@ static void load_override(loader *ld, const char *text)
         spec_value value;
         if (!root) {
             diag_add(ld->diag, file, 1, value_col, "%s: empty value", path);
-        } else if (read_value(ld, &doc, root, file, path, &value) == 0) {
-            value.line = 1;
-            value.col = value_col;
+        } else if (read_value(ld, &doc, root, &src, path, &value) == 0) {
             set_leaf(ld, key, value);
         }
         yaml_document_delete(&doc);

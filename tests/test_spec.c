@@ -444,6 +444,22 @@ START_TEST(checks_of_several_keys_point_at_one_of_them)
 }
 END_TEST
 
+START_TEST(set_values_are_reported_at_their_column)
+{
+    char *path = spec_file("t.spec", "runs: 2\n");
+    const char *bad[] = {"methods=[neat, [a]]", "runs={a: 1}"};
+    neatm_spec s;
+    neatm_diag d = {0};
+    ck_assert_int_eq(neatm_spec_load(path, bad, 2, &s, &d), -1);
+    ck_assert_int_eq(d.count, 2);
+    /* Columns of the argument, not of the value alone. */
+    ck_assert_ptr_nonnull(message_with(&d, "--set:1:16: methods: list items must be plain"));
+    ck_assert_ptr_nonnull(message_with(&d, "--set:1:6: runs expects a value, got a mapping"));
+    neatm_diag_free(&d);
+    free(path);
+}
+END_TEST
+
 START_TEST(a_huge_value_is_quoted_short)
 {
     char *text = repeated("runs: ", "x", 5000, "\n");
@@ -480,6 +496,7 @@ int main(void)
     tcase_add_test(tc, includes_cannot_multiply_the_files_read);
     tcase_add_test(tc, limits_admit_only_what_can_run);
     tcase_add_test(tc, checks_of_several_keys_point_at_one_of_them);
+    tcase_add_test(tc, set_values_are_reported_at_their_column);
     tcase_add_test(tc, a_huge_value_is_quoted_short);
     suite_add_tcase(s, tc);
     return run_suite(s);
