@@ -14,7 +14,7 @@ static void setup(void)
 
 static void teardown(void)
 {
-    remove_tree(dir);
+    remove_tree(dir); /* some tests write specs of megabytes */
     free(dir);
 }
 
