@@ -15,7 +15,7 @@
 set -u
 cd "$(dirname "$0")/.."
 build=build-mutation
-fast_tests=${MUTATION_TESTS:-"rng genome network neat spec experiment sim morph gathering resume"}
+fast_tests=${MUTATION_TESTS:-"rng genome network neat spec experiment sim sim_api motion push morph gathering resume"}
 slow_tests=${MUTATION_SLOW_TESTS:-"cli"}
 
 ids=() files=() exprs=() whats=()
