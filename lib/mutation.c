@@ -172,7 +172,8 @@ int neat_mutate_add_node(const neatm_neat_def *def, neatm_innovations *t, neatm_
     double w = g->weight[c];
     g->enabled[c] = 0;
     neatm_genome_add_node(g, node, NEATM_NODE_HIDDEN);
-    neatm_genome_add_conn(g, innov_in, src, node, 1.0, 1, 0);
+    /* NEAT's split: in-weight 1, out-weight the old weight; 1 too kept within the bounds. */
+    neatm_genome_add_conn(g, innov_in, src, node, clamp_weight(def, 1.0), 1, 0);
     neatm_genome_add_conn(g, innov_out, node, dst, w, 1, 0);
     return 1;
 }

@@ -430,12 +430,12 @@ END_TEST
 
 START_TEST(weights_stay_within_their_bounds)
 {
-    /* Start weights U(-2, 2) and perturbations U(-6, 6) overshoot [-1.5, 1] often: every
+    /* Start weights U(-2, 2) and perturbations U(-6, 6) overshoot [-1.5, 0.8] often: every
      * weight stays inside, the bounds themselves are reached (clamped, not redrawn), and so
-     * is the inside. (Not below 1: add-node gives its new in-link weight 1 unclamped.) */
+     * is the inside; add-node's in-weight 1 is clamped too. */
     neatm_neat_def def = small_def();
     def.weight_min = -1.5;
-    def.weight_max = 1.0;
+    def.weight_max = 0.8;
     neatm_innovations t;
     innovations_init(&t, 4);
     neatm_rng rng = neatm_rng_seeded(12);
@@ -451,10 +451,10 @@ START_TEST(weights_stay_within_their_bounds)
             neat_mutate_add_link(&def, &t, &rng, g);
         for (int c = 0; c < g->n_conns; c++) {
             ck_assert_double_ge(g->weight[c], -1.5);
-            ck_assert_double_le(g->weight[c], 1.0);
+            ck_assert_double_le(g->weight[c], 0.8);
             at_min += g->weight[c] == -1.5;
-            at_max += g->weight[c] == 1.0;
-            inside += g->weight[c] > -1.5 && g->weight[c] < 1.0;
+            at_max += g->weight[c] == 0.8;
+            inside += g->weight[c] > -1.5 && g->weight[c] < 0.8;
         }
     }
     ck_assert_int_gt(at_min, 100);
