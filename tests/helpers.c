@@ -52,6 +52,25 @@ char *read_text(const char *path)
     return buf;
 }
 
+char *without_timing_columns(const char *csv)
+{
+    char *out = malloc(strlen(csv) + 1), *w = out;
+    for (const char *line = csv; *line;) {
+        const char *end = strchr(line, '\n');
+        if (!end)
+            end = line + strlen(line);
+        const char *cut = end;
+        for (int commas = 0; cut > line && commas < 2;)
+            commas += *--cut == ',';
+        memcpy(w, line, (size_t)(cut - line));
+        w += cut - line;
+        *w++ = '\n';
+        line = *end ? end + 1 : end;
+    }
+    *w = '\0';
+    return out;
+}
+
 void write_text(const char *path, const char *text)
 {
     FILE *f = fopen(path, "wb");

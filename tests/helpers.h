@@ -13,6 +13,9 @@ char *make_temp_dir(void);
 void remove_tree(const char *dir);
 /* Whole file as a string, or NULL; caller frees. */
 char *read_text(const char *path);
+/* generations.csv text without its last two columns (generation_seconds, wall_seconds: the
+ * only ones that differ between two runs of one seed); caller frees. */
+char *without_timing_columns(const char *csv);
 /* Write text to path. */
 void write_text(const char *path, const char *text);
 /* A small gathering spec (both methods, 6 small and 2 medium blocks, short lifetimes). */

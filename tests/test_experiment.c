@@ -19,28 +19,6 @@ static char *path_in(const char *dir, const char *leaf)
     return p;
 }
 
-/* generations.csv without its last two columns (the timings). */
-static char *without_timing(const char *csv)
-{
-    char *out = malloc(strlen(csv) + 1), *w = out;
-    const char *line = csv;
-    while (*line) {
-        const char *end = strchr(line, '\n');
-        if (!end)
-            end = line + strlen(line);
-        const char *cut = end;
-        for (int commas = 0; cut > line && commas < 2; )
-            if (*--cut == ',')
-                commas++;
-        memcpy(w, line, (size_t)(cut - line));
-        w += cut - line;
-        *w++ = '\n';
-        line = *end ? end + 1 : end;
-    }
-    *w = '\0';
-    return out;
-}
-
 /* A run of XOR worked out again from its population, as the runner should report it. */
 typedef struct replayed {
     long long evaluations;   /* up to and including the first solved genome, or all */
@@ -113,7 +91,7 @@ START_TEST(same_seed_same_results_for_any_thread_count)
         char *ta = read_text(a), *tb = read_text(b);
         ck_assert_msg(ta && tb, "missing %s", files[i]);
         if (strstr(files[i], ".csv")) {
-            char *ca = without_timing(ta), *cb = without_timing(tb);
+            char *ca = without_timing_columns(ta), *cb = without_timing_columns(tb);
             ck_assert_str_eq(ca, cb);
             ck_assert_int_gt((int)strlen(ca), 200);
             free(ca);

@@ -12,27 +12,6 @@
 
 static const char *source_root = ".";
 
-/* A file's text without the last `drop_columns` comma-separated fields of each line. */
-static char *without_last_columns(const char *text, int drop_columns)
-{
-    char *out = malloc(strlen(text) + 1), *w = out;
-    for (const char *line = text; *line; ) {
-        const char *end = strchr(line, '\n');
-        if (!end)
-            end = line + strlen(line);
-        const char *cut = end;
-        for (int commas = 0; cut > line && commas < drop_columns; )
-            if (*--cut == ',')
-                commas++;
-        memcpy(w, line, (size_t)(cut - line));
-        w += cut - line;
-        *w++ = '\n';
-        line = *end ? end + 1 : end;
-    }
-    *w = '\0';
-    return out;
-}
-
 /* "CASE FILE HASH" lines for one run of a golden spec, appended to lines. */
 static void run_case(const char *name, int threads, const char *const *files, int n_files,
                      char *lines, size_t size)
@@ -58,7 +37,7 @@ static void run_case(const char *name, int threads, const char *const *files, in
         char *text = read_text(path);
         ck_assert_msg(text != NULL, "%s: missing %s", name, files[i]);
         if (strstr(files[i], ".csv")) {
-            char *kept = without_last_columns(text, 2); /* generation_seconds, wall_seconds */
+            char *kept = without_timing_columns(text);
             free(text);
             text = kept;
         }

@@ -92,23 +92,6 @@ static char *path_in(const char *dir, const char *leaf)
     return p;
 }
 
-/* generations.csv without its two timing columns. */
-static char *csv_without_timing(const char *path)
-{
-    char *text = read_text(path), *out = malloc(strlen(text) + 1), *w = out;
-    for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
-        char *cut = line + strlen(line);
-        for (int commas = 0; cut > line && commas < 2;)
-            commas += *--cut == ',';
-        memcpy(w, line, (size_t)(cut - line));
-        w += cut - line;
-        *w++ = '\n';
-    }
-    *w = '\0';
-    free(text);
-    return out;
-}
-
 /* run.txt without its timing line. */
 static char *record_without_timing(const char *path)
 {
@@ -141,7 +124,11 @@ static void assert_same_run(const char *a, const char *b, const char *run)
     snprintf(leaf, sizeof leaf, "%s/generations.csv", run);
     pa = path_in(a, leaf);
     pb = path_in(b, leaf);
-    char *ca = csv_without_timing(pa), *cb = csv_without_timing(pb);
+    char *csv_a = read_text(pa), *csv_b = read_text(pb);
+    ck_assert_msg(csv_a && csv_b, "missing %s", leaf);
+    char *ca = without_timing_columns(csv_a), *cb = without_timing_columns(csv_b);
+    free(csv_a);
+    free(csv_b);
     ck_assert_str_eq(ca, cb);
     snprintf(leaf, sizeof leaf, "%s/run.txt", run); /* the record, every bit of it */
     char *ra = path_in(a, leaf), *rb = path_in(b, leaf);
