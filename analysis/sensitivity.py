@@ -25,7 +25,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from results import METHOD_NAMES, Experiment  # noqa: E402
 
 SETTINGS = [  # folder, what it changes from the default
-    ("default", "the default model"),
+    ("default", "base: two wheels, d_max 0.013"),
     ("vector", "sim.motion: vector"),
     ("max_step_0.0013", "sim.max_step: 0.0013"),
     ("wait_500", "sim.wait_for_help: 500"),
