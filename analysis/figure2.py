@@ -98,14 +98,19 @@ def table(experiments):
                 f"| {best['best_generation'] if best else '?'} / "
                 f"{paper[1] if paper else 'n/a'} | {ir} + {len(sensors) - ir} | {hidden} |")
     lines += ["", "| environment | fitness | NEAT-M mean | NEAT mean | t | p (two-tailed) "
-              "| NEAT-M better, p < 0.05 |", "|---|---|---|---|---|---|---|"]
+              "| which is better (p < 0.05) |", "|---|---|---|---|---|---|---|"]
     for exp in experiments:
         if not all(m in exp.methods for m in ORDER):
             continue
         for which, name in [(0, "average"), (1, "maximum")]:
             a, b = per_run(exp, "neatm")[which], per_run(exp, "neat")[which]
             t, p = t_test(a, b)
-            better = "yes" if (p < 0.05 and a.mean() > b.mean()) else "no"
+            if p != p:  # nan: fewer than two runs a side
+                better = "n too small"
+            elif p >= 0.05:
+                better = "neither (not significant)"
+            else:
+                better = "NEAT-M" if a.mean() > b.mean() else "NEAT"
             lines.append(f"| {exp.label} | {name} | {a.mean():.3f} | {b.mean():.3f} "
                          f"| {t:.2f} | {p:.3g} | {better} |")
     return "\n".join(lines) + "\n"

@@ -60,6 +60,11 @@ b = [r['best_fitness'] for r in s['records'] if r['method'] == 'neat']
 t, p = stats.ttest_ind(a, b)
 row = [l for l in open('$tmp/fig/table.md') if l.startswith('| env 1 | maximum')][0]
 assert ('| %.2f | %.3g |' % (t, p)) in row, (row, t, p)
+# Which is better, said both ways: a significant NEAT win is not hidden behind a 'no'.
+import numpy as np
+want = ('neither (not significant)' if p >= 0.05 else
+        'NEAT-M' if np.mean(a) > np.mean(b) else 'NEAT')
+assert row.rstrip().endswith('| %s |' % want), (row, want)
 "
 check "curves.py runs" python3 "$src/analysis/curves.py" "$tmp/env1" "$tmp/env3" --out "$tmp/fig"
 check "curves.py wrote the figure" test -s "$tmp/fig/curves.png"
