@@ -105,8 +105,8 @@ def table(experiments):
         for which, name in [(0, "average"), (1, "maximum")]:
             a, b = per_run(exp, "neatm")[which], per_run(exp, "neat")[which]
             t, p = t_test(a, b)
-            if p != p:  # nan: fewer than two runs a side
-                better = "n too small"
+            if p != p:  # nan: fewer than two runs a side, or no spread at all
+                better = "n too small" if min(len(a), len(b)) < 2 else "no spread to test"
             elif p >= 0.05:
                 better = "neither (not significant)"
             else:

@@ -22,6 +22,7 @@ generations: 3
 epochs: 2
 sim:
   steps: 150
+  max_step: 0.013   # Table I's: teams gather something in 150 steps, so runs differ
 neat:
   population: 8
 EOF2
@@ -53,15 +54,16 @@ check "t-tests printed for both fitness measures" bash -c \
     "grep -c '^| env [13] | \(average\|maximum\) |' '$tmp/figure2.out' | grep -qx 4"
 check "the t-test is scipy's on the runs' values" python3 -c "
 import json
+import numpy as np
 from scipy import stats
-s = json.load(open('$tmp/env1/summary.json'))
+s = json.load(open('$tmp/env3/summary.json'))
 a = [r['best_fitness'] for r in s['records'] if r['method'] == 'neatm']
 b = [r['best_fitness'] for r in s['records'] if r['method'] == 'neat']
 t, p = stats.ttest_ind(a, b)
-row = [l for l in open('$tmp/fig/table.md') if l.startswith('| env 1 | maximum')][0]
+assert p == p, ('the runs do not differ: nothing is tested', a, b)
+row = [l for l in open('$tmp/fig/table.md') if l.startswith('| env 3 | maximum')][0]
 assert ('| %.2f | %.3g |' % (t, p)) in row, (row, t, p)
 # Which is better, said both ways: a significant NEAT win is not hidden behind a 'no'.
-import numpy as np
 want = ('neither (not significant)' if p >= 0.05 else
         'NEAT-M' if np.mean(a) > np.mean(b) else 'NEAT')
 assert row.rstrip().endswith('| %s |' % want), (row, want)
