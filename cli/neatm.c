@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #define EXIT_USAGE 2
+#define EXIT_REPLAY_DIFFERS 4 /* replay ran, but not to the recorded fitness */
 
 static const char usage_main[] =
     "usage: neatm COMMAND [ARGS]\n"
@@ -97,7 +98,8 @@ static const char usage_replay[] =
     "run.txt beside the genome records (the generation the champion was found in), so the\n"
     "fitness equals the one the run recorded. --svg FILE draws the end of the first\n"
     "lifetime; --html FILE writes one self-contained page (it works offline) that animates\n"
-    "that lifetime, with play, pause, speed and scrubbing.\n";
+    "that lifetime, with play, pause, speed and scrubbing. Exits 4 if the fitness is not\n"
+    "the recorded one.\n";
 
 static const char usage_summarize[] =
     "usage: neatm summarize DIR\n"
@@ -527,6 +529,12 @@ static int cmd_replay(int argc, char **argv)
             printf("  (lifetimes %d to %d counted above, not listed)\n", listed + 1, r->epochs);
         printf("recorded fitness %.17g: %s\n", g->fitness,
                g->fitness == r->fitness ? "the same" : "different");
+        if (g->fitness != r->fitness) {
+            fprintf(stderr, "neatm replay: the replay does not give the recorded fitness (a "
+                            "different spec, seed or generation?)\n");
+            neatm_genome_destroy(g);
+            return EXIT_REPLAY_DIFFERS;
+        }
     }
     neatm_genome_destroy(g);
     return rc || job.rc ? 1 : 0;

@@ -138,6 +138,9 @@ replays_recorded() {
 }
 check "replay gives the recorded fitness (NEAT-M)" replays_recorded "$tmp/g/neatm/run-00/champion.genome"
 check "replay gives the recorded fitness (NEAT)" replays_recorded "$tmp/g/neat/run-00/champion.genome"
+check "replay with another run's seed says different and exits 4" exits_saying 4 \
+    'does not give the recorded fitness' "$neatm" replay "$tmp/g/neat/run-00/champion.genome" \
+    --spec "$tmp/tiny.spec" --seed 12345 --generation 0
 # More epochs than a replay lists (64): every one still counts, as in the run.
 printf 'include: tiny.spec\nepochs: 70\ngenerations: 1\n' >"$tmp/many.spec"
 check "run with 70 epochs" "$neatm" run "$tmp/many.spec" --only neat:0 --threads 2 --out "$tmp/many" --quiet
