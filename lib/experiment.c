@@ -454,9 +454,7 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
     neatm_neat_def def = neatm_experiment_def(spec, spec->methods[m]);
     run_state st;
     memset(&st, 0, sizeof st);
-    st.rows = neatm_xmalloc((size_t)spec->generations * sizeof *st.rows);
-    st.generation_ms = neatm_xmalloc((size_t)spec->generations * sizeof *st.generation_ms);
-    st.champion = neatm_genome_create();
+    st.champion = neatm_genome_create(); /* rows grow as the checkpoint is read */
     run_record rec;
     memset(&rec, 0, sizeof rec);
     rec.run = r;

@@ -12,10 +12,8 @@ neatm_morphology neatm_genome_morphology(const neatm_genome *g)
 
 int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size)
 {
-    if (g->n_sensors == 0) {
-        snprintf(err, err_size, "it has no body: not a gathering genome");
-        return -1;
-    }
+    if (g->n_sensors == 0)
+        return neatm_error(err, err_size, "it has no body: not a gathering genome");
     return neatm_genome_check(g, 0, task_gathering()->n_outputs, err, err_size);
 }
 

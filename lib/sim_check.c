@@ -1,6 +1,7 @@
 /* Checks at the simulator's public boundary: defs, bodies, poses and indices. Every test is
  * written so that NaN fails it. */
 #include "sim_check.h"
+#include "util.h"
 #include "sim_internal.h"
 
 #include <stdarg.h>
@@ -20,24 +21,13 @@ static int within(double x, const limit *l)
 }
 
 /* Writes the reason when there is room for one; always -1. */
-static int refuse(char *err, size_t err_size, const char *fmt, ...)
-{
-    if (err && err_size > 0) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err, err_size, fmt, ap);
-        va_end(ap);
-    }
-    return -1;
-}
-
 static int check_value(const char *name, double x, const limit *l, char *err, size_t err_size)
 {
     if (within(x, l))
         return 0;
     if (isinf(l->min) && isinf(l->max))
-        return refuse(err, err_size, "%s = %g is not a finite number", name, x);
-    return refuse(err, err_size, "%s = %g is out of range: must be in %s%g, %g%s", name, x,
+        return neatm_error(err, err_size, "%s = %g is not a finite number", name, x);
+    return neatm_error(err, err_size, "%s = %g is out of range: must be in %s%g, %g%s", name, x,
                   l->min_open ? "(" : "[", l->min, l->max, l->max_open ? ")" : "]");
 }
 
@@ -100,7 +90,7 @@ static int check_zone_axis(const char *lo_name, double lo, const char *hi_name, 
 {
     if (0.0 <= lo && lo < hi && hi <= side)
         return 0;
-    return refuse(err, err_size, "%s = %g, %s = %g: the zone must have 0 <= %s < %s <= %s (%g)",
+    return neatm_error(err, err_size, "%s = %g, %s = %g: the zone must have 0 <= %s < %s <= %s (%g)",
                   lo_name, lo, hi_name, hi, lo_name, hi_name, side_name, side);
 }
 
@@ -114,18 +104,18 @@ static int check_layout(const neatm_sim_def *d, char *err, size_t err_size)
         return -1;
     double shorter = d->width < d->height ? d->width : d->height;
     if (d->robot_diameter > shorter)
-        return refuse(err, err_size, "robot_diameter = %g does not fit the arena (%g x %g)",
+        return neatm_error(err, err_size, "robot_diameter = %g does not fit the arena (%g x %g)",
                       d->robot_diameter, d->width, d->height);
     for (int t = 0; t < 3; t++)
         if (d->block_size[t] > shorter)
-            return refuse(err, err_size, "block_size[%d] = %g does not fit the arena (%g x %g)",
+            return neatm_error(err, err_size, "block_size[%d] = %g does not fit the arena (%g x %g)",
                           t, d->block_size[t], d->width, d->height);
     /* Grid cells are at least a robot across, and a cell index must fit 32 bits (the layout's
      * Z-order keys): a million diameters leaves room to spare. */
     int wide = d->width >= d->height;
     double longer = wide ? d->width : d->height;
     if (longer > 1e6 * d->robot_diameter)
-        return refuse(err, err_size, "%s = %g spans more than 1e6 robot diameters "
+        return neatm_error(err, err_size, "%s = %g spans more than 1e6 robot diameters "
                                      "(robot_diameter = %g)",
                       wide ? "width" : "height", longer, d->robot_diameter);
     return 0;
@@ -134,7 +124,7 @@ static int check_layout(const neatm_sim_def *d, char *err, size_t err_size)
 int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size)
 {
     if (!def)
-        return refuse(err, err_size, "the sim def is NULL");
+        return neatm_error(err, err_size, "the sim def is NULL");
     if (check_fields(def, err, err_size))
         return -1;
     return check_layout(def, err, err_size);
@@ -149,7 +139,7 @@ static int check_sensor(const neatm_sensor *s, int i, char *err, size_t err_size
     char name[64];
     int type = (int)s->type;
     if (type != NEATM_SENSOR_IR && type != NEATM_SENSOR_ULTRASONIC)
-        return refuse(err, err_size, "sensors[%d].type = %d is not a sensor type "
+        return neatm_error(err, err_size, "sensors[%d].type = %d is not a sensor type "
                                      "(%d IR, %d ultrasonic)",
                       i, type, NEATM_SENSOR_IR, NEATM_SENSOR_ULTRASONIC);
     snprintf(name, sizeof name, "sensors[%d].bearing", i);
@@ -162,7 +152,7 @@ static int check_sensor(const neatm_sensor *s, int i, char *err, size_t err_size
 int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size)
 {
     if (!m)
-        return refuse(err, err_size, "the morphology is NULL");
+        return neatm_error(err, err_size, "the morphology is NULL");
     const limit count = {0, NEATM_MAX_SENSORS, 0, 0};
     if (check_value("n_sensors", m->n_sensors, &count, err, err_size))
         return -1;

@@ -69,7 +69,7 @@ static void this_host(char *host, size_t size)
 /* DIR/.NAME.neatm-tmp.HOST.PID.COUNTER, newly allocated. */
 static char *temporary_name(const char *path)
 {
-    static unsigned long counter;
+    static unsigned long counter; /* atomic: files may be saved from several threads */
     char host[64];
     this_host(host, sizeof host);
     const char *slash = strrchr(path, '/');
@@ -77,7 +77,7 @@ static char *temporary_name(const char *path)
     size_t n = strlen(path) + strlen(host) + 64;
     char *tmp = neatm_xmalloc(n);
     snprintf(tmp, n, "%.*s.%s" TEMPORARY_MARK "%s.%ld.%lu", dir_len, path, path + dir_len, host,
-             (long)getpid(), ++counter);
+             (long)getpid(), __atomic_add_fetch(&counter, 1, __ATOMIC_RELAXED));
     return tmp;
 }
 

@@ -378,6 +378,12 @@ START_TEST(a_folder_in_use_is_refused)
 }
 END_TEST
 
+static void stop_after_first_generation(void *ctx, const neatm_progress *progress)
+{
+    (void)progress;
+    *(volatile sig_atomic_t *)ctx = 1;
+}
+
 START_TEST(a_huge_generation_cap_costs_only_the_generations_made)
 {
     /* Rows used to be allocated for the cap up front: INT_MAX of them is 300 GB. Past the
@@ -389,6 +395,19 @@ START_TEST(a_huge_generation_cap_costs_only_the_generations_made)
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
+    /* Stopped after its first generation and resumed: the checkpoint's rows grow too. Its
+     * spec.resolved.yaml (past the schema) goes, so that the resume reads the checkpoint. */
+    volatile sig_atomic_t stop = 0;
+    opt.stop = &stop;
+    opt.progress = stop_after_first_generation;
+    opt.progress_ctx = (void *)&stop;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_INTERRUPTED);
+    char *resolved = path_in(dir, "spec.resolved.yaml");
+    remove(resolved);
+    free(resolved);
+    stop = 0;
+    opt.progress = NULL;
+    opt.resume = 1;
     ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
     char *summary_path = path_in(dir, "summary.json");
     char *summary = read_text(summary_path);
