@@ -6,6 +6,9 @@
 # (single thread and all threads), then one short paper-scale run of each method
 # (specs/table2_env1.spec --only METHOD:0 --generations G, T threads) with each build, and
 # prints every rate with the ratio new / ref. Cases the reference does not have print "-".
+# A bench case is the same work in both only if the simulator's model did not change between
+# them (neatm_default_sim_def); to measure a pure speed-up across a model change, compare the
+# commit before it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ $# -ge 1 ] || { echo "usage: scripts/bench_compare.sh REF [--seconds S] [--generations G] [--threads T] [--no-run]" >&2; exit 2; }
@@ -43,11 +46,14 @@ echo "bench_compare: benches ($seconds s a case)" >&2
 "$ref_bin" bench --seconds "$seconds" --threads "$threads" 2>/dev/null >"$work/ref.json"
 "$new_bin" bench --seconds "$seconds" --threads "$threads" 2>/dev/null >"$work/new.json"
 
-# Wall seconds of one generation: the median of generation_seconds over the run's rows.
+# Wall seconds of one generation: the median of generation_seconds over the run's rows. Each
+# build runs its own tree's spec (a newer spec may have keys an older build does not know), so
+# across a change of the model the two generations are not the same work: say so when quoting.
 paper_generation() {
-    local bin=$1 method=$2 out=$3
-    "$bin" run specs/table2_env1.spec --only "$method:0" --generations "$generations" \
-        --threads "$threads" --out "$out" --quiet >/dev/null 2>&1
+    local bin=$1 specs=$2 method=$3 out=$4
+    "$bin" run "$specs/table2_env1.spec" --only "$method:0" --generations "$generations" \
+        --threads "$threads" --out "$out" --quiet >/dev/null 2>&1 ||
+        { echo "bench_compare: $bin could not run $specs/table2_env1.spec" >&2; return 1; }
     python3 - "$out/$method/run-00/generations.csv" <<'EOF'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
@@ -58,8 +64,8 @@ EOF
 if [ "$paper_runs" -eq 1 ]; then
     for method in neat neatm; do
         echo "bench_compare: paper-scale $method generation, $generations generations" >&2
-        r=$(paper_generation "$ref_bin" "$method" "$work/ref-$method")
-        n=$(paper_generation "$new_bin" "$method" "$work/new-$method")
+        r=$(paper_generation "$ref_bin" "$work/ref/specs" "$method" "$work/ref-$method")
+        n=$(paper_generation "$new_bin" specs "$method" "$work/new-$method")
         echo "$method $r $n" >>"$work/paper.txt"
     done
 fi
