@@ -55,9 +55,8 @@ check "generations: 1e9 is refused (it once asked for 152 GB)" refused_at \
     run "$src/specs/xor.spec" --out "$tmp/deep-out" --set generations=1e9
 check "refused specs write nothing" test ! -e "$tmp/deep-out"
 mkdir "$tmp/cwd"
-check "--out '' is refused (it once overflowed the heap)" bash -c \
-    "cd '$tmp/cwd' && '$neatm' run '$src/specs/xor.spec' --out '' --quiet 2>&1 | grep -q -- '--out needs a folder';
-     cd '$tmp/cwd' && '$neatm' run '$src/specs/xor.spec' --out '' --quiet >/dev/null 2>&1; [ \$? -eq 2 ]"
+check "--out '' is refused (it once overflowed the heap)" exits_saying 2 '--out needs a folder' \
+    bash -c "cd '$tmp/cwd' && exec '$neatm' run '$src/specs/xor.spec' --out '' --quiet"
 check "--out '' writes nothing" bash -c "[ -z \"\$(ls -A '$tmp/cwd')\" ]"
 
 check "validate accepts the shipped xor spec" "$neatm" validate "$src/specs/xor.spec"
