@@ -3,7 +3,6 @@
 
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
 
 neatm_morphology neatm_khepera_morphology(void)
 {
@@ -59,9 +58,6 @@ static double response(int type, double d, double range)
 #define SORT_MIN_SENSORS 3
 #define SENSE_BINS 32
 
-/* Everything near robot `self` that some sensor of it may reach, with the lower bound on its
- * distance from any apex on the rim: centre distance less the robot's radius and the object's
- * bounding radius. What lies beyond the longest range reads 0 in every sensor and is left out. */
 /* Writes the candidate at (x, y) into slot n: half is a block's half side, or negative for a
  * robot of radius r. Returns whether it is within reach, i.e. whether to keep it. */
 static int put_candidate(sim_candidates *seen, int n, const sim_robot *me, double r,
@@ -77,6 +73,9 @@ static int put_candidate(sim_candidates *seen, int n, const sim_robot *me, doubl
     return bound <= reach;
 }
 
+/* Everything near robot `self` that some sensor of it may reach, with the lower bound on its
+ * distance from any apex on the rim: centre distance less the robot's radius and the object's
+ * bounding radius. What lies beyond the longest range reads 0 in every sensor and is left out. */
 static void gather_candidates(neatm_world *w, const sim_robot *me, int self,
                               const grid_entry *near_robots, int n_near_robots,
                               const grid_entry *near_blocks, int n_near_blocks)
