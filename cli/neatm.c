@@ -564,6 +564,30 @@ static int cmd_summarize(int argc, char **argv)
     return 0;
 }
 
+/* argv with every "--option=value" made two arguments, "--option" and "value" (at the first
+ * '=', so that "--set=KEY=VALUE" works too): each command's parser then sees one form. The
+ * array lives as long as the process. */
+static char **split_equals(int argc, char **argv, int *new_argc)
+{
+    char **out = malloc((size_t)(2 * argc + 1) * sizeof *out);
+    if (!out)
+        return argv;
+    int n = 0;
+    for (int i = 0; i < argc; i++) {
+        char *eq = strchr(argv[i], '=');
+        if (i > 0 && strncmp(argv[i], "--", 2) == 0 && eq && eq > argv[i] + 2) {
+            *eq = '\0';
+            out[n++] = argv[i];
+            out[n++] = eq + 1;
+        } else {
+            out[n++] = argv[i];
+        }
+    }
+    out[n] = NULL;
+    *new_argc = n;
+    return out;
+}
+
 static volatile sig_atomic_t stop_requested = 0;
 
 static void on_signal(int sig)
@@ -703,6 +727,7 @@ int main(int argc, char **argv)
         fputs(usage_main, stderr);
         return EXIT_USAGE;
     }
+    argv = split_equals(argc, argv, &argc);
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
         fputs(usage_main, stdout);
@@ -713,17 +738,23 @@ int main(int argc, char **argv)
         return 0;
     }
     if (!strcmp(cmd, "help")) {
-        const char *topic = argc > 2 ? argv[2] : "";
-        fputs(!strcmp(topic, "run")        ? usage_run
-              : !strcmp(topic, "validate") ? usage_validate
-              : !strcmp(topic, "show")     ? usage_show
-              : !strcmp(topic, "bench")    ? usage_bench
-              : !strcmp(topic, "inspect")  ? usage_inspect
-              : !strcmp(topic, "replay")   ? usage_replay
-              : !strcmp(topic, "summarize") ? usage_summarize
-                                           : usage_main,
-              stdout);
-        return 0;
+        static const struct {
+            const char *topic, *usage;
+        } topics[] = {{"run", usage_run},         {"validate", usage_validate},
+                      {"show", usage_show},       {"bench", usage_bench},
+                      {"inspect", usage_inspect}, {"replay", usage_replay},
+                      {"summarize", usage_summarize}};
+        if (argc <= 2) {
+            fputs(usage_main, stdout);
+            return 0;
+        }
+        for (size_t t = 0; t < sizeof topics / sizeof topics[0]; t++)
+            if (!strcmp(argv[2], topics[t].topic)) {
+                fputs(topics[t].usage, stdout);
+                return 0;
+            }
+        fprintf(stderr, "neatm help: no command '%s' (see 'neatm --help')\n", argv[2]);
+        return EXIT_USAGE;
     }
     if (!strcmp(cmd, "run"))
         return cmd_run(argc - 2, argv + 2);

@@ -153,8 +153,29 @@ int spec_schema_is_section(const char *path)
     return 0;
 }
 
+/* The one key whose last part is exactly path ("population" -> "neat.population"), or NULL
+ * if none or several are. */
+static const char *key_ending_in(const char *path)
+{
+    const char *found = NULL;
+    size_t n = strlen(path);
+    for (int i = 0; i < N_KEYS; i++) {
+        const char *key = schema[i].path;
+        size_t m = strlen(key);
+        if (m > n && key[m - n - 1] == '.' && strcmp(key + m - n, path) == 0) {
+            if (found)
+                return NULL;
+            found = key;
+        }
+    }
+    return found;
+}
+
 const char *spec_schema_suggest(const char *path)
 {
+    const char *section_less = strchr(path, '.') ? NULL : key_ending_in(path);
+    if (section_less)
+        return section_less;
     const char *best = NULL;
     int best_d = 0;
     size_t n = strlen(path);

@@ -16,6 +16,17 @@ check "unknown command exits 2" exits_with 2 "$neatm" frobnicate
 check "unknown option exits 2 and names it" exits_saying 2 "'--frob'" \
     "$neatm" run "$src/specs/xor.spec" --frob
 check "missing spec argument exits 2" exits_with 2 "$neatm" run
+check "help for an unknown command exits 2 and names it" exits_saying 2 "no command 'bogus'" \
+    "$neatm" help bogus
+check "--key=value works as --key value" bash -c \
+    "'$neatm' run '$src/specs/xor.spec' --runs=1 --generations=2 --set=neat.population=40 \
+         --out='$tmp/eq' --quiet &&
+     grep -qx 'runs: 1' '$tmp/eq/spec.resolved.yaml' &&
+     grep -qx 'generations: 2' '$tmp/eq/spec.resolved.yaml' &&
+     grep -qx '  population: 40' '$tmp/eq/spec.resolved.yaml'"
+check "a key without its section suggests the section's key" exits_saying 2 \
+    "unknown key 'population' (did you mean 'neat.population'?)" \
+    "$neatm" validate "$src/specs/xor.spec" --set population=3
 
 printf 'runs: 2\nneat:\n  popluation: 10\n  c1: x\n' >"$tmp/bad.spec"
 check "bad spec exits 2" exits_with 2 "$neatm" run "$tmp/bad.spec" --out "$tmp/bad-out"
