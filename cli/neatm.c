@@ -90,10 +90,11 @@ static const char usage_inspect[] =
     "sensor cones (heading up).\n";
 
 static const char usage_replay[] =
-    "usage: neatm replay GENOME --spec SPEC [--seed N] [--generation G] [--svg FILE]\n"
+    "usage: neatm replay GENOME [--spec SPEC] [--seed N] [--generation G] [--svg FILE]\n"
     "                    [--html FILE]\n"
     "\n"
-    "Re-evaluates a gathering genome over the spec's epochs and prints its fitness. The\n"
+    "Re-evaluates a gathering genome over the spec's epochs and prints its fitness. SPEC\n"
+    "defaults to the spec.resolved.yaml of the results folder the genome is in. The\n"
     "layouts are those of generation G of the run with seed N; both default to what the\n"
     "run.txt beside the genome records (the generation the champion was found in), so the\n"
     "fitness equals the one the run recorded. --svg FILE draws the end of the first\n"
@@ -440,6 +441,27 @@ static int draw_html(FILE *out, void *ctx)
     return neatm_replay_html(job->spec, job->genome, job->seed, job->generation, out);
 }
 
+/* DIR/spec.resolved.yaml for a genome at DIR/METHOD/run-NN/FILE, if it exists; newly
+ * allocated, or NULL. */
+static char *results_folder_spec(const char *genome_path)
+{
+    size_t n = strlen(genome_path);
+    char *path = malloc(n + sizeof "/../../spec.resolved.yaml");
+    if (!path)
+        return NULL;
+    strcpy(path, genome_path);
+    char *slash = strrchr(path, '/');
+    if (slash)
+        strcpy(slash, "/../../spec.resolved.yaml");
+    else
+        strcpy(path, "../../spec.resolved.yaml");
+    if (access(path, R_OK) != 0) {
+        free(path);
+        return NULL;
+    }
+    return path;
+}
+
 static int cmd_replay(int argc, char **argv)
 {
     cli_args a = {0};
@@ -477,18 +499,30 @@ static int cmd_replay(int argc, char **argv)
             return usage_error("replay", "unexpected argument '%s'", arg);
         }
     }
-    if (!genome_path || !a.spec_path) {
+    if (!genome_path) {
         free_args(&a);
-        return usage_error("replay", "%s", "needs GENOME and --spec SPEC");
+        return usage_error("replay", "%s", "needs GENOME");
+    }
+    /* Without --spec, the spec its results folder was made with: DIR/METHOD/run-NN/GENOME
+     * beside DIR/spec.resolved.yaml. */
+    char *folder_spec = NULL;
+    if (!a.spec_path) {
+        folder_spec = results_folder_spec(genome_path);
+        if (!folder_spec) {
+            free_args(&a);
+            return usage_error("replay", "%s", "needs --spec SPEC (no spec.resolved.yaml two "
+                                               "folders above the genome)");
+        }
+        a.spec_path = folder_spec;
     }
     neatm_spec spec;
-    if (load_spec(&a, &spec)) {
-        free_args(&a);
-        return EXIT_USAGE;
-    }
+    int bad_spec = load_spec(&a, &spec);
     free_args(&a);
+    free(folder_spec);
+    if (bad_spec)
+        return EXIT_USAGE;
     if (spec.task != NEATM_TASK_GATHERING) {
-        fprintf(stderr, "neatm replay: %s is not a gathering spec\n", a.spec_path);
+        fprintf(stderr, "neatm replay: %s is not a gathering spec\n", spec.name);
         return EXIT_USAGE;
     }
     neatm_genome *g = load_genome_or_complain("replay", genome_path);

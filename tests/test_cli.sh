@@ -148,6 +148,8 @@ replays_recorded() {
 }
 check "replay gives the recorded fitness (NEAT-M)" replays_recorded "$tmp/g/neatm/run-00/champion.genome"
 check "replay gives the recorded fitness (NEAT)" replays_recorded "$tmp/g/neat/run-00/champion.genome"
+check "replay without --spec reads the results folder's own spec" bash -c \
+    "'$neatm' replay '$tmp/g/neat/run-00/champion.genome' | grep -q '^recorded fitness .*: the same$'"
 check "replay with another run's seed says different and exits 4" exits_saying 4 \
     'does not give the recorded fitness' "$neatm" replay "$tmp/g/neat/run-00/champion.genome" \
     --spec "$tmp/tiny.spec" --seed 12345 --generation 0
