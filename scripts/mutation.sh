@@ -67,7 +67,7 @@ mutant M1 mutation.c 's/return w < def->weight_min ? def->weight_min : w > def->
     "weight bounds not enforced"
 mutant M2 mutation.c 's/return w < def->weight_min ? def->weight_min : w > def->weight_max ? def->weight_max : w;/return w < def->weight_max ? def->weight_max : w > def->weight_min ? def->weight_min : w;/' \
     "weight bounds swapped"
-mutant M3 mutation.c 's/neatm_genome_add_conn(g, innov_in, src, node, 1.0, 1, 0);/neatm_genome_add_conn(g, innov_in, src, node, w, 1, 0);/' \
+mutant M3 mutation.c 's/neatm_genome_add_conn(g, innov_in, src, node, clamp_weight(def, 1.0), 1, 0);/neatm_genome_add_conn(g, innov_in, src, node, w, 1, 0);/' \
     "add-node in-link takes the old weight"
 mutant M4 mutation.c 's/^    g->enabled\[c\] = 0;$/    g->enabled[c] = 1;/' \
     "a split link stays enabled"
