@@ -666,8 +666,9 @@ static void show_progress(void *ctx, const neatm_progress *p)
         char left[32];
         format_duration(p->elapsed_seconds / done * (total - done), left, sizeof left);
         int width = 20, filled = (int)(width * done / total);
-        fprintf(stderr, "\r\033[K[%.*s%*s] %s run %d/%d  gen %d/%d  best %.4g%s  left <= %s",
-                filled, "####################", width - filled, "", p->method, p->run + 1,
+        /* Runs named as their folders and --only name them: METHOD/run-NN, counted from 0. */
+        fprintf(stderr, "\r\033[K[%.*s%*s] %s/run-%02d (of %d)  gen %d/%d  best %.4g%s  left <= %s",
+                filled, "####################", width - filled, "", p->method, p->run,
                 p->runs, p->generation + 1, p->generations, p->best_fitness,
                 p->solved ? "  solved" : "", left);
         d->drew_line = 1;
@@ -678,8 +679,8 @@ static void show_progress(void *ctx, const neatm_progress *p)
     } else if (p->run_finished) {
         char elapsed[32];
         format_duration(p->elapsed_seconds, elapsed, sizeof elapsed);
-        fprintf(stderr, "%s run %d/%d: %d generations, best fitness %.6g%s (elapsed %s)\n",
-                p->method, p->run + 1, p->runs, p->generation + 1, p->best_fitness,
+        fprintf(stderr, "%s/run-%02d (of %d): %d generations, best fitness %.6g%s (elapsed %s)\n",
+                p->method, p->run, p->runs, p->generation + 1, p->best_fitness,
                 p->solved ? ", solved" : "", elapsed);
     }
     fflush(stderr);

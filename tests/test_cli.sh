@@ -16,6 +16,9 @@ check "unknown command exits 2" exits_with 2 "$neatm" frobnicate
 check "unknown option exits 2 and names it" exits_saying 2 "'--frob'" \
     "$neatm" run "$src/specs/xor.spec" --frob
 check "missing spec argument exits 2" exits_with 2 "$neatm" run
+check "progress names runs as their folders do" bash -c \
+    "'$neatm' run '$src/specs/xor.spec' --runs 1 --generations 2 --out '$tmp/named' 2>&1 >/dev/null |
+     grep -q '^neat/run-00 (of 1): 2 generations'"
 check "help for an unknown command exits 2 and names it" exits_saying 2 "no command 'bogus'" \
     "$neatm" help bogus
 check "--key=value works as --key value" bash -c \
@@ -84,7 +87,7 @@ for f in spec.resolved.yaml summary.json neat/run-00/generations.csv neat/run-02
     check "run wrote $f" test -s "$tmp/run/$f"
 done
 check "no temporary files left" bash -c "! find '$tmp/run' -name '*neatm-tmp*' | grep -q ."
-check "non-tty progress is a line per run" bash -c "[ \$(grep -c '^neat run' '$tmp/run.err') -eq 3 ]"
+check "non-tty progress is a line per run" bash -c "[ \$(grep -c '^neat/run-0[0-2] (of 3)' '$tmp/run.err') -eq 3 ]"
 check "resolved spec validates" "$neatm" validate "$tmp/run/spec.resolved.yaml"
 check "summary is JSON with the XOR fields" python3 -c "
 import json, sys
@@ -283,7 +286,7 @@ write_fails_at_once() { # DIR REASON
     [ "$rc" -eq 1 ] || { echo "exit $rc, wanted 1"; cat "$tmp/full.err"; return 1; }
     grep -q "cannot write $1/.*: $2" "$tmp/full.err" ||
         { echo "does not say 'cannot write FILE: $2'"; cat "$tmp/full.err"; return 1; }
-    ! grep -q '^neat run' "$tmp/full.err" ||
+    ! grep -q '^neat/run-' "$tmp/full.err" ||
         { echo "went on after the failed write"; cat "$tmp/full.err"; return 1; }
 }
 beyond_ulimit() { (ulimit -f 8 && write_fails_at_once "$tmp/big" 'File too large'); }
