@@ -1,6 +1,6 @@
 # A small version of the paper's experiment that still shows learning: environment 3's blocks
 # (mostly small: one robot can push them), shorter lifetimes, a smaller population.
-#   neatm run specs/quick.spec      about ten minutes on 2 cores
+#   neatm run specs/quick.spec      two and a half minutes on 2 cores (measured, README)
 include: table1.spec
 runs: 3
 generations: 40
