@@ -600,10 +600,12 @@ static int cmd_summarize(int argc, char **argv)
 
 /* argv with every "--option=value" made two arguments, "--option" and "value" (at the first
  * '=', so that "--set=KEY=VALUE" works too): each command's parser then sees one form. The
- * array lives as long as the process. */
+ * array lives as long as the process (held here, so it is never a leak). */
+static char **split_argv;
+
 static char **split_equals(int argc, char **argv, int *new_argc)
 {
-    char **out = malloc((size_t)(2 * argc + 1) * sizeof *out);
+    char **out = split_argv = malloc((size_t)(2 * argc + 1) * sizeof *out);
     if (!out)
         return argv;
     int n = 0;
