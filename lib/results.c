@@ -340,8 +340,9 @@ int write_summary_json(const char *path, const neatm_spec *spec, int threads,
     json_string(out, spec->name);
     fprintf(out, ",\n  \"task\": \"%s\",\n  \"version\": \"%s\",\n", neatm_task_name(spec->task),
             NEATM_VERSION);
-    fprintf(out, "  \"seed\": %llu,\n  \"threads\": %d,\n", (unsigned long long)spec->seed,
-            threads);
+    /* Seeds also as strings: jq and JavaScript round numbers past 2^53. */
+    fprintf(out, "  \"seed\": %llu,\n  \"seed_string\": \"%llu\",\n  \"threads\": %d,\n",
+            (unsigned long long)spec->seed, (unsigned long long)spec->seed, threads);
     fprintf(out, "  \"population\": %d,\n", spec->neat.population);
     if (spec->task == NEATM_TASK_GATHERING)
         fprintf(out, "  \"blocks\": {\"small\": %d, \"medium\": %d, \"large\": %d},\n"
@@ -364,11 +365,13 @@ int write_summary_json(const char *path, const neatm_spec *spec, int threads,
     fprintf(out, "  },\n  \"records\": [\n");
     for (int i = 0; i < n; i++) {
         const run_record *r = &records[i];
-        fprintf(out, "    {\"method\": \"%s\", \"run\": %d, \"seed\": %llu, \"generations\": %d, "
+        fprintf(out, "    {\"method\": \"%s\", \"run\": %d, \"seed\": %llu, "
+                     "\"seed_string\": \"%llu\", \"generations\": %d, "
                      "\"solved\": %s, \"evaluations\": %lld, \"solve_generation\": %d, "
                      "\"solution_hidden_nodes\": %d, \"best_fitness\": ",
                 neatm_method_name(spec->methods[r->method]), r->run,
-                (unsigned long long)r->seed, r->generations, r->solved ? "true" : "false",
+                (unsigned long long)r->seed, (unsigned long long)r->seed, r->generations,
+                r->solved ? "true" : "false",
                 r->evaluations, r->solve_generation, r->solution_hidden);
         json_number(out, r->best_fitness);
         fprintf(out, ", \"best_generation\": %d, \"best_task_performance\": ",

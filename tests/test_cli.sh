@@ -142,6 +142,12 @@ r = [r for r in d['records'] if r['method'] == 'neat'][0]
 assert len(r['champion']['sensors']) == 6, r
 assert all(k in r for k in ['best_fitness', 'best_generation', 'final_mean_fitness'])
 "
+check "seeds are in the summary as strings too (64 bits survive jq and JavaScript)" python3 -c "
+import json
+d = json.load(open('$tmp/g/summary.json'))
+assert d['seed_string'] == str(d['seed']), d
+assert all(r['seed_string'] == str(r['seed']) and r['seed'] > 2**53 for r in d['records']), d
+"
 # replays_recorded GENOME: replay matches a recorded fitness that is not 0 (0 = 0 proves nothing).
 replays_recorded() {
     local out
