@@ -106,11 +106,17 @@ static void summarize_generation(const neatm_population *pop, generation_row *ro
 }
 
 /* DIR/METHOD/run-NN, newly allocated. */
-static char *run_dir(const char *out_dir, const neatm_spec *spec, int method, int run)
+static char *run_dir_named(const char *out_dir, const char *method, int run)
 {
     char leaf[64];
-    snprintf(leaf, sizeof leaf, "%s/run-%02d", neatm_method_name(spec->methods[method]), run);
+    snprintf(leaf, sizeof leaf, "%s/run-%02d", method, run);
     return neatm_path_join(out_dir, leaf);
+}
+
+/* The same for the spec's method m. */
+static char *run_dir(const char *out_dir, const neatm_spec *spec, int method, int run)
+{
+    return run_dir_named(out_dir, neatm_method_name(spec->methods[method]), run);
 }
 
 #define LOCK_NAME ".neatm-lock"
@@ -596,9 +602,7 @@ static int lock_results(const neatm_run_options *opt, results_lock *lock)
     free(path);
     if (status != NEATM_RUN_OK || !opt->only_method)
         return status;
-    char leaf[64];
-    snprintf(leaf, sizeof leaf, "%s/run-%02d", opt->only_method, opt->only_run);
-    char *dir = neatm_path_join(opt->out_dir, leaf);
+    char *dir = run_dir_named(opt->out_dir, opt->only_method, opt->only_run);
     path = neatm_path_join(dir, LOCK_NAME);
     if (neatm_mkdirs(dir)) {
         status = write_failed(opt, dir);
