@@ -17,23 +17,4 @@ double sweep_box(double px, double py, double vx, double vy, double cx, double c
 double sweep_disc_square(double px, double py, double vx, double vy, double r, double cx,
                          double cy, double h);
 
-/* A cone: apex, unit axis, unit edge directions (axis turned by -+half angle), cos of the
- * half angle, length. */
-typedef struct cone {
-    double ax, ay;
-    double ux, uy;
-    double e1x, e1y, e2x, e2y;
-    double cos_half;
-    double range;
-} cone;
-
-/* Distance from the apex to the nearest point of a shape inside the cone, or a value above
- * the range when the cone misses it. The shapes are convex and the cone is convex (half angle
- * at most pi/2), so the nearest point is either the shape's own nearest point (if the cone
- * holds its direction) or lies on one of the cone's two edges. */
-double cone_to_disc(const cone *c, double cx, double cy, double r);
-double cone_to_square(const cone *c, double cx, double cy, double h);
-/* The outside of the arena [0, w] x [0, h]: its four walls. */
-double cone_to_walls(const cone *c, double w, double h);
-
 #endif

@@ -3,7 +3,7 @@
 #define NEATM_SIM_INTERNAL_H
 
 #include "neatm/sim.h"
-#include "sim_geom.h"
+#include "sim_cone.h"
 #include "sim_grid.h"
 
 /* A robot's body, read by its neighbours' sensors and moves: kept to 32 bytes, two to a
