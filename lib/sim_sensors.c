@@ -69,6 +69,7 @@ static int put_candidate(sim_candidates *seen, int n, const sim_robot *me, doubl
     seen->x[n] = x;
     seen->y[n] = y;
     seen->half[n] = half;
+    seen->extent[n] = extent;
     seen->bound[n] = bound;
     return bound <= reach;
 }
@@ -141,7 +142,12 @@ static double nearest_in_cone(const sim_candidates *seen, int sorted, const cone
                 break;
             j = seen->order[k];
         }
-        if (seen->bound[j] > limit)
+        /* The exact tests' own first rejection (sim_cone.h misses_cone, the same expressions),
+         * folded with the bound into one branch that skips most candidates of a narrow cone
+         * before the branch on the candidate's shape. */
+        double dx = seen->x[j] - c->ax, dy = seen->y[j] - c->ay, e = seen->extent[j];
+        if ((seen->bound[j] > limit) | (dx * -c->e1y + dy * c->e1x < -e) |
+            (dx * c->e2y - dy * c->e2x < -e))
             continue;
         double dj = seen->half[j] < 0.0 ? cone_to_disc(c, seen->x[j], seen->y[j], r)
                                         : cone_to_square(c, seen->x[j], seen->y[j], seen->half[j]);

@@ -127,6 +127,7 @@ void neatm_world_destroy(neatm_world *w)
     free(seen->x);
     free(seen->y);
     free(seen->half);
+    free(seen->extent);
     free(seen->bound);
     free(seen->bin);
     free(seen->order);
@@ -379,6 +380,7 @@ void sim_reserve_scratch(neatm_world *w)
     seen->x = neatm_xrealloc(seen->x, n_seen * sizeof *seen->x);
     seen->y = neatm_xrealloc(seen->y, n_seen * sizeof *seen->y);
     seen->half = neatm_xrealloc(seen->half, n_seen * sizeof *seen->half);
+    seen->extent = neatm_xrealloc(seen->extent, n_seen * sizeof *seen->extent);
     seen->bound = neatm_xrealloc(seen->bound, n_seen * sizeof *seen->bound);
     seen->bin = neatm_xrealloc(seen->bin, n_seen * sizeof *seen->bin);
     seen->order = neatm_xrealloc(seen->order, n_seen * sizeof *seen->order);
