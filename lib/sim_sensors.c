@@ -59,9 +59,10 @@ static double response(int type, double d, double range)
 #define SENSE_BINS 32
 
 /* Writes the candidate at (x, y) into slot n: half is a block's half side, or negative for a
- * robot of radius r. Returns whether it is within reach, i.e. whether to keep it. */
+ * robot of radius r. Returns whether it is within reach, i.e. whether to keep it; *nearest
+ * becomes the least bound written (one beyond reach changes no sensor's "anything in range"). */
 static int put_candidate(sim_candidates *seen, int n, const sim_robot *me, double r,
-                         double reach, double x, double y, double half)
+                         double reach, double x, double y, double half, double *nearest)
 {
     double dx = x - me->x, dy = y - me->y;
     double extent = half < 0.0 ? r : 1.4142135623730951 * half; /* the object's bounding radius */
@@ -71,36 +72,47 @@ static int put_candidate(sim_candidates *seen, int n, const sim_robot *me, doubl
     seen->half[n] = half;
     seen->extent[n] = extent;
     seen->bound[n] = bound;
+    *nearest = bound < *nearest ? bound : *nearest;
     return bound <= reach;
 }
 
 /* Everything near robot `self` that some sensor of it may reach, with the lower bound on its
  * distance from any apex on the rim: centre distance less the robot's radius and the object's
- * bounding radius. What lies beyond the longest range reads 0 in every sensor and is left out. */
-static void gather_candidates(neatm_world *w, const sim_robot *me, int self,
-                              const grid_entry *near_robots, int n_near_robots,
-                              const grid_entry *near_blocks, int n_near_blocks)
+ * bounding radius. What lies beyond the longest range reads 0 in every sensor and is left out.
+ * Returns the least bound (a lower bound on every candidate's distance). */
+static double gather_candidates(neatm_world *w, const sim_robot *me, int self,
+                                const grid_entry *near_robots, int n_near_robots,
+                                const grid_entry *near_blocks, int n_near_blocks)
 {
     sim_candidates *seen = &w->seen;
     double r = w->radius, reach = w->max_range;
-    /* Branch-free filters: write every candidate, keep it by advancing the count. */
+    /* Branch-free filters: write every candidate, keep it by advancing the count (the robot
+     * itself is skipped first: its bound must not count as the nearest). */
     int n = 0;
+    double nearest = INFINITY;
     if (!near_robots) {
-        for (int j = 0; j < w->n_robots; j++)
-            n += (j != self) &
-                 put_candidate(seen, n, me, r, reach, w->robots[j].x, w->robots[j].y, -1.0);
+        for (int j = 0; j < w->n_robots; j++) {
+            if (j == self)
+                continue;
+            n += put_candidate(seen, n, me, r, reach, w->robots[j].x, w->robots[j].y, -1.0,
+                               &nearest);
+        }
         for (int b = 0; b < w->n_blocks; b++)
             n += put_candidate(seen, n, me, r, reach, w->blocks[b].x, w->blocks[b].y,
-                               w->blocks[b].half);
+                               w->blocks[b].half, &nearest);
     } else {
-        for (int k = 0; k < n_near_robots; k++)
-            n += (near_robots[k].index != self) &
-                 put_candidate(seen, n, me, r, reach, near_robots[k].x, near_robots[k].y, -1.0);
+        for (int k = 0; k < n_near_robots; k++) {
+            if (near_robots[k].index == self)
+                continue;
+            n += put_candidate(seen, n, me, r, reach, near_robots[k].x, near_robots[k].y, -1.0,
+                               &nearest);
+        }
         for (int k = 0; k < n_near_blocks; k++)
             n += put_candidate(seen, n, me, r, reach, near_blocks[k].x, near_blocks[k].y,
-                               near_blocks[k].half);
+                               near_blocks[k].half, &nearest);
     }
     seen->n = n;
+    return nearest;
 }
 
 /* Near to far, so that each cone stops at the first bound above its best distance. */
@@ -164,21 +176,19 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
 {
     const sim_robot *me = &w->robots[i];
     double r = w->radius;
-    gather_candidates(w, me, i, near_robots, n_near_robots, near_blocks, n_near_blocks);
+    double nearest =
+        gather_candidates(w, me, i, near_robots, n_near_robots, near_blocks, n_near_blocks);
     const sim_candidates *seen = &w->seen;
     int sorted = seen->n > SORT_MIN_CANDIDATES && w->morphology.n_sensors >= SORT_MIN_SENSORS;
     if (sorted)
         order_candidates(&w->seen, w->max_range);
-    /* How close any apex on the rim comes to a wall, and to the nearest candidate. */
+    /* How close any apex on the rim comes to a wall. */
     double wall_gap = me->x < me->y ? me->x : me->y;
     if (w->def.width - me->x < wall_gap)
         wall_gap = w->def.width - me->x;
     if (w->def.height - me->y < wall_gap)
         wall_gap = w->def.height - me->y;
     wall_gap -= r + BOUND_SLACK;
-    double nearest = INFINITY;
-    for (int k = 0; k < seen->n; k++)
-        nearest = seen->bound[k] < nearest ? seen->bound[k] : nearest;
     for (int s = 0; s < w->morphology.n_sensors; s++) {
         const sim_sensor *ss = &w->sensors[s];
         int near_wall = wall_gap <= ss->range;
