@@ -6,7 +6,7 @@ project('neatm', 'c',
                      'buildtype=release', 'b_ndebug=if-release'])
 
 cc = meson.get_compiler('c')
-add_project_arguments('-ffp-contract=off', '-D_XOPEN_SOURCE=700', language : 'c')
+add_project_arguments('-ffp-contract=off', '-fno-math-errno', '-D_XOPEN_SOURCE=700', language : 'c')
 
 m_dep = cc.find_library('m', required : true)
 yaml_dep = dependency('yaml-0.1')
