@@ -140,29 +140,39 @@ static void order_candidates(sim_candidates *seen, double reach)
     }
 }
 
+/* The exact distance to candidate j if it lies inside the cone, else a value above d. */
+static double exact_distance(const sim_candidates *seen, int j, const cone *c, double r)
+{
+    return seen->half[j] < 0.0 ? cone_to_disc(c, seen->x[j], seen->y[j], r)
+                               : cone_to_square(c, seen->x[j], seen->y[j], seen->half[j]);
+}
+
+/* Whether candidate j may be seen: within limit by its bound, and not rejected by the exact
+ * tests' own first test (sim_cone.h misses_cone, the same expressions), so that skipping what
+ * this rejects changes no distance. Branch-free: one branch on its result. */
+static int may_see(const sim_candidates *seen, int j, const cone *c, double limit)
+{
+    double dx = seen->x[j] - c->ax, dy = seen->y[j] - c->ay, e = -seen->extent[j];
+    return (seen->bound[j] <= limit) & (dx * -c->e1y + dy * c->e1x >= e) &
+           (dx * c->e2y - dy * c->e2x >= e);
+}
+
 /* The distance from the apex to the nearest candidate inside the cone, or d if none is nearer;
  * candidates whose bound exceeds limit are skipped (the answer then only needs to be right up
  * to limit). sorted: scan them in `order`, stopping where later_min exceeds the limit. */
 static double nearest_in_cone(const sim_candidates *seen, int sorted, const cone *c, double r,
                               double d, double limit)
 {
-    int n = seen->n;
-    for (int k = 0; k < n; k++) {
+    for (int k = 0; k < seen->n; k++) {
         int j = k;
         if (sorted) {
             if (seen->later_min[k] > limit)
                 break;
             j = seen->order[k];
         }
-        /* The exact tests' own first rejection (sim_cone.h misses_cone, the same expressions),
-         * folded with the bound into one branch that skips most candidates of a narrow cone
-         * before the branch on the candidate's shape. */
-        double dx = seen->x[j] - c->ax, dy = seen->y[j] - c->ay, e = seen->extent[j];
-        if ((seen->bound[j] > limit) | (dx * -c->e1y + dy * c->e1x < -e) |
-            (dx * c->e2y - dy * c->e2x < -e))
+        if (!may_see(seen, j, c, limit)) /* one branch, mostly taken for a narrow cone */
             continue;
-        double dj = seen->half[j] < 0.0 ? cone_to_disc(c, seen->x[j], seen->y[j], r)
-                                        : cone_to_square(c, seen->x[j], seen->y[j], seen->half[j]);
+        double dj = exact_distance(seen, j, c, r);
         if (dj < d) {
             d = dj;
             limit = d < limit ? d : limit;
