@@ -140,7 +140,8 @@ static void order_candidates(sim_candidates *seen, double reach)
     }
 }
 
-/* The exact distance to candidate j if it lies inside the cone, else a value above d. */
+/* The exact distance from the apex to candidate j within the cone, or a value above the
+ * range if the cone misses it. */
 static double exact_distance(const sim_candidates *seen, int j, const cone *c, double r)
 {
     return seen->half[j] < 0.0 ? cone_to_disc(c, seen->x[j], seen->y[j], r)
