@@ -74,8 +74,7 @@ static neatm_morphology largest_morphology(void)
  * fixed seed): random sensor positions, FOV and range anywhere in their limits. */
 static int start_bodies(neatm_morphology *bodies, int n)
 {
-    neatm_spec spec = neatm_default_spec();
-    spec.task = NEATM_TASK_GATHERING;
+    neatm_spec spec = neatm_gathering_spec();
     spec.neat.population = n;
     neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEATM);
     neatm_population *pop = neatm_population_create(&def, 20151207);

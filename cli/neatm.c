@@ -462,6 +462,49 @@ static char *results_folder_spec(const char *genome_path)
     return path;
 }
 
+/* The replay of a task other than gathering, through its replay hook: no pictures. */
+static int replay_generic(const neatm_spec *spec, const char *genome_path, int pictures,
+                          long long seed, long long generation)
+{
+    if (pictures) {
+        fprintf(stderr, "neatm replay: --svg and --html draw gathering teams; task %s has "
+                        "none\n", spec->task->name);
+        return EXIT_USAGE;
+    }
+    neatm_genome *g = load_genome_or_complain("replay", genome_path);
+    if (!g)
+        return EXIT_USAGE;
+    uint64_t run_seed = 0;
+    int gen = 0;
+    if ((seed < 0 || generation < 0) && recorded_origin(genome_path, &run_seed, &gen)) {
+        neatm_genome_destroy(g);
+        return EXIT_USAGE;
+    }
+    if (seed >= 0)
+        run_seed = (uint64_t)seed;
+    if (generation >= 0)
+        gen = (int)generation;
+    char why[256];
+    double fitness = spec->task->replay(neatm_spec_params_const(spec), spec, g, run_seed, gen,
+                                        stdout, why, sizeof why);
+    int rc = 0;
+    if (fitness < 0) {
+        fprintf(stderr, "neatm replay: %s cannot do task %s: %s\n", genome_path,
+                spec->task->name, why);
+        rc = EXIT_USAGE;
+    } else {
+        printf("recorded fitness %.17g: %s\n", g->fitness,
+               g->fitness == fitness ? "the same" : "different");
+        if (g->fitness != fitness) {
+            fprintf(stderr, "neatm replay: the replay does not give the recorded fitness (a "
+                            "different spec, seed or generation?)\n");
+            rc = EXIT_REPLAY_DIFFERS;
+        }
+    }
+    neatm_genome_destroy(g);
+    return rc;
+}
+
 static int cmd_replay(int argc, char **argv)
 {
     cli_args a = {0};
@@ -521,10 +564,13 @@ static int cmd_replay(int argc, char **argv)
     free(folder_spec);
     if (bad_spec)
         return EXIT_USAGE;
-    if (spec.task != NEATM_TASK_GATHERING) {
-        fprintf(stderr, "neatm replay: %s is not a gathering spec\n", spec.name);
+    if (!spec.task->replay) {
+        fprintf(stderr, "neatm replay: task %s (spec %s) has no replay\n", spec.task->name,
+                spec.name);
         return EXIT_USAGE;
     }
+    if (!neatm_gathering_of(&spec))
+        return replay_generic(&spec, genome_path, svg || html, seed, generation);
     neatm_genome *g = load_genome_or_complain("replay", genome_path);
     if (!g)
         return EXIT_USAGE;

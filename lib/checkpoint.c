@@ -12,32 +12,44 @@
 #define CHECKPOINT_MAGIC "neatm-checkpoint 2"
 #define MAX_CHECKPOINT_BYTES ((size_t)1 << 30)
 
-static void write_row(FILE *out, const generation_row *r)
+static void write_row(FILE *out, const run_columns *cols, const generation_row *r)
 {
-    fprintf(out, "%d %a %a %a %a %d %d %a %a %d %d %a %a %a %a %a %a %lld %d %a %a\n",
-            r->generation, r->best_fitness, r->mean_fitness, r->median_fitness, r->best_score,
-            r->species, r->best_hidden, r->mean_hidden, r->mean_connections, r->best_sensors[0],
-            r->best_sensors[1], r->mean_sensors[0], r->mean_sensors[1], r->best_fov[0],
-            r->best_range[0], r->best_fov[1], r->best_range[1], r->evaluations, r->solved,
-            r->generation_seconds, r->wall_seconds);
+    fprintf(out, "%d %a %a %a %a %d %d %a %a ", r->generation, r->best_fitness, r->mean_fitness,
+            r->median_fitness, r->best_score, r->species, r->best_hidden, r->mean_hidden,
+            r->mean_connections);
+    for (int c = 0; c < cols->n; c++) {
+        if (cols->column[c].integer)
+            fprintf(out, "%d ", (int)r->extra[c]);
+        else
+            fprintf(out, "%a ", r->extra[c]);
+    }
+    fprintf(out, "%lld %d %a %a\n", r->evaluations, r->solved, r->generation_seconds,
+            r->wall_seconds);
 }
 
-static int read_row(FILE *in, generation_row *r)
+static int read_row(FILE *in, const run_columns *cols, generation_row *r)
 {
-    return fscanf(in, " %d %la %la %la %la %d %d %la %la %d %d %la %la %la %la %la %la %lld %d "
-                      "%la %la",
-                  &r->generation, &r->best_fitness, &r->mean_fitness, &r->median_fitness,
-                  &r->best_score, &r->species, &r->best_hidden, &r->mean_hidden,
-                  &r->mean_connections, &r->best_sensors[0], &r->best_sensors[1],
-                  &r->mean_sensors[0], &r->mean_sensors[1], &r->best_fov[0], &r->best_range[0],
-                  &r->best_fov[1], &r->best_range[1], &r->evaluations, &r->solved,
-                  &r->generation_seconds, &r->wall_seconds) == 21
+    if (fscanf(in, " %d %la %la %la %la %d %d %la %la", &r->generation, &r->best_fitness,
+               &r->mean_fitness, &r->median_fitness, &r->best_score, &r->species,
+               &r->best_hidden, &r->mean_hidden, &r->mean_connections) != 9)
+        return -1;
+    for (int c = 0; c < cols->n; c++) {
+        int v;
+        if (cols->column[c].integer ? fscanf(in, " %d", &v) != 1
+                                    : fscanf(in, " %la", &r->extra[c]) != 1)
+            return -1;
+        if (cols->column[c].integer)
+            r->extra[c] = v;
+    }
+    return fscanf(in, " %lld %d %la %la", &r->evaluations, &r->solved, &r->generation_seconds,
+                  &r->wall_seconds) == 4
                ? 0
                : -1;
 }
 
-int checkpoint_save(const char *path, const char *method, const run_state *st,
-                    const run_record *rec, long long evaluations, const neatm_population *pop)
+int checkpoint_save(const char *path, const char *method, const run_columns *cols,
+                    const run_state *st, const run_record *rec, long long evaluations,
+                    const neatm_population *pop)
 {
     char *body = NULL;
     size_t len = 0;
@@ -52,7 +64,7 @@ int checkpoint_save(const char *path, const char *method, const run_state *st,
             rec->best_generation, rec->best_score, rec->final_mean_fitness);
     fprintf(mem, "rows %d\n", st->n_rows);
     for (int i = 0; i < st->n_rows; i++)
-        write_row(mem, &st->rows[i]);
+        write_row(mem, cols, &st->rows[i]);
     fprintf(mem, "run-champion %d\n", st->has_champion);
     if (st->has_champion)
         neatm_genome_write(st->champion, mem);
@@ -79,9 +91,9 @@ static int counts_fit(const neatm_neat_def *def, int rows, long long evaluations
            rec->solution_hidden >= 0;
 }
 
-int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, run_state *st,
-                    run_record *rec, long long *evaluations, neatm_population **pop, char *err,
-                    size_t err_size)
+int checkpoint_load(const char *path, const neatm_neat_def *def, const run_columns *cols,
+                    int capacity, run_state *st, run_record *rec, long long *evaluations,
+                    neatm_population **pop, char *err, size_t err_size)
 {
     size_t len;
     char *data = neatm_read_checksummed(path, CHECKPOINT_MAGIC, "checkpoint",
@@ -119,7 +131,7 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, r
     }
     for (st->n_rows = 0; st->n_rows < rows; st->n_rows++) {
         generation_row *row = run_state_reserve_row(st);
-        if (read_row(in, row)) {
+        if (read_row(in, cols, row)) {
             snprintf(err, err_size, "%s: generation row %d is malformed", path, st->n_rows);
             goto bad;
         }

@@ -2,7 +2,6 @@
 #include "neatm/experiment.h"
 #include "neatm/neatm.h"
 #include "results.h"
-#include "task.h"
 #include "util.h"
 
 #ifdef _OPENMP
@@ -16,38 +15,13 @@
 
 neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method)
 {
-    const task_ops *task = task_for(spec->task);
+    const neatm_task *task = spec->task;
     neatm_neat_def def = spec->neat;
     def.n_inputs = task->n_inputs;
     def.n_outputs = task->n_outputs;
-    if (spec->task != NEATM_TASK_GATHERING)
-        return def;
-    def.trials = spec->epochs;
-    def.morph = spec->neatm;
-    if (method == NEATM_METHOD_NEATM) {
-        def.morph.mode = NEATM_MORPH_EVOLVE;
-        def.initial_density = spec->neatm_initial_density;
-        return def;
-    }
-    /* NEAT evolves controllers for the fixed Khepera III-like body, fully connected. */
-    neatm_morphology body = neatm_khepera_morphology();
-    neatm_morph_fix_body(&def.morph, &body);
+    if (task->configure)
+        task->configure(neatm_spec_params_const(spec), method, &def);
     return def;
-}
-
-void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body)
-{
-    m->mode = NEATM_MORPH_FIXED;
-    m->n_fixed = body->n_sensors;
-    for (int s = 0; s < body->n_sensors; s++) {
-        m->fixed[s].type = body->sensors[s].type;
-        m->fixed[s].bearing = body->sensors[s].bearing;
-        m->fixed[s].orientation = body->sensors[s].orientation;
-    }
-    for (int t = 0; t < 2; t++) {
-        m->fixed_fov[t] = body->fov[t];
-        m->fixed_range[t] = body->range[t];
-    }
 }
 
 int neatm_spec_threads(const neatm_spec *spec)
@@ -67,11 +41,12 @@ static int better_champion(const neatm_genome *g, const neatm_genome *than)
     return g->fitness > than->fitness;
 }
 
-static void summarize_generation(const neatm_population *pop, generation_row *row)
+static void summarize_generation(const neatm_spec *spec, const run_columns *cols,
+                                 const neatm_population *pop, generation_row *row)
 {
     int n = neatm_population_size(pop);
     double *fit = neatm_xmalloc((size_t)n * sizeof *fit);
-    double sum = 0.0, hidden = 0.0, conns = 0.0, sensors[2] = {0, 0};
+    double sum = 0.0, hidden = 0.0, conns = 0.0;
     int solved = 0;
     for (int i = 0; i < n; i++) {
         const neatm_genome *g = neatm_population_genome(pop, i);
@@ -80,18 +55,8 @@ static void summarize_generation(const neatm_population *pop, generation_row *ro
         hidden += neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
         conns += neatm_genome_count_enabled(g);
         solved += g->solved;
-        for (int s = 0; s < g->n_sensors; s++)
-            sensors[g->sensors[s].type] += 1.0;
     }
     const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));
-    for (int t = 0; t < 2; t++) {
-        row->mean_sensors[t] = sensors[t] / n;
-        row->best_sensors[t] = 0;
-        for (int s = 0; s < best->n_sensors; s++)
-            row->best_sensors[t] += best->sensors[s].type == t;
-        row->best_fov[t] = best->n_sensors ? best->fov[t] : 0.0;
-        row->best_range[t] = best->n_sensors ? best->range[t] : 0.0;
-    }
     row->generation = neatm_population_generation(pop);
     row->best_fitness = best->fitness;
     row->best_score = best->score;
@@ -102,6 +67,7 @@ static void summarize_generation(const neatm_population *pop, generation_row *ro
     row->mean_hidden = hidden / n;
     row->mean_connections = conns / n;
     row->solved = solved;
+    run_columns_fill(cols, spec->task, neatm_spec_params_const(spec), pop, row);
     free(fit);
 }
 
@@ -172,8 +138,8 @@ static int write_failed(const neatm_run_options *opt, const char *path)
 
 /* The record last: a run folder with run.txt is complete, and run.txt holds the checksums of
  * the files written before it. */
-static int save_run_files(const char *dir, const run_state *st, run_record *rec,
-                          const char *method, const neatm_run_options *opt)
+static int save_run_files(const char *dir, const run_columns *cols, const run_state *st,
+                          run_record *rec, const char *method, const neatm_run_options *opt)
 {
     if (neatm_mkdirs(dir))
         return write_failed(opt, dir);
@@ -182,7 +148,7 @@ static int save_run_files(const char *dir, const run_state *st, run_record *rec,
     char *record = neatm_path_join(dir, "run.txt");
     const char *failed = NULL;
     rec->has_champion = st->has_champion;
-    if (write_generations_csv(csv, st->rows, st->n_rows, &rec->csv_checksum))
+    if (write_generations_csv(csv, cols, st->rows, st->n_rows, &rec->csv_checksum))
         failed = csv;
     else if (st->has_champion &&
              save_champion_genome(genome, st->champion, &rec->champion_checksum))
@@ -206,7 +172,8 @@ static uint64_t run_seed(const neatm_spec *spec, int method, int run)
 static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int method, int run,
                    int job, double t_start, uint64_t fingerprint, run_record *rec)
 {
-    const task_ops *task = task_for(spec->task);
+    const neatm_task *task = spec->task;
+    run_columns cols = run_columns_of(task);
     const char *method_name = neatm_method_name(spec->methods[method]);
     neatm_neat_def def = neatm_experiment_def(spec, spec->methods[method]);
     uint64_t seed = run_seed(spec, method, run);
@@ -228,8 +195,8 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     char err[600];
     const char *failed = "cannot resume";
     if (opt->resume && access(checkpoint, F_OK) == 0) {
-        checkpoint_load(checkpoint, &def, spec->generations, &st, rec, &evaluations, &pop, err,
-                        sizeof err);
+        checkpoint_load(checkpoint, &def, &cols, spec->generations, &st, rec, &evaluations, &pop,
+                        err, sizeof err);
     } else if (!(pop = neatm_population_create(&def, seed))) {
         failed = "bad NEAT definition"; /* a valid spec makes a valid def: a bug, said plainly */
         neatm_neat_def_check(&def, err, sizeof err);
@@ -255,7 +222,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     int interrupted = 0;
     for (int gen = st.n_rows; gen < spec->generations && status == NEATM_RUN_OK; gen++) {
         double t0 = neatm_now();
-        neatm_population_evaluate(pop, task->evaluate, (void *)&spec->sim);
+        neatm_population_evaluate(pop, task->evaluate, (void *)neatm_spec_params_const(spec));
         int size = neatm_population_size(pop);
         for (int i = 0; i < size && !rec->solved; i++) {
             const neatm_genome *g = neatm_population_genome(pop, i);
@@ -275,7 +242,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
             }
         }
         generation_row *row = run_state_reserve_row(&st);
-        summarize_generation(pop, row);
+        summarize_generation(spec, &cols, pop, row);
         if (row->best_fitness > rec->best_fitness) {
             rec->best_fitness = row->best_fitness;
             rec->best_generation = gen;
@@ -293,7 +260,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         st.n_rows++;
         rec->generations = st.n_rows;
         /* After every generation but the last: what a resume starts from. */
-        if (!last && checkpoint_save(checkpoint, method_name, &st, rec, evaluations, pop)) {
+        if (!last && checkpoint_save(checkpoint, method_name, &cols, &st, rec, evaluations, pop)) {
             status = write_failed(opt, checkpoint);
             break;
         }
@@ -327,7 +294,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     free(ms_copy);
 
     if (status == NEATM_RUN_OK && !interrupted) {
-        status = save_run_files(dir, &st, rec, method_name, opt);
+        status = save_run_files(dir, &cols, &st, rec, method_name, opt);
         if (status == NEATM_RUN_OK)
             remove(checkpoint); /* run.txt now says the run is complete */
     }
@@ -468,8 +435,9 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
     rec.spec_fingerprint = fingerprint;
     long long evaluations;
     neatm_population *pop = NULL;
-    int rc = checkpoint_load(checkpoint, &def, spec->generations, &st, &rec, &evaluations, &pop,
-                             err, err_size);
+    run_columns cols = run_columns_of(spec->task);
+    int rc = checkpoint_load(checkpoint, &def, &cols, spec->generations, &st, &rec, &evaluations,
+                             &pop, err, err_size);
     neatm_population_destroy(pop);
     neatm_genome_destroy(st.champion);
     free(st.rows);

@@ -1,6 +1,7 @@
 /* A genome in words, as Graphviz, and its body as a picture (paper Figure 1, left). */
 #include "neatm/neatm.h"
-#include "task.h"
+#include "neatm/genome.h"
+#include "neatm/sim.h"
 
 #include <math.h>
 

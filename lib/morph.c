@@ -206,3 +206,45 @@ double morph_distance(const neatm_morph_def *m, const neatm_genome *a, const nea
         return 0.0;
     return (m->c4 * sb + m->c5 * so + m->c6 * sr + m->c7 * sf) / matched;
 }
+
+/* The body's columns of generations.csv, for every task (zero without a body). */
+const neatm_column morph_columns[MORPH_N_COLUMNS] = {
+    {"best_ir_sensors", 1},        {"best_ultrasonic_sensors", 1},
+    {"mean_ir_sensors", 0},        {"mean_ultrasonic_sensors", 0},
+    {"best_ir_fov", 0},            {"best_ir_range", 0},
+    {"best_ultrasonic_fov", 0},    {"best_ultrasonic_range", 0},
+};
+
+void morph_generation_values(const neatm_population *pop, double *values)
+{
+    int n = neatm_population_size(pop);
+    double sensors[2] = {0, 0};
+    for (int i = 0; i < n; i++) {
+        const neatm_genome *g = neatm_population_genome(pop, i);
+        for (int s = 0; s < g->n_sensors; s++)
+            sensors[g->sensors[s].type] += 1.0;
+    }
+    const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));
+    for (int t = 0; t < 2; t++) {
+        int in_best = 0;
+        for (int s = 0; s < best->n_sensors; s++)
+            in_best += best->sensors[s].type == t;
+        values[t] = in_best;
+        values[2 + t] = sensors[t] / n;
+        values[4 + 2 * t] = best->n_sensors ? best->fov[t] : 0.0;
+        values[5 + 2 * t] = best->n_sensors ? best->range[t] : 0.0;
+    }
+}
+
+void morph_champion_json(const neatm_genome *g, FILE *out)
+{
+    fprintf(out, ", \"sensors\": [");
+    for (int s = 0; s < g->n_sensors; s++) {
+        const neatm_sensor_gene *sg = &g->sensors[s];
+        fprintf(out, "%s{\"type\": \"%s\", \"bearing\": %.6g, \"orientation\": %.6g, "
+                     "\"fov\": %.6g, \"range\": %.6g}",
+                s ? ", " : "", sg->type ? "ultrasonic" : "ir", sg->bearing, sg->orientation,
+                g->fov[sg->type], g->range[sg->type]);
+    }
+    fprintf(out, "]");
+}

@@ -3,6 +3,9 @@
 #define NEATM_MORPH_H
 
 #include "neat_internal.h"
+#include "neatm/task.h"
+
+#include <stdio.h>
 
 /* Input nodes the start genome has: the ground sensor and the start cone sensors (0 when the
  * def has no morphology). */
@@ -22,5 +25,13 @@ int morph_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng
 double morph_distance(const neatm_morph_def *m, const neatm_genome *a, const neatm_genome *b);
 /* A bearing brought back into [-pi, pi]. */
 double morph_wrap_bearing(double b);
+
+/* The body's columns in generations.csv and its values for an evaluated population: the
+ * best genome's sensors of each type, the population's mean, the best's FOV and range. */
+#define MORPH_N_COLUMNS 8
+extern const neatm_column morph_columns[MORPH_N_COLUMNS];
+void morph_generation_values(const neatm_population *pop, double *values);
+/* The champion's sensors in summary.json: `, "sensors": [...]`. */
+void morph_champion_json(const neatm_genome *g, FILE *out);
 
 #endif

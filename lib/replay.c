@@ -1,6 +1,6 @@
 /* Re-evaluating a genome exactly as a run did: the same layouts, so the same fitness. */
 #include "neatm/neatm.h"
-#include "task.h"
+#include "task_gathering.h"
 #include "util.h"
 
 #include <string.h>
@@ -22,16 +22,16 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
 {
     char err[200];
     memset(out, 0, sizeof *out);
-    if (spec->task != NEATM_TASK_GATHERING || neatm_replay_check(g, err, sizeof err))
+    if (!neatm_gathering_of(spec) || neatm_replay_check(g, err, sizeof err))
         return -1;
     neatm_network *net = neatm_network_compile(g, spec->neat.slope);
     /* Every epoch counts, as in the run; only the first ones are kept in detail. */
-    int epochs = spec->epochs;
+    int epochs = neatm_gathering_of(spec)->epochs;
     double sum = 0.0, score = 0.0, raw = 0.0;
     for (int k = 0; k < epochs; k++) {
         neatm_world *end = NULL;
         uint64_t seed = gathering_layout_seed(run_seed, generation, k);
-        neatm_fitness f = gathering_lifetime(&spec->sim, g, net, seed, svg && k == 0 ? &end : NULL);
+        neatm_fitness f = gathering_lifetime(&neatm_gathering_of(spec)->sim, g, net, seed, svg && k == 0 ? &end : NULL);
         if (k < NEATM_MAX_REPLAY_EPOCHS)
             out->epoch[k] = f;
         sum += f.normalized;

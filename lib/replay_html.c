@@ -2,7 +2,7 @@
  * libraries): robots with heading and sensor cones, blocks by type and state, the zone, a step
  * counter and the running fitness, with play, pause, speed and scrubbing. */
 #include "neatm/neatm.h"
-#include "task.h"
+#include "task_gathering.h"
 #include "util.h"
 
 #include <math.h>
@@ -132,16 +132,16 @@ int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t ru
                       int generation, FILE *out)
 {
     char err[200];
-    if (spec->task != NEATM_TASK_GATHERING || neatm_replay_check(g, err, sizeof err))
+    if (!neatm_gathering_of(spec) || neatm_replay_check(g, err, sizeof err))
         return -1;
     neatm_morphology body = gathering_morphology(g);
     uint64_t seed = gathering_layout_seed(run_seed, generation, 0);
-    neatm_world *w = neatm_world_create(&spec->sim, &body, seed, err, sizeof err);
+    neatm_world *w = neatm_world_create(&neatm_gathering_of(spec)->sim, &body, seed, err, sizeof err);
     if (!w)
         return -1;
     gathering_team team;
     team.net = neatm_network_compile(g, spec->neat.slope);
-    const neatm_sim_def *d = &spec->sim;
+    const neatm_sim_def *d = &neatm_gathering_of(spec)->sim;
     fputs(page_head, out);
     fprintf(out, "const WORLD = {\"width\":%g,\"height\":%g,\"zone\":[%g,%g,%g,%g],"
                  "\"radius\":%g,\"steps\":%d,\"robots\":%d,\"sizes\":[%g,%g,%g],\"blocks\":[",

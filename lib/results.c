@@ -1,4 +1,5 @@
 #include "results.h"
+#include "morph.h"
 #include "neatm/neatm.h"
 #include "util.h"
 
@@ -32,6 +33,26 @@ generation_row *run_state_reserve_row(run_state *st)
     return &st->rows[st->n_rows];
 }
 
+run_columns run_columns_of(const neatm_task *task)
+{
+    run_columns c;
+    memset(&c, 0, sizeof c);
+    for (int i = 0; i < MORPH_N_COLUMNS; i++)
+        c.column[c.n++] = morph_columns[i];
+    c.n_body = c.n;
+    for (int i = 0; i < task->n_columns; i++)
+        c.column[c.n++] = task->columns[i];
+    return c;
+}
+
+void run_columns_fill(const run_columns *cols, const neatm_task *task, const void *params,
+                      const neatm_population *pop, generation_row *row)
+{
+    morph_generation_values(pop, row->extra);
+    if (cols->n > cols->n_body)
+        task->generation_values(params, pop, row->extra + cols->n_body);
+}
+
 #define MAX_RUN_FILE_BYTES ((size_t)1 << 30)
 #define RUN_MAGIC "neatm-run 2"
 
@@ -46,8 +67,8 @@ static int write_with_checksum(const char *path, char *text, size_t len, uint64_
     return rc;
 }
 
-int write_generations_csv(const char *path, const generation_row *rows, int n,
-                          uint64_t *checksum)
+int write_generations_csv(const char *path, const run_columns *cols,
+                          const generation_row *rows, int n, uint64_t *checksum)
 {
     char *text = NULL;
     size_t len = 0;
@@ -55,19 +76,23 @@ int write_generations_csv(const char *path, const generation_row *rows, int n,
     if (!out)
         return -1;
     fprintf(out, "generation,best_fitness,mean_fitness,median_fitness,best_score,species,"
-                 "best_hidden_nodes,mean_hidden_nodes,mean_connections,best_ir_sensors,"
-                 "best_ultrasonic_sensors,mean_ir_sensors,mean_ultrasonic_sensors,"
-                 "best_ir_fov,best_ir_range,best_ultrasonic_fov,best_ultrasonic_range,"
-                 "evaluations,solved,generation_seconds,wall_seconds\n");
+                 "best_hidden_nodes,mean_hidden_nodes,mean_connections,");
+    for (int c = 0; c < cols->n; c++)
+        fprintf(out, "%s,", cols->column[c].name);
+    fprintf(out, "evaluations,solved,generation_seconds,wall_seconds\n");
     for (int i = 0; i < n; i++) {
         const generation_row *r = &rows[i];
-        fprintf(out, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%d,%d,%.17g,%.17g,"
-                     "%.17g,%.17g,%.17g,%.17g,%lld,%d,%.6f,%.6f\n",
-                r->generation, r->best_fitness, r->mean_fitness, r->median_fitness,
-                r->best_score, r->species, r->best_hidden, r->mean_hidden, r->mean_connections,
-                r->best_sensors[0], r->best_sensors[1], r->mean_sensors[0], r->mean_sensors[1],
-                r->best_fov[0], r->best_range[0], r->best_fov[1], r->best_range[1],
-                r->evaluations, r->solved, r->generation_seconds, r->wall_seconds);
+        fprintf(out, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,", r->generation,
+                r->best_fitness, r->mean_fitness, r->median_fitness, r->best_score, r->species,
+                r->best_hidden, r->mean_hidden, r->mean_connections);
+        for (int c = 0; c < cols->n; c++) {
+            if (cols->column[c].integer)
+                fprintf(out, "%d,", (int)r->extra[c]);
+            else
+                fprintf(out, "%.17g,", r->extra[c]);
+        }
+        fprintf(out, "%lld,%d,%.6f,%.6f\n", r->evaluations, r->solved, r->generation_seconds,
+                r->wall_seconds);
     }
     if (fclose(out) != 0) {
         free(text);
@@ -309,16 +334,10 @@ static void write_champion(FILE *out, const char *run_root, const neatm_spec *sp
     free(path);
     if (!g)
         return;
-    fprintf(out, ", \"champion\": {\"hidden_nodes\": %d, \"connections\": %d, \"sensors\": [",
+    fprintf(out, ", \"champion\": {\"hidden_nodes\": %d, \"connections\": %d",
             neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN), neatm_genome_count_enabled(g));
-    for (int s = 0; s < g->n_sensors; s++) {
-        const neatm_sensor_gene *sg = &g->sensors[s];
-        fprintf(out, "%s{\"type\": \"%s\", \"bearing\": %.6g, \"orientation\": %.6g, "
-                     "\"fov\": %.6g, \"range\": %.6g}",
-                s ? ", " : "", sg->type ? "ultrasonic" : "ir", sg->bearing, sg->orientation,
-                g->fov[sg->type], g->range[sg->type]);
-    }
-    fprintf(out, "]}");
+    morph_champion_json(g, out);
+    fprintf(out, "}");
     neatm_genome_destroy(g);
 }
 
@@ -338,17 +357,14 @@ int write_summary_json(const char *path, const neatm_spec *spec, int threads,
 
     fprintf(out, "{\n  \"spec\": ");
     json_string(out, spec->name);
-    fprintf(out, ",\n  \"task\": \"%s\",\n  \"version\": \"%s\",\n", neatm_task_name(spec->task),
+    fprintf(out, ",\n  \"task\": \"%s\",\n  \"version\": \"%s\",\n", spec->task->name,
             NEATM_VERSION);
     /* Seeds also as strings: jq and JavaScript round numbers past 2^53. */
     fprintf(out, "  \"seed\": %llu,\n  \"seed_string\": \"%llu\",\n  \"threads\": %d,\n",
             (unsigned long long)spec->seed, (unsigned long long)spec->seed, threads);
     fprintf(out, "  \"population\": %d,\n", spec->neat.population);
-    if (spec->task == NEATM_TASK_GATHERING)
-        fprintf(out, "  \"blocks\": {\"small\": %d, \"medium\": %d, \"large\": %d},\n"
-                     "  \"generations\": %d,\n  \"epochs\": %d,\n  \"steps\": %d,\n",
-                spec->sim.blocks[0], spec->sim.blocks[1], spec->sim.blocks[2],
-                spec->generations, spec->epochs, spec->sim.steps);
+    if (spec->task->summary_fields)
+        spec->task->summary_fields(neatm_spec_params_const(spec), spec, out);
     write_aggregates(out, records, n, -1, median_ms, "  ");
     fprintf(out, ",\n  \"methods\": {\n");
     for (int m = 0; m < spec->n_methods; m++) {

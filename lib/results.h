@@ -4,6 +4,23 @@
 
 #include "neatm/neat.h"
 #include "neatm/spec.h"
+#include "neatm/task.h"
+
+/* The columns of a run's rows between the network's and the counts: the body's (every task's
+ * genomes carry sensor genes, none without a body), then the task's own. */
+#define RUN_MAX_EXTRA (16 + NEATM_MAX_TASK_COLUMNS)
+typedef struct run_columns {
+    int n;
+    neatm_column column[RUN_MAX_EXTRA];
+    int n_body;                  /* the first n_body are the body's */
+} run_columns;
+
+/* The columns of a run of this task. */
+run_columns run_columns_of(const neatm_task *task);
+/* Their values for an evaluated population, into row->extra. */
+struct generation_row;
+void run_columns_fill(const run_columns *cols, const neatm_task *task, const void *params,
+                      const neatm_population *pop, struct generation_row *row);
 
 typedef struct generation_row {
     int generation;
@@ -11,9 +28,7 @@ typedef struct generation_row {
     int species;
     int best_hidden;
     double mean_hidden, mean_connections;
-    double mean_sensors[2];      /* IR, ultrasonic: mean over the population */
-    int best_sensors[2];         /* of the best genome */
-    double best_fov[2], best_range[2]; /* of the best genome, per type (0 without a body) */
+    double extra[RUN_MAX_EXTRA]; /* the run_columns' values */
     long long evaluations;       /* genomes evaluated so far, this generation included */
     int solved;                  /* genomes of this generation that solve the task */
     double generation_seconds;   /* timing: evaluation and reproduction */
@@ -56,13 +71,14 @@ generation_row *run_state_reserve_row(run_state *st);
 /* DIR/METHOD/run-NN/checkpoint: everything a run needs to go on after its last finished
  * generation (its rows, champion, record so far and the population), with a format version
  * and a checksum; written through a temporary name each generation. */
-int checkpoint_save(const char *path, const char *method, const run_state *st,
-                    const run_record *rec, long long evaluations, const neatm_population *pop);
+int checkpoint_save(const char *path, const char *method, const run_columns *cols,
+                    const run_state *st, const run_record *rec, long long evaluations,
+                    const neatm_population *pop);
 /* Fills st (its rows, at most `capacity` of them), rec, evaluations and *pop. On failure
  * returns -1 with a reason (naming the problem) in err. */
-int checkpoint_load(const char *path, const neatm_neat_def *def, int capacity, run_state *st,
-                    run_record *rec, long long *evaluations, neatm_population **pop, char *err,
-                    size_t err_size);
+int checkpoint_load(const char *path, const neatm_neat_def *def, const run_columns *cols,
+                    int capacity, run_state *st, run_record *rec, long long *evaluations,
+                    neatm_population **pop, char *err, size_t err_size);
 
 /* DIR/METHOD/run-NN/run.txt: one run's record, so that a summary can be rebuilt from the run
  * folders alone (runs spread over machines with --only, or `neatm summarize`). It carries
@@ -78,8 +94,8 @@ int verify_run_files(const char *dir, const run_record *rec, char *err, size_t e
 int read_generation_ms(const char *path, double **ms);
 
 /* Write generations.csv and champion.genome, each giving back the checksum run.txt records. */
-int write_generations_csv(const char *path, const generation_row *rows, int n,
-                          uint64_t *checksum);
+int write_generations_csv(const char *path, const run_columns *cols,
+                          const generation_row *rows, int n, uint64_t *checksum);
 int save_champion_genome(const char *path, const neatm_genome *g, uint64_t *checksum);
 int write_summary_json(const char *path, const neatm_spec *spec, int threads,
                        const run_record *records, int n, const double *generation_ms,

@@ -228,7 +228,7 @@ static void flatten(loader *ld, yaml_document_t *doc, yaml_node_t *map, const ch
         size_t len = strlen(prefix) + strlen(name) + 2;
         char *path = neatm_xmalloc(len);
         snprintf(path, len, "%s%s%s", prefix, *prefix ? "." : "", name);
-        const spec_key *key = spec_schema_find(path);
+        const spec_key *key = spec_schema_lookup(path);
         spec_value value;
         char shown[SPEC_EXCERPT_SIZE];
         if (duplicate[i]) {
@@ -470,7 +470,7 @@ static void load_override(loader *ld, const char *text)
     char *path = neatm_xmalloc((size_t)(eq - text) + 1);
     memcpy(path, text, (size_t)(eq - text));
     path[eq - text] = '\0';
-    const spec_key *key = spec_schema_find(path);
+    const spec_key *key = spec_schema_lookup(path);
     if (!key) {
         report_unknown(ld, file, 1, 1, path);
         free(path);
@@ -495,13 +495,46 @@ static void load_override(loader *ld, const char *text)
     free(path);
 }
 
-static const spec_value *locate_leaf(void *ctx, const spec_key *key)
+static const spec_value *locate_leaf(void *ctx, const char *path)
 {
     const loader *ld = ctx;
     for (int i = 0; i < ld->n_leaves; i++)
-        if (ld->leaves[i].key == key)
+        if (strcmp(ld->leaves[i].key->path, path) == 0)
             return &ld->leaves[i].value;
     return NULL;
+}
+
+/* The task first (it resets the task's parameters to their defaults), then the spec's own
+ * keys and those of its task. A key of another task is an error at its value, unless the
+ * task itself was wrong: then its keys cannot be judged. */
+static void apply_leaves(const loader *ld, neatm_spec *spec, neatm_diag *diag)
+{
+    const spec_key *task_key = spec_schema_find("task");
+    int task_ok = 1;
+    for (int i = 0; i < ld->n_leaves; i++) {
+        if (ld->leaves[i].key == task_key) {
+            int before = diag->count + diag->omitted;
+            spec_schema_apply(task_key, &ld->leaves[i].value, spec, diag);
+            task_ok = diag->count + diag->omitted == before;
+        }
+    }
+    for (int i = 0; i < ld->n_leaves; i++) {
+        const spec_key *key = ld->leaves[i].key;
+        const spec_value *v = &ld->leaves[i].value;
+        const neatm_task *owner = spec_schema_owner(key);
+        if (key == task_key)
+            continue;
+        if (owner) {
+            key = spec_schema_find_task(spec->task, key->path);
+            if (!key && task_ok)
+                diag_add(diag, v->file, v->line, v->col, "%s is a key of task %s, and this "
+                         "spec's task is %s", ld->leaves[i].key->path, owner->name,
+                         spec->task->name);
+            if (!key)
+                continue;
+        }
+        spec_schema_apply(key, v, spec, diag);
+    }
 }
 
 static void spec_name_from_path(const char *path, char *name, size_t size)
@@ -526,8 +559,7 @@ int neatm_spec_load(const char *path, const char *const *overrides, int n_overri
 
     neatm_spec spec = neatm_default_spec();
     spec_name_from_path(path, spec.name, sizeof spec.name);
-    for (int i = 0; i < ld.n_leaves; i++)
-        spec_schema_apply(ld.leaves[i].key, &ld.leaves[i].value, &spec, diag);
+    apply_leaves(&ld, &spec, diag);
     if (diag->count == 0) {
         spec_where where = {path, locate_leaf, &ld};
         spec_schema_check(&spec, &where, diag);

@@ -11,11 +11,9 @@
 #include <string.h>
 #include <strings.h>
 
-static const char *const task_names[] = {"xor", "gathering", NULL};
 static const char *const method_names[] = {"neat", "neatm", NULL};
 static const char *const bias_names[] = {"evolvable", "fixed", NULL};
 static const char *const normalize_names[] = {"neat", "none", NULL};
-static const char *const motion_names[] = {"differential", "vector", NULL}; /* neatm_motion */
 
 #define AT(field) offsetof(neatm_spec, field)
 
@@ -27,21 +25,18 @@ static const char *const motion_names[] = {"differential", "vector", NULL}; /* n
  *                    holds all rows so far. The paper runs 250.
  *   MAX_POPULATION   every genome is allocated up front and evaluated every generation: 10^5
  *                    XOR genomes take some 200 MB. The paper uses 100.
- *   MAX_EPOCHS       lifetimes per genome per generation, each a slot of the generation's
- *                    results: with MAX_POPULATION at most 10^7 slots (240 MB). The paper: 5.
- *   sim.*            the simulator's own table (sim_check.h), which the C API holds defs to.
+ *   tasks' keys      in each task's own table (lib/task_*.c).
  *   MAX_THRESHOLD    counts only compared with (stagnation, normalisation, elitism): they cost
  *                    nothing, and past any real size they all mean "never".
  * Real-valued weights and coefficients stay within 1e6, which keeps every product finite. */
 #define MAX_RUNS 100000
 #define MAX_GENERATIONS 100000
 #define MAX_POPULATION 100000
-#define MAX_EPOCHS 100
 #define MAX_THRESHOLD 1e9
 
 /* Sections stay contiguous: the YAML writer opens a mapping when the prefix changes. */
 static const spec_key schema[] = {
-    {"task", SPEC_ENUM, AT(task), 0, 0, 0, 0, task_names, "what is evolved"},
+    {"task", SPEC_TASK, AT(task), 0, 0, 0, 0, NULL, "what is evolved: a registered task"},
     {"methods", SPEC_METHODS, AT(methods), 0, 0, 0, 0, method_names,
      "methods run side by side"},
     {"runs", SPEC_INT, AT(runs), 1, MAX_RUNS, 0, 0, NULL, "independent runs per method"},
@@ -85,53 +80,6 @@ static const spec_key schema[] = {
     {"neat.remove_link", SPEC_DOUBLE, AT(neat.remove_link), 0, 1, 0, 0, NULL, ""},
     {"neat.slope", SPEC_DOUBLE, AT(neat.slope), 0, 1e6, 1, 0, NULL, ""},
 
-    {"epochs", SPEC_INT, AT(epochs), 1, MAX_EPOCHS, 0, 0, NULL, "lifetimes per genome"},
-
-    /* The simulator's limits come from its own table (sim_check.h): a spec that loads runs. */
-    {"sim.robots", SPEC_INT, AT(sim.robots), SIM_LIMIT_COUNT, NULL, ""},
-    {"sim.small_blocks", SPEC_INT, AT(sim.blocks[0]), SIM_LIMIT_COUNT, NULL, ""},
-    {"sim.medium_blocks", SPEC_INT, AT(sim.blocks[1]), SIM_LIMIT_COUNT, NULL, ""},
-    {"sim.large_blocks", SPEC_INT, AT(sim.blocks[2]), SIM_LIMIT_COUNT, NULL, ""},
-    {"sim.steps", SPEC_INT, AT(sim.steps), SIM_LIMIT_STEPS, NULL, ""},
-    {"sim.max_step", SPEC_DOUBLE, AT(sim.max_step), SIM_LIMIT_MAX_STEP, NULL, ""},
-    {"sim.motion", SPEC_ENUM, AT(sim.motion), 0, 0, 0, 0, motion_names,
-     "differential: two wheel motors (docs/model.md 2); vector: the earlier model, for comparison"},
-    {"sim.wheel_base", SPEC_DOUBLE, AT(sim.wheel_base), SIM_LIMIT_WHEEL_BASE, NULL,
-     "distance between the two wheels (differential motion)"},
-    {"sim.robot_diameter", SPEC_DOUBLE, AT(sim.robot_diameter), SIM_LIMIT_ROBOT_DIAMETER, NULL,
-     ""},
-    {"sim.grip_distance", SPEC_DOUBLE, AT(sim.grip_distance), SIM_LIMIT_GRIP_DISTANCE, NULL, ""},
-    {"sim.wait_for_help", SPEC_INT, AT(sim.wait_for_help), SIM_LIMIT_WAIT_FOR_HELP, NULL, ""},
-    {"sim.robots_in_zone", SPEC_BOOL, AT(sim.robots_in_zone), 0, 0, 0, 0, NULL, ""},
-    {"sim.spatial_hash", SPEC_BOOL, AT(sim.spatial_hash), 0, 0, 0, 0, NULL, ""},
-
-    {"neatm.initial_density", SPEC_DOUBLE, AT(neatm_initial_density), 0, 1, 0, 0, NULL, ""},
-    {"neatm.position_mutation", SPEC_DOUBLE, AT(neatm.position_mutation), 0, 1, 0, 0, NULL, ""},
-    {"neatm.fov_range_mutation", SPEC_DOUBLE, AT(neatm.fov_range_mutation), 0, 1, 0, 0, NULL,
-     ""},
-    {"neatm.number_mutation", SPEC_DOUBLE, AT(neatm.number_mutation), 0, 1, 0, 0, NULL, ""},
-    {"neatm.position_dist", SPEC_DIST, AT(neatm.position_dist), 0, 0, 0, 0, NULL, ""},
-    {"neatm.fov_range_dist", SPEC_DIST, AT(neatm.fov_range_dist), 0, 0, 0, 0, NULL, ""},
-    {"neatm.add_ir", SPEC_DOUBLE, AT(neatm.add_ir), 0, 1, 0, 0, NULL, ""},
-    {"neatm.new_link_density", SPEC_DOUBLE, AT(neatm.new_link_density), 0, 1, 0, 0, NULL, ""},
-    {"neatm.ir_weight_sigma", SPEC_DOUBLE, AT(neatm.weight_sigma[0]), 0, 1e6, 0, 0, NULL, ""},
-    {"neatm.ultrasonic_weight_sigma", SPEC_DOUBLE, AT(neatm.weight_sigma[1]), 0, 1e6, 0, 0, NULL,
-     ""},
-    {"neatm.start_ir", SPEC_INT, AT(neatm.start_sensors[0]), 0, NEATM_MAX_SENSOR_GENES, 0, 0,
-     NULL, ""},
-    {"neatm.start_ultrasonic", SPEC_INT, AT(neatm.start_sensors[1]), 0, NEATM_MAX_SENSOR_GENES,
-     0, 0, NULL, ""},
-    {"neatm.max_sensors", SPEC_INT, AT(neatm.max_sensors), 1, NEATM_MAX_SENSOR_GENES, 0, 0, NULL,
-     ""},
-    {"neatm.min_spacing", SPEC_DOUBLE, AT(neatm.min_spacing), 0, M_PI, 0, 0, NULL, ""},
-    {"neatm.fov_min", SPEC_DOUBLE, AT(neatm.fov_min), SIM_LIMIT_FOV, NULL, ""},
-    {"neatm.fov_max", SPEC_DOUBLE, AT(neatm.fov_max), SIM_LIMIT_FOV, NULL, ""},
-    {"neatm.range_min", SPEC_DOUBLE, AT(neatm.range_min), SIM_LIMIT_RANGE, NULL, ""},
-    {"neatm.range_max", SPEC_DOUBLE, AT(neatm.range_max), SIM_LIMIT_RANGE, NULL, ""},
-    {"neatm.c4", SPEC_DOUBLE, AT(neatm.c4), 0, 1e6, 0, 0, NULL, ""},
-    {"neatm.c5", SPEC_DOUBLE, AT(neatm.c5), 0, 1e6, 0, 0, NULL, ""},
-    {"neatm.c6", SPEC_DOUBLE, AT(neatm.c6), 0, 1e6, 0, 0, NULL, ""},
-    {"neatm.c7", SPEC_DOUBLE, AT(neatm.c7), 0, 1e6, 0, 0, NULL, ""},
 };
 
 #define N_KEYS ((int)(sizeof schema / sizeof schema[0]))
@@ -144,60 +92,120 @@ const spec_key *spec_schema_find(const char *path)
     return NULL;
 }
 
+const spec_key *spec_schema_find_task(const neatm_task *t, const char *path)
+{
+    for (int i = 0; t && i < t->n_params; i++)
+        if (strcmp(t->params[i].path, path) == 0)
+            return &t->params[i];
+    return NULL;
+}
+
+const spec_key *spec_schema_lookup(const char *path)
+{
+    const spec_key *key = spec_schema_find(path);
+    for (int k = 0; !key && k < neatm_task_count(); k++)
+        key = spec_schema_find_task(neatm_task_at(k), path);
+    return key;
+}
+
+const neatm_task *spec_schema_owner(const spec_key *key)
+{
+    for (int k = 0; k < neatm_task_count(); k++) {
+        const neatm_task *t = neatm_task_at(k);
+        if (t->n_params > 0 && key >= t->params && key < t->params + t->n_params)
+            return t;
+    }
+    return NULL;
+}
+
+/* Every key, the spec's own then each task's: visit(key, ctx) until it returns non-zero. */
+static const spec_key *each_key(int (*visit)(const spec_key *key, void *ctx), void *ctx)
+{
+    for (int i = 0; i < N_KEYS; i++)
+        if (visit(&schema[i], ctx))
+            return &schema[i];
+    for (int k = 0; k < neatm_task_count(); k++) {
+        const neatm_task *t = neatm_task_at(k);
+        for (int i = 0; i < t->n_params; i++)
+            if (visit(&t->params[i], ctx))
+                return &t->params[i];
+    }
+    return NULL;
+}
+
+static int opens_section(const spec_key *key, void *ctx)
+{
+    const char *path = ctx;
+    size_t n = strlen(path);
+    return strncmp(key->path, path, n) == 0 && key->path[n] == '.';
+}
+
 int spec_schema_is_section(const char *path)
 {
-    size_t n = strlen(path);
-    for (int i = 0; i < N_KEYS; i++)
-        if (strncmp(schema[i].path, path, n) == 0 && schema[i].path[n] == '.')
-            return 1;
-    return 0;
+    return each_key(opens_section, (void *)path) != NULL;
 }
 
 /* The one key whose last part is exactly path ("population" -> "neat.population"), or NULL
  * if none or several are. */
-static const char *key_ending_in(const char *path)
+typedef struct ending_search {
+    const char *path;
+    const char *found;
+    int several;
+} ending_search;
+
+static int ends_in(const spec_key *key, void *ctx)
 {
-    const char *found = NULL;
-    size_t n = strlen(path);
-    for (int i = 0; i < N_KEYS; i++) {
-        const char *key = schema[i].path;
-        size_t m = strlen(key);
-        if (m > n && key[m - n - 1] == '.' && strcmp(key + m - n, path) == 0) {
-            if (found)
-                return NULL;
-            found = key;
-        }
+    ending_search *e = ctx;
+    size_t n = strlen(e->path), m = strlen(key->path);
+    if (m > n && key->path[m - n - 1] == '.' && strcmp(key->path + m - n, e->path) == 0) {
+        if (e->found && strcmp(e->found, key->path) != 0)
+            e->several = 1;
+        e->found = key->path;
     }
-    return found;
+    return 0;
+}
+
+typedef struct close_search {
+    const char *path;
+    size_t n;
+    int limit;
+    const char *best;
+    int best_d;
+} close_search;
+
+static int closer(const spec_key *key, void *ctx)
+{
+    close_search *c = ctx;
+    /* The distance is at least the difference in length: a key too long or too short to be
+     * within the limit is not worth the quadratic comparison (nor is a huge path). */
+    size_t m = strlen(key->path);
+    if ((c->n > m ? c->n - m : m - c->n) > (size_t)c->limit)
+        return 0;
+    int d = spec_edit_distance(c->path, key->path);
+    if (!c->best || d < c->best_d) {
+        c->best = key->path;
+        c->best_d = d;
+    }
+    return 0;
 }
 
 const char *spec_schema_suggest(const char *path)
 {
-    const char *section_less = strchr(path, '.') ? NULL : key_ending_in(path);
-    if (section_less)
-        return section_less;
-    const char *best = NULL;
-    int best_d = 0;
-    size_t n = strlen(path);
-    int limit = n / 3 > 2 ? (int)(n / 3) : 2;
-    for (int i = 0; i < N_KEYS; i++) {
-        /* The distance is at least the difference in length: a key too long or too short to
-         * be within the limit is not worth the quadratic comparison (nor is a huge path). */
-        size_t m = strlen(schema[i].path);
-        if ((n > m ? n - m : m - n) > (size_t)limit)
-            continue;
-        int d = spec_edit_distance(path, schema[i].path);
-        if (!best || d < best_d) {
-            best = schema[i].path;
-            best_d = d;
-        }
+    if (!strchr(path, '.')) {
+        ending_search e = {path, NULL, 0};
+        each_key(ends_in, &e);
+        if (e.found && !e.several)
+            return e.found;
     }
-    return best && best_d <= limit ? best : NULL;
+    size_t n = strlen(path);
+    close_search c = {path, n, n / 3 > 2 ? (int)(n / 3) : 2, NULL, 0};
+    each_key(closer, &c);
+    return c.best && c.best_d <= c.limit ? c.best : NULL;
 }
 
-static const char *type_word(spec_type t)
+static const char *type_word(neatm_param_type t)
 {
-    switch (t) {
+    switch ((int)t) {
     case SPEC_INT:
     case SPEC_SEED:
         return "an integer";
@@ -209,6 +217,8 @@ static const char *type_word(spec_type t)
         return "a name";
     case SPEC_DIST:
         return "a distribution";
+    case SPEC_TASK:
+        return "a task's name";
     case SPEC_METHODS:
     default:
         return "a list of methods";
@@ -232,17 +242,29 @@ static int find_name(const char *const *names, const char *s)
     return -1;
 }
 
+/* The registered tasks' names, NULL-terminated, for the task key's messages. */
+static const char *const *task_names(const char *names[NEATM_MAX_TASKS + 16])
+{
+    int n = 0;
+    for (int k = 0; k < neatm_task_count() && n < NEATM_MAX_TASKS + 15; k++)
+        names[n++] = neatm_task_at(k)->name;
+    names[n] = NULL;
+    return names;
+}
+
 static void bad_name(const spec_key *key, const spec_value *v, const char *s, neatm_diag *diag)
 {
-    char all[256];
+    char all[1024];
     const char *close = NULL;
-    list_names(key->names, all, sizeof all);
+    const char *tasks[NEATM_MAX_TASKS + 16];
+    const char *const *names = key->type == SPEC_TASK ? task_names(tasks) : key->names;
+    list_names(names, all, sizeof all);
     int best = 3; /* suggest only names within two edits, the closest first */
-    for (int i = 0; key->names[i]; i++) {
-        int d = spec_edit_distance(s, key->names[i]);
+    for (int i = 0; names[i]; i++) {
+        int d = spec_edit_distance(s, names[i]);
         if (d < best) {
             best = d;
-            close = key->names[i];
+            close = names[i];
         }
     }
     char shown[SPEC_EXCERPT_SIZE];
@@ -276,15 +298,33 @@ static int check_range(const spec_key *key, const spec_value *v, double x, neatm
     return -1;
 }
 
+/* Where a key's value lives: in the spec for its own keys, else in the task's parameters. */
+static int is_own_key(const spec_key *key)
+{
+    return key >= schema && key < schema + N_KEYS;
+}
+
+static char *key_slot(const spec_key *key, neatm_spec *spec)
+{
+    return is_own_key(key) ? (char *)spec + key->offset
+                           : (char *)neatm_spec_params(spec) + key->offset;
+}
+
+static const char *key_slot_const(const spec_key *key, const neatm_spec *spec)
+{
+    return is_own_key(key) ? (const char *)spec + key->offset
+                           : (const char *)neatm_spec_params_const(spec) + key->offset;
+}
+
 static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *spec,
                          neatm_diag *diag)
 {
-    char *slot = (char *)spec + key->offset;
+    char *slot = key_slot(key, spec);
     const char *s = v->items[0];
     char err[256], shown[SPEC_EXCERPT_SIZE];
     spec_excerpt(s, shown);
     double x;
-    switch (key->type) {
+    switch ((int)key->type) {
     case SPEC_INT:
         if (spec_parse_number(s, &x, err, sizeof err)) {
             diag_add(diag, v->file, v->line, v->col, "%s expects an integer, got '%s' (%s)",
@@ -341,7 +381,12 @@ static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *s
         if (spec_parse_dist(s, (neatm_dist *)slot, err, sizeof err))
             diag_add(diag, v->file, v->line, v->col, "%s: %s, got '%s'", key->path, err, shown);
         return;
-    case SPEC_METHODS:
+    case SPEC_TASK:
+        /* Its parameters start at their defaults: the loader applies the task first. */
+        if (neatm_spec_set_task(spec, s))
+            bad_name(key, v, s, diag);
+        return;
+    default:
         return;
     }
 }
@@ -400,7 +445,7 @@ static void report_keys(const spec_where *where, const char *const *keys, neatm_
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     for (int i = 0; keys[i]; i++) {
-        const spec_value *v = where->locate(where->ctx, spec_schema_find(keys[i]));
+        const spec_value *v = where->locate(where->ctx, keys[i]);
         if (v) {
             diag_add(diag, v->file, v->line, v->col, "%s", msg);
             return;
@@ -409,42 +454,41 @@ static void report_keys(const spec_where *where, const char *const *keys, neatm_
     diag_add(diag, where->file, 1, 1, "%s", msg);
 }
 
+typedef struct task_problem {
+    const spec_where *where;
+    neatm_diag *diag;
+} task_problem;
+
+static void report_task_problem(void *ctx, const char *const *keys, const char *message)
+{
+    task_problem *tp = ctx;
+    report_keys(tp->where, keys, tp->diag, "%s", message);
+}
+
 void spec_schema_check(const neatm_spec *spec, const spec_where *where, neatm_diag *diag)
 {
     static const char *const method_keys[] = {"methods", "task", NULL};
-    static const char *const sensor_keys[] = {"neatm.start_ir", "neatm.start_ultrasonic",
-                                              "neatm.max_sensors", NULL};
-    static const char *const limit_keys[] = {"neatm.fov_min", "neatm.fov_max",
-                                             "neatm.range_min", "neatm.range_max", NULL};
     static const char *const weight_keys[] = {"neat.weight_min", "neat.weight_max", NULL};
     for (int m = 0; m < spec->n_methods; m++)
-        if (spec->methods[m] == NEATM_METHOD_NEATM && spec->task != NEATM_TASK_GATHERING)
+        if (spec->methods[m] == NEATM_METHOD_NEATM && !spec->task->has_body)
             report_keys(where, method_keys, diag,
-                        "method neatm needs a body: use task: gathering");
-    const neatm_morph_def *n = &spec->neatm;
-    if (n->start_sensors[0] + n->start_sensors[1] < 1 ||
-        n->start_sensors[0] + n->start_sensors[1] > n->max_sensors)
-        report_keys(where, sensor_keys, diag,
-                    "neatm.start_ir + neatm.start_ultrasonic must be 1 to neatm.max_sensors (%d)",
-                    n->max_sensors);
-    if (n->fov_min > n->fov_max || n->range_min > n->range_max)
-        report_keys(where, limit_keys, diag,
-                    "neatm FOV and range limits: min must not exceed max");
+                        "method neatm needs a body: task %s has none (use task: gathering)",
+                        spec->task->name);
     if (spec->neat.weight_min >= spec->neat.weight_max)
         report_keys(where, weight_keys, diag,
                     "neat.weight_min (%g) must be below neat.weight_max (%g)",
                     spec->neat.weight_min, spec->neat.weight_max);
-    /* The rules between sim fields (each key alone is in range by now). */
-    static const char *const sim_keys[] = {"sim.robot_diameter", "sim.robots", NULL};
-    char reason[256];
-    if (neatm_sim_def_check(&spec->sim, reason, sizeof reason))
-        report_keys(where, sim_keys, diag, "sim: %s", reason);
+    /* The task's rules between its keys (each key alone is in range by now). */
+    if (spec->task->check) {
+        task_problem tp = {where, diag};
+        spec->task->check(neatm_spec_params_const(spec), report_task_problem, &tp);
+    }
 }
 
 static void format_value(const spec_key *key, const neatm_spec *spec, char *buf, size_t size)
 {
-    const char *slot = (const char *)spec + key->offset;
-    switch (key->type) {
+    const char *slot = key_slot_const(key, spec);
+    switch ((int)key->type) {
     case SPEC_INT:
         snprintf(buf, size, "%d", *(const int *)slot);
         return;
@@ -463,6 +507,9 @@ static void format_value(const spec_key *key, const neatm_spec *spec, char *buf,
     case SPEC_DIST:
         spec_format_dist((const neatm_dist *)slot, buf, size);
         return;
+    case SPEC_TASK:
+        snprintf(buf, size, "%s", neatm_spec_task_name(spec));
+        return;
     case SPEC_METHODS: {
         size_t n = (size_t)snprintf(buf, size, "[");
         for (int i = 0; i < spec->n_methods && n < size; i++)
@@ -472,15 +519,30 @@ static void format_value(const spec_key *key, const neatm_spec *spec, char *buf,
             snprintf(buf + n, size - n, "]");
         return;
     }
+    default:
+        buf[0] = '\0';
+        return;
     }
+}
+
+/* The spec's own keys, then its task's: key i of count. */
+static int key_count(const neatm_spec *spec)
+{
+    return N_KEYS + spec->task->n_params;
+}
+
+static const spec_key *key_at(const neatm_spec *spec, int i)
+{
+    return i < N_KEYS ? &schema[i] : &spec->task->params[i - N_KEYS];
 }
 
 void neatm_spec_write(const neatm_spec *spec, FILE *out)
 {
     const char *open = ""; /* the section currently open, "" at top level */
     size_t open_len = 0;
-    for (int i = 0; i < N_KEYS; i++) {
-        const char *path = schema[i].path;
+    for (int i = 0; i < key_count(spec); i++) {
+        const spec_key *key = key_at(spec, i);
+        const char *path = key->path;
         const char *dot = strrchr(path, '.');
         size_t section_len = dot ? (size_t)(dot - path) : 0;
         if (section_len != open_len || strncmp(path, open, section_len) != 0) {
@@ -490,7 +552,7 @@ void neatm_spec_write(const neatm_spec *spec, FILE *out)
             open_len = section_len;
         }
         char value[256];
-        format_value(&schema[i], spec, value, sizeof value);
+        format_value(key, spec, value, sizeof value);
         fprintf(out, "%s%s: %s\n", section_len ? "  " : "", dot ? dot + 1 : path, value);
     }
 }
@@ -500,18 +562,21 @@ int neatm_spec_diff(const neatm_spec *a, const neatm_spec *b, const char *const 
 {
     int n = 0;
     out[0] = '\0';
-    for (int i = 0; i < N_KEYS; i++) {
+    /* Specs of two tasks differ in the task; their parameters cannot be compared. */
+    int keys = a->task == b->task ? key_count(a) : N_KEYS;
+    for (int i = 0; i < keys; i++) {
+        const spec_key *key = key_at(a, i);
         int skip = 0;
         for (int k = 0; ignore && ignore[k]; k++)
-            skip |= strcmp(ignore[k], schema[i].path) == 0;
+            skip |= strcmp(ignore[k], key->path) == 0;
         char va[256], vb[256];
-        format_value(&schema[i], a, va, sizeof va);
-        format_value(&schema[i], b, vb, sizeof vb);
+        format_value(key, a, va, sizeof va);
+        format_value(key, b, vb, sizeof vb);
         if (skip || strcmp(va, vb) == 0)
             continue;
         size_t used = strlen(out);
-        snprintf(out + used, out_size - used, "%s%s: %s -> %s", n ? ", " : "", schema[i].path,
-                 va, vb);
+        snprintf(out + used, out_size - used, "%s%s: %s -> %s", n ? ", " : "", key->path, va,
+                 vb);
         n++;
     }
     return n;

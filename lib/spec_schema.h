@@ -3,28 +3,21 @@
 #define NEATM_SPEC_SCHEMA_H
 
 #include "neatm/spec.h"
+#include "neatm/task.h"
 
 #include <stddef.h>
 
-typedef enum spec_type {
-    SPEC_INT,
-    SPEC_SEED,
-    SPEC_DOUBLE,
-    SPEC_BOOL,
-    SPEC_ENUM,
-    SPEC_DIST,
-    SPEC_METHODS
-} spec_type;
-
-typedef struct spec_key {
-    const char *path;              /* dotted, e.g. "neat.population" */
-    spec_type type;
-    size_t offset;                 /* into neatm_spec */
-    double min, max;               /* for numbers */
-    int min_open, max_open;        /* exclusive bounds */
-    const char *const *names;      /* for enums, NULL-terminated */
-    const char *help;
-} spec_key;
+/* A key is a task's (neatm/task.h), offset into its parameter struct, or one of the spec's
+ * own, offset into neatm_spec. The spec's own have two more types. */
+typedef neatm_param spec_key;
+#define SPEC_INT NEATM_PARAM_INT
+#define SPEC_SEED NEATM_PARAM_SEED
+#define SPEC_DOUBLE NEATM_PARAM_DOUBLE
+#define SPEC_BOOL NEATM_PARAM_BOOL
+#define SPEC_ENUM NEATM_PARAM_ENUM
+#define SPEC_DIST NEATM_PARAM_DIST
+#define SPEC_METHODS ((neatm_param_type)100) /* the methods list */
+#define SPEC_TASK ((neatm_param_type)101)    /* a registered task's name */
 
 /* A value as the YAML gave it: one scalar, or a sequence of scalars. */
 typedef struct spec_value {
@@ -35,8 +28,15 @@ typedef struct spec_value {
     int line, col;
 } spec_value;
 
+/* One of the spec's own keys, or NULL. */
 const spec_key *spec_schema_find(const char *path);
-/* Is path a section (a prefix of some key followed by '.')? */
+/* A key of task t, or NULL. */
+const spec_key *spec_schema_find_task(const neatm_task *t, const char *path);
+/* The spec's own key, else the first registered task's of that path, or NULL. */
+const spec_key *spec_schema_lookup(const char *path);
+/* The registered task whose key this is, or NULL for the spec's own. */
+const neatm_task *spec_schema_owner(const spec_key *key);
+/* Is path a section (a prefix of some key, the spec's or a task's, followed by '.')? */
 int spec_schema_is_section(const char *path);
 /* The known key or section closest to path, or NULL if none is close. */
 const char *spec_schema_suggest(const char *path);
@@ -46,8 +46,8 @@ void spec_schema_apply(const spec_key *key, const spec_value *value, neatm_spec 
 /* Where the spec set each key, for the messages of checks that involve several. */
 typedef struct spec_where {
     const char *file;            /* the spec, for what no key of it set */
-    /* The value the spec gave key, or NULL if it kept the default. */
-    const spec_value *(*locate)(void *ctx, const spec_key *key);
+    /* The value the spec gave the key of this path, or NULL if it kept the default. */
+    const spec_value *(*locate)(void *ctx, const char *path);
     void *ctx;
 } spec_where;
 

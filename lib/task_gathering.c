@@ -1,9 +1,14 @@
 /* The collective gathering task (paper sections III-V): a genome becomes one controller and
  * one body, copied to every robot of the team, and is scored over `epochs` lifetimes. */
-#include "task.h"
+#include "task_gathering.h"
+#include "neatm/experiment.h"
 #include "neatm/sim.h"
+#include "sim_check.h"
 #include "util.h"
 
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -63,10 +68,141 @@ neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g
     return f;
 }
 
+static const char *const motion_names[] = {"differential", "vector", NULL}; /* neatm_motion */
+
+#define AT(field) offsetof(neatm_gathering_params, field)
+/* Lifetimes per genome per generation, each a slot of the generation's results: with the
+ * spec's largest population at most 10^7 slots (240 MB). The paper: 5. */
+#define MAX_EPOCHS 100
+
+/* Its keys: epochs, the simulator (sim.*) and NEAT-M's operators (neatm.*). */
+static const neatm_param params[] = {
+    {"epochs", NEATM_PARAM_INT, AT(epochs), 1, MAX_EPOCHS, 0, 0, NULL, "lifetimes per genome"},
+
+    /* The simulator's limits come from its own table (sim_check.h): a spec that loads runs. */
+    {"sim.robots", NEATM_PARAM_INT, AT(sim.robots), SIM_LIMIT_COUNT, NULL, ""},
+    {"sim.small_blocks", NEATM_PARAM_INT, AT(sim.blocks[0]), SIM_LIMIT_COUNT, NULL, ""},
+    {"sim.medium_blocks", NEATM_PARAM_INT, AT(sim.blocks[1]), SIM_LIMIT_COUNT, NULL, ""},
+    {"sim.large_blocks", NEATM_PARAM_INT, AT(sim.blocks[2]), SIM_LIMIT_COUNT, NULL, ""},
+    {"sim.steps", NEATM_PARAM_INT, AT(sim.steps), SIM_LIMIT_STEPS, NULL, ""},
+    {"sim.max_step", NEATM_PARAM_DOUBLE, AT(sim.max_step), SIM_LIMIT_MAX_STEP, NULL, ""},
+    {"sim.motion", NEATM_PARAM_ENUM, AT(sim.motion), 0, 0, 0, 0, motion_names,
+     "differential: two wheel motors (docs/model.md 2); vector: the earlier model, for comparison"},
+    {"sim.wheel_base", NEATM_PARAM_DOUBLE, AT(sim.wheel_base), SIM_LIMIT_WHEEL_BASE, NULL,
+     "distance between the two wheels (differential motion)"},
+    {"sim.robot_diameter", NEATM_PARAM_DOUBLE, AT(sim.robot_diameter), SIM_LIMIT_ROBOT_DIAMETER, NULL,
+     ""},
+    {"sim.grip_distance", NEATM_PARAM_DOUBLE, AT(sim.grip_distance), SIM_LIMIT_GRIP_DISTANCE, NULL, ""},
+    {"sim.wait_for_help", NEATM_PARAM_INT, AT(sim.wait_for_help), SIM_LIMIT_WAIT_FOR_HELP, NULL, ""},
+    {"sim.robots_in_zone", NEATM_PARAM_BOOL, AT(sim.robots_in_zone), 0, 0, 0, 0, NULL, ""},
+    {"sim.spatial_hash", NEATM_PARAM_BOOL, AT(sim.spatial_hash), 0, 0, 0, 0, NULL, ""},
+
+    {"neatm.initial_density", NEATM_PARAM_DOUBLE, AT(neatm_initial_density), 0, 1, 0, 0, NULL, ""},
+    {"neatm.position_mutation", NEATM_PARAM_DOUBLE, AT(neatm.position_mutation), 0, 1, 0, 0, NULL, ""},
+    {"neatm.fov_range_mutation", NEATM_PARAM_DOUBLE, AT(neatm.fov_range_mutation), 0, 1, 0, 0, NULL,
+     ""},
+    {"neatm.number_mutation", NEATM_PARAM_DOUBLE, AT(neatm.number_mutation), 0, 1, 0, 0, NULL, ""},
+    {"neatm.position_dist", NEATM_PARAM_DIST, AT(neatm.position_dist), 0, 0, 0, 0, NULL, ""},
+    {"neatm.fov_range_dist", NEATM_PARAM_DIST, AT(neatm.fov_range_dist), 0, 0, 0, 0, NULL, ""},
+    {"neatm.add_ir", NEATM_PARAM_DOUBLE, AT(neatm.add_ir), 0, 1, 0, 0, NULL, ""},
+    {"neatm.new_link_density", NEATM_PARAM_DOUBLE, AT(neatm.new_link_density), 0, 1, 0, 0, NULL, ""},
+    {"neatm.ir_weight_sigma", NEATM_PARAM_DOUBLE, AT(neatm.weight_sigma[0]), 0, 1e6, 0, 0, NULL, ""},
+    {"neatm.ultrasonic_weight_sigma", NEATM_PARAM_DOUBLE, AT(neatm.weight_sigma[1]), 0, 1e6, 0, 0, NULL,
+     ""},
+    {"neatm.start_ir", NEATM_PARAM_INT, AT(neatm.start_sensors[0]), 0, NEATM_MAX_SENSOR_GENES, 0, 0,
+     NULL, ""},
+    {"neatm.start_ultrasonic", NEATM_PARAM_INT, AT(neatm.start_sensors[1]), 0, NEATM_MAX_SENSOR_GENES,
+     0, 0, NULL, ""},
+    {"neatm.max_sensors", NEATM_PARAM_INT, AT(neatm.max_sensors), 1, NEATM_MAX_SENSOR_GENES, 0, 0, NULL,
+     ""},
+    {"neatm.min_spacing", NEATM_PARAM_DOUBLE, AT(neatm.min_spacing), 0, M_PI, 0, 0, NULL, ""},
+    {"neatm.fov_min", NEATM_PARAM_DOUBLE, AT(neatm.fov_min), SIM_LIMIT_FOV, NULL, ""},
+    {"neatm.fov_max", NEATM_PARAM_DOUBLE, AT(neatm.fov_max), SIM_LIMIT_FOV, NULL, ""},
+    {"neatm.range_min", NEATM_PARAM_DOUBLE, AT(neatm.range_min), SIM_LIMIT_RANGE, NULL, ""},
+    {"neatm.range_max", NEATM_PARAM_DOUBLE, AT(neatm.range_max), SIM_LIMIT_RANGE, NULL, ""},
+    {"neatm.c4", NEATM_PARAM_DOUBLE, AT(neatm.c4), 0, 1e6, 0, 0, NULL, ""},
+    {"neatm.c5", NEATM_PARAM_DOUBLE, AT(neatm.c5), 0, 1e6, 0, 0, NULL, ""},
+    {"neatm.c6", NEATM_PARAM_DOUBLE, AT(neatm.c6), 0, 1e6, 0, 0, NULL, ""},
+    {"neatm.c7", NEATM_PARAM_DOUBLE, AT(neatm.c7), 0, 1e6, 0, 0, NULL, ""},
+};
+
+static void gathering_defaults(void *params_)
+{
+    neatm_gathering_params *p = params_;
+    p->epochs = 5;
+    p->sim = neatm_default_sim_def();
+    p->neatm = neatm_default_morph_def();
+    p->neatm_initial_density = 0.5;
+}
+
+static void report(neatm_spec_problem_fn problem, void *ctx, const char *const *keys,
+                   const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    problem(ctx, keys, msg);
+}
+
+static void gathering_check(const void *params_, neatm_spec_problem_fn problem, void *ctx)
+{
+    static const char *const sensor_keys[] = {"neatm.start_ir", "neatm.start_ultrasonic",
+                                              "neatm.max_sensors", NULL};
+    static const char *const limit_keys[] = {"neatm.fov_min", "neatm.fov_max",
+                                             "neatm.range_min", "neatm.range_max", NULL};
+    static const char *const sim_keys[] = {"sim.robot_diameter", "sim.robots", NULL};
+    const neatm_gathering_params *p = params_;
+    const neatm_morph_def *n = &p->neatm;
+    if (n->start_sensors[0] + n->start_sensors[1] < 1 ||
+        n->start_sensors[0] + n->start_sensors[1] > n->max_sensors)
+        report(problem, ctx, sensor_keys,
+               "neatm.start_ir + neatm.start_ultrasonic must be 1 to neatm.max_sensors (%d)",
+               n->max_sensors);
+    if (n->fov_min > n->fov_max || n->range_min > n->range_max)
+        report(problem, ctx, limit_keys, "neatm FOV and range limits: min must not exceed max");
+    /* The rules between sim fields (each key alone is in range by now). */
+    char reason[256];
+    if (neatm_sim_def_check(&p->sim, reason, sizeof reason))
+        report(problem, ctx, sim_keys, "sim: %s", reason);
+}
+
+void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body)
+{
+    m->mode = NEATM_MORPH_FIXED;
+    m->n_fixed = body->n_sensors;
+    for (int s = 0; s < body->n_sensors; s++) {
+        m->fixed[s].type = body->sensors[s].type;
+        m->fixed[s].bearing = body->sensors[s].bearing;
+        m->fixed[s].orientation = body->sensors[s].orientation;
+    }
+    for (int t = 0; t < 2; t++) {
+        m->fixed_fov[t] = body->fov[t];
+        m->fixed_range[t] = body->range[t];
+    }
+}
+
+/* The epochs and the body: evolved for neatm, the fixed Khepera III-like one for neat (fully
+ * connected, as NEAT runs on those robots). */
+static void gathering_configure(const void *params_, neatm_method method, neatm_neat_def *def)
+{
+    const neatm_gathering_params *p = params_;
+    def->trials = p->epochs;
+    def->morph = p->neatm;
+    if (method == NEATM_METHOD_NEATM) {
+        def->morph.mode = NEATM_MORPH_EVOLVE;
+        def->initial_density = p->neatm_initial_density;
+        return;
+    }
+    neatm_morphology body = neatm_khepera_morphology();
+    neatm_morph_fix_body(&def->morph, &body);
+}
+
 static neatm_eval evaluate_gathering(void *ctx, neatm_network *net, const neatm_genome *g,
                                      neatm_trial *trial)
 {
-    const neatm_sim_def *sim = ctx;
+    const neatm_sim_def *sim = &((const neatm_gathering_params *)ctx)->sim;
     uint64_t seed = gathering_layout_seed(trial->run_seed, trial->generation, trial->trial);
     neatm_fitness f = gathering_lifetime(sim, g, net, seed, NULL);
     neatm_eval e;
@@ -76,8 +212,63 @@ static neatm_eval evaluate_gathering(void *ctx, neatm_network *net, const neatm_
     return e;
 }
 
-const task_ops *task_gathering(void)
+static void gathering_summary(const void *params_, const neatm_spec *spec, FILE *out)
 {
-    static const task_ops ops = {"gathering", 0, 2, evaluate_gathering};
-    return &ops;
+    const neatm_gathering_params *p = params_;
+    fprintf(out, "  \"blocks\": {\"small\": %d, \"medium\": %d, \"large\": %d},\n"
+                 "  \"generations\": %d,\n  \"epochs\": %d,\n  \"steps\": %d,\n",
+            p->sim.blocks[0], p->sim.blocks[1], p->sim.blocks[2], spec->generations, p->epochs,
+            p->sim.steps);
+}
+
+static double gathering_replay(const void *params_, const neatm_spec *spec,
+                               const neatm_genome *g, uint64_t run_seed, int generation,
+                               FILE *out, char *err, size_t err_size)
+{
+    (void)params_;
+    neatm_replay_result r;
+    if (neatm_replay_check(g, err, err_size) ||
+        neatm_replay(spec, g, run_seed, generation, &r, NULL))
+        return -1.0;
+    fprintf(out, "fitness %.17g (raw %.6g of 120), task performance %.4g%%, over %d lifetimes\n",
+            r.fitness, r.raw, r.task_performance, r.epochs);
+    return r.fitness;
+}
+
+const neatm_task *task_gathering(void)
+{
+    static const neatm_task task = {
+        .name = "gathering",
+        .help = "the paper's collective gathering task: a team of robots gathers blocks",
+        .params_size = sizeof(neatm_gathering_params),
+        .params = params,
+        .n_params = (int)(sizeof params / sizeof params[0]),
+        .defaults = gathering_defaults,
+        .check = gathering_check,
+        .n_inputs = 0, /* the body decides: the ground sensor and the cone sensors */
+        .n_outputs = 2,
+        .has_body = 1,
+        .configure = gathering_configure,
+        .evaluate = evaluate_gathering,
+        .summary_fields = gathering_summary,
+        .replay = gathering_replay,
+    };
+    return &task;
+}
+
+const neatm_gathering_params *neatm_gathering_of(const neatm_spec *spec)
+{
+    return spec->task == task_gathering() ? neatm_spec_params_const(spec) : NULL;
+}
+
+neatm_gathering_params *neatm_gathering_edit(neatm_spec *spec)
+{
+    return spec->task == task_gathering() ? neatm_spec_params(spec) : NULL;
+}
+
+neatm_spec neatm_gathering_spec(void)
+{
+    neatm_spec spec = neatm_default_spec();
+    neatm_spec_set_task(&spec, "gathering");
+    return spec;
 }

@@ -1,5 +1,5 @@
 /* XOR, the NEAT paper's section 4.1 benchmark: two inputs plus bias, one output. */
-#include "task.h"
+#include "tasks.h"
 
 #include <math.h>
 
@@ -28,13 +28,14 @@ static neatm_eval evaluate_xor(void *ctx, neatm_network *net, const neatm_genome
     return e;
 }
 
-const task_ops *task_xor(void)
+const neatm_task *task_xor(void)
 {
-    static const task_ops ops = {"xor", 2, 1, evaluate_xor};
-    return &ops;
-}
-
-const task_ops *task_for(neatm_task_kind kind)
-{
-    return kind == NEATM_TASK_GATHERING ? task_gathering() : task_xor();
+    static const neatm_task task = {
+        .name = "xor",
+        .help = "the NEAT paper's XOR benchmark: two inputs, one output",
+        .n_inputs = 2,
+        .n_outputs = 1,
+        .evaluate = evaluate_xor,
+    };
+    return &task;
 }

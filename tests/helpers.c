@@ -92,17 +92,17 @@ neatm_genome *bare_genome(int n_in, int n_out)
 
 neatm_spec tiny_gathering_spec(int population, int epochs, int steps)
 {
-    neatm_spec spec = neatm_default_spec();
-    spec.task = NEATM_TASK_GATHERING;
+    neatm_spec spec = neatm_gathering_spec();
+    neatm_gathering_params *p = neatm_gathering_edit(&spec);
     spec.n_methods = 2;
     spec.methods[0] = NEATM_METHOD_NEATM;
     spec.methods[1] = NEATM_METHOD_NEAT;
     spec.stop_when_solved = 0;
-    spec.epochs = epochs;
-    spec.sim.steps = steps;
-    spec.sim.blocks[0] = 6;
-    spec.sim.blocks[1] = 2;
-    spec.sim.blocks[2] = 0;
+    p->epochs = epochs;
+    p->sim.steps = steps;
+    p->sim.blocks[0] = 6;
+    p->sim.blocks[1] = 2;
+    p->sim.blocks[2] = 0;
     spec.neat.population = population;
     spec.neat.bias = NEATM_BIAS_FIXED;
     return spec;

@@ -1,7 +1,7 @@
 /* End to end through the library: a run writes its files, and the thread count changes no
  * result. */
 #include "helpers.h"
-#include "task.h"
+#include "task_gathering.h"
 #include "util.h"
 
 #include <errno.h>

@@ -1,7 +1,7 @@
 /* The gathering task as NEAT and NEAT-M see it: bodies from genomes, shared layouts. */
 #include "helpers.h"
 #include "neat_internal.h"
-#include "task.h"
+#include "task_gathering.h"
 
 #include <math.h>
 #include <string.h>
@@ -56,9 +56,10 @@ START_TEST(every_genome_meets_the_same_layouts_in_a_generation)
     /* One small block and time to gather it: the fitness (with its time bonus) tells
      * layouts apart. */
     neatm_spec spec = tiny_gathering_spec(12, 3, 1000);
-    spec.sim.blocks[0] = 1;
-    spec.sim.blocks[1] = 0;
-    spec.sim.max_step = 0.013; /* Table I's: a lifetime of 1000 steps sweeps the arena */
+    neatm_sim_def *sim = &neatm_gathering_edit(&spec)->sim;
+    sim->blocks[0] = 1;
+    sim->blocks[1] = 0;
+    sim->max_step = 0.013; /* Table I's: a lifetime of 1000 steps sweeps the arena */
     neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEAT);
     neatm_population *pop = neatm_population_create(&def, 77);
     neatm_population_evaluate(pop, evaluate_nothing, NULL);
@@ -68,7 +69,7 @@ START_TEST(every_genome_meets_the_same_layouts_in_a_generation)
     /* Its three lifetimes of generation 1, one by one: three different layouts. */
     double life[3], sum = 0.0;
     for (int k = 0; k < 3; k++) {
-        life[k] = gathering_lifetime(&spec.sim, g, net, gathering_layout_seed(77, 1, k), NULL)
+        life[k] = gathering_lifetime(sim, g, net, gathering_layout_seed(77, 1, k), NULL)
                       .normalized;
         sum += life[k];
     }
@@ -78,7 +79,7 @@ START_TEST(every_genome_meets_the_same_layouts_in_a_generation)
      * the k-th lifetime of every genome shares one layout, and the lifetimes differ. */
     neatm_genome_copy(pop->genomes[0], g);
     neatm_genome_copy(pop->genomes[7], g);
-    neatm_population_evaluate(pop, task_gathering()->evaluate, &spec.sim);
+    neatm_population_evaluate(pop, task_gathering()->evaluate, neatm_spec_params(&spec));
     ck_assert_double_eq(neatm_population_genome(pop, 0)->fitness, sum / 3);
     ck_assert_double_eq(neatm_population_genome(pop, 7)->fitness, sum / 3);
     /* ... and another generation has other layouts. */
@@ -120,7 +121,7 @@ START_TEST(methods_get_their_bodies)
     ck_assert_int_eq(neat.morph.mode, NEATM_MORPH_FIXED);
     ck_assert_int_eq(neatm.morph.mode, NEATM_MORPH_EVOLVE);
     ck_assert_int_eq(neat.trials, 3);
-    ck_assert_double_eq(neatm.initial_density, spec.neatm_initial_density);
+    ck_assert_double_eq(neatm.initial_density, neatm_gathering_of(&spec)->neatm_initial_density);
     neatm_population *p1 = neatm_population_create(&neat, 1), *p2 = neatm_population_create(&neatm, 1);
     const neatm_genome *g1 = neatm_population_genome(p1, 0), *g2 = neatm_population_genome(p2, 0);
     ck_assert_int_eq(g1->n_sensors, 6);
@@ -144,7 +145,7 @@ START_TEST(a_team_that_never_moves_scores_zero)
     neatm_spec spec = tiny_spec();
     neatm_genome *g = khepera_genome();
     neatm_network *net = neatm_network_compile(g, 4.9);
-    neatm_fitness f = gathering_lifetime(&spec.sim, g, net, 3, NULL);
+    neatm_fitness f = gathering_lifetime(&neatm_gathering_edit(&spec)->sim, g, net, 3, NULL);
     ck_assert_double_eq(f.raw, 0.0);
     ck_assert_int_eq(f.steps, 300);
     neatm_network_destroy(net);

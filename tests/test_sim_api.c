@@ -2,6 +2,7 @@
  * NULL is refused with a reason that names the field, never simulated. One case per attack. */
 #include "helpers.h"
 #include "spec_schema.h"
+#include "tasks.h"
 #include "util.h"
 
 #include <limits.h>
@@ -368,13 +369,13 @@ static const char *const body_keys[] = {
 /* Does the simulator take v for the spec key's field? */
 static int sim_takes(const spec_key *key, double v)
 {
-    neatm_spec spec = neatm_default_spec();
-    char *slot = (char *)&spec + key->offset;
+    neatm_spec spec = neatm_gathering_spec();
+    char *slot = (char *)neatm_spec_params(&spec) + key->offset;
     if (key->type == SPEC_INT)
         *(int *)slot = (int)v;
     else
         *(double *)slot = v;
-    return neatm_sim_def_check(&spec.sim, NULL, 0) == 0;
+    return neatm_sim_def_check(&neatm_gathering_of(&spec)->sim, NULL, 0) == 0;
 }
 
 /* Does the simulator take v as every sensor's FOV (or range)? */
@@ -400,12 +401,12 @@ static void expect_same_bounds(const spec_key *key, int (*takes)(const spec_key 
 START_TEST(the_spec_schema_and_the_simulator_share_their_limits)
 {
     for (size_t k = 0; k < sizeof sim_keys / sizeof sim_keys[0]; k++) {
-        const spec_key *key = spec_schema_find(sim_keys[k]);
+        const spec_key *key = spec_schema_find_task(task_gathering(), sim_keys[k]);
         ck_assert_ptr_nonnull(key);
         expect_same_bounds(key, sim_takes);
     }
     for (size_t k = 0; k < sizeof body_keys / sizeof body_keys[0]; k++) {
-        const spec_key *key = spec_schema_find(body_keys[k]);
+        const spec_key *key = spec_schema_find_task(task_gathering(), body_keys[k]);
         ck_assert_ptr_nonnull(key);
         expect_same_bounds(key, body_takes);
     }

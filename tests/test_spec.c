@@ -2,6 +2,7 @@
 #include "spec_internal.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -423,13 +424,13 @@ START_TEST(limits_admit_only_what_can_run)
     /* generations: 1e9 validated, then asked for 152 GB of rows up front. */
     expect_error("generations: 1e9\n", 1, 14, "generations = 1e9 is out of range: must be in [1, 100000]");
     expect_error("neat:\n  population: 1000000\n", 2, 15, "[2, 100000]");
-    expect_error("epochs: 101\n", 1, 9, "[1, 100]");
-    expect_error("sim:\n  steps: 1e9\n", 2, 10, "[1, 1000000]");
-    expect_error("sim:\n  robots: 100000\n", 2, 11, "[0, 10000]");
-    expect_error("sim:\n  large_blocks: 100000\n", 2, 17, "[0, 10000]");
-    expect_error("sim:\n  wait_for_help: 1e9\n", 2, 18, "[-1, 1000000]");
+    expect_error("task: gathering\nepochs: 101\n", 2, 9, "[1, 100]");
+    expect_error("task: gathering\nsim:\n  steps: 1e9\n", 3, 10, "[1, 1000000]");
+    expect_error("task: gathering\nsim:\n  robots: 100000\n", 3, 11, "[0, 10000]");
+    expect_error("task: gathering\nsim:\n  large_blocks: 100000\n", 3, 17, "[0, 10000]");
+    expect_error("task: gathering\nsim:\n  wait_for_help: 1e9\n", 3, 18, "[-1, 1000000]");
     neatm_spec s;
-    neatm_diag d = load("generations: 100000\nepochs: 100\nneat:\n  population: 100000\n", &s);
+    neatm_diag d = load("task: gathering\ngenerations: 100000\nepochs: 100\nneat:\n  population: 100000\n", &s);
     ck_assert_int_eq(d.count, 0);
     ck_assert_int_eq(s.generations, 100000);
 }
@@ -440,7 +441,88 @@ START_TEST(checks_of_several_keys_point_at_one_of_them)
     expect_error("runs: 2\nneat:\n  weight_min: 3\n  weight_max: 2\n", 3, 15,
                  "neat.weight_min (3) must be below neat.weight_max (2)");
     expect_error("runs: 2\nmethods: [neat, neatm]\n", 2, 10, "method neatm needs a body");
-    expect_error("neatm:\n  max_sensors: 2\n  start_ir: 3\n", 3, 13, "neatm.start_ir +");
+    expect_error("task: gathering\nneatm:\n  max_sensors: 2\n  start_ir: 3\n", 4, 13, "neatm.start_ir +");
+}
+END_TEST
+
+START_TEST(tasks_are_named_and_own_their_keys)
+{
+    /* An unknown task is an error naming the known ones (it used to become XOR). */
+    expect_error("task: gatherin\n", 1, 7, "did you mean 'gathering'? expected one of: xor, "
+                                            "gathering");
+    expect_error("task: pole_balancing_9\n", 1, 7, "expected one of: xor, gathering");
+    /* A task's keys belong to it: with another task they are an error at their place. */
+    expect_error("runs: 2\nsim:\n  steps: 10\n", 3, 10,
+                 "sim.steps is a key of task gathering, and this spec's task is xor");
+    /* With a wrong task, its keys cannot be judged: one error, not one per key. */
+    expect_error("task: bogus\nepochs: 3\n", 1, 7, "not a valid value for task");
+    /* The task key may come after the task's keys, and from an include. */
+    neatm_spec s;
+    char *base = spec_file("base.spec", "task: gathering\n");
+    neatm_diag d = load("epochs: 3\ninclude: base.spec\n", &s);
+    ck_assert_int_eq(d.count, 0);
+    ck_assert_str_eq(s.task->name, "gathering");
+    ck_assert_int_eq(neatm_gathering_of(&s)->epochs, 3);
+    ck_assert_int_eq(neatm_gathering_of(&s)->sim.steps, neatm_default_sim_def().steps);
+    neatm_diag_free(&d);
+    free(base);
+}
+END_TEST
+
+static neatm_eval evaluate_nothing(void *ctx, neatm_network *net, const neatm_genome *g,
+                                   neatm_trial *trial)
+{
+    (void)ctx, (void)net, (void)g, (void)trial;
+    neatm_eval e = {0, 0, 0};
+    return e;
+}
+
+START_TEST(registering_a_task_checks_it)
+{
+    typedef struct { int depth; } own_params;
+    static const neatm_param own_keys[] = {
+        {"own.depth", NEATM_PARAM_INT, offsetof(own_params, depth), 1, 9, 0, 0, NULL, ""}};
+    static const neatm_param outside[] = {
+        {"own.depth", NEATM_PARAM_DOUBLE, 2, 1, 9, 0, 0, NULL, ""}};
+    static const neatm_param core[] = {{"neat.c1", NEATM_PARAM_INT, 0, 1, 9, 0, 0, NULL, ""}};
+    char err[200];
+    neatm_task t = {0};
+    t.name = "xor";
+    t.n_inputs = t.n_outputs = 1;
+    t.evaluate = evaluate_nothing;
+    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "registered already"));
+    t.name = "bad name";
+    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
+    t.name = "own_for_spec_test";
+    t.params_size = sizeof(own_params);
+    t.params = outside;
+    t.n_params = 1;
+    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "outside"));
+    t.params = core;
+    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "spec's own"));
+    t.params = own_keys;
+    t.evaluate = NULL;
+    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
+    t.evaluate = evaluate_nothing;
+    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), 0);
+    ck_assert_ptr_eq(neatm_task_find("own_for_spec_test"), &t);
+    /* Its keys load, with its limits; and show writes them back. */
+    neatm_spec s;
+    neatm_diag d = load("task: own_for_spec_test\nown:\n  depth: 4\n", &s);
+    ck_assert_int_eq(d.count, 0);
+    ck_assert_int_eq(((const own_params *)neatm_spec_params_const(&s))->depth, 4);
+    expect_error("task: own_for_spec_test\nown:\n  depth: 10\n", 3, 10, "[1, 9]");
+    char *text = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&text, &len);
+    neatm_spec_write(&s, mem);
+    fclose(mem);
+    ck_assert_ptr_nonnull(strstr(text, "task: own_for_spec_test\n"));
+    ck_assert_ptr_nonnull(strstr(text, "own:\n  depth: 4\n"));
+    free(text);
 }
 END_TEST
 
@@ -496,6 +578,8 @@ int main(void)
     tcase_add_test(tc, includes_cannot_multiply_the_files_read);
     tcase_add_test(tc, limits_admit_only_what_can_run);
     tcase_add_test(tc, checks_of_several_keys_point_at_one_of_them);
+    tcase_add_test(tc, tasks_are_named_and_own_their_keys);
+    tcase_add_test(tc, registering_a_task_checks_it);
     tcase_add_test(tc, set_values_are_reported_at_their_column);
     tcase_add_test(tc, a_huge_value_is_quoted_short);
     suite_add_tcase(s, tc);

@@ -3,6 +3,7 @@
 #ifndef NEATM_EXPERIMENT_H
 #define NEATM_EXPERIMENT_H
 
+#include "neatm/gathering.h"
 #include "neatm/spec.h"
 
 #include <signal.h>
@@ -66,38 +67,10 @@ int neatm_experiment_spec(const char *dir, neatm_spec *spec, neatm_diag *diag);
 int neatm_run_origin(const char *run_txt, uint64_t *seed, int *best_generation, char *err,
                      size_t err_size);
 
-/* Set a morphology def to FIXED mode with this body (as NEAT runs on Khepera robots). */
-void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body);
-
-/* The NEAT definition a spec gives one method: the task's inputs and outputs, and for
- * gathering the epochs and the body (evolved for neatm, the fixed Khepera one for neat). */
+/* The NEAT definition a spec gives one method: the task's inputs, outputs and whatever its
+ * configure hook adds (for gathering: the epochs and the body, evolved for neatm, the fixed
+ * Khepera one for neat). */
 neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method);
-
-/* How many lifetimes a replay keeps in detail; its fitness covers every epoch. */
-#define NEATM_MAX_REPLAY_EPOCHS 64
-
-typedef struct neatm_replay_result {
-    int epochs;                  /* the spec's: every one is lived and counted */
-    double fitness;              /* normalised, the mean over epochs: what a run records */
-    double raw;                  /* equation (2), mean over epochs */
-    double task_performance;
-    neatm_fitness epoch[NEATM_MAX_REPLAY_EPOCHS]; /* the first min(epochs, 64) lifetimes */
-} neatm_replay_result;
-
-/* Whether a genome can drive a gathering team: a body, and a valid network of its sensors + 1
- * inputs and the two motor outputs (neatm_genome_check). Returns 0, or -1 with why in err. */
-int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size);
-/* Re-evaluate a gathering genome over the spec's epochs with the layouts generation
- * `generation` of the run with seed run_seed used. svg: if not NULL, the end of the first
- * lifetime is drawn there. Returns -1 if the spec or genome is not a gathering one (for the
- * genome, neatm_replay_check says why). */
-int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
-                 int generation, neatm_replay_result *out, FILE *svg);
-/* The first of those lifetimes as one self-contained HTML page that animates it. */
-int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
-                      int generation, FILE *out);
-/* The robot body a gathering genome describes. */
-neatm_morphology neatm_genome_morphology(const neatm_genome *g);
 
 /* The thread count a spec resolves to (threads: 0 means every core). */
 int neatm_spec_threads(const neatm_spec *spec);

@@ -10,6 +10,8 @@
 #include "neatm/network.h"
 #include "neatm/neat.h"
 #include "neatm/spec.h"
+#include "neatm/task.h"
+#include "neatm/gathering.h"
 #include "neatm/experiment.h"
 #include "neatm/sim.h"
 

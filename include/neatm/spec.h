@@ -11,20 +11,20 @@
 
 #define NEATM_MAX_METHODS 2
 
-typedef enum neatm_task_kind {
-    NEATM_TASK_XOR = 0,
-    NEATM_TASK_GATHERING = 1     /* the paper's collective gathering task */
-} neatm_task_kind;
-
 typedef enum neatm_method {
     NEATM_METHOD_NEAT = 0,       /* controllers only, on the fixed Khepera III-like body */
     NEATM_METHOD_NEATM = 1       /* controllers and sensor morphology (NEAT-M) */
 } neatm_method;
 
+struct neatm_task;
+
+/* Room for a task's parameter struct inside the spec (neatm/task.h). */
+#define NEATM_TASK_PARAMS_SIZE 4096
+
 /* A resolved spec. Make one with neatm_default_spec() or neatm_spec_load(). */
 typedef struct neatm_spec {
     char name[128];          /* the spec file's name without directory and extension */
-    neatm_task_kind task;
+    const struct neatm_task *task; /* a registered task (neatm/task.h) */
     int n_methods;
     neatm_method methods[NEATM_MAX_METHODS];
     int runs;
@@ -33,11 +33,13 @@ typedef struct neatm_spec {
     int threads;             /* 0: all cores */
     int stop_when_solved;    /* end a run at the first generation with a solution */
     neatm_neat_def neat;
-    /* Gathering only. */
-    int epochs;              /* lifetimes per genome per generation; fitness is their mean */
-    neatm_sim_def sim;
-    neatm_morph_def neatm;   /* NEAT-M's operators (its mode is set per method) */
-    double neatm_initial_density; /* NEAT-M start links; NEAT starts fully connected */
+    /* The task's own parameters (neatm_spec_params): its struct, aligned for any member. */
+    union {
+        long long align_ll;
+        long double align_ld;
+        void *align_p;
+        unsigned char bytes[NEATM_TASK_PARAMS_SIZE];
+    } task_params;
 } neatm_spec;
 
 /* Messages collected while loading, each "FILE:LINE:COL: message": the first
@@ -66,6 +68,7 @@ int neatm_spec_diff(const neatm_spec *a, const neatm_spec *b, const char *const 
                     char *out, size_t out_size);
 
 const char *neatm_method_name(neatm_method method);
-const char *neatm_task_name(neatm_task_kind task);
+/* The name of the spec's task. */
+const char *neatm_spec_task_name(const neatm_spec *spec);
 
 #endif

@@ -1,20 +1,11 @@
-/* A task turns a genome into behaviour and a fitness; the experiment runner picks one by the
- * spec's `task:` key. */
-#ifndef NEATM_TASK_H
-#define NEATM_TASK_H
+/* The gathering task's helpers, shared with replay and the tests. */
+#ifndef NEATM_TASK_GATHERING_H
+#define NEATM_TASK_GATHERING_H
 
+#include "neatm/gathering.h"
 #include "neatm/neat.h"
 #include "neatm/sim.h"
-#include "neatm/spec.h"
-
-typedef struct task_ops {
-    const char *name;
-    int n_inputs, n_outputs;
-    neatm_evaluate_fn evaluate;
-} task_ops;
-
-const task_ops *task_xor(void);
-const task_ops *task_gathering(void);
+#include "tasks.h"
 
 /* A team's shared controller: the network of its genome, fed the simulator's sensor values in
  * the network's input order (the ground sensor, node 1, first). */
@@ -30,6 +21,5 @@ neatm_morphology gathering_morphology(const neatm_genome *g);
 uint64_t gathering_layout_seed(uint64_t run_seed, int generation, int epoch);
 neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g,
                                  neatm_network *net, uint64_t layout_seed, neatm_world **keep);
-const task_ops *task_for(neatm_task_kind kind);
 
 #endif

@@ -1,0 +1,108 @@
+/* Tasks: what turns a genome into behaviour and a fitness. A task brings its own spec keys
+ * and parameter struct, its network's inputs and outputs, the evaluation of one trial, and
+ * the columns and summary fields it adds to a run's results. The runner, results,
+ * checkpoints and `neatm summarize` work for any registered task; a spec picks one by name
+ * (`task: NAME`). The library registers xor and gathering; a program registers its own with
+ * neatm_task_register() before it loads a spec (examples/own_task.c). */
+#ifndef NEATM_TASK_API_H
+#define NEATM_TASK_API_H
+
+#include "neatm/export.h"
+#include "neatm/neat.h"
+#include "neatm/spec.h"
+
+#include <stddef.h>
+#include <stdio.h>
+
+/* How a spec key's value is read and written. */
+typedef enum neatm_param_type {
+    NEATM_PARAM_INT,             /* an int, within [min, max] */
+    NEATM_PARAM_SEED,            /* a uint64_t */
+    NEATM_PARAM_DOUBLE,          /* a double, within [min, max] */
+    NEATM_PARAM_BOOL,            /* an int, 0 or 1 */
+    NEATM_PARAM_ENUM,            /* an int, the index of one of names */
+    NEATM_PARAM_DIST             /* a neatm_dist */
+} neatm_param_type;
+
+/* One spec key of a task: its dotted path (by convention "TASKNAME.key"), where it lives in
+ * the task's parameter struct, its limits and its help text. */
+typedef struct neatm_param {
+    const char *path;
+    neatm_param_type type;
+    size_t offset;               /* into the task's parameter struct (offsetof) */
+    double min, max;             /* for numbers */
+    int min_open, max_open;      /* exclusive bounds */
+    const char *const *names;    /* for enums, NULL-terminated */
+    const char *help;
+} neatm_param;
+
+/* A problem found by a task's check of several keys: keys (NULL-terminated) are those
+ * involved, the message points at the first the spec sets. */
+typedef void (*neatm_spec_problem_fn)(void *ctx, const char *const *keys, const char *message);
+
+/* A per-generation column of generations.csv; integer columns are written without a
+ * fraction. */
+typedef struct neatm_column {
+    const char *name;
+    int integer;
+} neatm_column;
+
+#define NEATM_MAX_TASK_COLUMNS 16
+#define NEATM_MAX_TASKS 32
+
+typedef struct neatm_task {
+    const char *name;            /* what `task:` says: letters, digits and '_' */
+    const char *help;
+
+    /* Its parameters: a struct of params_size bytes (at most NEATM_TASK_PARAMS_SIZE) inside
+     * the spec, its keys, their defaults, and (may be NULL) the checks across keys. */
+    size_t params_size;
+    const neatm_param *params;
+    int n_params;
+    void (*defaults)(void *params);
+    void (*check)(const void *params, neatm_spec_problem_fn problem, void *ctx);
+
+    int n_inputs, n_outputs;     /* of its networks, without a body */
+    int has_body;                /* method neatm evolves sensor morphologies for it */
+    /* May be NULL. Adjusts a method's NEAT definition (inputs, outputs and trials are set
+     * already): e.g. the body, the trials per genome. */
+    void (*configure)(const void *params, neatm_method method, neatm_neat_def *def);
+
+    /* One trial of one genome; ctx is the task's parameter struct. Called from several
+     * threads at once (see neatm_evaluate_fn). */
+    neatm_evaluate_fn evaluate;
+
+    /* May be empty/NULL: columns of its own in generations.csv (after the network and body
+     * columns), filled once per generation from the evaluated population. */
+    const neatm_column *columns;
+    int n_columns;
+    void (*generation_values)(const void *params, const neatm_population *pop, double *values);
+
+    /* May be NULL: fields of its own in summary.json, each written as `  "key": value,\n`. */
+    void (*summary_fields)(const void *params, const neatm_spec *spec, FILE *out);
+
+    /* May be NULL: re-evaluate a genome as the generation `generation` of the run with seed
+     * run_seed did, writing what it did to out. Returns its fitness, or a negative number
+     * with why in err if the genome cannot do the task. */
+    double (*replay)(const void *params, const neatm_spec *spec, const neatm_genome *g,
+                     uint64_t run_seed, int generation, FILE *out, char *err, size_t err_size);
+} neatm_task;
+
+/* Adds a task to the registry (the pointer is kept: the struct must outlive its use). Call it
+ * before loading specs, from one thread. Returns 0, or -1 with why in err: a name taken or
+ * malformed, the table full, a parameter struct too large, no evaluate, too many columns. */
+NEATM_API int neatm_task_register(const neatm_task *task, char *err, size_t err_size);
+/* The registered task of that name, or NULL. */
+NEATM_API const neatm_task *neatm_task_find(const char *name);
+/* The registered tasks, built-in first, for listings: index in [0, neatm_task_count()). */
+NEATM_API int neatm_task_count(void);
+NEATM_API const neatm_task *neatm_task_at(int index);
+
+/* Make spec's task the registered one of that name, its parameters at their defaults.
+ * Returns 0, or -1 if there is none. */
+NEATM_API int neatm_spec_set_task(neatm_spec *spec, const char *name);
+/* The spec's task parameters: the task's own struct. */
+NEATM_API void *neatm_spec_params(neatm_spec *spec);
+NEATM_API const void *neatm_spec_params_const(const neatm_spec *spec);
+
+#endif
