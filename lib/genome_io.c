@@ -1,6 +1,7 @@
 /* The genome text format. Every number a reader takes is range-checked, so a truncated or
  * hostile file gets a message naming its line, never a crash or a huge allocation. */
 #include "neatm/genome.h"
+#include "neat_extension.h"
 #include "util.h"
 
 #include <errno.h>
@@ -13,7 +14,6 @@
 #define MAX_GENES 1000000
 
 static const char *kind_names[] = {"bias", "input", "hidden", "output"};
-static const char *sensor_names[] = {"ir", "ultrasonic"};
 
 static int write_body(const neatm_genome *g, FILE *out);
 
@@ -46,16 +46,13 @@ static int write_body(const neatm_genome *g, FILE *out)
     for (int i = 0; i < g->n_conns; i++)
         fprintf(out, "%lld %d %d %a %d %d\n", (long long)g->innov[i], g->src[i], g->dst[i],
                 g->weight[i], g->enabled[i], g->frozen[i]);
-    fprintf(out, "sensors %d %a %a %a %a\n", g->n_sensors, g->fov[0], g->fov[1], g->range[0],
-            g->range[1]);
-    for (int i = 0; i < g->n_sensors; i++)
-        fprintf(out, "%d %s %a %a %d\n", g->sensors[i].id, sensor_names[g->sensors[i].type],
-                g->sensors[i].bearing, g->sensors[i].orientation, g->sensors[i].node);
+    for (int k = 0; k < neat_n_extensions; k++)
+        neat_extensions[k]->write(g, out); /* the genes of the extensions: NEAT-M's body */
     fprintf(out, "end\n");
     return ferror(out) ? -1 : 0;
 }
 
-typedef struct reader {
+typedef struct genome_reader {
     FILE *in;
     int line;
     char buf[512];
@@ -64,7 +61,7 @@ typedef struct reader {
     uint64_t hash;           /* FNV-1a of every line read so far, newlines included */
 } reader;
 
-static int fail(reader *r, const char *fmt, ...)
+int genome_reader_fail(genome_reader *r, const char *fmt, ...)
 {
     va_list ap;
     int n = snprintf(r->err, r->err_size, "line %d: ", r->line);
@@ -79,10 +76,10 @@ static int next_line(reader *r)
 {
     r->line++;
     if (!fgets(r->buf, sizeof r->buf, r->in))
-        return fail(r, "unexpected end of file (truncated genome?)");
+        return genome_reader_fail(r, "unexpected end of file (truncated genome?)");
     size_t n = strlen(r->buf);
     if (n == sizeof r->buf - 1 && r->buf[n - 1] != '\n')
-        return fail(r, "line too long");
+        return genome_reader_fail(r, "line too long");
     r->hash = neatm_fnv1a(r->hash, r->buf, n);
     if (n && r->buf[n - 1] == '\n')
         r->buf[--n] = '\0';
@@ -121,9 +118,9 @@ static int read_keyed_double(reader *r, const char *key, double *out)
     size_t k = strlen(key);
     char *end;
     if (next_line(r) || strncmp(r->buf, key, k) || r->buf[k] != ' ')
-        return r->err[0] ? -1 : fail(r, "expected '%s <number>'", key);
+        return r->err[0] ? -1 : genome_reader_fail(r, "expected '%s <number>'", key);
     if (parse_double(r->buf + k + 1, &end, out) || !only_space(end))
-        return fail(r, "bad number after '%s'", key);
+        return genome_reader_fail(r, "bad number after '%s'", key);
     return 0;
 }
 
@@ -132,9 +129,9 @@ static int read_keyed_count(reader *r, const char *key, long long hi, long long 
     size_t k = strlen(key);
     char *end;
     if (next_line(r) || strncmp(r->buf, key, k) || r->buf[k] != ' ')
-        return r->err[0] ? -1 : fail(r, "expected '%s <count>'", key);
+        return r->err[0] ? -1 : genome_reader_fail(r, "expected '%s <count>'", key);
     if (parse_long(r->buf + k + 1, &end, 0, hi, out) || !only_space(end))
-        return fail(r, "bad count after '%s' (0 to %lld)", key, hi);
+        return genome_reader_fail(r, "bad count after '%s' (0 to %lld)", key, hi);
     return 0;
 }
 
@@ -149,15 +146,15 @@ static int read_nodes(reader *r, neatm_genome *g)
         if (next_line(r))
             return -1;
         if (parse_long(r->buf, &end, 0, INT32_MAX, &id) || *end != ' ')
-            return fail(r, "expected 'ID KIND'");
+            return genome_reader_fail(r, "expected 'ID KIND'");
         int kind = -1;
         for (int k = 0; k < 4; k++)
             if (strcmp(end + 1, kind_names[k]) == 0)
                 kind = k;
         if (kind < 0)
-            return fail(r, "unknown node kind '%s'", end + 1);
+            return genome_reader_fail(r, "unknown node kind '%s'", end + 1);
         if (g->n_nodes && g->node_id[g->n_nodes - 1] >= id)
-            return fail(r, "node ids must be increasing");
+            return genome_reader_fail(r, "node ids must be increasing");
         neatm_genome_add_node(g, (int)id, (neatm_node_kind)kind);
     }
     return 0;
@@ -180,59 +177,45 @@ static int read_conns(reader *r, neatm_genome *g)
             parse_long(end, &end, 0, INT32_MAX, &dst) || parse_double(end, &end, &w) ||
             parse_long(end, &end, 0, 1, &enabled) || parse_long(end, &end, 0, 1, &frozen) ||
             !only_space(end))
-            return fail(r, "expected 'INNOV SRC DST WEIGHT ENABLED FROZEN'");
+            return genome_reader_fail(r, "expected 'INNOV SRC DST WEIGHT ENABLED FROZEN'");
         if (g->n_conns && g->innov[g->n_conns - 1] >= innov)
-            return fail(r, "innovation numbers must be increasing");
+            return genome_reader_fail(r, "innovation numbers must be increasing");
         int s = neatm_genome_find_node(g, (int)src), d = neatm_genome_find_node(g, (int)dst);
         if (s < 0 || d < 0)
-            return fail(r, "connection names a node that does not exist");
+            return genome_reader_fail(r, "connection names a node that does not exist");
         if (g->node_kind[d] == NEATM_NODE_BIAS || g->node_kind[d] == NEATM_NODE_INPUT ||
             g->node_kind[s] == NEATM_NODE_OUTPUT)
-            return fail(r, "connection goes into an input or out of an output");
+            return genome_reader_fail(r, "connection goes into an input or out of an output");
         neatm_genome_add_conn(g, innov, (int)src, (int)dst, w, (int)enabled, (int)frozen);
     }
     return 0;
 }
 
-static int read_sensors(reader *r, neatm_genome *g)
+const char *genome_reader_line(genome_reader *r)
 {
-    char *p, *end;
-    long long n;
-    if (next_line(r))
-        return -1;
-    if (strncmp(r->buf, "sensors ", 8) != 0)
-        return fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US'");
-    p = r->buf + 8;
-    if (parse_long(p, &end, 0, NEATM_MAX_SENSOR_GENES, &n) ||
-        parse_double(end, &end, &g->fov[0]) || parse_double(end, &end, &g->fov[1]) ||
-        parse_double(end, &end, &g->range[0]) || parse_double(end, &end, &g->range[1]) ||
-        !only_space(end))
-        return fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US' (N at most %d)",
-                    NEATM_MAX_SENSOR_GENES);
-    for (long long i = 0; i < n; i++) {
-        neatm_sensor_gene *sg = &g->sensors[i];
-        long long id, node;
-        if (next_line(r))
+    return next_line(r) ? NULL : r->buf;
+}
+
+int genome_parse_long(const char *s, char **end, long long lo, long long hi, long long *out)
+{
+    return parse_long(s, end, lo, hi, out);
+}
+
+int genome_parse_double(const char *s, char **end, double *out)
+{
+    return parse_double(s, end, out);
+}
+
+int genome_only_space(const char *s)
+{
+    return only_space(s);
+}
+
+static int read_extensions(reader *r, neatm_genome *g)
+{
+    for (int k = 0; k < neat_n_extensions; k++)
+        if (neat_extensions[k]->read(r, g))
             return -1;
-        if (parse_long(r->buf, &end, 0, INT32_MAX, &id) || *end != ' ')
-            return fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
-        p = end + 1;
-        sg->type = !strncmp(p, "ir ", 3) ? 0 : !strncmp(p, "ultrasonic ", 11) ? 1 : -1;
-        if (sg->type < 0)
-            return fail(r, "sensor type must be 'ir' or 'ultrasonic'");
-        p += sg->type == 0 ? 3 : 11;
-        if (parse_double(p, &end, &sg->bearing) || parse_double(end, &end, &sg->orientation) ||
-            parse_long(end, &end, 0, INT32_MAX, &node) || !only_space(end))
-            return fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
-        int k = neatm_genome_find_node(g, (int)node);
-        if (k < 0 || g->node_kind[k] != NEATM_NODE_INPUT)
-            return fail(r, "a sensor must drive an input node");
-        if (i > 0 && g->sensors[i - 1].node >= node)
-            return fail(r, "sensors must be listed by increasing node");
-        sg->id = (int)id;
-        sg->node = (int)node;
-        g->n_sensors = (int)i + 1;
-    }
     return 0;
 }
 
@@ -245,19 +228,19 @@ neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
     if (next_line(&r))
         goto bad;
     if (strcmp(r.buf, GENOME_MAGIC) != 0) {
-        fail(&r, "not a neatm genome (expected '%s')", GENOME_MAGIC);
+        genome_reader_fail(&r, "not a neatm genome (expected '%s')", GENOME_MAGIC);
         goto bad;
     }
     if (read_keyed_double(&r, "fitness", &g->fitness) ||
         read_keyed_double(&r, "score", &g->score) || read_keyed_double(&r, "solved", &solved))
         goto bad;
     g->solved = solved != 0.0;
-    if (read_nodes(&r, g) || read_conns(&r, g) || read_sensors(&r, g))
+    if (read_nodes(&r, g) || read_conns(&r, g) || read_extensions(&r, g))
         goto bad;
     if (next_line(&r))
         goto bad;
     if (strcmp(r.buf, "end") != 0) {
-        fail(&r, "expected 'end'");
+        genome_reader_fail(&r, "expected 'end'");
         goto bad;
     }
     uint64_t body_hash = r.hash;
@@ -266,11 +249,11 @@ neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
     if (next_line(&r))
         goto bad;
     if (sscanf(r.buf, "checksum %16llx%c", &want, &tail) != 1) {
-        fail(&r, "expected 'checksum' (truncated genome?)");
+        genome_reader_fail(&r, "expected 'checksum' (truncated genome?)");
         goto bad;
     }
     if (want != body_hash) {
-        fail(&r, "checksum mismatch: the genome file is corrupted");
+        genome_reader_fail(&r, "checksum mismatch: the genome file is corrupted");
         goto bad;
     }
     /* Well-formed line by line is not enough: the whole must hold together. */

@@ -1,11 +1,43 @@
 /* NEAT-M's morphology genes (paper section II, docs/model.md section 7, NEAT-M): the start
  * body, the three operators and the sensor terms of equation (1). */
 #include "morph.h"
+#include "neat_extension.h"
 #include "util.h"
 
 #include <limits.h>
 #include <math.h>
 #include <string.h>
+
+neatm_morph_def neatm_default_morph_def(void)
+{
+    /* Paper Table I where it speaks; docs/model.md section 7, NEAT-M, and our choices where
+     * it does not. */
+    neatm_morph_def m;
+    memset(&m, 0, sizeof m);
+    m.mode = NEATM_MORPH_NONE;
+    m.position_mutation = 0.1;
+    m.fov_range_mutation = 0.1;
+    m.number_mutation = 0.1;
+    m.position_dist = neatm_dist_make(NEATM_DIST_CAUCHY, 0.0, 5.0);
+    m.fov_range_dist = neatm_dist_make(NEATM_DIST_CAUCHY, 0.0, 5.0);
+    m.add_ir = 0.6;
+    m.new_link_density = 0.1;
+    m.weight_sigma[0] = 0.04;
+    m.weight_sigma[1] = 0.2;
+    m.start_sensors[0] = 1;
+    m.start_sensors[1] = 1;
+    m.max_sensors = 10;
+    m.min_spacing = 0.1;
+    m.fov_min = 0.01;
+    m.fov_max = M_PI;
+    m.range_min = 0.01;
+    m.range_max = 1.0;
+    m.c4 = 0.4;
+    m.c5 = 0.1;
+    m.c6 = 0.25;
+    m.c7 = 0.25;
+    return m;
+}
 
 static double clamp(double v, double lo, double hi)
 {
@@ -122,7 +154,7 @@ int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng 
 {
     const neatm_morph_def *m = &def->morph;
     if (g->n_sensors >= m->max_sensors || g->n_sensors >= NEATM_MAX_SENSOR_GENES ||
-        t->next_node == INT_MAX || t->next_sensor == INT_MAX) /* ids used up: see mutation.c */
+        t->next_node == INT_MAX || t->next_ext_gene == INT_MAX) /* ids used up: see mutation.c */
         return 0;
     int type = neatm_rng_chance(rng, m->add_ir) ? 0 : 1;
     double bearing = free_bearing(m, rng, g);
@@ -131,7 +163,7 @@ int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng 
     int node = t->next_node++;
     neatm_genome_add_node(g, node, NEATM_NODE_INPUT);
     neatm_sensor_gene *sg = &g->sensors[g->n_sensors++]; /* the newest node: last in order */
-    sg->id = t->next_sensor++;
+    sg->id = t->next_ext_gene++;
     sg->type = type;
     sg->bearing = bearing;
     sg->orientation = random_in(rng, -M_PI / 2, M_PI / 2);
@@ -248,3 +280,169 @@ void morph_champion_json(const neatm_genome *g, FILE *out)
     }
     fprintf(out, "]");
 }
+
+/* The body part of a def: sensor counts within the genome's sensor genes, limits in range. */
+static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
+{
+    if (m->mode == NEATM_MORPH_NONE)
+        return 0;
+    if (m->mode == NEATM_MORPH_FIXED) {
+        if (m->n_fixed < 1 || m->n_fixed > NEATM_MAX_SENSOR_GENES)
+            return neatm_error(err, err_size, "a fixed body needs 1 to %d sensors",
+                               NEATM_MAX_SENSOR_GENES);
+        for (int s = 0; s < m->n_fixed; s++)
+            if ((m->fixed[s].type != 0 && m->fixed[s].type != 1) ||
+                !isfinite(m->fixed[s].bearing) || !isfinite(m->fixed[s].orientation))
+                return neatm_error(err, err_size, "fixed sensor %d: unknown type or angles "
+                                                  "that are not finite", s);
+        for (int t = 0; t < 2; t++)
+            if (!(m->fixed_fov[t] > 0.0 && m->fixed_fov[t] <= M_PI + 1e-9) ||
+                !(m->fixed_range[t] > 0.0 && m->fixed_range[t] <= 1.0))
+                return neatm_error(err, err_size, "a fixed body's FOV must lie in (0, pi] and "
+                                                  "its range in (0, 1]");
+        return 0;
+    }
+    if (m->mode != NEATM_MORPH_EVOLVE)
+        return neatm_error(err, err_size, "unknown morphology mode %d", (int)m->mode);
+    int start = m->start_sensors[0] + m->start_sensors[1];
+    if (m->max_sensors < 1 || m->max_sensors > NEATM_MAX_SENSOR_GENES ||
+        m->start_sensors[0] < 0 || m->start_sensors[1] < 0 || start < 1 ||
+        start > m->max_sensors)
+        return neatm_error(err, err_size, "start sensors must be 1 to max_sensors, and "
+                                          "max_sensors 1 to %d", NEATM_MAX_SENSOR_GENES);
+    if (!(m->fov_min > 0.0 && m->fov_min <= m->fov_max && m->fov_max <= M_PI + 1e-9) ||
+        !(m->range_min > 0.0 && m->range_min <= m->range_max && m->range_max <= 1.0))
+        return neatm_error(err, err_size, "FOV limits must lie in (0, pi] and range limits in "
+                                          "(0, 1], min not above max");
+    neat_named_value p[] = {{"position_mutation", m->position_mutation},
+                       {"fov_range_mutation", m->fov_range_mutation},
+                       {"number_mutation", m->number_mutation},
+                       {"add_ir", m->add_ir},
+                       {"new_link_density", m->new_link_density}};
+    neat_named_value v[] = {{"position_dist", m->position_dist.a},
+                       {"position_dist", m->position_dist.b},
+                       {"fov_range_dist", m->fov_range_dist.a},
+                       {"fov_range_dist", m->fov_range_dist.b},
+                       {"ir_weight_sigma", m->weight_sigma[0]},
+                       {"ultrasonic_weight_sigma", m->weight_sigma[1]},
+                       {"min_spacing", m->min_spacing},
+                       {"c4", m->c4}, {"c5", m->c5}, {"c6", m->c6}, {"c7", m->c7}};
+    if (neat_check_probabilities(p, NEAT_COUNT(p), err, err_size) ||
+        neat_check_finite(v, NEAT_COUNT(v), err, err_size))
+        return -1;
+    return 0;
+}
+
+/* The genome file's lines of the body: "sensors N FOV_IR FOV_US RANGE_IR RANGE_US", then one
+ * line per sensor gene, its type by name. Written for every genome, a bodiless one too. */
+#define MORPH_N_TYPES 2
+static const char *const type_names[MORPH_N_TYPES] = {"ir", "ultrasonic"};
+
+static int morph_write(const neatm_genome *g, FILE *out)
+{
+    fprintf(out, "sensors %d %a %a %a %a\n", g->n_sensors, g->fov[0], g->fov[1], g->range[0],
+            g->range[1]);
+    for (int i = 0; i < g->n_sensors; i++)
+        fprintf(out, "%d %s %a %a %d\n", g->sensors[i].id, type_names[g->sensors[i].type],
+                g->sensors[i].bearing, g->sensors[i].orientation, g->sensors[i].node);
+    return ferror(out) ? -1 : 0;
+}
+
+static int morph_read(genome_reader *r, neatm_genome *g)
+{
+    char *p, *end;
+    long long n;
+    const char *line = genome_reader_line(r);
+    if (!line)
+        return -1;
+    if (strncmp(line, "sensors ", 8) != 0)
+        return genome_reader_fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US'");
+    p = (char *)line + 8;
+    if (genome_parse_long(p, &end, 0, NEATM_MAX_SENSOR_GENES, &n) ||
+        genome_parse_double(end, &end, &g->fov[0]) ||
+        genome_parse_double(end, &end, &g->fov[1]) ||
+        genome_parse_double(end, &end, &g->range[0]) ||
+        genome_parse_double(end, &end, &g->range[1]) || !genome_only_space(end))
+        return genome_reader_fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US' "
+                                     "(N at most %d)", NEATM_MAX_SENSOR_GENES);
+    for (long long i = 0; i < n; i++) {
+        neatm_sensor_gene *sg = &g->sensors[i];
+        long long id, node;
+        if (!(line = genome_reader_line(r)))
+            return -1;
+        if (genome_parse_long(line, &end, 0, INT32_MAX, &id) || *end != ' ')
+            return genome_reader_fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
+        p = end + 1;
+        sg->type = -1;
+        for (int t = 0; t < MORPH_N_TYPES && sg->type < 0; t++) {
+            size_t len = strlen(type_names[t]);
+            if (!strncmp(p, type_names[t], len) && p[len] == ' ') {
+                sg->type = t;
+                p += len;
+            }
+        }
+        if (sg->type < 0)
+            return genome_reader_fail(r, "sensor type must be 'ir' or 'ultrasonic'");
+        if (genome_parse_double(p, &end, &sg->bearing) ||
+            genome_parse_double(end, &end, &sg->orientation) ||
+            genome_parse_long(end, &end, 0, INT32_MAX, &node) || !genome_only_space(end))
+            return genome_reader_fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
+        int k = neatm_genome_find_node(g, (int)node);
+        if (k < 0 || g->node_kind[k] != NEATM_NODE_INPUT)
+            return genome_reader_fail(r, "a sensor must drive an input node");
+        if (i > 0 && g->sensors[i - 1].node >= node)
+            return genome_reader_fail(r, "sensors must be listed by increasing node");
+        sg->id = (int)id;
+        sg->node = (int)node;
+        g->n_sensors = (int)i + 1;
+    }
+    return 0;
+}
+
+
+/* The hooks of NEAT-M's sensor genes (neat_extension.h). */
+static int morph_active(const neatm_neat_def *def)
+{
+    return def->morph.mode != NEATM_MORPH_NONE;
+}
+
+static int morph_check_def(const neatm_neat_def *def, char *err, size_t err_size)
+{
+    return check_morph_def(&def->morph, err, err_size);
+}
+
+static int morph_inputs(const neatm_neat_def *def)
+{
+    return morph_start_inputs(&def->morph);
+}
+
+static double morph_extension_distance(const neatm_neat_def *def, const neatm_genome *a,
+                                       const neatm_genome *b)
+{
+    return morph_distance(&def->morph, a, b);
+}
+
+static int morph_fits(const neatm_neat_def *def, const neatm_genome *g, char *err,
+                      size_t err_size)
+{
+    int has_body = morph_active(def);
+    if (has_body == (g->n_sensors > 0))
+        return 0;
+    snprintf(err, err_size, has_body ? "it has no body, the spec's genomes have one"
+                                     : "it has a body, the spec's genomes have none");
+    return -1;
+}
+
+static int morph_below_counters(const neatm_genome *g, const neatm_innovations *t)
+{
+    for (int s = 0; s < g->n_sensors; s++)
+        if (g->sensors[s].id >= t->next_ext_gene)
+            return 0;
+    return 1;
+}
+
+const neat_extension morph_extension = {
+    "neatm-sensors", morph_active,  morph_check_def, morph_inputs,         morph_start,
+    morph_mutate,    morph_extension_distance,       morph_fits,           morph_below_counters,
+    morph_write,     morph_read,
+};

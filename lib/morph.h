@@ -26,6 +26,10 @@ double morph_distance(const neatm_morph_def *m, const neatm_genome *a, const nea
 /* A bearing brought back into [-pi, pi]. */
 double morph_wrap_bearing(double b);
 
+/* NEAT-M's sensor genes as an extension of the NEAT core (neat_extension.h). */
+struct neat_extension;
+extern const struct neat_extension morph_extension;
+
 /* The body's columns in generations.csv and its values for an evaluated population: the
  * best genome's sensors of each type, the population's mean, the best's FOV and range. */
 #define MORPH_N_COLUMNS 8

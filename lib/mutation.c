@@ -1,6 +1,5 @@
 /* NEAT's genetic operators: innovations, start genome, mutation, crossover. */
 #include "neat_internal.h"
-#include "morph.h"
 #include "util.h"
 
 #include <limits.h>
@@ -283,7 +282,6 @@ void neat_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng
         structural |= neat_mutate_remove_link(rng, g);
     if (!structural && neatm_rng_chance(rng, def->weight_mutation))
         neat_mutate_weights(def, rng, g);
-    morph_mutate(def, t, rng, g);
 }
 
 void neat_crossover(const neatm_neat_def *def, neatm_rng *rng, const neatm_genome *a,

@@ -1,43 +1,12 @@
 /* The NEAT generational loop: evaluation, speciation, fitness sharing, reproduction. */
 #include "neat_internal.h"
-#include "morph.h"
+#include "neat_extension.h"
 #include "util.h"
 
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-neatm_morph_def neatm_default_morph_def(void)
-{
-    /* Paper Table I where it speaks; docs/model.md section 7, NEAT-M, and our choices where
-     * it does not. */
-    neatm_morph_def m;
-    memset(&m, 0, sizeof m);
-    m.mode = NEATM_MORPH_NONE;
-    m.position_mutation = 0.1;
-    m.fov_range_mutation = 0.1;
-    m.number_mutation = 0.1;
-    m.position_dist = neatm_dist_make(NEATM_DIST_CAUCHY, 0.0, 5.0);
-    m.fov_range_dist = neatm_dist_make(NEATM_DIST_CAUCHY, 0.0, 5.0);
-    m.add_ir = 0.6;
-    m.new_link_density = 0.1;
-    m.weight_sigma[0] = 0.04;
-    m.weight_sigma[1] = 0.2;
-    m.start_sensors[0] = 1;
-    m.start_sensors[1] = 1;
-    m.max_sensors = 10;
-    m.min_spacing = 0.1;
-    m.fov_min = 0.01;
-    m.fov_max = M_PI;
-    m.range_min = 0.01;
-    m.range_max = 1.0;
-    m.c4 = 0.4;
-    m.c5 = 0.1;
-    m.c6 = 0.25;
-    m.c7 = 0.25;
-    return m;
-}
 
 neatm_neat_def neatm_default_neat_def(void)
 {
@@ -103,9 +72,7 @@ double neatm_compatibility(const neatm_neat_def *def, const neatm_genome *a,
         n = (double)larger;
     double w = matching ? weight_diff / matching : 0.0;
     double delta = def->c1 * excess / n + def->c2 * disjoint / n + def->c3 * w;
-    if (def->morph.mode != NEATM_MORPH_NONE)
-        delta += morph_distance(&def->morph, a, b); /* paper equation (1) */
-    return delta;
+    return delta + neat_extensions_distance(def, a, b); /* NEAT-M: paper equation (1) */
 }
 
 static species *add_species(neatm_population *pop, const neatm_genome *representative)
@@ -184,12 +151,7 @@ static void speciate(neatm_population *pop)
 #define MAX_TRIALS 1000000
 #define MAX_NETWORK_ENDS 1000000
 
-typedef struct named_value {
-    const char *name;
-    double value;
-} named_value;
-
-static int check_probabilities(const named_value *p, int n, char *err, size_t err_size)
+int neat_check_probabilities(const neat_named_value *p, int n, char *err, size_t err_size)
 {
     for (int i = 0; i < n; i++)
         if (!(p[i].value >= 0.0 && p[i].value <= 1.0))
@@ -198,7 +160,7 @@ static int check_probabilities(const named_value *p, int n, char *err, size_t er
     return 0;
 }
 
-static int check_finite(const named_value *v, int n, char *err, size_t err_size)
+int neat_check_finite(const neat_named_value *v, int n, char *err, size_t err_size)
 {
     for (int i = 0; i < n; i++)
         if (!isfinite(v[i].value))
@@ -207,58 +169,6 @@ static int check_finite(const named_value *v, int n, char *err, size_t err_size)
 }
 
 #define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
-
-/* The body part of a def: sensor counts within the genome's sensor genes, limits in range. */
-static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
-{
-    if (m->mode == NEATM_MORPH_NONE)
-        return 0;
-    if (m->mode == NEATM_MORPH_FIXED) {
-        if (m->n_fixed < 1 || m->n_fixed > NEATM_MAX_SENSOR_GENES)
-            return neatm_error(err, err_size, "a fixed body needs 1 to %d sensors",
-                               NEATM_MAX_SENSOR_GENES);
-        for (int s = 0; s < m->n_fixed; s++)
-            if ((m->fixed[s].type != 0 && m->fixed[s].type != 1) ||
-                !isfinite(m->fixed[s].bearing) || !isfinite(m->fixed[s].orientation))
-                return neatm_error(err, err_size, "fixed sensor %d: unknown type or angles "
-                                                  "that are not finite", s);
-        for (int t = 0; t < 2; t++)
-            if (!(m->fixed_fov[t] > 0.0 && m->fixed_fov[t] <= M_PI + 1e-9) ||
-                !(m->fixed_range[t] > 0.0 && m->fixed_range[t] <= 1.0))
-                return neatm_error(err, err_size, "a fixed body's FOV must lie in (0, pi] and "
-                                                  "its range in (0, 1]");
-        return 0;
-    }
-    if (m->mode != NEATM_MORPH_EVOLVE)
-        return neatm_error(err, err_size, "unknown morphology mode %d", (int)m->mode);
-    int start = m->start_sensors[0] + m->start_sensors[1];
-    if (m->max_sensors < 1 || m->max_sensors > NEATM_MAX_SENSOR_GENES ||
-        m->start_sensors[0] < 0 || m->start_sensors[1] < 0 || start < 1 ||
-        start > m->max_sensors)
-        return neatm_error(err, err_size, "start sensors must be 1 to max_sensors, and "
-                                          "max_sensors 1 to %d", NEATM_MAX_SENSOR_GENES);
-    if (!(m->fov_min > 0.0 && m->fov_min <= m->fov_max && m->fov_max <= M_PI + 1e-9) ||
-        !(m->range_min > 0.0 && m->range_min <= m->range_max && m->range_max <= 1.0))
-        return neatm_error(err, err_size, "FOV limits must lie in (0, pi] and range limits in "
-                                          "(0, 1], min not above max");
-    named_value p[] = {{"position_mutation", m->position_mutation},
-                       {"fov_range_mutation", m->fov_range_mutation},
-                       {"number_mutation", m->number_mutation},
-                       {"add_ir", m->add_ir},
-                       {"new_link_density", m->new_link_density}};
-    named_value v[] = {{"position_dist", m->position_dist.a},
-                       {"position_dist", m->position_dist.b},
-                       {"fov_range_dist", m->fov_range_dist.a},
-                       {"fov_range_dist", m->fov_range_dist.b},
-                       {"ir_weight_sigma", m->weight_sigma[0]},
-                       {"ultrasonic_weight_sigma", m->weight_sigma[1]},
-                       {"min_spacing", m->min_spacing},
-                       {"c4", m->c4}, {"c5", m->c5}, {"c6", m->c6}, {"c7", m->c7}};
-    if (check_probabilities(p, COUNT(p), err, err_size) ||
-        check_finite(v, COUNT(v), err, err_size))
-        return -1;
-    return 0;
-}
 
 int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
 {
@@ -270,8 +180,8 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
                            MAX_TRIALS);
     if ((long long)def->population * (def->trials ? def->trials : 1) > INT_MAX)
         return neatm_error(err, err_size, "population x trials must fit in an int");
-    /* With a body, the inputs are the ground sensor and the start sensors. */
-    if ((def->morph.mode == NEATM_MORPH_NONE &&
+    /* With an extension that decides the inputs (a body), any count of them. */
+    if ((neat_extensions_inputs(def) == 0 &&
          (def->n_inputs < 1 || def->n_inputs > MAX_NETWORK_ENDS)) ||
         def->n_outputs < 1 || def->n_outputs > MAX_NETWORK_ENDS)
         return neatm_error(err, err_size, "inputs (%d) and outputs (%d) must be 1 to %d",
@@ -280,7 +190,7 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
         return neatm_error(err, err_size, "unknown bias mode %d", (int)def->bias);
     if (def->normalize != NEATM_NORMALIZE_NEAT && def->normalize != NEATM_NORMALIZE_NONE)
         return neatm_error(err, err_size, "unknown normalize mode %d", (int)def->normalize);
-    named_value p[] = {{"initial_density", def->initial_density},
+    neat_named_value p[] = {{"initial_density", def->initial_density},
                        {"survival_threshold", def->survival_threshold},
                        {"weight_mutation", def->weight_mutation},
                        {"weight_perturb", def->weight_perturb},
@@ -291,7 +201,7 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
                        {"add_node", def->add_node},
                        {"add_link", def->add_link},
                        {"remove_link", def->remove_link}};
-    named_value v[] = {{"bias_weight", def->bias_weight},
+    neat_named_value v[] = {{"bias_weight", def->bias_weight},
                        {"weight_init", def->weight_init.a},
                        {"weight_init", def->weight_init.b},
                        {"weight_min", def->weight_min},
@@ -301,13 +211,13 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
                        {"weight_perturb_dist", def->weight_perturb_dist.a},
                        {"weight_perturb_dist", def->weight_perturb_dist.b},
                        {"slope", def->slope}};
-    if (check_probabilities(p, COUNT(p), err, err_size) ||
-        check_finite(v, COUNT(v), err, err_size))
+    if (neat_check_probabilities(p, COUNT(p), err, err_size) ||
+        neat_check_finite(v, COUNT(v), err, err_size))
         return -1;
     if (def->weight_min > def->weight_max)
         return neatm_error(err, err_size, "weight_min (%g) must not exceed weight_max (%g)",
                            def->weight_min, def->weight_max);
-    return check_morph_def(&def->morph, err, err_size);
+    return neat_extensions_check_def(def, err, err_size);
 }
 
 neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed)
@@ -316,8 +226,8 @@ neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t se
         return NULL;
     neatm_population *pop = neatm_xcalloc(1, sizeof *pop);
     pop->def = *def;
-    if (def->morph.mode != NEATM_MORPH_NONE)
-        pop->def.n_inputs = morph_start_inputs(&def->morph);
+    if (neat_extensions_inputs(def) > 0)
+        pop->def.n_inputs = neat_extensions_inputs(def);
     def = &pop->def;
     pop->seed = seed;
     pop->rng = neatm_rng_derive(seed, 0x6E656174ull /* "neat" */, 0, 0);
@@ -326,12 +236,12 @@ neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t se
     pop->next = neatm_xcalloc((size_t)pop->size, sizeof *pop->next);
     pop->species_of = neatm_xcalloc((size_t)pop->size, sizeof *pop->species_of);
     innovations_init(&pop->innovations, def->n_inputs + def->n_outputs + 1);
-    pop->innovations.next_sensor = def->n_inputs; /* past the start sensors' gene ids */
+    pop->innovations.next_ext_gene = def->n_inputs; /* past the start genes' ids */
     for (int i = 0; i < pop->size; i++) {
         pop->genomes[i] = neatm_genome_create();
         pop->next[i] = neatm_genome_create();
         neat_start_genome(def, &pop->innovations, &pop->rng, pop->genomes[i]);
-        morph_start(def, &pop->rng, pop->genomes[i]);
+        neat_extensions_start(def, &pop->rng, pop->genomes[i]);
     }
     pop->champion = neatm_genome_create();
     speciate(pop);
@@ -500,6 +410,14 @@ static const neatm_genome *pick_parent(neatm_population *pop, const species *sp)
     return pop->genomes[sp->members[neatm_rng_below(&pop->rng, (uint32_t)pool)]];
 }
 
+/* The network's mutations, then the extensions' (NEAT-M's body), from one stream. */
+static void mutate_child(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                         neatm_genome *child)
+{
+    neat_mutate(def, t, rng, child);
+    neat_extensions_mutate(def, t, rng, child);
+}
+
 static void breed_species(neatm_population *pop, int s, int *slot)
 {
     const neatm_neat_def *def = &pop->def;
@@ -514,7 +432,7 @@ static void breed_species(neatm_population *pop, int s, int *slot)
         const neatm_genome *mother = pick_parent(pop, sp);
         if (sp->n_members == 1 || neatm_rng_chance(&pop->rng, def->mutation_only)) {
             neatm_genome_copy(child, mother);
-            neat_mutate(def, &pop->innovations, &pop->rng, child);
+            mutate_child(def, &pop->innovations, &pop->rng, child);
             continue;
         }
         const species *mate_species = sp;
@@ -525,7 +443,7 @@ static void breed_species(neatm_population *pop, int s, int *slot)
         const neatm_genome *father = pick_parent(pop, mate_species);
         neat_crossover(def, &pop->rng, mother, father, child);
         if (mother == father || !neatm_rng_chance(&pop->rng, def->mate_only))
-            neat_mutate(def, &pop->innovations, &pop->rng, child);
+            mutate_child(def, &pop->innovations, &pop->rng, child);
     }
 }
 
@@ -608,7 +526,7 @@ int neat_population_write(const neatm_population *pop, FILE *out)
             (unsigned long long)pop->rng.s[1], (unsigned long long)pop->rng.s[2],
             (unsigned long long)pop->rng.s[3]);
     fprintf(out, "innovations %lld %d %d\n", (long long)pop->innovations.next_innov,
-            pop->innovations.next_node, pop->innovations.next_sensor);
+            pop->innovations.next_node, pop->innovations.next_ext_gene);
     fprintf(out, "species %d %d\n", pop->n_species, pop->next_species_id);
     for (int s = 0; s < pop->n_species; s++) {
         const species *sp = &pop->species[s];
@@ -635,13 +553,10 @@ static int read_error(char *err, size_t size, const char *what)
 int neat_genome_fits(const neatm_neat_def *def, const neatm_genome *g, char *err,
                      size_t err_size)
 {
-    int has_body = def->morph.mode != NEATM_MORPH_NONE;
-    if (has_body != (g->n_sensors > 0)) {
-        snprintf(err, err_size, has_body ? "it has no body, the spec's genomes have one"
-                                         : "it has a body, the spec's genomes have none");
+    if (neat_extensions_fit(def, g, err, err_size))
         return -1;
-    }
-    return neatm_genome_check(g, has_body ? 0 : def->n_inputs, def->n_outputs, err, err_size);
+    int decided = neat_extensions_inputs(def) > 0; /* then any count of inputs */
+    return neatm_genome_check(g, decided ? 0 : def->n_inputs, def->n_outputs, err, err_size);
 }
 
 /* Reads one genome, prefixing its error with what it was. */
@@ -670,10 +585,7 @@ static int genome_below_counters(const neatm_genome *g, const neatm_innovations 
         return 0;
     if (g->n_conns && g->innov[g->n_conns - 1] >= t->next_innov)
         return 0;
-    for (int s = 0; s < g->n_sensors; s++)
-        if (g->sensors[s].id >= t->next_sensor)
-            return 0;
-    return 1;
+    return neat_extensions_below_counters(g, t);
 }
 
 static int counters_above_ids(const neatm_population *pop)
@@ -724,7 +636,7 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
         pop->rng.s[k] = (uint64_t)r[k];
     pop->innovations.next_innov = next_innov;
     pop->innovations.next_node = next_node;
-    pop->innovations.next_sensor = next_sensor;
+    pop->innovations.next_ext_gene = next_sensor;
     pop->innovations.n = 0;
     for (int s = 0; s < n_species; s++) {
         int id, last;

@@ -18,7 +18,7 @@ typedef struct neatm_innovations {
     int n, cap;
     int64_t next_innov;
     int next_node;
-    int next_sensor;        /* sensor gene ids, for NEAT-M's added sensors */
+    int next_ext_gene;      /* gene ids of the extensions (NEAT-M: its sensors) */
 } neatm_innovations;
 
 void innovations_init(neatm_innovations *t, int next_node);
@@ -97,6 +97,16 @@ int neat_genome_fits(const neatm_neat_def *def, const neatm_genome *g, char *err
 int neat_population_write(const neatm_population *pop, FILE *out);
 neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char *err,
                                        size_t err_size);
+
+/* Checks of a def's values, for the core and its extensions: each a probability, each
+ * finite. 0, or -1 with the first that is not in err. */
+typedef struct neat_named_value {
+    const char *name;
+    double value;
+} neat_named_value;
+int neat_check_probabilities(const neat_named_value *p, int n, char *err, size_t err_size);
+int neat_check_finite(const neat_named_value *v, int n, char *err, size_t err_size);
+#define NEAT_COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
 /* How many offspring each species gets: in proportion to share[i], summing to exactly total; a
  * negative share gets none. Remainders go to the largest fractions, ties to the lower index. */

@@ -26,12 +26,13 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
         return -1;
     neatm_network *net = neatm_network_compile(g, spec->neat.slope);
     /* Every epoch counts, as in the run; only the first ones are kept in detail. */
-    int epochs = neatm_gathering_of(spec)->epochs;
+    const neatm_gathering_params *params = neatm_gathering_of(spec);
+    int epochs = params->epochs;
     double sum = 0.0, score = 0.0, raw = 0.0;
     for (int k = 0; k < epochs; k++) {
         neatm_world *end = NULL;
         uint64_t seed = gathering_layout_seed(run_seed, generation, k);
-        neatm_fitness f = gathering_lifetime(&neatm_gathering_of(spec)->sim, g, net, seed, svg && k == 0 ? &end : NULL);
+        neatm_fitness f = gathering_lifetime(&params->sim, g, net, seed, svg && k == 0 ? &end : NULL);
         if (k < NEATM_MAX_REPLAY_EPOCHS)
             out->epoch[k] = f;
         sum += f.normalized;

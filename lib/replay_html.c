@@ -136,12 +136,12 @@ int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t ru
         return -1;
     neatm_morphology body = gathering_morphology(g);
     uint64_t seed = gathering_layout_seed(run_seed, generation, 0);
-    neatm_world *w = neatm_world_create(&neatm_gathering_of(spec)->sim, &body, seed, err, sizeof err);
+    const neatm_sim_def *d = &neatm_gathering_of(spec)->sim;
+    neatm_world *w = neatm_world_create(d, &body, seed, err, sizeof err);
     if (!w)
         return -1;
     gathering_team team;
     team.net = neatm_network_compile(g, spec->neat.slope);
-    const neatm_sim_def *d = &neatm_gathering_of(spec)->sim;
     fputs(page_head, out);
     fprintf(out, "const WORLD = {\"width\":%g,\"height\":%g,\"zone\":[%g,%g,%g,%g],"
                  "\"radius\":%g,\"steps\":%d,\"robots\":%d,\"sizes\":[%g,%g,%g],\"blocks\":[",

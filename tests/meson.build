@@ -26,3 +26,7 @@ test('analysis', find_program('test_analysis.sh'),
 test('html', find_program('test_html.sh'),
   args : [neatm_exe.full_path(), meson.project_source_root()],
   suite : 'unit', timeout : 600)
+
+test('layers', find_program('test_layers.sh'),
+  args : [neatm_libs.get_static_lib()],
+  suite : 'unit', timeout : 60)

@@ -117,7 +117,7 @@ START_TEST(sensor_number_stays_between_one_and_the_maximum_with_spacing)
     def.morph.min_spacing = 0.3;
     neatm_innovations t;
     innovations_init(&t, 10);
-    t.next_sensor = 2;
+    t.next_ext_gene = 2;
     neatm_rng rng = neatm_rng_seeded(6);
     neatm_genome *g = start(&def, &t, &rng);
     for (int k = 0; k < 100; k++)
