@@ -4,7 +4,6 @@
 #include "bench.h"
 
 #include <errno.h>
-#include <omp.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -590,7 +589,6 @@ static int cmd_replay(int argc, char **argv)
         run_seed = (uint64_t)seed;
     if (generation >= 0)
         gen = (int)generation;
-    omp_set_num_threads(1);
     replay_job job = {&spec, g, run_seed, gen, {0}, 0};
     int rc = svg ? write_file_atomically(svg, draw_replay, &job) : draw_replay(NULL, &job);
     if (rc == 0 && job.rc == 0 && html)

@@ -17,6 +17,7 @@ neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method)
 {
     const neatm_task *task = spec->task;
     neatm_neat_def def = spec->neat;
+    def.threads = neatm_spec_threads(spec);
     def.n_inputs = task->n_inputs;
     def.n_outputs = task->n_outputs;
     if (task->configure)
@@ -628,9 +629,6 @@ static int run_jobs(const neatm_spec *spec, const neatm_run_options *opt, uint64
 int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
 {
     int threads = neatm_spec_threads(spec);
-#ifdef _OPENMP
-    omp_set_num_threads(threads);
-#endif
     if (opt->message && opt->message_size)
         opt->message[0] = '\0';
     uint64_t fingerprint = spec_fingerprint(spec);

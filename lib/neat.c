@@ -1,5 +1,6 @@
 /* The NEAT generational loop: evaluation, speciation, fitness sharing, reproduction. */
 #include "neat_internal.h"
+#include "eval_backend.h"
 #include "neat_extension.h"
 #include "util.h"
 
@@ -149,6 +150,7 @@ static void speciate(neatm_population *pop)
 /* Limits that keep every size a population computes (genomes x trials, node ids) in an int. */
 #define MAX_POPULATION 1000000
 #define MAX_TRIALS 1000000
+#define MAX_THREADS 4096
 #define MAX_NETWORK_ENDS 1000000
 
 int neat_check_probabilities(const neat_named_value *p, int n, char *err, size_t err_size)
@@ -175,6 +177,9 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
     if (def->population < 1 || def->population > MAX_POPULATION)
         return neatm_error(err, err_size, "population (%d) must be 1 to %d", def->population,
                            MAX_POPULATION);
+    if (def->threads < 0 || def->threads > MAX_THREADS)
+        return neatm_error(err, err_size, "threads (%d) must be 0 (every core) to %d",
+                           def->threads, MAX_THREADS);
     if (def->trials < 0 || def->trials > MAX_TRIALS)
         return neatm_error(err, err_size, "trials (%d) must be 0 (one) to %d", def->trials,
                            MAX_TRIALS);
@@ -267,28 +272,42 @@ void neatm_population_destroy(neatm_population *pop)
     free(pop);
 }
 
+/* One generation's evaluation: job k is trial k % trials of genome k / trials. */
+typedef struct evaluation {
+    neatm_population *pop;
+    neatm_evaluate_fn fn;
+    void *ctx;
+    int trials;
+    neatm_eval *results;
+} evaluation;
+
+/* Every (genome, trial) is an independent job writing its own slot, with its own random
+ * stream; the slots are combined afterwards in job order, so threads never change a bit. */
+static void evaluate_job(void *ctx, int k)
+{
+    const evaluation *e = ctx;
+    const neatm_population *pop = e->pop;
+    int gi = k / e->trials;
+    neatm_trial trial;
+    trial.run_seed = pop->seed;
+    trial.generation = pop->generation;
+    trial.genome_index = gi;
+    trial.trial = k % e->trials;
+    trial.rng = neatm_rng_derive(pop->seed, (uint64_t)pop->generation, (uint64_t)gi,
+                                 (uint64_t)trial.trial + 1);
+    neatm_network *net = neatm_network_compile(pop->genomes[gi], pop->def.slope);
+    e->results[k] = e->fn(e->ctx, net, pop->genomes[gi], &trial);
+    neatm_network_destroy(net);
+}
+
 void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void *ctx)
 {
     int trials = pop->def.trials > 0 ? pop->def.trials : 1;
     int total = pop->size * trials;
     neatm_eval *results = neatm_xmalloc((size_t)total * sizeof *results);
-
-    /* Every (genome, trial) is an independent item writing its own slot, with its own random
-     * stream; the slots are combined below in index order, so threads never change a bit. */
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < total; k++) {
-        int gi = k / trials;
-        neatm_trial trial;
-        trial.run_seed = pop->seed;
-        trial.generation = pop->generation;
-        trial.genome_index = gi;
-        trial.trial = k % trials;
-        trial.rng = neatm_rng_derive(pop->seed, (uint64_t)pop->generation, (uint64_t)gi,
-                                     (uint64_t)trial.trial + 1);
-        neatm_network *net = neatm_network_compile(pop->genomes[gi], pop->def.slope);
-        results[k] = fn(ctx, net, pop->genomes[gi], &trial);
-        neatm_network_destroy(net);
-    }
+    evaluation e = {pop, fn, ctx, trials, results};
+    eval_jobs jobs = {total, evaluate_job, &e};
+    eval_backend_for(pop->def.threads)->run(&jobs, pop->def.threads);
 
     pop->best_index = 0;
     for (int i = 0; i < pop->size; i++) {

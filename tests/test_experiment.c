@@ -5,6 +5,9 @@
 #include "util.h"
 
 #include <errno.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
@@ -443,12 +446,54 @@ START_TEST(mkdirs_makes_folders_and_refuses_what_is_none)
 }
 END_TEST
 
+
+/* The thread count is the population's own (its def's), not the process's: a run leaves
+ * OpenMP's setting alone, and one, two or three threads evaluate alike. */
+START_TEST(threads_are_the_populations_own)
+{
+#ifdef _OPENMP
+    int before = omp_get_max_threads();
+#endif
+    neatm_spec spec = tiny_gathering_spec(8, 2, 100);
+    spec.generations = 1;
+    spec.threads = 3;
+    char *dir = make_temp_dir();
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+#ifdef _OPENMP
+    ck_assert_int_eq(omp_get_max_threads(), before);
+#endif
+    neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEATM);
+    ck_assert_int_eq(def.threads, 3);
+    double fitness[3][8];
+    for (int t = 1; t <= 3; t++) {
+        def.threads = t;
+        neatm_population *pop = neatm_population_create(&def, 5);
+        neatm_population_evaluate(pop, spec.task->evaluate, neatm_spec_params(&spec));
+        for (int i = 0; i < 8; i++)
+            fitness[t - 1][i] = neatm_population_genome(pop, i)->fitness;
+        neatm_population_destroy(pop);
+    }
+    for (int i = 0; i < 8; i++) {
+        ck_assert(fitness[0][i] == fitness[1][i]);
+        ck_assert(fitness[0][i] == fitness[2][i]);
+    }
+    def.threads = -1;
+    ck_assert_ptr_null(neatm_population_create(&def, 5));
+    remove_tree(dir);
+    free(dir);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("experiment");
     TCase *tc = tcase_create("experiment");
     tcase_set_timeout(tc, 100);
     tcase_add_test(tc, same_seed_same_results_for_any_thread_count);
+    tcase_add_test(tc, threads_are_the_populations_own);
     tcase_add_test(tc, summary_counts_evaluations_up_to_the_first_solution);
     tcase_add_test(tc, a_run_reports_what_its_population_did);
     tcase_add_test(tc, a_stop_request_keeps_only_finished_runs);

@@ -52,6 +52,8 @@ typedef struct neatm_neat_def {
     int n_inputs, n_outputs;
     int population;
     int trials;                  /* evaluations per genome; its fitness is their mean */
+    int threads;                 /* evaluation threads, 0 to 4096; 0: OpenMP's default (every
+                                  * core unless OMP_NUM_THREADS says otherwise) */
 
     neatm_bias_mode bias;
     double bias_weight;          /* the fixed bias weight */
@@ -119,8 +121,8 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size);
 neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed);
 void neatm_population_destroy(neatm_population *pop);
 
-/* Evaluate every genome of the current generation, in parallel over (genome, trial) with
- * OpenMP; results are the same for any number of threads. */
+/* Evaluate every genome of the current generation, in parallel over (genome, trial) on the
+ * def's threads (one: serially); results are the same for any number of threads. */
 void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void *ctx);
 /* Breed the next generation from the evaluated current one, and speciate it. */
 void neatm_population_reproduce(neatm_population *pop);
