@@ -30,3 +30,7 @@ test('html', find_program('test_html.sh'),
 test('layers', find_program('test_layers.sh'),
   args : [neatm_libs.get_static_lib()],
   suite : 'unit', timeout : 60)
+
+test('own_task', find_program('test_own_task.sh'),
+  args : [own_task_exe.full_path(), meson.project_source_root()],
+  suite : 'unit', timeout : 300)
