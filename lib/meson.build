@@ -10,6 +10,7 @@ neatm_libs = both_libraries('neatm', neatm_sources,
   include_directories : inc,
   dependencies : [m_dep, yaml_dep, omp_dep],
   version : meson.project_version(),
+  gnu_symbol_visibility : 'hidden', # only what include/neatm marks NEATM_API leaves the .so
   install : true)
 
 neatm_dep = declare_dependency(link_with : neatm_libs.get_shared_lib(),

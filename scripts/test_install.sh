@@ -13,6 +13,11 @@ cc -std=c99 -Wall -Werror examples/xor_api.c $(pkg-config --cflags --libs neatm)
     -o "$stage/xor_api"
 libdir=$(pkg-config --variable=libdir neatm)
 LD_LIBRARY_PATH=$libdir "$stage/xor_api" | grep -q "solved in generation"
+# A task of its own, against the installed headers and library alone.
+cc -std=c99 -Wall -Werror examples/own_task.c $(pkg-config --cflags --libs neatm) -lm \
+    -o "$stage/own_task"
+LD_LIBRARY_PATH=$libdir "$stage/own_task" run examples/own_task.spec "$stage/own" >/dev/null
+grep -q '"task": "majority"' "$stage/own/summary.json"
 test -x "$stage/prefix/bin/neatm"
 test -f "$stage/prefix/include/neatm/neatm.h"
-echo "install: 1 passed, 0 failed"
+echo "install: 2 passed, 0 failed"

@@ -34,3 +34,7 @@ test('layers', find_program('test_layers.sh'),
 test('own_task', find_program('test_own_task.sh'),
   args : [own_task_exe.full_path(), meson.project_source_root()],
   suite : 'unit', timeout : 300)
+
+test('exports', find_program('test_exports.sh'),
+  args : [neatm_libs.get_shared_lib(), meson.project_source_root()],
+  suite : 'unit', timeout : 60)

@@ -3,6 +3,8 @@
 #ifndef NEATM_EXPERIMENT_H
 #define NEATM_EXPERIMENT_H
 
+#include "neatm/export.h"
+
 #include "neatm/gathering.h"
 #include "neatm/spec.h"
 
@@ -49,30 +51,30 @@ enum {
  * folder's alone). Every checkpoint and run.txt carries the spec's fingerprint and a resume
  * refuses a foreign or corrupted one. Interrupted (also between runs), it writes what the
  * finished runs produced and returns NEATM_RUN_INTERRUPTED. */
-int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *options);
+NEATM_API int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *options);
 
 /* Rebuild DIR/summary.json from the finished run folders under DIR: those whose run.txt and
  * files verify and carry this spec's fingerprint. A run folder left out for another reason
  * than being unfinished (another spec's, corrupted) gets a line in warnings, if not NULL.
  * Returns 0, or -1 with errno if summary.json cannot be written. */
-int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads,
+NEATM_API int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads,
                                FILE *warnings);
 
 /* DIR/spec.resolved.yaml, the spec a results folder was made with, under the name of the spec
  * it was resolved from. Returns 0, or -1 with the errors in diag. */
-int neatm_experiment_spec(const char *dir, neatm_spec *spec, neatm_diag *diag);
+NEATM_API int neatm_experiment_spec(const char *dir, neatm_spec *spec, neatm_diag *diag);
 
 /* The run seed and best generation a run.txt records, its checksum verified. Returns 0, 1 if
  * there is no such file, or -1 with the reason in err. */
-int neatm_run_origin(const char *run_txt, uint64_t *seed, int *best_generation, char *err,
+NEATM_API int neatm_run_origin(const char *run_txt, uint64_t *seed, int *best_generation, char *err,
                      size_t err_size);
 
 /* The NEAT definition a spec gives one method: the task's inputs, outputs and whatever its
  * configure hook adds (for gathering: the epochs and the body, evolved for neatm, the fixed
  * Khepera one for neat). */
-neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method);
+NEATM_API neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method);
 
 /* The thread count a spec resolves to (threads: 0 means every core). */
-int neatm_spec_threads(const neatm_spec *spec);
+NEATM_API int neatm_spec_threads(const neatm_spec *spec);
 
 #endif

@@ -3,6 +3,8 @@
 #ifndef NEATM_GATHERING_H
 #define NEATM_GATHERING_H
 
+#include "neatm/export.h"
+
 #include "neatm/neat.h"
 #include "neatm/sim.h"
 #include "neatm/spec.h"
@@ -18,17 +20,17 @@ typedef struct neatm_gathering_params {
 } neatm_gathering_params;
 
 /* The gathering parameters of a spec, or NULL if its task is another. */
-const neatm_gathering_params *neatm_gathering_of(const neatm_spec *spec);
-neatm_gathering_params *neatm_gathering_edit(neatm_spec *spec);
+NEATM_API const neatm_gathering_params *neatm_gathering_of(const neatm_spec *spec);
+NEATM_API neatm_gathering_params *neatm_gathering_edit(neatm_spec *spec);
 /* A spec of task gathering, everything else at its defaults. */
-neatm_spec neatm_gathering_spec(void);
+NEATM_API neatm_spec neatm_gathering_spec(void);
 
 /* Set a morphology def to FIXED mode with this body (as NEAT runs on Khepera robots). */
-void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body);
+NEATM_API void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body);
 
 /* The NEAT definition a spec gives one method: the task's inputs and outputs, and for
  * gathering the epochs and the body (evolved for neatm, the fixed Khepera one for neat). */
-neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method);
+NEATM_API neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method);
 
 /* How many lifetimes a replay keeps in detail; its fitness covers every epoch. */
 #define NEATM_MAX_REPLAY_EPOCHS 64
@@ -43,17 +45,17 @@ typedef struct neatm_replay_result {
 
 /* Whether a genome can drive a gathering team: a body, and a valid network of its sensors + 1
  * inputs and the two motor outputs (neatm_genome_check). Returns 0, or -1 with why in err. */
-int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size);
+NEATM_API int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size);
 /* Re-evaluate a gathering genome over the spec's epochs with the layouts generation
  * `generation` of the run with seed run_seed used. svg: if not NULL, the end of the first
  * lifetime is drawn there. Returns -1 if the spec or genome is not a gathering one (for the
  * genome, neatm_replay_check says why). */
-int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
+NEATM_API int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                  int generation, neatm_replay_result *out, FILE *svg);
 /* The first of those lifetimes as one self-contained HTML page that animates it. */
-int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
+NEATM_API int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                       int generation, FILE *out);
 /* The robot body a gathering genome describes. */
-neatm_morphology neatm_genome_morphology(const neatm_genome *g);
+NEATM_API neatm_morphology neatm_genome_morphology(const neatm_genome *g);
 
 #endif

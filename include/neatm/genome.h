@@ -2,6 +2,8 @@
 #ifndef NEATM_GENOME_H
 #define NEATM_GENOME_H
 
+#include "neatm/export.h"
+
 #include <stdint.h>
 #include <stdio.h>
 
@@ -50,27 +52,27 @@ typedef struct neatm_genome {
 } neatm_genome;
 
 /* An empty genome (no genes). */
-neatm_genome *neatm_genome_create(void);
-void neatm_genome_destroy(neatm_genome *g);
+NEATM_API neatm_genome *neatm_genome_create(void);
+NEATM_API void neatm_genome_destroy(neatm_genome *g);
 /* Make dst an exact copy of src, reusing dst's buffers. */
-void neatm_genome_copy(neatm_genome *dst, const neatm_genome *src);
-void neatm_genome_clear(neatm_genome *g);
+NEATM_API void neatm_genome_copy(neatm_genome *dst, const neatm_genome *src);
+NEATM_API void neatm_genome_clear(neatm_genome *g);
 
 /* Insert a node gene, keeping ids sorted; returns its index, or -1 if the id exists. */
-int neatm_genome_add_node(neatm_genome *g, int id, neatm_node_kind kind);
+NEATM_API int neatm_genome_add_node(neatm_genome *g, int id, neatm_node_kind kind);
 /* Insert a connection gene, keeping innovations sorted; returns its index, or -1 (and adds
  * nothing) if src or dst names no node of the genome. */
-int neatm_genome_add_conn(neatm_genome *g, int64_t innov, int src, int dst, double weight,
+NEATM_API int neatm_genome_add_conn(neatm_genome *g, int64_t innov, int src, int dst, double weight,
                           int enabled, int frozen);
-void neatm_genome_remove_conn(neatm_genome *g, int index);
+NEATM_API void neatm_genome_remove_conn(neatm_genome *g, int index);
 /* Remove a node gene and every connection into or out of it. */
-void neatm_genome_remove_node(neatm_genome *g, int id);
+NEATM_API void neatm_genome_remove_node(neatm_genome *g, int id);
 /* Index of the node with this id, or -1. */
-int neatm_genome_find_node(const neatm_genome *g, int id);
+NEATM_API int neatm_genome_find_node(const neatm_genome *g, int id);
 /* Index of the connection src -> dst, or -1. */
-int neatm_genome_find_link(const neatm_genome *g, int src, int dst);
-int neatm_genome_count_nodes(const neatm_genome *g, neatm_node_kind kind);
-int neatm_genome_count_enabled(const neatm_genome *g);
+NEATM_API int neatm_genome_find_link(const neatm_genome *g, int src, int dst);
+NEATM_API int neatm_genome_count_nodes(const neatm_genome *g, neatm_node_kind kind);
+NEATM_API int neatm_genome_count_enabled(const neatm_genome *g);
 
 /* Every invariant the library relies on, so that a genome from outside (a file, a checkpoint,
  * a caller's code) can be compiled and run safely: node ids increasing and unique, kinds in
@@ -81,18 +83,18 @@ int neatm_genome_count_enabled(const neatm_genome *g);
  * sensors + 1 inputs in all, FOV in (0, pi] and range in (0, 1]. n_inputs and n_outputs are
  * what the caller's task needs, or 0 when any will do. Returns 0, or -1 with the first
  * problem in err (err may be NULL). */
-int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
+NEATM_API int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
                        size_t err_size);
 
 /* Text format, "neatm-genome 1": exact round trip (weights as C99 hex floats). */
-int neatm_genome_write(const neatm_genome *g, FILE *out);
+NEATM_API int neatm_genome_write(const neatm_genome *g, FILE *out);
 /* Reads a genome and checks it (neatm_genome_check with any number of inputs and outputs); on
  * failure returns NULL and writes a message to err, naming the line where there is one. */
-neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size);
-int neatm_genome_save(const neatm_genome *g, const char *path);
+NEATM_API neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size);
+NEATM_API int neatm_genome_save(const neatm_genome *g, const char *path);
 /* The genome in words (network size, body, connections), and as a Graphviz digraph. */
-int neatm_genome_describe(const neatm_genome *g, FILE *out);
-int neatm_genome_dot(const neatm_genome *g, FILE *out);
-neatm_genome *neatm_genome_load(const char *path, char *err, size_t err_size);
+NEATM_API int neatm_genome_describe(const neatm_genome *g, FILE *out);
+NEATM_API int neatm_genome_dot(const neatm_genome *g, FILE *out);
+NEATM_API neatm_genome *neatm_genome_load(const char *path, char *err, size_t err_size);
 
 #endif

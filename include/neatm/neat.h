@@ -3,6 +3,8 @@
 #ifndef NEATM_NEAT_H
 #define NEATM_NEAT_H
 
+#include "neatm/export.h"
+
 #include "neatm/genome.h"
 #include "neatm/network.h"
 #include "neatm/rng.h"
@@ -82,9 +84,9 @@ typedef struct neatm_neat_def {
     neatm_morph_def morph;       /* mode NONE unless a task has a body */
 } neatm_neat_def;
 
-neatm_neat_def neatm_default_neat_def(void);
+NEATM_API neatm_neat_def neatm_default_neat_def(void);
 /* NEAT-M's operators and limits from the paper's Table I, mode NONE. */
-neatm_morph_def neatm_default_morph_def(void);
+NEATM_API neatm_morph_def neatm_default_morph_def(void);
 
 /* What an evaluation reports for one trial of one genome. */
 typedef struct neatm_eval {
@@ -115,34 +117,34 @@ typedef struct neatm_population neatm_population;
  * outputs at least 1, probabilities in [0, 1], every number finite, weight_min <= weight_max,
  * enums known, and a body within the sensor limits. Returns 0, or -1 with the first problem
  * in err (err may be NULL). */
-int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size);
+NEATM_API int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size);
 /* A start population (generation 0), speciated. The def is copied. NULL if the def fails
  * neatm_neat_def_check (which says why). */
-neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed);
-void neatm_population_destroy(neatm_population *pop);
+NEATM_API neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed);
+NEATM_API void neatm_population_destroy(neatm_population *pop);
 
 /* Evaluate every genome of the current generation, in parallel over (genome, trial) on the
  * def's threads (one: serially); results are the same for any number of threads. */
-void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void *ctx);
+NEATM_API void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void *ctx);
 /* Breed the next generation from the evaluated current one, and speciate it. */
-void neatm_population_reproduce(neatm_population *pop);
+NEATM_API void neatm_population_reproduce(neatm_population *pop);
 
-int neatm_population_size(const neatm_population *pop);
-int neatm_population_generation(const neatm_population *pop);
-int neatm_population_species_count(const neatm_population *pop);
+NEATM_API int neatm_population_size(const neatm_population *pop);
+NEATM_API int neatm_population_generation(const neatm_population *pop);
+NEATM_API int neatm_population_species_count(const neatm_population *pop);
 /* Members of species s (0 <= s < species_count) in the current generation. */
-int neatm_population_species_size(const neatm_population *pop, int s);
+NEATM_API int neatm_population_species_size(const neatm_population *pop, int s);
 /* The species index of genome i in the current generation. */
-int neatm_population_species_of(const neatm_population *pop, int index);
-const neatm_genome *neatm_population_genome(const neatm_population *pop, int index);
+NEATM_API int neatm_population_species_of(const neatm_population *pop, int index);
+NEATM_API const neatm_genome *neatm_population_genome(const neatm_population *pop, int index);
 /* Best genome of the current (evaluated) generation; ties go to the lower index. */
-int neatm_population_best_index(const neatm_population *pop);
+NEATM_API int neatm_population_best_index(const neatm_population *pop);
 /* Best genome seen so far, over all evaluated generations. */
-const neatm_genome *neatm_population_champion(const neatm_population *pop);
+NEATM_API const neatm_genome *neatm_population_champion(const neatm_population *pop);
 
 /* The compatibility distance: delta_n, plus the sensor terms of equation (1) when the def has
  * a morphology. */
-double neatm_compatibility(const neatm_neat_def *def, const neatm_genome *a,
+NEATM_API double neatm_compatibility(const neatm_neat_def *def, const neatm_genome *a,
                            const neatm_genome *b);
 
 #endif

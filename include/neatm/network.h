@@ -3,6 +3,8 @@
 #ifndef NEATM_NETWORK_H
 #define NEATM_NETWORK_H
 
+#include "neatm/export.h"
+
 #include "neatm/genome.h"
 
 typedef struct neatm_network {
@@ -20,12 +22,12 @@ typedef struct neatm_network {
 
 /* Compile a genome's enabled connections. Sigmoid 1/(1+exp(-slope*x)) on hidden and output
  * nodes. The genome must be acyclic (mutation keeps it so). */
-neatm_network *neatm_network_compile(const neatm_genome *g, double slope);
-void neatm_network_destroy(neatm_network *net);
+NEATM_API neatm_network *neatm_network_compile(const neatm_genome *g, double slope);
+NEATM_API void neatm_network_destroy(neatm_network *net);
 /* One pass: n_inputs values in, n_outputs values out. Both counts are the caller's buffer
  * sizes and must be the network's (net->n_inputs, net->n_outputs); on a mismatch it returns
  * -1 and touches nothing, else 0. */
-int neatm_network_activate(neatm_network *net, const double *inputs, int n_inputs,
+NEATM_API int neatm_network_activate(neatm_network *net, const double *inputs, int n_inputs,
                            double *outputs, int n_outputs);
 
 #endif

@@ -9,6 +9,8 @@
 #ifndef NEATM_SIM_H
 #define NEATM_SIM_H
 
+#include "neatm/export.h"
+
 #include <stdint.h>
 #include <stdio.h>
 
@@ -37,12 +39,12 @@ typedef struct neatm_morphology {
 /* The fixed Khepera III-like body (docs/model.md section 3, Sensors): ultrasonic at 0, +90,
  * -90 degrees, IR at +40, -40, 180 degrees, all facing outward; IR FOV 0.2 rad range 0.05,
  * ultrasonic 1.22 rad 0.1. */
-neatm_morphology neatm_khepera_morphology(void);
+NEATM_API neatm_morphology neatm_khepera_morphology(void);
 /* Inputs a controller receives: one per cone sensor, then the ground sensor. 0 for NULL. */
-int neatm_morphology_inputs(const neatm_morphology *m);
+NEATM_API int neatm_morphology_inputs(const neatm_morphology *m);
 /* Is m a body the simulator accepts? 0 if so; else -1 and the reason, naming the field (e.g.
  * "fov[0] = 0 is out of range: must be in (0, 3.14159]"), in err. err may be NULL. */
-int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size);
+NEATM_API int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size);
 
 enum { NEATM_BLOCK_SMALL = 0, NEATM_BLOCK_MEDIUM = 1, NEATM_BLOCK_LARGE = 2 };
 
@@ -82,11 +84,11 @@ typedef struct neatm_sim_def {
 /* Paper Table I, with two wheel motors and d_max 0.0013 (Table I: 0.013; docs/model.md 2.6):
  * unit square, zone 0.5 x 0.1 on the south wall, 20 robots, environment 1's
  * blocks (0 small, 5 medium, 10 large), 10000 steps. */
-neatm_sim_def neatm_default_sim_def(void);
+NEATM_API neatm_sim_def neatm_default_sim_def(void);
 /* Is def a world the simulator can run? 0 if so; else -1 and the reason, naming the field (e.g.
  * "robot_diameter = -1 is out of range: must be in (0, 0.1]"), in err. err may be NULL. The
  * spec loader runs it, so a spec that loads always makes a valid def. */
-int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size);
+NEATM_API int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size);
 
 typedef struct neatm_world neatm_world;
 
@@ -99,25 +101,25 @@ typedef void (*neatm_controller_fn)(void *ctx, int robot, const double *sensors,
  * the zone and robots outside it (or inside, per def). NULL if def or m is NULL or fails its
  * check, or if they cannot be placed; then err says why (err may be NULL if err_size is 0).
  * def and morphology are copied. */
-neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
+NEATM_API neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
                                 uint64_t seed, char *err, size_t err_size);
 /* A world with nothing in it, for placing by hand. NULL if def or m is NULL or fails its check
  * (neatm_sim_def_check and neatm_morphology_check say why). */
-neatm_world *neatm_world_create_empty(const neatm_sim_def *def, const neatm_morphology *m);
+NEATM_API neatm_world *neatm_world_create_empty(const neatm_sim_def *def, const neatm_morphology *m);
 /* Does nothing for NULL. */
-void neatm_world_destroy(neatm_world *w);
+NEATM_API void neatm_world_destroy(neatm_world *w);
 /* Place by hand; return the new index, or -1 if it would overlap something or a wall, if a
  * coordinate or the heading is not finite, if type is not a block type, or if w is NULL. */
-int neatm_world_add_robot(neatm_world *w, double x, double y, double heading);
-int neatm_world_add_block(neatm_world *w, int type, double x, double y);
+NEATM_API int neatm_world_add_robot(neatm_world *w, double x, double y, double heading);
+NEATM_API int neatm_world_add_block(neatm_world *w, int type, double x, double y);
 
 /* One step of every robot and block; nothing for a NULL world or controller. */
-void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx);
+NEATM_API void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx);
 /* Steps until the lifetime ends or every block is gathered; returns the steps taken, or -1
  * for a NULL world or controller. */
-int neatm_world_run(neatm_world *w, neatm_controller_fn controller, void *ctx);
+NEATM_API int neatm_world_run(neatm_world *w, neatm_controller_fn controller, void *ctx);
 /* 1 when the lifetime is over or every block is in, and for a NULL world (nothing to step). */
-int neatm_world_done(const neatm_world *w);
+NEATM_API int neatm_world_done(const neatm_world *w);
 
 typedef struct neatm_robot_state {
     double x, y, heading;
@@ -142,30 +144,30 @@ typedef struct neatm_fitness {
 } neatm_fitness;
 
 /* Counts and steps elapsed; 0 for a NULL world. */
-int neatm_world_robot_count(const neatm_world *w);
-int neatm_world_block_count(const neatm_world *w);
-int neatm_world_steps(const neatm_world *w);
+NEATM_API int neatm_world_robot_count(const neatm_world *w);
+NEATM_API int neatm_world_block_count(const neatm_world *w);
+NEATM_API int neatm_world_steps(const neatm_world *w);
 /* An index outside [0, count), or a NULL world, gives NaN coordinates and heading, and -1 for
  * the robot's block and the block's type and sticky side (0 attached, not gathered). */
-neatm_robot_state neatm_world_robot(const neatm_world *w, int robot);
-neatm_block_state neatm_world_block(const neatm_world *w, int block);
+NEATM_API neatm_robot_state neatm_world_robot(const neatm_world *w, int robot);
+NEATM_API neatm_block_state neatm_world_block(const neatm_world *w, int block);
 /* The sensor values robot would read now: neatm_morphology_inputs() of them. A robot index
  * outside [0, count) gives NaN for every value; a NULL world or values writes nothing. */
-void neatm_world_sense(neatm_world *w, int robot, double *values);
+NEATM_API void neatm_world_sense(neatm_world *w, int robot, double *values);
 /* All zero for a NULL world. */
-neatm_fitness neatm_world_fitness(const neatm_world *w);
+NEATM_API neatm_fitness neatm_world_fitness(const neatm_world *w);
 /* The world's copies; NULL for a NULL world. */
-const neatm_sim_def *neatm_world_def(const neatm_world *w);
-const neatm_morphology *neatm_world_morphology(const neatm_world *w);
+NEATM_API const neatm_sim_def *neatm_world_def(const neatm_world *w);
+NEATM_API const neatm_morphology *neatm_world_morphology(const neatm_world *w);
 /* A 64-bit hash of every position, heading and attachment: equal states, equal hashes. 0 for
  * a NULL world. */
-uint64_t neatm_world_hash(const neatm_world *w);
+NEATM_API uint64_t neatm_world_hash(const neatm_world *w);
 
 /* An SVG picture of the world: zone, blocks by type and state, robots with heading and
  * sensor cones (like the paper's Figure 1, right). -1 on a write error or a NULL argument. */
-int neatm_world_svg(const neatm_world *w, FILE *out);
+NEATM_API int neatm_world_svg(const neatm_world *w, FILE *out);
 /* A robot body with its sensor cones, heading up (like the paper's Figure 1, left). -1 on a
  * write error, a NULL argument or a morphology that fails its check. */
-int neatm_morphology_svg(const neatm_morphology *m, FILE *out);
+NEATM_API int neatm_morphology_svg(const neatm_morphology *m, FILE *out);
 
 #endif

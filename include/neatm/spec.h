@@ -3,6 +3,8 @@
 #ifndef NEATM_SPEC_H
 #define NEATM_SPEC_H
 
+#include "neatm/export.h"
+
 #include "neatm/neat.h"
 #include "neatm/sim.h"
 
@@ -51,24 +53,24 @@ typedef struct neatm_diag {
     int omitted;             /* errors found beyond those kept */
 } neatm_diag;
 
-void neatm_diag_free(neatm_diag *diag);
-void neatm_diag_print(const neatm_diag *diag, FILE *out);
+NEATM_API void neatm_diag_free(neatm_diag *diag);
+NEATM_API void neatm_diag_print(const neatm_diag *diag, FILE *out);
 
-neatm_spec neatm_default_spec(void);
+NEATM_API neatm_spec neatm_default_spec(void);
 /* Load path (following include:), then apply overrides "KEY=VALUE" in order. Returns 0 on
  * success; otherwise fills diag with every error found and returns -1. */
-int neatm_spec_load(const char *path, const char *const *overrides, int n_overrides,
+NEATM_API int neatm_spec_load(const char *path, const char *const *overrides, int n_overrides,
                     neatm_spec *out, neatm_diag *diag);
 /* The resolved spec as YAML, every key present; loading it gives the same spec back. */
-void neatm_spec_write(const neatm_spec *spec, FILE *out);
+NEATM_API void neatm_spec_write(const neatm_spec *spec, FILE *out);
 
 /* The keys whose values differ between two specs, comma-separated into out, leaving out the
  * keys listed in ignore (NULL-terminated). Returns how many differ. */
-int neatm_spec_diff(const neatm_spec *a, const neatm_spec *b, const char *const *ignore,
+NEATM_API int neatm_spec_diff(const neatm_spec *a, const neatm_spec *b, const char *const *ignore,
                     char *out, size_t out_size);
 
-const char *neatm_method_name(neatm_method method);
+NEATM_API const char *neatm_method_name(neatm_method method);
 /* The name of the spec's task. */
-const char *neatm_spec_task_name(const neatm_spec *spec);
+NEATM_API const char *neatm_spec_task_name(const neatm_spec *spec);
 
 #endif
