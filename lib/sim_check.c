@@ -69,6 +69,10 @@ static const def_field def_fields[] = {
     REAL_FIELD("wheel_base", wheel_base, SIM_LIMIT_WHEEL_BASE),
     INT_FIELD("steps", steps, SIM_LIMIT_STEPS),
     INT_FIELD("wait_for_help", wait_for_help, SIM_LIMIT_WAIT_FOR_HELP),
+    REAL_FIELD("energy_capacity", energy_capacity, SIM_LIMIT_ENERGY_CAPACITY),
+    REAL_FIELD("energy_per_sensor", energy_per_sensor, SIM_LIMIT_ENERGY_COST),
+    REAL_FIELD("energy_per_range", energy_per_range, SIM_LIMIT_ENERGY_COST),
+    REAL_FIELD("energy_per_fov", energy_per_fov, SIM_LIMIT_ENERGY_COST),
 };
 
 #define N_DEF_FIELDS ((int)(sizeof def_fields / sizeof def_fields[0]))
@@ -221,6 +225,6 @@ void sim_no_sense(const neatm_world *w, double *values)
 {
     if (!w || !values)
         return;
-    for (int s = 0; s < w->n_inputs; s++)
+    for (int s = 0; s < w->bodies[0].n_inputs; s++) /* the first body's count */
         values[s] = NAN;
 }

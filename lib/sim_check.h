@@ -25,6 +25,8 @@
 #define SIM_LIMIT_WHEEL_BASE 0, 0.1, 1, 0
 #define SIM_LIMIT_STEPS 1, 1e6, 0, 0               /* the paper: 10^4 */
 #define SIM_LIMIT_WAIT_FOR_HELP -1, 1e6, 0, 0      /* -1: forever */
+#define SIM_LIMIT_ENERGY_CAPACITY 0, 1e9, 0, 0   /* steps of idle drain; 0: no battery */
+#define SIM_LIMIT_ENERGY_COST 0, 1e6, 0, 0       /* each coefficient of a body's cost */
 #define SIM_LIMIT_FOV 0, M_PI + 1e-9, 1, 0         /* pi, with room for pi written in decimal */
 #define SIM_LIMIT_RANGE 0, 1, 1, 0
 

@@ -56,13 +56,22 @@ typedef struct sim_candidates {
     double *later_min;
 } sim_candidates;
 
-struct neatm_world {
-    neatm_sim_def def;
+/* One body of the team, with its sensors' trigonometry done once. */
+typedef struct sim_body {
     neatm_morphology morphology;
     sim_sensor sensors[NEATM_MAX_SENSORS];
     int n_inputs;
+    double max_range;         /* its longest sensor */
+    double drain;             /* energy it spends per step: 1 + its cost (docs/model.md 11) */
+} sim_body;
+
+struct neatm_world {
+    neatm_sim_def def;
+    sim_body *bodies;         /* robot i has body i % n_bodies */
+    int n_bodies;
+    int max_inputs;           /* of any body */
     double radius;
-    double max_range;         /* the longest sensor */
+    double max_range;         /* the longest sensor of any body */
     double max_half;          /* the largest block's half side */
     double query_radius;      /* what one robot's step can touch, or see unless sense_all */
     double order_cell;        /* the cell of the Z-order that numbers a fresh layout */
@@ -71,6 +80,9 @@ struct neatm_world {
 
     sim_robot *robots;
     sim_grip *grips;
+    int *life;                /* per robot: the steps it acts before its battery is empty;
+                               * INT_MAX without a battery (docs/model.md 11) */
+    int longest_life;         /* the most of them: when it has passed, nothing moves again */
     int n_robots, cap_robots;
     sim_block *blocks;
     int n_blocks, cap_blocks;
@@ -86,6 +98,11 @@ struct neatm_world {
     int scratch_robots, scratch_blocks; /* the scratch arrays' sizes */
     double *inputs;
 };
+
+static inline const sim_body *sim_body_of(const neatm_world *w, int robot)
+{
+    return &w->bodies[robot % w->n_bodies];
+}
 
 /* A sensor's cone on a robot: the body-frame directions rotated by the heading (a complex
  * product, no trigonometry). */

@@ -28,6 +28,19 @@ neatm_morphology neatm_khepera_morphology(void)
     return m;
 }
 
+double neatm_body_cost(const neatm_sim_def *def, const neatm_morphology *m)
+{
+    if (!def || !m)
+        return 0.0;
+    double cost = 0.0;
+    for (int s = 0; s < m->n_sensors && s < NEATM_MAX_SENSORS; s++) {
+        int t = m->sensors[s].type == NEATM_SENSOR_ULTRASONIC;
+        cost += def->energy_per_sensor + def->energy_per_range * m->range[t] +
+                def->energy_per_fov * m->fov[t];
+    }
+    return cost;
+}
+
 int neatm_morphology_inputs(const neatm_morphology *m)
 {
     return m ? m->n_sensors + 1 : 0;
@@ -85,7 +98,7 @@ static double gather_candidates(neatm_world *w, const sim_robot *me, int self,
                                 const grid_entry *near_blocks, int n_near_blocks)
 {
     sim_candidates *seen = &w->seen;
-    double r = w->radius, reach = w->max_range;
+    double r = w->radius, reach = sim_body_of(w, self)->max_range;
     /* Branch-free filters: write every candidate, keep it by advancing the count (the robot
      * itself is skipped first: its bound must not count as the nearest). */
     int n = 0;
@@ -190,9 +203,11 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
     double nearest =
         gather_candidates(w, me, i, near_robots, n_near_robots, near_blocks, n_near_blocks);
     const sim_candidates *seen = &w->seen;
-    int sorted = seen->n > SORT_MIN_CANDIDATES && w->morphology.n_sensors >= SORT_MIN_SENSORS;
+    const sim_body *body = sim_body_of(w, i);
+    int n_sensors = body->morphology.n_sensors;
+    int sorted = seen->n > SORT_MIN_CANDIDATES && n_sensors >= SORT_MIN_SENSORS;
     if (sorted)
-        order_candidates(&w->seen, w->max_range);
+        order_candidates(&w->seen, body->max_range);
     /* How close any apex on the rim comes to a wall. */
     double wall_gap = me->x < me->y ? me->x : me->y;
     if (w->def.width - me->x < wall_gap)
@@ -200,8 +215,8 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
     if (w->def.height - me->y < wall_gap)
         wall_gap = w->def.height - me->y;
     wall_gap -= r + BOUND_SLACK;
-    for (int s = 0; s < w->morphology.n_sensors; s++) {
-        const sim_sensor *ss = &w->sensors[s];
+    for (int s = 0; s < n_sensors; s++) {
+        const sim_sensor *ss = &body->sensors[s];
         int near_wall = wall_gap <= ss->range;
         values[s] = 0.0;
         if (nearest > ss->range && !near_wall)
@@ -215,5 +230,5 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
     const neatm_sim_def *def = &w->def;
     int in_zone = me->x >= def->zone_x0 && me->x <= def->zone_x1 && me->y >= def->zone_y0 &&
                   me->y <= def->zone_y1;
-    values[w->morphology.n_sensors] = in_zone ? 1.0 : 0.0;
+    values[n_sensors] = in_zone ? 1.0 : 0.0;
 }

@@ -32,8 +32,9 @@ int neatm_world_svg(const neatm_world *w, FILE *out)
     double r = w->radius;
     for (int i = 0; i < w->n_robots; i++) {
         const sim_robot *rb = &w->robots[i];
-        for (int s = 0; s < w->morphology.n_sensors; s++) {
-            const sim_sensor *ss = &w->sensors[s];
+        const sim_body *body = sim_body_of(w, i);
+        for (int s = 0; s < body->morphology.n_sensors; s++) {
+            const sim_sensor *ss = &body->sensors[s];
             cone c = sim_robot_cone(rb, ss, r);
             double R = ss->range * px;
             fprintf(out, "<path class=\"cone\" d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 %.2f %.2f "

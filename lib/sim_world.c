@@ -4,6 +4,7 @@
 #include "neatm/rng.h"
 #include "util.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -45,14 +46,14 @@ neatm_sim_def neatm_default_sim_def(void)
     return d;
 }
 
-static void set_sensors(neatm_world *w, const neatm_morphology *m)
+static void set_body(sim_body *b, const neatm_sim_def *def, const neatm_morphology *m)
 {
-    w->morphology = *m;
-    w->n_inputs = neatm_morphology_inputs(m);
-    w->max_range = 0.0;
+    b->morphology = *m;
+    b->n_inputs = neatm_morphology_inputs(m);
+    b->max_range = 0.0;
     for (int s = 0; s < m->n_sensors; s++) {
         const neatm_sensor *in = &m->sensors[s];
-        sim_sensor *ss = &w->sensors[s];
+        sim_sensor *ss = &b->sensors[s];
         double half = 0.5 * m->fov[in->type];
         double facing = in->bearing + in->orientation;
         ss->type = in->type;
@@ -66,9 +67,10 @@ static void set_sensors(neatm_world *w, const neatm_morphology *m)
         ss->e2_y = sin(facing + half);
         ss->cos_half = cos(half);
         ss->range = m->range[in->type];
-        if (ss->range > w->max_range)
-            w->max_range = ss->range;
+        if (ss->range > b->max_range)
+            b->max_range = ss->range;
     }
+    b->drain = 1.0 + neatm_body_cost(def, m);
 }
 
 /* Cells as large as a query when sensing uses the grid; twice a move's query when it serves
@@ -78,12 +80,21 @@ static double grid_cell(const neatm_world *w)
     return w->sense_all ? 2.0 * w->query_radius : w->query_radius;
 }
 
-static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology *m)
+static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology *bodies,
+                                int n_bodies)
 {
     neatm_world *w = neatm_xcalloc(1, sizeof *w);
     w->def = *def;
     w->radius = 0.5 * def->robot_diameter;
-    set_sensors(w, m);
+    w->bodies = neatm_xcalloc((size_t)n_bodies, sizeof *w->bodies);
+    w->n_bodies = n_bodies;
+    for (int k = 0; k < n_bodies; k++) {
+        set_body(&w->bodies[k], def, &bodies[k]);
+        if (w->bodies[k].n_inputs > w->max_inputs)
+            w->max_inputs = w->bodies[k].n_inputs;
+        if (w->bodies[k].max_range > w->max_range)
+            w->max_range = w->bodies[k].max_range;
+    }
     for (int t = 0; t < 3; t++)
         if (0.5 * def->block_size[t] > w->max_half)
             w->max_half = 0.5 * def->block_size[t];
@@ -100,15 +111,36 @@ static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology
     if (w->sense_all)
         w->query_radius = move + around;
     grid_init(&w->grid, def->spatial_hash, def->width, def->height, grid_cell(w));
-    w->inputs = neatm_xcalloc((size_t)w->n_inputs, sizeof *w->inputs);
+    w->inputs = neatm_xcalloc((size_t)w->max_inputs, sizeof *w->inputs);
     return w;
+}
+
+/* Checks the def and every body; 0, or -1 with the first reason. */
+static int check_team(const neatm_sim_def *def, const neatm_morphology *bodies, int n_bodies,
+                      char *err, size_t err_size)
+{
+    if (n_bodies < 1 || n_bodies > NEATM_MAX_BODIES)
+        return neatm_error(err, err_size, "a team needs 1 to %d bodies (got %d)",
+                           NEATM_MAX_BODIES, n_bodies);
+    if (!bodies) /* the def's own problems first, then "the morphology is NULL" */
+        return sim_check_defs(def, NULL, err, err_size);
+    for (int k = 0; k < n_bodies; k++)
+        if (sim_check_defs(def, &bodies[k], err, err_size))
+            return -1;
+    return 0;
+}
+
+neatm_world *neatm_world_create_empty_team(const neatm_sim_def *def,
+                                           const neatm_morphology *bodies, int n_bodies)
+{
+    if (check_team(def, bodies, n_bodies, NULL, 0))
+        return NULL;
+    return world_alloc(def, bodies, n_bodies);
 }
 
 neatm_world *neatm_world_create_empty(const neatm_sim_def *def, const neatm_morphology *m)
 {
-    if (sim_check_defs(def, m, NULL, 0))
-        return NULL;
-    return world_alloc(def, m);
+    return neatm_world_create_empty_team(def, m, 1);
 }
 
 void neatm_world_destroy(neatm_world *w)
@@ -121,6 +153,8 @@ void neatm_world_destroy(neatm_world *w)
     free(w->active);
     free(w->robots);
     free(w->grips);
+    free(w->life);
+    free(w->bodies);
     free(w->near_robots);
     free(w->near_blocks);
     sim_candidates *seen = &w->seen;
@@ -179,6 +213,16 @@ static int square_free(const neatm_world *w, double x, double y, double h)
     return 1;
 }
 
+/* The steps a robot acts before its battery is empty: it acts in a step while energy is left,
+ * so capacity / drain rounded up (docs/model.md 11); INT_MAX without a battery. */
+static int battery_life(const neatm_world *w, int robot)
+{
+    if (w->def.energy_capacity <= 0.0)
+        return INT_MAX;
+    double steps = ceil(w->def.energy_capacity / sim_body_of(w, robot)->drain);
+    return steps < INT_MAX ? (int)steps : INT_MAX;
+}
+
 int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
 {
     if (!w || !sim_pose_ok(x, y, heading))
@@ -189,6 +233,7 @@ int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
         w->cap_robots = w->cap_robots ? 2 * w->cap_robots : 32;
         w->robots = neatm_xrealloc(w->robots, (size_t)w->cap_robots * sizeof *w->robots);
         w->grips = neatm_xrealloc(w->grips, (size_t)w->cap_robots * sizeof *w->grips);
+        w->life = neatm_xrealloc(w->life, (size_t)w->cap_robots * sizeof *w->life);
     }
     int i = w->n_robots++;
     sim_robot *r = &w->robots[i];
@@ -199,6 +244,9 @@ int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
     w->grips[i].block = -1;
     w->grips[i].waited = 0;
     w->grips[i].abandoned = -1;
+    w->life[i] = battery_life(w, i);
+    if (w->life[i] > w->longest_life)
+        w->longest_life = w->life[i];
     grid_place(&w->grid, &w->grid.robots, i, x, y, w->radius);
     return i;
 }
@@ -315,13 +363,13 @@ static void spatial_order(neatm_world *w)
     free(blocks);
 }
 
-neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
-                                uint64_t seed, char *err, size_t err_size)
+neatm_world *neatm_world_create_team(const neatm_sim_def *def, const neatm_morphology *bodies,
+                                     int n_bodies, uint64_t seed, char *err, size_t err_size)
 {
-    if (sim_check_defs(def, m, err, err_size))
+    if (check_team(def, bodies, n_bodies, err, err_size))
         return NULL;
     enum { ATTEMPTS = 100000 };
-    neatm_world *w = world_alloc(def, m);
+    neatm_world *w = world_alloc(def, bodies, n_bodies);
     neatm_rng rng = neatm_rng_derive(seed, 0x6C61796F7574ull /* "layout" */, 0, 0);
     for (int t = 0; t < 3; t++) {
         double h = 0.5 * def->block_size[t];
@@ -364,6 +412,12 @@ neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology
     }
     spatial_order(w);
     return w;
+}
+
+neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
+                                uint64_t seed, char *err, size_t err_size)
+{
+    return neatm_world_create_team(def, m, 1, seed, err, err_size);
 }
 
 void sim_reserve_scratch(neatm_world *w)
@@ -558,7 +612,7 @@ static void robot_step(neatm_world *w, int i, neatm_controller_fn controller, vo
     else
         sim_sense(w, i, w->near_robots, n_robots, w->near_blocks, n_blocks, w->inputs);
     double out[2] = {0.5, 0.5};
-    controller(ctx, i, w->inputs, w->n_inputs, out);
+    controller(ctx, i, w->inputs, sim_body_of(w, i)->n_inputs, out);
     for (int k = 0; k < 2; k++) /* a controller's garbage must not break the world */
         out[k] = isnan(out[k]) ? 0.5 : out[k] < 0.0 ? 0.0 : out[k] > 1.0 ? 1.0 : out[k];
     double vx, vy;
@@ -737,11 +791,33 @@ static void wait_for_help(neatm_world *w, int k)
         b->sticky_side = -1;
 }
 
+/* Robot i's battery is empty: it lets go of its block (the others hold on) and acts no more;
+ * its body stays where it is, an obstacle. */
+static void run_dry(neatm_world *w, int i)
+{
+    int k = w->grips[i].block;
+    if (k < 0)
+        return;
+    sim_block *b = &w->blocks[k];
+    int kept = 0;
+    for (int a = 0; a < b->n_attached; a++)
+        if (b->attached[a] != i)
+            b->attached[kept++] = b->attached[a];
+    b->n_attached = kept;
+    if (kept == 0)
+        b->sticky_side = -1;
+    w->grips[i].block = -1;
+    w->grips[i].waited = 0;
+}
+
 int neatm_world_done(const neatm_world *w)
 {
     if (!w)
         return 1;
-    return w->step >= w->def.steps || (w->n_blocks > 0 && w->n_gathered == w->n_blocks);
+    /* Once every battery is empty nothing can move again: the lifetime is over. */
+    int all_dry = w->def.energy_capacity > 0.0 && w->step >= w->longest_life;
+    return w->step >= w->def.steps || (w->n_blocks > 0 && w->n_gathered == w->n_blocks) ||
+           all_dry;
 }
 
 void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx)
@@ -751,7 +827,10 @@ void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx)
     if (neatm_world_done(w))
         return;
     for (int i = 0; i < w->n_robots; i++)
-        if (w->grips[i].block < 0)
+        if (w->life[i] == w->step)
+            run_dry(w, i);
+    for (int i = 0; i < w->n_robots; i++)
+        if (w->grips[i].block < 0 && w->step < w->life[i])
             robot_step(w, i, controller, ctx);
     /* Only blocks with robots on them can change; they stay in the list while they keep some. */
     int kept = 0;
@@ -800,7 +879,17 @@ const neatm_sim_def *neatm_world_def(const neatm_world *w)
 
 const neatm_morphology *neatm_world_morphology(const neatm_world *w)
 {
-    return w ? &w->morphology : NULL;
+    return w ? &w->bodies[0].morphology : NULL;
+}
+
+const neatm_morphology *neatm_world_robot_morphology(const neatm_world *w, int robot)
+{
+    return sim_has_robot(w, robot) ? &sim_body_of(w, robot)->morphology : NULL;
+}
+
+int neatm_world_body_count(const neatm_world *w)
+{
+    return w ? w->n_bodies : 0;
 }
 
 neatm_robot_state neatm_world_robot(const neatm_world *w, int i)
@@ -831,6 +920,31 @@ void neatm_world_sense(neatm_world *w, int i, double *values)
      * controller may call this in the middle of a step. */
     sim_reserve_scratch(w);
     sim_sense(w, i, NULL, 0, NULL, 0, values);
+}
+
+double neatm_world_robot_energy(const neatm_world *w, int i)
+{
+    if (!sim_has_robot(w, i))
+        return NAN;
+    double capacity = w->def.energy_capacity;
+    if (capacity <= 0.0)
+        return 1.0;
+    /* From the steps it has acted, not a running sum: the same value however it is asked. */
+    int acted = w->step < w->life[i] ? w->step : w->life[i];
+    double left = capacity - acted * sim_body_of(w, i)->drain;
+    return left > 0.0 ? left / capacity : 0.0;
+}
+
+double neatm_world_mean_energy(const neatm_world *w)
+{
+    if (!w)
+        return NAN;
+    if (w->n_robots == 0)
+        return 1.0;
+    double sum = 0.0;
+    for (int i = 0; i < w->n_robots; i++)
+        sum += neatm_world_robot_energy(w, i);
+    return sum / w->n_robots;
 }
 
 neatm_fitness neatm_world_fitness(const neatm_world *w)

@@ -1,7 +1,7 @@
 check_dep = dependency('check', required : get_option('tests'))
 
 if check_dep.found()
-  unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment', 'sim', 'sim_api', 'morph', 'gathering', 'resume', 'motion', 'push']
+  unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment', 'sim', 'sim_api', 'morph', 'gathering', 'resume', 'motion', 'push', 'energy', 'team']
   foreach name : unit_tests
     exe = executable('test_' + name, 'test_' + name + '.c', 'helpers.c',
       dependencies : [neatm_static_dep, check_dep])

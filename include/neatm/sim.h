@@ -79,6 +79,14 @@ typedef struct neatm_sim_def {
                                               * [-1, 1e6] */
     int robots_in_zone;                      /* place robots inside the zone, not outside */
     int spatial_hash;                        /* use the grid; results are the same without */
+    /* A battery per robot (paper VI's "reducing robot lifetime", docs/model.md 11): it holds
+     * energy_capacity steps of idle drain (0: no battery, the paper); each step a robot costs
+     * 1 + neatm_body_cost; a robot out of energy stops where it is, lets go of its block and
+     * stays an obstacle. Capacity [0, 1e9], each coefficient [0, 1e6]. */
+    double energy_capacity;
+    double energy_per_sensor;                /* per cone sensor per step */
+    double energy_per_range;                 /* per sensor per unit of its range per step */
+    double energy_per_fov;                   /* per sensor per radian of its FOV per step */
 } neatm_sim_def;
 
 /* Paper Table I, with two wheel motors and d_max 0.0013 (Table I: 0.013; docs/model.md 2.6):
@@ -103,6 +111,15 @@ typedef void (*neatm_controller_fn)(void *ctx, int robot, const double *sensors,
  * def and morphology are copied. */
 NEATM_API neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
                                 uint64_t seed, char *err, size_t err_size);
+/* A team of several bodies: robot i has bodies[i % n_bodies] (heterogeneous teams; a single
+ * body is neatm_world_create). n_bodies in [1, NEATM_MAX_BODIES]; every body is checked. */
+#define NEATM_MAX_BODIES 64
+NEATM_API neatm_world *neatm_world_create_team(const neatm_sim_def *def,
+                                               const neatm_morphology *bodies, int n_bodies,
+                                               uint64_t seed, char *err, size_t err_size);
+NEATM_API neatm_world *neatm_world_create_empty_team(const neatm_sim_def *def,
+                                                     const neatm_morphology *bodies,
+                                                     int n_bodies);
 /* A world with nothing in it, for placing by hand. NULL if def or m is NULL or fails its check
  * (neatm_sim_def_check and neatm_morphology_check say why). */
 NEATM_API neatm_world *neatm_world_create_empty(const neatm_sim_def *def, const neatm_morphology *m);
@@ -143,6 +160,16 @@ typedef struct neatm_fitness {
     int all_gathered;
 } neatm_fitness;
 
+/* What a body costs per step beyond the idle drain of 1, in the battery's units: the sum over
+ * its cone sensors of energy_per_sensor + energy_per_range * range + energy_per_fov * FOV.
+ * 0 for a NULL argument. */
+NEATM_API double neatm_body_cost(const neatm_sim_def *def, const neatm_morphology *m);
+/* The share of its battery robot has left, in [0, 1]; 1 without a battery, NaN for an index
+ * outside [0, count) or a NULL world. */
+NEATM_API double neatm_world_robot_energy(const neatm_world *w, int robot);
+/* The team's mean of neatm_world_robot_energy; 1 with no robots, NaN for a NULL world. */
+NEATM_API double neatm_world_mean_energy(const neatm_world *w);
+
 /* Counts and steps elapsed; 0 for a NULL world. */
 NEATM_API int neatm_world_robot_count(const neatm_world *w);
 NEATM_API int neatm_world_block_count(const neatm_world *w);
@@ -151,14 +178,19 @@ NEATM_API int neatm_world_steps(const neatm_world *w);
  * the robot's block and the block's type and sticky side (0 attached, not gathered). */
 NEATM_API neatm_robot_state neatm_world_robot(const neatm_world *w, int robot);
 NEATM_API neatm_block_state neatm_world_block(const neatm_world *w, int block);
-/* The sensor values robot would read now: neatm_morphology_inputs() of them. A robot index
- * outside [0, count) gives NaN for every value; a NULL world or values writes nothing. */
+/* The sensor values robot would read now: neatm_morphology_inputs() of its body's. A robot
+ * index outside [0, count) gives NaN for each of the first body's inputs; a NULL world or
+ * values writes nothing. */
 NEATM_API void neatm_world_sense(neatm_world *w, int robot, double *values);
 /* All zero for a NULL world. */
 NEATM_API neatm_fitness neatm_world_fitness(const neatm_world *w);
-/* The world's copies; NULL for a NULL world. */
+/* The world's copies; NULL for a NULL world. neatm_world_morphology is the first body;
+ * neatm_world_robot_morphology a robot's own (NULL for an index outside). */
 NEATM_API const neatm_sim_def *neatm_world_def(const neatm_world *w);
 NEATM_API const neatm_morphology *neatm_world_morphology(const neatm_world *w);
+NEATM_API const neatm_morphology *neatm_world_robot_morphology(const neatm_world *w, int robot);
+/* The bodies of the team; 0 for a NULL world. */
+NEATM_API int neatm_world_body_count(const neatm_world *w);
 /* A 64-bit hash of every position, heading and attachment: equal states, equal hashes. 0 for
  * a NULL world. */
 NEATM_API uint64_t neatm_world_hash(const neatm_world *w);
