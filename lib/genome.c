@@ -33,6 +33,7 @@ void neatm_genome_clear(neatm_genome *g)
     g->fitness = 0.0;
     g->score = 0.0;
     g->solved = 0;
+    memset(g->values, 0, sizeof g->values);
 }
 
 static void reserve_nodes(neatm_genome *g, int n)
@@ -89,6 +90,7 @@ void neatm_genome_copy(neatm_genome *dst, const neatm_genome *src)
     memcpy(dst->fov, src->fov, sizeof dst->fov);
     memcpy(dst->range, src->range, sizeof dst->range);
     dst->fitness = src->fitness;
+    memcpy(dst->values, src->values, sizeof dst->values);
     dst->score = src->score;
     dst->solved = src->solved;
 }

@@ -279,6 +279,7 @@ typedef struct evaluation {
     void *ctx;
     int trials;
     neatm_eval *results;
+    double *values;              /* NEATM_TASK_VALUES per job: the task's own measures */
 } evaluation;
 
 /* Every (genome, trial) is an independent job writing its own slot, with its own random
@@ -295,8 +296,10 @@ static void evaluate_job(void *ctx, int k)
     trial.trial = k % e->trials;
     trial.rng = neatm_rng_derive(pop->seed, (uint64_t)pop->generation, (uint64_t)gi,
                                  (uint64_t)trial.trial + 1);
+    memset(trial.values, 0, sizeof trial.values);
     neatm_network *net = neatm_network_compile(pop->genomes[gi], pop->def.slope);
     e->results[k] = e->fn(e->ctx, net, pop->genomes[gi], &trial);
+    memcpy(e->values + (size_t)k * NEATM_TASK_VALUES, trial.values, sizeof trial.values);
     neatm_network_destroy(net);
 }
 
@@ -305,7 +308,8 @@ void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void
     int trials = pop->def.trials > 0 ? pop->def.trials : 1;
     int total = pop->size * trials;
     neatm_eval *results = neatm_xmalloc((size_t)total * sizeof *results);
-    evaluation e = {pop, fn, ctx, trials, results};
+    double *values = neatm_xmalloc((size_t)total * NEATM_TASK_VALUES * sizeof *values);
+    evaluation e = {pop, fn, ctx, trials, results, values};
     eval_jobs jobs = {total, evaluate_job, &e};
     eval_backend_for(pop->def.threads)->run(&jobs, pop->def.threads);
 
@@ -322,10 +326,17 @@ void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void
         g->fitness = fitness / trials;
         g->score = score / trials;
         g->solved = solved;
+        for (int v = 0; v < NEATM_TASK_VALUES; v++) {
+            double sum = 0.0;
+            for (int t = 0; t < trials; t++)
+                sum += values[((size_t)i * trials + t) * NEATM_TASK_VALUES + v];
+            g->values[v] = sum / trials;
+        }
         if (g->fitness > pop->genomes[pop->best_index]->fitness)
             pop->best_index = i;
     }
     free(results);
+    free(values);
     const neatm_genome *best = pop->genomes[pop->best_index];
     if (!pop->has_champion || best->fitness > pop->champion->fitness) {
         neatm_genome_copy(pop->champion, best);

@@ -32,7 +32,7 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
     for (int k = 0; k < epochs; k++) {
         neatm_world *end = NULL;
         uint64_t seed = gathering_layout_seed(run_seed, generation, k);
-        neatm_fitness f = gathering_lifetime(&params->sim, g, net, seed, svg && k == 0 ? &end : NULL);
+        neatm_fitness f = gathering_lifetime(&params->sim, g, net, seed, svg && k == 0 ? &end : NULL, NULL);
         if (k < NEATM_MAX_REPLAY_EPOCHS)
             out->epoch[k] = f;
         sum += f.normalized;

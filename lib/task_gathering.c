@@ -48,7 +48,8 @@ uint64_t gathering_layout_seed(uint64_t run_seed, int generation, int epoch)
 }
 
 neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g,
-                                 neatm_network *net, uint64_t layout_seed, neatm_world **keep)
+                                 neatm_network *net, uint64_t layout_seed, neatm_world **keep,
+                                 double *energy_left)
 {
     neatm_morphology body = gathering_morphology(g);
     char err[200];
@@ -61,6 +62,8 @@ neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g
     t.net = net;
     neatm_world_run(w, gathering_controller, &t);
     f = neatm_world_fitness(w);
+    if (energy_left)
+        *energy_left = neatm_world_mean_energy(w);
     if (keep)
         *keep = w;
     else
@@ -96,6 +99,16 @@ static const neatm_param params[] = {
     {"sim.wait_for_help", NEATM_PARAM_INT, AT(sim.wait_for_help), SIM_LIMIT_WAIT_FOR_HELP, NULL, ""},
     {"sim.robots_in_zone", NEATM_PARAM_BOOL, AT(sim.robots_in_zone), 0, 0, 0, 0, NULL, ""},
     {"sim.spatial_hash", NEATM_PARAM_BOOL, AT(sim.spatial_hash), 0, 0, 0, 0, NULL, ""},
+
+    /* The cost of a body (paper VI, docs/model.md 11): off unless capacity > 0. */
+    {"energy.capacity", NEATM_PARAM_DOUBLE, AT(sim.energy_capacity), SIM_LIMIT_ENERGY_CAPACITY,
+     NULL, "battery per robot, in steps of idle drain (1 a step); 0: no battery (the paper)"},
+    {"energy.per_sensor", NEATM_PARAM_DOUBLE, AT(sim.energy_per_sensor), SIM_LIMIT_ENERGY_COST,
+     NULL, "drain per cone sensor per step"},
+    {"energy.per_range", NEATM_PARAM_DOUBLE, AT(sim.energy_per_range), SIM_LIMIT_ENERGY_COST,
+     NULL, "drain per sensor per unit of its range per step"},
+    {"energy.per_fov", NEATM_PARAM_DOUBLE, AT(sim.energy_per_fov), SIM_LIMIT_ENERGY_COST, NULL,
+     "drain per sensor per radian of its FOV per step"},
 
     {"neatm.initial_density", NEATM_PARAM_DOUBLE, AT(neatm_initial_density), 0, 1, 0, 0, NULL, ""},
     {"neatm.position_mutation", NEATM_PARAM_DOUBLE, AT(neatm.position_mutation), 0, 1, 0, 0, NULL, ""},
@@ -204,12 +217,34 @@ static neatm_eval evaluate_gathering(void *ctx, neatm_network *net, const neatm_
 {
     const neatm_sim_def *sim = &((const neatm_gathering_params *)ctx)->sim;
     uint64_t seed = gathering_layout_seed(trial->run_seed, trial->generation, trial->trial);
-    neatm_fitness f = gathering_lifetime(sim, g, net, seed, NULL);
+    neatm_fitness f =
+        gathering_lifetime(sim, g, net, seed, NULL, &trial->values[GATHERING_ENERGY_LEFT]);
     neatm_eval e;
     e.fitness = f.normalized;
     e.score = f.task_performance;
     e.solved = f.all_gathered;
     return e;
+}
+
+/* Its columns of generations.csv: the cost of a body (docs/model.md 11). */
+static const neatm_column gathering_columns[] = {
+    {"mean_energy_left", 0}, /* the team's mean share of battery left at a lifetime's end,
+                              * mean over the generation's lifetimes (1: no battery) */
+    {"best_body_cost", 0},   /* the generation's best genome's body cost per step */
+};
+
+static void gathering_generation_values(const void *params_, const neatm_population *pop,
+                                        double *values)
+{
+    const neatm_gathering_params *p = params_;
+    int n = neatm_population_size(pop);
+    double left = 0.0;
+    for (int i = 0; i < n; i++)
+        left += neatm_population_genome(pop, i)->values[GATHERING_ENERGY_LEFT];
+    values[0] = n > 0 ? left / n : 1.0;
+    neatm_morphology best =
+        gathering_morphology(neatm_population_genome(pop, neatm_population_best_index(pop)));
+    values[1] = neatm_body_cost(&p->sim, &best);
 }
 
 static void gathering_summary(const void *params_, const neatm_spec *spec, FILE *out)
@@ -250,6 +285,9 @@ const neatm_task *task_gathering(void)
         .has_body = 1,
         .configure = gathering_configure,
         .evaluate = evaluate_gathering,
+        .columns = gathering_columns,
+        .n_columns = (int)(sizeof gathering_columns / sizeof gathering_columns[0]),
+        .generation_values = gathering_generation_values,
         .summary_fields = gathering_summary,
         .replay = gathering_replay,
     };

@@ -16,10 +16,14 @@ typedef struct gathering_team {
 void gathering_controller(void *team, int robot, const double *sensors, int n, double *out);
 
 /* Gathering helpers shared with replay: the body of a genome, the layout of an epoch, and one
- * lifetime (keep: if not NULL, receives the world at its end, for pictures). */
+ * lifetime (keep: if not NULL, receives the world at its end, for pictures; energy_left: if not
+ * NULL, the team's mean share of battery left at the end). */
 neatm_morphology gathering_morphology(const neatm_genome *g);
 uint64_t gathering_layout_seed(uint64_t run_seed, int generation, int epoch);
 neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g,
-                                 neatm_network *net, uint64_t layout_seed, neatm_world **keep);
+                                 neatm_network *net, uint64_t layout_seed, neatm_world **keep,
+                                 double *energy_left);
+/* Its measure in neatm_trial.values: the team's mean share of battery left (docs/model.md 11). */
+#define GATHERING_ENERGY_LEFT 0
 
 #endif

@@ -69,7 +69,7 @@ START_TEST(every_genome_meets_the_same_layouts_in_a_generation)
     /* Its three lifetimes of generation 1, one by one: three different layouts. */
     double life[3], sum = 0.0;
     for (int k = 0; k < 3; k++) {
-        life[k] = gathering_lifetime(sim, g, net, gathering_layout_seed(77, 1, k), NULL)
+        life[k] = gathering_lifetime(sim, g, net, gathering_layout_seed(77, 1, k), NULL, NULL)
                       .normalized;
         sum += life[k];
     }
@@ -145,7 +145,8 @@ START_TEST(a_team_that_never_moves_scores_zero)
     neatm_spec spec = tiny_spec();
     neatm_genome *g = khepera_genome();
     neatm_network *net = neatm_network_compile(g, 4.9);
-    neatm_fitness f = gathering_lifetime(&neatm_gathering_edit(&spec)->sim, g, net, 3, NULL);
+    neatm_fitness f =
+        gathering_lifetime(&neatm_gathering_edit(&spec)->sim, g, net, 3, NULL, NULL);
     ck_assert_double_eq(f.raw, 0.0);
     ck_assert_int_eq(f.steps, 300);
     neatm_network_destroy(net);
@@ -170,6 +171,38 @@ START_TEST(a_network_that_does_not_fit_the_body_is_not_run)
 }
 END_TEST
 
+/* The cost of a body in generations.csv (docs/model.md 11): NEAT's Khepera body has six
+ * cone sensors, so energy.per_sensor 1 drains 1 + 6 = 7 a step. */
+static void energy_columns(double capacity, double *values)
+{
+    neatm_spec spec = tiny_gathering_spec(6, 2, 300);
+    neatm_gathering_params *p = neatm_gathering_edit(&spec);
+    p->sim.energy_capacity = capacity;
+    p->sim.energy_per_sensor = 1.0;
+    neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEAT);
+    neatm_population *pop = neatm_population_create(&def, 11);
+    const neatm_task *task = spec.task;
+    neatm_population_evaluate(pop, task->evaluate, p);
+    ck_assert_int_eq(task->n_columns, 2);
+    ck_assert_str_eq(task->columns[0].name, "mean_energy_left");
+    ck_assert_str_eq(task->columns[1].name, "best_body_cost");
+    task->generation_values(p, pop, values);
+    neatm_population_destroy(pop);
+}
+
+START_TEST(the_energy_columns_report_battery_left_and_body_cost)
+{
+    double v[2];
+    energy_columns(0, v); /* no battery: all of it left, and the body still has its cost */
+    ck_assert_double_eq(v[0], 1.0);
+    ck_assert_double_eq(v[1], 6.0);
+    energy_columns(10000, v); /* 300 steps of 7 from 10000: no team gathers all 8 blocks */
+    ck_assert_double_eq_tol(v[0], (10000 - 300 * 7.0) / 10000, 1e-12);
+    energy_columns(1000, v); /* empty after ceil(1000 / 7) = 143 steps */
+    ck_assert_double_eq(v[0], 0.0);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("gathering");
@@ -180,6 +213,7 @@ int main(void)
     tcase_add_test(tc, methods_get_their_bodies);
     tcase_add_test(tc, a_team_that_never_moves_scores_zero);
     tcase_add_test(tc, a_network_that_does_not_fit_the_body_is_not_run);
+    tcase_add_test(tc, the_energy_columns_report_battery_left_and_body_cost);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

@@ -156,6 +156,26 @@ START_TEST(out_of_range_is_reported_at_the_value)
 }
 END_TEST
 
+START_TEST(energy_keys_set_the_battery_and_are_bounded)
+{
+    neatm_spec s;
+    neatm_diag d = load("task: gathering\nenergy:\n  capacity: 5000\n  per_sensor: 0.5\n"
+                        "  per_range: 2\n  per_fov: 0.25\n",
+                        &s);
+    ck_assert_int_eq(d.count, 0);
+    const neatm_sim_def *sim = &neatm_gathering_of(&s)->sim;
+    ck_assert_double_eq(sim->energy_capacity, 5000);
+    ck_assert_double_eq(sim->energy_per_sensor, 0.5);
+    ck_assert_double_eq(sim->energy_per_range, 2);
+    ck_assert_double_eq(sim->energy_per_fov, 0.25);
+    expect_error("task: gathering\nenergy:\n  capacity: -1\n", 3, 13,
+                 "energy.capacity = -1 is out of range");
+    expect_error("task: gathering\nenergy:\n  per_fov: 2e6\n", 3, 12, "out of range");
+    expect_error("task: gathering\nenergy:\n  per_sensr: 1\n", 3, 3,
+                 "did you mean 'energy.per_sensor'");
+}
+END_TEST
+
 START_TEST(every_error_is_reported_at_once)
 {
     neatm_diag d = load("runs: x\nneat:\n  popluation: 1\n  c1: -1\ngenerations: 0\n", NULL);
@@ -566,6 +586,7 @@ int main(void)
     tcase_add_test(tc, wrong_type_is_reported_at_the_value);
     tcase_add_test(tc, out_of_range_is_reported_at_the_value);
     tcase_add_test(tc, every_error_is_reported_at_once);
+    tcase_add_test(tc, energy_keys_set_the_battery_and_are_bounded);
     tcase_add_test(tc, includes_merge_and_override);
     tcase_add_test(tc, missing_and_cyclic_includes_are_errors);
     tcase_add_test(tc, overrides_apply_last_and_are_checked);

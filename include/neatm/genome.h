@@ -28,6 +28,9 @@ typedef struct neatm_sensor_gene {
 
 /* Node genes are kept sorted by id, connection genes by innovation number, sensor genes by
  * node id (so that network inputs, in node order, follow them). */
+/* How many measures of its own a task may report per trial (neatm_trial.values). */
+#define NEATM_TASK_VALUES 4
+
 typedef struct neatm_genome {
     int n_nodes, cap_nodes;
     int *node_id;
@@ -49,6 +52,8 @@ typedef struct neatm_genome {
     double fitness;          /* mean over the genome's trials, set by evaluation */
     double score;            /* task performance, set by evaluation */
     int solved;
+    double values[NEATM_TASK_VALUES]; /* the task's own measures (neatm_trial's), mean over
+                                       * the genome's trials, set by evaluation */
 } neatm_genome;
 
 /* An empty genome (no genes). */

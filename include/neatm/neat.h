@@ -104,6 +104,9 @@ typedef struct neatm_trial {
     int genome_index;
     int trial;
     neatm_rng rng;
+    /* A task's own measures of this trial (zero until it writes them), averaged over the
+     * genome's trials into its genome's `values`, for the task's generations.csv columns. */
+    double values[NEATM_TASK_VALUES];
 } neatm_trial;
 
 /* Evaluate one trial of a genome. Called concurrently from several threads with distinct
