@@ -98,8 +98,9 @@ static const char usage_replay[] =
     "run.txt beside the genome records (the generation the champion was found in), so the\n"
     "fitness equals the one the run recorded. --svg FILE draws the end of the first\n"
     "lifetime; --html FILE writes one self-contained page (it works offline) that animates\n"
-    "that lifetime, with play, pause, speed and scrubbing. Exits 4 if the fitness is not\n"
-    "the recorded one.\n";
+    "the lifetimes, one at a time by choice, with play, pause, speed, scrubbing, a legend,\n"
+    "and sensor cones and trails on demand; FILE#paused&cones&trails&lifetime=K&step=S\n"
+    "opens it at that view. Exits 4 if the fitness is not the recorded one.\n";
 
 static const char usage_summarize[] =
     "usage: neatm summarize DIR\n"
@@ -421,6 +422,7 @@ static int recorded_origin(const char *genome_path, uint64_t *seed, int *generat
 typedef struct replay_job {
     const neatm_spec *spec;
     const neatm_genome *genome;
+    const char *path;
     uint64_t seed;
     int generation;
     neatm_replay_result result;
@@ -434,10 +436,38 @@ static int draw_replay(FILE *out, void *ctx)
     return job->rc;
 }
 
+/* Whose genome it is, for the replay page's title: "NEAT-M, run 3" for a genome in
+ * METHOD/run-03/ of a results folder, else its path as given. */
+static void genome_source(const char *path, char *out, size_t size)
+{
+    snprintf(out, size, "%s", path);
+    const char *file = strrchr(path, '/');
+    if (!file)
+        return;
+    const char *run = file;
+    while (run > path && run[-1] != '/')
+        run--;
+    const char *method = run > path ? run - 1 : run;
+    while (method > path && method[-1] != '/')
+        method--;
+    int n, end = 0;
+    if (run == method || sscanf(run, "run-%d/%n", &n, &end) != 1 || run + end != file + 1)
+        return;
+    int len = (int)(run - 1 - method);
+    if (len == 5 && !strncmp(method, "neatm", 5))
+        snprintf(out, size, "NEAT-M, run %d", n);
+    else if (len == 4 && !strncmp(method, "neat", 4))
+        snprintf(out, size, "NEAT, run %d", n);
+    else
+        snprintf(out, size, "%.*s, run %d", len, method, n);
+}
+
 static int draw_html(FILE *out, void *ctx)
 {
     replay_job *job = ctx;
-    return neatm_replay_html(job->spec, job->genome, job->seed, job->generation, out);
+    char source[4200];
+    genome_source(job->path, source, sizeof source);
+    return neatm_replay_html(job->spec, job->genome, job->seed, job->generation, source, out);
 }
 
 /* DIR/spec.resolved.yaml for a genome at DIR/METHOD/run-NN/FILE, if it exists; newly
@@ -589,7 +619,7 @@ static int cmd_replay(int argc, char **argv)
         run_seed = (uint64_t)seed;
     if (generation >= 0)
         gen = (int)generation;
-    replay_job job = {&spec, g, run_seed, gen, {0}, 0};
+    replay_job job = {&spec, g, genome_path, run_seed, gen, {0}, 0};
     int rc = svg ? write_file_atomically(svg, draw_replay, &job) : draw_replay(NULL, &job);
     if (rc == 0 && job.rc == 0 && html)
         rc = write_file_atomically(html, draw_html, &job);

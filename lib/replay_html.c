@@ -1,6 +1,8 @@
-/* One lifetime of a team as a self-contained HTML page that animates it (no network, no
- * libraries): robots with heading and sensor cones, blocks by type and state, the zone, a step
- * counter and the running fitness, with play, pause, speed and scrubbing. */
+/* A replay's lifetimes as one self-contained HTML page that animates them (no network, no
+ * libraries): a title saying whose team it is, a legend of every colour, robots with heading
+ * (and, when asked, sensor cones and trails), blocks by type with their attached/needed
+ * count, the zone, a step counter and the running fitness, with play, pause, speed,
+ * scrubbing and a choice of lifetime. */
 #include "neatm/neatm.h"
 #include "task_gathering.h"
 #include "util.h"
@@ -8,8 +10,14 @@
 #include <math.h>
 #include <string.h>
 
+/* Frames kept per lifetime, and for the whole page: a 10000-step lifetime at every 10th step,
+ * five of them in a few megabytes. */
 #define MAX_FRAMES 1000
+#define PAGE_FRAMES 5000
+#define MIN_FRAMES 100
 
+/* Robots: x, y, heading, holding a block (0/1). Blocks: x, y, then -1 once gathered, else
+ * the robots attached now. */
 static void write_frame(FILE *out, const neatm_world *w, int first)
 {
     neatm_fitness f = neatm_world_fitness(w);
@@ -17,82 +25,214 @@ static void write_frame(FILE *out, const neatm_world *w, int first)
             neatm_world_steps(w), f.normalized, f.task_performance);
     for (int i = 0; i < neatm_world_robot_count(w); i++) {
         neatm_robot_state r = neatm_world_robot(w, i);
-        fprintf(out, "%s%.5f,%.5f,%.4f,%d", i ? "," : "", r.x, r.y, r.heading, r.block >= 0);
+        fprintf(out, "%s%.5f,%.5f,%.3f,%d", i ? "," : "", r.x, r.y, r.heading, r.block >= 0);
     }
     fprintf(out, "],\"b\":[");
     for (int k = 0; k < neatm_world_block_count(w); k++) {
         neatm_block_state b = neatm_world_block(w, k);
-        fprintf(out, "%s%.5f,%.5f,%d", k ? "," : "", b.x, b.y,
-                b.gathered ? 2 : b.attached > 0 ? 1 : 0);
+        fprintf(out, "%s%.5f,%.5f,%d", k ? "," : "", b.x, b.y, b.gathered ? -1 : b.attached);
     }
     fprintf(out, "]}");
+}
+
+/* A JSON string that is also safe inside a <script> element (no "</script>"). */
+static void write_js_string(FILE *out, const char *s)
+{
+    fputc('"', out);
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        if (*p == '"' || *p == '\\')
+            fprintf(out, "\\%c", *p);
+        else if (*p < 0x20 || *p == '<' || *p == '>' || *p == '&')
+            fprintf(out, "\\u%04x", *p);
+        else
+            fputc(*p, out);
+    }
+    fputc('"', out);
+}
+
+/* One lifetime, lived step by step as the replay lives it: its blocks' types, how many steps
+ * a frame stands for, what the replay measured, and the frames. */
+static int write_lifetime(FILE *out, const neatm_sim_def *d, const neatm_morphology *body,
+                          gathering_team *team, uint64_t seed, int frames, int first)
+{
+    char err[200];
+    neatm_world *w = neatm_world_create(d, body, seed, err, sizeof err);
+    if (!w)
+        return -1;
+    int stride = (d->steps + frames - 1) / frames;
+    fprintf(out, "%s{\"stride\":%d,\"blocks\":[", first ? "" : ",\n", stride);
+    for (int k = 0; k < neatm_world_block_count(w); k++)
+        fprintf(out, "%s%d", k ? "," : "", neatm_world_block(w, k).type);
+    fprintf(out, "],\"frames\":[\n");
+    write_frame(out, w, 1);
+    while (!neatm_world_done(w)) {
+        neatm_world_step(w, gathering_controller, team);
+        if (neatm_world_steps(w) % stride == 0 || neatm_world_done(w))
+            write_frame(out, w, 0);
+    }
+    /* In the replay's own words (its "%.4g%% gathered"), so the two can be compared. */
+    fprintf(out, "],\"gathered\":\"%.4g\"}", neatm_world_fitness(w).task_performance);
+    neatm_world_destroy(w);
+    return 0;
 }
 
 static const char page_head[] =
     "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
     "<title>neatm replay</title>\n<style>\n"
     "body{font-family:sans-serif;margin:12px;background:#fafafa;color:#222}\n"
-    "#controls{margin:8px 0;display:flex;gap:12px;align-items:center;flex-wrap:wrap}\n"
+    "h1{font-size:17px;font-weight:600;margin:0 0 6px}\n"
+    "#controls{margin:6px 0;display:flex;gap:12px;align-items:center;flex-wrap:wrap}\n"
+    "#view{display:flex;gap:16px;align-items:flex-start}\n"
     "canvas{background:#fbfbf8;border:1px solid #444}\n"
-    "#scrub{width:420px}\n</style></head><body>\n"
+    "#scrub{width:300px}\n"
+    "#legend{list-style:none;margin:0;padding:0;font-size:13px;max-width:300px}\n"
+    "#legend li{display:flex;align-items:center;gap:8px;margin:0 0 7px}\n"
+    ".swatch{flex:none;display:inline-block;width:18px;height:18px;border:1px solid #888}\n"
+    "</style></head><body>\n"
+    "<h1 id=\"title\"></h1>\n"
     "<div id=\"controls\"><button id=\"play\">Pause</button>\n"
     "<label>speed <select id=\"speed\"><option value=\"1\">1x</option>"
     "<option value=\"2\">2x</option><option value=\"5\" selected>5x</option>"
     "<option value=\"20\">20x</option></select></label>\n"
     "<input id=\"scrub\" type=\"range\" min=\"0\" value=\"0\">\n"
-    "<label><input id=\"cones\" type=\"checkbox\" checked> sensor cones</label>\n"
+    "<select id=\"lifetime\"></select>\n"
+    "<label><input id=\"cones\" type=\"checkbox\"> sensor cones</label>\n"
+    "<label><input id=\"trails\" type=\"checkbox\"> trails</label>\n"
     "<span id=\"status\" data-frames-drawn=\"0\">step 0</span></div>\n"
-    "<canvas id=\"world\" width=\"720\" height=\"720\"></canvas>\n"
-    "<p id=\"legend\">zone green; blocks small / medium / large in yellow / orange / red, "
-    "outlined green when gathered, dark when being pushed; IR cones red, ultrasonic blue</p>\n"
+    "<div id=\"view\"><canvas id=\"world\" width=\"720\" height=\"720\"></canvas>\n"
+    "<ul id=\"legend\"></ul></div>\n"
     "<script>\n\"use strict\";\n";
 
-static const char page_script[] =
-    "const canvas = document.getElementById('world'), ctx = canvas.getContext('2d');\n"
-    "const status = document.getElementById('status'), scrub = document.getElementById('scrub');\n"
-    "const play = document.getElementById('play'), speed = document.getElementById('speed');\n"
-    "const cones = document.getElementById('cones');\n"
+/* In pieces: C99 promises string literals of 4095 characters only. */
+static const char *const page_script[] = {
+    "const $ = id => document.getElementById(id);\n"
+    "const canvas = $('world'), ctx = canvas.getContext('2d'), status = $('status');\n"
+    "const scrub = $('scrub'), play = $('play'), speed = $('speed'), choice = $('lifetime');\n"
+    "const cones = $('cones'), trails = $('trails');\n"
     "const scale = canvas.width / Math.max(WORLD.width, WORLD.height);\n"
-    "const colors = ['#f2c14e', '#f78154', '#b33f62'];\n"
-    "scrub.max = FRAMES.length - 1;\n"
-    "let frame = 0, playing = true, drawn = 0, last = performance.now(), carry = 0;\n"
+    "const COLOR = {zone: '#cfe8cf', block: ['#f2c14e', '#f78154', '#b33f62'],\n"
+    "  gathered: '#2e7d32', robot: '#222222', holding: '#8a8a8a', heading: '#ffffff',\n"
+    "  cone: ['#d62728', '#1f77b4'], trail: '#7b52ae'};\n"
+    "/* IR cones are short and narrow: drawn stronger than the wide ultrasonic ones, or they\n"
+    "   vanish. */\n"
+    "const CONE_FILL = ['rgba(214,39,40,0.35)', 'rgba(31,119,180,0.07)'];\n"
+    "const CONE_EDGE = ['rgba(214,39,40,0.9)', 'rgba(31,119,180,0.3)'];\n"
+    "const TRAIL_STEPS = 500;\n"
+    "/* A robot 0.004 across is under 3 pixels: drawn at least 10 across to be seen. */\n"
+    "const R_TRUE = WORLD.radius * scale, R_DRAWN = Math.max(R_TRUE, 5);\n"
     "const X = x => x * scale, Y = y => canvas.height - y * scale;\n"
+    "let life = 0, frame = 0, playing = true, drawn = 0, last = performance.now(), carry = 0;\n"
+    "const view = new Map(location.hash.slice(1).split('&').map(p => p.split('=')));\n"
+    "const plural = (n, word) => n + ' ' + word + (n === 1 ? '' : 's');\n"
+    "const degrees = rad => (rad * 180 / Math.PI).toFixed(1) + '\\u00b0';\n"
+    "function legend() {\n"
+    "  const rows = [['zone', COLOR.zone, 'gathering zone']];\n"
+    "  const names = ['small', 'medium', 'large'];\n"
+    "  for (let t = 0; t < 3; t++)\n"
+    "    if (WORLD.counts[t] > 0)\n"
+    "      rows.push(['block' + t, COLOR.block[t], plural(WORLD.counts[t], names[t] + ' block') +\n"
+    "                 ', each needs ' + plural(WORLD.needed[t], 'robot') +\n"
+    "                 '; the label is attached/needed']);\n"
+    "  rows.push(['gathered', COLOR.gathered, 'outline: block gathered']);\n"
+    "  rows.push(['robot', COLOR.robot, plural(WORLD.robots, 'robot') + ', white line the heading' +\n"
+    "             (R_DRAWN > R_TRUE ? ' (drawn ' + (R_DRAWN / R_TRUE).toFixed(1) +\n"
+    "              'x their size)' : '')]);\n"
+    "  rows.push(['holding', COLOR.holding, 'robot attached to a block']);\n"
+    "  const kinds = ['IR', 'ultrasonic'], keys = ['ir', 'ultrasonic'];\n"
+    "  for (let t = 0; t < 2; t++) {\n"
+    "    const n = WORLD.sensors.filter(s => s.type === t).length;\n"
+    "    if (n > 0)\n"
+    "      rows.push([keys[t], COLOR.cone[t], plural(n, kinds[t] + ' cone') + ': FOV ' +\n"
+    "                 degrees(WORLD.fov[t]) + ', range ' + WORLD.range[t].toPrecision(3)]);\n"
+    "  }\n"
+    "  rows.push(['trail', COLOR.trail, 'trail: the last ' + TRAIL_STEPS + ' steps']);\n"
+    "  for (const [key, color, text] of rows) {\n"
+    "    const li = document.createElement('li'), swatch = document.createElement('span');\n"
+    "    swatch.className = 'swatch';\n"
+    "    swatch.dataset.key = key;\n"
+    "    swatch.dataset.color = color;\n"
+    "    swatch.style.background = color;\n"
+    "    li.append(swatch, text);\n"
+    "    $('legend').append(li);\n"
+    "  }\n"
+    "}\n",
+    "/* Where the title, swatches and canvas are, for a test to find them in a screenshot. */\n"
+    "function mark_places() {\n"
+    "  for (const e of [$('title'), canvas, ...document.querySelectorAll('.swatch')]) {\n"
+    "    const b = e.getBoundingClientRect(), inset = e === canvas ? 1 : 3;\n"
+    "    e.dataset.rect = [b.x + inset, b.y + inset, b.width - 2 * inset, b.height - 2 * inset]\n"
+    "      .map(v => v.toFixed(0)).join(',');\n"
+    "  }\n"
+    "}\n"
+    "function title() {\n"
+    "  const text = WORLD.source + ', generation ' + WORLD.generation + ', lifetime ' +\n"
+    "    (life + 1) + ' of ' + WORLD.epochs + ', seed ' + WORLD.seed;\n"
+    "  $('title').textContent = text;\n"
+    "  document.title = 'neatm replay: ' + text;\n"
+    "}\n"
+    "function draw_cones(x, y, th) {\n"
+    "  for (const s of WORLD.sensors) {\n"
+    "    const ax = x + WORLD.radius * Math.cos(th + s.bearing);\n"
+    "    const ay = y + WORLD.radius * Math.sin(th + s.bearing);\n"
+    "    const axis = th + s.bearing + s.orientation, half = WORLD.fov[s.type] / 2;\n"
+    "    ctx.beginPath();\n"
+    "    ctx.moveTo(X(ax), Y(ay));\n"
+    "    ctx.arc(X(ax), Y(ay), WORLD.range[s.type] * scale, -(axis + half), -(axis - half));\n"
+    "    ctx.closePath();\n"
+    "    ctx.fillStyle = CONE_FILL[s.type];\n"
+    "    ctx.fill();\n"
+    "    ctx.strokeStyle = CONE_EDGE[s.type];\n"
+    "    ctx.lineWidth = 1;\n"
+    "    ctx.stroke();\n"
+    "  }\n"
+    "}\n"
+    "function draw_trail(L, i, robot) {\n"
+    "  ctx.beginPath();\n"
+    "  for (let j = Math.max(0, i - Math.ceil(TRAIL_STEPS / L.stride)); j <= i; j++)\n"
+    "    ctx.lineTo(X(L.frames[j].r[4 * robot]), Y(L.frames[j].r[4 * robot + 1]));\n"
+    "  ctx.strokeStyle = COLOR.trail;\n"
+    "  ctx.lineWidth = 1.5;\n"
+    "  ctx.stroke();\n"
+    "}\n",
     "function draw(i) {\n"
-    "  const F = FRAMES[i];\n"
+    "  const L = LIFETIMES[life], F = L.frames[i];\n"
     "  ctx.clearRect(0, 0, canvas.width, canvas.height);\n"
-    "  ctx.fillStyle = '#cfe8cf';\n"
+    "  ctx.fillStyle = COLOR.zone;\n"
     "  ctx.fillRect(X(WORLD.zone[0]), Y(WORLD.zone[3]), (WORLD.zone[2] - WORLD.zone[0]) * scale,\n"
     "               (WORLD.zone[3] - WORLD.zone[1]) * scale);\n"
-    "  for (let k = 0; k < WORLD.blocks.length; k++) {\n"
-    "    const h = WORLD.sizes[WORLD.blocks[k]] / 2, x = F.b[3 * k], y = F.b[3 * k + 1];\n"
-    "    const state = F.b[3 * k + 2];\n"
-    "    ctx.fillStyle = colors[WORLD.blocks[k]];\n"
+    "  const labels = [];\n"
+    "  ctx.font = '10px sans-serif';\n"
+    "  ctx.textBaseline = 'bottom';\n"
+    "  for (let k = 0; k < L.blocks.length; k++) {\n"
+    "    const t = L.blocks[k], h = WORLD.sizes[t] / 2, x = F.b[3 * k], y = F.b[3 * k + 1];\n"
+    "    const attached = F.b[3 * k + 2];\n"
+    "    ctx.fillStyle = COLOR.block[t];\n"
     "    ctx.fillRect(X(x - h), Y(y + h), 2 * h * scale, 2 * h * scale);\n"
-    "    ctx.lineWidth = state === 2 ? 2.5 : 1;\n"
-    "    ctx.strokeStyle = state === 2 ? '#2e7d32' : state === 1 ? '#000' : '#555';\n"
+    "    ctx.lineWidth = attached < 0 ? 2.5 : 1;\n"
+    "    ctx.strokeStyle = attached < 0 ? COLOR.gathered : '#555';\n"
     "    ctx.strokeRect(X(x - h), Y(y + h), 2 * h * scale, 2 * h * scale);\n"
-    "  }\n"
-    "  const r = WORLD.radius;\n"
-    "  for (let i = 0; i < WORLD.robots; i++) {\n"
-    "    const x = F.r[4 * i], y = F.r[4 * i + 1], th = F.r[4 * i + 2];\n"
-    "    for (const s of cones.checked ? WORLD.sensors : []) {\n"
-    "      const ax = x + r * Math.cos(th + s.bearing), ay = y + r * Math.sin(th + s.bearing);\n"
-    "      const axis = th + s.bearing + s.orientation;\n"
-    "      ctx.beginPath();\n"
-    "      ctx.moveTo(X(ax), Y(ay));\n"
-    "      ctx.arc(X(ax), Y(ay), s.range * scale, -(axis + s.fov / 2), -(axis - s.fov / 2));\n"
-    "      ctx.closePath();\n"
-    "      ctx.fillStyle = s.type === 0 ? 'rgba(214,39,40,0.12)' : 'rgba(31,119,180,0.12)';\n"
-    "      ctx.fill();\n"
+    "    if (attached >= 0) {\n"
+    "      const label = attached + '/' + WORLD.needed[t];\n"
+    "      labels.push(label);\n"
+    "      ctx.fillStyle = attached > 0 ? '#000' : '#555';\n"
+    "      ctx.fillText(label, X(x + h) + 1, Y(y + h) + 1);\n"
     "    }\n"
+    "  }\n"
+    "  canvas.dataset.blockLabels = labels.join(' ');\n"
+    "  for (let r = 0; r < WORLD.robots && trails.checked; r++)\n"
+    "    draw_trail(L, i, r);\n"
+    "  for (let r = 0; r < WORLD.robots; r++) {\n"
+    "    const x = F.r[4 * r], y = F.r[4 * r + 1], th = F.r[4 * r + 2];\n"
+    "    if (cones.checked)\n"
+    "      draw_cones(x, y, th);\n"
     "    ctx.beginPath();\n"
-    "    ctx.arc(X(x), Y(y), Math.max(2, r * scale), 0, 2 * Math.PI);\n"
-    "    ctx.fillStyle = F.r[4 * i + 3] ? '#666' : '#222';\n"
+    "    ctx.arc(X(x), Y(y), R_DRAWN, 0, 2 * Math.PI);\n"
+    "    ctx.fillStyle = F.r[4 * r + 3] ? COLOR.holding : COLOR.robot;\n"
     "    ctx.fill();\n"
     "    ctx.beginPath();\n"
     "    ctx.moveTo(X(x), Y(y));\n"
-    "    ctx.lineTo(X(x + 3 * r * Math.cos(th)), Y(y + 3 * r * Math.sin(th)));\n"
-    "    ctx.strokeStyle = '#d00';\n"
+    "    ctx.lineTo(X(x) + R_DRAWN * Math.cos(th), Y(y) - R_DRAWN * Math.sin(th));\n"
+    "    ctx.strokeStyle = COLOR.heading;\n"
     "    ctx.lineWidth = 1.5;\n"
     "    ctx.stroke();\n"
     "  }\n"
@@ -101,73 +241,107 @@ static const char page_script[] =
     "  status.textContent = 'step ' + F.s + ' of ' + WORLD.steps + ', gathered ' +\n"
     "    F.tp.toFixed(1) + '%, fitness ' + F.f.toFixed(3);\n"
     "  scrub.value = i;\n"
+    "}\n",
+    "function choose(k) {\n"
+    "  life = k;\n"
+    "  frame = 0;\n"
+    "  carry = 0;\n"
+    "  choice.value = k;\n"
+    "  scrub.max = LIFETIMES[k].frames.length - 1;\n"
+    "  title();\n"
+    "  draw(frame);\n"
     "}\n"
     "function tick() {\n"
-    "  const now = performance.now();\n"
+    "  const now = performance.now(), L = LIFETIMES[life];\n"
     "  if (playing) {\n"
-    "    carry += (now - last) / 1000 * 10 * Number(speed.value);\n"
-    "    const advance = Math.floor(carry);\n"
+    "    carry += (now - last) / 1000 * 100 * Number(speed.value); /* steps */\n"
+    "    const advance = Math.floor(carry / L.stride);\n"
     "    if (advance > 0) {\n"
-    "      carry -= advance;\n"
-    "      frame = Math.min(frame + advance, FRAMES.length - 1);\n"
-    "      if (frame === FRAMES.length - 1) { playing = false; play.textContent = 'Play'; }\n"
+    "      carry -= advance * L.stride;\n"
+    "      frame = Math.min(frame + advance, L.frames.length - 1);\n"
+    "      if (frame === L.frames.length - 1) { playing = false; play.textContent = 'Play'; }\n"
     "      draw(frame);\n"
     "    }\n"
     "  }\n"
     "  last = now;\n"
     "}\n"
+    "LIFETIMES.forEach((L, k) => choice.add(new Option('lifetime ' + (k + 1) + ': ' +\n"
+    "                                                   L.gathered + '% gathered', k)));\n"
+    "if (LIFETIMES.length < WORLD.epochs) {\n"
+    "  const rest = new Option('(lifetimes ' + (LIFETIMES.length + 1) + ' to ' + WORLD.epochs +\n"
+    "                          ' not kept)');\n"
+    "  rest.disabled = true;\n"
+    "  choice.add(rest);\n"
+    "}\n"
+    "choice.hidden = WORLD.epochs === 1;\n"
     "play.onclick = () => {\n"
-    "  if (!playing && frame === FRAMES.length - 1) frame = 0;\n"
+    "  if (!playing && frame === LIFETIMES[life].frames.length - 1) frame = 0;\n"
     "  playing = !playing;\n"
     "  play.textContent = playing ? 'Pause' : 'Play';\n"
     "};\n"
     "scrub.oninput = () => { frame = Number(scrub.value); draw(frame); };\n"
-    "cones.onchange = () => draw(frame);\n"
+    "choice.onchange = () => choose(Number(choice.value));\n"
+    "cones.onchange = trails.onchange = () => draw(frame);\n"
     "window.addEventListener('error', e => { document.title = 'error: ' + e.message; });\n"
-    "draw(0);\n"
+    "/* The view the address asks for: #paused&cones&trails&lifetime=K&step=S */\n"
+    "cones.checked = view.has('cones');\n"
+    "trails.checked = view.has('trails');\n"
+    "legend();\n"
+    "choose(Math.min(Math.max(Number(view.get('lifetime')) || 1, 1), LIFETIMES.length) - 1);\n"
+    "if (view.has('step')) {\n"
+    "  const L = LIFETIMES[life], s = Number(view.get('step')) || 0;\n"
+    "  while (frame < L.frames.length - 1 && L.frames[frame + 1].s <= s) frame++;\n"
+    "  draw(frame);\n"
+    "}\n"
+    "if (view.has('paused')) { playing = false; play.textContent = 'Play'; }\n"
+    "mark_places();\n"
     "setInterval(tick, 40); /* timers, not animation frames: they also run in the background */\n"
-    "</script></body></html>\n";
+    "</script></body></html>\n",
+    NULL};
+
+static int frames_per_lifetime(int lifetimes)
+{
+    int frames = PAGE_FRAMES / lifetimes;
+    return frames > MAX_FRAMES ? MAX_FRAMES : frames < MIN_FRAMES ? MIN_FRAMES : frames;
+}
 
 int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
-                      int generation, FILE *out)
+                      int generation, const char *source, FILE *out)
 {
     char err[200];
     if (!neatm_gathering_of(spec) || neatm_replay_check(g, err, sizeof err))
         return -1;
     neatm_morphology body = gathering_morphology(g);
-    uint64_t seed = gathering_layout_seed(run_seed, generation, 0);
     const neatm_sim_def *d = &neatm_gathering_of(spec)->sim;
-    neatm_world *w = neatm_world_create(d, &body, seed, err, sizeof err);
-    if (!w)
-        return -1;
+    fputs(page_head, out);
+    fprintf(out, "const WORLD = {\"source\":");
+    write_js_string(out, source ? source : "a genome");
+    /* The seed as a string: JavaScript numbers hold 53 bits. */
+    fprintf(out, ",\"generation\":%d,\"seed\":\"%llu\",\"epochs\":%d,\n", generation,
+            (unsigned long long)run_seed, neatm_gathering_of(spec)->epochs);
+    fprintf(out, "\"width\":%g,\"height\":%g,\"zone\":[%g,%g,%g,%g],\"radius\":%g,\"steps\":%d,"
+                 "\"robots\":%d,\"sizes\":[%g,%g,%g],\"counts\":[%d,%d,%d],\"needed\":[%d,%d,%d],\n",
+            d->width, d->height, d->zone_x0, d->zone_y0, d->zone_x1, d->zone_y1,
+            d->robot_diameter / 2, d->steps, d->robots, d->block_size[0], d->block_size[1],
+            d->block_size[2], d->blocks[0], d->blocks[1], d->blocks[2], d->block_needed[0],
+            d->block_needed[1], d->block_needed[2]);
+    fprintf(out, "\"fov\":[%.5f,%.5f],\"range\":[%.5f,%.5f],\"sensors\":[", body.fov[0],
+            body.fov[1], body.range[0], body.range[1]);
+    for (int s = 0; s < body.n_sensors; s++)
+        fprintf(out, "%s{\"type\":%d,\"bearing\":%.5f,\"orientation\":%.5f}", s ? "," : "",
+                body.sensors[s].type, body.sensors[s].bearing, body.sensors[s].orientation);
+    fprintf(out, "]};\nconst LIFETIMES = [\n");
+    int epochs = neatm_gathering_of(spec)->epochs;
+    int lifetimes = epochs < NEATM_MAX_REPLAY_EPOCHS ? epochs : NEATM_MAX_REPLAY_EPOCHS;
+    int frames = frames_per_lifetime(lifetimes), rc = 0;
     gathering_team team;
     team.net = neatm_network_compile(g, spec->neat.slope);
-    fputs(page_head, out);
-    fprintf(out, "const WORLD = {\"width\":%g,\"height\":%g,\"zone\":[%g,%g,%g,%g],"
-                 "\"radius\":%g,\"steps\":%d,\"robots\":%d,\"sizes\":[%g,%g,%g],\"blocks\":[",
-            d->width, d->height, d->zone_x0, d->zone_y0, d->zone_x1, d->zone_y1,
-            d->robot_diameter / 2, d->steps, neatm_world_robot_count(w), d->block_size[0],
-            d->block_size[1], d->block_size[2]);
-    for (int k = 0; k < neatm_world_block_count(w); k++)
-        fprintf(out, "%s%d", k ? "," : "", neatm_world_block(w, k).type);
-    fprintf(out, "],\"sensors\":[");
-    for (int s = 0; s < body.n_sensors; s++)
-        fprintf(out, "%s{\"type\":%d,\"bearing\":%.5f,\"orientation\":%.5f,\"fov\":%.5f,"
-                     "\"range\":%.5f}",
-                s ? "," : "", body.sensors[s].type, body.sensors[s].bearing,
-                body.sensors[s].orientation, body.fov[body.sensors[s].type],
-                body.range[body.sensors[s].type]);
-    fprintf(out, "]};\nconst FRAMES = [\n");
-    int stride = (d->steps + MAX_FRAMES - 1) / MAX_FRAMES;
-    write_frame(out, w, 1);
-    while (!neatm_world_done(w)) {
-        neatm_world_step(w, gathering_controller, &team);
-        if (neatm_world_steps(w) % stride == 0 || neatm_world_done(w))
-            write_frame(out, w, 0);
-    }
-    fprintf(out, "];\n");
-    fputs(page_script, out);
+    for (int k = 0; k < lifetimes && rc == 0; k++)
+        rc = write_lifetime(out, d, &body, &team, gathering_layout_seed(run_seed, generation, k),
+                            frames, k == 0);
     neatm_network_destroy(team.net);
-    neatm_world_destroy(w);
-    return ferror(out) ? -1 : 0;
+    fprintf(out, "];\n");
+    for (const char *const *piece = page_script; *piece; piece++)
+        fputs(*piece, out);
+    return rc || ferror(out) ? -1 : 0;
 }

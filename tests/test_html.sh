@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # `neatm replay --html` in headless Chromium: the page loads without console errors, draws
-# (a screenshot is not blank) and plays (a later screenshot differs).
+# (a screenshot is not blank) and plays (a later screenshot differs); its title names the run,
+# generation, lifetime and seed; its legend's swatches are drawn in the colours the world is
+# drawn in; robots are big enough to see; cones (off by default) and trails show when asked.
 set -u
 neatm=$1
 src=$2
@@ -25,30 +27,69 @@ neat:
   population: 6
 EOF2
 check "a real run" "$neatm" run "$tmp/tiny.spec" --out "$tmp/r" --quiet
-check "replay --html writes the page" "$neatm" replay "$tmp/r/neat/run-00/champion.genome" \
-    --spec "$tmp/tiny.spec" --html "$tmp/team.html"
+check "replay --html writes the page" bash -c "'$neatm' replay '$tmp/r/neat/run-00/champion.genome' \
+    --spec '$tmp/tiny.spec' --html '$tmp/team.html' >'$tmp/replay.txt'"
 check "the page is self-contained (no fetches, no external scripts)" bash -c \
     "! grep -qiE 'src=\"http|href=\"http|fetch\\(|XMLHttpRequest' '$tmp/team.html'"
+seed=$(sed -n 's/^seed //p' "$tmp/r/neat/run-00/run.txt")
+generation=$(sed -n 's/^best_generation //p' "$tmp/r/neat/run-00/run.txt")
 
-# As the workplace's probe runs it: no sandbox as root, no background networking.
+# As the workplace's probe runs it: no sandbox as root, no background networking. The page
+# reads its view from the address's fragment (#paused&cones&trails&lifetime=K&step=S), so a
+# screenshot shows a chosen frame, not one that depends on how fast the page ran.
 run_browser() {
+    local name=$1 view=$2
+    shift 2
     timeout 120 "$browser" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
         --disable-background-networking --disable-component-update --disable-sync \
-        --user-data-dir="$tmp/profile-$1" --enable-logging=stderr --v=0 --window-size=760,860 \
-        "${@:2}" "file://$tmp/team.html"
+        --user-data-dir="$tmp/profile-$name" --enable-logging=stderr --v=0 --window-size=1100,900 \
+        --hide-scrollbars "$@" "file://$tmp/team.html$view"
 }
-check "early screenshot" run_browser a --virtual-time-budget=100 --screenshot="$tmp/early.png"
-cp "$tmp/err" "$tmp/early.log"
-check "later screenshot" run_browser b --virtual-time-budget=6000 --screenshot="$tmp/late.png"
-cp "$tmp/err" "$tmp/late.log"
-check "no console errors" bash -c "! grep -hiE 'CONSOLE.*(error|uncaught)|Uncaught' '$tmp/early.log' '$tmp/late.log'"
+shoot() {
+    run_browser "$1" "$2" --virtual-time-budget="$3" --screenshot="$tmp/$1.png" &&
+        cp "$tmp/err" "$tmp/$1.log" && [ -s "$tmp/$1.png" ]
+}
+dom() { run_browser "$1" "$2" --virtual-time-budget=2000 --dump-dom >"$tmp/$1.html" 2>"$tmp/$1.log"; }
+
+check "early screenshot" shoot early "" 100
+check "later screenshot" shoot late "" 6000
+check "a still frame" shoot still "#paused" 1000
+check "its DOM" dom still "#paused"
+check "the same frame with cones" shoot cones "#paused&cones" 1000
+check "a later frame without trails" shoot notrails "#paused&step=400" 1000
+check "the same frame with trails" shoot trails "#paused&step=400&trails" 1000
+check "lifetime 2's DOM" dom second "#paused&lifetime=2"
+check "the playing page's DOM" dom playing ""
+check "no console errors" bash -c "! grep -hiE 'CONSOLE.*(error|uncaught)|Uncaught' '$tmp'/*.log"
 check "the page ran and drew frames, without script errors" bash -c \
-    "run_dom() { timeout 120 '$browser' --headless --no-sandbox --disable-gpu --disable-quic \
-       --no-first-run --disable-background-networking --disable-component-update --disable-sync \
-       --user-data-dir='$tmp/profile-c' --virtual-time-budget=3000 --dump-dom 'file://$tmp/team.html'; };
-     run_dom 2>/dev/null >'$tmp/dom.html';
-     grep -q '<title>neatm replay</title>' '$tmp/dom.html' &&
-     grep -oE 'data-frames-drawn=\"[0-9]+\"' '$tmp/dom.html' | grep -qvE '\"(0|1)\"'"
+    "grep -q '<title>neatm replay: NEAT' '$tmp/playing.html' &&
+     grep -oE 'data-frames-drawn=\"[0-9]+\"' '$tmp/playing.html' | grep -qvE '\"(0|1)\"'"
+check "the title names method, run, generation, lifetime and seed" grep -q \
+    "<h1 id=\"title\"[^>]*>NEAT, run 0, generation $generation, lifetime 1 of 2, seed $seed</h1>" \
+    "$tmp/still.html"
+check "another lifetime can be chosen, and the title says which" grep -q \
+    "<h1 id=\"title\"[^>]*>NEAT, run 0, generation $generation, lifetime 2 of 2, seed $seed</h1>" \
+    "$tmp/second.html"
+check "the choice lists each lifetime as the replay measured it" python3 -c "
+import re
+replay = re.findall(r'lifetime (\d+): ([0-9.e+-]+)% gathered', open('$tmp/replay.txt').read())
+page = re.findall(r'<option value=\"(\d+)\"[^>]*>lifetime (\d+): ([0-9.e+-]+)% gathered', open('$tmp/still.html').read())
+assert len(replay) == 2 and [(k, v) for _, k, v in page] == replay, (replay, page)
+"
+check "cones and trails are off by default" python3 -c "
+import re
+dom = open('$tmp/playing.html').read()
+for box in ('cones', 'trails'):
+    tag = re.search(r'<input[^>]*id=\"%s\"[^>]*>' % box, dom).group(0)
+    assert 'checked' not in tag, tag
+"
+check "each block not yet gathered is labelled attached/needed" python3 -c "
+import re
+dom = open('$tmp/still.html').read()
+labels = re.search(r'data-block-labels=\"([^\"]*)\"', dom).group(1).split()
+assert len(labels) == 15, labels                              # 10 small, 5 medium, none in yet
+assert labels.count('0/1') == 10 and labels.count('0/2') == 5, labels
+"
 check "screenshots are not blank and change as it plays" python3 -c "
 import matplotlib.image as im
 import numpy as np
@@ -58,5 +99,68 @@ assert a.shape == b.shape, (a.shape, b.shape)
 assert a.std() > 0.02 and b.std() > 0.02, (a.std(), b.std())   # something is drawn
 changed = np.abs(a - b).sum(axis=2) > 0.05
 assert changed.mean() > 0.0005, changed.mean()                  # and it moved
+"
+# The page records where it drew its title, legend swatches and canvas (data-rect, CSS pixels
+# = screenshot pixels at scale 1); the screenshot must show them there, in those colours.
+cat >"$tmp/look.py" <<'EOF2'
+import re, sys
+import matplotlib.image as im
+import numpy as np
+
+dom = open(sys.argv[1]).read()
+shot = im.imread(sys.argv[2])[..., :3]
+
+def rect(tag):
+    x, y, w, h = (int(round(float(v))) for v in re.search(r'data-rect="([^"]*)"', tag).group(1).split(','))
+    return shot[y:y + h, x:x + w]
+
+def rgb(hex_color):
+    return np.array([int(hex_color[i:i + 2], 16) / 255 for i in (1, 3, 5)])
+
+def near(region, color, tol=0.03):
+    return (np.abs(region - rgb(color)).max(axis=2) < tol).sum()
+
+title = re.search(r'<h1 id="title"[^>]*>', dom).group(0)
+ink = (rect(title).mean(axis=2) < 0.4).mean()
+assert ink > 0.02, 'title not drawn: %.4f of its box is ink' % ink
+swatches = re.findall(r'<span class="swatch"[^>]*>', dom)
+keys = [re.search(r'data-key="([^"]*)"', s).group(1) for s in swatches]
+for want in ('zone', 'block0', 'block1', 'gathered', 'robot', 'holding', 'ir', 'ultrasonic', 'trail'):
+    assert want in keys, (want, keys)
+for s, key in zip(swatches, keys):
+    color = re.search(r'data-color="(#[0-9a-f]{6})"', s).group(1)
+    region = rect(s)
+    assert region.size and near(region, color) > 0.8 * region.shape[0] * region.shape[1], \
+        'swatch %s not drawn in %s' % (key, color)
+canvas = rect(re.search(r'<canvas id="world"[^>]*>', dom).group(0))
+for key in ('zone', 'block0', 'block1', 'robot'):
+    color = re.search(r'data-key="%s" data-color="(#[0-9a-f]{6})"' % key, dom).group(1)
+    assert near(canvas, color) > 20, 'the world shows no %s in its legend colour %s' % (key, color)
+# 20 robots at their true 0.004 (under 3 px) would make ~130 pixels of robot colour.
+robot = re.search(r'data-key="robot" data-color="(#[0-9a-f]{6})"', dom).group(1)
+assert near(canvas, robot, 0.1) > 20 * 30, 'robots too small: %d px' % near(canvas, robot, 0.1)
+EOF2
+check "title and legend are drawn, in the world's colours" python3 "$tmp/look.py" \
+    "$tmp/still.html" "$tmp/still.png"
+check "IR cones show when cones are on" python3 -c "
+import matplotlib.image as im
+import numpy as np
+off = im.imread('$tmp/still.png')[..., :3]
+on = im.imread('$tmp/cones.png')[..., :3]
+changed = np.abs(on - off).max(axis=2) > 0.05
+r, g, b = on[..., 0], on[..., 1], on[..., 2]
+ir = changed & (r > g + 0.1) & (np.abs(g - b) < 0.06)             # pale red over the floor
+assert ir.sum() > 2000, ir.sum()                                  # 60 cones
+"
+check "trails show when trails are on" python3 -c "
+import re
+import matplotlib.image as im
+import numpy as np
+color = re.search(r'data-key=\"trail\" data-color=\"#(\w{6})\"', open('$tmp/still.html').read()).group(1)
+off = im.imread('$tmp/notrails.png')[..., :3]
+on = im.imread('$tmp/trails.png')[..., :3]
+changed = np.abs(on - off).max(axis=2) > 0.05
+trail = np.abs(on - np.array([int(color[i:i + 2], 16) for i in (0, 2, 4)]) / 255).max(axis=2) < 0.1
+assert (changed & trail).sum() > 500, (changed & trail).sum()
 "
 finish

@@ -52,9 +52,12 @@ NEATM_API int neatm_replay_check(const neatm_genome *g, char *err, size_t err_si
  * genome, neatm_replay_check says why). */
 NEATM_API int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                  int generation, neatm_replay_result *out, FILE *svg);
-/* The first of those lifetimes as one self-contained HTML page that animates it. */
-NEATM_API int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
-                      int generation, FILE *out);
+/* Those lifetimes (the first NEATM_MAX_REPLAY_EPOCHS) as one self-contained HTML page that
+ * animates them, one at a time by choice. source names the genome in the page's title (e.g.
+ * "NEAT-M, run 3"); NULL for none. */
+NEATM_API int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g,
+                                uint64_t run_seed, int generation, const char *source,
+                                FILE *out);
 /* The robot body a gathering genome describes. */
 NEATM_API neatm_morphology neatm_genome_morphology(const neatm_genome *g);
 
