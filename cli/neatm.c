@@ -4,6 +4,7 @@
 #include "bench.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -493,7 +494,7 @@ static char *results_folder_spec(const char *genome_path)
 
 /* The replay of a task other than gathering, through its replay hook: no pictures. */
 static int replay_generic(const neatm_spec *spec, const char *genome_path, int pictures,
-                          long long seed, long long generation)
+                          const unsigned long long *seed, const unsigned long long *generation)
 {
     if (pictures) {
         fprintf(stderr, "neatm replay: --svg and --html draw gathering teams; task %s has "
@@ -505,14 +506,14 @@ static int replay_generic(const neatm_spec *spec, const char *genome_path, int p
         return EXIT_USAGE;
     uint64_t run_seed = 0;
     int gen = 0;
-    if ((seed < 0 || generation < 0) && recorded_origin(genome_path, &run_seed, &gen)) {
+    if ((!seed || !generation) && recorded_origin(genome_path, &run_seed, &gen)) {
         neatm_genome_destroy(g);
         return EXIT_USAGE;
     }
-    if (seed >= 0)
-        run_seed = (uint64_t)seed;
-    if (generation >= 0)
-        gen = (int)generation;
+    if (seed)
+        run_seed = (uint64_t)*seed;
+    if (generation)
+        gen = (int)*generation;
     char why[256];
     double fitness = spec->task->replay(neatm_spec_params_const(spec), spec, g, run_seed, gen,
                                         stdout, why, sizeof why);
@@ -534,11 +535,25 @@ static int replay_generic(const neatm_spec *spec, const char *genome_path, int p
     return rc;
 }
 
+/* A decimal integer from 0 to max, the whole of text: no sign, no overflow (strtoull would
+ * take "-1" as 2^64 - 1, strtoll clamps seeds above 2^63). Returns -1 if it is not one. */
+static int parse_unsigned(const char *text, unsigned long long max, unsigned long long *out)
+{
+    char *end;
+    errno = 0;
+    unsigned long long v = strtoull(text, &end, 10);
+    if (*text < '0' || *text > '9' || *end || errno == ERANGE || v > max)
+        return -1;
+    *out = v;
+    return 0;
+}
+
 static int cmd_replay(int argc, char **argv)
 {
     cli_args a = {0};
     const char *genome_path = NULL, *svg = NULL, *html = NULL;
-    long long seed = -1, generation = -1;
+    unsigned long long seed = 0, generation = 0;
+    int seed_given = 0, generation_given = 0;
     for (int i = 0; i < argc; i++) {
         const char *arg = argv[i];
         int has_value = i + 1 < argc;
@@ -553,14 +568,18 @@ static int cmd_replay(int argc, char **argv)
             html = argv[++i];
         } else if (!strcmp(arg, "--set") && has_value) {
             add_override(&a, argv[++i]);
-        } else if ((!strcmp(arg, "--seed") || !strcmp(arg, "--generation")) && has_value) {
-            char *end;
-            long long v = strtoll(argv[++i], &end, 10);
-            if (*end || v < 0) {
+        } else if (!strcmp(arg, "--seed") && has_value) {
+            if (parse_unsigned(argv[++i], UINT64_MAX, &seed)) {
                 free_args(&a);
-                return usage_error("replay", "%s expects a non-negative integer", arg);
+                return usage_error("replay", "%s expects an integer from 0 to 2^64 - 1", arg);
             }
-            *(!strcmp(arg, "--seed") ? &seed : &generation) = v;
+            seed_given = 1;
+        } else if (!strcmp(arg, "--generation") && has_value) {
+            if (parse_unsigned(argv[++i], INT_MAX, &generation)) {
+                free_args(&a);
+                return usage_error("replay", "%s expects a non-negative int", arg);
+            }
+            generation_given = 1;
         } else if (arg[0] == '-') {
             free_args(&a);
             return usage_error("replay", "unknown option or missing value '%s'", arg);
@@ -599,7 +618,8 @@ static int cmd_replay(int argc, char **argv)
         return EXIT_USAGE;
     }
     if (!neatm_gathering_of(&spec))
-        return replay_generic(&spec, genome_path, svg || html, seed, generation);
+        return replay_generic(&spec, genome_path, svg || html, seed_given ? &seed : NULL,
+                              generation_given ? &generation : NULL);
     neatm_genome *g = load_genome_or_complain("replay", genome_path);
     if (!g)
         return EXIT_USAGE;
@@ -611,13 +631,13 @@ static int cmd_replay(int argc, char **argv)
     }
     uint64_t run_seed = 0;
     int gen = 0;
-    if ((seed < 0 || generation < 0) && recorded_origin(genome_path, &run_seed, &gen)) {
+    if ((!seed_given || !generation_given) && recorded_origin(genome_path, &run_seed, &gen)) {
         neatm_genome_destroy(g);
         return EXIT_USAGE;
     }
-    if (seed >= 0)
+    if (seed_given)
         run_seed = (uint64_t)seed;
-    if (generation >= 0)
+    if (generation_given)
         gen = (int)generation;
     replay_job job = {&spec, g, genome_path, run_seed, gen, {0}, 0};
     int rc = svg ? write_file_atomically(svg, draw_replay, &job) : draw_replay(NULL, &job);

@@ -162,6 +162,18 @@ check "replay without --spec reads the results folder's own spec" bash -c \
 check "replay with another run's seed says different and exits 4" exits_saying 4 \
     'does not give the recorded fitness' "$neatm" replay "$tmp/g/neat/run-00/champion.genome" \
     --spec "$tmp/tiny.spec" --seed 12345 --generation 0
+# neat run-00's seed, 9891046008684798548, is above 2^63: it must not be clamped to 2^63 - 1.
+cp "$tmp/g/neat/run-00/champion.genome" "$tmp/loose.genome"
+check "replay --seed takes every 64-bit seed" bash -c \
+    "'$neatm' replay '$tmp/loose.genome' --spec '$tmp/tiny.spec' \
+         --seed \$(sed -n 's/^seed //p' '$tmp/g/neat/run-00/run.txt') \
+         --generation \$(sed -n 's/^best_generation //p' '$tmp/g/neat/run-00/run.txt') |
+     grep -q '^recorded fitness .*: the same$'"
+check "replay --seed above 2^64 - 1 is refused" exits_saying 2 "--seed expects" \
+    "$neatm" replay "$tmp/loose.genome" --spec "$tmp/tiny.spec" --seed 18446744073709551616 \
+    --generation 0
+check "replay --generation beyond an int is refused" exits_saying 2 "--generation expects" \
+    "$neatm" replay "$tmp/loose.genome" --spec "$tmp/tiny.spec" --seed 1 --generation 4294967296
 # More epochs than a replay lists (64): every one still counts, as in the run.
 printf 'include: tiny.spec\nepochs: 70\ngenerations: 1\n' >"$tmp/many.spec"
 check "run with 70 epochs" "$neatm" run "$tmp/many.spec" --only neat:0 --threads 2 --out "$tmp/many" --quiet

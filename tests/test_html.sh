@@ -33,6 +33,10 @@ check "the page is self-contained (no fetches, no external scripts)" bash -c \
     "! grep -qiE 'src=\"http|href=\"http|fetch\\(|XMLHttpRequest' '$tmp/team.html'"
 seed=$(sed -n 's/^seed //p' "$tmp/r/neat/run-00/run.txt")
 generation=$(sed -n 's/^best_generation //p' "$tmp/r/neat/run-00/run.txt")
+cp "$tmp/r/neat/run-00/champion.genome" "$tmp/loose.genome"
+check "a genome outside a results folder is named by its path" bash -c "'$neatm' replay \
+    '$tmp/loose.genome' --spec '$tmp/tiny.spec' --seed $seed --generation $generation \
+    --html '$tmp/loose.html' >/dev/null && grep -qF '{\"source\":\"$tmp/loose.genome\",' '$tmp/loose.html'"
 
 # As the workplace's probe runs it: no sandbox as root, no background networking. The page
 # reads its view from the address's fragment (#paused&cones&trails&lifetime=K&step=S), so a
