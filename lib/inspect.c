@@ -4,6 +4,7 @@
 #include "neatm/sim.h"
 
 #include <math.h>
+#include <string.h>
 
 static const char *type_name(int type)
 {
@@ -90,35 +91,163 @@ int neatm_genome_dot(const neatm_genome *g, FILE *out)
     return ferror(out) ? -1 : 0;
 }
 
+/* The body's picture: the body a fixed 100 px across, heading up the page, and its cones to
+ * a linear scale (the longest 200 px long), since true ranges are up to 250 body widths. */
+#define BODY_RADIUS 50.0
+#define LONGEST_CONE 200.0
+#define MARGIN 8.0
+#define FONT 12.0
+#define LINE 16.0
+#define SVG_CONE_SAMPLES 32
+
+typedef struct svg_box {
+    double x0, y0, x1, y1;
+} svg_box;
+
+static void box_grow(svg_box *b, double x, double y)
+{
+    b->x0 = fmin(b->x0, x);
+    b->y0 = fmin(b->y0, y);
+    b->x1 = fmax(b->x1, x);
+    b->y1 = fmax(b->y1, y);
+}
+
+/* Page directions for an angle from the heading: the heading points up the page and positive
+ * angles turn left (counterclockwise), as in the world. */
+static double page_x(double angle)
+{
+    return -sin(angle);
+}
+
+static double page_y(double angle)
+{
+    return -cos(angle);
+}
+
+/* Where a cone's apex is, relative to the body's centre. */
+static void cone_apex(const neatm_sensor *s, double *ax, double *ay)
+{
+    *ax = BODY_RADIUS * page_x(s->bearing);
+    *ay = BODY_RADIUS * page_y(s->bearing);
+}
+
+/* The body, every cone (its arc sampled, for its bulge) and the sensor numbers. */
+static svg_box drawing_box(const neatm_morphology *m, double px_per_unit)
+{
+    svg_box b = {-BODY_RADIUS, -BODY_RADIUS, BODY_RADIUS, BODY_RADIUS};
+    for (int s = 0; s < m->n_sensors; s++) {
+        const neatm_sensor *ss = &m->sensors[s];
+        double ax, ay, len = m->range[ss->type] * px_per_unit, fov = m->fov[ss->type];
+        cone_apex(ss, &ax, &ay);
+        for (int k = 0; k <= SVG_CONE_SAMPLES; k++) {
+            double a = ss->bearing + ss->orientation - fov / 2 + fov * k / SVG_CONE_SAMPLES;
+            box_grow(&b, ax + len * page_x(a), ay + len * page_y(a));
+        }
+    }
+    return b;
+}
+
+/* A bar of 1, 2 or 5 times a power of ten, at most 150 px long at this scale. */
+static double scale_bar_value(double px_per_unit)
+{
+    double v = pow(10, floor(log10(150 / px_per_unit)));
+    return 5 * v * px_per_unit <= 150 ? 5 * v : 2 * v * px_per_unit <= 150 ? 2 * v : v;
+}
+
+static int types_in_use(const neatm_morphology *m, int in_use[2])
+{
+    in_use[0] = in_use[1] = 0;
+    for (int s = 0; s < m->n_sensors; s++)
+        in_use[m->sensors[s].type] = 1;
+    return in_use[0] + in_use[1];
+}
+
+static const char *type_color(int type)
+{
+    return type == NEATM_SENSOR_IR ? "#d62728" : "#1f77b4";
+}
+
+/* The caption on top: what is drawn, one line per sensor type in its colour, the scale. */
+typedef struct caption {
+    int n;
+    char text[4][160];
+    const char *color[4];
+} caption;
+
+static caption body_caption(const neatm_morphology *m, const int in_use[2], double bar)
+{
+    caption c = {0, {{0}}, {0}};
+    snprintf(c.text[c.n], sizeof c.text[0], "%d sensors; heading up; body not to scale",
+             m->n_sensors);
+    c.color[c.n++] = "#222";
+    for (int t = 0; t < 2; t++)
+        if (in_use[t]) {
+            snprintf(c.text[c.n], sizeof c.text[0], "%s: FOV %.1f\u00b0 (%.3g rad), range %.3g",
+                     type_name(t), m->fov[t] * 180 / M_PI, m->fov[t], m->range[t]);
+            c.color[c.n++] = type_color(t);
+        }
+    snprintf(c.text[c.n], sizeof c.text[0], "scale: the bar is %g of the arena's side", bar);
+    c.color[c.n++] = "#222";
+    return c;
+}
+
 int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
 {
     if (!m || !out || neatm_morphology_check(m, NULL, 0))
         return -1;
-    /* The body 100 px across in a 400 px square; cones drawn to a display length that grows
-     * with range (true ranges are up to 250 body widths). */
-    const double c = 200, body = 50;
-    fprintf(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"400\" height=\"400\" "
-                 "viewBox=\"0 0 400 400\">\n<rect width=\"400\" height=\"400\" fill=\"#fbfbf8\"/>\n");
+    int in_use[2];
+    types_in_use(m, in_use);
+    double longest = 0;
+    for (int t = 0; t < 2; t++)
+        if (in_use[t])
+            longest = fmax(longest, m->range[t]);
+    double px_per_unit = longest > 0 ? LONGEST_CONE / longest : 1;
+    double bar = scale_bar_value(px_per_unit);
+    caption cap = body_caption(m, in_use, bar);
+    double text_width = 0; /* estimated at 0.6 em a character */
+    for (int i = 0; i < cap.n; i++)
+        text_width = fmax(text_width, 0.6 * FONT * (double)strlen(cap.text[i]));
+    /* Cropped: the caption, the bar under it, the drawing's own box under that. */
+    double bar_y = MARGIN + cap.n * LINE + 4, top = bar_y + 10;
+    svg_box b = drawing_box(m, px_per_unit);
+    double width = ceil(fmax(b.x1 - b.x0, fmax(text_width, bar * px_per_unit)) + 2 * MARGIN);
+    double height = ceil(top + (b.y1 - b.y0) + MARGIN);
+    double cx = MARGIN - b.x0, cy = top - b.y0; /* the body's centre on the page */
+    fprintf(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+                 "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"%g\">\n"
+                 "<rect width=\"%.0f\" height=\"%.0f\" fill=\"#fbfbf8\"/>\n",
+            width, height, width, height, FONT, width, height);
+    for (int i = 0; i < cap.n; i++)
+        fprintf(out, "<text x=\"%.0f\" y=\"%.0f\" fill=\"%s\">%s</text>\n", MARGIN,
+                MARGIN + (i + 1) * LINE - 4, cap.color[i], cap.text[i]);
+    fprintf(out, "<line class=\"scale-bar\" x1=\"%.2f\" y1=\"%.1f\" x2=\"%.2f\" y2=\"%.1f\" "
+                 "stroke=\"#333\" stroke-width=\"3\"/>\n",
+            MARGIN, bar_y, MARGIN + bar * px_per_unit, bar_y);
     for (int s = 0; s < m->n_sensors; s++) {
         const neatm_sensor *ss = &m->sensors[s];
         double half = m->fov[ss->type] / 2, facing = ss->bearing + ss->orientation;
-        double len = 60 + 90 * sqrt(m->range[ss->type]);
-        /* The heading points up the page; positive angles turn left (counterclockwise). */
-        double ax = c - body * sin(ss->bearing), ay = c - body * cos(ss->bearing);
-        double x1 = ax - len * sin(facing - half), y1 = ay - len * cos(facing - half);
-        double x2 = ax - len * sin(facing + half), y2 = ay - len * cos(facing + half);
-        const char *color = ss->type == NEATM_SENSOR_IR ? "#d62728" : "#1f77b4";
-        fprintf(out, "<path class=\"cone\" d=\"M%.1f %.1f L%.1f %.1f A%.1f %.1f 0 0 0 %.1f %.1f Z\" "
+        double len = m->range[ss->type] * px_per_unit, ax, ay;
+        cone_apex(ss, &ax, &ay);
+        ax += cx;
+        ay += cy;
+        fprintf(out, "<path class=\"cone\" d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 %.2f %.2f Z\" "
                      "fill=\"%s\" fill-opacity=\"0.25\" stroke=\"%s\"/>\n",
-                ax, ay, x1, y1, len, len, x2, y2, color, color);
-        fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" font-family=\"sans-serif\" font-size=\"11\">%d</text>\n",
-                ax - 8 * sin(ss->bearing), ay - 8 * cos(ss->bearing), s + 1);
+                ax, ay, ax + len * page_x(facing - half), ay + len * page_y(facing - half), len,
+                len, ax + len * page_x(facing + half), ay + len * page_y(facing + half),
+                type_color(ss->type), type_color(ss->type));
     }
-    fprintf(out, "<circle cx=\"%.0f\" cy=\"%.0f\" r=\"%.0f\" fill=\"#ddd\" stroke=\"#333\"/>\n",
-            c, c, body);
-    fprintf(out, "<line x1=\"%.0f\" y1=\"%.0f\" x2=\"%.0f\" y2=\"%.0f\" stroke=\"#333\" "
-                 "stroke-width=\"3\"/>\n", c, c, c, c - body);
-    fprintf(out, "<text x=\"6\" y=\"16\" font-family=\"sans-serif\" font-size=\"12\">%d sensors; "
-                 "red IR, blue ultrasonic; heading up</text>\n</svg>\n", m->n_sensors);
+    fprintf(out, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.0f\" fill=\"#ddd\" stroke=\"#333\"/>\n",
+            cx, cy, BODY_RADIUS);
+    fprintf(out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#333\" "
+                 "stroke-width=\"3\"/>\n", cx, cy, cx, cy - BODY_RADIUS);
+    /* The sensors' numbers (as `inspect` lists them) just inside the rim, over the body. */
+    for (int s = 0; s < m->n_sensors; s++) {
+        double ax, ay;
+        cone_apex(&m->sensors[s], &ax, &ay);
+        fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"middle\" "
+                     "dominant-baseline=\"middle\">%d</text>\n",
+                cx + ax * 0.8, cy + ay * 0.8, s + 1);
+    }
+    fprintf(out, "</svg>\n");
     return ferror(out) ? -1 : 0;
 }

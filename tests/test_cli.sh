@@ -188,6 +188,45 @@ check "inspect describes the body" bash -c "'$neatm' inspect '$tmp/g/neat/run-00
 check "inspect --dot is Graphviz" bash -c "'$neatm' inspect '$tmp/g/neatm/run-00/champion.genome' --dot | head -1 | grep -q '^digraph'"
 check "inspect --svg draws every sensor" bash -c \
     "'$neatm' inspect '$tmp/g/neat/run-00/champion.genome' --svg '$tmp/body.svg' && [ \$(grep -c 'class=\"cone\"' '$tmp/body.svg') -eq 6 ]"
+check "inspect --svg writes FOV and range per sensor type" bash -c \
+    "grep -q '>IR: FOV 11.5° (0.2 rad), range 0.05<' '$tmp/body.svg' &&
+     grep -q '>ultrasonic: FOV 69.9° (1.22 rad), range 0.1<' '$tmp/body.svg'"
+# The body's picture: cones to the scale its bar states (NEAT's fixed body: IR range 0.05,
+# ultrasonic 0.1), on a canvas cropped to what is drawn.
+cat >"$tmp/body_svg.py" <<'EOF2'
+import math, re, sys
+svg = open(sys.argv[1]).read()
+W, H = (float(v) for v in re.search(r'<svg [^>]*width="([\d.]+)" height="([\d.]+)"', svg).groups())
+assert re.search(r'viewBox="0 0 %g %g"' % (W, H), svg), 'viewBox is not the canvas'
+bar = re.search(r'<line class="scale-bar" x1="([\d.]+)" y1="[\d.]+" x2="([\d.]+)"', svg)
+value = float(re.search(r'>scale: the bar is ([\d.]+) of the arena\'s side', svg).group(1))
+px_per_unit = (float(bar.group(2)) - float(bar.group(1))) / value
+cones = re.findall(r'<path class="cone" d="([^"]*)" fill="(#\w+)"', svg)
+assert len(cones) == 6, cones
+xs, ys = [], []
+for d, fill in cones:
+    numbers = [float(v) for v in re.findall(r'-?[\d.]+', d)]
+    radius = numbers[4]
+    true_range = {'#d62728': 0.05, '#1f77b4': 0.1}[fill]
+    assert abs(radius / true_range / px_per_unit - 1) < 0.01, (radius, true_range, px_per_unit)
+    (ax, ay, x1, y1), (x2, y2) = numbers[:4], numbers[9:11]
+    a1 = math.atan2(y1 - ay, x1 - ax)
+    sweep = (math.atan2(y2 - ay, x2 - ax) - a1 + math.pi) % (2 * math.pi) - math.pi
+    arc = [a1 + sweep * k / 50 for k in range(51)]  # the arc's bulge counts too
+    xs += [ax] + [ax + radius * math.cos(a) for a in arc]
+    ys += [ay] + [ay + radius * math.sin(a) for a in arc]
+for cx, cy, r in re.findall(r'<circle [^>]*cx="([\d.]+)" cy="([\d.]+)" r="([\d.]+)"', svg):
+    xs += [float(cx) - float(r), float(cx) + float(r)]
+    ys += [float(cy) - float(r), float(cy) + float(r)]
+assert min(xs) >= 0 and max(xs) <= W and min(ys) >= 0 and max(ys) <= H, 'drawn off the canvas'
+texts = [(float(x), float(y), len(t)) for x, y, t in re.findall(r'<text x="([\d.]+)" y="([\d.]+)"[^>]*>([^<]*)<', svg)]
+left = min(xs + [x for x, _, _ in texts])
+top = min(ys + [y - 12 for _, y, _ in texts])
+right = max(xs + [x + 0.6 * 12 * n for x, _, n in texts])
+assert left < 16 and top < 16 and H - max(ys) < 16 and abs(W - right) < 40, \
+    'not cropped: %g %g %g %g of %g x %g' % (left, top, W - right, H - max(ys), W, H)
+EOF2
+check "inspect --svg draws cones to its stated scale on a cropped canvas" python3 "$tmp/body_svg.py" "$tmp/body.svg"
 # Well-formed lines and a right checksum, but a network that does not fit the body: one node
 # gene more, the checksum recomputed as the writer does (FNV-1a of everything before it).
 with_extra_node() { # GENOME OUT "ID KIND"
