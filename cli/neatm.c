@@ -86,8 +86,10 @@ static const char usage_inspect[] =
     "usage: neatm inspect GENOME [--dot] [--svg FILE]\n"
     "\n"
     "Prints a genome's network and, for gathering genomes, its body in words. --dot prints\n"
-    "the network as a Graphviz digraph instead; --svg FILE draws the robot body with its\n"
-    "sensor cones (heading up).\n";
+    "the network as a Graphviz digraph instead (bias and inputs in one column, a gathering\n"
+    "genome's outputs named as the wheels they drive, disabled links grey and dashed, line\n"
+    "width by |weight|; render it with `dot -Tsvg`); --svg FILE draws the robot body with\n"
+    "its sensor cones to a stated scale, each type's FOV and range written (heading up).\n";
 
 static const char usage_replay[] =
     "usage: neatm replay GENOME [--spec SPEC] [--seed N] [--generation G] [--svg FILE]\n"

@@ -45,6 +45,18 @@ int neatm_genome_describe(const neatm_genome *g, FILE *out)
     return ferror(out) ? -1 : 0;
 }
 
+/* A gathering genome's two outputs drive the left and right wheels, in node order (the
+ * simulator's o1 and o2). */
+static const char *wheel_name(const neatm_genome *g, int k)
+{
+    if (g->n_sensors == 0 || neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT) != 2)
+        return NULL;
+    for (int before = 0; before < k; before++)
+        if (g->node_kind[before] == NEATM_NODE_OUTPUT)
+            return "right wheel";
+    return "left wheel";
+}
+
 static const char *node_label(const neatm_genome *g, int k, char *buf, size_t size)
 {
     int id = g->node_id[k];
@@ -62,7 +74,10 @@ static const char *node_label(const neatm_genome *g, int k, char *buf, size_t si
                          g->sensors[s].bearing * 180 / M_PI);
         break;
     case NEATM_NODE_OUTPUT:
-        snprintf(buf, size, "out %d", id);
+        if (wheel_name(g, k))
+            snprintf(buf, size, "%s", wheel_name(g, k));
+        else
+            snprintf(buf, size, "out %d", id);
         break;
     default:
         snprintf(buf, size, "h %d", id);
@@ -70,23 +85,45 @@ static const char *node_label(const neatm_genome *g, int k, char *buf, size_t si
     return buf;
 }
 
+/* Graphviz ranks are subgraphs: { rank=source; n0; n1; }. */
+static void write_rank(const neatm_genome *g, const char *rank, int bias_and_inputs, FILE *out)
+{
+    fprintf(out, "  { rank=%s;", rank);
+    for (int k = 0; k < g->n_nodes; k++) {
+        int kind = g->node_kind[k];
+        int in = kind == NEATM_NODE_BIAS || kind == NEATM_NODE_INPUT;
+        if (bias_and_inputs ? in : kind == NEATM_NODE_OUTPUT)
+            fprintf(out, " n%d;", g->node_id[k]);
+    }
+    fprintf(out, " }\n");
+}
+
 int neatm_genome_dot(const neatm_genome *g, FILE *out)
 {
     char label[64];
-    fprintf(out, "digraph genome {\n  rankdir=LR;\n  node [fontname=\"sans-serif\"];\n");
-    for (int k = 0; k < g->n_nodes; k++) {
-        int kind = g->node_kind[k];
-        const char *shape = kind == NEATM_NODE_HIDDEN ? "circle" : "box";
-        fprintf(out, "  n%d [label=\"%s\", shape=%s%s];\n", g->node_id[k],
-                node_label(g, k, label, sizeof label), shape,
-                kind == NEATM_NODE_OUTPUT || kind == NEATM_NODE_INPUT || kind == NEATM_NODE_BIAS
-                    ? kind == NEATM_NODE_OUTPUT ? ", rank=sink" : ", rank=source"
-                    : "");
-    }
+    double heaviest = 0;
     for (int c = 0; c < g->n_conns; c++)
-        fprintf(out, "  n%d -> n%d [label=\"%.2f\", color=\"%s\"%s];\n", g->src[c], g->dst[c],
-                g->weight[c], g->weight[c] >= 0 ? "#1f77b4" : "#d62728",
+        heaviest = fmax(heaviest, fabs(g->weight[c]));
+    fprintf(out, "digraph genome {\n  rankdir=LR;\n  fontname=\"sans-serif\";\n"
+                 "  label=\"blue: positive weight, red: negative, grey dashed: disabled; "
+                 "line width: |weight|\";\n  labelloc=b;\n"
+                 "  node [fontname=\"sans-serif\"];\n  edge [fontname=\"sans-serif\", fontsize=10];\n");
+    write_rank(g, "source", 1, out);
+    write_rank(g, "sink", 0, out);
+    for (int k = 0; k < g->n_nodes; k++)
+        fprintf(out, "  n%d [label=\"%s\", shape=%s];\n", g->node_id[k],
+                node_label(g, k, label, sizeof label),
+                g->node_kind[k] == NEATM_NODE_HIDDEN ? "circle" : "box");
+    for (int c = 0; c < g->n_conns; c++) {
+        const char *color = !g->enabled[c]      ? "#aaaaaa"
+                            : g->weight[c] >= 0 ? "#1f77b4"
+                                                : "#d62728";
+        double width = 0.5 + 2.5 * (heaviest > 0 ? fabs(g->weight[c]) / heaviest : 0);
+        fprintf(out, "  n%d -> n%d [label=\"%.2f\", color=\"%s\", fontcolor=\"%s\", "
+                     "penwidth=%.2f%s];\n",
+                g->src[c], g->dst[c], g->weight[c], color, color, width,
                 g->enabled[c] ? "" : ", style=dashed");
+    }
     fprintf(out, "}\n");
     return ferror(out) ? -1 : 0;
 }

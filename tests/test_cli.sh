@@ -227,6 +227,70 @@ assert left < 16 and top < 16 and H - max(ys) < 16 and abs(W - right) < 40, \
     'not cropped: %g %g %g %g of %g x %g' % (left, top, W - right, H - max(ys), W, H)
 EOF2
 check "inspect --svg draws cones to its stated scale on a cropped canvas" python3 "$tmp/body_svg.py" "$tmp/body.svg"
+# --dot: bias and inputs on one rank, the outputs named as the wheels they drive (the first
+# output node the left), disabled links grey, width by |weight|. A copy of the NEAT-M
+# champion with its last link disabled has one of each (the checksum recomputed as the writer
+# does, FNV-1a of everything before it).
+python3 - "$tmp/g/neatm/run-00/champion.genome" "$tmp/disabled.genome" <<'EOF2'
+import sys
+lines = open(sys.argv[1]).read().split('\n')
+lines = lines[:lines.index('end') + 1]
+at = next(i for i, line in enumerate(lines) if line.startswith('conns '))
+last = at + int(lines[at].split()[1])
+fields = lines[last].split()
+fields[4] = '0'
+lines[last] = ' '.join(fields)
+text = '\n'.join(lines) + '\n'
+h = 0xcbf29ce484222325
+for b in text.encode():
+    h = ((h ^ b) * 0x100000001b3) & 0xffffffffffffffff
+open(sys.argv[2], 'w').write(text + 'checksum %016x\n' % h)
+EOF2
+cat >"$tmp/dot.py" <<'EOF2'
+import re, sys
+genome, dot = open(sys.argv[1]).read(), open(sys.argv[2]).read()
+nodes = re.search(r'^nodes (\d+)\n((?:.*\n)*?)conns', genome, re.M).group(2).split('\n')
+kinds = dict(line.split() for line in nodes if line)
+inputs = {i for i, k in kinds.items() if k in ('bias', 'input')}
+outputs = [i for i, k in kinds.items() if k == 'output']
+rank = lambda which: set(re.search(r'\{ *rank=%s;([^}]*)\}' % which, dot).group(1).split(';')) - {'', ' '}
+assert {n.strip() for n in rank('source')} == {'n' + i for i in inputs}, (rank('source'), inputs)
+assert {n.strip() for n in rank('sink')} == {'n' + i for i in outputs}, (rank('sink'), outputs)
+assert not re.search(r'\]; *\n? *n\d+ \[[^]]*rank=', dot), 'rank is not a node attribute'
+for node, name in zip(outputs, ('left wheel', 'right wheel')):
+    assert re.search(r'n%s \[label="%s' % (node, name), dot), (node, name)
+edges = re.findall(r'n\d+ -> n\d+ \[([^]]*)\]', dot)
+disabled = [e for e in edges if 'dashed' in e]
+assert len(disabled) == 1 and 'color="#aaaaaa"' in disabled[0], disabled
+assert all('color="#aaaaaa"' not in e for e in edges if 'dashed' not in e), edges
+width = [(abs(float(re.search(r'label="([-\d.]+)"', e).group(1))),
+          float(re.search(r'penwidth=([\d.]+)', e).group(1))) for e in edges]
+assert len({w for w, _ in width}) > 1, width
+for w1, p1 in width:
+    for w2, p2 in width:
+        assert w1 <= w2 or p1 > p2, ('not wider by weight', width)
+EOF2
+check "inspect --dot: bias on the input rank, wheels named, disabled grey, width by weight" \
+    bash -c "'$neatm' inspect '$tmp/disabled.genome' --dot >'$tmp/disabled.dot' &&
+             python3 '$tmp/dot.py' '$tmp/disabled.genome' '$tmp/disabled.dot'"
+# Graphviz itself, where it is installed: no warnings, and the ranks hold in its layout.
+if command -v dot >/dev/null; then
+    check "Graphviz lays the inputs out in one column, the wheels in another" bash -c \
+        "dot -Tplain '$tmp/disabled.dot' 2>'$tmp/dot.err' >'$tmp/disabled.plain' && [ ! -s '$tmp/dot.err' ] &&
+         python3 -c \"
+import re
+plain = open('$tmp/disabled.plain').read()
+x = dict(re.findall(r'^node (n\\d+) ([\\d.]+)', plain, re.M))
+dot = open('$tmp/disabled.dot').read()
+for which in ('source', 'sink'):
+    members = re.findall(r'n\\d+', re.search(r'rank=%s;([^}]*)' % which, dot).group(1))
+    assert len({x[n] for n in members}) == 1, (which, members, x)
+\""
+fi
+check "inspect --dot of an XOR genome names no wheels" bash -c \
+    "'$neatm' run '$src/specs/xor.spec' --runs 1 --generations 2 --out '$tmp/xor-dot' --quiet &&
+     '$neatm' inspect '$tmp/xor-dot/neat/run-00/champion.genome' --dot >'$tmp/xor.dot' &&
+     grep -q 'label=\"out ' '$tmp/xor.dot' && ! grep -q wheel '$tmp/xor.dot'"
 # Well-formed lines and a right checksum, but a network that does not fit the body: one node
 # gene more, the checksum recomputed as the writer does (FNV-1a of everything before it).
 with_extra_node() { # GENOME OUT "ID KIND"
