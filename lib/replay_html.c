@@ -25,12 +25,12 @@ static void write_frame(FILE *out, const neatm_world *w, int first)
             neatm_world_steps(w), f.normalized, f.task_performance);
     for (int i = 0; i < neatm_world_robot_count(w); i++) {
         neatm_robot_state r = neatm_world_robot(w, i);
-        fprintf(out, "%s%.5f,%.5f,%.3f,%d", i ? "," : "", r.x, r.y, r.heading, r.block >= 0);
+        fprintf(out, "%s%.4f,%.4f,%.3f,%d", i ? "," : "", r.x, r.y, r.heading, r.block >= 0);
     }
     fprintf(out, "],\"b\":[");
     for (int k = 0; k < neatm_world_block_count(w); k++) {
         neatm_block_state b = neatm_world_block(w, k);
-        fprintf(out, "%s%.5f,%.5f,%d", k ? "," : "", b.x, b.y, b.gathered ? -1 : b.attached);
+        fprintf(out, "%s%.4f,%.4f,%d", k ? "," : "", b.x, b.y, b.gathered ? -1 : b.attached);
     }
     fprintf(out, "]}");
 }
@@ -142,8 +142,9 @@ static const char *const page_script[] = {
     "  for (let t = 0; t < 2; t++) {\n"
     "    const n = WORLD.sensors.filter(s => s.type === t).length;\n"
     "    if (n > 0)\n"
-    "      rows.push([keys[t], COLOR.cone[t], plural(n, kinds[t] + ' cone') + ': FOV ' +\n"
-    "                 degrees(WORLD.fov[t]) + ', range ' + WORLD.range[t].toPrecision(3)]);\n"
+    "      rows.push([keys[t], COLOR.cone[t], plural(n, kinds[t] + ' cone') + ' a robot: FOV ' +\n"
+    "                 degrees(WORLD.fov[t]) + ', range ' + Number(WORLD.range[t].toPrecision(3)) +\n"
+    "                 ' of the arena']);\n"
     "  }\n"
     "  rows.push(['trail', COLOR.trail, 'trail: the last ' + TRAIL_STEPS + ' steps']);\n"
     "  for (const [key, color, text] of rows) {\n"

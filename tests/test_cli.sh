@@ -181,6 +181,11 @@ check "replay over 70 epochs gives the recorded fitness" bash -c \
     "'$neatm' replay '$tmp/many/neat/run-00/champion.genome' --spec '$tmp/many.spec' >'$tmp/many.txt' &&
      grep -q ': the same$' '$tmp/many.txt' && grep -q 'over 70 lifetimes' '$tmp/many.txt' &&
      grep -q 'lifetimes 65 to 70 counted above, not listed' '$tmp/many.txt'"
+check "replay --html over 70 epochs keeps the first 64 lifetimes" bash -c \
+    "'$neatm' replay '$tmp/many/neat/run-00/champion.genome' --spec '$tmp/many.spec' \
+         --html '$tmp/many.html' >/dev/null &&
+     [ \$(grep -o '{\"stride\":' '$tmp/many.html' | wc -l) -eq 64 ] &&
+     grep -q '\"epochs\":70,' '$tmp/many.html'"
 check "replay draws the end of a lifetime" bash -c \
     "'$neatm' replay '$tmp/g/neat/run-00/champion.genome' --spec '$tmp/tiny.spec' --svg '$tmp/end.svg' >/dev/null &&
      grep -q 'class=\"robot\"' '$tmp/end.svg'"
