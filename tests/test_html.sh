@@ -37,6 +37,12 @@ cp "$tmp/r/neat/run-00/champion.genome" "$tmp/loose.genome"
 check "a genome outside a results folder is named by its path" bash -c "'$neatm' replay \
     '$tmp/loose.genome' --spec '$tmp/tiny.spec' --seed $seed --generation $generation \
     --html '$tmp/loose.html' >/dev/null && grep -qF '{\"source\":\"$tmp/loose.genome\",' '$tmp/loose.html'"
+mkdir -p "$tmp/odd\"</script>name"
+cp "$tmp/loose.genome" "$tmp/odd\"</script>name/g.genome"
+check "a path that would end the page's script is escaped" bash -c "'$neatm' replay \
+    '$tmp/odd\"</script>name/g.genome' --spec '$tmp/tiny.spec' --seed $seed --generation $generation \
+    --html '$tmp/odd.html' >/dev/null && [ \$(grep -c '</script>' '$tmp/odd.html') -eq 1 ] &&
+    grep -qF 'odd\\\"\\u003c/script\\u003ename/g.genome' '$tmp/odd.html'"
 
 # As the workplace's probe runs it: no sandbox as root, no background networking. The page
 # reads its view from the address's fragment (#paused&cones&trails&lifetime=K&step=S), so a
