@@ -214,8 +214,8 @@ typedef struct caption {
 static caption body_caption(const neatm_morphology *m, const int in_use[2], double bar)
 {
     caption c = {0, {{0}}, {0}};
-    snprintf(c.text[c.n], sizeof c.text[0], "%d sensors; heading up; body not to scale",
-             m->n_sensors);
+    snprintf(c.text[c.n], sizeof c.text[0], "%d sensor%s; heading up; body not to scale",
+             m->n_sensors, m->n_sensors == 1 ? "" : "s");
     c.color[c.n++] = "#222";
     for (int t = 0; t < 2; t++)
         if (in_use[t]) {
@@ -223,8 +223,10 @@ static caption body_caption(const neatm_morphology *m, const int in_use[2], doub
                      type_name(t), m->fov[t] * 180 / M_PI, m->fov[t], m->range[t]);
             c.color[c.n++] = type_color(t);
         }
-    snprintf(c.text[c.n], sizeof c.text[0], "scale: the bar is %g of the arena's side", bar);
-    c.color[c.n++] = "#222";
+    if (bar > 0) {
+        snprintf(c.text[c.n], sizeof c.text[0], "scale: the bar is %g of the arena's side", bar);
+        c.color[c.n++] = "#222";
+    }
     return c;
 }
 
@@ -239,7 +241,7 @@ int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
         if (in_use[t])
             longest = fmax(longest, m->range[t]);
     double px_per_unit = longest > 0 ? LONGEST_CONE / longest : 1;
-    double bar = scale_bar_value(px_per_unit);
+    double bar = longest > 0 ? scale_bar_value(px_per_unit) : 0; /* no cones, no scale */
     caption cap = body_caption(m, in_use, bar);
     double text_width = 0; /* estimated at 0.6 em a character */
     for (int i = 0; i < cap.n; i++)
@@ -257,9 +259,10 @@ int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
     for (int i = 0; i < cap.n; i++)
         fprintf(out, "<text x=\"%.0f\" y=\"%.0f\" fill=\"%s\">%s</text>\n", MARGIN,
                 MARGIN + (i + 1) * LINE - 4, cap.color[i], cap.text[i]);
-    fprintf(out, "<line class=\"scale-bar\" x1=\"%.2f\" y1=\"%.1f\" x2=\"%.2f\" y2=\"%.1f\" "
-                 "stroke=\"#333\" stroke-width=\"3\"/>\n",
-            MARGIN, bar_y, MARGIN + bar * px_per_unit, bar_y);
+    if (bar > 0)
+        fprintf(out, "<line class=\"scale-bar\" x1=\"%.2f\" y1=\"%.1f\" x2=\"%.2f\" y2=\"%.1f\" "
+                     "stroke=\"#333\" stroke-width=\"3\"/>\n",
+                MARGIN, bar_y, MARGIN + bar * px_per_unit, bar_y);
     for (int s = 0; s < m->n_sensors; s++) {
         const neatm_sensor *ss = &m->sensors[s];
         double half = m->fov[ss->type] / 2, facing = ss->bearing + ss->orientation;

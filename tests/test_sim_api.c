@@ -5,6 +5,7 @@
 #include "tasks.h"
 #include "util.h"
 
+#include <ctype.h>
 #include <limits.h>
 #include <math.h>
 #include <stddef.h>
@@ -198,6 +199,50 @@ START_TEST(fov_and_range_of_an_unused_type_are_not_read)
     m.n_sensors = 0;
     m.fov[NEATM_SENSOR_ULTRASONIC] = NAN;
     ck_assert_int_eq(neatm_morphology_check(&m, NULL, 0), 0);
+}
+END_TEST
+
+/* neatm_morphology_svg's text, via a temporary file; caller frees. */
+static char *body_svg(const neatm_morphology *m)
+{
+    FILE *f = tmpfile();
+    ck_assert_ptr_nonnull(f);
+    ck_assert_int_eq(neatm_morphology_svg(m, f), 0);
+    long n = ftell(f);
+    rewind(f);
+    char *text = calloc((size_t)n + 1, 1);
+    ck_assert_uint_eq(fread(text, 1, (size_t)n, f), (size_t)n);
+    fclose(f);
+    return text;
+}
+
+/* Does text print a NaN ("nan", "-nan"), as a word, not inside one ("dominant")? */
+static int prints_nan(const char *text)
+{
+    for (const char *p = strstr(text, "nan"); p; p = strstr(p + 1, "nan"))
+        if (p == text || !isalpha((unsigned char)p[-1]))
+            return 1;
+    return 0;
+}
+
+/* The body's picture writes the FOV and range of the types in use only (another's may be
+ * anything), and no scale when there are no cones to measure. */
+START_TEST(a_body_picture_names_only_what_it_draws)
+{
+    neatm_morphology m = neatm_khepera_morphology();
+    m.n_sensors = 3; /* the ultrasonic ones only */
+    m.fov[NEATM_SENSOR_IR] = NAN;
+    char *svg = body_svg(&m);
+    ck_assert_ptr_nonnull(strstr(svg, ">ultrasonic: FOV 69.9"));
+    ck_assert_ptr_null(strstr(svg, "IR:"));
+    ck_assert(!prints_nan(svg));
+    free(svg);
+    m.n_sensors = 0;
+    svg = body_svg(&m);
+    ck_assert_ptr_nonnull(strstr(svg, ">0 sensors;"));
+    ck_assert_ptr_null(strstr(svg, "scale:"));
+    ck_assert_ptr_null(strstr(svg, "scale-bar"));
+    free(svg);
 }
 END_TEST
 
@@ -442,6 +487,7 @@ int main(void)
     tcase_add_loop_test(tc, a_bad_sim_def_is_refused_naming_the_field, 0, N_DEF_ATTACKS);
     tcase_add_loop_test(tc, a_bad_morphology_is_refused_naming_the_field, 0, N_MORPH_ATTACKS);
     tcase_add_test(tc, fov_and_range_of_an_unused_type_are_not_read);
+    tcase_add_test(tc, a_body_picture_names_only_what_it_draws);
     tcase_add_test(tc, null_defs_are_refused);
     tcase_add_loop_test(tc, a_robot_at_a_non_finite_pose_is_refused, 0, N_BAD_POSES);
     tcase_add_loop_test(tc, a_block_of_unknown_type_or_at_a_non_finite_place_is_refused, 0,
