@@ -107,7 +107,8 @@ int neatm_genome_dot(const neatm_genome *g, FILE *out)
     fprintf(out, "digraph genome {\n  rankdir=LR;\n  fontname=\"sans-serif\";\n"
                  "  label=\"blue: positive weight, red: negative, grey dashed: disabled; "
                  "line width: |weight|\";\n  labelloc=b;\n"
-                 "  node [fontname=\"sans-serif\"];\n  edge [fontname=\"sans-serif\", fontsize=10];\n");
+                 "  node [fontname=\"sans-serif\"];\n"
+                 "  edge [fontname=\"sans-serif\", fontsize=10];\n");
     write_rank(g, "source", 1, out);
     write_rank(g, "sink", 0, out);
     for (int k = 0; k < g->n_nodes; k++)
@@ -270,7 +271,8 @@ int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
         cone_apex(ss, &ax, &ay);
         ax += cx;
         ay += cy;
-        fprintf(out, "<path class=\"cone\" d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 %.2f %.2f Z\" "
+        fprintf(out, "<path class=\"cone\" "
+                     "d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 %.2f %.2f Z\" "
                      "fill=\"%s\" fill-opacity=\"0.25\" stroke=\"%s\"/>\n",
                 ax, ay, ax + len * page_x(facing - half), ay + len * page_y(facing - half), len,
                 len, ax + len * page_x(facing + half), ay + len * page_y(facing + half),

@@ -134,7 +134,8 @@ static const char *const page_script[] = {
     "                 ', each needs ' + plural(WORLD.needed[t], 'robot') +\n"
     "                 '; the label is attached/needed']);\n"
     "  rows.push(['gathered', COLOR.gathered, 'outline: block gathered']);\n"
-    "  rows.push(['robot', COLOR.robot, plural(WORLD.robots, 'robot') + ', white line the heading' +\n"
+    "  rows.push(['robot', COLOR.robot,\n"
+    "             plural(WORLD.robots, 'robot') + ', white line the heading' +\n"
     "             (R_DRAWN > R_TRUE ? ' (drawn ' + (R_DRAWN / R_TRUE).toFixed(1) +\n"
     "              'x their size)' : '')]);\n"
     "  rows.push(['holding', COLOR.holding, 'robot attached to a block']);\n"
@@ -143,7 +144,8 @@ static const char *const page_script[] = {
     "    const n = WORLD.sensors.filter(s => s.type === t).length;\n"
     "    if (n > 0)\n"
     "      rows.push([keys[t], COLOR.cone[t], plural(n, kinds[t] + ' cone') + ' a robot: FOV ' +\n"
-    "                 degrees(WORLD.fov[t]) + ', range ' + Number(WORLD.range[t].toPrecision(3)) +\n"
+    "                 degrees(WORLD.fov[t]) + ', range ' +\n"
+    "                 Number(WORLD.range[t].toPrecision(3)) +\n"
     "                 ' of the arena']);\n"
     "  }\n"
     "  rows.push(['trail', COLOR.trail, 'trail: the last ' + TRAIL_STEPS + ' steps']);\n"
@@ -321,7 +323,8 @@ int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t ru
     fprintf(out, ",\"generation\":%d,\"seed\":\"%llu\",\"epochs\":%d,\n", generation,
             (unsigned long long)run_seed, neatm_gathering_of(spec)->epochs);
     fprintf(out, "\"width\":%g,\"height\":%g,\"zone\":[%g,%g,%g,%g],\"radius\":%g,\"steps\":%d,"
-                 "\"robots\":%d,\"sizes\":[%g,%g,%g],\"counts\":[%d,%d,%d],\"needed\":[%d,%d,%d],\n",
+                 "\"robots\":%d,\"sizes\":[%g,%g,%g],\"counts\":[%d,%d,%d],"
+                 "\"needed\":[%d,%d,%d],\n",
             d->width, d->height, d->zone_x0, d->zone_y0, d->zone_x1, d->zone_y1,
             d->robot_diameter / 2, d->steps, d->robots, d->block_size[0], d->block_size[1],
             d->block_size[2], d->blocks[0], d->blocks[1], d->blocks[2], d->block_needed[0],
