@@ -46,14 +46,15 @@ check "a path that would end the page's script is escaped" bash -c "'$neatm' rep
 
 # As the workplace's probe runs it: no sandbox as root, no background networking. The page
 # reads its view from the address's fragment (#paused&cones&trails&lifetime=K&step=S), so a
-# screenshot shows a chosen frame, not one that depends on how fast the page ran.
+# screenshot shows a chosen frame, not one that depends on how fast the page ran. The page is
+# $tmp/team.html unless $page names another.
 run_browser() {
     local name=$1 view=$2
     shift 2
     timeout 120 "$browser" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
         --disable-background-networking --disable-component-update --disable-sync \
         --user-data-dir="$tmp/profile-$name" --enable-logging=stderr --v=0 --window-size=1100,900 \
-        --hide-scrollbars "$@" "file://$tmp/team.html$view"
+        --hide-scrollbars "$@" "file://$tmp/${page:-team.html}$view"
 }
 shoot() {
     run_browser "$1" "$2" --virtual-time-budget="$3" --screenshot="$tmp/$1.png" &&
@@ -86,6 +87,13 @@ replay = re.findall(r'lifetime (\d+): ([0-9.e+-]+)% gathered', open('$tmp/replay
 page = re.findall(r'<option value=\"(\d+)\"[^>]*>lifetime (\d+): ([0-9.e+-]+)% gathered', open('$tmp/still.html').read())
 assert len(replay) == 2 and [(k, v) for _, k, v in page] == replay, (replay, page)
 "
+"$neatm" replay "$tmp/r/neat/run-00/champion.genome" --spec "$tmp/tiny.spec" --set epochs=1 \
+    --html "$tmp/one-lifetime.html" >/dev/null 2>&1 # exit 4: one epoch is not the run's fitness
+page=one-lifetime.html check "one lifetime's DOM" dom one "#paused"
+check "one lifetime offers no choice of lifetime" bash -c \
+    "grep -q '<select id=\"lifetime\" hidden=\"\">' '$tmp/one.html' &&
+     ! grep -q '<select id=\"lifetime\" hidden=\"\">' '$tmp/still.html' &&
+     grep -q 'lifetime 1 of 1, seed' '$tmp/one.html'"
 check "cones and trails are off by default" python3 -c "
 import re
 dom = open('$tmp/playing.html').read()
