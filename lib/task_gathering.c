@@ -83,6 +83,17 @@ static const neatm_param params[] = {
     {"epochs", NEATM_PARAM_INT, AT(epochs), 1, MAX_EPOCHS, 0, 0, NULL, "lifetimes per genome"},
 
     /* The simulator's limits come from its own table (sim_check.h): a spec that loads runs. */
+    {"sim.width", NEATM_PARAM_DOUBLE, AT(sim.width), SIM_LIMIT_ARENA, NULL,
+     "arena width (the paper: 1; robot sizes and sensor ranges are in the same unit)"},
+    {"sim.height", NEATM_PARAM_DOUBLE, AT(sim.height), SIM_LIMIT_ARENA, NULL, "arena height"},
+    {"sim.zone_x0", NEATM_PARAM_DOUBLE, AT(sim.zone_x0), SIM_LIMIT_FINITE, NULL,
+     "gathering zone, west edge (the paper: 0.25)"},
+    {"sim.zone_y0", NEATM_PARAM_DOUBLE, AT(sim.zone_y0), SIM_LIMIT_FINITE, NULL,
+     "gathering zone, south edge (0)"},
+    {"sim.zone_x1", NEATM_PARAM_DOUBLE, AT(sim.zone_x1), SIM_LIMIT_FINITE, NULL,
+     "gathering zone, east edge (0.75)"},
+    {"sim.zone_y1", NEATM_PARAM_DOUBLE, AT(sim.zone_y1), SIM_LIMIT_FINITE, NULL,
+     "gathering zone, north edge (0.1)"},
     {"sim.robots", NEATM_PARAM_INT, AT(sim.robots), SIM_LIMIT_COUNT, NULL, ""},
     {"sim.small_blocks", NEATM_PARAM_INT, AT(sim.blocks[0]), SIM_LIMIT_COUNT, NULL, ""},
     {"sim.medium_blocks", NEATM_PARAM_INT, AT(sim.blocks[1]), SIM_LIMIT_COUNT, NULL, ""},
@@ -166,6 +177,8 @@ static void gathering_check(const void *params_, neatm_spec_problem_fn problem, 
     static const char *const limit_keys[] = {"neatm.fov_min", "neatm.fov_max",
                                              "neatm.range_min", "neatm.range_max", NULL};
     static const char *const sim_keys[] = {"sim.robot_diameter", "sim.robots", NULL};
+    static const char *const arena_keys[] = {"sim.zone_x0", "sim.zone_y0", "sim.zone_x1",
+                                             "sim.zone_y1", "sim.width", "sim.height", NULL};
     const neatm_gathering_params *p = params_;
     const neatm_morph_def *n = &p->neatm;
     if (n->start_sensors[0] + n->start_sensors[1] < 1 ||
@@ -177,8 +190,12 @@ static void gathering_check(const void *params_, neatm_spec_problem_fn problem, 
         report(problem, ctx, limit_keys, "neatm FOV and range limits: min must not exceed max");
     /* The rules between sim fields (each key alone is in range by now). */
     char reason[256];
-    if (neatm_sim_def_check(&p->sim, reason, sizeof reason))
-        report(problem, ctx, sim_keys, "sim: %s", reason);
+    if (neatm_sim_def_check(&p->sim, reason, sizeof reason)) {
+        /* Point at the arena's keys when the reason is about the zone or the arena. */
+        int arena = !strncmp(reason, "zone_", 5) || !strncmp(reason, "width", 5) ||
+                    !strncmp(reason, "height", 6);
+        report(problem, ctx, arena ? arena_keys : sim_keys, "sim: %s", reason);
+    }
 }
 
 void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body)
