@@ -506,7 +506,7 @@ START_TEST(registering_a_task_checks_it)
         {"own.depth", NEATM_PARAM_DOUBLE, 2, 1, 9, 0, 0, NULL, ""}};
     static const neatm_param core[] = {{"neat.c1", NEATM_PARAM_INT, 0, 1, 9, 0, 0, NULL, ""}};
     char err[200];
-    neatm_task t = {0};
+    static neatm_task t; /* the registry keeps the pointer: it must outlive the test */
     t.name = "xor";
     t.n_inputs = t.n_outputs = 1;
     t.evaluate = evaluate_nothing;
