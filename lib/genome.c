@@ -341,7 +341,7 @@ static int check_sensors(const neatm_genome *g, char *err, size_t err_size)
         return neatm_error(err, err_size, "a body of %d sensors needs %d inputs (the ground "
                                           "sensor, then one per sensor), not %d",
                            g->n_sensors, g->n_sensors + 1, inputs);
-    for (int t = 0; t < 2; t++)
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
         if (!(g->fov[t] > 0.0 && g->fov[t] <= M_PI + ANGLE_SLACK && g->range[t] > 0.0 &&
               g->range[t] <= 1.0))
             return neatm_error(err, err_size, "FOV must lie in (0, pi] and range in (0, 1]");

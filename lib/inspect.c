@@ -8,7 +8,7 @@
 
 static const char *type_name(int type)
 {
-    return type == NEATM_SENSOR_IR ? "IR" : "ultrasonic";
+    return neatm_sensor_types(type)->label;
 }
 
 int neatm_genome_describe(const neatm_genome *g, FILE *out)
@@ -21,12 +21,16 @@ int neatm_genome_describe(const neatm_genome *g, FILE *out)
             neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT), g->n_conns,
             neatm_genome_count_enabled(g));
     if (g->n_sensors > 0) {
-        int ir = 0;
-        for (int s = 0; s < g->n_sensors; s++)
-            ir += g->sensors[s].type == NEATM_SENSOR_IR;
-        fprintf(out, "body: %d IR and %d ultrasonic sensors, plus the ground sensor (node 1)\n",
-                ir, g->n_sensors - ir);
-        for (int t = 0; t < 2; t++)
+        fprintf(out, "body: ");
+        for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+            int n = 0;
+            for (int s = 0; s < g->n_sensors; s++)
+                n += g->sensors[s].type == t;
+            fprintf(out, "%s%d %s", t == 0 ? "" : t + 1 < NEATM_SENSOR_TYPES ? ", " : " and ", n,
+                    type_name(t));
+        }
+        fprintf(out, " sensors, plus the ground sensor (node 1)\n");
+        for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
             fprintf(out, "  %s: FOV %.4g rad (%.1f deg), range %.4g\n", type_name(t), g->fov[t],
                     g->fov[t] * 180 / M_PI, g->range[t]);
         for (int s = 0; s < g->n_sensors; s++) {
@@ -192,33 +196,38 @@ static double scale_bar_value(double px_per_unit)
     return 5 * v * px_per_unit <= 150 ? 5 * v : 2 * v * px_per_unit <= 150 ? 2 * v : v;
 }
 
-static int types_in_use(const neatm_morphology *m, int in_use[2])
+static int types_in_use(const neatm_morphology *m, int in_use[NEATM_SENSOR_TYPES])
 {
-    in_use[0] = in_use[1] = 0;
+    int n = 0;
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+        in_use[t] = 0;
     for (int s = 0; s < m->n_sensors; s++)
         in_use[m->sensors[s].type] = 1;
-    return in_use[0] + in_use[1];
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+        n += in_use[t];
+    return n;
 }
 
 static const char *type_color(int type)
 {
-    return type == NEATM_SENSOR_IR ? "#d62728" : "#1f77b4";
+    return neatm_sensor_types(type)->colour;
 }
 
 /* The caption on top: what is drawn, one line per sensor type in its colour, the scale. */
 typedef struct caption {
     int n;
-    char text[4][160];
-    const char *color[4];
+    char text[2 + NEATM_SENSOR_TYPES][160];
+    const char *color[2 + NEATM_SENSOR_TYPES];
 } caption;
 
-static caption body_caption(const neatm_morphology *m, const int in_use[2], double bar)
+static caption body_caption(const neatm_morphology *m, const int in_use[NEATM_SENSOR_TYPES],
+                           double bar)
 {
     caption c = {0, {{0}}, {0}};
     snprintf(c.text[c.n], sizeof c.text[0], "%d sensor%s; heading up; body not to scale",
              m->n_sensors, m->n_sensors == 1 ? "" : "s");
     c.color[c.n++] = "#222";
-    for (int t = 0; t < 2; t++)
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
         if (in_use[t]) {
             snprintf(c.text[c.n], sizeof c.text[0], "%s: FOV %.1f\u00b0 (%.3g rad), range %.3g",
                      type_name(t), m->fov[t] * 180 / M_PI, m->fov[t], m->range[t]);
@@ -235,10 +244,10 @@ int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
 {
     if (!m || !out || neatm_morphology_check(m, NULL, 0))
         return -1;
-    int in_use[2];
+    int in_use[NEATM_SENSOR_TYPES];
     types_in_use(m, in_use);
     double longest = 0;
-    for (int t = 0; t < 2; t++)
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
         if (in_use[t])
             longest = fmax(longest, m->range[t]);
     double px_per_unit = longest > 0 ? LONGEST_CONE / longest : 1;

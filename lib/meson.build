@@ -2,7 +2,7 @@ neatm_sources = files(
   'rng.c', 'util.c', 'genome.c', 'genome_io.c', 'network.c', 'mutation.c', 'neat.c', 'neat_extensions.c', 'eval_backends.c', 'eval_serial.c', 'eval_openmp.c', 'morph.c',
   'spec.c', 'spec_value.c', 'spec_schema.c', 'spec_load.c',
   'task_registry.c', 'task_xor.c', 'task_gathering.c', 'results.c', 'experiment.c', 'inspect.c', 'replay.c', 'replay_html.c', 'checkpoint.c',
-  'sim_geom.c', 'sim_grid.c', 'sim_sensors.c', 'sim_world.c', 'sim_svg.c', 'sim_check.c',
+  'sim_geom.c', 'sim_grid.c', 'sim_sensors.c', 'sim_world.c', 'sim_svg.c', 'sim_check.c', 'sim_types.c',
 )
 
 # Built once as objects; the tests link the static archive to reach internal functions.

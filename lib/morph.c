@@ -85,7 +85,7 @@ void morph_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
         return;
     }
     int id = 0;
-    for (int type = 0; type < 2; type++) {
+    for (int type = 0; type < NEATM_SENSOR_TYPES; type++) {
         for (int k = 0; k < m->start_sensors[type]; k++) {
             neatm_sensor_gene *sg = &g->sensors[g->n_sensors++];
             sg->id = id;
@@ -96,7 +96,7 @@ void morph_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
             id++;
         }
     }
-    for (int type = 0; type < 2; type++) {
+    for (int type = 0; type < NEATM_SENSOR_TYPES; type++) {
         g->fov[type] = random_in(rng, m->fov_min, m->fov_max);
         g->range[type] = random_in(rng, m->range_min, m->range_max);
     }
@@ -126,7 +126,9 @@ int morph_mutate_position(const neatm_morph_def *m, neatm_rng *rng, neatm_genome
 
 int morph_mutate_fov_range(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g)
 {
-    int type = neatm_rng_chance(rng, 0.5);
+    /* One type at random; with the paper's two, a coin, as runs have always drawn it. */
+    int type = NEATM_SENSOR_TYPES == 2 ? neatm_rng_chance(rng, 0.5)
+                                       : (int)neatm_rng_below(rng, NEATM_SENSOR_TYPES);
     double delta = neatm_dist_sample(&m->fov_range_dist, rng);
     if (neatm_rng_chance(rng, 0.5))
         g->fov[type] = clamp(g->fov[type] + delta, m->fov_min, m->fov_max);
@@ -239,32 +241,38 @@ double morph_distance(const neatm_morph_def *m, const neatm_genome *a, const nea
     return (m->c4 * sb + m->c5 * so + m->c6 * sr + m->c7 * sf) / matched;
 }
 
-/* The body's columns of generations.csv, for every task (zero without a body). */
-const neatm_column morph_columns[MORPH_N_COLUMNS] = {
-    {"best_ir_sensors", 1},        {"best_ultrasonic_sensors", 1},
-    {"mean_ir_sensors", 0},        {"mean_ultrasonic_sensors", 0},
-    {"best_ir_fov", 0},            {"best_ir_range", 0},
-    {"best_ultrasonic_fov", 0},    {"best_ultrasonic_range", 0},
-};
+/* The body's columns of generations.csv, for every task (zero without a body): of each type
+ * the best genome's sensors, then the population's mean, then the best's FOV and range. */
+void morph_column(int k, char *name, size_t size, int *integer)
+{
+    enum { T = NEATM_SENSOR_TYPES };
+    static const char *const formats[] = {"best_%s_sensors", "mean_%s_sensors", "best_%s_fov",
+                                          "best_%s_range"};
+    int type = k < 2 * T ? k % T : (k - 2 * T) / 2;
+    int format = k < 2 * T ? k / T : 2 + (k - 2 * T) % 2;
+    snprintf(name, size, formats[format], neatm_sensor_types(type)->name);
+    *integer = format == 0;
+}
 
 void morph_generation_values(const neatm_population *pop, double *values)
 {
+    enum { T = NEATM_SENSOR_TYPES };
     int n = neatm_population_size(pop);
-    double sensors[2] = {0, 0};
+    double sensors[T] = {0};
     for (int i = 0; i < n; i++) {
         const neatm_genome *g = neatm_population_genome(pop, i);
         for (int s = 0; s < g->n_sensors; s++)
             sensors[g->sensors[s].type] += 1.0;
     }
     const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));
-    for (int t = 0; t < 2; t++) {
+    for (int t = 0; t < T; t++) {
         int in_best = 0;
         for (int s = 0; s < best->n_sensors; s++)
             in_best += best->sensors[s].type == t;
         values[t] = in_best;
-        values[2 + t] = sensors[t] / n;
-        values[4 + 2 * t] = best->n_sensors ? best->fov[t] : 0.0;
-        values[5 + 2 * t] = best->n_sensors ? best->range[t] : 0.0;
+        values[T + t] = sensors[t] / n;
+        values[2 * T + 2 * t] = best->n_sensors ? best->fov[t] : 0.0;
+        values[2 * T + 2 * t + 1] = best->n_sensors ? best->range[t] : 0.0;
     }
 }
 
@@ -275,7 +283,7 @@ void morph_champion_json(const neatm_genome *g, FILE *out)
         const neatm_sensor_gene *sg = &g->sensors[s];
         fprintf(out, "%s{\"type\": \"%s\", \"bearing\": %.6g, \"orientation\": %.6g, "
                      "\"fov\": %.6g, \"range\": %.6g}",
-                s ? ", " : "", sg->type ? "ultrasonic" : "ir", sg->bearing, sg->orientation,
+                s ? ", " : "", neatm_sensor_types(sg->type)->name, sg->bearing, sg->orientation,
                 g->fov[sg->type], g->range[sg->type]);
     }
     fprintf(out, "]");
@@ -295,7 +303,7 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
                 !isfinite(m->fixed[s].bearing) || !isfinite(m->fixed[s].orientation))
                 return neatm_error(err, err_size, "fixed sensor %d: unknown type or angles "
                                                   "that are not finite", s);
-        for (int t = 0; t < 2; t++)
+        for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
             if (!(m->fixed_fov[t] > 0.0 && m->fixed_fov[t] <= M_PI + 1e-9) ||
                 !(m->fixed_range[t] > 0.0 && m->fixed_range[t] <= 1.0))
                 return neatm_error(err, err_size, "a fixed body's FOV must lie in (0, pi] and "
@@ -335,15 +343,27 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
 
 /* The genome file's lines of the body: "sensors N FOV_IR FOV_US RANGE_IR RANGE_US", then one
  * line per sensor gene, its type by name. Written for every genome, a bodiless one too. */
-#define MORPH_N_TYPES 2
-static const char *const type_names[MORPH_N_TYPES] = {"ir", "ultrasonic"};
+
+/* The names of the sensor types, "ir, ultrasonic", for messages. */
+static const char *type_list(char *list, size_t size)
+{
+    list[0] = '\0';
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+        snprintf(list + strlen(list), size - strlen(list), "%s%s", t ? ", " : "",
+                 neatm_sensor_types(t)->name);
+    return list;
+}
 
 static int morph_write(const neatm_genome *g, FILE *out)
 {
-    fprintf(out, "sensors %d %a %a %a %a\n", g->n_sensors, g->fov[0], g->fov[1], g->range[0],
-            g->range[1]);
+    fprintf(out, "sensors %d", g->n_sensors);
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+        fprintf(out, " %a", g->fov[t]);
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+        fprintf(out, " %a", g->range[t]);
+    fprintf(out, "\n");
     for (int i = 0; i < g->n_sensors; i++)
-        fprintf(out, "%d %s %a %a %d\n", g->sensors[i].id, type_names[g->sensors[i].type],
+        fprintf(out, "%d %s %a %a %d\n", g->sensors[i].id, neatm_sensor_types(g->sensors[i].type)->name,
                 g->sensors[i].bearing, g->sensors[i].orientation, g->sensors[i].node);
     return ferror(out) ? -1 : 0;
 }
@@ -358,11 +378,12 @@ static int morph_read(genome_reader *r, neatm_genome *g)
     if (strncmp(line, "sensors ", 8) != 0)
         return genome_reader_fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US'");
     p = (char *)line + 8;
-    if (genome_parse_long(p, &end, 0, NEATM_MAX_SENSOR_GENES, &n) ||
-        genome_parse_double(end, &end, &g->fov[0]) ||
-        genome_parse_double(end, &end, &g->fov[1]) ||
-        genome_parse_double(end, &end, &g->range[0]) ||
-        genome_parse_double(end, &end, &g->range[1]) || !genome_only_space(end))
+    int ok = genome_parse_long(p, &end, 0, NEATM_MAX_SENSOR_GENES, &n) == 0;
+    for (int t = 0; t < NEATM_SENSOR_TYPES && ok; t++)
+        ok = genome_parse_double(end, &end, &g->fov[t]) == 0;
+    for (int t = 0; t < NEATM_SENSOR_TYPES && ok; t++)
+        ok = genome_parse_double(end, &end, &g->range[t]) == 0;
+    if (!ok || !genome_only_space(end))
         return genome_reader_fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US' "
                                      "(N at most %d)", NEATM_MAX_SENSOR_GENES);
     for (long long i = 0; i < n; i++) {
@@ -374,15 +395,18 @@ static int morph_read(genome_reader *r, neatm_genome *g)
             return genome_reader_fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
         p = end + 1;
         sg->type = -1;
-        for (int t = 0; t < MORPH_N_TYPES && sg->type < 0; t++) {
-            size_t len = strlen(type_names[t]);
-            if (!strncmp(p, type_names[t], len) && p[len] == ' ') {
+        for (int t = 0; t < NEATM_SENSOR_TYPES && sg->type < 0; t++) {
+            const char *name = neatm_sensor_types(t)->name;
+            size_t len = strlen(name);
+            if (!strncmp(p, name, len) && p[len] == ' ') {
                 sg->type = t;
                 p += len;
             }
         }
+        char known[256];
         if (sg->type < 0)
-            return genome_reader_fail(r, "sensor type must be 'ir' or 'ultrasonic'");
+            return genome_reader_fail(r, "unknown sensor type (known: %s)",
+                                      type_list(known, sizeof known));
         if (genome_parse_double(p, &end, &sg->bearing) ||
             genome_parse_double(end, &end, &sg->orientation) ||
             genome_parse_long(end, &end, 0, INT32_MAX, &node) || !genome_only_space(end))

@@ -30,10 +30,11 @@ double morph_wrap_bearing(double b);
 struct neat_extension;
 extern const struct neat_extension morph_extension;
 
-/* The body's columns in generations.csv and its values for an evaluated population: the
- * best genome's sensors of each type, the population's mean, the best's FOV and range. */
-#define MORPH_N_COLUMNS 8
-extern const neatm_column morph_columns[MORPH_N_COLUMNS];
+/* The body's columns in generations.csv and its values for an evaluated population: of each
+ * sensor type the best genome's sensors, then the population's mean, then the best's FOV and
+ * range. Column k's name and whether it is an integer: */
+#define MORPH_N_COLUMNS (4 * NEATM_SENSOR_TYPES)
+void morph_column(int k, char *name, size_t size, int *integer);
 void morph_generation_values(const neatm_population *pop, double *values);
 /* The champion's sensors in summary.json: `, "sensors": [...]`. */
 void morph_champion_json(const neatm_genome *g, FILE *out);

@@ -110,13 +110,17 @@ static const char *const page_script[] = {
     "const scrub = $('scrub'), play = $('play'), speed = $('speed'), choice = $('lifetime');\n"
     "const cones = $('cones'), trails = $('trails');\n"
     "const scale = canvas.width / Math.max(WORLD.width, WORLD.height);\n"
-    "const COLOR = {zone: '#cfe8cf', block: ['#f2c14e', '#f78154', '#b33f62'],\n"
+    "/* The types come from the library's tables (WORLD.block_types, WORLD.sensor_types); a\n"
+    "   sensor names its type. */\n"
+    "const BLOCKS = WORLD.block_types, SENSORS = WORLD.sensor_types;\n"
+    "for (const s of WORLD.sensors) s.t = SENSORS.findIndex(t => t.name === s.type);\n"
+    "const COLOR = {zone: '#cfe8cf', block: BLOCKS.map(t => t.colour),\n"
     "  gathered: '#2e7d32', robot: '#222222', holding: '#8a8a8a', heading: '#ffffff',\n"
-    "  cone: ['#d62728', '#1f77b4'], trail: '#7b52ae'};\n"
-    "/* IR cones are short and narrow: drawn stronger than the wide ultrasonic ones, or they\n"
-    "   vanish. */\n"
-    "const CONE_FILL = ['rgba(214,39,40,0.35)', 'rgba(31,119,180,0.07)'];\n"
-    "const CONE_EDGE = ['rgba(214,39,40,0.9)', 'rgba(31,119,180,0.3)'];\n"
+    "  cone: SENSORS.map(t => t.colour), trail: '#7b52ae'};\n"
+    "const rgba = (hex, a) => 'rgba(' + [1, 3, 5].map(i => parseInt(hex.slice(i, i + 2), 16)) +\n"
+    "  ',' + a + ')';\n"
+    "const CONE_FILL = SENSORS.map(t => rgba(t.colour, t.fill));\n"
+    "const CONE_EDGE = SENSORS.map(t => rgba(t.colour, t.edge));\n"
     "const TRAIL_STEPS = 500;\n"
     "/* A robot 0.004 across is under 3 pixels: drawn at least 10 across to be seen. */\n"
     "const R_TRUE = WORLD.radius * scale, R_DRAWN = Math.max(R_TRUE, 5);\n"
@@ -127,8 +131,8 @@ static const char *const page_script[] = {
     "const degrees = rad => (rad * 180 / Math.PI).toFixed(1) + '\\u00b0';\n"
     "function legend() {\n"
     "  const rows = [['zone', COLOR.zone, 'gathering zone']];\n"
-    "  const names = ['small', 'medium', 'large'];\n"
-    "  for (let t = 0; t < 3; t++)\n"
+    "  const names = BLOCKS.map(t => t.name);\n"
+    "  for (let t = 0; t < BLOCKS.length; t++)\n"
     "    if (WORLD.counts[t] > 0)\n"
     "      rows.push(['block' + t, COLOR.block[t], plural(WORLD.counts[t], names[t] + ' block') +\n"
     "                 ', each needs ' + plural(WORLD.needed[t], 'robot') +\n"
@@ -139,9 +143,9 @@ static const char *const page_script[] = {
     "             (R_DRAWN > R_TRUE ? ' (drawn ' + (R_DRAWN / R_TRUE).toFixed(1) +\n"
     "              'x their size)' : '')]);\n"
     "  rows.push(['holding', COLOR.holding, 'robot attached to a block']);\n"
-    "  const kinds = ['IR', 'ultrasonic'], keys = ['ir', 'ultrasonic'];\n"
-    "  for (let t = 0; t < 2; t++) {\n"
-    "    const n = WORLD.sensors.filter(s => s.type === t).length;\n"
+    "  const kinds = SENSORS.map(t => t.label), keys = SENSORS.map(t => t.name);\n"
+    "  for (let t = 0; t < SENSORS.length; t++) {\n"
+    "    const n = WORLD.sensors.filter(s => s.t === t).length;\n"
     "    if (n > 0)\n"
     "      rows.push([keys[t], COLOR.cone[t], plural(n, kinds[t] + ' cone') + ' a robot: FOV ' +\n"
     "                 degrees(WORLD.fov[t]) + ', range ' +\n"
@@ -177,14 +181,14 @@ static const char *const page_script[] = {
     "  for (const s of WORLD.sensors) {\n"
     "    const ax = x + WORLD.radius * Math.cos(th + s.bearing);\n"
     "    const ay = y + WORLD.radius * Math.sin(th + s.bearing);\n"
-    "    const axis = th + s.bearing + s.orientation, half = WORLD.fov[s.type] / 2;\n"
+    "    const axis = th + s.bearing + s.orientation, half = WORLD.fov[s.t] / 2;\n"
     "    ctx.beginPath();\n"
     "    ctx.moveTo(X(ax), Y(ay));\n"
-    "    ctx.arc(X(ax), Y(ay), WORLD.range[s.type] * scale, -(axis + half), -(axis - half));\n"
+    "    ctx.arc(X(ax), Y(ay), WORLD.range[s.t] * scale, -(axis + half), -(axis - half));\n"
     "    ctx.closePath();\n"
-    "    ctx.fillStyle = CONE_FILL[s.type];\n"
+    "    ctx.fillStyle = CONE_FILL[s.t];\n"
     "    ctx.fill();\n"
-    "    ctx.strokeStyle = CONE_EDGE[s.type];\n"
+    "    ctx.strokeStyle = CONE_EDGE[s.t];\n"
     "    ctx.lineWidth = 1;\n"
     "    ctx.stroke();\n"
     "  }\n"
@@ -308,6 +312,46 @@ static int frames_per_lifetime(int lifetimes)
     return frames > MAX_FRAMES ? MAX_FRAMES : frames < MIN_FRAMES ? MIN_FRAMES : frames;
 }
 
+/* The types from their tables, by name: "block_types" (a block's type is its index there)
+ * with the arena's sizes, counts and robots needed per type; "sensor_types" (a sensor names
+ * its type) with the body's FOV and range per type. */
+static void write_list(FILE *out, const char *key, const double *v, int n, const char *format)
+{
+    fprintf(out, "\"%s\":[", key);
+    for (int t = 0; t < n; t++) {
+        fputs(t ? "," : "", out);
+        fprintf(out, format, v[t]);
+    }
+    fputs("],", out);
+}
+
+static void write_types(FILE *out, const neatm_sim_def *d, const neatm_morphology *body)
+{
+    double sizes[NEATM_BLOCK_TYPES], counts[NEATM_BLOCK_TYPES], needed[NEATM_BLOCK_TYPES];
+    for (int t = 0; t < NEATM_BLOCK_TYPES; t++) {
+        sizes[t] = d->block_size[t];
+        counts[t] = d->blocks[t];
+        needed[t] = d->block_needed[t];
+    }
+    write_list(out, "sizes", sizes, NEATM_BLOCK_TYPES, "%g");
+    write_list(out, "counts", counts, NEATM_BLOCK_TYPES, "%.0f");
+    write_list(out, "needed", needed, NEATM_BLOCK_TYPES, "%.0f");
+    write_list(out, "fov", body->fov, NEATM_SENSOR_TYPES, "%.5f");
+    write_list(out, "range", body->range, NEATM_SENSOR_TYPES, "%.5f");
+    fprintf(out, "\n\"block_types\":[");
+    for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
+        fprintf(out, "%s{\"name\":\"%s\",\"colour\":\"%s\"}", t ? "," : "",
+                neatm_block_types(t)->name, neatm_block_types(t)->colour);
+    fprintf(out, "],\"sensor_types\":[");
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+        const neatm_sensor_type_info *i = neatm_sensor_types(t);
+        fprintf(out, "%s{\"name\":\"%s\",\"label\":\"%s\",\"colour\":\"%s\",\"fill\":%g,"
+                     "\"edge\":%g}",
+                t ? "," : "", i->name, i->label, i->colour, i->cone_fill, i->cone_edge);
+    }
+    fputs("]", out);
+}
+
 int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                       int generation, const char *source, FILE *out)
 {
@@ -323,17 +367,15 @@ int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t ru
     fprintf(out, ",\"generation\":%d,\"seed\":\"%llu\",\"epochs\":%d,\n", generation,
             (unsigned long long)run_seed, neatm_gathering_of(spec)->epochs);
     fprintf(out, "\"width\":%g,\"height\":%g,\"zone\":[%g,%g,%g,%g],\"radius\":%g,\"steps\":%d,"
-                 "\"robots\":%d,\"sizes\":[%g,%g,%g],\"counts\":[%d,%d,%d],"
-                 "\"needed\":[%d,%d,%d],\n",
+                 "\"robots\":%d,\n",
             d->width, d->height, d->zone_x0, d->zone_y0, d->zone_x1, d->zone_y1,
-            d->robot_diameter / 2, d->steps, d->robots, d->block_size[0], d->block_size[1],
-            d->block_size[2], d->blocks[0], d->blocks[1], d->blocks[2], d->block_needed[0],
-            d->block_needed[1], d->block_needed[2]);
-    fprintf(out, "\"fov\":[%.5f,%.5f],\"range\":[%.5f,%.5f],\"sensors\":[", body.fov[0],
-            body.fov[1], body.range[0], body.range[1]);
+            d->robot_diameter / 2, d->steps, d->robots);
+    write_types(out, d, &body);
+    fprintf(out, ",\"sensors\":[");
     for (int s = 0; s < body.n_sensors; s++)
-        fprintf(out, "%s{\"type\":%d,\"bearing\":%.5f,\"orientation\":%.5f}", s ? "," : "",
-                body.sensors[s].type, body.sensors[s].bearing, body.sensors[s].orientation);
+        fprintf(out, "%s{\"type\":\"%s\",\"bearing\":%.5f,\"orientation\":%.5f}", s ? "," : "",
+                neatm_sensor_types(body.sensors[s].type)->name, body.sensors[s].bearing,
+                body.sensors[s].orientation);
     fprintf(out, "]};\nconst LIFETIMES = [\n");
     int epochs = neatm_gathering_of(spec)->epochs;
     int lifetimes = epochs < NEATM_MAX_REPLAY_EPOCHS ? epochs : NEATM_MAX_REPLAY_EPOCHS;

@@ -37,11 +37,13 @@ run_columns run_columns_of(const neatm_task *task)
 {
     run_columns c;
     memset(&c, 0, sizeof c);
-    for (int i = 0; i < MORPH_N_COLUMNS; i++)
-        c.column[c.n++] = morph_columns[i];
+    for (int k = 0; k < MORPH_N_COLUMNS; k++, c.n++)
+        morph_column(k, c.column[c.n].name, sizeof c.column[c.n].name, &c.column[c.n].integer);
     c.n_body = c.n;
-    for (int i = 0; i < task->n_columns; i++)
-        c.column[c.n++] = task->columns[i];
+    for (int i = 0; i < task->n_columns; i++, c.n++) {
+        snprintf(c.column[c.n].name, sizeof c.column[c.n].name, "%s", task->columns[i].name);
+        c.column[c.n].integer = task->columns[i].integer;
+    }
     return c;
 }
 

@@ -8,10 +8,14 @@
 
 /* The columns of a run's rows between the network's and the counts: the body's (every task's
  * genomes carry sensor genes, none without a body), then the task's own. */
-#define RUN_MAX_EXTRA (16 + NEATM_MAX_TASK_COLUMNS)
+#define RUN_MAX_EXTRA (4 * NEATM_SENSOR_TYPES + NEATM_MAX_TASK_COLUMNS)
+typedef struct run_column {
+    char name[64];
+    int integer;                 /* written without a fraction */
+} run_column;
 typedef struct run_columns {
     int n;
-    neatm_column column[RUN_MAX_EXTRA];
+    run_column column[RUN_MAX_EXTRA];
     int n_body;                  /* the first n_body are the body's */
 } run_columns;
 

@@ -7,6 +7,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <string.h>
 
 typedef struct limit {
     double min, max;
@@ -110,7 +111,7 @@ static int check_layout(const neatm_sim_def *d, char *err, size_t err_size)
     if (d->robot_diameter > shorter)
         return neatm_error(err, err_size, "robot_diameter = %g does not fit the arena (%g x %g)",
                       d->robot_diameter, d->width, d->height);
-    for (int t = 0; t < 3; t++)
+    for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
         if (d->block_size[t] > shorter)
             return neatm_error(err, err_size, "block_size[%d] = %g does not fit the arena (%g x %g)",
                           t, d->block_size[t], d->width, d->height);
@@ -134,18 +135,22 @@ int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size)
     return check_layout(def, err, err_size);
 }
 
-static const limit fov_limit = {SIM_LIMIT_FOV};
-static const limit range_limit = {SIM_LIMIT_RANGE};
 static const limit finite_limit = {SIM_LIMIT_FINITE};
 
 static int check_sensor(const neatm_sensor *s, int i, char *err, size_t err_size)
 {
     char name[64];
     int type = (int)s->type;
-    if (type != NEATM_SENSOR_IR && type != NEATM_SENSOR_ULTRASONIC)
-        return neatm_error(err, err_size, "sensors[%d].type = %d is not a sensor type "
-                                     "(%d IR, %d ultrasonic)",
-                      i, type, NEATM_SENSOR_IR, NEATM_SENSOR_ULTRASONIC);
+    if (!neatm_sensor_types(type)) {
+        char known[256] = "";
+        for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+            size_t n = strlen(known);
+            snprintf(known + n, sizeof known - n, "%s%d %s", t ? ", " : "", t,
+                     neatm_sensor_types(t)->label);
+        }
+        return neatm_error(err, err_size, "sensors[%d].type = %d is not a sensor type (%s)", i,
+                           type, known);
+    }
     snprintf(name, sizeof name, "sensors[%d].bearing", i);
     if (check_value(name, s->bearing, &finite_limit, err, err_size))
         return -1;
@@ -160,15 +165,17 @@ int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size
     const limit count = {0, NEATM_MAX_SENSORS, 0, 0};
     if (check_value("n_sensors", m->n_sensors, &count, err, err_size))
         return -1;
-    int used[2] = {0, 0};
+    int used[NEATM_SENSOR_TYPES] = {0};
     for (int s = 0; s < m->n_sensors; s++) {
         if (check_sensor(&m->sensors[s], s, err, err_size))
             return -1;
         used[m->sensors[s].type] = 1;
     }
     /* Only the types some sensor has: the others' FOV and range are never read. */
-    for (int t = 0; t < 2; t++) {
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
         char name[16];
+        const limit fov_limit = {0, neatm_sensor_types(t)->fov_max, 1, 0};
+        const limit range_limit = {0, neatm_sensor_types(t)->range_max, 1, 0};
         if (!used[t])
             continue;
         snprintf(name, sizeof name, "fov[%d]", t);

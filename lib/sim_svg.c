@@ -3,8 +3,6 @@
 
 #include <math.h>
 
-static const char *block_fill[3] = {"#f2c14e", "#f78154", "#b33f62"};
-
 int neatm_world_svg(const neatm_world *w, FILE *out)
 {
     if (!w || !out)
@@ -26,7 +24,7 @@ int neatm_world_svg(const neatm_world *w, FILE *out)
         fprintf(out, "<rect class=\"block\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
                      "fill=\"%s\" stroke=\"%s\" stroke-width=\"%.1f\"/>\n",
                 SX(b->x - b->half), SY(b->y + b->half), 2 * b->half * px, 2 * b->half * px,
-                block_fill[b->type], b->gathered ? "#2e7d32" : "#444",
+                neatm_block_types(b->type)->colour, b->gathered ? "#2e7d32" : "#444",
                 b->gathered ? 2.0 : 0.7);
     }
     double r = w->radius;
@@ -41,7 +39,7 @@ int neatm_world_svg(const neatm_world *w, FILE *out)
                          "Z\" fill=\"%s\" fill-opacity=\"0.15\" stroke=\"none\"/>\n",
                     SX(c.ax), SY(c.ay), SX(c.ax) + c.e1x * R, SY(c.ay) - c.e1y * R, R, R,
                     SX(c.ax) + c.e2x * R, SY(c.ay) - c.e2y * R,
-                    ss->type == NEATM_SENSOR_IR ? "#d62728" : "#1f77b4");
+                    neatm_sensor_types(ss->type)->colour);
         }
         fprintf(out, "<circle class=\"robot\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\"/>\n",
                 SX(rb->x), SY(rb->y), r * px, w->grips[i].block >= 0 ? "#555" : "#222");

@@ -207,7 +207,7 @@ void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body)
         m->fixed[s].bearing = body->sensors[s].bearing;
         m->fixed[s].orientation = body->sensors[s].orientation;
     }
-    for (int t = 0; t < 2; t++) {
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
         m->fixed_fov[t] = body->fov[t];
         m->fixed_range[t] = body->range[t];
     }
@@ -267,10 +267,11 @@ static void gathering_generation_values(const void *params_, const neatm_populat
 static void gathering_summary(const void *params_, const neatm_spec *spec, FILE *out)
 {
     const neatm_gathering_params *p = params_;
-    fprintf(out, "  \"blocks\": {\"small\": %d, \"medium\": %d, \"large\": %d},\n"
-                 "  \"generations\": %d,\n  \"epochs\": %d,\n  \"steps\": %d,\n",
-            p->sim.blocks[0], p->sim.blocks[1], p->sim.blocks[2], spec->generations, p->epochs,
-            p->sim.steps);
+    fprintf(out, "  \"blocks\": {");
+    for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
+        fprintf(out, "%s\"%s\": %d", t ? ", " : "", neatm_block_types(t)->name, p->sim.blocks[t]);
+    fprintf(out, "},\n  \"generations\": %d,\n  \"epochs\": %d,\n  \"steps\": %d,\n",
+            spec->generations, p->epochs, p->sim.steps);
 }
 
 static double gathering_replay(const void *params_, const neatm_spec *spec,

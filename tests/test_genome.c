@@ -282,6 +282,49 @@ START_TEST(a_genome_that_breaks_the_rules_is_refused_with_the_line)
 }
 END_TEST
 
+
+/* Sensor types are one table: the genome file, the simulator's checks and its messages all
+ * read their names and limits from it. */
+START_TEST(sensor_types_come_from_one_table)
+{
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+        const neatm_sensor_type_info *info = neatm_sensor_types(t);
+        ck_assert_ptr_nonnull(info);
+        ck_assert_int_eq(neatm_sensor_type_named(info->name), t);
+        /* The simulator holds each type's FOV and range to the table's limits. */
+        neatm_morphology m = neatm_khepera_morphology();
+        for (int s = 0; s < m.n_sensors; s++)
+            m.sensors[s].type = (neatm_sensor_type)t;
+        m.fov[t] = info->fov_max;
+        m.range[t] = info->range_max;
+        ck_assert_int_eq(neatm_morphology_check(&m, NULL, 0), 0);
+        m.fov[t] = nextafter(info->fov_max, INFINITY);
+        ck_assert_int_ne(neatm_morphology_check(&m, NULL, 0), 0);
+    }
+    ck_assert_ptr_null(neatm_sensor_types(NEATM_SENSOR_TYPES));
+    ck_assert_ptr_null(neatm_sensor_types(-1));
+    ck_assert_int_eq(neatm_sensor_type_named("sonar"), -1);
+    for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
+        ck_assert_ptr_nonnull(neatm_block_types(t)->name);
+    ck_assert_ptr_null(neatm_block_types(NEATM_BLOCK_TYPES));
+    /* A genome names its sensors' types, and one of an unknown type is refused naming the
+     * known ones. */
+    neatm_genome *g = body_genome();
+    char text[4096];
+    FILE *f = fmemopen(text, sizeof text, "w");
+    neatm_genome_write(g, f);
+    fclose(f);
+    char *line = strstr(text, " ultrasonic ");
+    ck_assert_ptr_nonnull(line);
+    char *bad = malloc(strlen(text) + 8);
+    sprintf(bad, "%.*s sonar%s", (int)(line - text), text, line + strlen(" ultrasonic"));
+    char *err = read_error(bad);
+    ck_assert_msg(strstr(err, "unknown sensor type (known: ir, ultrasonic)") != NULL, "%s", err);
+    free(bad);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("genome");
@@ -289,6 +332,7 @@ int main(void)
     tcase_add_test(tc, genes_stay_sorted);
     tcase_add_test(tc, a_link_to_a_missing_node_is_refused);
     tcase_add_test(tc, text_round_trip_is_exact);
+    tcase_add_test(tc, sensor_types_come_from_one_table);
     tcase_add_test(tc, truncated_and_broken_files_are_refused_with_the_line);
     tcase_add_test(tc, a_corrupted_genome_fails_its_checksum);
     tcase_add_test(tc, the_check_names_each_broken_invariant);

@@ -29,6 +29,10 @@ EOF2
 check "a real run" "$neatm" run "$tmp/tiny.spec" --out "$tmp/r" --quiet
 check "replay --html writes the page" bash -c "'$neatm' replay '$tmp/r/neat/run-00/champion.genome' \
     --spec '$tmp/tiny.spec' --html '$tmp/team.html' >'$tmp/replay.txt'"
+check "the page names the types from their tables" bash -c \
+    "grep -q '\"sensor_types\":\[{\"name\":\"ir\",\"label\":\"IR\"' '$tmp/team.html' &&
+     grep -q '\"block_types\":\[{\"name\":\"small\"' '$tmp/team.html' &&
+     grep -qE '\"type\":\"(ir|ultrasonic)\"' '$tmp/team.html'"
 check "the page is self-contained (no fetches, no external scripts)" bash -c \
     "! grep -qiE 'src=\"http|href=\"http|fetch\\(|XMLHttpRequest' '$tmp/team.html'"
 seed=$(sed -n 's/^seed //p' "$tmp/r/neat/run-00/run.txt")

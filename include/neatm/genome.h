@@ -4,6 +4,8 @@
 
 #include "neatm/export.h"
 
+#include "neatm/sim.h"
+
 #include <stdint.h>
 #include <stdio.h>
 
@@ -16,8 +18,8 @@ typedef enum neatm_node_kind {
 
 #define NEATM_MAX_SENSOR_GENES 16
 
-/* A NEAT-M sensor gene: an evolvable cone sensor and the input node it drives. Types are
- * 0 infrared, 1 ultrasonic (as neatm_sensor_type). */
+/* A NEAT-M sensor gene: an evolvable cone sensor and the input node it drives. Its type is a
+ * neatm_sensor_type (neatm_sensor_types() has their names). */
 typedef struct neatm_sensor_gene {
     int id;              /* historical marking: the same id means the same sensor */
     int type;
@@ -47,7 +49,7 @@ typedef struct neatm_genome {
      * lowest input node is then the ground sensor; FOV and range belong to each type. */
     int n_sensors;
     neatm_sensor_gene sensors[NEATM_MAX_SENSOR_GENES];
-    double fov[2], range[2];
+    double fov[NEATM_SENSOR_TYPES], range[NEATM_SENSOR_TYPES];
 
     double fitness;          /* mean over the genome's trials, set by evaluation */
     double score;            /* task performance, set by evaluation */

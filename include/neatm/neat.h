@@ -35,8 +35,8 @@ typedef struct neatm_morph_def {
     neatm_dist fov_range_dist;   /* perturbation of FOV (radians) / range (arena sides) */
     double add_ir;               /* a new sensor is IR with this p, else ultrasonic */
     double new_link_density;     /* new sensor -> each output and hidden node */
-    double weight_sigma[2];      /* new sensor links ~ N(0, sigma), per type */
-    int start_sensors[2];        /* NEAT-M start: how many IR and ultrasonic */
+    double weight_sigma[NEATM_SENSOR_TYPES]; /* new sensor links ~ N(0, sigma), per type */
+    int start_sensors[NEATM_SENSOR_TYPES];   /* NEAT-M start: how many of each type */
     int max_sensors;
     double min_spacing;          /* radians of rim between a new sensor and the others */
     double fov_min, fov_max, range_min, range_max;
@@ -46,7 +46,7 @@ typedef struct neatm_morph_def {
         int type;
         double bearing, orientation;
     } fixed[NEATM_MAX_SENSOR_GENES];
-    double fixed_fov[2], fixed_range[2];
+    double fixed_fov[NEATM_SENSOR_TYPES], fixed_range[NEATM_SENSOR_TYPES];
 } neatm_morph_def;
 
 /* Everything NEAT needs to know; make one with neatm_default_neat_def(). */

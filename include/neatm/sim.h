@@ -16,10 +16,39 @@
 
 #define NEATM_MAX_SENSORS 16
 
+/* Sensor types, indices into neatm_sensor_types(): every part that lists, names, draws or
+ * checks them reads that table. */
+#define NEATM_SENSOR_TYPES 2
 typedef enum neatm_sensor_type {
     NEATM_SENSOR_IR = 0,
     NEATM_SENSOR_ULTRASONIC = 1
 } neatm_sensor_type;
+
+typedef struct neatm_sensor_type_info {
+    const char *name;            /* in files (genomes, summary.json, HTML) and spec keys: "ir" */
+    const char *label;           /* in words: "IR" */
+    const char *colour;          /* in pictures, and in their legends */
+    const char *colour_name;
+    const char *response;        /* what it reads (docs/model.md 3; lib/sim_sensors.c) */
+    double fov_max, range_max;   /* the simulator's limits: FOV in (0, fov_max], range in
+                                  * (0, range_max] */
+    double cone_fill, cone_edge; /* opacity of its cones in the replay page: short, narrow
+                                  * cones are drawn stronger, or they vanish */
+} neatm_sensor_type_info;
+
+/* The row of a type, or NULL for an index outside [0, NEATM_SENSOR_TYPES). */
+NEATM_API const neatm_sensor_type_info *neatm_sensor_types(int type);
+/* The type of that name, or -1. */
+NEATM_API int neatm_sensor_type_named(const char *name);
+
+/* Block types, small to large, indices into neatm_block_types(). */
+#define NEATM_BLOCK_TYPES 3
+typedef struct neatm_block_type_info {
+    const char *name;            /* in files and spec keys: "small" */
+    const char *colour;          /* in pictures, and in their legends */
+    const char *colour_name;
+} neatm_block_type_info;
+NEATM_API const neatm_block_type_info *neatm_block_types(int type);
 
 typedef struct neatm_sensor {
     neatm_sensor_type type;
@@ -32,8 +61,8 @@ typedef struct neatm_sensor {
 typedef struct neatm_morphology {
     int n_sensors;       /* [0, NEATM_MAX_SENSORS] */
     neatm_sensor sensors[NEATM_MAX_SENSORS];
-    double fov[2];       /* per type, (0, pi] (pi + 1e-9 for pi written out); types in use only */
-    double range[2];     /* per type, (0, 1] of the environment size; types in use only */
+    double fov[NEATM_SENSOR_TYPES];   /* per type, (0, pi] (pi + 1e-9 for pi written out); types in use only */
+    double range[NEATM_SENSOR_TYPES]; /* per type, (0, 1] of the environment size; types in use only */
 } neatm_morphology;
 
 /* The fixed Khepera III-like body (docs/model.md section 3, Sensors): ultrasonic at 0, +90,
@@ -65,10 +94,10 @@ typedef struct neatm_sim_def {
     double zone_x0, zone_y0, zone_x1, zone_y1; /* the gathering zone: 0 <= zone_x0 < zone_x1
                                               * <= width, 0 <= zone_y0 < zone_y1 <= height */
     int robots;                              /* [0, 10000] */
-    int blocks[3];                           /* how many small, medium, large; [0, 10000] */
-    double block_size[3];                    /* side lengths; > 0, fits the arena */
-    int block_needed[3];                     /* robots needed to move one; [1, 100000] */
-    double block_value[3];                   /* [0, 1e9] */
+    int blocks[NEATM_BLOCK_TYPES];           /* how many small, medium, large; [0, 10000] */
+    double block_size[NEATM_BLOCK_TYPES];    /* side lengths; > 0, fits the arena */
+    int block_needed[NEATM_BLOCK_TYPES];     /* robots needed to move one; [1, 100000] */
+    double block_value[NEATM_BLOCK_TYPES];   /* [0, 1e9] */
     double robot_diameter;                   /* (0, 0.1], fits the arena */
     double grip_distance;                    /* attach when this close to a block; [0, 0.1] */
     double max_step;                         /* d_max, distance per step; (0, 1] */
