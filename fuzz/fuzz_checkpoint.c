@@ -4,7 +4,7 @@
  * the others go in as they are. */
 #include "neatm/neatm.h"
 #include "reseal.h"
-#include "results.h"
+#include "run_results.h"
 #include "util.h"
 
 #include <stdint.h>
@@ -37,7 +37,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     rec.seed = 42;
     long long evaluations;
     neatm_population *pop = NULL;
-    if (checkpoint_load(path, &def, 50, &st, &rec, &evaluations, &pop, err, sizeof err) == 0)
+    run_columns cols = run_columns_of(neatm_task_find("xor"));
+    if (checkpoint_load(path, &def, &cols, 50, &st, &rec, &evaluations, &pop, err,
+                        sizeof err) == 0)
         neatm_population_destroy(pop);
     free(st.rows);
     free(st.generation_ms);

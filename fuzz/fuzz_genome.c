@@ -7,7 +7,7 @@
  * the simulator's controller with exactly its sensor values. */
 #include "neatm/neatm.h"
 #include "reseal.h"
-#include "task.h"
+#include "task_gathering.h"
 
 #include <stdarg.h>
 

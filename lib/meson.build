@@ -1,8 +1,16 @@
+# The layers, one job a file: neat_* (genomes, networks, populations, their evaluation and
+# extensions), morph_* (NEAT-M's sensor genes), spec_* (experiment specs), task_* (the task
+# registry and the tasks), run_* (the runner and its files), sim_* (the gathering simulator).
 neatm_sources = files(
-  'rng.c', 'util.c', 'genome.c', 'genome_io.c', 'network.c', 'mutation.c', 'neat.c', 'neat_extensions.c', 'eval_backends.c', 'eval_serial.c', 'eval_openmp.c', 'morph.c',
-  'spec.c', 'spec_value.c', 'spec_schema.c', 'spec_load.c',
-  'task_registry.c', 'task_xor.c', 'task_gathering.c', 'results.c', 'experiment.c', 'inspect.c', 'replay.c', 'replay_html.c', 'checkpoint.c',
-  'sim_geom.c', 'sim_grid.c', 'sim_sensors.c', 'sim_world.c', 'sim_svg.c', 'sim_check.c', 'sim_types.c',
+  'rng.c', 'util.c', 'genome.c', 'genome_io.c', 'network.c', 'mutation.c', 'neat.c',
+  'neat_extensions.c', 'neat_eval_backends.c', 'neat_eval_serial.c', 'neat_eval_openmp.c',
+  'neat_inspect.c', 'morph_genes.c',
+  'spec_defaults.c', 'spec_value.c', 'spec_schema.c', 'spec_load.c',
+  'task_registry.c', 'task_xor.c', 'task_gathering.c', 'task_gathering_replay.c',
+  'task_gathering_html.c',
+  'run_results.c', 'run_experiment.c', 'run_checkpoint.c',
+  'sim_geom.c', 'sim_grid.c', 'sim_sensors.c', 'sim_world.c', 'sim_svg.c', 'sim_check.c',
+  'sim_types.c',
 )
 
 # Built once as objects; the tests link the static archive to reach internal functions.

@@ -1,6 +1,6 @@
 /* The NEAT generational loop: evaluation, speciation, fitness sharing, reproduction. */
 #include "neat_internal.h"
-#include "eval_backend.h"
+#include "neat_eval.h"
 #include "neat_extension.h"
 #include "util.h"
 

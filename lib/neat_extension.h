@@ -1,5 +1,5 @@
 /* Extensions of the NEAT core: genes of their own beside the network's, such as NEAT-M's
- * sensor genes (lib/morph.c). The core (neat.c, mutation.c) calls every extension of the
+ * sensor genes (lib/morph_genes.c). The core (neat.c, mutation.c) calls every extension of the
  * table in lib/neat_extensions.c through these hooks and knows nothing of what the genes
  * mean. Each hook does nothing for a def that does not use the extension. */
 #ifndef NEATM_NEAT_EXTENSION_H

@@ -159,24 +159,24 @@ mutant E4 sim_sensors.c 's/n += (j != self) \&/n += (j != self || 1) \&/; s/n +=
 mutant E5 sim_sensors.c 's/double d = near_wall ? cone_to_walls(\&c, w->def.width, w->def.height) : INFINITY;/double d = INFINITY;/' \
     "walls unseen"
 
-mutant P1 morph.c 's/sg->orientation = clamp(sg->orientation + delta, -M_PI \/ 2, M_PI \/ 2);/sg->orientation = sg->orientation + delta;/' \
+mutant P1 morph_genes.c 's/sg->orientation = clamp(sg->orientation + delta, -M_PI \/ 2, M_PI \/ 2);/sg->orientation = sg->orientation + delta;/' \
     "orientation not clamped"
-mutant P2 morph.c 's/g->fov\[type\] = clamp(g->fov\[type\] + delta, m->fov_min, m->fov_max);/g->fov[type] = g->fov[type] + delta;/' \
+mutant P2 morph_genes.c 's/g->fov\[type\] = clamp(g->fov\[type\] + delta, m->fov_min, m->fov_max);/g->fov[type] = g->fov[type] + delta;/' \
     "FOV not clamped"
-mutant P3 morph.c 's/ok = rim_distance(b, g->sensors\[s\].bearing) >= m->min_spacing;/ok = rim_distance(b, g->sensors[s].bearing) >= 0 * m->min_spacing;/' \
+mutant P3 morph_genes.c 's/ok = rim_distance(b, g->sensors\[s\].bearing) >= m->min_spacing;/ok = rim_distance(b, g->sensors[s].bearing) >= 0 * m->min_spacing;/' \
     "new sensors ignore the minimum spacing"
-mutant P4 morph.c 's/if (g->n_sensors <= 1)/if (g->n_sensors < 1)/' \
+mutant P4 morph_genes.c 's/if (g->n_sensors <= 1)/if (g->n_sensors < 1)/' \
     "the last sensor may be removed"
-mutant P5 morph.c 's/return d > M_PI ? 2.0 \* M_PI - d : d;/return d;/' \
+mutant P5 morph_genes.c 's/return d > M_PI ? 2.0 \* M_PI - d : d;/return d;/' \
     "rim distance not folded past pi"
 equivalent P5 "|wrapped bearing difference| <= pi already: the fold never applies"
-mutant P6 morph.c 's/m->c4 \* sb + m->c5 \* so/m->c5 * sb + m->c4 * so/' \
+mutant P6 morph_genes.c 's/m->c4 \* sb + m->c5 \* so/m->c5 * sb + m->c4 * so/' \
     "bearing and orientation coefficients swapped"
-mutant P7 morph.c 's/int type = neatm_rng_chance(rng, m->add_ir) ? 0 : 1;/int type = neatm_rng_chance(rng, m->add_ir) ? 1 : 0;/' \
+mutant P7 morph_genes.c 's/int type = neatm_rng_chance(rng, m->add_ir) ? 0 : 1;/int type = neatm_rng_chance(rng, m->add_ir) ? 1 : 0;/' \
     "add_ir gives ultrasonic"
-mutant P8 morph.c 's/^        w = clamp(w, def->weight_min, def->weight_max);$//' \
+mutant P8 morph_genes.c 's/^        w = clamp(w, def->weight_min, def->weight_max);$//' \
     "new sensor link weights not clamped"
-mutant P9 morph.c 's/sg->node = 2 + s;/sg->node = 1 + s;/' \
+mutant P9 morph_genes.c 's/sg->node = 2 + s;/sg->node = 1 + s;/' \
     "fixed-body sensors name the wrong input nodes"
 
 mutant T1 task_gathering.c 's/t->inputs\[0\] = sensors\[n - 1\];/t->inputs[n - 1] = sensors[n - 1];/; s/memcpy(t->inputs + 1, sensors,/memcpy(t->inputs, sensors,/' \
@@ -192,20 +192,20 @@ mutant T5 task_gathering.c 's/gathering_layout_seed(trial->run_seed, trial->gene
 mutant T6 task_gathering.c 's/e.fitness = f.normalized;/e.fitness = f.raw;/' \
     "fitness not normalised"
 
-mutant X1 experiment.c 's/return g->fitness > than->fitness;/return g->fitness < than->fitness;/' \
+mutant X1 run_experiment.c 's/return g->fitness > than->fitness;/return g->fitness < than->fitness;/' \
     "run champion is the worst genome"
-mutant X2 experiment.c 's/def.trials = spec->epochs;/def.trials = 1;/' \
+mutant X2 task_gathering.c 's/def->trials = p->epochs;/def->trials = 1;/' \
     "one lifetime per genome"
-mutant X3 experiment.c 's/(rec->solved \&\& spec->stop_when_solved)/(rec->solved \&\& 0)/' \
+mutant X3 run_experiment.c 's/(rec->solved \&\& spec->stop_when_solved)/(rec->solved \&\& 0)/' \
     "stop_when_solved ignored"
-mutant X4 experiment.c 's/rec->evaluations = evaluations + i + 1;/rec->evaluations = evaluations + i;/' \
+mutant X4 run_experiment.c 's/rec->evaluations = evaluations + i + 1;/rec->evaluations = evaluations + i;/' \
     "evaluations to solve one short"
-mutant X5 experiment.c 's/row->mean_fitness = sum \/ n;/row->mean_fitness = sum;/' \
+mutant X5 run_experiment.c 's/row->mean_fitness = sum \/ n;/row->mean_fitness = sum;/' \
     "mean fitness is the sum"
 
 mutant C1 util.c 's/} else if (neatm_fnv1a(NEATM_FNV_OFFSET, data, (size_t)(line - data)) != want) {/} else if (0 \&\& neatm_fnv1a(NEATM_FNV_OFFSET, data, (size_t)(line - data)) != want) {/' \
     "checkpoint and run.txt checksums not checked"
-mutant C2 checkpoint.c 's/"record %d %lld %d %d %a %d %a %a\\n"/"record %d %lld %d %d %g %d %g %g\\n"/' \
+mutant C2 run_checkpoint.c 's/"record %d %lld %d %d %a %d %a %a\\n"/"record %d %lld %d %d %g %d %g %g\\n"/' \
     "run record checkpointed rounded"
 
 current="" backup="" child=""

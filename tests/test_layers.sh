@@ -29,11 +29,11 @@ refers_to_none() {
 
 for core in neat.c.o mutation.c.o genome.c.o network.c.o; do
     # The def's defaults include NEAT-M's operator values (neatm_default_neat_def).
-    check "$core knows nothing of NEAT-M's genes" refers_to_none "$core" morph.c.o neatm_default_morph_def
+    check "$core knows nothing of NEAT-M's genes" refers_to_none "$core" morph_genes.c.o neatm_default_morph_def
 done
-for runner in experiment.c.o results.c.o checkpoint.c.o; do
+for runner in run_experiment.c.o run_results.c.o run_checkpoint.c.o; do
     check "$runner calls no task directly" refers_to_none "$runner" task_gathering.c.o
     check "$runner calls no task directly" refers_to_none "$runner" task_xor.c.o
 done
-check "morph.c.o is an extension of the core (it uses it)" bash -c "nm -u '$archive' 2>/dev/null | grep -q neat_add_new_link"
+check "morph_genes.c.o is an extension of the core (it uses it)" bash -c "nm -u '$archive' 2>/dev/null | grep -q neat_add_new_link"
 finish

@@ -1,7 +1,7 @@
 /* The experiment runner: spec -> (method, run) jobs -> populations -> files. */
 #include "neatm/experiment.h"
 #include "neatm/neatm.h"
-#include "results.h"
+#include "run_results.h"
 #include "util.h"
 
 #ifdef _OPENMP

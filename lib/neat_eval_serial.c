@@ -1,5 +1,5 @@
 /* The serial backend: every job in order on the calling thread. */
-#include "eval_backend.h"
+#include "neat_eval.h"
 
 static int serial_accepts(int threads)
 {

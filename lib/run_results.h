@@ -1,6 +1,6 @@
 /* What a run records, and the files it is written to. */
-#ifndef NEATM_RESULTS_H
-#define NEATM_RESULTS_H
+#ifndef NEATM_RUN_RESULTS_H
+#define NEATM_RUN_RESULTS_H
 
 #include "neatm/neat.h"
 #include "neatm/spec.h"

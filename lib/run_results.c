@@ -1,4 +1,4 @@
-#include "results.h"
+#include "run_results.h"
 #include "morph.h"
 #include "neatm/neatm.h"
 #include "util.h"

@@ -1,6 +1,6 @@
 /* The OpenMP backend: the jobs shared out dynamically (their costs differ) among the
  * population's own number of threads, never the process-wide setting. */
-#include "eval_backend.h"
+#include "neat_eval.h"
 
 #ifdef _OPENMP
 #include <omp.h>

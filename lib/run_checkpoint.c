@@ -2,7 +2,7 @@
  * as if it had never stopped. Text with a version line and an FNV-1a checksum at the end; a
  * truncated, corrupted or foreign file is refused with a reason, never half-read. */
 #include "neat_internal.h"
-#include "results.h"
+#include "run_results.h"
 #include "util.h"
 
 #include <errno.h>

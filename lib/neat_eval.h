@@ -1,9 +1,9 @@
 /* Evaluation as jobs: a generation's (genome, trial) pairs are independent jobs, each writing
  * its own result slot, run by a backend. Results are combined in job order afterwards, so no
  * backend and no thread count changes a bit. Adding a backend (MPI, say) is its file and its
- * line in the table of lib/eval_backends.c. */
-#ifndef NEATM_EVAL_BACKEND_H
-#define NEATM_EVAL_BACKEND_H
+ * line in the table of lib/neat_eval_backends.c. */
+#ifndef NEATM_NEAT_EVAL_H
+#define NEATM_NEAT_EVAL_H
 
 #include "neatm/neat.h"
 

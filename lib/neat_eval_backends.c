@@ -1,5 +1,5 @@
 /* The evaluation backends: one thread runs serially, more with OpenMP. */
-#include "eval_backend.h"
+#include "neat_eval.h"
 
 #include <stddef.h>
 
