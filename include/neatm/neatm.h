@@ -3,8 +3,7 @@
 #ifndef NEATM_H
 #define NEATM_H
 
-#define NEATM_VERSION "0.1.0"
-
+#include "neatm/version.h" /* NEATM_VERSION, from meson.build */
 #include "neatm/rng.h"
 #include "neatm/genome.h"
 #include "neatm/network.h"
