@@ -2,7 +2,9 @@ project('neatm', 'c',
   version : '0.1.0',
   license : 'MIT',
   meson_version : '>= 1.0',
-  default_options : ['c_std=c99', 'warning_level=3', 'werror=true',
+  # Warnings are errors in CI, test.sh and scripts/setup.sh (-Dwerror=true), not in users'
+  # builds: a newer compiler's new warning must not stop an install.
+  default_options : ['c_std=c99', 'warning_level=3', 'werror=false',
                      'buildtype=release', 'b_ndebug=if-release'])
 
 cc = meson.get_compiler('c')

@@ -20,6 +20,7 @@ if [ ! -f build-sanitize/build.ninja ]; then
     meson setup build-sanitize --buildtype=debug -Db_sanitize=address,undefined \
         -Db_lundef=false >/dev/null
 fi
+meson configure build-sanitize -Dwerror=true # warnings are errors here, not in users' builds
 ninja -C build-sanitize >/dev/null
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     meson test -C build-sanitize --print-errorlogs

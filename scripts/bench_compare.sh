@@ -35,9 +35,12 @@ trap cleanup EXIT INT TERM
 
 echo "bench_compare: building $ref and the working tree" >&2
 git worktree add -q --detach "$work/ref" "$ref"
-meson setup "$work/ref/build" "$work/ref" --buildtype=release -Dtests=false >/dev/null
+# -Dtests was a boolean before it became a feature option (auto): the ref may be either.
+ref_tests=false
+grep -q "type : 'feature'" "$work/ref/meson_options.txt" && ref_tests=disabled
+meson setup "$work/ref/build" "$work/ref" --buildtype=release -Dtests=$ref_tests >/dev/null
 ninja -C "$work/ref/build" >/dev/null
-meson setup "$work/new" . --buildtype=release -Dtests=false >/dev/null
+meson setup "$work/new" . --buildtype=release -Dtests=disabled >/dev/null
 ninja -C "$work/new" >/dev/null
 ref_bin=$work/ref/build/cli/neatm
 new_bin=$work/new/cli/neatm

@@ -25,5 +25,7 @@ fi
 if [ ! -f build/build.ninja ]; then
     meson setup build --buildtype=release >/dev/null
 fi
+# The tests' build: warnings are errors (meson's default leaves them warnings for users).
+meson configure build -Dwerror=true
 ninja -C build >/dev/null
 echo "setup: built build/cli/neatm"

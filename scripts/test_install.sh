@@ -5,19 +5,36 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 stage=$(mktemp -d)
 trap 'rm -rf "$stage"' EXIT
-meson setup "$stage/build" --prefix="$stage/prefix" --buildtype=release -Dtests=false >/dev/null
+trap 'echo "install: check failed at line $LINENO: $BASH_COMMAND" >&2' ERR
+# A user's machine without Check: pkg-config sees libyaml alone. -Dtests=auto (the default)
+# must still build and install the library and neatm, and say that the tests are skipped.
+mkdir "$stage/pkgconfig"
+cp "$(pkg-config --variable=pcfiledir yaml-0.1)/yaml-0.1.pc" "$stage/pkgconfig/"
+PKG_CONFIG_LIBDIR=$stage/pkgconfig meson setup "$stage/build" --prefix="$stage/prefix" \
+    --buildtype=release >"$stage/setup.log"
+grep -q "Check not found.*unit tests are skipped" "$stage/setup.log"
+# Users' builds: warnings are not errors (build/, the tests' build, has -Dwerror=true).
+option_value() { meson introspect "$1" --buildoptions | python3 -c \
+    "import json, sys; print([o['value'] for o in json.load(sys.stdin) if o['name'] == '$2'][0])"; }
+[ "$(option_value "$stage/build" werror)" = False ]
+[ "$(option_value build werror)" = True ]
 meson install -C "$stage/build" >/dev/null
 pcdir=$(dirname "$(find "$stage/prefix" -name neatm.pc | head -n 1)")
 export PKG_CONFIG_PATH=$pcdir
 cc -std=c99 -Wall -Werror examples/xor_api.c $(pkg-config --cflags --libs neatm) -lm \
     -o "$stage/xor_api"
-libdir=$(pkg-config --variable=libdir neatm)
-LD_LIBRARY_PATH=$libdir "$stage/xor_api" | grep -q "solved in generation"
+export LD_LIBRARY_PATH=$(pkg-config --variable=libdir neatm)
+"$stage/xor_api" | grep -q "solved in generation"
 # A task of its own, against the installed headers and library alone.
 cc -std=c99 -Wall -Werror examples/own_task.c $(pkg-config --cflags --libs neatm) -lm \
     -o "$stage/own_task"
-LD_LIBRARY_PATH=$libdir "$stage/own_task" run examples/own_task.spec "$stage/own" >/dev/null
+"$stage/own_task" run examples/own_task.spec "$stage/own" >/dev/null
 grep -q '"task": "majority"' "$stage/own/summary.json"
 test -x "$stage/prefix/bin/neatm"
 test -f "$stage/prefix/include/neatm/neatm.h"
+# One version, meson.build's, in the installed header and in `neatm --version`.
+version=$(meson introspect "$stage/build" --projectinfo | python3 -c \
+    "import json, sys; print(json.load(sys.stdin)['version'])")
+grep -q "#define NEATM_VERSION \"$version\"" "$stage/prefix/include/neatm/version.h"
+[ "$("$stage/prefix/bin/neatm" --version)" = "neatm $version" ]
 echo "install: 2 passed, 0 failed"

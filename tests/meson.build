@@ -1,4 +1,7 @@
 check_dep = dependency('check', required : get_option('tests'))
+if not check_dep.found()
+  message('Check not found (or -Dtests=disabled): the unit tests are skipped; the library and neatm still build')
+endif
 
 if check_dep.found()
   unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment', 'sim', 'sim_api', 'morph', 'gathering', 'resume', 'motion', 'push', 'energy', 'team']
