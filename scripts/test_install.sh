@@ -37,4 +37,5 @@ version=$(meson introspect "$stage/build" --projectinfo | python3 -c \
     "import json, sys; print(json.load(sys.stdin)['version'])")
 grep -q "#define NEATM_VERSION \"$version\"" "$stage/prefix/include/neatm/version.h"
 [ "$("$stage/prefix/bin/neatm" --version)" = "neatm $version" ]
+grep -qx "version: \"$version\"" CITATION.cff
 echo "install: 2 passed, 0 failed"
