@@ -4,28 +4,28 @@
     python3 analysis/figure2.py RESULTS... [--out DIR]
 
 RESULTS are folders of gathering experiments (one per environment, e.g. from
-specs/table2_env1.spec). Writes DIR/figure2.png and .svg: box plots, per environment and
-method, of each run's average team fitness (the mean fitness of its last generation) and of
-its maximum (the best team's fitness), both normalised to [0, 1] as in equation (2). Prints,
-and writes to DIR/table.md, a two-tailed t-test per environment on both, and our task
-performance beside the paper's.
+specs/table2_env1.spec). Writes DIR/figure2.png (300 dpi), .svg and .pdf: box plots, per
+environment and method, of each run's average team fitness (the mean fitness of its last
+generation) and of its maximum (the best team's fitness), both normalised to [0, 1] as in
+equation (2); each run is a point over its box, and each environment is labelled with its block
+mix, the runs per method (n) and the t-test's p. Prints, and writes to DIR/table.md, our task
+performance beside the paper's and a two-tailed t-test per environment on both fitnesses,
+saying which method is better and whether significantly.
 """
 
 import argparse
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
-from results import METHOD_NAMES, PAPER, load  # noqa: E402
+from plotting import COLORS, ORDER, plt, save_figure  # noqa: E402
+from results import METHOD_NAMES, PAPER, ResultsError, load  # noqa: E402
 
-ORDER = ["neatm", "neat"]
-COLORS = {"neatm": "#1f77b4", "neat": "#ff7f0e"}
+SIGNIFICANCE = 0.05
+MEASURES = [(0, "average", "Average team fitness"), (1, "maximum", "Maximum team fitness")]
 
 
 def per_run(exp, method):
@@ -34,42 +34,86 @@ def per_run(exp, method):
             np.array([r["best_fitness"] for r in runs]))
 
 
-def t_test(a, b):
-    """Two-tailed Student's t-test (Numerical Recipes' ttest, the paper's [13])."""
-    if len(a) < 2 or len(b) < 2:
-        return float("nan"), float("nan")
+def methods_of(exp):
+    """The methods of ORDER that have runs in the folder."""
+    return [m for m in ORDER if exp.runs(m)]
+
+
+def compare(a, b):
+    """Two-tailed Student's t-test (Numerical Recipes' ttest, the paper's [13]) of NEAT-M's
+    runs a against NEAT's b: t and p (None when there is nothing to test), the method with
+    the higher mean, and the verdict: the better method if p < 0.05, else neither."""
+    higher = "NEAT-M" if a.mean() > b.mean() else "NEAT" if b.mean() > a.mean() else "equal"
+    if min(len(a), len(b)) < 2:
+        return {"t": None, "p": None, "higher": higher, "verdict": "n too small"}
+    if np.var(a) == 0 and np.var(b) == 0:
+        return {"t": None, "p": None, "higher": higher, "verdict": "no spread to test"}
     t, p = stats.ttest_ind(a, b, equal_var=True)
-    return float(t), float(p)
+    verdict = higher if p < SIGNIFICANCE else "neither (not significant)"
+    return {"t": float(t), "p": float(p), "higher": higher, "verdict": verdict}
+
+
+def plot_note(a, b):
+    """n and p for the top of an environment's boxes."""
+    c = compare(a, b)
+    n = f"n = {len(a)}, {len(b)}"
+    if c["p"] is None:
+        return f"{n}\n{c['verdict']}"
+    star = " *" if c["p"] < SIGNIFICANCE else ""
+    return f"{n}\np = {c['p']:.2g}{star}"
+
+
+def plot_panel(ax, experiments, which, title):
+    rng = np.random.default_rng(0)  # the points' horizontal jitter, the same every time
+    top = 0.0
+    ticks, labels = [], []
+    for i, exp in enumerate(experiments):
+        methods = methods_of(exp)
+        for j, m in enumerate(methods):
+            values = per_run(exp, m)[which]
+            x = 3 * i + j
+            box = ax.boxplot([values], positions=[x], widths=0.7, patch_artist=True,
+                             showfliers=False,  # every run is drawn as a point anyway
+                             medianprops={"color": "black", "linewidth": 2.2},
+                             whiskerprops={"color": "#333"}, capprops={"color": "#333"})
+            box["boxes"][0].set_facecolor(COLORS[m])
+            box["boxes"][0].set_alpha(0.45)
+            ax.scatter(x + rng.uniform(-0.18, 0.18, len(values)), values, s=14,
+                       color=COLORS[m], edgecolor="black", linewidth=0.5, zorder=3)
+            top = max(top, float(values.max()))
+        center = 3 * i + (len(methods) - 1) / 2
+        ticks.append(center)
+        labels.append(f"{exp.label}\n{exp.mix}")
+        if len(methods) == 2:
+            a, b = per_run(exp, "neatm")[which], per_run(exp, "neat")[which]
+            ax.text(center, 1.0, plot_note(a, b), transform=ax.get_xaxis_transform(),
+                    ha="center", va="top", fontsize=8)
+    ax.set_ylim(bottom=min(0.0, ax.get_ylim()[0]), top=max(top, 1e-3) * 1.35)
+    ax.set_xticks(ticks)
+    ax.set_xticklabels(labels, fontsize=8)
+    ax.set_ylabel("fitness (normalised, equation 2)")
+    ax.set_title(title)
+    ax.grid(axis="y", alpha=0.3)
+
+
+def figure(experiments):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    for ax, (which, _, title) in zip(axes, MEASURES):
+        plot_panel(ax, experiments, which, title)
+    handles = [plt.Rectangle((0, 0), 1, 1, color=COLORS[m], alpha=0.45) for m in ORDER]
+    handles.append(plt.Line2D([], [], color="black", linewidth=2.2))
+    handles.append(plt.Line2D([], [], marker="o", linestyle="", markerfacecolor="white",
+                              markeredgecolor="black", markersize=4))
+    fig.legend(handles, [METHOD_NAMES[m] for m in ORDER] + ["median", "one run"],
+               loc="upper center", ncol=len(handles), frameon=False)
+    fig.text(0.5, -0.02, "n: runs per method (NEAT-M, NEAT); p: two-tailed t-test, "
+             "* p < 0.05. Boxes: quartiles; whiskers: 1.5 IQR.", ha="center", fontsize=8)
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
+    return fig
 
 
 def plot(experiments, out):
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    for ax, which, title in [(axes[0], 0, "Average team fitness"),
-                             (axes[1], 1, "Maximum team fitness")]:
-        data, positions, colors, ticks, labels = [], [], [], [], []
-        for i, exp in enumerate(experiments):
-            methods = [m for m in ORDER if m in exp.methods]
-            for j, m in enumerate(methods):
-                data.append(per_run(exp, m)[which])
-                positions.append(3 * i + j)
-                colors.append(COLORS[m])
-            ticks.append(3 * i + (len(methods) - 1) / 2)
-            labels.append(exp.label)
-        boxes = ax.boxplot(data, positions=positions, widths=0.8, patch_artist=True)
-        for patch, c in zip(boxes["boxes"], colors):
-            patch.set_facecolor(c)
-            patch.set_alpha(0.6)
-        ax.set_xticks(ticks)
-        ax.set_xticklabels(labels)
-        ax.set_ylabel("fitness (normalised, equation 2)")
-        ax.set_title(title)
-        ax.grid(axis="y", alpha=0.3)
-    handles = [plt.Rectangle((0, 0), 1, 1, color=COLORS[m], alpha=0.6) for m in ORDER]
-    axes[1].legend(handles, [METHOD_NAMES[m] for m in ORDER], loc="lower right")
-    fig.tight_layout()
-    for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out, f"figure2.{ext}"), dpi=120)
-    plt.close(fig)
+    return save_figure(figure(experiments), out, "figure2")
 
 
 def champion_of(exp, method):
@@ -84,7 +128,7 @@ def table(experiments):
              "IR + US | champion hidden nodes |",
              "|---|---|---|---|---|---|---|---|---|"]
     for exp in experiments:
-        for m in [m for m in ORDER if m in exp.methods]:
+        for m in methods_of(exp):
             runs = exp.runs(m)
             perf = np.array([r["best_task_performance"] for r in runs])
             best = champion_of(exp, m)
@@ -98,22 +142,26 @@ def table(experiments):
                 f"| {best['best_generation'] if best else '?'} / "
                 f"{paper[1] if paper else 'n/a'} | {ir} + {len(sensors) - ir} | {hidden} |")
     lines += ["", "| environment | fitness | NEAT-M mean | NEAT mean | t | p (two-tailed) "
-              "| which is better (p < 0.05) |", "|---|---|---|---|---|---|---|"]
+              "| higher mean | which is better (p < 0.05) |", "|---|---|---|---|---|---|---|---|"]
     for exp in experiments:
-        if not all(m in exp.methods for m in ORDER):
+        if methods_of(exp) != ORDER:
             continue
-        for which, name in [(0, "average"), (1, "maximum")]:
+        for which, name, _ in MEASURES:
             a, b = per_run(exp, "neatm")[which], per_run(exp, "neat")[which]
-            t, p = t_test(a, b)
-            if p != p:  # nan: fewer than two runs a side, or no spread at all
-                better = "n too small" if min(len(a), len(b)) < 2 else "no spread to test"
-            elif p >= 0.05:
-                better = "neither (not significant)"
-            else:
-                better = "NEAT-M" if a.mean() > b.mean() else "NEAT"
+            c = compare(a, b)
+            t = "-" if c["t"] is None else f"{c['t']:.2f}"
+            p = "-" if c["p"] is None else f"{c['p']:.3g}"
             lines.append(f"| {exp.label} | {name} | {a.mean():.3f} | {b.mean():.3f} "
-                         f"| {t:.2f} | {p:.3g} | {better} |")
+                         f"| {t} | {p} | {c['higher']} | {c['verdict']} |")
     return "\n".join(lines) + "\n"
+
+
+def write_text(path, text):
+    """PATH holding TEXT, written under a temporary name and renamed."""
+    tmp = f"{path}.tmp.{os.getpid()}"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
 
 
 def main(argv=None):
@@ -121,14 +169,17 @@ def main(argv=None):
     parser.add_argument("results", nargs="+", help="results folders of gathering runs")
     parser.add_argument("--out", default=".", help="where the figure and table go")
     args = parser.parse_args(argv)
-    experiments = load(args.results)
+    try:
+        experiments = load(args.results)
+        text = table(experiments)
+    except ResultsError as e:
+        print(f"figure2.py: {e}", file=sys.stderr)
+        sys.exit(2)
     os.makedirs(args.out, exist_ok=True)
     plot(experiments, args.out)
-    text = table(experiments)
-    with open(os.path.join(args.out, "table.md"), "w") as f:
-        f.write(text)
+    write_text(os.path.join(args.out, "table.md"), text)
     sys.stdout.write(text)
-    print(f"wrote {os.path.join(args.out, 'figure2.png')}, .svg and table.md")
+    print(f"wrote {os.path.join(args.out, 'figure2.png')}, .svg, .pdf and table.md")
 
 
 if __name__ == "__main__":

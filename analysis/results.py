@@ -1,8 +1,26 @@
-"""Reading a `neatm run` results folder: summary.json and each run's generations.csv."""
+#!/usr/bin/env python3
+"""Reading `neatm run` results folders: summary.json and each run's generations.csv.
 
+An importable module (the standard library alone, pandas if it is there):
+
+    import sys; sys.path.insert(0, "analysis")
+    import results
+    df = results.frame(["results/table2_env1", "results/table2_env3"])
+
+gives one table in long format: a row for every generation of every run, with the columns of
+generations.csv plus folder, environment, blocks, method, run and best_so_far_fitness. With
+pandas it is a DataFrame; without it, a list of dicts (and a message saying so on stderr).
+
+As a script it writes that table as CSV:
+
+    python3 analysis/results.py RESULTS... --csv FILE
+"""
+
+import argparse
 import csv
 import json
 import os
+import sys
 
 # The paper's Table II, and its reported results (section VI), per environment.
 ENVIRONMENTS = {
@@ -18,6 +36,21 @@ PAPER = {
 }
 METHOD_NAMES = {"neatm": "NEAT-M", "neat": "NEAT"}
 
+# The long table's own columns, before generations.csv's.
+KEY_COLUMNS = ["folder", "environment", "blocks", "method", "run"]
+
+
+def number(text):
+    """A CSV cell: an int when it is written as one (generation, species), else a float."""
+    try:
+        return int(text)
+    except ValueError:
+        return float(text)
+
+
+class ResultsError(Exception):
+    """A folder that is not a (complete) neatm results folder; the message names the file."""
+
 
 class Experiment:
     """One results folder: the summary and, per method, each run's rows."""
@@ -29,14 +62,16 @@ class Experiment:
             with open(path) as f:
                 self.summary = json.load(f)
         except (OSError, ValueError) as e:
-            raise SystemExit(f"{path}: not a neatm results folder ({e})")
-        blocks = self.summary.get("blocks")
-        if blocks is None:
-            raise SystemExit(f"{path}: not a gathering experiment (no blocks)")
-        self.blocks = (blocks["small"], blocks["medium"], blocks["large"])
+            raise ResultsError(f"{path}: not a neatm results folder ({e})") from None
+        try:
+            blocks = self.summary["blocks"]
+            self.blocks = (blocks["small"], blocks["medium"], blocks["large"])
+            self.records = self.summary["records"]
+            self.methods = list(self.summary["methods"])
+        except (KeyError, TypeError) as e:
+            raise ResultsError(f"{path}: not a gathering experiment's summary (no {e})") from None
         self.environment = ENVIRONMENTS.get(self.blocks)
-        self.records = self.summary["records"]
-        self.methods = list(self.summary["methods"])
+        self._rows = {}
 
     @property
     def label(self):
@@ -44,16 +79,100 @@ class Experiment:
             return f"env {self.environment}"
         return "{} / {} / {}".format(*self.blocks)
 
+    @property
+    def mix(self):
+        """The block mix, as the paper's Table II gives it."""
+        return "{} small, {} medium, {} large".format(*self.blocks)
+
     def runs(self, method):
         return [r for r in self.records if r["method"] == method]
 
     def rows(self, method, run):
+        """The run's generations.csv as dicts of floats (read once)."""
+        key = (method, run)
+        if key not in self._rows:
+            self._rows[key] = self._read_rows(method, run)
+        return self._rows[key]
+
+    def _read_rows(self, method, run):
         path = os.path.join(self.folder, method, f"run-{run:02d}", "generations.csv")
-        with open(path) as f:
-            return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        try:
+            with open(path, newline="") as f:
+                rows = [{k: number(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        except (OSError, ValueError, TypeError) as e:
+            raise ResultsError(f"{path}: cannot read the run's generations ({e})") from None
+        if not rows:
+            raise ResultsError(f"{path}: no generations")
+        return rows
 
 
 def load(folders):
+    """Experiments of the folders, in environment order."""
     experiments = [Experiment(f) for f in folders]
     experiments.sort(key=lambda e: (e.environment or 99, e.label))
     return experiments
+
+
+def records(folders):
+    """Every generation of every run of the folders, as dicts: the long table."""
+    out = []
+    for exp in load(folders):
+        for m in exp.methods:
+            for r in exp.runs(m):
+                best_so_far = float("-inf")
+                for row in exp.rows(m, r["run"]):
+                    best_so_far = max(best_so_far, row["best_fitness"])
+                    out.append({"folder": exp.folder, "environment": exp.environment or "",
+                                "blocks": "/".join(map(str, exp.blocks)), "method": m,
+                                "run": r["run"], **row, "best_so_far_fitness": best_so_far})
+    return out
+
+
+def frame(folders):
+    """The long table as a pandas DataFrame, or as a list of dicts if pandas is missing."""
+    rows = records(folders)
+    try:
+        import pandas
+    except ImportError:
+        print("results.frame: pandas is not installed, so this is a list of dicts, one per "
+              "generation of each run (pip install pandas for a DataFrame)", file=sys.stderr)
+        return rows
+    return pandas.DataFrame(rows)
+
+
+def write_csv(rows, path):
+    """The long table (from records()) as CSV, written under a temporary name and renamed."""
+    columns = list(rows[0]) if rows else KEY_COLUMNS
+    tmp = f"{path}.tmp.{os.getpid()}"
+    try:
+        with open(tmp, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=columns, lineterminator="\n")
+            writer.writeheader()
+            writer.writerows(rows)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("results", nargs="+", help="results folders of gathering runs")
+    parser.add_argument("--csv", required=True, help="the long-format CSV to write")
+    args = parser.parse_args(argv)
+    try:
+        rows = records(args.results)
+    except ResultsError as e:
+        print(f"results.py: {e}", file=sys.stderr)
+        sys.exit(2)
+    try:
+        write_csv(rows, args.csv)
+    except OSError as e:
+        print(f"results.py: cannot write {args.csv}: {e.strerror}", file=sys.stderr)
+        sys.exit(1)
+    print(f"wrote {args.csv}: {len(rows)} rows")
+
+
+if __name__ == "__main__":
+    main()

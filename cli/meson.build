@@ -1,2 +1,10 @@
+# `neatm report` finds the analysis scripts installed beside the binary, else in the source
+# tree (a binary in the build tree), else where meson install put them.
+datadir_neatm = get_option('datadir') / 'neatm'
+report_args = [
+  '-DNEATM_DATADIR_FROM_PREFIX="@0@"'.format(datadir_neatm),
+  '-DNEATM_SOURCE_DIR="@0@"'.format(meson.project_source_root()),
+  '-DNEATM_INSTALLED_DATADIR="@0@"'.format(get_option('prefix') / datadir_neatm),
+]
 neatm_exe = executable('neatm', 'neatm.c', 'bench.c', dependencies : [neatm_dep, omp_dep, m_dep],
-  install : true)
+  c_args : report_args, install : true)

@@ -4,10 +4,21 @@
 set -u
 neatm=$1
 src=$2
-if ! python3 -c "import numpy, scipy, matplotlib" 2>/dev/null; then
-    echo "numpy, scipy or matplotlib missing: pip install -r analysis/requirements.txt"
+# The Python `neatm report` uses: $NEATM_PYTHON, else scripts/setup.sh's .venv, else python3.
+if [ -n "${NEATM_PYTHON:-}" ]; then
+    python=$NEATM_PYTHON
+elif [ -x "$src/.venv/bin/python3" ]; then
+    python=$src/.venv/bin/python3
+else
+    python=python3
+fi
+if ! "$python" -c "import numpy, scipy, matplotlib" 2>/dev/null; then
+    echo "numpy, scipy or matplotlib missing in $python: run scripts/setup.sh"
     exit 77 # meson: skipped (test.sh installs them)
 fi
+python3() { command "$python" "$@"; } # every check below runs that Python, in bash -c too
+export python
+export -f python3
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/neatm-test-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 trap 'exit 130' INT # a signal's exit runs the EXIT trap too (meson stops a test with TERM)
@@ -31,7 +42,7 @@ done
 
 check "figure2.py runs" python3 "$src/analysis/figure2.py" "$tmp/env3" "$tmp/env1" --out "$tmp/fig"
 cp "$tmp/out" "$tmp/figure2.out"
-for f in figure2.png figure2.svg table.md; do
+for f in figure2.png figure2.svg figure2.pdf table.md; do
     check "figure2.py wrote $f" test -s "$tmp/fig/$f"
 done
 check "the table lists both environments in order, both methods, beside the paper" python3 -c "
@@ -73,5 +84,108 @@ check "curves.py wrote the figure" test -s "$tmp/fig/curves.png"
 check "a folder that is not a results folder is refused" bash -c \
     "! python3 '$src/analysis/figure2.py' '$tmp' --out '$tmp/x' 2>&1 | grep -q 'not a neatm results folder' && exit 1;
      ! python3 '$src/analysis/figure2.py' '$tmp' --out '$tmp/x' >/dev/null 2>&1"
+
+# A single run a method: the t-tests have nothing to test.
+cat >"$tmp/single.spec" <<EOF2
+include: $tmp/env1.spec
+runs: 1
+EOF2
+check "a real run of one run a method" "$neatm" run "$tmp/single.spec" --out "$tmp/single" --quiet
+
+# neatm report: every file, from two environments and the single run.
+check "neatm report runs" "$neatm" report "$tmp/env1" "$tmp/env3" "$tmp/single" --out "$tmp/report"
+for f in figure2.png figure2.svg figure2.pdf curves.png curves.svg curves.pdf table.md \
+    generations.csv report.md report.html; do
+    check "neatm report wrote $f" test -s "$tmp/report/$f"
+done
+check "report.html is self-contained: every image inlined, nothing fetched" python3 -c "
+import re
+page = open('$tmp/report/report.html').read()
+sources = re.findall(r'(?:src|href)\s*=\s*[\"\x27]([^\"\x27]*)', page)
+assert len(sources) == 2, sources   # Figure 2 and the curves
+assert all(s.startswith('data:image/png;base64,') for s in sources), [s[:40] for s in sources]
+assert not re.search(r'<(link|script|iframe|object|embed)', page), 'an element that may fetch'
+assert 'url(' not in page and '@import' not in page
+"
+check "report.md: the table's rows, each environment and method, and both t-tests" python3 -c "
+text = open('$tmp/report/report.md').read()
+cells = [[c.strip() for c in l.split('|')[1:3]] for l in text.splitlines() if l.startswith('| env ')]
+methods = [c for c in cells if c[1] in ('NEAT-M', 'NEAT')]
+assert methods == [['env 1', 'NEAT-M'], ['env 1', 'NEAT']] * 2 + [['env 3', 'NEAT-M'], ['env 3', 'NEAT']], methods
+tests = [c for c in cells if c[1] in ('average', 'maximum')]
+assert len(tests) == 6, tests
+assert '![' in text and '| 65% |' in text
+"
+check "a single run says 'n too small', never nan" python3 -c "
+text = open('$tmp/report/table.md').read()
+assert 'nan' not in text.lower(), text
+rows = [l for l in text.splitlines() if l.rstrip().endswith('| n too small |')]
+assert len(rows) == 2, text   # the single run's average and maximum
+"
+check "the figures show what the issue asks" python3 "$src/tests/analysis_figures.py" "$src" \
+    "$tmp/env1" "$tmp/env3" "$tmp/single" "$tmp/report"
+
+# The long table: every generation of every run, with method and run columns.
+check "generations.csv: one row per generation of each run, method and run columns" python3 -c "
+import csv, json
+rows = list(csv.DictReader(open('$tmp/report/generations.csv')))
+want = 0
+for d in ('env1', 'env3', 'single'):
+    s = json.load(open('$tmp/' + d + '/summary.json'))
+    want += sum(r['generations'] for r in s['records'])
+assert len(rows) == want, (len(rows), want)
+assert {'method', 'run', 'generation', 'best_fitness', 'best_so_far_fitness'} <= set(rows[0])
+assert {r['method'] for r in rows} == {'neatm', 'neat'}
+"
+check "results.py: importable, one DataFrame with pandas, else a list of dicts and a message" \
+    python3 -c "
+import importlib.util, io, sys, contextlib
+sys.path.insert(0, '$src/analysis')
+import results
+folders = ['$tmp/env1', '$tmp/env3']
+n = len(results.records(folders))
+if importlib.util.find_spec('pandas'):
+    df = results.frame(folders)
+    assert type(df).__name__ == 'DataFrame' and len(df) == n, type(df)
+    assert sorted(df['run'].unique()) == [0, 1, 2] and set(df['method']) == {'neatm', 'neat'}
+sys.modules['pandas'] = None   # as if pandas were not installed
+err = io.StringIO()
+with contextlib.redirect_stderr(err):
+    rows = results.frame(folders)
+assert isinstance(rows, list) and len(rows) == n and 'pandas is not installed' in err.getvalue()
+"
+check "results.py --csv writes the long table" python3 "$src/analysis/results.py" "$tmp/env1" \
+    --csv "$tmp/long.csv"
+check "results.py's CSV is the report's for the same folders" python3 -c "
+import csv
+a = list(csv.DictReader(open('$tmp/long.csv')))
+b = [r for r in csv.DictReader(open('$tmp/report/generations.csv')) if r['folder'] == '$tmp/env1']
+assert a == b and a, (len(a), len(b))
+"
+
+# Broken input: a clear message naming the problem, a non-zero exit, no report written.
+check "neatm report without a folder is a usage error" exits_saying 2 "expects at least one" \
+    "$neatm" report
+check "neatm report on a folder that is not a results folder" exits_saying 2 \
+    "$tmp/summary.json: not a neatm results folder" "$neatm" report "$tmp" --out "$tmp/broken"
+cp -r "$tmp/env1" "$tmp/torn"
+rm "$tmp/torn/neat/run-01/generations.csv"
+check "neatm report on a folder with a run's generations.csv missing" exits_saying 2 \
+    "torn/neat/run-01/generations.csv: cannot read" "$neatm" report "$tmp/torn" --out "$tmp/broken"
+check "nothing written for broken input" test ! -e "$tmp/broken"
+with_python() { # with_python PYTHON COMMAND...: the command with NEATM_PYTHON set
+    local p=$1
+    shift
+    NEATM_PYTHON=$p "$@"
+}
+check "neatm report with a Python that cannot be run" exits_saying 3 \
+    "cannot run NEATM_PYTHON's Python '$tmp/no-python'" \
+    with_python "$tmp/no-python" "$neatm" report "$tmp/env1" --out "$tmp/broken"
+printf '#!/bin/sh\nexec "%s" -S "$@"\n' "$(type -P "$python")" >"$tmp/bare-python"
+chmod +x "$tmp/bare-python" # -S: no site-packages, so no numpy, scipy or matplotlib
+check "neatm report with a Python that lacks the packages names them" exits_saying 3 \
+    "lacks numpy, scipy, matplotlib" \
+    with_python "$tmp/bare-python" "$neatm" report "$tmp/env1" --out "$tmp/broken"
+check "still nothing written" test ! -e "$tmp/broken"
 
 finish
