@@ -3,7 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(gcc meson ninja-build pkg-config check libyaml-dev python3)
+# graphviz: `dot` draws what `neatm inspect --dot` prints.
+packages=(gcc meson ninja-build pkg-config check libyaml-dev python3 python3-venv graphviz)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -16,10 +17,15 @@ if [ ${#missing[@]} -gt 0 ]; then
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
-# The analysis scripts' Python packages, pinned.
-if ! python3 -c "import numpy, scipy, matplotlib" 2>/dev/null; then
-    echo "setup: installing analysis/requirements.txt"
-    python3 -m pip install -q -r analysis/requirements.txt 2>&1 | grep -v "^WARNING: Running pip as" || true
+# The analysis scripts' Python packages, pinned, in a virtual environment of the repository:
+# Debian 12 refuses pip installs into the system Python. `neatm report` and the tests use
+# .venv/bin/python3 (NEATM_PYTHON overrides). Made again when requirements.txt changes.
+if ! cmp -s analysis/requirements.txt .venv/requirements.txt; then
+    echo "setup: installing analysis/requirements.txt into .venv"
+    rm -rf .venv
+    python3 -m venv .venv
+    .venv/bin/python3 -m pip install -q -r analysis/requirements.txt
+    cp analysis/requirements.txt .venv/requirements.txt
 fi
 
 if [ ! -f build/build.ninja ]; then
