@@ -21,3 +21,10 @@ subdir('lib')
 subdir('cli')
 subdir('examples')
 subdir('tests')
+
+# The paper's specs and the analysis scripts, so that `neatm run PREFIX/share/neatm/specs/...`
+# and `neatm report` work outside the repository.
+install_subdir('specs', install_dir : get_option('datadir') / 'neatm')
+install_subdir('analysis', install_dir : get_option('datadir') / 'neatm',
+  exclude_directories : ['__pycache__'])
+install_data('LICENSE', 'CITATION.cff', install_dir : get_option('datadir') / 'doc' / 'neatm')

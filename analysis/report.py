@@ -83,6 +83,8 @@ def sections(experiments, table_md):
         ("img", ("curves.png", "Fitness, sensors, range and FOV over generations")),
         ("p", curves.CAPTION + " Also curves.svg and curves.pdf."),
         ("h2", "Data"),
+        ("p", "Made by `neatm report` with the analysis scripts in "
+              f"`{os.path.dirname(os.path.abspath(__file__))}`."),
         ("p", "generations.csv: every generation of every run in long format (folder, "
               "environment, blocks, method, run, then generations.csv's columns and "
               "best_so_far_fitness); analysis/results.py's frame() loads the same as a pandas "

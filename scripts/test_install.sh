@@ -38,4 +38,33 @@ version=$(meson introspect "$stage/build" --projectinfo | python3 -c \
 grep -q "#define NEATM_VERSION \"$version\"" "$stage/prefix/include/neatm/version.h"
 [ "$("$stage/prefix/bin/neatm" --version)" = "neatm $version" ]
 grep -qx "version: \"$version\"" CITATION.cff
+# Outside the repository: the installed specs run, and `neatm report` uses the installed
+# analysis scripts (the report names the folder it ran them from).
+share=$stage/prefix/share/neatm
+neatm=$stage/prefix/bin/neatm
+repo=$PWD
+mkdir "$stage/elsewhere"
+cd "$stage/elsewhere"
+"$neatm" run "$share/specs/xor.spec" --runs 1 --generations 3 --out xor --quiet
+test -s xor/summary.json
+cat >tiny.spec <<EOF
+include: $share/specs/table2_env3.spec
+runs: 2
+generations: 2
+epochs: 1
+sim:
+  steps: 100
+neat:
+  population: 6
+EOF
+"$neatm" run tiny.spec --out tiny --quiet
+if [ -z "${NEATM_PYTHON:-}" ] && [ -x "$repo/.venv/bin/python3" ]; then
+    export NEATM_PYTHON=$repo/.venv/bin/python3
+fi
+"$neatm" report tiny --out report >/dev/null
+test -s report/report.html
+grep -qF "analysis scripts in \`$share/analysis\`" report/report.md
+# Graphviz (scripts/setup.sh installs it) draws what inspect --dot prints.
+"$neatm" inspect tiny/neatm/run-00/champion.genome --dot | dot -Tsvg -o network.svg
+grep -q "<svg" network.svg
 echo "install: 2 passed, 0 failed"
