@@ -123,7 +123,8 @@ static const char usage_report[] =
     "all of it as report.md and as one self-contained report.html.\n"
     "It runs the analysis scripts (report.py) with a Python that has numpy, scipy and\n"
     "matplotlib: $NEATM_PYTHON, else the .venv that scripts/setup.sh makes in the source\n"
-    "tree, else python3 on PATH. The scripts are those installed with neatm\n"
+    "tree (the one beside the scripts, else the one neatm was built from), else python3 on\n"
+    "PATH. The scripts are those installed with neatm\n"
     "(PREFIX/share/neatm/analysis), else the source tree's.\n"
     "exit status: 0 done, 1 could not write, 2 usage or not a results folder, 3 Python, a\n"
     "package or the scripts missing\n";
@@ -774,14 +775,17 @@ static int cmd_report(int argc, char **argv)
         return EXIT_NO_PYTHON;
     }
     snprintf(script, sizeof script, "%s/report.py", analysis);
-    /* The Python: $NEATM_PYTHON, else scripts/setup.sh's .venv beside the scripts' folder,
-     * else python3 on PATH. */
+    /* The Python: $NEATM_PYTHON, else scripts/setup.sh's .venv beside the scripts' folder
+     * (the source tree's), else the .venv of the source tree neatm was built from (an
+     * installed neatm on the machine that built it), else python3 on PATH. */
     const char *python = getenv("NEATM_PYTHON");
     const char *from = python && python[0] ? "NEATM_PYTHON's " : "";
-    if (!from[0])
-        python = usable_file(venv, sizeof venv, analysis, "../.venv/bin/python3", X_OK)
-                     ? venv
-                     : "python3";
+    if (!from[0]) {
+        python = "python3";
+        if (usable_file(venv, sizeof venv, analysis, "../.venv/bin/python3", X_OK) ||
+            usable_file(venv, sizeof venv, NEATM_SOURCE_DIR, ".venv/bin/python3", X_OK))
+            python = venv;
+    }
     char **args = malloc((size_t)(argc + 3) * sizeof *args);
     if (!args) {
         fprintf(stderr, "neatm report: out of memory\n");

@@ -42,7 +42,6 @@ grep -qx "version: \"$version\"" CITATION.cff
 # analysis scripts (the report names the folder it ran them from).
 share=$stage/prefix/share/neatm
 neatm=$stage/prefix/bin/neatm
-repo=$PWD
 mkdir "$stage/elsewhere"
 cd "$stage/elsewhere"
 "$neatm" run "$share/specs/xor.spec" --runs 1 --generations 3 --out xor --quiet
@@ -58,9 +57,7 @@ neat:
   population: 6
 EOF
 "$neatm" run tiny.spec --out tiny --quiet
-if [ -z "${NEATM_PYTHON:-}" ] && [ -x "$repo/.venv/bin/python3" ]; then
-    export NEATM_PYTHON=$repo/.venv/bin/python3
-fi
+# (Its Python: NEATM_PYTHON, else the .venv of the source tree it was built from.)
 "$neatm" report tiny --out report >/dev/null
 test -s report/report.html
 grep -qF "analysis scripts in \`$share/analysis\`" report/report.md
