@@ -9,10 +9,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-docs/results/runs}
 neatm=${NEATM:-build/cli/neatm}
+python=${NEATM_PYTHON:-.venv/bin/python3} # the analysis packages: scripts/setup.sh's .venv
 scale=(--runs "${RUNS:-10}" --generations "${GENERATIONS:-20}" --set neat.population="${POPULATION:-100}"
        --set epochs="${EPOCHS:-2}" --set sim.steps="${STEPS:-3000}")
 for env in 1 2 3; do
     "$neatm" run "specs/table2_env$env.spec" "${scale[@]}" --out "$out/env$env" --resume --quiet
 done
-python3 analysis/figure2.py "$out/env1" "$out/env2" "$out/env3" --out docs/results
-python3 analysis/curves.py "$out/env1" "$out/env2" "$out/env3" --out docs/results
+"$python" analysis/figure2.py "$out/env1" "$out/env2" "$out/env3" --out docs/results
+"$python" analysis/curves.py "$out/env1" "$out/env2" "$out/env3" --out docs/results

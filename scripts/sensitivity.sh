@@ -10,6 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-docs/results/sensitivity/runs}
 neatm=${NEATM:-build/cli/neatm}
+python=${NEATM_PYTHON:-.venv/bin/python3} # the analysis packages: scripts/setup.sh's .venv
 # The scale: the same for every setting (see the README there for what it is against the paper).
 scale=(--runs "${RUNS:-4}" --generations "${GENERATIONS:-15}" --set neat.population="${POPULATION:-30}"
        --set epochs="${EPOCHS:-2}" --set sim.steps="${STEPS:-3000}")
@@ -43,4 +44,4 @@ for entry in "${settings[@]}"; do
         rm -f "$dir/.running"
     done
 done
-python3 analysis/sensitivity.py "$out" --out docs/results/sensitivity
+"$python" analysis/sensitivity.py "$out" --out docs/results/sensitivity
