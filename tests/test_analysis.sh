@@ -187,5 +187,8 @@ check "neatm report with a Python that lacks the packages names them" exits_sayi
     "lacks numpy, scipy, matplotlib" \
     with_python "$tmp/bare-python" "$neatm" report "$tmp/env1" --out "$tmp/broken"
 check "still nothing written" test ! -e "$tmp/broken"
+check "a report folder that cannot be made is named, with the reason" exits_saying 1 \
+    "cannot write the report to .*summary.json/x: Not a directory" \
+    "$neatm" report "$tmp/env1" --out "$tmp/env1/summary.json/x"
 
 finish
