@@ -109,9 +109,11 @@ assert 'url(' not in page and '@import' not in page
 "
 check "report.md: the table's rows, each environment and method, and both t-tests" python3 -c "
 text = open('$tmp/report/report.md').read()
-cells = [[c.strip() for c in l.split('|')[1:3]] for l in text.splitlines() if l.startswith('| env ')]
+rows = [l for l in text.splitlines() if l.startswith('| env ')]
+cells = [[c.strip() for c in l.split('|')[1:3]] for l in rows]
 methods = [c for c in cells if c[1] in ('NEAT-M', 'NEAT')]
-assert methods == [['env 1', 'NEAT-M'], ['env 1', 'NEAT']] * 2 + [['env 3', 'NEAT-M'], ['env 3', 'NEAT']], methods
+env1, env3 = [['env 1', 'NEAT-M'], ['env 1', 'NEAT']], [['env 3', 'NEAT-M'], ['env 3', 'NEAT']]
+assert methods == env1 * 2 + env3, methods   # env1 and the single run (also env 1), env3
 tests = [c for c in cells if c[1] in ('average', 'maximum')]
 assert len(tests) == 6, tests
 assert '![' in text and '| 65% |' in text
