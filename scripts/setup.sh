@@ -19,11 +19,11 @@ fi
 
 # The analysis scripts' Python packages, pinned, in a virtual environment of the repository:
 # Debian 12 refuses pip installs into the system Python. `neatm report` and the tests use
-# .venv/bin/python3 (NEATM_PYTHON overrides). Made again when requirements.txt changes.
+# .venv/bin/python3 (NEATM_PYTHON overrides). Installed again when requirements.txt changes
+# (the copy in .venv says what it holds); a .venv already there is kept and added to.
 if ! cmp -s analysis/requirements.txt .venv/requirements.txt; then
     echo "setup: installing analysis/requirements.txt into .venv"
-    rm -rf .venv
-    python3 -m venv .venv
+    [ -x .venv/bin/python3 ] || python3 -m venv .venv
     .venv/bin/python3 -m pip install -q -r analysis/requirements.txt
     cp analysis/requirements.txt .venv/requirements.txt
 fi
