@@ -47,10 +47,13 @@ import results  # noqa: E402
 from results import METHOD_NAMES  # noqa: E402
 
 
+def runs_of(n):
+    return f"{n} run" if n == 1 else f"{n} runs"
+
+
 def describe(exp):
-    def runs(n):
-        return f"{n} run" if n == 1 else f"{n} runs"
-    counts = ", ".join(f"{runs(len(exp.runs(m)))} of {METHOD_NAMES.get(m, m)}"
+    """A results folder in one line: its environment, block mix, runs and generations."""
+    counts = ", ".join(f"{runs_of(len(exp.runs(m)))} of {METHOD_NAMES.get(m, m)}"
                        for m in exp.methods)
     gens = exp.summary.get("generations", "?")
     return f"`{exp.folder}`: {exp.label}, {exp.mix} blocks; {counts}; {gens} generations"
