@@ -11,6 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-docs/results/energy}
 neatm=${NEATM:-build/cli/neatm}
+python=${NEATM_PYTHON:-.venv/bin/python3} # the analysis packages: scripts/setup.sh's .venv
 steps=${STEPS:-3000}
 scale=(--runs "${RUNS:-5}" --generations "${GENERATIONS:-20}"
        --set neat.population="${POPULATION:-100}" --set epochs="${EPOCHS:-2}"
@@ -19,4 +20,4 @@ battery=(--set energy.capacity="${CAPACITY:-$steps}" --set energy.per_sensor="${
          --set energy.per_range="${PER_RANGE:-0.25}" --set energy.per_fov="${PER_FOV:-0.1}")
 "$neatm" run specs/table2_env1.spec "${scale[@]}" --out "$out/off" --resume --quiet
 "$neatm" run specs/table2_env1.spec "${scale[@]}" "${battery[@]}" --out "$out/on" --resume --quiet
-python3 analysis/energy.py "$out/off" "$out/on" --out "$out"
+"$python" analysis/energy.py "$out/off" "$out/on" --out "$out"

@@ -10,9 +10,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-docs/results/swarm}
 neatm=${NEATM:-build/cli/neatm}
+python=${NEATM_PYTHON:-.venv/bin/python3} # the analysis packages: scripts/setup.sh's .venv
 scale=(--runs "${RUNS:-2}" --generations "${GENERATIONS:-15}"
        --set neat.population="${POPULATION:-30}" --set epochs="${EPOCHS:-1}"
        --set sim.steps="${STEPS:-5000}")
 "$neatm" run specs/table2_env1.spec "${scale[@]}" --out "$out/env1" --resume --quiet
 "$neatm" run specs/swarm.spec "${scale[@]}" --out "$out/swarm" --resume --quiet
-python3 analysis/swarm.py "$out/env1" "$out/swarm" --out "$out"
+"$python" analysis/swarm.py "$out/env1" "$out/swarm" --out "$out"
