@@ -56,7 +56,7 @@ mutant N11 neat.c 's/if (!pop->has_champion || best->fitness > pop->champion->fi
     "population champion never replaced"
 mutant N12 neat.c 's/def->survival_threshold \* members - 1e-9/(def->survival_threshold + 1.0) * members - 1e-9/' \
     "every member may be a parent"
-mutant N13 neat.c 's/trial.trial = k % trials;/trial.trial = 0;/' \
+mutant N13 neat.c 's/trial.trial = k % e->trials;/trial.trial = 0;/' \
     "every epoch of a generation gets the same layout"
 mutant N14 neat.c 's/pop->rng.s\[k\] = (uint64_t)r\[k\];/(void)r[k];/' \
     "a read population keeps a fresh random state"
@@ -94,7 +94,7 @@ mutant G3 genome_io.c 's/if (g->n_nodes \&\& g->node_id\[g->n_nodes - 1\] >= id)
     "node order not checked"
 mutant G4 genome_io.c 's/^\( *\)g->node_kind\[s\] == NEATM_NODE_OUTPUT)$/\10)/' \
     "links out of an output accepted"
-mutant G5 genome_io.c 's/if (k < 0 || g->node_kind\[k\] != NEATM_NODE_INPUT)/if (k < 0)/' \
+mutant G5 morph_genes.c 's/if (k < 0 || g->node_kind\[k\] != NEATM_NODE_INPUT)/if (k < 0)/' \
     "a sensor may drive a non-input node"
 mutant G6 genome_io.c 's/g->solved = solved != 0.0;/g->solved = 0;/' \
     "solved flag not read"
