@@ -6,5 +6,7 @@ report_args = [
   '-DNEATM_SOURCE_DIR="@0@"'.format(meson.project_source_root()),
   '-DNEATM_INSTALLED_DATADIR="@0@"'.format(get_option('prefix') / datadir_neatm),
 ]
-neatm_exe = executable('neatm', 'neatm.c', 'bench.c', dependencies : [neatm_dep, omp_dep, m_dep],
+neatm_exe = executable('neatm', 'neatm.c', 'cli_args.c', 'cmd_run.c', 'cmd_spec.c',
+  'cmd_bench.c', 'cmd_inspect.c', 'cmd_replay.c', 'cmd_summarize.c', 'cmd_report.c', 'bench.c',
+  dependencies : [neatm_dep, omp_dep, m_dep],
   c_args : report_args, install : true)

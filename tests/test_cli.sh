@@ -16,6 +16,19 @@ check "unknown command exits 2" exits_with 2 "$neatm" frobnicate
 check "unknown option exits 2 and names it" exits_saying 2 "'--frob'" \
     "$neatm" run "$src/specs/xor.spec" --frob
 check "missing spec argument exits 2" exits_with 2 "$neatm" run
+# One parser for every command: the same refusals in the same words.
+for command in run validate show bench inspect replay summarize; do
+    check "$command refuses an unknown option like the others" \
+        exits_saying 2 "^neatm $command: unknown option '--frob' (see 'neatm $command --help')" \
+        "$neatm" "$command" --frob
+done
+for line in "run x --out" "replay x --svg" "inspect x --svg" "bench --case" "show x --set"; do
+    words=($line)
+    check "'$line' (no value) says the option needs one" \
+        exits_saying 2 "^neatm ${words[0]}: ${words[-1]} needs " "$neatm" "${words[@]}"
+done
+check "a count out of range says its range" exits_saying 2 "--generation expects an integer from 0 to" \
+    "$neatm" replay x --generation -3
 check "progress names runs as their folders do" bash -c \
     "'$neatm' run '$src/specs/xor.spec' --runs 1 --generations 2 --out '$tmp/named' 2>&1 >/dev/null |
      grep -q '^neat/run-00 (of 1): 2 generations'"

@@ -1,0 +1,191 @@
+/* neatm run: a spec's experiment, with progress, Ctrl-C and --resume. */
+#include "cli.h"
+
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static const char usage_run[] =
+    "usage: neatm run SPEC [options]\n"
+    "\n"
+    "Runs every method of SPEC, `runs` times each, and writes to the results folder:\n"
+    "  DIR/spec.resolved.yaml             the exact spec used, with seed, version, threads\n"
+    "  DIR/summary.json                   one record per (method, run), and aggregates\n"
+    "  DIR/METHOD/run-NN/generations.csv  one row per generation\n"
+    "  DIR/METHOD/run-NN/champion.genome  the best genome of the run\n"
+    "  DIR/METHOD/run-NN/run.txt          the run's record, written when it finishes, with the\n"
+    "                                     checksums of the two files above and its own\n"
+    "  DIR/METHOD/run-NN/checkpoint       its state after each generation, until it finishes\n"
+    "Every file is written under a temporary name (.NAME.neatm-tmp.HOST.PID.N) and renamed, so\n"
+    "none is ever half-written. The folder is locked (DIR/.neatm-lock): a second run into it\n"
+    "is refused; --only runs share it and each locks its own run folder. A write that fails\n"
+    "stops the run at once, naming the file and the reason.\n"
+    "\n"
+    "options:\n"
+    "  --runs N           runs per method (spec key `runs`)\n"
+    "  --generations N    generations per run (spec key `generations`)\n"
+    "  --seed N           master seed (spec key `seed`); same seed, same results\n"
+    "  --threads N        OpenMP threads, 0 for all cores; results do not depend on it\n"
+    "  --out DIR          results folder (default results/<spec name>)\n"
+    "  --set KEY=VALUE    set any spec key, e.g. --set neat.population=200\n"
+    "  --quiet            no progress on stderr\n"
+    "  --resume           go on from each unfinished run's checkpoint, skip finished runs\n"
+    "                     (refused if the spec changed beyond runs, generations, threads, or\n"
+    "                     a run folder is another spec's or corrupted)\n"
+    "  --only METHOD:RUN  run only that run (e.g. neatm:3), for spreading a spec's runs over\n"
+    "                     machines into one folder; then `neatm summarize DIR` writes the\n"
+    "                     summary of every finished run\n"
+    "\n"
+    "Progress goes to stderr: a live line on a terminal, one line per run otherwise.\n"
+    "Ctrl-C stops after the current generation with a valid checkpoint (after the current\n"
+    "run if that was its last generation; exit 130); a second Ctrl-C exits at once, leaving\n"
+    "the last one. --resume goes on, bit for bit.\n"
+    "exit status: 0 done, 1 could not write results, 2 bad spec, usage, checkpoint or run\n"
+    "folder, 3 the folder is in use by another neatm, 130 interrupted\n";
+
+static volatile sig_atomic_t stop_requested = 0;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    if (stop_requested)
+        _exit(130); /* second Ctrl-C: every file on disk is already complete */
+    stop_requested = 1;
+}
+
+static void install_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+typedef struct progress_display {
+    int tty;
+    int drew_line;
+} progress_display;
+
+static void format_duration(double s, char *buf, size_t size)
+{
+    long t = (long)(s + 0.5);
+    if (t >= 3600)
+        snprintf(buf, size, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+    else
+        snprintf(buf, size, "%ld:%02ld", t / 60, t % 60);
+}
+
+static void show_progress(void *ctx, const neatm_progress *p)
+{
+    progress_display *d = ctx;
+    if (d->tty) {
+        /* Time left from the generations done so far against the most there can be. */
+        double done = (double)p->job * p->generations + p->generation + 1;
+        double total = (double)p->jobs * p->generations;
+        char left[32];
+        format_duration(p->elapsed_seconds / done * (total - done), left, sizeof left);
+        int width = 20, filled = (int)(width * done / total);
+        /* Runs named as their folders and --only name them: METHOD/run-NN, counted from 0. */
+        fprintf(stderr, "\r\033[K[%.*s%*s] %s/run-%02d (of %d)  gen %d/%d  best %.4g%s  left <= %s",
+                filled, "####################", width - filled, "", p->method, p->run,
+                p->runs, p->generation + 1, p->generations, p->best_fitness,
+                p->solved ? "  solved" : "", left);
+        d->drew_line = 1;
+        if (p->job + 1 == p->jobs && p->run_finished) {
+            fputc('\n', stderr);
+            d->drew_line = 0;
+        }
+    } else if (p->run_finished) {
+        char elapsed[32];
+        format_duration(p->elapsed_seconds, elapsed, sizeof elapsed);
+        fprintf(stderr, "%s/run-%02d (of %d): %d generations, best fitness %.6g%s (elapsed %s)\n",
+                p->method, p->run, p->runs, p->generation + 1, p->best_fitness,
+                p->solved ? ", solved" : "", elapsed);
+    }
+    fflush(stderr);
+}
+
+/* --only METHOD:RUN, checked against the spec. */
+static int parse_only(const char *text, const neatm_spec *spec, char *method, size_t size,
+                      int *run)
+{
+    char name[32], tail;
+    if (sscanf(text, "%31[^:]:%d%c", name, run, &tail) != 2 || *run < 0 || *run >= spec->runs) {
+        fprintf(stderr, "neatm run: --only expects METHOD:RUN with RUN from 0 to %d, got '%s'\n",
+                spec->runs - 1, text);
+        return -1;
+    }
+    for (int m = 0; m < spec->n_methods; m++) {
+        if (!strcmp(name, neatm_method_name(spec->methods[m]))) {
+            snprintf(method, size, "%s", name);
+            return 0;
+        }
+    }
+    fprintf(stderr, "neatm run: --only: the spec has no method '%s'\n", name);
+    return -1;
+}
+
+static int run_run(int argc, char **argv)
+{
+    cli_args a = {0};
+    const char *out_dir = NULL, *only = NULL;
+    int quiet = 0, resume = 0;
+    const cli_option options[] = {
+        {"--runs", CLI_KEY, "a value", NULL, "runs", 0, 0},
+        {"--generations", CLI_KEY, "a value", NULL, "generations", 0, 0},
+        {"--seed", CLI_KEY, "a value", NULL, "seed", 0, 0},
+        {"--threads", CLI_KEY, "a value", NULL, "threads", 0, 0},
+        {"--set", CLI_SET, "KEY=VALUE", NULL, NULL, 0, 0},
+        {"--out", CLI_TEXT, "a folder", &out_dir, NULL, 0, 0},
+        {"--only", CLI_TEXT, "METHOD:RUN", &only, NULL, 0, 0},
+        {"--resume", CLI_FLAG, NULL, &resume, NULL, 0, 0},
+        {"--quiet", CLI_FLAG, NULL, &quiet, NULL, 0, 0},
+    };
+    neatm_spec spec;
+    int rc = cli_parse("run", usage_run, options, (int)(sizeof options / sizeof options[0]),
+                       "SPEC", 1, 1, argc, argv, &a);
+    if (rc >= 0 || load_spec(a.positional[0], &a, &spec)) {
+        cli_free(&a);
+        return rc >= 0 ? rc : EXIT_USAGE;
+    }
+    cli_free(&a);
+    char default_out[512];
+    snprintf(default_out, sizeof default_out, "results/%s", spec.name);
+    progress_display display = {isatty(STDERR_FILENO), 0};
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = out_dir ? out_dir : default_out;
+    opt.progress = quiet ? NULL : show_progress;
+    opt.progress_ctx = &display;
+    opt.stop = &stop_requested;
+    char only_method[32];
+    if (only) {
+        if (parse_only(only, &spec, only_method, sizeof only_method, &opt.only_run))
+            return EXIT_USAGE;
+        opt.only_method = only_method;
+    }
+    char message[2048] = "";
+    opt.resume = resume;
+    opt.message = message;
+    opt.message_size = sizeof message;
+    install_signals();
+    rc = neatm_experiment_run(&spec, &opt);
+    if (display.drew_line)
+        fputc('\n', stderr);
+    if (rc == NEATM_RUN_INTERRUPTED)
+        fprintf(stderr, "neatm run: interrupted; checkpoints are in %s: the same command "
+                        "with --resume goes on from there\n", opt.out_dir);
+    else if (rc != NEATM_RUN_OK && message[0])
+        fprintf(stderr, "neatm run: %s\n", message);
+    else if (rc != NEATM_RUN_OK)
+        fprintf(stderr, "neatm run: could not write results to %s\n", opt.out_dir);
+    else if (!quiet)
+        fprintf(stderr, "results in %s\n", opt.out_dir);
+    return rc;
+}
+
+const cli_command cmd_run = {"run", usage_run, run_run};
