@@ -95,7 +95,8 @@ static int check_zone_axis(const char *lo_name, double lo, const char *hi_name, 
 {
     if (0.0 <= lo && lo < hi && hi <= side)
         return 0;
-    return neatm_error(err, err_size, "%s = %g, %s = %g: the zone must have 0 <= %s < %s <= %s (%g)",
+    return neatm_error(err, err_size,
+                       "%s = %g, %s = %g: the zone must have 0 <= %s < %s <= %s (%g)",
                   lo_name, lo, hi_name, hi, lo_name, hi_name, side_name, side);
 }
 
@@ -113,7 +114,8 @@ static int check_layout(const neatm_sim_def *d, char *err, size_t err_size)
                       d->robot_diameter, d->width, d->height);
     for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
         if (d->block_size[t] > shorter)
-            return neatm_error(err, err_size, "block_size[%d] = %g does not fit the arena (%g x %g)",
+            return neatm_error(err, err_size,
+                               "block_size[%d] = %g does not fit the arena (%g x %g)",
                           t, d->block_size[t], d->width, d->height);
     /* Grid cells are at least a robot across, and a cell index must fit 32 bits (the layout's
      * Z-order keys): a million diameters leaves room to spare. */

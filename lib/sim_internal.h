@@ -44,9 +44,9 @@ typedef struct sim_sensor {
 
 /* What one robot's cones may see this step (scratch), as parallel arrays: each candidate's
  * position, a block's half side (negative for a robot), its extent (the radius of the exact
- * tests' half-plane rejection: a robot's radius, a block's bounding radius) and a lower bound on its distance from
- * any point of the robot's rim, so that a cone whose best distance is below the bound can skip
- * it. order[] lists them near to far by bound (in bins), later_min[k] is the smallest bound
+ * tests' half-plane rejection: a robot's radius, a block's bounding radius) and a lower bound
+ * on its distance from any point of the robot's rim, so that a cone whose best distance is
+ * below the bound can skip it. order[] lists them near to far by bound (in bins), later_min[k] is the smallest bound
  * from order[k] on: a cone's scan stops where that exceeds its best. */
 typedef struct sim_candidates {
     int n;

@@ -35,7 +35,8 @@ int neatm_world_svg(const neatm_world *w, FILE *out)
             const sim_sensor *ss = &body->sensors[s];
             cone c = sim_robot_cone(rb, ss, r);
             double R = ss->range * px;
-            fprintf(out, "<path class=\"cone\" d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 %.2f %.2f "
+            fprintf(out, "<path class=\"cone\" d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 "
+                         "%.2f %.2f "
                          "Z\" fill=\"%s\" fill-opacity=\"0.15\" stroke=\"none\"/>\n",
                     SX(c.ax), SY(c.ay), SX(c.ax) + c.e1x * R, SY(c.ay) - c.e1y * R, R, R,
                     SX(c.ax) + c.e2x * R, SY(c.ay) - c.e2y * R,

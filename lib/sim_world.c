@@ -107,7 +107,8 @@ static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology
     w->order_cell = w->query_radius;
     /* Sensors that see across most of the arena would leave a grid of their size too coarse
      * to pay (grid_init's rule): they scan every object instead, and the grid serves moves. */
-    w->sense_all = ceil(def->width / w->query_radius) < 4 || ceil(def->height / w->query_radius) < 4;
+    w->sense_all =
+        ceil(def->width / w->query_radius) < 4 || ceil(def->height / w->query_radius) < 4;
     if (w->sense_all)
         w->query_radius = move + around;
     grid_init(&w->grid, def->spatial_hash, def->width, def->height, grid_cell(w));
