@@ -97,7 +97,7 @@ static int check_zone_axis(const char *lo_name, double lo, const char *hi_name, 
         return 0;
     return neatm_error(err, err_size,
                        "%s = %g, %s = %g: the zone must have 0 <= %s < %s <= %s (%g)",
-                  lo_name, lo, hi_name, hi, lo_name, hi_name, side_name, side);
+                       lo_name, lo, hi_name, hi, lo_name, hi_name, side_name, side);
 }
 
 /* The rules between fields, once each field is within its limits. */
@@ -115,8 +115,8 @@ static int check_layout(const neatm_sim_def *d, char *err, size_t err_size)
     for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
         if (d->block_size[t] > shorter)
             return neatm_error(err, err_size,
-                               "block_size[%d] = %g does not fit the arena (%g x %g)",
-                          t, d->block_size[t], d->width, d->height);
+                               "block_size[%d] = %g does not fit the arena (%g x %g)", t,
+                               d->block_size[t], d->width, d->height);
     /* Grid cells are at least a robot across, and a cell index must fit 32 bits (the layout's
      * Z-order keys): a million diameters leaves room to spare. */
     int wide = d->width >= d->height;
