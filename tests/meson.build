@@ -41,3 +41,8 @@ test('own_task', find_program('test_own_task.sh'),
 test('exports', find_program('test_exports.sh'),
   args : [neatm_libs.get_shared_lib(), meson.project_source_root()],
   suite : 'unit', timeout : 60)
+
+# A real single-node Slurm (skipped unless root with slurm-wlm and munge installed; CI is).
+test('slurm', find_program('test_slurm.sh'),
+  args : [neatm_exe.full_path(), meson.project_source_root()],
+  suite : 'slurm', timeout : 2400)
