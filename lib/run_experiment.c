@@ -163,9 +163,14 @@ static int save_run_files(const char *dir, const run_columns *cols, const run_st
     return rc;
 }
 
+uint64_t neatm_experiment_run_seed(const neatm_spec *spec, neatm_method method, int run)
+{
+    return neatm_seed_derive(spec->seed, (uint64_t)method, (uint64_t)run, 0);
+}
+
 static uint64_t run_seed(const neatm_spec *spec, int method, int run)
 {
-    return neatm_seed_derive(spec->seed, (uint64_t)spec->methods[method], (uint64_t)run, 0);
+    return neatm_experiment_run_seed(spec, spec->methods[method], run);
 }
 
 /* One (method, run). Returns NEATM_RUN_OK, NEATM_RUN_INTERRUPTED with the record unset, or

@@ -58,6 +58,16 @@ NEATM_API int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64
 NEATM_API int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g,
                                 uint64_t run_seed, int generation, const char *source,
                                 FILE *out);
+/* The seed neatm_world_create lays out lifetime `epoch` of generation `generation` of the run
+ * with seed run_seed with (in evaluation and replay alike: every genome of a generation meets
+ * the same layouts). */
+NEATM_API uint64_t neatm_replay_layout_seed(uint64_t run_seed, int generation, int epoch);
+/* A neatm_controller_fn driving every robot by one gathering network (ctx: the
+ * neatm_network of a genome that passes neatm_replay_check), as evaluation does: the ground
+ * sensor is the network's first input. A NULL ctx or a sensor count outside [1, 17] leaves the
+ * outputs as they are. */
+NEATM_API void neatm_gathering_controller(void *net, int robot, const double *sensors, int n,
+                                          double *outputs);
 /* The robot body a gathering genome describes. */
 NEATM_API neatm_morphology neatm_genome_morphology(const neatm_genome *g);
 

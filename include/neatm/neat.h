@@ -129,6 +129,14 @@ NEATM_API void neatm_population_destroy(neatm_population *pop);
 /* Evaluate every genome of the current generation, in parallel over (genome, trial) on the
  * def's threads (one: serially); results are the same for any number of threads. */
 NEATM_API void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void *ctx);
+/* neatm_evaluate_fn for callers that cannot return a struct from a callback (Python's
+ * ctypes): the result is written to out, which starts as {0, 0, 0}. The same concurrency rules. */
+typedef void (*neatm_evaluate_into_fn)(void *ctx, neatm_network *net, const neatm_genome *g,
+                                       neatm_trial *trial, neatm_eval *out);
+/* neatm_population_evaluate through an evaluate_into function: the same trials, random
+ * streams and results. Returns 0, or -1 (evaluating nothing) for a NULL pop or fn. */
+NEATM_API int neatm_population_evaluate_into(neatm_population *pop, neatm_evaluate_into_fn fn,
+                                             void *ctx);
 /* Breed the next generation from the evaluated current one, and speciate it. */
 NEATM_API void neatm_population_reproduce(neatm_population *pop);
 

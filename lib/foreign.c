@@ -1,0 +1,43 @@
+/* Entry points for callers through a foreign-function interface (the Python package's ctypes,
+ * which cannot return a struct from a callback nor reach the library's internal helpers):
+ * each is a thin, checked wrapper around what the library itself does. */
+#include "neatm/neatm.h"
+#include "task_gathering.h"
+
+typedef struct evaluate_into {
+    neatm_evaluate_into_fn fn;
+    void *ctx;
+} evaluate_into;
+
+static neatm_eval evaluate_through(void *ctx, neatm_network *net, const neatm_genome *g,
+                                   neatm_trial *trial)
+{
+    const evaluate_into *into = ctx;
+    neatm_eval e = {0.0, 0.0, 0};
+    into->fn(into->ctx, net, g, trial, &e);
+    return e;
+}
+
+int neatm_population_evaluate_into(neatm_population *pop, neatm_evaluate_into_fn fn, void *ctx)
+{
+    if (!pop || !fn)
+        return -1;
+    evaluate_into into = {fn, ctx};
+    neatm_population_evaluate(pop, evaluate_through, &into);
+    return 0;
+}
+
+uint64_t neatm_replay_layout_seed(uint64_t run_seed, int generation, int epoch)
+{
+    return gathering_layout_seed(run_seed, generation, epoch);
+}
+
+void neatm_gathering_controller(void *net, int robot, const double *sensors, int n,
+                                double *outputs)
+{
+    if (!net || !sensors || !outputs || n < 1 || n > NEATM_MAX_SENSORS + 1)
+        return; /* the robot keeps the neutral outputs the simulator set */
+    gathering_team team;
+    team.net = net;
+    gathering_controller(&team, robot, sensors, n, outputs);
+}

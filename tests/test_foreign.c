@@ -1,0 +1,160 @@
+/* The entry points for foreign-function callers (lib/foreign.c): each must do exactly what
+ * the library does inside, so that a Python caller gets the run's results. */
+#include "helpers.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* A fitness that tells genomes and trials apart, returned and written through out. */
+static neatm_eval toy_eval(const neatm_genome *g, const neatm_trial *trial)
+{
+    neatm_eval e;
+    e.fitness = (double)g->n_conns + neatm_rng_uniform((neatm_rng *)&trial->rng);
+    e.score = (double)trial->genome_index;
+    e.solved = g->n_conns > 3;
+    return e;
+}
+
+static neatm_eval toy_returning(void *ctx, neatm_network *net, const neatm_genome *g,
+                                neatm_trial *trial)
+{
+    (void)ctx;
+    (void)net;
+    return toy_eval(g, trial);
+}
+
+static void toy_into(void *ctx, neatm_network *net, const neatm_genome *g, neatm_trial *trial,
+                     neatm_eval *out)
+{
+    (void)net;
+    ck_assert(out->fitness == 0.0 && out->score == 0.0 && out->solved == 0);
+    *(int *)ctx += 1;
+    *out = toy_eval(g, trial);
+}
+
+START_TEST(evaluate_into_gives_what_evaluate_gives)
+{
+    neatm_neat_def def = neatm_default_neat_def();
+    def.n_inputs = 2;
+    def.n_outputs = 1;
+    def.population = 20;
+    def.trials = 3;
+    neatm_population *a = neatm_population_create(&def, 7);
+    neatm_population *b = neatm_population_create(&def, 7);
+    int calls = 0;
+    for (int gen = 0; gen < 4; gen++) {
+        neatm_population_evaluate(a, toy_returning, NULL);
+        ck_assert_int_eq(neatm_population_evaluate_into(b, toy_into, &calls), 0);
+        for (int i = 0; i < def.population; i++) {
+            const neatm_genome *ga = neatm_population_genome(a, i);
+            const neatm_genome *gb = neatm_population_genome(b, i);
+            ck_assert(ga->fitness == gb->fitness);
+            ck_assert(ga->score == gb->score);
+            ck_assert_int_eq(ga->solved, gb->solved);
+        }
+        neatm_population_reproduce(a);
+        neatm_population_reproduce(b);
+    }
+    ck_assert_int_eq(calls, 4 * def.population * def.trials);
+    ck_assert_int_eq(neatm_population_evaluate_into(NULL, toy_into, &calls), -1);
+    ck_assert_int_eq(neatm_population_evaluate_into(b, NULL, &calls), -1);
+    ck_assert_int_eq(calls, 4 * def.population * def.trials);
+    neatm_population_destroy(a);
+    neatm_population_destroy(b);
+}
+END_TEST
+
+/* A world laid out by neatm_replay_layout_seed and driven by neatm_gathering_controller lives
+ * the lifetime neatm_replay re-evaluates. */
+START_TEST(layout_seed_and_controller_give_the_replayed_lifetime)
+{
+    neatm_spec spec = tiny_gathering_spec(6, 2, 300);
+    neatm_gathering_params *params = neatm_gathering_edit(&spec);
+    params->sim.max_step = 0.013; /* something gets gathered */
+    neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEATM);
+    neatm_population *pop = neatm_population_create(&def, 11);
+    int moved = 0;
+    for (int i = 0; i < neatm_population_size(pop); i++) {
+        const neatm_genome *g = neatm_population_genome(pop, i);
+        neatm_replay_result want;
+        ck_assert_int_eq(neatm_replay(&spec, g, 99, 3, &want, NULL), 0);
+        for (int epoch = 0; epoch < params->epochs; epoch++) {
+            neatm_morphology body = neatm_genome_morphology(g);
+            neatm_world *w = neatm_world_create(&params->sim, &body,
+                                                neatm_replay_layout_seed(99, 3, epoch), NULL, 0);
+            ck_assert_ptr_nonnull(w);
+            neatm_network *net = neatm_network_compile(g, spec.neat.slope);
+            neatm_world_run(w, neatm_gathering_controller, net);
+            neatm_fitness got = neatm_world_fitness(w);
+            ck_assert(got.raw == want.epoch[epoch].raw);
+            ck_assert(got.task_performance == want.epoch[epoch].task_performance);
+            ck_assert_int_eq(got.steps, want.epoch[epoch].steps);
+            moved |= got.value_gathered > 0;
+            neatm_network_destroy(net);
+            neatm_world_destroy(w);
+        }
+    }
+    ck_assert_msg(moved, "no team gathered anything: the comparison is empty");
+    neatm_population_destroy(pop);
+}
+END_TEST
+
+START_TEST(the_controller_refuses_what_it_cannot_drive)
+{
+    double sensors[NEATM_MAX_SENSORS + 2] = {0};
+    double out[2] = {0.5, 0.5};
+    neatm_gathering_controller(NULL, 0, sensors, 7, out);
+    ck_assert(out[0] == 0.5 && out[1] == 0.5);
+    neatm_genome *g = bare_genome(6, 2);
+    neatm_network *net = neatm_network_compile(g, 4.9);
+    neatm_gathering_controller(net, 0, sensors, 0, out);
+    neatm_gathering_controller(net, 0, sensors, NEATM_MAX_SENSORS + 2, out);
+    neatm_gathering_controller(net, 0, NULL, 7, out);
+    ck_assert(out[0] == 0.5 && out[1] == 0.5);
+    neatm_gathering_controller(net, 0, sensors, 7, out); /* no links: sigmoid(0) */
+    ck_assert(out[0] == 0.5 && out[1] == 0.5);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(run_seed_is_the_one_run_txt_records)
+{
+    neatm_spec spec = tiny_gathering_spec(4, 1, 20);
+    spec.runs = 2;
+    spec.generations = 1;
+    spec.threads = 1;
+    char *dir = make_temp_dir();
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    for (int m = 0; m < spec.n_methods; m++) {
+        for (int r = 0; r < spec.runs; r++) {
+            char path[4200];
+            snprintf(path, sizeof path, "%s/%s/run-%02d/run.txt", dir,
+                     neatm_method_name(spec.methods[m]), r);
+            uint64_t seed = 0;
+            int best = 0;
+            char err[200];
+            ck_assert_int_eq(neatm_run_origin(path, &seed, &best, err, sizeof err), 0);
+            ck_assert(seed == neatm_experiment_run_seed(&spec, spec.methods[m], r));
+        }
+    }
+    remove_tree(dir);
+    free(dir);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("foreign");
+    TCase *tc = tcase_create("foreign");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, evaluate_into_gives_what_evaluate_gives);
+    tcase_add_test(tc, layout_seed_and_controller_give_the_replayed_lifetime);
+    tcase_add_test(tc, the_controller_refuses_what_it_cannot_drive);
+    tcase_add_test(tc, run_seed_is_the_one_run_txt_records);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}
