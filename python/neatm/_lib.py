@@ -1,0 +1,298 @@
+"""libneatm through ctypes: the structs of include/neatm/*.h, mirrored field for field, and the
+prototypes of the public functions this package calls. Nothing here reaches past the public
+headers; tests/test_layout.py checks every struct's size and every field's offset against
+the C compiler's.
+"""
+import ctypes
+import ctypes.util
+import os
+import subprocess
+
+c_double, c_int, c_uint8, c_int64, c_uint64 = (ctypes.c_double, ctypes.c_int, ctypes.c_uint8,
+                                               ctypes.c_int64, ctypes.c_uint64)
+P = ctypes.POINTER
+
+MAX_SENSOR_GENES = 16
+MAX_SENSORS = 16
+MAX_METHODS = 2
+MAX_REPLAY_EPOCHS = 64
+
+
+class Dist(ctypes.Structure):
+    _fields_ = [("kind", c_int), ("a", c_double), ("b", c_double)]
+
+
+class FixedSensor(ctypes.Structure):
+    _fields_ = [("type", c_int), ("bearing", c_double), ("orientation", c_double)]
+
+
+class MorphDef(ctypes.Structure):
+    _fields_ = [
+        ("mode", c_int),
+        ("position_mutation", c_double), ("fov_range_mutation", c_double),
+        ("number_mutation", c_double),
+        ("position_dist", Dist), ("fov_range_dist", Dist),
+        ("add_ir", c_double), ("new_link_density", c_double),
+        ("weight_sigma", c_double * 2), ("start_sensors", c_int * 2),
+        ("max_sensors", c_int), ("min_spacing", c_double),
+        ("fov_min", c_double), ("fov_max", c_double),
+        ("range_min", c_double), ("range_max", c_double),
+        ("c4", c_double), ("c5", c_double), ("c6", c_double), ("c7", c_double),
+        ("n_fixed", c_int), ("fixed", FixedSensor * MAX_SENSOR_GENES),
+        ("fixed_fov", c_double * 2), ("fixed_range", c_double * 2),
+    ]
+
+
+class NeatDef(ctypes.Structure):
+    _fields_ = [
+        ("n_inputs", c_int), ("n_outputs", c_int), ("population", c_int), ("trials", c_int),
+        ("bias", c_int), ("bias_weight", c_double), ("initial_density", c_double),
+        ("weight_init", Dist), ("weight_min", c_double), ("weight_max", c_double),
+        ("c1", c_double), ("c2", c_double), ("c3", c_double), ("compat_threshold", c_double),
+        ("normalize", c_int), ("normalize_min_genes", c_int),
+        ("stagnation", c_int), ("elitism_min_size", c_int), ("survival_threshold", c_double),
+        ("weight_mutation", c_double), ("weight_perturb", c_double),
+        ("weight_perturb_dist", Dist), ("disable_inherit", c_double),
+        ("mutation_only", c_double), ("mate_only", c_double), ("interspecies", c_double),
+        ("add_node", c_double), ("add_link", c_double), ("remove_link", c_double),
+        ("slope", c_double), ("morph", MorphDef),
+    ]
+
+
+class SimDef(ctypes.Structure):
+    _fields_ = [
+        ("width", c_double), ("height", c_double),
+        ("zone_x0", c_double), ("zone_y0", c_double), ("zone_x1", c_double),
+        ("zone_y1", c_double),
+        ("robots", c_int), ("blocks", c_int * 3), ("block_size", c_double * 3),
+        ("block_needed", c_int * 3), ("block_value", c_double * 3),
+        ("robot_diameter", c_double), ("grip_distance", c_double), ("max_step", c_double),
+        ("motion", c_int), ("wheel_base", c_double), ("steps", c_int),
+        ("wait_for_help", c_int), ("robots_in_zone", c_int), ("spatial_hash", c_int),
+    ]
+
+
+class Spec(ctypes.Structure):
+    _fields_ = [
+        ("name", ctypes.c_char * 128), ("task", c_int), ("n_methods", c_int),
+        ("methods", c_int * MAX_METHODS), ("runs", c_int), ("generations", c_int),
+        ("seed", c_uint64), ("threads", c_int), ("stop_when_solved", c_int),
+        ("neat", NeatDef), ("epochs", c_int), ("sim", SimDef), ("neatm", MorphDef),
+        ("neatm_initial_density", c_double),
+    ]
+
+
+class Diag(ctypes.Structure):
+    _fields_ = [("count", c_int), ("messages", P(ctypes.c_char_p)), ("omitted", c_int)]
+
+
+class Progress(ctypes.Structure):
+    _fields_ = [
+        ("method", ctypes.c_char_p), ("run", c_int), ("runs", c_int), ("job", c_int),
+        ("jobs", c_int), ("generation", c_int), ("generations", c_int),
+        ("best_fitness", c_double), ("solved", c_int), ("run_finished", c_int),
+        ("elapsed_seconds", c_double),
+    ]
+
+
+PROGRESS_FN = ctypes.CFUNCTYPE(None, ctypes.c_void_p, P(Progress))
+
+
+class RunOptions(ctypes.Structure):
+    _fields_ = [
+        ("out_dir", ctypes.c_char_p), ("progress", PROGRESS_FN), ("progress_ctx", ctypes.c_void_p),
+        ("stop", P(c_int)),  # volatile sig_atomic_t *: an int on every platform glibc has
+        ("only_method", ctypes.c_char_p), ("only_run", c_int), ("resume", c_int),
+        ("message", ctypes.c_void_p), ("message_size", ctypes.c_size_t),
+    ]
+
+
+class SensorGene(ctypes.Structure):
+    _fields_ = [("id", c_int), ("type", c_int), ("bearing", c_double),
+                ("orientation", c_double), ("node", c_int)]
+
+
+class Genome(ctypes.Structure):
+    _fields_ = [
+        ("n_nodes", c_int), ("cap_nodes", c_int), ("node_id", P(c_int)),
+        ("node_kind", P(c_uint8)),
+        ("n_conns", c_int), ("cap_conns", c_int), ("innov", P(c_int64)), ("src", P(c_int)),
+        ("dst", P(c_int)), ("weight", P(c_double)), ("enabled", P(c_uint8)),
+        ("frozen", P(c_uint8)),
+        ("n_sensors", c_int), ("sensors", SensorGene * MAX_SENSOR_GENES),
+        ("fov", c_double * 2), ("range", c_double * 2),
+        ("fitness", c_double), ("score", c_double), ("solved", c_int),
+    ]
+
+
+class Network(ctypes.Structure):
+    _fields_ = [
+        ("n_inputs", c_int), ("n_outputs", c_int), ("n_slots", c_int), ("n_computed", c_int),
+        ("first_in", P(c_int)), ("in_slot", P(c_int)), ("in_weight", P(c_double)),
+        ("output_slot", P(c_int)), ("value", P(c_double)), ("slope", c_double),
+    ]
+
+
+class Eval(ctypes.Structure):
+    _fields_ = [("fitness", c_double), ("score", c_double), ("solved", c_int)]
+
+
+class Rng(ctypes.Structure):
+    _fields_ = [("s", c_uint64 * 4)]
+
+
+class Trial(ctypes.Structure):
+    _fields_ = [("run_seed", c_uint64), ("generation", c_int), ("genome_index", c_int),
+                ("trial", c_int), ("rng", Rng)]
+
+
+EVALUATE_INTO_FN = ctypes.CFUNCTYPE(None, ctypes.c_void_p, P(Network), P(Genome), P(Trial),
+                                    P(Eval))
+CONTROLLER_FN = ctypes.CFUNCTYPE(None, ctypes.c_void_p, c_int, P(c_double), c_int, P(c_double))
+
+
+class Sensor(ctypes.Structure):
+    _fields_ = [("type", c_int), ("bearing", c_double), ("orientation", c_double)]
+
+
+class Morphology(ctypes.Structure):
+    _fields_ = [("n_sensors", c_int), ("sensors", Sensor * MAX_SENSORS),
+                ("fov", c_double * 2), ("range", c_double * 2)]
+
+
+class RobotState(ctypes.Structure):
+    _fields_ = [("x", c_double), ("y", c_double), ("heading", c_double), ("block", c_int)]
+
+
+class BlockState(ctypes.Structure):
+    _fields_ = [("x", c_double), ("y", c_double), ("type", c_int), ("gathered", c_int),
+                ("attached", c_int), ("sticky_side", c_int)]
+
+
+class Fitness(ctypes.Structure):
+    _fields_ = [("raw", c_double), ("normalized", c_double), ("task_performance", c_double),
+                ("value_gathered", c_double), ("value_total", c_double), ("steps", c_int),
+                ("all_gathered", c_int)]
+
+
+class ReplayResult(ctypes.Structure):
+    _fields_ = [("epochs", c_int), ("fitness", c_double), ("raw", c_double),
+                ("task_performance", c_double), ("epoch", Fitness * MAX_REPLAY_EPOCHS)]
+
+
+# Each struct with its C name, for the layout test.
+C_NAMES = {
+    Dist: "neatm_dist", MorphDef: "neatm_morph_def", NeatDef: "neatm_neat_def",
+    SimDef: "neatm_sim_def", Spec: "neatm_spec", Diag: "neatm_diag", Progress: "neatm_progress",
+    RunOptions: "neatm_run_options", SensorGene: "neatm_sensor_gene", Genome: "neatm_genome",
+    Network: "neatm_network", Eval: "neatm_eval", Rng: "neatm_rng", Trial: "neatm_trial",
+    Sensor: "neatm_sensor", Morphology: "neatm_morphology", RobotState: "neatm_robot_state",
+    BlockState: "neatm_block_state", Fitness: "neatm_fitness", ReplayResult: "neatm_replay_result",
+}
+
+_vp, _cp, _sz = ctypes.c_void_p, ctypes.c_char_p, ctypes.c_size_t
+# name: (restype, argtypes)
+PROTOTYPES = {
+    "neatm_default_spec": (Spec, []),
+    "neatm_spec_load": (c_int, [_cp, P(_cp), c_int, P(Spec), P(Diag)]),
+    "neatm_diag_free": (None, [P(Diag)]),
+    "neatm_method_name": (_cp, [c_int]),
+    "neatm_task_name": (_cp, [c_int]),
+    "neatm_spec_threads": (c_int, [P(Spec)]),
+    "neatm_experiment_run": (c_int, [P(Spec), P(RunOptions)]),
+    "neatm_experiment_summarize": (c_int, [P(Spec), _cp, c_int, _vp]),
+    "neatm_experiment_def": (NeatDef, [P(Spec), c_int]),
+    "neatm_experiment_run_seed": (c_uint64, [P(Spec), c_int, c_int]),
+    "neatm_genome_load": (P(Genome), [_cp, _vp, _sz]),
+    "neatm_genome_save": (c_int, [P(Genome), _cp]),
+    "neatm_genome_create": (P(Genome), []),
+    "neatm_genome_copy": (None, [P(Genome), P(Genome)]),
+    "neatm_genome_destroy": (None, [P(Genome)]),
+    "neatm_genome_check": (c_int, [P(Genome), c_int, c_int, _vp, _sz]),
+    "neatm_genome_count_nodes": (c_int, [P(Genome), c_int]),
+    "neatm_genome_morphology": (Morphology, [P(Genome)]),
+    "neatm_replay_check": (c_int, [P(Genome), _vp, _sz]),
+    "neatm_replay": (c_int, [P(Spec), P(Genome), c_uint64, c_int, P(ReplayResult), _vp]),
+    "neatm_replay_html": (c_int, [P(Spec), P(Genome), c_uint64, c_int, _vp]),
+    "neatm_replay_layout_seed": (c_uint64, [c_uint64, c_int, c_int]),
+    "neatm_run_origin": (c_int, [_cp, P(c_uint64), P(c_int), _vp, _sz]),
+    "neatm_network_compile": (P(Network), [P(Genome), c_double]),
+    "neatm_network_destroy": (None, [P(Network)]),
+    "neatm_network_activate": (c_int, [P(Network), P(c_double), c_int, P(c_double), c_int]),
+    "neatm_neat_def_check": (c_int, [P(NeatDef), _vp, _sz]),
+    "neatm_population_create": (_vp, [P(NeatDef), c_uint64]),
+    "neatm_population_destroy": (None, [_vp]),
+    "neatm_population_evaluate_into": (c_int, [_vp, EVALUATE_INTO_FN, _vp]),
+    "neatm_population_reproduce": (None, [_vp]),
+    "neatm_population_size": (c_int, [_vp]),
+    "neatm_population_generation": (c_int, [_vp]),
+    "neatm_population_species_count": (c_int, [_vp]),
+    "neatm_population_genome": (P(Genome), [_vp, c_int]),
+    "neatm_population_best_index": (c_int, [_vp]),
+    "neatm_population_champion": (P(Genome), [_vp]),
+    "neatm_morphology_check": (c_int, [P(Morphology), _vp, _sz]),
+    "neatm_morphology_inputs": (c_int, [P(Morphology)]),
+    "neatm_sim_def_check": (c_int, [P(SimDef), _vp, _sz]),
+    "neatm_world_create": (_vp, [P(SimDef), P(Morphology), c_uint64, _vp, _sz]),
+    "neatm_world_destroy": (None, [_vp]),
+    "neatm_world_step": (None, [_vp, _vp, _vp]),
+    "neatm_world_done": (c_int, [_vp]),
+    "neatm_world_robot_count": (c_int, [_vp]),
+    "neatm_world_block_count": (c_int, [_vp]),
+    "neatm_world_steps": (c_int, [_vp]),
+    "neatm_world_robot": (RobotState, [_vp, c_int]),
+    "neatm_world_block": (BlockState, [_vp, c_int]),
+    "neatm_world_sense": (None, [_vp, c_int, P(c_double)]),
+    "neatm_world_fitness": (Fitness, [_vp]),
+    "neatm_world_hash": (c_uint64, [_vp]),
+    "neatm_world_svg": (c_int, [_vp, _vp]),
+}
+
+
+def _candidates():
+    """Where libneatm may be, in order: $NEATM_LIB, the build folder of the source tree this
+    package sits in (python/ beside build/), pkg-config's libdir, the linker's search path."""
+    if os.environ.get("NEATM_LIB"):
+        yield os.environ["NEATM_LIB"]
+        return
+    here = os.path.dirname(os.path.abspath(__file__))
+    yield os.path.join(here, "..", "..", "build", "lib", "libneatm.so")
+    try:
+        libdir = subprocess.run(["pkg-config", "--variable=libdir", "neatm"], check=True,
+                                capture_output=True, text=True).stdout.strip()
+        if libdir:
+            yield os.path.join(libdir, "libneatm.so")
+    except (OSError, subprocess.CalledProcessError):
+        pass
+    found = ctypes.util.find_library("neatm")
+    if found:
+        yield found
+
+
+def load():
+    tried = []
+    for path in _candidates():
+        if os.path.sep in path and not os.path.exists(path):
+            tried.append(path + " (no such file)")
+            continue
+        try:
+            lib = ctypes.CDLL(path)
+        except OSError as e:
+            tried.append("%s (%s)" % (path, e))
+            continue
+        for name, (restype, argtypes) in PROTOTYPES.items():
+            fn = getattr(lib, name)  # AttributeError: a libneatm older than this package
+            fn.restype = restype
+            fn.argtypes = argtypes
+        return lib
+    raise OSError("libneatm not found; set NEATM_LIB to the path of libneatm.so (tried: %s)"
+                  % "; ".join(tried or ["nothing: set NEATM_LIB"]))
+
+
+def libc():
+    c = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+    c.fopen.restype = ctypes.c_void_p
+    c.fopen.argtypes = [ctypes.c_char_p, ctypes.c_char_p]
+    c.fclose.restype = c_int
+    c.fclose.argtypes = [ctypes.c_void_p]
+    return c

@@ -1,0 +1,620 @@
+"""The Python face of libneatm: specs, experiments, genomes, populations and worlds.
+
+Everything goes through the public C API (include/neatm/*.h) loaded with ctypes; see
+_lib.py for the mirrored structs and how the library is found (NEATM_LIB, the source
+tree's build/, pkg-config).
+"""
+import ctypes
+import math
+import os
+import tempfile
+from collections import namedtuple
+
+import numpy as np
+
+from . import _lib
+
+lib = _lib.load()
+_libc = _lib.libc()
+
+TASKS = {0: "xor", 1: "gathering"}
+METHODS = {"neat": 0, "neatm": 1}
+NODE_KINDS = {0: "bias", 1: "input", 2: "hidden", 3: "output"}
+SENSOR_TYPES = {0: "ir", 1: "ultrasonic"}
+RUN_STATUS = {1: "could not write results", 2: "bad input (checkpoint or results folder)",
+              3: "the results folder is in use by another neatm", 130: "interrupted"}
+
+
+class NeatmError(Exception):
+    """Something libneatm refused; the message says why."""
+
+
+class SpecError(NeatmError):
+    """A spec that does not load: messages holds every error, each 'FILE:LINE:COL: message'."""
+
+    def __init__(self, path, messages):
+        self.path = path
+        self.messages = list(messages)
+        super().__init__("%s: %d error(s)\n%s" % (path, len(self.messages),
+                                                  "\n".join(self.messages)))
+
+
+class RunError(NeatmError):
+    """neatm_experiment_run did not finish: status is its NEATM_RUN_* code."""
+
+    def __init__(self, status, message):
+        self.status = status
+        super().__init__("run failed (%d, %s)%s" % (status, RUN_STATUS.get(status, "?"),
+                                                     ": " + message if message else ""))
+
+
+def _err_buffer(size=1024):
+    return ctypes.create_string_buffer(size), size
+
+
+def _text(buf):
+    return buf.value.decode("utf-8", "replace")
+
+
+def _path(p):
+    return os.fsencode(os.fspath(p))
+
+
+# --- Specs -----------------------------------------------------------------------------------
+
+class Spec:
+    """A resolved spec (neatm_spec). Make one with load_spec(); change it through overrides
+    ('KEY=VALUE', validated by the loader) rather than through the struct."""
+
+    def __init__(self, struct, path=None):
+        self._s = struct
+        self.path = path
+
+    @property
+    def struct(self):
+        """A copy of the underlying neatm_spec, for reading any field (e.g. .sim.steps)."""
+        copy = _lib.Spec()
+        ctypes.pointer(copy)[0] = self._s
+        return copy
+
+    name = property(lambda self: self._s.name.decode())
+    task = property(lambda self: TASKS[self._s.task])
+    methods = property(lambda self: [lib.neatm_method_name(self._s.methods[i]).decode()
+                                     for i in range(self._s.n_methods)])
+    runs = property(lambda self: self._s.runs)
+    generations = property(lambda self: self._s.generations)
+    seed = property(lambda self: self._s.seed)
+    epochs = property(lambda self: self._s.epochs)
+    stop_when_solved = property(lambda self: bool(self._s.stop_when_solved))
+    threads = property(lambda self: lib.neatm_spec_threads(ctypes.byref(self._s)))
+
+    def run_seed(self, method, run):
+        """The seed of run `run` of `method` ('neat' or 'neatm'): what run.txt records."""
+        self._check_run(method, run)
+        return lib.neatm_experiment_run_seed(ctypes.byref(self._s), METHODS[method], run)
+
+    def neat_def(self, method):
+        """The NEAT definition this spec gives method (neatm_experiment_def)."""
+        self._check_run(method, 0)
+        return lib.neatm_experiment_def(ctypes.byref(self._s), METHODS[method])
+
+    def _check_run(self, method, run):
+        if method not in self.methods:
+            raise ValueError("the spec has no method %r (it has %s)" % (method, self.methods))
+        if not isinstance(run, int) or not 0 <= run < self.runs:
+            raise ValueError("run must be an int from 0 to %d, got %r" % (self.runs - 1, run))
+
+    def __repr__(self):
+        return "Spec(%r, task=%r, methods=%r, runs=%d, generations=%d, seed=%d)" % (
+            self.name, self.task, self.methods, self.runs, self.generations, self.seed)
+
+
+def _load(path, overrides):
+    overrides = [_path(o) for o in overrides]
+    arr = (ctypes.c_char_p * max(1, len(overrides)))(*overrides)
+    spec, diag = _lib.Spec(), _lib.Diag()
+    rc = lib.neatm_spec_load(_path(path), arr, len(overrides), ctypes.byref(spec),
+                             ctypes.byref(diag))
+    messages = [diag.messages[i].decode("utf-8", "replace") for i in range(diag.count)]
+    if diag.omitted:
+        messages.append("... and %d more error(s)" % diag.omitted)
+    lib.neatm_diag_free(ctypes.byref(diag))
+    return rc, spec, messages
+
+
+def validate_spec(path, overrides=()):
+    """Every error of the spec at path (with overrides 'KEY=VALUE' applied), as
+    'FILE:LINE:COL: message' strings; an empty list when it is valid."""
+    rc, _, messages = _load(path, overrides)
+    return [] if rc == 0 else messages or ["%s: does not load" % path]
+
+
+def load_spec(path, overrides=()):
+    """The spec at path, resolved, overrides 'KEY=VALUE' applied; SpecError if it is not
+    valid."""
+    rc, spec, messages = _load(path, overrides)
+    if rc != 0:
+        raise SpecError(os.fspath(path), messages)
+    return Spec(spec, os.fspath(path))
+
+
+# --- Experiments -----------------------------------------------------------------------------
+
+ProgressInfo = namedtuple("ProgressInfo", "method run runs job jobs generation generations "
+                          "best_fitness solved run_finished elapsed_seconds")
+
+
+def run_experiment(spec, out_dir, progress=None, only=None, resume=False):
+    """Run the spec into the results folder out_dir, as `neatm run` does. progress, if given,
+    is called after every generation with a ProgressInfo; an exception it raises (a Ctrl-C
+    too) stops the run at its next safe point, with a valid checkpoint, and is raised here.
+    only=(METHOD, RUN) runs that run alone (summary.json is then left to summarize()).
+    Raises RunError if the run fails."""
+    stop = ctypes.c_int(0)
+    raised = []
+
+    def report(_ctx, p):
+        p = p.contents
+        try:
+            progress(ProgressInfo(p.method.decode(), p.run, p.runs, p.job, p.jobs,
+                                  p.generation, p.generations, p.best_fitness, bool(p.solved),
+                                  bool(p.run_finished), p.elapsed_seconds))
+        except BaseException as e:  # noqa: B036 -- a Ctrl-C must stop the run too
+            raised.append(e)
+            stop.value = 1
+
+    message, size = _err_buffer(2048)
+    opt = _lib.RunOptions()
+    opt.out_dir = _path(out_dir)
+    callback = _lib.PROGRESS_FN(report) if progress else _lib.PROGRESS_FN()
+    opt.progress = callback
+    opt.stop = ctypes.pointer(stop)
+    if only is not None:
+        method, run = only
+        spec._check_run(method, run)
+        opt.only_method = method.encode()
+        opt.only_run = run
+    opt.resume = 1 if resume else 0
+    opt.message = ctypes.cast(message, ctypes.c_void_p)
+    opt.message_size = size
+    status = lib.neatm_experiment_run(ctypes.byref(spec._s), ctypes.byref(opt))
+    if raised:
+        raise raised[0]
+    if status != 0:
+        raise RunError(status, _text(message))
+
+
+def summarize(spec, out_dir):
+    """Rebuild out_dir/summary.json from its finished run folders (`neatm summarize`)."""
+    if lib.neatm_experiment_summarize(ctypes.byref(spec._s), _path(out_dir), spec.threads,
+                                      None) != 0:
+        raise NeatmError("cannot write %s/summary.json: %s"
+                         % (out_dir, os.strerror(ctypes.get_errno()) or "error"))
+
+
+def run_origin(run_txt):
+    """(run seed, best generation) that a run folder's run.txt records, its checksum checked."""
+    seed, best = ctypes.c_uint64(), ctypes.c_int()
+    err, size = _err_buffer()
+    rc = lib.neatm_run_origin(_path(run_txt), ctypes.byref(seed), ctypes.byref(best),
+                              ctypes.cast(err, ctypes.c_void_p), size)
+    if rc != 0:
+        raise NeatmError("%s: %s" % (run_txt, _text(err) if rc < 0 else "no such file"))
+    return seed.value, best.value
+
+
+# --- Genomes and networks --------------------------------------------------------------------
+
+class Genome:
+    """A genome (neatm_genome). Owned ones (load_genome, copies) are freed with the object;
+    a population's are views, valid until the population breeds or goes away."""
+
+    def __init__(self, ptr, owner=None):
+        if not ptr:
+            raise NeatmError("no genome")
+        self._p = ptr
+        self._owner = owner  # None: ours to destroy
+
+    def __del__(self):
+        if getattr(self, "_owner", 1) is None and self._p:
+            lib.neatm_genome_destroy(self._p)
+            self._p = None
+
+    @property
+    def _g(self):
+        return self._p.contents
+
+    fitness = property(lambda self: self._g.fitness)
+    score = property(lambda self: self._g.score)
+    solved = property(lambda self: bool(self._g.solved))
+
+    def copy(self):
+        """An owned copy (of a population's genome, say, to keep past reproduce())."""
+        g = lib.neatm_genome_create()
+        lib.neatm_genome_copy(g, self._p)
+        return Genome(g)
+
+    @property
+    def nodes(self):
+        """Node genes: a structured array of (id, kind), kind one of NODE_KINDS."""
+        g = self._g
+        out = np.zeros(g.n_nodes, dtype=[("id", np.int32), ("kind", np.uint8)])
+        for i in range(g.n_nodes):
+            out[i] = (g.node_id[i], g.node_kind[i])
+        return out
+
+    @property
+    def connections(self):
+        """Connection genes: a structured array of (innov, src, dst, weight, enabled)."""
+        g = self._g
+        out = np.zeros(g.n_conns, dtype=[("innov", np.int64), ("src", np.int32),
+                                         ("dst", np.int32), ("weight", np.float64),
+                                         ("enabled", np.bool_)])
+        for i in range(g.n_conns):
+            out[i] = (g.innov[i], g.src[i], g.dst[i], g.weight[i], bool(g.enabled[i]))
+        return out
+
+    @property
+    def hidden_nodes(self):
+        return lib.neatm_genome_count_nodes(self._p, 2)
+
+    @property
+    def sensors(self):
+        """The body's cone sensors: dicts of type, bearing, orientation, fov, range."""
+        g = self._g
+        return [{"type": SENSOR_TYPES[s.type], "bearing": s.bearing,
+                 "orientation": s.orientation, "fov": g.fov[s.type], "range": g.range[s.type]}
+                for s in g.sensors[:g.n_sensors]]
+
+    def check(self, n_inputs=0, n_outputs=0):
+        """NeatmError with the first problem if the genome breaks an invariant
+        (neatm_genome_check; 0 inputs or outputs: any number)."""
+        err, size = _err_buffer()
+        if lib.neatm_genome_check(self._p, n_inputs, n_outputs,
+                                  ctypes.cast(err, ctypes.c_void_p), size):
+            raise NeatmError(_text(err))
+
+    def save(self, path):
+        """Write the genome ('neatm-genome 1', exact) through a temporary name."""
+        if lib.neatm_genome_save(self._p, _path(path)) != 0:
+            raise NeatmError("cannot write %s" % os.fspath(path))
+
+    def network(self, slope):
+        """The compiled network (neatm_network_compile), sigmoid steepness slope."""
+        return Network(lib.neatm_network_compile(self._p, slope))
+
+    def __repr__(self):
+        g = self._g
+        return "Genome(%d nodes, %d connections, %d sensors, fitness %g)" % (
+            g.n_nodes, g.n_conns, g.n_sensors, g.fitness)
+
+
+def load_genome(path):
+    """The genome in a .genome file, checked; NeatmError naming the line if it is broken."""
+    err, size = _err_buffer()
+    ptr = lib.neatm_genome_load(_path(path), ctypes.cast(err, ctypes.c_void_p), size)
+    if not ptr:
+        raise NeatmError("%s: %s" % (os.fspath(path), _text(err)))
+    return Genome(ptr)
+
+
+class Network:
+    """A compiled network. Owned when made by Genome.network(); a view inside evaluate."""
+
+    def __init__(self, ptr, owned=True):
+        if not ptr:
+            raise NeatmError("no network")
+        self._p = ptr
+        self._owned = owned
+        n = ptr.contents
+        self.n_inputs, self.n_outputs = n.n_inputs, n.n_outputs
+        self._in = (ctypes.c_double * max(1, self.n_inputs))()
+        self._out = (ctypes.c_double * max(1, self.n_outputs))()
+
+    def __del__(self):
+        if getattr(self, "_owned", False) and self._p:
+            lib.neatm_network_destroy(self._p)
+            self._p = None
+
+    def activate(self, inputs):
+        """One pass: n_inputs values in, a list of n_outputs values out."""
+        if len(inputs) != self.n_inputs:
+            raise ValueError("the network takes %d inputs, got %d" % (self.n_inputs,
+                                                                       len(inputs)))
+        for i, v in enumerate(inputs):
+            self._in[i] = v
+        lib.neatm_network_activate(self._p, self._in, self.n_inputs, self._out, self.n_outputs)
+        return list(self._out[:self.n_outputs])
+
+
+# --- Populations and a Python fitness --------------------------------------------------------
+
+TrialInfo = namedtuple("TrialInfo", "run_seed generation genome_index trial")
+
+
+def _as_eval(value):
+    """A fitness function's answer: a number, or (fitness, score, solved)."""
+    if isinstance(value, tuple):
+        fitness, score, solved = value
+    else:
+        fitness, score, solved = value, 0.0, False
+    fitness, score = float(fitness), float(score)
+    if not math.isfinite(fitness) or fitness < 0:
+        raise ValueError("a fitness must be finite and non-negative, got %r" % fitness)
+    if not math.isfinite(score):
+        raise ValueError("a score must be finite, got %r" % score)
+    return fitness, score, bool(solved)
+
+
+class Population:
+    """A NEAT population (neatm_population) of a NeatDef (Spec.neat_def), seeded."""
+
+    def __init__(self, neat_def, seed):
+        err, size = _err_buffer()
+        if lib.neatm_neat_def_check(ctypes.byref(neat_def), ctypes.cast(err, ctypes.c_void_p),
+                                    size):
+            raise NeatmError("bad NEAT definition: %s" % _text(err))
+        self._p = lib.neatm_population_create(ctypes.byref(neat_def), seed)
+        self.slope = neat_def.slope
+
+    def __del__(self):
+        if getattr(self, "_p", None):
+            lib.neatm_population_destroy(self._p)
+            self._p = None
+
+    size = property(lambda self: lib.neatm_population_size(self._p))
+    generation = property(lambda self: lib.neatm_population_generation(self._p))
+    species_count = property(lambda self: lib.neatm_population_species_count(self._p))
+    best_index = property(lambda self: lib.neatm_population_best_index(self._p))
+
+    def genome(self, index):
+        if not 0 <= index < self.size:
+            raise IndexError("genome %d of a population of %d" % (index, self.size))
+        return Genome(lib.neatm_population_genome(self._p, index), owner=self)
+
+    def genomes(self):
+        return [self.genome(i) for i in range(self.size)]
+
+    @property
+    def champion(self):
+        """The best genome over every evaluated generation (a view)."""
+        return Genome(lib.neatm_population_champion(self._p), owner=self)
+
+    def evaluate(self, fitness):
+        """Evaluate the generation with a Python function fitness(network, genome, trial) ->
+        fitness, or (fitness, score, solved), through neatm_population_evaluate_into: the same
+        trials and random streams as a C task. An exception it raises is raised here once the
+        generation is done (its genomes then score 0)."""
+        raised = []
+
+        def evaluate_into(_ctx, net, g, trial, out):
+            try:
+                t = trial.contents
+                value = fitness(Network(net, owned=False), Genome(g, owner=self),
+                                TrialInfo(t.run_seed, t.generation, t.genome_index, t.trial))
+                f, s, solved = _as_eval(value)
+                out.contents.fitness, out.contents.score = f, s
+                out.contents.solved = int(solved)
+            except BaseException as e:  # noqa: B036 -- never unwind through C
+                raised.append(e)
+
+        callback = _lib.EVALUATE_INTO_FN(evaluate_into)
+        lib.neatm_population_evaluate_into(self._p, callback, None)
+        if raised:
+            raise raised[0]
+
+    def reproduce(self):
+        """Breed the next generation (genome views of this one become invalid)."""
+        lib.neatm_population_reproduce(self._p)
+
+
+RunResult = namedtuple("RunResult", "method run seed generations evaluations solved "
+                       "solve_generation best_fitness champion")
+
+
+def _better_champion(g, than):
+    """A run's champion rule (experiment.c): a solver beats a non-solver, else the fitter."""
+    if g.solved != than.solved:
+        return g.solved
+    return g.fitness > than.fitness
+
+
+def evolve(spec, fitness, method=None, run=0, progress=None):
+    """One run of spec's method (default: its first) with a Python fitness function (see
+    Population.evaluate), as `neatm run` runs it: the same seed, the same evaluation count (up
+    to and including the first solution), the same champion (a solver before a better
+    fitness, the first found on a tie), the same stop when solved. progress(generation,
+    population) is called after each generation."""
+    method = method or spec.methods[0]
+    seed = spec.run_seed(method, run)
+    pop = Population(spec.neat_def(method), seed)
+    champion, evaluations, solved_at, best = None, 0, None, -1.0
+    generation = 0
+    for generation in range(spec.generations):
+        pop.evaluate(fitness)
+        genomes = pop.genomes()
+        if solved_at is None:
+            first = next((i for i, g in enumerate(genomes) if g.solved), None)
+            if first is not None:
+                solved_at = (generation, evaluations + first + 1)
+        evaluations += len(genomes)
+        for g in genomes:
+            if champion is None or _better_champion(g, champion):
+                champion = g.copy()
+        best = max(best, max(g.fitness for g in genomes))
+        if progress:
+            progress(generation, pop)
+        if generation + 1 == spec.generations or (solved_at and spec.stop_when_solved):
+            break
+        pop.reproduce()
+    return RunResult(method, run, seed, generation + 1,
+                     solved_at[1] if solved_at else evaluations, solved_at is not None,
+                     solved_at[0] if solved_at else -1, best, champion)
+
+
+# --- Worlds ----------------------------------------------------------------------------------
+
+ROBOT_DTYPE = np.dtype([("x", np.float64), ("y", np.float64), ("heading", np.float64),
+                        ("block", np.int32)])
+BLOCK_DTYPE = np.dtype([("x", np.float64), ("y", np.float64), ("type", np.int32),
+                        ("gathered", np.bool_), ("attached", np.int32),
+                        ("sticky_side", np.int32)])
+
+
+def _fitness_dict(f):
+    return {"raw": f.raw, "normalized": f.normalized, "task_performance": f.task_performance,
+            "value_gathered": f.value_gathered, "value_total": f.value_total, "steps": f.steps,
+            "all_gathered": bool(f.all_gathered)}
+
+
+class World:
+    """A gathering world of spec's arena with genome's body, every robot driven by genome's
+    network as in evaluation. seed lays it out; or give run_seed, generation and epoch for
+    the layout that lifetime of a run had (neatm_replay_layout_seed): stepped to the end, it
+    then scores what the run scored."""
+
+    def __init__(self, spec, genome, seed=None, run_seed=None, generation=0, epoch=0):
+        if spec.task != "gathering":
+            raise NeatmError("a world needs a gathering spec; %r is %s" % (spec.name, spec.task))
+        err, size = _err_buffer()
+        if lib.neatm_replay_check(genome._p, ctypes.cast(err, ctypes.c_void_p), size):
+            raise NeatmError("the genome cannot drive a team: %s" % _text(err))
+        if (seed is None) == (run_seed is None):
+            raise ValueError("give either seed or run_seed (with generation and epoch)")
+        if seed is None:
+            seed = lib.neatm_replay_layout_seed(run_seed, generation, epoch)
+        self.seed = seed
+        self._spec = spec
+        self._genome = genome.copy()
+        self._net = self._genome.network(spec._s.neat.slope)
+        self._body = lib.neatm_genome_morphology(self._genome._p)
+        self._w = lib.neatm_world_create(ctypes.byref(spec._s.sim), ctypes.byref(self._body),
+                                         seed, ctypes.cast(err, ctypes.c_void_p), size)
+        if not self._w:
+            raise NeatmError("cannot make the world: %s" % _text(err))
+        self.n_inputs = lib.neatm_morphology_inputs(ctypes.byref(self._body))
+        self._controller = ctypes.cast(lib.neatm_gathering_controller, ctypes.c_void_p)
+
+    def __del__(self):
+        if getattr(self, "_w", None):
+            lib.neatm_world_destroy(self._w)
+            self._w = None
+
+    def step(self, steps=1, controller=None):
+        """Step every robot and block steps times (fewer if the lifetime ends). controller, if
+        given, replaces the genome's network: controller(robot, sensors) -> (left, right), each
+        in (0, 1), sensors a numpy array (cone sensors, then the ground sensor)."""
+        ctx, fn = self._net._p, self._controller
+        if controller is not None:
+            def drive(_ctx, robot, sensors, n, out):
+                try:
+                    o = controller(robot, np.ctypeslib.as_array(sensors, (n,)).copy())
+                    out[0], out[1] = float(o[0]), float(o[1])
+                except BaseException as e:  # noqa: B036 -- never unwind through C
+                    raised.append(e)
+            raised = []
+            callback = _lib.CONTROLLER_FN(drive)
+            ctx, fn = None, ctypes.cast(callback, ctypes.c_void_p)
+        for _ in range(steps):
+            if self.done:
+                break
+            lib.neatm_world_step(self._w, fn, ctx)
+            if controller is not None and raised:
+                raise raised[0]
+        return self
+
+    def run(self):
+        """Step until the lifetime ends or every block is in."""
+        while not self.done:
+            self.step(1000)
+        return self
+
+    done = property(lambda self: bool(lib.neatm_world_done(self._w)))
+    steps = property(lambda self: lib.neatm_world_steps(self._w))
+    fitness = property(lambda self: _fitness_dict(lib.neatm_world_fitness(self._w)))
+    hash = property(lambda self: lib.neatm_world_hash(self._w))
+
+    @property
+    def robots(self):
+        """Every robot: a structured array of x, y, heading and the block it holds (-1)."""
+        n = lib.neatm_world_robot_count(self._w)
+        out = np.zeros(n, dtype=ROBOT_DTYPE)
+        for i in range(n):
+            r = lib.neatm_world_robot(self._w, i)
+            out[i] = (r.x, r.y, r.heading, r.block)
+        return out
+
+    @property
+    def blocks(self):
+        """Every block: x, y (centre), type (0 small, 1 medium, 2 large), gathered, robots
+        attached and sticky side (-1 none yet)."""
+        n = lib.neatm_world_block_count(self._w)
+        out = np.zeros(n, dtype=BLOCK_DTYPE)
+        for i in range(n):
+            b = lib.neatm_world_block(self._w, i)
+            out[i] = (b.x, b.y, b.type, bool(b.gathered), b.attached, b.sticky_side)
+        return out
+
+    def sensors(self, robot=None):
+        """What robot's sensors read now (cone sensors, then the ground sensor); without a
+        robot, a (robots, inputs) array for all of them."""
+        n = lib.neatm_world_robot_count(self._w)
+        if robot is None:
+            return np.array([self.sensors(i) for i in range(n)]).reshape(n, self.n_inputs)
+        if not 0 <= robot < n:
+            raise IndexError("robot %d of %d" % (robot, n))
+        values = (ctypes.c_double * self.n_inputs)()
+        lib.neatm_world_sense(self._w, robot, values)
+        return np.array(values[:], dtype=np.float64)
+
+    def save_svg(self, path):
+        """An SVG picture of the world now."""
+        _write_through_file(path, lambda fp: lib.neatm_world_svg(self._w, fp))
+
+
+# --- Replay ----------------------------------------------------------------------------------
+
+def _write_through_file(path, draw):
+    """draw(FILE *) into a temporary beside path, renamed over it only if everything worked:
+    no half-written file."""
+    path = os.fspath(path)
+    tmp = os.path.join(os.path.dirname(os.path.abspath(path)), ".%s.neatm-py-tmp.%d.%s" % (
+        os.path.basename(path), os.getpid(), os.urandom(4).hex()))
+    fp = _libc.fopen(_path(tmp), b"wx")  # created as fopen creates files: 0666 less the umask
+    if not fp:
+        raise NeatmError("cannot write %s: %s" % (path, os.strerror(ctypes.get_errno())))
+    try:
+        rc = draw(fp)
+        rc |= _libc.fclose(fp) != 0
+        if rc:
+            raise NeatmError("could not write %s" % path)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def replay(spec, genome, run_seed, generation):
+    """Re-evaluate a gathering genome over the spec's epochs with the layouts generation
+    `generation` of the run with seed run_seed used (run_origin() reads them from run.txt):
+    a dict of fitness, raw, task_performance and each epoch's fitness."""
+    out = _lib.ReplayResult()
+    if lib.neatm_replay(ctypes.byref(spec._s), genome._p, run_seed, generation,
+                        ctypes.byref(out), None) != 0:
+        err, size = _err_buffer()
+        lib.neatm_replay_check(genome._p, ctypes.cast(err, ctypes.c_void_p), size)
+        raise NeatmError("cannot replay: %s" % (_text(err) or "not a gathering spec"))
+    return {"epochs": out.epochs, "fitness": out.fitness, "raw": out.raw,
+            "task_performance": out.task_performance,
+            "epoch": [_fitness_dict(out.epoch[i])
+                      for i in range(min(out.epochs, _lib.MAX_REPLAY_EPOCHS))]}
+
+
+def save_replay_html(spec, genome, path, run_seed, generation):
+    """The first lifetime of replay() as one self-contained HTML page that animates it."""
+    err, size = _err_buffer()
+    if spec.task != "gathering" or lib.neatm_replay_check(
+            genome._p, ctypes.cast(err, ctypes.c_void_p), size):
+        raise NeatmError("cannot replay: %s" % (_text(err) or "not a gathering spec"))
+    _write_through_file(path, lambda fp: lib.neatm_replay_html(
+        ctypes.byref(spec._s), genome._p, run_seed, generation, fp))

@@ -1,0 +1,140 @@
+"""Genomes from a results folder, and worlds built from a spec and a genome: stepped from
+Python they live the lifetime the run evaluated and `neatm replay` re-evaluates."""
+import json
+
+import numpy as np
+import pytest
+
+import neatm
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory, tiny_spec_text):
+    d = tmp_path_factory.mktemp("results")
+    (d / "tiny.spec").write_text(tiny_spec_text)
+    spec = neatm.load_spec(d / "tiny.spec")
+    neatm.run_experiment(spec, d / "out")
+    return spec, d / "out"
+
+
+@pytest.fixture(scope="module")
+def tiny_spec_text(root):
+    from conftest import TINY_GATHERING
+    return TINY_GATHERING.format(root=root)
+
+
+def champion_of(out, method, run):
+    folder = out / method / ("run-%02d" % run)
+    return neatm.load_genome(folder / "champion.genome"), neatm.run_origin(folder / "run.txt")
+
+
+def test_a_genome_reads_as_the_summary_describes_it(results, tmp_path):
+    spec, out = results
+    records = json.load(open(out / "summary.json"))["records"]
+    for rec in records:
+        g, (seed, best_generation) = champion_of(out, rec["method"], rec["run"])
+        assert seed == rec["seed"] == spec.run_seed(rec["method"], rec["run"])
+        assert best_generation == rec["best_generation"]
+        assert g.fitness == rec["best_fitness"]
+        assert g.hidden_nodes == rec["champion"]["hidden_nodes"]
+        assert int(g.connections["enabled"].sum()) == rec["champion"]["connections"]
+        assert [s["type"] for s in g.sensors] == [s["type"] for s in rec["champion"]["sensors"]]
+        assert np.allclose([s["range"] for s in g.sensors],
+                           [s["range"] for s in rec["champion"]["sensors"]], rtol=1e-5)
+        assert list(g.nodes["kind"]).count(1) == len(g.sensors) + 1  # the ground sensor too
+        g.check()
+        g.save(tmp_path / "again.genome")
+        folder = out / rec["method"] / ("run-%02d" % rec["run"])
+        assert (tmp_path / "again.genome").read_bytes() == \
+            (folder / "champion.genome").read_bytes()
+
+
+def test_a_broken_genome_is_refused_naming_the_line(tmp_path):
+    (tmp_path / "broken.genome").write_text("neatm-genome 1\nfitness 0x0p+0\n")
+    with pytest.raises(neatm.NeatmError, match="broken.genome: line 3"):
+        neatm.load_genome(tmp_path / "broken.genome")
+    with pytest.raises(neatm.NeatmError, match="none.genome"):
+        neatm.load_genome(tmp_path / "none.genome")
+
+
+def test_a_world_lives_the_lifetimes_replay_re_evaluates(results):
+    spec, out = results
+    gathered = 0
+    for method in spec.methods:
+        for run in range(spec.runs):
+            g, (seed, generation) = champion_of(out, method, run)
+            want = neatm.replay(spec, g, seed, generation)
+            assert want["fitness"] == g.fitness  # the recorded fitness, as `neatm replay` checks
+            for epoch in range(spec.epochs):
+                w = neatm.World(spec, g, run_seed=seed, generation=generation, epoch=epoch)
+                w.run()
+                assert w.fitness == want["epoch"][epoch]
+                gathered += w.fitness["value_gathered"] > 0
+    assert gathered, "no team gathered anything: the comparison says little"
+
+
+def test_robots_blocks_and_sensors_read_the_world(results):
+    spec, out = results
+    g, _ = champion_of(out, "neatm", 0)
+    w = neatm.World(spec, g, seed=5)
+    sim = spec.struct.sim
+    robots, blocks = w.robots, w.blocks
+    assert len(robots) == sim.robots and len(blocks) == sum(sim.blocks)
+    assert ((robots["x"] > 0) & (robots["x"] < sim.width)).all()
+    assert (robots["block"] == -1).all() and not blocks["gathered"].any()
+    assert list(blocks["type"]).count(0) == sim.blocks[0]
+    readings = w.sensors()
+    assert readings.shape == (sim.robots, len(g.sensors) + 1)
+    assert np.array_equal(readings[3], w.sensors(3))
+    assert ((readings >= 0) & (readings <= 1)).all()
+    before = w.hash
+    w.step(10)
+    assert w.steps == 10 and w.hash != before
+    assert not np.array_equal(w.robots[["x", "y"]], robots[["x", "y"]])
+    with pytest.raises(IndexError):
+        w.sensors(sim.robots)
+
+
+def test_a_python_controller_drives_the_robots(results):
+    """The genome's network driven from Python, ground sensor first as evaluation feeds it,
+    moves every robot as the C controller does; a constant one moves them otherwise."""
+    spec, out = results
+    g, _ = champion_of(out, "neatm", 1)
+    net = g.network(spec.struct.neat.slope)
+    by_c, by_python = neatm.World(spec, g, seed=9), neatm.World(spec, g, seed=9)
+    by_c.step(40)
+    by_python.step(40, controller=lambda robot, s: net.activate([s[-1], *s[:-1]]))
+    assert by_python.hash == by_c.hash
+    straight = neatm.World(spec, g, seed=9).step(40, controller=lambda robot, s: (0.9, 0.9))
+    assert straight.hash != by_c.hash
+
+    def broken(robot, s):
+        raise RuntimeError("controller bug")
+    with pytest.raises(RuntimeError, match="controller bug"):
+        neatm.World(spec, g, seed=9).step(5, controller=broken)
+
+
+def test_the_html_replay_is_written_whole(results, tmp_path):
+    spec, out = results
+    g, (seed, generation) = champion_of(out, "neat", 0)
+    neatm.save_replay_html(spec, g, tmp_path / "team.html", seed, generation)
+    page = (tmp_path / "team.html").read_text()
+    assert page.lstrip().lower().startswith("<!doctype html") and "</html>" in page
+    assert [p.name for p in tmp_path.iterdir()] == ["team.html"]  # no temporary left
+    with pytest.raises(neatm.NeatmError):
+        neatm.save_replay_html(spec, g, tmp_path / "no" / "such" / "dir.html", seed, generation)
+
+
+def test_a_genome_that_cannot_drive_a_team_is_refused(root, results):
+    spec, _ = results
+    xor = neatm.load_spec(root + "/specs/xor.spec")
+    pop = neatm.Population(xor.neat_def("neat"), 1)
+    bodiless = pop.genome(0)
+    with pytest.raises(neatm.NeatmError, match="no body"):
+        neatm.World(spec, bodiless, seed=1)
+    with pytest.raises(neatm.NeatmError, match="no body"):
+        neatm.replay(spec, bodiless, 1, 0)
+    with pytest.raises(neatm.NeatmError, match="gathering"):
+        neatm.World(xor, bodiless, seed=1)
+    with pytest.raises(ValueError):
+        neatm.World(spec, champion_of(results[1], "neat", 0)[0])  # no seed given
