@@ -22,9 +22,10 @@ if [ ! -f build-sanitize/build.ninja ]; then
 fi
 meson configure build-sanitize -Dwerror=true # warnings are errors here, not in users' builds
 ninja -C build-sanitize >/dev/null
-# The Slurm test (the cluster scripts, not the library) runs once, on the release build.
+# The Slurm test (the cluster scripts) and the Python package (a sanitized library does not
+# load into an unsanitized python3) run once, on the release build.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    meson test -C build-sanitize --print-errorlogs --no-suite slurm
+    meson test -C build-sanitize --print-errorlogs --no-suite slurm --no-suite python
 
 scripts/test_install.sh | tee build/install.log
 

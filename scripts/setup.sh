@@ -3,8 +3,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# graphviz: `dot` draws what `neatm inspect --dot` prints.
-packages=(gcc meson ninja-build pkg-config check libyaml-dev python3 python3-venv graphviz)
+# graphviz: `dot` draws what `neatm inspect --dot` prints; numpy and pytest: python/'s tests.
+packages=(gcc meson ninja-build pkg-config check libyaml-dev python3 python3-venv graphviz
+          python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -32,6 +32,21 @@ cc -std=c99 -Wall -Werror examples/own_task.c $(pkg-config --cflags --libs neatm
 grep -q '"task": "majority"' "$stage/own/summary.json"
 test -x "$stage/prefix/bin/neatm"
 test -f "$stage/prefix/include/neatm/neatm.h"
+# The Python package, pip-installed from the source tree into a venv (numpy from the system),
+# run from elsewhere: it finds the installed library through pkg-config.
+python3 -m venv --system-site-packages "$stage/venv"
+cp -r python "$stage/python" # the build writes beside the sources: not into the tree
+"$stage/venv/bin/python" -m pip install -q "$stage/python" 2>&1 | grep -v "^WARNING: Running pip as" ||
+    true
+(cd "$stage" && env -u NEATM_LIB "$stage/venv/bin/python" - "$OLDPWD/specs/xor.spec" <<'EOF2'
+import sys
+import neatm
+assert "site-packages" in neatm.__file__, neatm.__file__
+assert neatm.core.lib._name.startswith(sys.prefix.rsplit("/venv", 1)[0] + "/prefix/"), neatm.core.lib._name
+spec = neatm.load_spec(sys.argv[1], ["runs=1"])
+assert neatm.evolve(spec, lambda net, g, t: 1.0 + net.activate([0.0, 1.0])[0]).evaluations > 0
+EOF2
+)
 # One version, meson.build's, in the installed header and in `neatm --version`.
 version=$(meson introspect "$stage/build" --projectinfo | python3 -c \
     "import json, sys; print(json.load(sys.stdin)['version'])")

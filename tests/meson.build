@@ -46,3 +46,9 @@ test('exports', find_program('test_exports.sh'),
 test('slurm', find_program('test_slurm.sh'),
   args : [neatm_exe.full_path(), meson.project_source_root()],
   suite : 'slurm', timeout : 2400)
+
+# The Python package (python/) on this build's library.
+test('python', find_program('test_python.sh'),
+  args : [neatm_libs.get_shared_lib().full_path(), neatm_exe.full_path(),
+          meson.project_source_root()],
+  suite : 'python', timeout : 1200)
