@@ -123,21 +123,58 @@ neat:
   population: 8
 EOF2
 
-check "submit.sh submits the array and its summary" env NEATM="$neatm" \
-    "$src/scripts/slurm/submit.sh" "$tmp/tiny.spec" "$tmp/cluster" -- --output="$tmp/logs/%x-%A_%a.out"
-cp "$tmp/out" "$tmp/submitted"
-jobs=$(sed -n 's/^array \([0-9]*\): 6 tasks; summary \([0-9]*\) runs after them$/\1 \2/p' "$tmp/submitted")
-check "it says it submitted six tasks and a summary" test -n "$jobs"
-queue_empty() { [ -z "$(squeue -h -j "${jobs/ /,}")" ]; }
-check "the jobs finish (watchdog: 30 minutes)" wait_for "the jobs" 1800 queue_empty
-every_job_completed() {
-    local id
-    for id in $jobs; do scontrol -o show job "$id"; done >"$tmp/jobs"
-    grep -c 'JobState=COMPLETED .*ExitCode=0:0' "$tmp/jobs" | grep -qx 7 ||
-        { cat "$tmp/jobs" "$tmp"/logs/*; return 1; }
+# submit NEATM ARGS...: submit.sh with that neatm and the test's log folder; sets $jobs to
+# "ARRAY_ID SUMMARY_ID".
+jobs=
+submit() {
+    NEATM=$1 "$src/scripts/slurm/submit.sh" "${@:2}" -- --output="$tmp/logs/%x-%A_%a.out" >"$tmp/submitted" || return 1
+    cat "$tmp/submitted"
+    jobs=$(sed -n 's/^array \([0-9]*\): 6 tasks; summary \([0-9]*\) runs after them$/\1 \2/p' "$tmp/submitted")
+    [ -n "$jobs" ] || { echo "submit.sh did not say it submitted six tasks and a summary"; return 1; }
 }
-check "all six tasks and the summary completed, exit 0" every_job_completed
+queue_empty() { [ -z "$(squeue -h -j "${jobs/ /,}")" ]; }
+# jobs_ended SUMMARY_STATE N: N array tasks completed with exit 0, the summary job in that state.
+jobs_ended() {
+    local summary_state=$1 completed=$2 id
+    for id in $jobs; do scontrol -o show job "$id"; done >"$tmp/jobs"
+    local tasks summary
+    tasks=$(grep -v 'JobName=neatm-summarize' "$tmp/jobs" | grep -c 'JobState=COMPLETED .*ExitCode=0:0')
+    summary=$(grep 'JobName=neatm-summarize' "$tmp/jobs" | grep -o 'JobState=[A-Z]*')
+    [ "$tasks" -eq "$completed" ] && [ "$summary" = "JobState=$summary_state" ] ||
+        { echo "$tasks tasks completed, summary $summary"; cat "$tmp/jobs" "$tmp"/logs/*; return 1; }
+}
+
+# Refused before anything is submitted: a bad spec, a task outside the array.
+printf 'runs: -1\n' >"$tmp/bad.spec"
+check "submit.sh refuses a bad spec, naming it" exits_saying 2 "bad.spec:1:7" \
+    env NEATM="$neatm" "$src/scripts/slurm/submit.sh" "$tmp/bad.spec" "$tmp/bad"
+check "and submits nothing" bash -c "[ -z \"\$(squeue -h)\" ]"
+check "a task beyond the spec's runs is refused" exits_saying 2 "task 6 is beyond the spec's 6" \
+    env NEATM="$neatm" SLURM_ARRAY_TASK_ID=6 "$src/scripts/slurm/neatm-array.sbatch" \
+    "$tmp/tiny.spec" "$tmp/x"
+
+# One task fails (neat:1, through a neatm that refuses it): the summary is cancelled, not run
+# on five runs.
+cat >"$tmp/failing-neatm" <<EOF2
+#!/bin/sh
+case "\$*" in *"--only neat:1 "*) echo "failing on purpose" >&2; exit 1 ;; esac
+exec "$neatm" "\$@"
+EOF2
+chmod +x "$tmp/failing-neatm"
+check "submit.sh submits the array and its summary" \
+    submit "$tmp/failing-neatm" "$tmp/tiny.spec" "$tmp/cluster"
+check "the jobs end (watchdog: 30 minutes)" wait_for "the jobs" 1800 queue_empty
+check "with a task failed, the summary job is cancelled" jobs_ended CANCELLED 5
+check "and summary.json is not written" test ! -e "$tmp/cluster/summary.json"
+
+# The same command again, with a neatm that works: the finished runs are skipped.
+stat -c '%n %i' "$tmp"/cluster/*/run-*/run.txt >"$tmp/inodes"
+check "submitted again" submit "$neatm" "$tmp/tiny.spec" "$tmp/cluster"
+check "the jobs finish (watchdog: 30 minutes)" wait_for "the jobs" 1800 queue_empty
+check "all six tasks and the summary completed, exit 0" jobs_ended COMPLETED 6
 check "the summary job wrote summary.json" test -s "$tmp/cluster/summary.json"
+check "the second array left the five finished runs alone (the same files)" bash -c \
+    "cmp '$tmp/inodes' <(stat -c '%n %i' '$tmp'/cluster/*/run-*/run.txt | grep -v neat/run-01)"
 
 check "the same spec on one machine" "$neatm" run "$tmp/tiny.spec" --threads 1 --quiet \
     --out "$tmp/single"
