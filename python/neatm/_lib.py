@@ -276,12 +276,14 @@ def load():
             tried.append(path + " (no such file)")
             continue
         try:
-            lib = ctypes.CDLL(path)
+            lib = ctypes.CDLL(path, use_errno=True)
         except OSError as e:
             tried.append("%s (%s)" % (path, e))
             continue
         for name, (restype, argtypes) in PROTOTYPES.items():
-            fn = getattr(lib, name)  # AttributeError: a libneatm older than this package
+            if not hasattr(lib, name):
+                raise OSError("%s has no %s: a libneatm older than this package" % (path, name))
+            fn = getattr(lib, name)
             fn.restype = restype
             fn.argtypes = argtypes
         return lib

@@ -4,10 +4,12 @@ Everything goes through the public C API (include/neatm/*.h) loaded with ctypes;
 _lib.py for the mirrored structs and how the library is found (NEATM_LIB, the source
 tree's build/, pkg-config).
 """
+import contextlib
 import ctypes
 import math
 import os
-import tempfile
+import signal
+import threading
 from collections import namedtuple
 
 import numpy as np
@@ -144,10 +146,32 @@ ProgressInfo = namedtuple("ProgressInfo", "method run runs job jobs generation g
                           "best_fitness solved run_finished elapsed_seconds")
 
 
+@contextlib.contextmanager
+def _ctrl_c_stops(stop, raised):
+    """While C runs, a Ctrl-C only asks it to stop: Python runs the handler the next time it
+    runs Python code (the progress callback, after a generation). Raised as a
+    KeyboardInterrupt would unwind through C (ctypes drops it), so it is recorded instead."""
+    if threading.current_thread() is not threading.main_thread():
+        yield  # signals are the main thread's
+        return
+
+    def on_ctrl_c(_sig, _frame):
+        stop.value = 1
+        if not raised:
+            raised.append(KeyboardInterrupt())
+
+    previous = signal.signal(signal.SIGINT, on_ctrl_c)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 def run_experiment(spec, out_dir, progress=None, only=None, resume=False):
     """Run the spec into the results folder out_dir, as `neatm run` does. progress, if given,
-    is called after every generation with a ProgressInfo; an exception it raises (a Ctrl-C
-    too) stops the run at its next safe point, with a valid checkpoint, and is raised here.
+    is called after every generation with a ProgressInfo; an exception it raises stops the
+    run at its next safe point, with a valid checkpoint, and is raised here. So does a Ctrl-C
+    (KeyboardInterrupt), with or without progress: it is seen after the current generation.
     only=(METHOD, RUN) runs that run alone (summary.json is then left to summarize()).
     Raises RunError if the run fails."""
     stop = ctypes.c_int(0)
@@ -156,6 +180,8 @@ def run_experiment(spec, out_dir, progress=None, only=None, resume=False):
     def report(_ctx, p):
         p = p.contents
         try:
+            if progress is None:
+                return
             progress(ProgressInfo(p.method.decode(), p.run, p.runs, p.job, p.jobs,
                                   p.generation, p.generations, p.best_fitness, bool(p.solved),
                                   bool(p.run_finished), p.elapsed_seconds))
@@ -166,7 +192,7 @@ def run_experiment(spec, out_dir, progress=None, only=None, resume=False):
     message, size = _err_buffer(2048)
     opt = _lib.RunOptions()
     opt.out_dir = _path(out_dir)
-    callback = _lib.PROGRESS_FN(report) if progress else _lib.PROGRESS_FN()
+    callback = _lib.PROGRESS_FN(report)
     opt.progress = callback
     opt.stop = ctypes.pointer(stop)
     if only is not None:
@@ -177,7 +203,8 @@ def run_experiment(spec, out_dir, progress=None, only=None, resume=False):
     opt.resume = 1 if resume else 0
     opt.message = ctypes.cast(message, ctypes.c_void_p)
     opt.message_size = size
-    status = lib.neatm_experiment_run(ctypes.byref(spec._s), ctypes.byref(opt))
+    with _ctrl_c_stops(stop, raised):
+        status = lib.neatm_experiment_run(ctypes.byref(spec._s), ctypes.byref(opt))
     if raised:
         raise raised[0]
     if status != 0:

@@ -2,8 +2,10 @@
 stops when the progress callback raises, and resumes bit for bit."""
 import json
 import os
+import signal
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -78,3 +80,28 @@ def test_a_refused_run_raises_with_the_reason(tiny_spec_path, tmp_path):
     with pytest.raises(neatm.RunError) as e:
         neatm.run_experiment(spec, tmp_path / "file" / "out")
     assert e.value.status == 1 and "file" in str(e.value)
+
+
+def test_ctrl_c_stops_a_run_without_progress_and_leaves_its_checkpoint(root, tmp_path,
+                                                                       tiny_spec_path):
+    """SIGINT while the C run goes on: KeyboardInterrupt after the current generation."""
+    out = tmp_path / "out"
+    script = ("import sys; sys.path.insert(0, %r); import neatm\n"
+              "spec = neatm.load_spec(%r, ['generations=100000', 'runs=1'])\n"
+              "try:\n"
+              "    neatm.run_experiment(spec, %r)\n"
+              "except KeyboardInterrupt:\n"
+              "    sys.exit(42)\n" % (os.path.join(root, "python"), str(tiny_spec_path), str(out)))
+    child = subprocess.Popen([sys.executable, "-c", script])
+    checkpoint = out / "neatm" / "run-00" / "checkpoint"
+    try:
+        for _ in range(6000):  # a watchdog of ten minutes, not a timing
+            if checkpoint.exists() or child.poll() is not None:
+                break
+            time.sleep(0.1)
+        assert checkpoint.exists(), "the run never checkpointed"
+        child.send_signal(signal.SIGINT)
+        assert child.wait(timeout=600) == 42
+    finally:
+        child.kill()
+    assert checkpoint.exists() and not (out / "neatm" / "run-00" / "run.txt").exists()
