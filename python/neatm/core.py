@@ -147,17 +147,19 @@ ProgressInfo = namedtuple("ProgressInfo", "method run runs job jobs generation g
 
 
 @contextlib.contextmanager
-def _ctrl_c_stops(stop, raised):
-    """While C runs, a Ctrl-C only asks it to stop: Python runs the handler the next time it
-    runs Python code (the progress callback, after a generation). Raised as a
-    KeyboardInterrupt would unwind through C (ctypes drops it), so it is recorded instead."""
+def _ctrl_c_recorded(raised, stop=None):
+    """While C runs Python callbacks, a Ctrl-C must not raise: a KeyboardInterrupt raised as
+    a callback starts is dropped by ctypes (the C loop goes on, that call's result left at
+    zero). Python runs this handler instead, the next time it runs Python code; it records
+    the interrupt in raised, for the caller to raise once C has returned, and sets stop."""
     if threading.current_thread() is not threading.main_thread():
         yield  # signals are the main thread's
         return
 
     def on_ctrl_c(_sig, _frame):
-        stop.value = 1
-        if not raised:
+        if stop is not None:
+            stop.value = 1
+        if not any(isinstance(e, KeyboardInterrupt) for e in raised):
             raised.append(KeyboardInterrupt())
 
     previous = signal.signal(signal.SIGINT, on_ctrl_c)
@@ -203,7 +205,7 @@ def run_experiment(spec, out_dir, progress=None, only=None, resume=False):
     opt.resume = 1 if resume else 0
     opt.message = ctypes.cast(message, ctypes.c_void_p)
     opt.message_size = size
-    with _ctrl_c_stops(stop, raised):
+    with _ctrl_c_recorded(raised, stop):
         status = lib.neatm_experiment_run(ctypes.byref(spec._s), ctypes.byref(opt))
     if raised:
         raise raised[0]
@@ -410,8 +412,8 @@ class Population:
     def evaluate(self, fitness):
         """Evaluate the generation with a Python function fitness(network, genome, trial) ->
         fitness, or (fitness, score, solved), through neatm_population_evaluate_into: the same
-        trials and random streams as a C task. An exception it raises is raised here once the
-        generation is done (its genomes then score 0)."""
+        trials and random streams as a C task. An exception it raises, or a Ctrl-C, is raised
+        here once the generation is done (the genomes it failed on then score 0)."""
         raised = []
 
         def evaluate_into(_ctx, net, g, trial, out):
@@ -426,7 +428,8 @@ class Population:
                 raised.append(e)
 
         callback = _lib.EVALUATE_INTO_FN(evaluate_into)
-        lib.neatm_population_evaluate_into(self._p, callback, None)
+        with _ctrl_c_recorded(raised):  # a Ctrl-C: raised once the generation is evaluated
+            lib.neatm_population_evaluate_into(self._p, callback, None)
         if raised:
             raise raised[0]
 
@@ -531,7 +534,7 @@ class World:
         """Step every robot and block steps times (fewer if the lifetime ends). controller, if
         given, replaces the genome's network: controller(robot, sensors) -> (left, right), each
         in (0, 1), sensors a numpy array (cone sensors, then the ground sensor)."""
-        ctx, fn = self._net._p, self._controller
+        ctx, fn, raised = self._net._p, self._controller, []
         if controller is not None:
             def drive(_ctx, robot, sensors, n, out):
                 try:
@@ -539,15 +542,15 @@ class World:
                     out[0], out[1] = float(o[0]), float(o[1])
                 except BaseException as e:  # noqa: B036 -- never unwind through C
                     raised.append(e)
-            raised = []
             callback = _lib.CONTROLLER_FN(drive)
             ctx, fn = None, ctypes.cast(callback, ctypes.c_void_p)
-        for _ in range(steps):
-            if self.done:
-                break
-            lib.neatm_world_step(self._w, fn, ctx)
-            if controller is not None and raised:
-                raise raised[0]
+        with _ctrl_c_recorded(raised):  # a Ctrl-C: raised after the current step
+            for _ in range(steps):
+                if self.done or raised:
+                    break
+                lib.neatm_world_step(self._w, fn, ctx)
+        if raised:
+            raise raised[0]
         return self
 
     def run(self):

@@ -1,6 +1,7 @@
 """Genomes from a results folder, and worlds built from a spec and a genome: stepped from
 Python they live the lifetime the run evaluated and `neatm replay` re-evaluates."""
 import json
+import signal
 
 import numpy as np
 import pytest
@@ -138,3 +139,20 @@ def test_a_genome_that_cannot_drive_a_team_is_refused(root, results):
         neatm.World(xor, bodiless, seed=1)
     with pytest.raises(ValueError):
         neatm.World(spec, champion_of(results[1], "neat", 0)[0])  # no seed given
+
+
+def test_a_ctrl_c_while_stepping_stops_after_the_step(results):
+    spec, out = results
+    g, _ = champion_of(out, "neatm", 0)
+    w = neatm.World(spec, g, seed=9)
+    steps = []
+
+    def controller(robot, s):
+        if robot == 0:
+            steps.append(w.steps)
+            if len(steps) == 3:
+                signal.raise_signal(signal.SIGINT)
+        return 0.9, 0.8
+    with pytest.raises(KeyboardInterrupt):
+        w.step(50, controller=controller)
+    assert w.steps == 3  # the step it came in finished, no more

@@ -3,6 +3,8 @@ evaluation counts, generations, champion fitness and champion genome, byte for b
 import importlib.util
 import json
 import os
+import signal
+import threading
 
 import pytest
 
@@ -73,3 +75,23 @@ def test_trials_carry_the_run_s_streams(root):
     assert [pop.genome(i).fitness for i in range(pop.size)] == \
         [i + 0.5 for i in range(pop.size)]
     assert pop.best_index == pop.size - 1
+
+
+def test_a_ctrl_c_during_evaluation_is_raised_after_it_not_lost(root):
+    """A Ctrl-C while a Python fitness runs: the generation is evaluated whole (no genome
+    left silently at 0, as ctypes would leave the call it interrupts), then it is raised."""
+    spec = neatm.load_spec(root + "/specs/xor.spec")
+    pop = neatm.Population(spec.neat_def("neat"), 3)
+    calls, interrupted = [], []
+
+    def fitness(net, genome, trial):
+        calls.append(trial.genome_index)
+        if threading.current_thread() is threading.main_thread() and not interrupted:
+            interrupted.append(True)
+            signal.raise_signal(signal.SIGINT)
+        return 1.0
+
+    with pytest.raises(KeyboardInterrupt):
+        pop.evaluate(fitness)
+    assert interrupted and sorted(calls) == list(range(pop.size))
+    assert [pop.genome(i).fitness for i in range(pop.size)] == [1.0] * pop.size
