@@ -238,16 +238,24 @@ class Genome:
     """A genome (neatm_genome). Owned ones (load_genome, copies) are freed with the object;
     a population's are views, valid until the population breeds or goes away."""
 
-    def __init__(self, ptr, owner=None):
+    def __init__(self, ptr, owner=None, valid=None):
         if not ptr:
             raise NeatmError("no genome")
-        self._p = ptr
+        self._ptr = ptr
         self._owner = owner  # None: ours to destroy
+        self._valid = valid  # for a view: says whether it still points at its genome
+
+    @property
+    def _p(self):
+        if self._valid is not None and not self._valid():
+            raise NeatmError("this genome was a view into a generation that is gone (the "
+                             "population bred since): copy() a genome to keep it")
+        return self._ptr
 
     def __del__(self):
-        if getattr(self, "_owner", 1) is None and self._p:
-            lib.neatm_genome_destroy(self._p)
-            self._p = None
+        if getattr(self, "_owner", 1) is None and self._ptr:
+            lib.neatm_genome_destroy(self._ptr)
+            self._ptr = None
 
     @property
     def _g(self):
@@ -347,6 +355,8 @@ class Network:
 
     def activate(self, inputs):
         """One pass: n_inputs values in, a list of n_outputs values out."""
+        if not self._p:
+            raise NeatmError("this network was lent to one evaluation and is gone")
         if len(inputs) != self.n_inputs:
             raise ValueError("the network takes %d inputs, got %d" % (self.n_inputs,
                                                                        len(inputs)))
@@ -385,6 +395,7 @@ class Population:
             raise NeatmError("bad NEAT definition: %s" % _text(err))
         self._p = lib.neatm_population_create(ctypes.byref(neat_def), seed)
         self.slope = neat_def.slope
+        self._bred = 0  # reproduce() calls: a genome view is of one generation
 
     def __del__(self):
         if getattr(self, "_p", None):
@@ -399,7 +410,12 @@ class Population:
     def genome(self, index):
         if not 0 <= index < self.size:
             raise IndexError("genome %d of a population of %d" % (index, self.size))
-        return Genome(lib.neatm_population_genome(self._p, index), owner=self)
+        return self._view(lib.neatm_population_genome(self._p, index))
+
+    def _view(self, ptr):
+        """A view of one of this generation's genomes, refused once the population breeds."""
+        bred = self._bred
+        return Genome(ptr, owner=self, valid=lambda: self._bred == bred)
 
     def genomes(self):
         return [self.genome(i) for i in range(self.size)]
@@ -417,15 +433,18 @@ class Population:
         raised = []
 
         def evaluate_into(_ctx, net, g, trial, out):
+            network = Network(net, owned=False)
             try:
                 t = trial.contents
-                value = fitness(Network(net, owned=False), Genome(g, owner=self),
+                value = fitness(network, self._view(g),
                                 TrialInfo(t.run_seed, t.generation, t.genome_index, t.trial))
                 f, s, solved = _as_eval(value)
                 out.contents.fitness, out.contents.score = f, s
                 out.contents.solved = int(solved)
             except BaseException as e:  # noqa: B036 -- never unwind through C
                 raised.append(e)
+            finally:
+                network._p = None  # C destroys it when this returns: a kept one is refused
 
         callback = _lib.EVALUATE_INTO_FN(evaluate_into)
         with _ctrl_c_recorded(raised):  # a Ctrl-C: raised once the generation is evaluated
@@ -435,6 +454,7 @@ class Population:
 
     def reproduce(self):
         """Breed the next generation (genome views of this one become invalid)."""
+        self._bred += 1
         lib.neatm_population_reproduce(self._p)
 
 

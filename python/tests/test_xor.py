@@ -95,3 +95,23 @@ def test_a_ctrl_c_during_evaluation_is_raised_after_it_not_lost(root):
         pop.evaluate(fitness)
     assert interrupted and sorted(calls) == list(range(pop.size))
     assert [pop.genome(i).fitness for i in range(pop.size)] == [1.0] * pop.size
+
+
+def test_what_is_lent_for_a_moment_is_refused_after_it(root):
+    """A genome of a generation that bred, or the network an evaluation was lent, would be
+    freed memory: refused with a reason instead; copies and the champion stay."""
+    spec = neatm.load_spec(root + "/specs/xor.spec")
+    pop = neatm.Population(spec.neat_def("neat"), 3)
+    kept = []
+    pop.evaluate(lambda net, g, t: kept.append(net) or 1.0)
+    with pytest.raises(neatm.NeatmError, match="lent to one evaluation"):
+        kept[0].activate([0.0, 1.0])
+    first, copy, champion = pop.genome(0), pop.genome(0).copy(), pop.champion
+    assert first.fitness == 1.0
+    pop.reproduce()
+    with pytest.raises(neatm.NeatmError, match="copy\\(\\) a genome to keep it"):
+        first.fitness
+    assert copy.fitness == 1.0 and champion.fitness == 1.0
+    net = copy.network(spec.struct.neat.slope)
+    with pytest.raises(ValueError, match="takes 2 inputs, got 3"):
+        net.activate([0.0, 1.0, 1.0])
