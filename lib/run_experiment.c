@@ -165,6 +165,8 @@ static int save_run_files(const char *dir, const run_columns *cols, const run_st
 
 uint64_t neatm_experiment_run_seed(const neatm_spec *spec, neatm_method method, int run)
 {
+    if (!spec)
+        return 0;
     return neatm_seed_derive(spec->seed, (uint64_t)method, (uint64_t)run, 0);
 }
 

@@ -105,14 +105,20 @@ START_TEST(the_controller_refuses_what_it_cannot_drive)
     double out[2] = {0.5, 0.5};
     neatm_gathering_controller(NULL, 0, sensors, 7, out);
     ck_assert(out[0] == 0.5 && out[1] == 0.5);
-    neatm_genome *g = bare_genome(6, 2);
+    neatm_genome *g = bare_genome(7, 2); /* six cone sensors and the ground sensor */
     neatm_network *net = neatm_network_compile(g, 4.9);
     neatm_gathering_controller(net, 0, sensors, 0, out);
     neatm_gathering_controller(net, 0, sensors, NEATM_MAX_SENSORS + 2, out);
     neatm_gathering_controller(net, 0, NULL, 7, out);
     ck_assert(out[0] == 0.5 && out[1] == 0.5);
-    neatm_gathering_controller(net, 0, sensors, 7, out); /* no links: sigmoid(0) */
+    neatm_gathering_controller(net, 0, sensors, 8, out); /* the network takes 7 */
     ck_assert(out[0] == 0.5 && out[1] == 0.5);
+    neatm_genome_add_conn(g, 1, 1, 8, 3.0, 1, 0); /* ground sensor (input 1) -> output 8 */
+    neatm_network_destroy(net);
+    net = neatm_network_compile(g, 4.9);
+    sensors[6] = 1.0; /* the ground sensor comes last from the simulator */
+    neatm_gathering_controller(net, 0, sensors, 7, out);
+    ck_assert(out[0] > 0.99 && out[1] == 0.5);
     neatm_network_destroy(net);
     neatm_genome_destroy(g);
 }
@@ -141,6 +147,7 @@ START_TEST(run_seed_is_the_one_run_txt_records)
             ck_assert(seed == neatm_experiment_run_seed(&spec, spec.methods[m], r));
         }
     }
+    ck_assert(neatm_experiment_run_seed(NULL, NEATM_METHOD_NEAT, 0) == 0);
     remove_tree(dir);
     free(dir);
 }

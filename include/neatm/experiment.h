@@ -75,7 +75,7 @@ NEATM_API int neatm_run_origin(const char *run_txt, uint64_t *seed, int *best_ge
 NEATM_API neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method);
 
 /* The seed of run `run` (0-based) of a method of the spec: what the run's population is
- * created with and run.txt records. */
+ * created with and run.txt records. 0 for a NULL spec. */
 NEATM_API uint64_t neatm_experiment_run_seed(const neatm_spec *spec, neatm_method method,
                                              int run);
 

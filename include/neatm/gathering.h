@@ -64,8 +64,8 @@ NEATM_API int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g,
 NEATM_API uint64_t neatm_replay_layout_seed(uint64_t run_seed, int generation, int epoch);
 /* A neatm_controller_fn driving every robot by one gathering network (ctx: the
  * neatm_network of a genome that passes neatm_replay_check), as evaluation does: the ground
- * sensor is the network's first input. A NULL ctx or a sensor count outside [1, 17] leaves the
- * outputs as they are. */
+ * sensor is the network's first input. A NULL argument, a sensor count outside [1, 17] or a
+ * network that does not take n inputs and give 2 outputs leaves the outputs as they are. */
 NEATM_API void neatm_gathering_controller(void *net, int robot, const double *sensors, int n,
                                           double *outputs);
 /* The robot body a gathering genome describes. */
