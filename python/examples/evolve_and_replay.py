@@ -92,7 +92,7 @@ curve.set_xlabel("generation")
 curve.set_ylabel("fitness (equation 2, normalised)")
 curve.legend()
 
-sim = spec.struct.sim
+sim = spec.gathering.sim
 arena.add_patch(plt.Rectangle((sim.zone_x0, sim.zone_y0), sim.zone_x1 - sim.zone_x0,
                               sim.zone_y1 - sim.zone_y0, color="gold", alpha=0.4))
 for r in range(paths.shape[1]):

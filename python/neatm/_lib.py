@@ -16,6 +16,8 @@ MAX_SENSOR_GENES = 16
 MAX_SENSORS = 16
 MAX_METHODS = 2
 MAX_REPLAY_EPOCHS = 64
+TASK_VALUES = 4
+TASK_PARAMS_SIZE = 4096
 
 
 class Dist(ctypes.Structure):
@@ -46,7 +48,8 @@ class MorphDef(ctypes.Structure):
 class NeatDef(ctypes.Structure):
     _fields_ = [
         ("n_inputs", c_int), ("n_outputs", c_int), ("population", c_int), ("trials", c_int),
-        ("bias", c_int), ("bias_weight", c_double), ("initial_density", c_double),
+        ("threads", c_int), ("bias", c_int), ("bias_weight", c_double),
+        ("initial_density", c_double),
         ("weight_init", Dist), ("weight_min", c_double), ("weight_max", c_double),
         ("c1", c_double), ("c2", c_double), ("c3", c_double), ("compat_threshold", c_double),
         ("normalize", c_int), ("normalize_min_genes", c_int),
@@ -69,17 +72,32 @@ class SimDef(ctypes.Structure):
         ("robot_diameter", c_double), ("grip_distance", c_double), ("max_step", c_double),
         ("motion", c_int), ("wheel_base", c_double), ("steps", c_int),
         ("wait_for_help", c_int), ("robots_in_zone", c_int), ("spatial_hash", c_int),
+        ("energy_capacity", c_double), ("energy_per_sensor", c_double),
+        ("energy_per_range", c_double), ("energy_per_fov", c_double),
     ]
+
+
+class TaskParams(ctypes.Union):
+    """The room for a task's own parameter struct inside neatm_spec: opaque here, read
+    through the task's accessor (neatm_gathering_of for gathering)."""
+    _fields_ = [("align_ll", ctypes.c_longlong), ("align_ld", ctypes.c_longdouble),
+                ("align_p", ctypes.c_void_p), ("bytes", ctypes.c_ubyte * TASK_PARAMS_SIZE)]
 
 
 class Spec(ctypes.Structure):
     _fields_ = [
-        ("name", ctypes.c_char * 128), ("task", c_int), ("n_methods", c_int),
+        ("name", ctypes.c_char * 128),
+        ("task", ctypes.c_void_p),  # const neatm_task *: named by neatm_spec_task_name
+        ("n_methods", c_int),
         ("methods", c_int * MAX_METHODS), ("runs", c_int), ("generations", c_int),
         ("seed", c_uint64), ("threads", c_int), ("stop_when_solved", c_int),
-        ("neat", NeatDef), ("epochs", c_int), ("sim", SimDef), ("neatm", MorphDef),
-        ("neatm_initial_density", c_double),
+        ("neat", NeatDef), ("task_params", TaskParams),
     ]
+
+
+class GatheringParams(ctypes.Structure):
+    _fields_ = [("epochs", c_int), ("sim", SimDef), ("neatm", MorphDef),
+                ("neatm_initial_density", c_double)]
 
 
 class Diag(ctypes.Structure):
@@ -122,6 +140,7 @@ class Genome(ctypes.Structure):
         ("n_sensors", c_int), ("sensors", SensorGene * MAX_SENSOR_GENES),
         ("fov", c_double * 2), ("range", c_double * 2),
         ("fitness", c_double), ("score", c_double), ("solved", c_int),
+        ("values", c_double * TASK_VALUES),
     ]
 
 
@@ -143,7 +162,7 @@ class Rng(ctypes.Structure):
 
 class Trial(ctypes.Structure):
     _fields_ = [("run_seed", c_uint64), ("generation", c_int), ("genome_index", c_int),
-                ("trial", c_int), ("rng", Rng)]
+                ("trial", c_int), ("rng", Rng), ("values", c_double * TASK_VALUES)]
 
 
 EVALUATE_INTO_FN = ctypes.CFUNCTYPE(None, ctypes.c_void_p, P(Network), P(Genome), P(Trial),
@@ -183,7 +202,8 @@ class ReplayResult(ctypes.Structure):
 # Each struct with its C name, for the layout test.
 C_NAMES = {
     Dist: "neatm_dist", MorphDef: "neatm_morph_def", NeatDef: "neatm_neat_def",
-    SimDef: "neatm_sim_def", Spec: "neatm_spec", Diag: "neatm_diag", Progress: "neatm_progress",
+    SimDef: "neatm_sim_def", Spec: "neatm_spec",
+    GatheringParams: "neatm_gathering_params", Diag: "neatm_diag", Progress: "neatm_progress",
     RunOptions: "neatm_run_options", SensorGene: "neatm_sensor_gene", Genome: "neatm_genome",
     Network: "neatm_network", Eval: "neatm_eval", Rng: "neatm_rng", Trial: "neatm_trial",
     Sensor: "neatm_sensor", Morphology: "neatm_morphology", RobotState: "neatm_robot_state",
@@ -197,7 +217,10 @@ PROTOTYPES = {
     "neatm_spec_load": (c_int, [_cp, P(_cp), c_int, P(Spec), P(Diag)]),
     "neatm_diag_free": (None, [P(Diag)]),
     "neatm_method_name": (_cp, [c_int]),
-    "neatm_task_name": (_cp, [c_int]),
+    "neatm_spec_task_name": (_cp, [P(Spec)]),
+    "neatm_task_count": (c_int, []),
+    "neatm_task_at": (P(_cp), [c_int]),  # const neatm_task *: its first member is its name
+    "neatm_gathering_of": (P(GatheringParams), [P(Spec)]),
     "neatm_spec_threads": (c_int, [P(Spec)]),
     "neatm_experiment_run": (c_int, [P(Spec), P(RunOptions)]),
     "neatm_experiment_summarize": (c_int, [P(Spec), _cp, c_int, _vp]),
@@ -213,7 +236,7 @@ PROTOTYPES = {
     "neatm_genome_morphology": (Morphology, [P(Genome)]),
     "neatm_replay_check": (c_int, [P(Genome), _vp, _sz]),
     "neatm_replay": (c_int, [P(Spec), P(Genome), c_uint64, c_int, P(ReplayResult), _vp]),
-    "neatm_replay_html": (c_int, [P(Spec), P(Genome), c_uint64, c_int, _vp]),
+    "neatm_replay_html": (c_int, [P(Spec), P(Genome), c_uint64, c_int, _cp, _vp]),
     "neatm_replay_layout_seed": (c_uint64, [c_uint64, c_int, c_int]),
     "neatm_run_origin": (c_int, [_cp, P(c_uint64), P(c_int), _vp, _sz]),
     "neatm_network_compile": (P(Network), [P(Genome), c_double]),

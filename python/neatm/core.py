@@ -19,7 +19,9 @@ from . import _lib
 lib = _lib.load()
 _libc = _lib.libc()
 
-TASKS = {0: "xor", 1: "gathering"}
+# The tasks libneatm registers (a neatm_task starts with its name: C puts the first member at
+# the struct's address).
+TASKS = tuple(lib.neatm_task_at(i)[0].decode() for i in range(lib.neatm_task_count()))
 METHODS = {"neat": 0, "neatm": 1}
 NODE_KINDS = {0: "bias", 1: "input", 2: "hidden", 3: "output"}
 SENSOR_TYPES = {0: "ir", 1: "ultrasonic"}
@@ -74,19 +76,32 @@ class Spec:
 
     @property
     def struct(self):
-        """A copy of the underlying neatm_spec, for reading any field (e.g. .sim.steps)."""
+        """A copy of the underlying neatm_spec, for reading its common fields (e.g.
+        .neat.population); a task's own parameters are in gathering."""
         copy = _lib.Spec()
         ctypes.pointer(copy)[0] = self._s
         return copy
 
+    @property
+    def gathering(self):
+        """A copy of the gathering task's parameters (neatm_gathering_params: epochs, sim,
+        neatm), or None when the spec's task is another."""
+        p = lib.neatm_gathering_of(ctypes.byref(self._s))
+        if not p:
+            return None
+        copy = _lib.GatheringParams()
+        ctypes.pointer(copy)[0] = p.contents
+        return copy
+
     name = property(lambda self: self._s.name.decode())
-    task = property(lambda self: TASKS[self._s.task])
+    task = property(lambda self: lib.neatm_spec_task_name(ctypes.byref(self._s)).decode())
     methods = property(lambda self: [lib.neatm_method_name(self._s.methods[i]).decode()
                                      for i in range(self._s.n_methods)])
     runs = property(lambda self: self._s.runs)
     generations = property(lambda self: self._s.generations)
     seed = property(lambda self: self._s.seed)
-    epochs = property(lambda self: self._s.epochs)
+    # Lifetimes per genome per generation: gathering's; None for a task without them.
+    epochs = property(lambda self: self.gathering.epochs if self.gathering else None)
     stop_when_solved = property(lambda self: bool(self._s.stop_when_solved))
     threads = property(lambda self: lib.neatm_spec_threads(ctypes.byref(self._s)))
 
@@ -538,7 +553,8 @@ class World:
         self._genome = genome.copy()
         self._net = self._genome.network(spec._s.neat.slope)
         self._body = lib.neatm_genome_morphology(self._genome._p)
-        self._w = lib.neatm_world_create(ctypes.byref(spec._s.sim), ctypes.byref(self._body),
+        self._w = lib.neatm_world_create(ctypes.byref(spec.gathering.sim),
+                                         ctypes.byref(self._body),
                                          seed, ctypes.cast(err, ctypes.c_void_p), size)
         if not self._w:
             raise NeatmError("cannot make the world: %s" % _text(err))
@@ -660,11 +676,14 @@ def replay(spec, genome, run_seed, generation):
                       for i in range(min(out.epochs, _lib.MAX_REPLAY_EPOCHS))]}
 
 
-def save_replay_html(spec, genome, path, run_seed, generation):
-    """The first lifetime of replay() as one self-contained HTML page that animates it."""
+def save_replay_html(spec, genome, path, run_seed, generation, source=None):
+    """The lifetimes of replay() (the first 64) as one self-contained HTML page that animates
+    them, one at a time by choice; source, if given, names the genome in the page's title
+    (e.g. "NEAT-M, run 3")."""
     err, size = _err_buffer()
     if spec.task != "gathering" or lib.neatm_replay_check(
             genome._p, ctypes.cast(err, ctypes.c_void_p), size):
         raise NeatmError("cannot replay: %s" % (_text(err) or "not a gathering spec"))
     _write_through_file(path, lambda fp: lib.neatm_replay_html(
-        ctypes.byref(spec._s), genome._p, run_seed, generation, fp))
+        ctypes.byref(spec._s), genome._p, run_seed, generation,
+        None if source is None else str(source).encode(), fp))

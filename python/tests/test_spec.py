@@ -16,7 +16,18 @@ def test_a_spec_loads_with_its_overrides(root, run_cli):
     assert "runs: %d" % spec.runs in shown and spec.runs == 2
     assert "generations: %d" % spec.generations in shown
     assert "  population: 12" in shown and spec.struct.neat.population == 12
-    assert "  steps: %d" % spec.struct.sim.steps in shown
+    assert "  steps: %d" % spec.gathering.sim.steps in shown
+    assert "epochs: %d" % spec.epochs in shown and spec.epochs == spec.gathering.epochs
+
+
+def test_task_parameters_are_the_tasks_own(root):
+    """Gathering's parameters (epochs, sim, neatm) live in the task's struct, reached through
+    neatm_gathering_of; a spec of another task has none."""
+    assert neatm.TASKS[:2] == ("xor", "gathering")
+    xor = neatm.load_spec(root + "/specs/xor.spec")
+    assert xor.task == "xor" and xor.gathering is None and xor.epochs is None
+    spec = neatm.load_spec(root + "/specs/quick.spec", ["energy.capacity=500", "epochs=3"])
+    assert spec.gathering.sim.energy_capacity == 500 and spec.epochs == 3
 
 
 def test_every_error_is_reported_at_its_place(tmp_path, neatm_exe):

@@ -78,7 +78,7 @@ def test_robots_blocks_and_sensors_read_the_world(results):
     spec, out = results
     g, _ = champion_of(out, "neatm", 0)
     w = neatm.World(spec, g, seed=5)
-    sim = spec.struct.sim
+    sim = spec.gathering.sim
     robots, blocks = w.robots, w.blocks
     assert len(robots) == sim.robots and len(blocks) == sum(sim.blocks)
     assert ((robots["x"] > 0) & (robots["x"] < sim.width)).all()
@@ -118,9 +118,11 @@ def test_a_python_controller_drives_the_robots(results):
 def test_the_html_replay_is_written_whole(results, tmp_path):
     spec, out = results
     g, (seed, generation) = champion_of(out, "neat", 0)
-    neatm.save_replay_html(spec, g, tmp_path / "team.html", seed, generation)
+    neatm.save_replay_html(spec, g, tmp_path / "team.html", seed, generation,
+                           source="NEAT, run 0")
     page = (tmp_path / "team.html").read_text()
     assert page.lstrip().lower().startswith("<!doctype html") and "</html>" in page
+    assert '"source":"NEAT, run 0"' in page  # the page's title names the genome
     assert [p.name for p in tmp_path.iterdir()] == ["team.html"]  # no temporary left
     with pytest.raises(neatm.NeatmError):
         neatm.save_replay_html(spec, g, tmp_path / "no" / "such" / "dir.html", seed, generation)
