@@ -77,23 +77,34 @@ def test_trials_carry_the_run_s_streams(root):
     assert pop.best_index == pop.size - 1
 
 
-def test_a_ctrl_c_during_evaluation_is_raised_after_it_not_lost(root):
+@pytest.mark.parametrize("threads", [1, 2])
+def test_a_ctrl_c_during_evaluation_is_raised_after_it_not_lost(root, threads):
     """A Ctrl-C while a Python fitness runs: the generation is evaluated whole (no genome
-    left silently at 0, as ctypes would leave the call it interrupts), then it is raised."""
+    left silently at 0, as ctypes would leave the call it interrupts), then it is raised.
+    One thread: it comes while the main thread runs the fitness; two: whichever thread runs
+    the first call (which thread gets a job is the scheduler's choice, so the test does not
+    wait for the main thread to get one)."""
     spec = neatm.load_spec(root + "/specs/xor.spec")
-    pop = neatm.Population(spec.neat_def("neat"), 3)
-    calls, interrupted = [], []
+    neat_def = spec.neat_def("neat")
+    neat_def.threads = threads
+    pop = neatm.Population(neat_def, 3)
+    calls, first_call_on_main = [], []
+    lock = threading.Lock()
 
     def fitness(net, genome, trial):
-        calls.append(trial.genome_index)
-        if threading.current_thread() is threading.main_thread() and not interrupted:
-            interrupted.append(True)
+        with lock:
+            calls.append(trial.genome_index)
+            first = len(calls) == 1
+        if first:
+            first_call_on_main.append(threading.current_thread() is threading.main_thread())
             signal.raise_signal(signal.SIGINT)
         return 1.0
 
     with pytest.raises(KeyboardInterrupt):
         pop.evaluate(fitness)
-    assert interrupted and sorted(calls) == list(range(pop.size))
+    assert sorted(calls) == list(range(pop.size))
+    if threads == 1:
+        assert first_call_on_main == [True]  # the signal came while the main thread ran it
     assert [pop.genome(i).fitness for i in range(pop.size)] == [1.0] * pop.size
 
 
