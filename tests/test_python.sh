@@ -6,6 +6,11 @@ neatm=$2
 src=$3
 if ! python3 -c "import numpy, pytest" 2>/dev/null; then
     echo "numpy or pytest missing: apt-get install python3-numpy python3-pytest (scripts/setup.sh does)"
+    # CI sets NEATM_REQUIRE_PYTHON=1: there a skip is a failure (the suite must run).
+    if [ "${NEATM_REQUIRE_PYTHON:-0}" = 1 ]; then
+        echo "NEATM_REQUIRE_PYTHON=1: failing instead"
+        exit 1
+    fi
     exit 77 # meson: skipped
 fi
 export NEATM_LIB=$lib NEATM_EXE=$neatm PYTHONDONTWRITEBYTECODE=1
