@@ -50,5 +50,5 @@ test('slurm', find_program('test_slurm.sh'),
 # The Python package (python/) on this build's library.
 test('python', find_program('test_python.sh'),
   args : [neatm_libs.get_shared_lib().full_path(), neatm_exe.full_path(),
-          meson.project_source_root()],
+          meson.project_source_root(), meson.project_build_root() / 'include'],
   suite : 'python', timeout : 1200)

@@ -4,6 +4,7 @@ set -u
 lib=$1
 neatm=$2
 src=$3
+generated_include=$4 # the build's generated headers (neatm/version.h), for the layout test
 if ! python3 -c "import numpy, pytest" 2>/dev/null; then
     echo "numpy or pytest missing: apt-get install python3-numpy python3-pytest (scripts/setup.sh does)"
     # CI sets NEATM_REQUIRE_PYTHON=1: there a skip is a failure (the suite must run).
@@ -13,7 +14,8 @@ if ! python3 -c "import numpy, pytest" 2>/dev/null; then
     fi
     exit 77 # meson: skipped
 fi
-export NEATM_LIB=$lib NEATM_EXE=$neatm PYTHONDONTWRITEBYTECODE=1
+export NEATM_LIB=$lib NEATM_EXE=$neatm NEATM_BUILD_INCLUDE=$generated_include
+export PYTHONDONTWRITEBYTECODE=1
 python3 -m pytest -q -p no:cacheprovider "$src/python/tests" 2>&1 | tee "${TMPDIR:-/tmp}/neatm-pytest.$$"
 rc=${PIPESTATUS[0]}
 # pytest's tally in the form test.sh adds up.

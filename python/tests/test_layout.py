@@ -43,8 +43,10 @@ def test_every_struct_and_field_matches_the_headers(root, tmp_path):
                          % (cname, member, cname, member))
     lines.append("return 0; }")
     (tmp_path / "layout.c").write_text("\n".join(lines) + "\n")
-    subprocess.run([cc, "-std=c99", "-I", os.path.join(root, "include"), "-o",
-                    str(tmp_path / "layout"), str(tmp_path / "layout.c")], check=True)
+    # The headers of the tree, and the build's generated one (neatm/version.h).
+    generated = os.environ.get("NEATM_BUILD_INCLUDE", os.path.join(root, "build", "include"))
+    subprocess.run([cc, "-std=c99", "-I", os.path.join(root, "include"), "-I", generated,
+                    "-o", str(tmp_path / "layout"), str(tmp_path / "layout.c")], check=True)
     got = subprocess.run([str(tmp_path / "layout")], check=True, capture_output=True,
                          text=True).stdout.split("\n")[:-1]
     assert len(want) > 200  # every field of every struct, nested ones too
