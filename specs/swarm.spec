@@ -5,8 +5,10 @@
 # paper). Robot size, d_max and the sensor limits keep their units: a sensor of range 1 sees a
 # fifth of the arena's width. Everything else is Table I's (table1.spec).
 #
-#   neatm run specs/swarm.spec                  # the paper's budget: about N s a generation
+#   neatm run specs/swarm.spec                  # the paper's budget: hours a generation
 #   scripts/swarm_study.sh                      # the learning curve of docs/results/swarm/
+# (measured in docs/results/swarm/: a NEAT-M generation at the paper's budget would take about
+# 3 hours on this 2-core machine under load, NEAT's about 13 minutes).
 include: table2_env1.spec
 sim:
   robots: 500
