@@ -358,6 +358,43 @@ static void reactive(void *ctx, int robot, const double *sensors, int n, double 
     out[1] = 1.0 / (1.0 + exp(-3.0 * a));
 }
 
+/* specs/swarm.spec's world (500 robots, 25 times environment 1), with the Khepera body and
+ * with long sensors that reach across grid cells: the hash changes nothing. */
+START_TEST(a_swarm_is_the_same_with_the_hash_on_or_off)
+{
+    neatm_sim_def d = neatm_default_sim_def();
+    d.width = d.height = 5.0;
+    d.zone_x0 = 1.25;
+    d.zone_x1 = 3.75;
+    d.zone_y1 = 0.5;
+    d.robots = 500;
+    d.blocks[1] = 125;
+    d.blocks[2] = 250;
+    d.steps = 200;
+    neatm_morphology bodies[2] = {neatm_khepera_morphology(), neatm_khepera_morphology()};
+    bodies[1].range[NEATM_SENSOR_IR] = 0.6;
+    bodies[1].fov[NEATM_SENSOR_IR] = 2.0;
+    char err[128];
+    for (int b = 0; b < 2; b++) {
+        d.spatial_hash = 1;
+        neatm_world *on = neatm_world_create(&d, &bodies[b], 8, err, sizeof err);
+        d.spatial_hash = 0;
+        neatm_world *off = neatm_world_create(&d, &bodies[b], 8, err, sizeof err);
+        ck_assert_ptr_nonnull(on);
+        ck_assert_ptr_nonnull(off);
+        ck_assert_uint_eq(neatm_world_hash(on), neatm_world_hash(off));
+        for (int s = 0; s < d.steps; s++) {
+            neatm_world_step(on, reactive, NULL);
+            neatm_world_step(off, reactive, NULL);
+        }
+        ck_assert_uint_eq(neatm_world_hash(on), neatm_world_hash(off));
+        ck_assert_int_eq(neatm_world_steps(on), d.steps);
+        neatm_world_destroy(on);
+        neatm_world_destroy(off);
+    }
+}
+END_TEST
+
 START_TEST(random_layouts_are_valid_and_reproducible)
 {
     neatm_sim_def d = neatm_default_sim_def();
@@ -537,6 +574,7 @@ int main(void)
     tcase_add_test(tc, a_robot_gives_up_waiting_after_wait_for_help);
     tcase_add_test(tc, random_layouts_are_valid_and_reproducible);
     tcase_add_test(tc, same_trajectory_with_the_hash_on_or_off);
+    tcase_add_test(tc, a_swarm_is_the_same_with_the_hash_on_or_off);
     tcase_add_test(tc, no_more_robots_attach_than_a_block_needs);
     tcase_add_test(tc, each_sensor_type_has_its_own_range_and_fov);
     tcase_add_test(tc, a_robot_does_not_see_itself);
