@@ -36,49 +36,92 @@ static const char *const normalize_names[] = {"neat", "none", NULL};
 
 /* Sections stay contiguous: the YAML writer opens a mapping when the prefix changes. */
 static const spec_key schema[] = {
-    {"task", SPEC_TASK, AT(task), 0, 0, 0, 0, NULL, "what is evolved: a registered task"},
+    {"task", SPEC_TASK, AT(task), 0, 0, 0, 0, NULL,
+     "what is evolved: a registered task (xor, gathering, or a program's own). Source: ours"},
     {"methods", SPEC_METHODS, AT(methods), 0, 0, 0, 0, method_names,
-     "methods run side by side"},
-    {"runs", SPEC_INT, AT(runs), 1, MAX_RUNS, 0, 0, NULL, "independent runs per method"},
+     "methods run side by side: neat (NEAT, the fixed Khepera III-like body) and neatm (NEAT-M, "
+     "the body evolves). Source: paper II"},
+    {"runs", SPEC_INT, AT(runs), 1, MAX_RUNS, 0, 0, NULL,
+     "independent runs per method, each with a seed derived from `seed`. Source: Table I "
+     "(simulation runs: 20)"},
     {"generations", SPEC_INT, AT(generations), 1, MAX_GENERATIONS, 0, 0, NULL,
-     "generations per run"},
-    {"seed", SPEC_SEED, AT(seed), 0, 0, 0, 0, NULL, "master seed"},
+     "generations per run. Source: Table I (250)"},
+    {"seed", SPEC_SEED, AT(seed), 0, 0, 0, 0, NULL,
+     "master seed; every run's seed derives from it: same seed, same results. Source: ours"},
     /* OpenMP threads, each with its own worlds; more than cores only costs memory. */
-    {"threads", SPEC_INT, AT(threads), 0, 4096, 0, 0, NULL, "0: all cores"},
+    {"threads", SPEC_INT, AT(threads), 0, 4096, 0, 0, NULL,
+     "OpenMP threads evaluating genomes; 0: all cores; results do not depend on it. Source: ours"},
     {"stop_when_solved", SPEC_BOOL, AT(stop_when_solved), 0, 0, 0, 0, NULL,
-     "end a run at its first solution"},
+     "end a run at the first generation with a solution (XOR: every output right). Source: ours"},
 
-    {"neat.population", SPEC_INT, AT(neat.population), 2, MAX_POPULATION, 0, 0, NULL, ""},
-    {"neat.initial_density", SPEC_DOUBLE, AT(neat.initial_density), 0, 1, 0, 0, NULL, ""},
-    {"neat.weight_init", SPEC_DIST, AT(neat.weight_init), 0, 0, 0, 0, NULL, ""},
-    {"neat.weight_min", SPEC_DOUBLE, AT(neat.weight_min), -1e6, 1e6, 0, 0, NULL, ""},
-    {"neat.weight_max", SPEC_DOUBLE, AT(neat.weight_max), -1e6, 1e6, 0, 0, NULL, ""},
-    {"neat.bias", SPEC_ENUM, AT(neat.bias), 0, 0, 0, 0, bias_names, ""},
-    {"neat.bias_weight", SPEC_DOUBLE, AT(neat.bias_weight), -1e6, 1e6, 0, 0, NULL, ""},
-    {"neat.c1", SPEC_DOUBLE, AT(neat.c1), 0, 1e6, 0, 0, NULL, ""},
-    {"neat.c2", SPEC_DOUBLE, AT(neat.c2), 0, 1e6, 0, 0, NULL, ""},
-    {"neat.c3", SPEC_DOUBLE, AT(neat.c3), 0, 1e6, 0, 0, NULL, ""},
-    {"neat.compat_threshold", SPEC_DOUBLE, AT(neat.compat_threshold), 0, 1e6, 1, 0, NULL, ""},
-    {"neat.normalize", SPEC_ENUM, AT(neat.normalize), 0, 0, 0, 0, normalize_names, ""},
+    {"neat.population", SPEC_INT, AT(neat.population), 2, MAX_POPULATION, 0, 0, NULL,
+     "genomes per generation. Source: Table I (genotype population size 100)"},
+    {"neat.initial_density", SPEC_DOUBLE, AT(neat.initial_density), 0, 1, 0, 0, NULL,
+     "probability of each input -> output link of a start genome (1: fully connected). Source: "
+     "IV-C (NEAT starts fully connected)"},
+    {"neat.weight_init", SPEC_DIST, AT(neat.weight_init), 0, 0, 0, 0, NULL,
+     "distribution of start weights and of a replaced weight. Source: Table I (connection weight "
+     "range [-1, 1])"},
+    {"neat.weight_min", SPEC_DOUBLE, AT(neat.weight_min), -1e6, 1e6, 0, 0, NULL,
+     "lowest connection weight: mutated weights are clamped to it. Source: Table I ([-1, 1])"},
+    {"neat.weight_max", SPEC_DOUBLE, AT(neat.weight_max), -1e6, 1e6, 0, 0, NULL,
+     "highest connection weight: mutated weights are clamped to it. Source: Table I ([-1, 1])"},
+    {"neat.bias", SPEC_ENUM, AT(neat.bias), 0, 0, 0, 0, bias_names,
+     "evolvable: the bias node's links evolve like any other; fixed: bias -> each output at "
+     "bias_weight, never mutated. Source: IV-C"},
+    {"neat.bias_weight", SPEC_DOUBLE, AT(neat.bias_weight), -1e6, 1e6, 0, 0, NULL,
+     "the fixed bias link's weight (neat.bias: fixed). Source: IV-C (-1)"},
+    {"neat.c1", SPEC_DOUBLE, AT(neat.c1), 0, 1e6, 0, 0, NULL,
+     "compatibility coefficient of excess genes (delta = c1 E/N + c2 D/N + c3 W). Source: Table "
+     "I"},
+    {"neat.c2", SPEC_DOUBLE, AT(neat.c2), 0, 1e6, 0, 0, NULL,
+     "compatibility coefficient of disjoint genes. Source: Table I"},
+    {"neat.c3", SPEC_DOUBLE, AT(neat.c3), 0, 1e6, 0, 0, NULL,
+     "compatibility coefficient of the mean weight difference of matching genes. Source: Table I"},
+    {"neat.compat_threshold", SPEC_DOUBLE, AT(neat.compat_threshold), 0, 1e6, 1, 0, NULL,
+     "delta_t: a genome joins the first species whose representative is closer than this. "
+     "Source: Table I"},
+    {"neat.normalize", SPEC_ENUM, AT(neat.normalize), 0, 0, 0, 0, normalize_names,
+     "neat: divide excess and disjoint counts by the larger genome's gene count (N = 1 below "
+     "normalize_min_genes); none: N = 1. Source: NEAT"},
     {"neat.normalize_min_genes", SPEC_INT, AT(neat.normalize_min_genes), 1, MAX_THRESHOLD, 0, 0,
-     NULL, ""},
-    {"neat.stagnation", SPEC_INT, AT(neat.stagnation), 1, MAX_THRESHOLD, 0, 0, NULL, ""},
+     NULL,
+     "genes below which N = 1 (neat.normalize: neat). Source: NEAT (20)"},
+    {"neat.stagnation", SPEC_INT, AT(neat.stagnation), 1, MAX_THRESHOLD, 0, 0, NULL,
+     "generations without improvement, in generations, after which a species gets no offspring. "
+     "Source: NEAT (15)"},
     {"neat.elitism_min_size", SPEC_INT, AT(neat.elitism_min_size), 0, MAX_THRESHOLD, 0, 0, NULL,
-     ""},
+     "a species with more members than this keeps its champion unchanged. Source: NEAT (5)"},
     {"neat.survival_threshold", SPEC_DOUBLE, AT(neat.survival_threshold), 0, 1, 1, 0, NULL,
-     ""},
-    {"neat.weight_mutation", SPEC_DOUBLE, AT(neat.weight_mutation), 0, 1, 0, 0, NULL, ""},
-    {"neat.weight_perturb", SPEC_DOUBLE, AT(neat.weight_perturb), 0, 1, 0, 0, NULL, ""},
+     "fraction of each species, the fittest, allowed to breed. Source: Table I (elite portion 30 "
+     "of 100)"},
+    {"neat.weight_mutation", SPEC_DOUBLE, AT(neat.weight_mutation), 0, 1, 0, 0, NULL,
+     "probability that an offspring's weights are mutated. Source: Table I (connection weight "
+     "mutation probability)"},
+    {"neat.weight_perturb", SPEC_DOUBLE, AT(neat.weight_perturb), 0, 1, 0, 0, NULL,
+     "per weight of a mutated offspring: probability it is perturbed, else replaced by a draw of "
+     "weight_init. Source: NEAT (0.9)"},
     {"neat.weight_perturb_dist", SPEC_DIST, AT(neat.weight_perturb_dist), 0, 0, 0, 0, NULL,
-     ""},
-    {"neat.disable_inherit", SPEC_DOUBLE, AT(neat.disable_inherit), 0, 1, 0, 0, NULL, ""},
-    {"neat.mutation_only", SPEC_DOUBLE, AT(neat.mutation_only), 0, 1, 0, 0, NULL, ""},
-    {"neat.mate_only", SPEC_DOUBLE, AT(neat.mate_only), 0, 1, 0, 0, NULL, ""},
-    {"neat.interspecies", SPEC_DOUBLE, AT(neat.interspecies), 0, 1, 0, 0, NULL, ""},
-    {"neat.add_node", SPEC_DOUBLE, AT(neat.add_node), 0, 1, 0, 0, NULL, ""},
-    {"neat.add_link", SPEC_DOUBLE, AT(neat.add_link), 0, 1, 0, 0, NULL, ""},
-    {"neat.remove_link", SPEC_DOUBLE, AT(neat.remove_link), 0, 1, 0, 0, NULL, ""},
-    {"neat.slope", SPEC_DOUBLE, AT(neat.slope), 0, 1e6, 1, 0, NULL, ""},
+     "distribution added to a perturbed weight. Source: II-B (Gaussian; sigma ours)"},
+    {"neat.disable_inherit", SPEC_DOUBLE, AT(neat.disable_inherit), 0, 1, 0, 0, NULL,
+     "probability that a gene disabled in either parent is disabled in the offspring. Source: "
+     "NEAT (0.75)"},
+    {"neat.mutation_only", SPEC_DOUBLE, AT(neat.mutation_only), 0, 1, 0, 0, NULL,
+     "fraction of offspring made by mutation alone, without crossover. Source: Table I "
+     "(crossover probability 0.4)"},
+    {"neat.mate_only", SPEC_DOUBLE, AT(neat.mate_only), 0, 1, 0, 0, NULL,
+     "fraction of crossover offspring left unmutated. Source: NEAT's code (0.2)"},
+    {"neat.interspecies", SPEC_DOUBLE, AT(neat.interspecies), 0, 1, 0, 0, NULL,
+     "probability that a crossover's mate comes from another species. Source: NEAT (0.001)"},
+    {"neat.add_node", SPEC_DOUBLE, AT(neat.add_node), 0, 1, 0, 0, NULL,
+     "probability per offspring of an add-node mutation (splits a link). Source: Table I (node "
+     "connection probability 0.1)"},
+    {"neat.add_link", SPEC_DOUBLE, AT(neat.add_link), 0, 1, 0, 0, NULL,
+     "probability per offspring of an add-link mutation. Source: Table I (0.1)"},
+    {"neat.remove_link", SPEC_DOUBLE, AT(neat.remove_link), 0, 1, 0, 0, NULL,
+     "probability per offspring of removing a link. Source: Table I (\"add or remove\" 0.1)"},
+    {"neat.slope", SPEC_DOUBLE, AT(neat.slope), 0, 1e6, 1, 0, NULL,
+     "steepness of the sigmoid 1 / (1 + exp(-slope x)) of every node. Source: NEAT (4.9)"},
 
 };
 
@@ -523,6 +566,21 @@ static void format_value(const spec_key *key, const neatm_spec *spec, char *buf,
         buf[0] = '\0';
         return;
     }
+}
+
+int spec_schema_count(void)
+{
+    return N_KEYS;
+}
+
+const spec_key *spec_schema_at(int i)
+{
+    return &schema[i];
+}
+
+void spec_schema_format(const spec_key *key, const neatm_spec *spec, char *buf, size_t size)
+{
+    format_value(key, spec, buf, size);
 }
 
 /* The spec's own keys, then its task's: key i of count. */
