@@ -10,3 +10,13 @@ neatm_exe = executable('neatm', 'neatm.c', 'cli_args.c', 'cmd_run.c', 'cmd_spec.
   'cmd_bench.c', 'cmd_inspect.c', 'cmd_replay.c', 'cmd_summarize.c', 'cmd_report.c', 'bench.c',
   dependencies : [neatm_dep, omp_dep, m_dep],
   c_args : report_args, install : true)
+
+# The man pages, from the binary's own help, so they cannot say other than `neatm help`:
+# neatm(1) the commands and their options, neatm-spec(5) every spec key.
+neatm_man1 = custom_target('neatm.1', output : 'neatm.1', command : [neatm_exe, 'help', '--man'],
+  depends : neatm_libs.get_shared_lib(), # its text is the library's, relinked or not
+  capture : true, install : true, install_dir : get_option('mandir') / 'man1')
+neatm_man5 = custom_target('neatm-spec.5', output : 'neatm-spec.5',
+  command : [neatm_exe, 'help', 'spec', '--man'],
+  depends : neatm_libs.get_shared_lib(),
+  capture : true, install : true, install_dir : get_option('mandir') / 'man5')

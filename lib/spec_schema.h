@@ -55,4 +55,10 @@ typedef struct spec_where {
  * of one of the keys involved. */
 void spec_schema_check(const neatm_spec *spec, const spec_where *where, neatm_diag *diag);
 
+/* The spec's own keys, in order: key i of spec_schema_count() (for the key reference). */
+int spec_schema_count(void);
+const spec_key *spec_schema_at(int i);
+/* Key's value in spec as the YAML writer writes it. */
+void spec_schema_format(const spec_key *key, const neatm_spec *spec, char *buf, size_t size);
+
 #endif

@@ -47,6 +47,9 @@ spec = neatm.load_spec(sys.argv[1], ["runs=1"])
 assert neatm.evolve(spec, lambda net, g, t: 1.0 + net.activate([0.0, 1.0])[0]).evaluations > 0
 EOF2
 )
+# The man pages: the commands, and every spec key.
+man -l "$stage/prefix/share/man/man1/neatm.1" 2>/dev/null | grep -q -- "--only METHOD:RUN"
+man -l "$stage/prefix/share/man/man5/neatm-spec.5" 2>/dev/null | grep -q "neat.population"
 # One version, meson.build's, in the installed header and in `neatm --version`.
 version=$(meson introspect "$stage/build" --projectinfo | python3 -c \
     "import json, sys; print(json.load(sys.stdin)['version'])")

@@ -52,3 +52,8 @@ test('python', find_program('test_python.sh'),
   args : [neatm_libs.get_shared_lib().full_path(), neatm_exe.full_path(),
           meson.project_source_root(), meson.project_build_root() / 'include'],
   suite : 'python', timeout : 1200)
+
+test('docs', find_program('test_docs.sh'),
+  args : [neatm_exe.full_path(), meson.project_source_root(), neatm_man1.full_path(),
+          neatm_man5.full_path()],
+  depends : [neatm_man1, neatm_man5], suite : 'unit', timeout : 120)

@@ -69,6 +69,15 @@ NEATM_API void neatm_spec_write(const neatm_spec *spec, FILE *out);
 NEATM_API int neatm_spec_diff(const neatm_spec *a, const neatm_spec *b, const char *const *ignore,
                     char *out, size_t out_size);
 
+/* The reference of every spec key, the spec's own then each registered task's: its type,
+ * default, limits, meaning, unit and source. */
+typedef enum neatm_reference_format {
+    NEATM_REFERENCE_TEXT,        /* for a terminal: `neatm help spec` */
+    NEATM_REFERENCE_MARKDOWN,    /* docs/spec.md */
+    NEATM_REFERENCE_MAN          /* the body of the man page neatm-spec(5), in troff */
+} neatm_reference_format;
+NEATM_API void neatm_spec_write_reference(FILE *out, neatm_reference_format format);
+
 NEATM_API const char *neatm_method_name(neatm_method method);
 /* The name of the spec's task. */
 NEATM_API const char *neatm_spec_task_name(const neatm_spec *spec);

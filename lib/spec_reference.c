@@ -1,0 +1,204 @@
+/* The key reference: every spec key with its type, default, limits and help, as text for
+ * `neatm help spec`, as Markdown for docs/spec.md, or as troff for the man page neatm-spec(5).
+ * All three come from the tables the loader checks values against, so none can go stale. */
+#include "spec_schema.h"
+
+#include <math.h>
+#include <string.h>
+
+typedef struct key_line {
+    const char *type;
+    char limits[512];
+    char value[256];
+} key_line;
+
+static void format_bound(double x, char *buf, size_t size)
+{
+    if (isinf(x))
+        snprintf(buf, size, "%sinf", x < 0 ? "-" : "");
+    else
+        snprintf(buf, size, "%g", x);
+}
+
+static void join_names(const char *const *names, char *buf, size_t size)
+{
+    buf[0] = '\0';
+    for (int i = 0; names[i]; i++) {
+        size_t n = strlen(buf);
+        snprintf(buf + n, size - n, "%s%s", i ? ", " : "", names[i]);
+    }
+}
+
+static void describe(const spec_key *key, const neatm_spec *spec, key_line *k)
+{
+    char lo[32], hi[32], names[400];
+    spec_schema_format(key, spec, k->value, sizeof k->value);
+    switch ((int)key->type) {
+    case SPEC_INT:
+        k->type = "integer";
+        snprintf(k->limits, sizeof k->limits, "[%.0f, %.0f]", key->min, key->max);
+        return;
+    case SPEC_SEED:
+        k->type = "integer";
+        snprintf(k->limits, sizeof k->limits, "[0, 2^64 - 1]");
+        return;
+    case SPEC_DOUBLE:
+        k->type = "number";
+        format_bound(key->min, lo, sizeof lo);
+        format_bound(key->max, hi, sizeof hi);
+        snprintf(k->limits, sizeof k->limits, "%s%s, %s%s", key->min_open ? "(" : "[", lo, hi,
+                 key->max_open ? ")" : "]");
+        return;
+    case SPEC_BOOL:
+        k->type = "boolean";
+        snprintf(k->limits, sizeof k->limits, "true or false");
+        return;
+    case SPEC_ENUM:
+        k->type = "name";
+        join_names(key->names, names, sizeof names);
+        snprintf(k->limits, sizeof k->limits, "one of %s", names);
+        return;
+    case SPEC_DIST:
+        k->type = "distribution";
+        snprintf(k->limits, sizeof k->limits,
+                 "gaussian(mean, sigma), cauchy(x0, gamma) or uniform(a, b)");
+        return;
+    case SPEC_TASK:
+        k->type = "name";
+        names[0] = '\0';
+        for (int t = 0; t < neatm_task_count(); t++) {
+            size_t n = strlen(names);
+            snprintf(names + n, sizeof names - n, "%s%s", t ? ", " : "", neatm_task_at(t)->name);
+        }
+        snprintf(k->limits, sizeof k->limits, "a registered task: %s", names);
+        return;
+    case SPEC_METHODS:
+    default:
+        k->type = "list";
+        join_names(key->names, names, sizeof names);
+        snprintf(k->limits, sizeof k->limits, "1 to %d of %s", NEATM_MAX_METHODS, names);
+        return;
+    }
+}
+
+/* Text for a terminal: the help wrapped at 79 columns under the key. */
+static void write_wrapped(FILE *out, const char *text, const char *indent)
+{
+    size_t width = 79 - strlen(indent), col = 0;
+    fputs(indent, out);
+    while (*text) {
+        size_t word = strcspn(text, " ");
+        if (col > 0 && col + 1 + word > width) {
+            fprintf(out, "\n%s", indent);
+            col = 0;
+        } else if (col > 0) {
+            fputc(' ', out);
+            col++;
+        }
+        fprintf(out, "%.*s", (int)word, text);
+        col += word;
+        text += word;
+        text += strspn(text, " ");
+    }
+    fputc('\n', out);
+}
+
+/* troff: a line starting with '.' or '\'' would be a request, a backslash an escape. */
+static void write_troff(FILE *out, const char *text)
+{
+    if (text[0] == '.' || text[0] == '\'')
+        fputs("\\&", out);
+    for (; *text; text++) {
+        if (*text == '\\')
+            fputs("\\e", out);
+        else if (*text == '-')
+            fputs("\\-", out);
+        else
+            fputc(*text, out);
+    }
+}
+
+static void write_key(FILE *out, neatm_reference_format format, const spec_key *key,
+                      const neatm_spec *spec)
+{
+    key_line k;
+    describe(key, spec, &k);
+    const char *help = key->help && key->help[0] ? key->help : "(no help given)";
+    switch (format) {
+    case NEATM_REFERENCE_MARKDOWN:
+        fprintf(out, "| `%s` | %s | `%s` | %s | %s |\n", key->path, k.type, k.value, k.limits,
+                help);
+        return;
+    case NEATM_REFERENCE_MAN:
+        fprintf(out, ".TP\n.B %s\n", key->path);
+        fprintf(out, "%s, default ", k.type);
+        write_troff(out, k.value);
+        fputs("; ", out);
+        write_troff(out, k.limits);
+        fputs(".\n.br\n", out);
+        write_troff(out, help);
+        fputc('\n', out);
+        return;
+    case NEATM_REFERENCE_TEXT:
+    default:
+        fprintf(out, "  %s = %s   (%s: %s)\n", key->path, k.value, k.type, k.limits);
+        write_wrapped(out, help, "      ");
+        return;
+    }
+}
+
+static void write_section(FILE *out, neatm_reference_format format, const char *title,
+                          const char *about)
+{
+    switch (format) {
+    case NEATM_REFERENCE_MARKDOWN:
+        fprintf(out, "\n## %s\n\n%s\n\n", title, about);
+        return;
+    case NEATM_REFERENCE_MAN:
+        fputs(".SH ", out);
+        write_troff(out, title);
+        fputs("\n", out);
+        write_troff(out, about);
+        fputs("\n", out);
+        return;
+    case NEATM_REFERENCE_TEXT:
+    default:
+        fprintf(out, "\n%s\n", title);
+        write_wrapped(out, about, "  ");
+        return;
+    }
+}
+
+static void write_table_head(FILE *out, neatm_reference_format format)
+{
+    if (format == NEATM_REFERENCE_MARKDOWN)
+        fputs("| key | type | default | limits | meaning, unit and source |\n"
+              "|---|---|---|---|---|\n",
+              out);
+}
+
+void neatm_spec_write_reference(FILE *out, neatm_reference_format format)
+{
+    neatm_spec spec = neatm_default_spec();
+    write_section(out, format, "THE SPEC'S OWN KEYS",
+                  "Every task has these. The default is what a spec that does not set the key "
+                  "gets (the paper's values are in specs/table1.spec). Sources: Table I or a "
+                  "section of the paper, NEAT (Stanley and Miikkulainen 2002, and its code), "
+                  "the authors' code (docs/model.md), or ours.");
+    write_table_head(out, format);
+    for (int i = 0; i < spec_schema_count(); i++)
+        write_key(out, format, spec_schema_at(i), &spec);
+    for (int t = 0; t < neatm_task_count(); t++) {
+        const neatm_task *task = neatm_task_at(t);
+        char title[128], about[512];
+        snprintf(title, sizeof title, "TASK %s", task->name);
+        snprintf(about, sizeof about, "task: %s, %s.%s", task->name,
+                 task->help ? task->help : "", task->n_params ? "" : " No keys of its own.");
+        write_section(out, format, title, about);
+        if (task->n_params == 0 || neatm_spec_set_task(&spec, task->name))
+            continue;
+        write_table_head(out, format);
+        for (int i = 0; i < task->n_params; i++)
+            write_key(out, format, &task->params[i], &spec);
+    }
+}
