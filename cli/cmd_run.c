@@ -34,6 +34,9 @@ static const char usage_run[] =
     "  --resume           go on from each unfinished run's checkpoint, skip finished runs\n"
     "                     (refused if the spec changed beyond runs, generations, threads, or\n"
     "                     a run folder is another spec's or corrupted)\n"
+    "  --force            start over: delete the results already in the folder (with --only,\n"
+    "                     in that run's folder) first. Without --resume or --force, a folder\n"
+    "                     that holds results is refused (exit 2) and nothing is written\n"
     "  --only METHOD:RUN  run only that run (e.g. neatm:3), for spreading a spec's runs over\n"
     "                     machines into one folder; then `neatm summarize DIR` writes the\n"
     "                     summary of every finished run\n"
@@ -133,7 +136,7 @@ static int run_run(int argc, char **argv)
 {
     cli_args a = {0};
     const char *out_dir = NULL, *only = NULL;
-    int quiet = 0, resume = 0;
+    int quiet = 0, resume = 0, force = 0;
     const cli_option options[] = {
         {"--runs", CLI_KEY, "a value", NULL, "runs", 0, 0},
         {"--generations", CLI_KEY, "a value", NULL, "generations", 0, 0},
@@ -143,11 +146,14 @@ static int run_run(int argc, char **argv)
         {"--out", CLI_TEXT, "a folder", &out_dir, NULL, 0, 0},
         {"--only", CLI_TEXT, "METHOD:RUN", &only, NULL, 0, 0},
         {"--resume", CLI_FLAG, NULL, &resume, NULL, 0, 0},
+        {"--force", CLI_FLAG, NULL, &force, NULL, 0, 0},
         {"--quiet", CLI_FLAG, NULL, &quiet, NULL, 0, 0},
     };
     neatm_spec spec;
     int rc = cli_parse("run", usage_run, options, (int)(sizeof options / sizeof options[0]),
                        "SPEC", 1, 1, argc, argv, &a);
+    if (rc < 0 && resume && force)
+        rc = usage_error("run", "%s", "--resume goes on, --force starts over: not both");
     if (rc >= 0 || load_spec(a.positional[0], &a, &spec)) {
         cli_free(&a);
         return rc >= 0 ? rc : EXIT_USAGE;
@@ -170,6 +176,7 @@ static int run_run(int argc, char **argv)
     }
     char message[2048] = "";
     opt.resume = resume;
+    opt.force = force;
     opt.message = message;
     opt.message_size = sizeof message;
     install_signals();

@@ -1,6 +1,7 @@
 /* The experiment runner: spec -> (method, run) jobs -> populations -> files. */
 #include "neatm/experiment.h"
 #include "neatm/neatm.h"
+#include "run_folder.h"
 #include "run_results.h"
 #include "util.h"
 
@@ -87,6 +88,17 @@ static char *run_dir(const char *out_dir, const neatm_spec *spec, int method, in
 }
 
 #define LOCK_NAME ".neatm-lock"
+
+/* Results already in the folder are refused, or deleted with force (run_folder.h). */
+static int claim_results_folder(const neatm_run_options *opt)
+{
+    char *only = opt->only_method ? run_dir_named(opt->out_dir, opt->only_method, opt->only_run)
+                                  : NULL;
+    int status = run_folder_claim(opt->out_dir, only, opt->force, opt->message,
+                                  opt->message_size);
+    free(only);
+    return status;
+}
 
 /* The keys a resume may change: the fingerprint and the changed-spec check leave them out. */
 static const char *const may_change[] = {"runs", "generations", "threads", NULL};
@@ -643,6 +655,8 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
         return write_failed(opt, opt->out_dir);
     results_lock lock;
     int status = lock_results(opt, &lock);
+    if (status == NEATM_RUN_OK && !opt->resume)
+        status = claim_results_folder(opt);
     if (status == NEATM_RUN_OK && opt->resume)
         status = check_resumable(spec, opt);
     if (status == NEATM_RUN_OK && opt->resume)

@@ -57,3 +57,7 @@ test('docs', find_program('test_docs.sh'),
   args : [neatm_exe.full_path(), meson.project_source_root(), neatm_man1.full_path(),
           neatm_man5.full_path()],
   depends : [neatm_man1, neatm_man5], suite : 'unit', timeout : 120)
+
+test('run_folder', find_program('test_run_folder.sh'),
+  args : [neatm_exe.full_path(), meson.project_source_root()],
+  suite : 'unit', timeout : 120)

@@ -310,6 +310,7 @@ static void intrude(void *ctx, const neatm_progress *p)
     opt.only_run = in->only_run;
     opt.message = in->message;
     opt.message_size = sizeof in->message;
+    opt.force = 1; /* over the results of the test's earlier calls, if it gets the folder */
     in->status = neatm_experiment_run(&in->spec, &opt);
 }
 
@@ -333,6 +334,7 @@ static int run_with_intruder(const char *dir, const char *holder_only, intruder 
     opt.only_run = 0;
     opt.progress = intrude;
     opt.progress_ctx = in;
+    opt.force = 1; /* the folder holds the last call's results */
     return neatm_experiment_run(&spec, &opt);
 }
 

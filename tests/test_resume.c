@@ -458,14 +458,14 @@ START_TEST(another_experiments_runs_are_refused)
     char *root = make_temp_dir(), message[1024];
     neatm_spec a = xor_spec();
     ck_assert_int_eq(run(&a, root, NULL, 0, message), NEATM_RUN_OK);
-    /* B, another population, starts into the same folder and is stopped in its first run:
-     * A's finished runs are not B's. */
+    /* B, another population, into the same folder: a fresh start is refused (A's results
+     * are there), and a resume too: A's spec is not B's. */
     neatm_spec b = a;
     b.neat.population = 50;
-    stopper s = {0, 0, 2};
-    ck_assert_int_eq(run(&b, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&b, root, NULL, 0, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_ptr_nonnull(strstr(message, "already holds results"));
     ck_assert_int_eq(run(&b, root, NULL, 1, message), NEATM_RUN_BAD_INPUT);
-    ck_assert_ptr_nonnull(strstr(message, "run-01/run.txt: made by another spec"));
+    ck_assert_ptr_nonnull(strstr(message, "the spec changed since the run started"));
     /* The summary leaves them out, saying why. */
     char *warnings = summarize_warnings(&b, root);
     ck_assert_ptr_nonnull(strstr(warnings, "run-01/run.txt: made by another spec"));

@@ -34,6 +34,9 @@ typedef struct neatm_run_options {
     int resume;                          /* go on from checkpoints; skip finished runs */
     char *message;                       /* receives a reason when a run is refused */
     size_t message_size;
+    /* Without resume, a folder (with only_method: a run folder) that already holds results
+     * is refused (NEATM_RUN_BAD_INPUT); with force they are deleted first. */
+    int force;
 } neatm_run_options;
 
 enum {

@@ -184,12 +184,14 @@ def _ctrl_c_recorded(raised, stop=None):
         signal.signal(signal.SIGINT, previous)
 
 
-def run_experiment(spec, out_dir, progress=None, only=None, resume=False):
+def run_experiment(spec, out_dir, progress=None, only=None, resume=False, force=False):
     """Run the spec into the results folder out_dir, as `neatm run` does. progress, if given,
     is called after every generation with a ProgressInfo; an exception it raises stops the
     run at its next safe point, with a valid checkpoint, and is raised here. So does a Ctrl-C
     (KeyboardInterrupt), with or without progress: it is seen after the current generation.
     only=(METHOD, RUN) runs that run alone (summary.json is then left to summarize()).
+    A folder (with only: a run folder) that holds results is refused unless resume, or force,
+    which deletes them first (`neatm run --force`).
     Raises RunError if the run fails."""
     stop = ctypes.c_int(0)
     raised = []
@@ -218,6 +220,7 @@ def run_experiment(spec, out_dir, progress=None, only=None, resume=False):
         opt.only_method = method.encode()
         opt.only_run = run
     opt.resume = 1 if resume else 0
+    opt.force = 1 if force else 0
     opt.message = ctypes.cast(message, ctypes.c_void_p)
     opt.message_size = size
     with _ctrl_c_recorded(raised, stop):
