@@ -2,13 +2,15 @@
 # The sensitivity study of the paper's open choices (docs/results/sensitivity/README.md): each
 # setting changed alone from the default model, both methods, all three environments, at one
 # reduced scale; then its table and figure.
-#   scripts/sensitivity.sh [OUT]      (default docs/results/sensitivity/runs)
+#   scripts/sensitivity.sh [OUT]   runs into OUT/runs, the table and figure into OUT (default
+#                                  results/sensitivity: docs/ is written only when asked,
+#                                  `scripts/sensitivity.sh docs/results/sensitivity` remakes it)
 # Resumable: run it again after an interruption and it goes on (--resume). Each finished
 # (setting, environment) folder holds only small files (summary.json, generations.csv,
 # champion.genome, run.txt), meant to be committed as it finishes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=${1:-docs/results/sensitivity/runs}
+out=${1:-results/sensitivity}
 neatm=${NEATM:-build/cli/neatm}
 python=${NEATM_PYTHON:-.venv/bin/python3} # the analysis packages: scripts/setup.sh's .venv
 # The scale: the same for every setting (see the README there for what it is against the paper).
@@ -32,7 +34,7 @@ for entry in "${settings[@]}"; do
     extra=()
     [ -n "$set_arg" ] && extra=(--set "$set_arg")
     for env in 1 2 3; do
-        dir=$out/$name/env$env
+        dir=$out/runs/$name/env$env
         if [ -f "$dir/summary.json" ] && [ ! -f "$dir/.running" ]; then
             continue
         fi
@@ -44,4 +46,4 @@ for entry in "${settings[@]}"; do
         rm -f "$dir/.running"
     done
 done
-"$python" analysis/sensitivity.py "$out" --out docs/results/sensitivity
+"$python" analysis/sensitivity.py "$out/runs" --out "$out"
