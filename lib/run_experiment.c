@@ -1,6 +1,7 @@
 /* The experiment runner: spec -> (method, run) jobs -> populations -> files. */
 #include "neatm/experiment.h"
 #include "neatm/neatm.h"
+#include "run_checkpoint_policy.h"
 #include "run_folder.h"
 #include "run_results.h"
 #include "util.h"
@@ -101,7 +102,8 @@ static int claim_results_folder(const neatm_run_options *opt)
 }
 
 /* The keys a resume may change: the fingerprint and the changed-spec check leave them out. */
-static const char *const may_change[] = {"runs", "generations", "threads", NULL};
+static const char *const may_change[] = {"runs", "generations", "threads",
+                                         "checkpoint_generations", "checkpoint_seconds", NULL};
 
 static int is_key_line(const char *line, const char *const *keys)
 {
@@ -239,6 +241,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     int status = neatm_mkdirs(dir) ? write_failed(opt, dir) : NEATM_RUN_OK;
     /* Wall time goes on from where a resumed run stopped. */
     double run_start = neatm_now() - (st.n_rows ? st.rows[st.n_rows - 1].wall_seconds : 0.0);
+    checkpoint_policy every = checkpoint_policy_of(spec, neatm_now());
     int interrupted = 0;
     for (int gen = st.n_rows; gen < spec->generations && status == NEATM_RUN_OK; gen++) {
         double t0 = neatm_now();
@@ -279,11 +282,15 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         st.generation_ms[st.n_rows] = 1000.0 * (t1 - t0);
         st.n_rows++;
         rec->generations = st.n_rows;
-        /* After every generation but the last: what a resume starts from. */
-        if (!last && checkpoint_save(checkpoint, method_name, &cols, &st, rec, evaluations, pop)) {
+        /* After a generation but the last, as often as the spec says: what a resume starts
+         * from. */
+        int saved = !last && checkpoint_policy_due(&every, gen, t1);
+        if (saved && checkpoint_save(checkpoint, method_name, &cols, &st, rec, evaluations, pop)) {
             status = write_failed(opt, checkpoint);
             break;
         }
+        if (saved)
+            checkpoint_policy_written(&every, t1);
 
         if (opt->progress) {
             neatm_progress p;
@@ -303,6 +310,10 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         /* A stop (Ctrl-C, or asked for by the progress callback) takes effect here, after a
          * finished generation and its checkpoint; a run at its last generation completes. */
         interrupted = !last && opt->stop && *opt->stop;
+        /* A stop always leaves the checkpoint of the generation just finished. */
+        if (interrupted && !saved &&
+            checkpoint_save(checkpoint, method_name, &cols, &st, rec, evaluations, pop))
+            status = write_failed(opt, checkpoint);
         if (last || interrupted)
             break;
     }

@@ -16,6 +16,8 @@ neatm_spec neatm_default_spec(void)
     s.seed = 1;
     s.threads = 0;
     s.stop_when_solved = 1;
+    s.checkpoint_generations = 1;
+    s.checkpoint_seconds = 0.0;
     s.neat = neatm_default_neat_def();
     return s;
 }

@@ -53,6 +53,17 @@ static const spec_key schema[] = {
      "OpenMP threads evaluating genomes; 0: all cores; results do not depend on it. Source: ours"},
     {"stop_when_solved", SPEC_BOOL, AT(stop_when_solved), 0, 0, 0, 0, NULL,
      "end a run at the first generation with a solution (XOR: every output right). Source: ours"},
+    /* How often a run saves its state; results do not depend on it (a resume may change it). */
+    {"checkpoint_generations", SPEC_INT, AT(checkpoint_generations), 0, MAX_GENERATIONS, 0, 0,
+     NULL,
+     "write a run's checkpoint (synced to disk) every this many generations; 0: not by count. "
+     "A stop (Ctrl-C, SIGTERM) always leaves one of the last finished generation; after a kill "
+     "-9, --resume recomputes the generations since the last. A fast task's generation takes "
+     "less than a synced checkpoint (XOR: a tenth), so there set checkpoint_generations: 0 and "
+     "checkpoint_seconds: 60. Source: ours"},
+    {"checkpoint_seconds", SPEC_DOUBLE, AT(checkpoint_seconds), 0, 1e9, 0, 0, NULL,
+     "also write one when this many seconds of wall time have passed since the last; 0: not "
+     "by time. Source: ours"},
 
     {"neat.population", SPEC_INT, AT(neat.population), 2, MAX_POPULATION, 0, 0, NULL,
      "genomes per generation. Source: Table I (genotype population size 100)"},

@@ -652,6 +652,100 @@ START_TEST(a_resume_removes_only_dead_temporaries_of_this_host)
 }
 END_TEST
 
+/* The checkpoint interval: a run killed (kill -9) or stopped (Ctrl-C) after generation 8 of
+ * 12 resumes from its last checkpoint and ends exactly as one never stopped. */
+static neatm_spec interval_spec(int every_generations, double every_seconds)
+{
+    neatm_spec spec = xor_spec();
+    spec.runs = 1;
+    spec.threads = 1; /* serial: the forked child below runs no OpenMP */
+    spec.checkpoint_generations = every_generations;
+    spec.checkpoint_seconds = every_seconds;
+    return spec;
+}
+
+static void kill_self_at(void *ctx, const neatm_progress *p)
+{
+    if (p->generation == *(const int *)ctx)
+        raise(SIGKILL); /* as kill -9 would: nothing after this generation's progress */
+}
+
+/* Run spec into dir in a child that kills itself after generation `at` is reported. */
+static void run_killed_at(const neatm_spec *spec, const char *dir, int at)
+{
+    pid_t child = fork();
+    ck_assert_int_ge(child, 0);
+    if (child == 0) {
+        neatm_run_options opt;
+        memset(&opt, 0, sizeof opt);
+        opt.out_dir = dir;
+        opt.progress = kill_self_at;
+        opt.progress_ctx = &at;
+        neatm_experiment_run(spec, &opt);
+        _exit(0);
+    }
+    int wstatus;
+    ck_assert_int_eq(waitpid(child, &wstatus, 0), child);
+    ck_assert_msg(WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == SIGKILL, "the child was not killed");
+}
+
+/* Killed (or, with stop, stopped) after generation index 7, resumed: it starts at
+ * resume_from and ends as the uninterrupted run in whole. */
+static void interrupted_resumes_from(const neatm_spec *spec, int stop, int resume_from)
+{
+    char *root = make_temp_dir(), message[1024];
+    char *whole = path_in(root, "whole"), *cut = path_in(root, "cut");
+    if (stop) {
+        stopper s = {0, 0, 7};
+        ck_assert_int_eq(run(spec, cut, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    } else {
+        run_killed_at(spec, cut, 7);
+    }
+    first_report f = {0, 0, 0};
+    ck_assert_int_eq(resume_watching(spec, cut, &f), NEATM_RUN_OK);
+    ck_assert_int_eq(f.generation, resume_from);
+    ck_assert_int_eq(run(spec, whole, NULL, 0, message), NEATM_RUN_OK);
+    assert_same_run(whole, cut, "neat/run-00");
+    remove_tree(root);
+    free(root);
+    free(whole);
+    free(cut);
+}
+
+START_TEST(a_checkpoint_every_generation_by_default)
+{
+    neatm_spec spec = interval_spec(1, 0.0);
+    ck_assert_int_eq(neatm_default_spec().checkpoint_generations, 1);
+    interrupted_resumes_from(&spec, 0, 8);
+}
+END_TEST
+
+START_TEST(killed_between_checkpoints_recomputes_only_the_lost_generations)
+{
+    neatm_spec every5 = interval_spec(5, 0.0), never = interval_spec(0, 0.0);
+    interrupted_resumes_from(&every5, 0, 5); /* the checkpoint after generation 5 */
+    interrupted_resumes_from(&never, 0, 0);  /* none: from the start */
+}
+END_TEST
+
+START_TEST(a_stop_leaves_the_checkpoint_of_the_last_generation)
+{
+    neatm_spec every5 = interval_spec(5, 0.0), never = interval_spec(0, 0.0);
+    interrupted_resumes_from(&every5, 1, 8);
+    interrupted_resumes_from(&never, 1, 8);
+}
+END_TEST
+
+START_TEST(a_checkpoint_by_time)
+{
+    /* Due whenever a generation took longer than a nanosecond: after each; never within
+     * 10^9 s. */
+    neatm_spec often = interval_spec(0, 1e-9), rarely = interval_spec(0, 1e9);
+    interrupted_resumes_from(&often, 0, 8);
+    interrupted_resumes_from(&rarely, 0, 0);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("resume");
@@ -669,6 +763,10 @@ int main(void)
     tcase_add_test(tc, a_finished_runs_leftover_checkpoint_is_removed);
     tcase_add_test(tc, fifos_are_refused_not_waited_on);
     tcase_add_test(tc, a_resume_removes_only_dead_temporaries_of_this_host);
+    tcase_add_test(tc, a_checkpoint_every_generation_by_default);
+    tcase_add_test(tc, killed_between_checkpoints_recomputes_only_the_lost_generations);
+    tcase_add_test(tc, a_stop_leaves_the_checkpoint_of_the_last_generation);
+    tcase_add_test(tc, a_checkpoint_by_time);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

@@ -91,6 +91,7 @@ class Spec(ctypes.Structure):
         ("n_methods", c_int),
         ("methods", c_int * MAX_METHODS), ("runs", c_int), ("generations", c_int),
         ("seed", c_uint64), ("threads", c_int), ("stop_when_solved", c_int),
+        ("checkpoint_generations", c_int), ("checkpoint_seconds", c_double),
         ("neat", NeatDef), ("task_params", TaskParams),
     ]
 
