@@ -19,7 +19,8 @@ neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_method method)
 {
     const neatm_task *task = spec->task;
     neatm_neat_def def = spec->neat;
-    def.threads = neatm_spec_threads(spec);
+    /* 0 stays 0: how many of the cores a generation uses is the backend's choice. */
+    def.threads = spec->threads;
     def.n_inputs = task->n_inputs;
     def.n_outputs = task->n_outputs;
     if (task->configure)

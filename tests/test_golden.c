@@ -104,6 +104,10 @@ END_TEST
 START_TEST(golden_at_four_threads) { check_threads(4); }
 END_TEST
 
+/* threads 0: every core, as many as each generation has work for. */
+START_TEST(golden_at_every_core) { check_threads(0); }
+END_TEST
+
 int main(int argc, char **argv)
 {
     if (argc > 1)
@@ -117,6 +121,7 @@ int main(int argc, char **argv)
         tcase_add_test(tc, golden_at_one_thread);
         tcase_add_test(tc, golden_at_two_threads);
         tcase_add_test(tc, golden_at_four_threads);
+        tcase_add_test(tc, golden_at_every_core);
     }
     suite_add_tcase(s, tc);
     return run_suite(s);
