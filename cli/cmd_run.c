@@ -1,5 +1,6 @@
 /* neatm run: a spec's experiment, with progress, Ctrl-C and --resume. */
 #include "cli.h"
+#include "progress.h"
 
 #include <signal.h>
 #include <stdio.h>
@@ -44,7 +45,10 @@ static const char usage_run[] =
     "                     machines into one folder; then `neatm summarize DIR` writes the\n"
     "                     summary of every finished run\n"
     "\n"
-    "Progress goes to stderr: a live line on a terminal, one line per run otherwise.\n"
+    "Progress goes to stderr: on a terminal a live line (run, generation, best, mean, time\n"
+    "left); otherwise, for logs, a line per generation (best so far, mean, species, hidden\n"
+    "nodes of the best and their mean, the best's sensors, seconds per generation, time\n"
+    "left) and one per finished run; at the end a table of each method's runs.\n"
     "Ctrl-C stops after the current generation with a valid checkpoint (after the current\n"
     "run if that was its last generation; exit 130); a second Ctrl-C exits at once, leaving\n"
     "the last one. --resume goes on, bit for bit.\n"
@@ -69,50 +73,6 @@ static void install_signals(void)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-}
-
-typedef struct progress_display {
-    int tty;
-    int drew_line;
-} progress_display;
-
-static void format_duration(double s, char *buf, size_t size)
-{
-    long t = (long)(s + 0.5);
-    if (t >= 3600)
-        snprintf(buf, size, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-    else
-        snprintf(buf, size, "%ld:%02ld", t / 60, t % 60);
-}
-
-static void show_progress(void *ctx, const neatm_progress *p)
-{
-    progress_display *d = ctx;
-    if (d->tty) {
-        /* Time left from the generations done so far against the most there can be. */
-        double done = (double)p->job * p->generations + p->generation + 1;
-        double total = (double)p->jobs * p->generations;
-        char left[32];
-        format_duration(p->elapsed_seconds / done * (total - done), left, sizeof left);
-        int width = 20, filled = (int)(width * done / total);
-        /* Runs named as their folders and --only name them: METHOD/run-NN, counted from 0. */
-        fprintf(stderr, "\r\033[K[%.*s%*s] %s/run-%02d (of %d)  gen %d/%d  best %.4g%s  left <= %s",
-                filled, "####################", width - filled, "", p->method, p->run,
-                p->runs, p->generation + 1, p->generations, p->best_fitness,
-                p->solved ? "  solved" : "", left);
-        d->drew_line = 1;
-        if (p->job + 1 == p->jobs && p->run_finished) {
-            fputc('\n', stderr);
-            d->drew_line = 0;
-        }
-    } else if (p->run_finished) {
-        char elapsed[32];
-        format_duration(p->elapsed_seconds, elapsed, sizeof elapsed);
-        fprintf(stderr, "%s/run-%02d (of %d): %d generations, best fitness %.6g%s (elapsed %s)\n",
-                p->method, p->run, p->runs, p->generation + 1, p->best_fitness,
-                p->solved ? ", solved" : "", elapsed);
-    }
-    fflush(stderr);
 }
 
 /* --only METHOD:RUN, checked against the spec. */
@@ -164,11 +124,11 @@ static int run_run(int argc, char **argv)
     cli_free(&a);
     char default_out[512];
     snprintf(default_out, sizeof default_out, "results/%s", spec.name);
-    progress_display display = {isatty(STDERR_FILENO), 0};
+    progress_display display = progress_display_for(stderr, isatty(STDERR_FILENO));
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = out_dir ? out_dir : default_out;
-    opt.progress = quiet ? NULL : show_progress;
+    opt.progress = quiet ? NULL : progress_show;
     opt.progress_ctx = &display;
     opt.stop = &stop_requested;
     char only_method[32];
@@ -184,8 +144,7 @@ static int run_run(int argc, char **argv)
     opt.message_size = sizeof message;
     install_signals();
     rc = neatm_experiment_run(&spec, &opt);
-    if (display.drew_line)
-        fputc('\n', stderr);
+    progress_finish(&display);
     if (rc == NEATM_RUN_INTERRUPTED)
         fprintf(stderr, "neatm run: interrupted; checkpoints are in %s: the same command "
                         "with --resume goes on from there\n", opt.out_dir);

@@ -8,7 +8,7 @@ report_args = [
 ]
 neatm_exe = executable('neatm', 'neatm.c', 'cli_args.c', 'cmd_run.c', 'cmd_spec.c',
   'cmd_bench.c', 'cmd_inspect.c', 'cmd_replay.c', 'cmd_summarize.c', 'cmd_report.c', 'bench.c',
-  dependencies : [neatm_dep, omp_dep, m_dep],
+  'progress.c', dependencies : [neatm_dep, omp_dep, m_dep],
   c_args : report_args, install : true)
 
 # The man pages, from the binary's own help, so they cannot say other than `neatm help`:

@@ -9,7 +9,8 @@ neatm_sources = files(
   'task_registry.c', 'task_xor.c', 'task_gathering.c', 'task_gathering_replay.c',
   'task_gathering_html.c',
   'run_results.c', 'run_experiment.c', 'run_checkpoint.c', 'run_checkpoint_policy.c',
-  'run_folder.c',
+  'run_results.c', 'run_experiment.c', 'run_checkpoint.c', 'run_checkpoint_policy.c',
+  'run_folder.c', 'run_progress.c',
   'foreign.c', # entry points for foreign callers (Python's ctypes), across the layers
   'sim_geom.c', 'sim_grid.c', 'sim_sensors.c', 'sim_world.c', 'sim_svg.c', 'sim_check.c',
   'sim_types.c',

@@ -3,6 +3,7 @@
 #include "neatm/neatm.h"
 #include "run_checkpoint_policy.h"
 #include "run_folder.h"
+#include "run_progress.h"
 #include "run_results.h"
 #include "util.h"
 
@@ -306,6 +307,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
             p.solved = rec->solved;
             p.run_finished = last;
             p.elapsed_seconds = neatm_now() - t_start;
+            run_progress_of_row(&p, row, &cols, task->has_body);
             opt->progress(opt->progress_ctx, &p);
         }
         /* A stop (Ctrl-C, or asked for by the progress callback) takes effect here, after a

@@ -61,3 +61,7 @@ test('docs', find_program('test_docs.sh'),
 test('run_folder', find_program('test_run_folder.sh'),
   args : [neatm_exe.full_path(), meson.project_source_root()],
   suite : 'unit', timeout : 120)
+
+test('progress', find_program('test_progress.sh'),
+  args : [neatm_exe.full_path(), meson.project_source_root()],
+  suite : 'unit', timeout : 120)

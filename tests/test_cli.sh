@@ -425,7 +425,7 @@ write_fails_at_once() { # DIR REASON
     [ "$rc" -eq 1 ] || { echo "exit $rc, wanted 1"; cat "$tmp/full.err"; return 1; }
     grep -q "cannot write $1/.*: $2" "$tmp/full.err" ||
         { echo "does not say 'cannot write FILE: $2'"; cat "$tmp/full.err"; return 1; }
-    ! grep -q '^neat/run-' "$tmp/full.err" ||
+    ! grep -q '^neat/run-.* (of ' "$tmp/full.err" || # no run finished
         { echo "went on after the failed write"; cat "$tmp/full.err"; return 1; }
 }
 beyond_ulimit() { (ulimit -f 8 && write_fails_at_once "$tmp/big" 'File too large'); }

@@ -20,6 +20,13 @@ typedef struct neatm_progress {
     int solved;                  /* the run has found a solution */
     int run_finished;            /* this report closes the run */
     double elapsed_seconds;      /* since the experiment started */
+    /* The generation just finished, as its row of generations.csv has it. */
+    double mean_fitness;
+    int species;
+    int best_hidden;             /* hidden nodes of its best genome */
+    double mean_hidden;
+    int best_sensors;            /* cone sensors of its best genome; -1 for a task without body */
+    double generation_seconds;   /* its evaluation and reproduction */
 } neatm_progress;
 
 typedef void (*neatm_progress_fn)(void *ctx, const neatm_progress *progress);

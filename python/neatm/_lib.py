@@ -110,7 +110,9 @@ class Progress(ctypes.Structure):
         ("method", ctypes.c_char_p), ("run", c_int), ("runs", c_int), ("job", c_int),
         ("jobs", c_int), ("generation", c_int), ("generations", c_int),
         ("best_fitness", c_double), ("solved", c_int), ("run_finished", c_int),
-        ("elapsed_seconds", c_double),
+        ("elapsed_seconds", c_double), ("mean_fitness", c_double), ("species", c_int),
+        ("best_hidden", c_int), ("mean_hidden", c_double), ("best_sensors", c_int),
+        ("generation_seconds", c_double),
     ]
 
 

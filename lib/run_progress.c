@@ -1,0 +1,26 @@
+#include "run_progress.h"
+
+#include <string.h>
+
+/* The body's columns start with the best genome's count of each sensor type
+ * (best_ir_sensors, best_ultrasonic_sensors: lib/run_results.c). */
+static int best_sensors(const generation_row *row, const run_columns *cols, int has_body)
+{
+    if (!has_body || cols->n_body < NEATM_SENSOR_TYPES)
+        return -1;
+    double n = 0;
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+        n += row->extra[t];
+    return (int)n;
+}
+
+void run_progress_of_row(neatm_progress *p, const generation_row *row, const run_columns *cols,
+                         int has_body)
+{
+    p->mean_fitness = row->mean_fitness;
+    p->species = row->species;
+    p->best_hidden = row->best_hidden;
+    p->mean_hidden = row->mean_hidden;
+    p->best_sensors = best_sensors(row, cols, has_body);
+    p->generation_seconds = row->generation_seconds;
+}
