@@ -52,7 +52,8 @@ static const spec_key schema[] = {
     {"threads", SPEC_INT, AT(threads), 0, 4096, 0, 0, NULL,
      "OpenMP threads evaluating genomes, at most one per evaluation of a generation; 0: every "
      "core, but a generation of less than 10 ms of work on one (XOR's); results do not depend "
-     "on it. Source: ours"},
+     "on it. On a busy machine, OMP_WAIT_POLICY=passive keeps idle threads from spinning. "
+     "Source: ours"},
     {"stop_when_solved", SPEC_BOOL, AT(stop_when_solved), 0, 0, 0, 0, NULL,
      "end a run at the first generation with a solution (XOR: every output right). Source: ours"},
     /* How often a run saves its state; results do not depend on it (a resume may change it). */
