@@ -3,10 +3,11 @@
 # reproduction's scale with every body operator off (position, FOV/range and sensor number
 # mutations at 0), runs 0 to 3: the same seeds, so each run pairs with the reproduction's run
 # of the same number. Then the mean and best fitness at generations 0, 10 and 19 of both.
-#   scripts/body_ops_off.sh [OUT]     (default docs/results/runs/env3_no_body_ops)
+#   scripts/body_ops_off.sh [OUT]     (default results/body_ops_off; docs/ only when asked:
+#                                     docs/results/runs/env3_no_body_ops remakes the committed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=${1:-docs/results/runs/env3_no_body_ops}
+out=${1:-results/body_ops_off}
 neatm=${NEATM:-build/cli/neatm}
 for r in 0 1 2 3; do
     "$neatm" run specs/table2_env3.spec --only "neatm:$r" --runs 10 --generations 20 \
