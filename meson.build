@@ -13,6 +13,11 @@ add_project_arguments('-ffp-contract=off', '-fno-math-errno', '-D_XOPEN_SOURCE=7
 m_dep = cc.find_library('m', required : true)
 yaml_dep = dependency('yaml-0.1')
 omp_dep = dependency('openmp')
+# MPI only for lib/neat_eval_mpi.c (neatm run --mpi); without it --mpi says the build has none.
+mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
+if not mpi_dep.found()
+  message('MPI not found (or -Dmpi=disabled): neatm run --mpi is refused; everything else builds')
+endif
 
 inc = include_directories('include')
 

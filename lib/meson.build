@@ -4,11 +4,10 @@
 neatm_sources = files(
   'rng.c', 'util.c', 'genome.c', 'genome_io.c', 'network.c', 'mutation.c', 'neat.c',
   'neat_extensions.c', 'neat_eval_backends.c', 'neat_eval_serial.c', 'neat_eval_openmp.c',
-  'neat_inspect.c', 'morph_genes.c',
+  'neat_eval_mpi.c', 'neat_inspect.c', 'morph_genes.c',
   'spec_defaults.c', 'spec_value.c', 'spec_schema.c', 'spec_load.c', 'spec_reference.c',
   'task_registry.c', 'task_xor.c', 'task_gathering.c', 'task_gathering_replay.c',
   'task_gathering_html.c',
-  'run_results.c', 'run_experiment.c', 'run_checkpoint.c', 'run_checkpoint_policy.c',
   'run_results.c', 'run_experiment.c', 'run_checkpoint.c', 'run_checkpoint_policy.c',
   'run_folder.c', 'run_progress.c',
   'foreign.c', # entry points for foreign callers (Python's ctypes), across the layers
@@ -19,7 +18,8 @@ neatm_sources = files(
 # Built once as objects; the tests link the static archive to reach internal functions.
 neatm_libs = both_libraries('neatm', neatm_sources,
   include_directories : inc,
-  dependencies : [m_dep, yaml_dep, omp_dep],
+  dependencies : [m_dep, yaml_dep, omp_dep, mpi_dep],
+  c_args : mpi_dep.found() ? ['-DNEATM_HAVE_MPI'] : [],
   version : meson.project_version(),
   gnu_symbol_visibility : 'hidden', # only what include/neatm marks NEATM_API leaves the .so
   install : true)
@@ -28,7 +28,7 @@ neatm_dep = declare_dependency(link_with : neatm_libs.get_shared_lib(),
   include_directories : inc, dependencies : [m_dep, omp_dep])
 neatm_static_dep = declare_dependency(link_with : neatm_libs.get_static_lib(),
   include_directories : [inc, include_directories('.')],
-  dependencies : [m_dep, yaml_dep, omp_dep])
+  dependencies : [m_dep, yaml_dep, omp_dep, mpi_dep])
 
 pkg = import('pkgconfig')
 pkg.generate(neatm_libs.get_shared_lib(),

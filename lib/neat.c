@@ -310,7 +310,8 @@ void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void
     neatm_eval *results = neatm_xmalloc((size_t)total * sizeof *results);
     double *values = neatm_xmalloc((size_t)total * NEATM_TASK_VALUES * sizeof *values);
     evaluation e = {pop, fn, ctx, trials, results, values};
-    eval_jobs jobs = {total, evaluate_job, &e};
+    eval_jobs jobs = {total, evaluate_job, &e, 2,
+                      {{results, sizeof *results}, {values, NEATM_TASK_VALUES * sizeof *values}}};
     eval_backend_for(pop->def.threads)->run(&jobs, pop->def.threads);
 
     pop->best_index = 0;

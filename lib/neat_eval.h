@@ -7,11 +7,24 @@
 
 #include "neatm/neat.h"
 
-/* n_jobs jobs; run_job(ctx, k) does job k, from any thread, touching only its own slot. */
+#include <stddef.h>
+
+/* Where the jobs' results live: job k's are the size bytes at base + k * size. */
+typedef struct eval_slots {
+    void *base;
+    size_t size;
+} eval_slots;
+
+#define EVAL_MAX_SLOTS 4
+
+/* n_jobs jobs; run_job(ctx, k) does job k, from any thread, touching only its own slot of
+ * each of slots (all it writes: a backend of several processes moves those bytes alone). */
 typedef struct eval_jobs {
     int n_jobs;
     void (*run_job)(void *ctx, int job);
     void *ctx;
+    int n_slots;
+    eval_slots slots[EVAL_MAX_SLOTS];
 } eval_jobs;
 
 typedef struct eval_backend {
@@ -25,7 +38,11 @@ typedef struct eval_backend {
 extern const eval_backend *const eval_backends[];
 extern const int eval_n_backends;
 const eval_backend *eval_backend_for(int threads);
+/* The first backend after b in the table that accepts: what b runs its own share with. */
+const eval_backend *eval_backend_after(const eval_backend *b, int threads);
 
+/* MPI (lib/neat_eval_mpi.c) first: it accepts any thread count once neatm_mpi_start has run. */
+extern const eval_backend eval_mpi;
 extern const eval_backend eval_serial;
 extern const eval_backend eval_openmp;
 

@@ -12,6 +12,7 @@
 #include "neatm/task.h"
 #include "neatm/gathering.h"
 #include "neatm/experiment.h"
+#include "neatm/mpi.h"
 #include "neatm/sim.h"
 
 #endif
