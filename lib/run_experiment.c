@@ -224,7 +224,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     } else if (!(pop = neatm_population_create(&def, seed))) {
         failed = "bad NEAT definition"; /* a valid spec makes a valid def: a bug, said plainly */
         neatm_neat_def_check(&def, err, sizeof err);
-    } else {
+    } else if (!opt->mirror) {
         /* Started again from scratch: an older run.txt here no longer tells of this folder. */
         char *record = neatm_path_join(dir, "run.txt");
         remove(record);
@@ -240,7 +240,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         free(checkpoint);
         return NEATM_RUN_BAD_INPUT;
     }
-    int status = neatm_mkdirs(dir) ? write_failed(opt, dir) : NEATM_RUN_OK;
+    int status = !opt->mirror && neatm_mkdirs(dir) ? write_failed(opt, dir) : NEATM_RUN_OK;
     /* Wall time goes on from where a resumed run stopped. */
     double run_start = neatm_now() - (st.n_rows ? st.rows[st.n_rows - 1].wall_seconds : 0.0);
     checkpoint_policy every = checkpoint_policy_of(spec, neatm_now());
@@ -285,8 +285,8 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         st.n_rows++;
         rec->generations = st.n_rows;
         /* After a generation but the last, as often as the spec says: what a resume starts
-         * from. */
-        int saved = !last && checkpoint_policy_due(&every, gen, t1);
+         * from (a mirror writes nothing). */
+        int saved = !last && !opt->mirror && checkpoint_policy_due(&every, gen, t1);
         if (saved && checkpoint_save(checkpoint, method_name, &cols, &st, rec, evaluations, pop)) {
             status = write_failed(opt, checkpoint);
             break;
@@ -314,7 +314,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
          * finished generation and its checkpoint; a run at its last generation completes. */
         interrupted = !last && opt->stop && *opt->stop;
         /* A stop always leaves the checkpoint of the generation just finished. */
-        if (interrupted && !saved &&
+        if (interrupted && !saved && !opt->mirror &&
             checkpoint_save(checkpoint, method_name, &cols, &st, rec, evaluations, pop))
             status = write_failed(opt, checkpoint);
         if (last || interrupted)
@@ -327,7 +327,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     rec->ms_per_generation = median_of(ms_copy, st.n_rows);
     free(ms_copy);
 
-    if (status == NEATM_RUN_OK && !interrupted) {
+    if (status == NEATM_RUN_OK && !interrupted && !opt->mirror) {
         status = save_run_files(dir, &cols, &st, rec, method_name, opt);
         if (status == NEATM_RUN_OK)
             remove(checkpoint); /* run.txt now says the run is complete */
@@ -641,7 +641,8 @@ static int run_jobs(const neatm_spec *spec, const neatm_run_options *opt, uint64
                 /* A kill between run.txt and the checkpoint's removal leaves both. */
                 char *dir = run_dir(opt->out_dir, spec, m, r);
                 char *checkpoint = neatm_path_join(dir, "checkpoint");
-                remove(checkpoint);
+                if (!opt->mirror)
+                    remove(checkpoint);
                 free(dir);
                 free(checkpoint);
                 done++;
@@ -665,6 +666,8 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
     if (opt->message && opt->message_size)
         opt->message[0] = '\0';
     uint64_t fingerprint = spec_fingerprint(spec);
+    if (opt->mirror) /* the same runs as the writer (which checks the folder), nothing written */
+        return run_jobs(spec, opt, fingerprint);
     if (neatm_mkdirs(opt->out_dir))
         return write_failed(opt, opt->out_dir);
     results_lock lock;

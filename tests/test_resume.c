@@ -576,6 +576,75 @@ START_TEST(a_finished_runs_leftover_checkpoint_is_removed)
 }
 END_TEST
 
+/* Every path under dir with its size, time of change and checksum, as text. */
+static char *folder_state(const char *dir)
+{
+    char command[1024];
+    snprintf(command, sizeof command, "find '%s' -exec stat -c '%%n %%s %%y' {} + | sort; "
+             "find '%s' -type f -exec cksum {} + | sort", dir, dir);
+    FILE *p = popen(command, "r");
+    ck_assert_ptr_nonnull(p);
+    char *text = NULL;
+    size_t len = 0;
+    char chunk[4096];
+    size_t n;
+    while ((n = fread(chunk, 1, sizeof chunk, p)) > 0) {
+        text = realloc(text, len + n + 1);
+        memcpy(text + len, chunk, n);
+        len += n;
+    }
+    ck_assert_int_eq(pclose(p), 0);
+    ck_assert_msg(len > 0, "nothing listed in %s", dir);
+    text[len] = '\0';
+    return text;
+}
+
+/* An MPI rank but 0 runs the experiment alongside rank 0 as a mirror: it goes on from the
+ * same checkpoints and skips the same finished runs, and writes, removes and locks nothing. */
+START_TEST(a_mirror_resumes_as_the_writer_does_and_writes_nothing)
+{
+    char *root = make_temp_dir(), message[1024];
+    neatm_spec spec = xor_spec();
+    stopper in_first = {0, 0, 4}, in_second = {0, 1, 3};
+    ck_assert_int_eq(run(&spec, root, &in_first, 0, message), NEATM_RUN_INTERRUPTED);
+    char *checkpoint = path_in(root, "neat/run-00/checkpoint");
+    char *saved = read_text(checkpoint);
+    ck_assert_int_eq(run(&spec, root, &in_second, 1, message), NEATM_RUN_INTERRUPTED);
+    write_text(checkpoint, saved); /* a finished run's leftover: a writer would remove it */
+    char *before = folder_state(root);
+
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = root;
+    opt.resume = 1;
+    opt.mirror = 1;
+    first_report mirrored = {0, 0, 0}, written = {0, 0, 0};
+    opt.progress = note_first;
+    opt.progress_ctx = &mirrored;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    char *after = folder_state(root);
+    ck_assert_str_eq(after, before);
+    ck_assert_int_eq(resume_watching(&spec, root, &written), NEATM_RUN_OK);
+    ck_assert_int_eq(mirrored.job, 1);
+    ck_assert_int_eq(mirrored.generation, written.generation);
+    ck_assert_int_eq(written.generation, 4);
+
+    /* A fresh run: not even the folder. */
+    char *fresh = path_in(root, "fresh");
+    opt.out_dir = fresh;
+    opt.resume = 0;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_msg(access(fresh, F_OK) != 0, "a mirror made %s", fresh);
+    free(fresh);
+    free(after);
+    free(before);
+    free(saved);
+    free(checkpoint);
+    remove_tree(root);
+    free(root);
+}
+END_TEST
+
 static void make_fifo(const char *path)
 {
     remove(path);
@@ -761,6 +830,7 @@ int main(void)
     tcase_add_test(tc, another_experiments_runs_are_refused);
     tcase_add_test(tc, corrupted_finished_runs_are_refused);
     tcase_add_test(tc, a_finished_runs_leftover_checkpoint_is_removed);
+    tcase_add_test(tc, a_mirror_resumes_as_the_writer_does_and_writes_nothing);
     tcase_add_test(tc, fifos_are_refused_not_waited_on);
     tcase_add_test(tc, a_resume_removes_only_dead_temporaries_of_this_host);
     tcase_add_test(tc, a_checkpoint_every_generation_by_default);

@@ -44,6 +44,9 @@ typedef struct neatm_run_options {
     /* Without resume, a folder (with only_method: a run folder) that already holds results
      * is refused (NEATM_RUN_BAD_INPUT); with force they are deleted first. */
     int force;
+    /* Another process writes these results (MPI: every rank but 0 runs the same experiment
+     * alongside): read what a resume needs, write nothing, take no lock. */
+    int mirror;
 } neatm_run_options;
 
 enum {
