@@ -44,6 +44,9 @@ static const char usage_run[] =
     "  --only METHOD:RUN  run only that run (e.g. neatm:3), for spreading a spec's runs over\n"
     "                     machines into one folder; then `neatm summarize DIR` writes the\n"
     "                     summary of every finished run\n"
+    "  --mpi              under `mpirun -np N`: each generation's evaluations spread over the\n"
+    "                     N processes (each with --threads threads), the same results as one\n"
+    "                     process; rank 0 writes the folder and reports progress\n"
     "\n"
     "Progress goes to stderr: on a terminal a live line (run, generation, best, mean, time\n"
     "left); otherwise, for logs, a line per generation (best so far, mean, species, hidden\n"
@@ -95,11 +98,52 @@ static int parse_only(const char *text, const neatm_spec *spec, char *method, si
     return -1;
 }
 
+/* The fewest evaluations a generation of the spec has (population x trials, over its
+ * methods): more MPI ranks than that would have nothing to do. */
+static int fewest_jobs(const neatm_spec *spec)
+{
+    int fewest = 0;
+    for (int m = 0; m < spec->n_methods; m++) {
+        neatm_neat_def def = neatm_experiment_def(spec, spec->methods[m]);
+        int jobs = def.population * (def.trials > 0 ? def.trials : 1);
+        if (m == 0 || jobs < fewest)
+            fewest = jobs;
+    }
+    return fewest;
+}
+
+/* --mpi: MPI started, and the options of this rank (rank 0 writes and reports, the others
+ * mirror it quietly). Returns 0, or the exit status having said why (on rank 0 only). */
+static int start_mpi(int argc, char **argv, const neatm_spec *spec, neatm_run_options *opt,
+                     int *rank)
+{
+    neatm_mpi_info mpi;
+    char err[512];
+    if (neatm_mpi_start(argc, argv, &stop_requested, &mpi, err, sizeof err)) {
+        if (mpi.rank == 0)
+            fprintf(stderr, "neatm run: --mpi: %s\n", err);
+        return EXIT_USAGE;
+    }
+    *rank = mpi.rank;
+    int jobs = fewest_jobs(spec);
+    if (mpi.size > jobs) {
+        if (mpi.rank == 0)
+            fprintf(stderr, "neatm run: --mpi: %d MPI ranks for a generation of %d evaluations "
+                            "(population x trials): at most %d ranks\n", mpi.size, jobs, jobs);
+        return neatm_mpi_finish(EXIT_USAGE);
+    }
+    opt->stop = mpi.stop;
+    opt->mirror = mpi.rank != 0;
+    if (opt->mirror)
+        opt->progress = NULL;
+    return 0;
+}
+
 static int run_run(int argc, char **argv)
 {
     cli_args a = {0};
     const char *out_dir = NULL, *only = NULL;
-    int quiet = 0, resume = 0, force = 0;
+    int quiet = 0, resume = 0, force = 0, mpi = 0, rank = 0;
     const cli_option options[] = {
         {"--runs", CLI_KEY, "a value", NULL, "runs", 0, 0},
         {"--generations", CLI_KEY, "a value", NULL, "generations", 0, 0},
@@ -111,6 +155,7 @@ static int run_run(int argc, char **argv)
         {"--resume", CLI_FLAG, NULL, &resume, NULL, 0, 0},
         {"--force", CLI_FLAG, NULL, &force, NULL, 0, 0},
         {"--quiet", CLI_FLAG, NULL, &quiet, NULL, 0, 0},
+        {"--mpi", CLI_FLAG, NULL, &mpi, NULL, 0, 0},
     };
     neatm_spec spec;
     int rc = cli_parse("run", usage_run, options, (int)(sizeof options / sizeof options[0]),
@@ -142,8 +187,14 @@ static int run_run(int argc, char **argv)
     opt.force = force;
     opt.message = message;
     opt.message_size = sizeof message;
+    if (mpi && (rc = start_mpi(argc, argv, &spec, &opt, &rank)) != 0)
+        return rc;
     install_signals();
     rc = neatm_experiment_run(&spec, &opt);
+    if (mpi)
+        rc = neatm_mpi_finish(rc); /* rank 0's status on every rank */
+    if (rank != 0)
+        return rc; /* rank 0 says how it went */
     progress_finish(&display);
     if (rc == NEATM_RUN_INTERRUPTED)
         fprintf(stderr, "neatm run: interrupted; checkpoints are in %s: the same command "

@@ -31,7 +31,11 @@ static int largest_team(int n, int threads, int sleep_ms)
     recorder r;
     memset(&r, 0, sizeof r);
     r.sleep_ms = sleep_ms;
-    eval_jobs jobs = {n, record_job, &r};
+    eval_jobs jobs;
+    memset(&jobs, 0, sizeof jobs); /* no result slots: nothing to exchange without MPI */
+    jobs.n_jobs = n;
+    jobs.run_job = record_job;
+    jobs.ctx = &r;
     eval_backend_for(threads)->run(&jobs, threads);
     int most = 0;
     for (int k = 0; k < n; k++) {
