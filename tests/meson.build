@@ -65,3 +65,9 @@ test('run_folder', find_program('test_run_folder.sh'),
 test('progress', find_program('test_progress.sh'),
   args : [neatm_exe.full_path(), meson.project_source_root()],
   suite : 'unit', timeout : 120)
+
+# neatm run --mpi under a real mpirun, in a suite of its own (`meson test --suite mpi`);
+# skipped, exit 77, where there is no mpirun.
+test('mpi', find_program('test_mpi.sh'),
+  args : [neatm_exe.full_path(), meson.project_source_root(), mpi_dep.found() ? 'mpi' : 'no-mpi'],
+  suite : 'mpi', timeout : 900)
