@@ -26,7 +26,11 @@ if ! command -v mpirun >/dev/null 2>&1; then
 fi
 # Oversubscribed (more ranks than cores), and as root where Open MPI asks for it; a watchdog
 # against a hang, never a time limit on the work.
-launch=(timeout -k 10 600 mpirun --oversubscribe)
+# Under AddressSanitizer, no leak check for the ranks: Open MPI leaves what its components
+# allocate in MPI_Init, and unloads them in MPI_Finalize, so LeakSanitizer can name no frame
+# to suppress (the other suites check neatm's own leaks; this one runs the same code).
+launch=(timeout -k 10 600 env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+        mpirun --oversubscribe)
 [ "$(id -u)" -ne 0 ] || launch+=(--allow-run-as-root)
 
 # Two results folders hold the same files, the same bytes but the timing: generations.csv's
@@ -134,9 +138,22 @@ check "--mpi without mpirun is refused, naming mpirun" exits_saying 2 \
 check "ranks with different arguments are refused" exits_saying 2 \
     "not started with the same arguments" "${launch[@]}" -np 1 "$neatm" run "${xor[@]}" --mpi \
     --seed 1 --out "$tmp/mixed" : -np 1 "$neatm" run "${xor[@]}" --mpi --seed 2 --out "$tmp/mixed"
-mkdir -p "$tmp/busy"
-check "a folder in use: rank 0 refuses and every rank ends with its status" bash -c "
-    exec 9>'$tmp/busy/.neatm-lock' && flock 9 &&
-    { ${launch[*]} -np 3 '$neatm' run ${xor[*]} --mpi --out '$tmp/busy' 2>'$tmp/busy.err'; [ \$? -eq 3 ]; } &&
-    grep -q 'is in use' '$tmp/busy.err'"
+# A folder in use: rank 0 refuses at once; the others, already evaluating, learn it at their
+# first exchange and end with its status.
+busy_folder() {
+    mkdir -p "$tmp/busy"
+    flock "$tmp/busy/.neatm-lock" sleep 600 &
+    local holder=$!
+    local waited=0
+    while flock -n "$tmp/busy/.neatm-lock" true && [ $waited -lt 600 ]; do # until it holds it
+        sleep 0.1
+        waited=$((waited + 1))
+    done
+    "${launch[@]}" -np 3 "$neatm" run "${xor[@]}" --mpi --out "$tmp/busy" 2>"$tmp/busy.err"
+    local rc=$?
+    kill $holder
+    [ $rc -eq 3 ] || { echo "exit $rc, wanted 3"; cat "$tmp/busy.err"; return 1; }
+    grep -q 'is in use' "$tmp/busy.err"
+}
+check "a folder in use: rank 0 refuses and every rank ends with its status" busy_folder
 finish
