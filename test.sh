@@ -3,7 +3,20 @@
 # under AddressSanitizer and UndefinedBehaviorSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")"
+
+# neatm run --mpi is tested under a real mpirun (Debian's Open MPI), before the build is set
+# up, so that it finds MPI; the builds then require it (-Dmpi=enabled), so the suite `mpi`
+# really runs here and in CI.
+if ! command -v mpirun >/dev/null 2>&1 ||
+    ! dpkg-query -W -f='${Status}' libopenmpi-dev 2>/dev/null | grep -q "install ok installed"; then
+    echo "test: installing openmpi-bin libopenmpi-dev"
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq openmpi-bin libopenmpi-dev >/dev/null
+fi
 scripts/setup.sh
+meson configure build -Dmpi=enabled
 
 # The HTML replay is tested in headless Chromium (Debian's package).
 if ! command -v chromium >/dev/null 2>&1; then
@@ -20,7 +33,7 @@ if [ ! -f build-sanitize/build.ninja ]; then
     meson setup build-sanitize --buildtype=debug -Db_sanitize=address,undefined \
         -Db_lundef=false >/dev/null
 fi
-meson configure build-sanitize -Dwerror=true # warnings are errors here, not in users' builds
+meson configure build-sanitize -Dwerror=true -Dmpi=enabled # warnings are errors here, not in users' builds
 ninja -C build-sanitize >/dev/null
 # The Slurm test (the cluster scripts) and the Python package (a sanitized library does not
 # load into an unsanitized python3) run once, on the release build.
