@@ -1,7 +1,7 @@
 /* Evaluation as jobs: a generation's (genome, trial) pairs are independent jobs, each writing
  * its own result slot, run by a backend. Results are combined in job order afterwards, so no
- * backend and no thread count changes a bit. Adding a backend (MPI, say) is its file and its
- * line in the table of lib/neat_eval_backends.c. */
+ * backend and no thread count changes a bit. Adding a backend is its file and its line in the
+ * table of lib/neat_eval_backends.c (MPI's: lib/neat_eval_mpi.c). */
 #ifndef NEATM_NEAT_EVAL_H
 #define NEATM_NEAT_EVAL_H
 
@@ -18,7 +18,8 @@ typedef struct eval_slots {
 #define EVAL_MAX_SLOTS 4
 
 /* n_jobs jobs; run_job(ctx, k) does job k, from any thread, touching only its own slot of
- * each of slots (all it writes: a backend of several processes moves those bytes alone). */
+ * each of slots. The slots must hold all that a job writes: a backend of several processes
+ * (MPI) moves those bytes alone, and refuses jobs that name none. */
 typedef struct eval_jobs {
     int n_jobs;
     void (*run_job)(void *ctx, int job);

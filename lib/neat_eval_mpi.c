@@ -36,7 +36,7 @@ enum { WORD_STOP, WORD_RANK0_ENDED, WORD_OTHER_ENDED, WORD_SIZE };
 static void exchange_word(int ending, int status, int word[WORD_SIZE])
 {
     int mine[WORD_SIZE] = {0};
-    mine[WORD_STOP] = *mpi.own_stop != 0;
+    mine[WORD_STOP] = mpi.own_stop && *mpi.own_stop;
     mine[WORD_RANK0_ENDED] = ending && mpi.rank == 0 ? status + 1 : 0;
     mine[WORD_OTHER_ENDED] = ending && mpi.rank != 0;
     MPI_Allreduce(mine, word, WORD_SIZE, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
@@ -135,6 +135,12 @@ static void run(const eval_jobs *jobs, int threads)
     if (mpi.rank0_ended) {
         zero_results(jobs);
         return;
+    }
+    if (jobs->n_jobs > 0 && jobs->n_slots == 0) {
+        /* A caller that did not say where its results are: the other ranks' would be lost. */
+        fprintf(stderr, "neatm: a generation's jobs name no result slots: they cannot be "
+                        "spread over MPI ranks\n");
+        MPI_Abort(MPI_COMM_WORLD, 1);
     }
     eval_jobs share = {share_of(jobs->n_jobs, mpi.rank), run_share_job, (void *)jobs, 0, {{0}}};
     eval_backend_after(&eval_mpi, threads)->run(&share, threads);
