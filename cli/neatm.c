@@ -26,7 +26,7 @@ static const char usage_main[] =
     "\n"
     "options of each command (--key=value works as --key value):\n"
     "  run        --runs N  --generations N  --seed N  --threads N  --out DIR\n"
-    "             --set KEY=VALUE  --quiet  --resume  --force  --only METHOD:RUN\n"
+    "             --set KEY=VALUE  --quiet  --resume  --force  --only METHOD:RUN  --mpi\n"
     "  validate   --set KEY=VALUE\n"
     "  show       --set KEY=VALUE\n"
     "  bench      --steps N  --threads N  --seconds S  --case NAME\n"
