@@ -251,7 +251,7 @@ static int check_no_twin_links(const neatm_genome *g, char *err, size_t err_size
 }
 
 /* Node ids are valid here (check_nodes passed), so find_node's binary search is too. */
-static int check_links(const neatm_genome *g, char *err, size_t err_size)
+static int check_links(const neatm_genome *g, int recurrent, char *err, size_t err_size)
 {
     for (int c = 0; c < g->n_conns; c++) {
         long long innov = (long long)g->innov[c];
@@ -265,7 +265,7 @@ static int check_links(const neatm_genome *g, char *err, size_t err_size)
         if (g->node_kind[d] != NEATM_NODE_HIDDEN && g->node_kind[d] != NEATM_NODE_OUTPUT)
             return neatm_error(err, err_size, "connection %lld goes into the bias or an input",
                                innov);
-        if (g->node_kind[s] == NEATM_NODE_OUTPUT)
+        if (g->node_kind[s] == NEATM_NODE_OUTPUT && !recurrent)
             return neatm_error(err, err_size, "connection %lld comes out of an output", innov);
         if (!isfinite(g->weight[c]))
             return neatm_error(err, err_size, "connection %lld has a weight that is not finite",
@@ -348,11 +348,11 @@ static int check_sensors(const neatm_genome *g, char *err, size_t err_size)
     return 0;
 }
 
-int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
-                       size_t err_size)
+static int check_genome(const neatm_genome *g, int n_inputs, int n_outputs, int recurrent,
+                        char *err, size_t err_size)
 {
-    if (check_nodes(g, err, err_size) || check_links(g, err, err_size) ||
-        check_acyclic(g, err, err_size) || check_sensors(g, err, err_size))
+    if (check_nodes(g, err, err_size) || check_links(g, recurrent, err, err_size) ||
+        (!recurrent && check_acyclic(g, err, err_size)) || check_sensors(g, err, err_size))
         return -1;
     int inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
     int outputs = neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT);
@@ -361,4 +361,16 @@ int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char 
     if (n_outputs > 0 && outputs != n_outputs)
         return neatm_error(err, err_size, "%d outputs where the task has %d", outputs, n_outputs);
     return 0;
+}
+
+int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
+                       size_t err_size)
+{
+    return check_genome(g, n_inputs, n_outputs, 0, err, err_size);
+}
+
+int neatm_genome_check_recurrent(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
+                                 size_t err_size)
+{
+    return check_genome(g, n_inputs, n_outputs, 1, err, err_size);
 }

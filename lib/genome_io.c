@@ -183,9 +183,9 @@ static int read_conns(reader *r, neatm_genome *g)
         int s = neatm_genome_find_node(g, (int)src), d = neatm_genome_find_node(g, (int)dst);
         if (s < 0 || d < 0)
             return genome_reader_fail(r, "connection names a node that does not exist");
-        if (g->node_kind[d] == NEATM_NODE_BIAS || g->node_kind[d] == NEATM_NODE_INPUT ||
-            g->node_kind[s] == NEATM_NODE_OUTPUT)
-            return genome_reader_fail(r, "connection goes into an input or out of an output");
+        /* Out of an output is for recurrent networks only: the genome check decides. */
+        if (g->node_kind[d] == NEATM_NODE_BIAS || g->node_kind[d] == NEATM_NODE_INPUT)
+            return genome_reader_fail(r, "connection goes into the bias or an input");
         neatm_genome_add_conn(g, innov, (int)src, (int)dst, w, (int)enabled, (int)frozen);
     }
     return 0;
@@ -258,7 +258,7 @@ neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
     }
     /* Well-formed line by line is not enough: the whole must hold together. */
     char why[200];
-    if (neatm_genome_check(g, 0, 0, why, sizeof why)) {
+    if (neatm_genome_check_recurrent(g, 0, 0, why, sizeof why)) {
         snprintf(err, err_size, "not a valid genome: %s", why);
         goto bad;
     }

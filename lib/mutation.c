@@ -214,7 +214,9 @@ static int can_be_source(const neatm_neat_def *def, int kind)
 {
     if (kind == NEATM_NODE_BIAS)
         return def->bias == NEATM_BIAS_EVOLVABLE;
-    return kind == NEATM_NODE_INPUT || kind == NEATM_NODE_HIDDEN;
+    /* A recurrent network may feed its outputs back, as in NEAT's own code. */
+    return kind == NEATM_NODE_INPUT || kind == NEATM_NODE_HIDDEN ||
+           (def->recurrent && kind == NEATM_NODE_OUTPUT);
 }
 
 int neat_mutate_add_link(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
@@ -229,7 +231,8 @@ int neat_mutate_add_link(const neatm_neat_def *def, neatm_innovations *t, neatm_
             (dkind != NEATM_NODE_HIDDEN && dkind != NEATM_NODE_OUTPUT))
             continue;
         int src = g->node_id[s], dst = g->node_id[d];
-        if (neatm_genome_find_link(g, src, dst) >= 0 || neat_creates_cycle(g, src, dst))
+        if (neatm_genome_find_link(g, src, dst) >= 0 ||
+            (!def->recurrent && neat_creates_cycle(g, src, dst)))
             continue;
         double w = clamp_weight(def, neatm_dist_sample(&def->weight_init, rng));
         return neat_add_new_link(g, t, src, dst, w, 0);

@@ -297,7 +297,9 @@ static void evaluate_job(void *ctx, int k)
     trial.rng = neatm_rng_derive(pop->seed, (uint64_t)pop->generation, (uint64_t)gi,
                                  (uint64_t)trial.trial + 1);
     memset(trial.values, 0, sizeof trial.values);
-    neatm_network *net = neatm_network_compile(pop->genomes[gi], pop->def.slope);
+    neatm_network *net =
+        pop->def.recurrent ? neatm_network_compile_recurrent(pop->genomes[gi], pop->def.slope)
+                           : neatm_network_compile(pop->genomes[gi], pop->def.slope);
     e->results[k] = e->fn(e->ctx, net, pop->genomes[gi], &trial);
     memcpy(e->values + (size_t)k * NEATM_TASK_VALUES, trial.values, sizeof trial.values);
     neatm_network_destroy(net);
@@ -587,7 +589,10 @@ int neat_genome_fits(const neatm_neat_def *def, const neatm_genome *g, char *err
     if (neat_extensions_fit(def, g, err, err_size))
         return -1;
     int decided = neat_extensions_inputs(def) > 0; /* then any count of inputs */
-    return neatm_genome_check(g, decided ? 0 : def->n_inputs, def->n_outputs, err, err_size);
+    int inputs = decided ? 0 : def->n_inputs;
+    if (def->recurrent)
+        return neatm_genome_check_recurrent(g, inputs, def->n_outputs, err, err_size);
+    return neatm_genome_check(g, inputs, def->n_outputs, err, err_size);
 }
 
 /* Reads one genome, prefixing its error with what it was. */

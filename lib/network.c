@@ -66,7 +66,17 @@ static int is_computed(const neatm_genome *g, int i)
     return g->node_kind[i] == NEATM_NODE_HIDDEN || g->node_kind[i] == NEATM_NODE_OUTPUT;
 }
 
-neatm_network *neatm_network_compile(const neatm_genome *g, double slope)
+/* Every node index in order: a recurrent network computes all its nodes from the last step's
+ * values, so no order among them matters beyond being fixed (it fixes every floating-point
+ * sum too). */
+static int node_index_order(int n, int *order)
+{
+    for (int i = 0; i < n; i++)
+        order[i] = i;
+    return n;
+}
+
+static neatm_network *compile(const neatm_genome *g, double slope, int recurrent)
 {
     neatm_network *net = neatm_xcalloc(1, sizeof *net);
     int n = g->n_nodes, n_links = g->n_conns;
@@ -96,7 +106,8 @@ neatm_network *neatm_network_compile(const neatm_genome *g, double slope)
     }
     /* Kahn's order, ties by node index, so the order (and with it every floating-point sum)
      * is the same on every machine; nodes on a cycle are left out. */
-    int ordered = neat_topological_order(g, live, src_index, dst_index, order);
+    int ordered = recurrent ? node_index_order(n, order)
+                            : neat_topological_order(g, live, src_index, dst_index, order);
     for (int k = 0; k < ordered; k++)
         if (is_computed(g, order[k]))
             order[net->n_computed++] = order[k];
@@ -132,6 +143,10 @@ neatm_network *neatm_network_compile(const neatm_genome *g, double slope)
             net->output_slot[o++] = slot_of[i];
     net->value = neatm_xcalloc((size_t)net->n_slots, sizeof *net->value);
     net->slope = slope;
+    net->recurrent = recurrent;
+    if (recurrent)
+        net->next = neatm_xcalloc((size_t)(net->n_computed ? net->n_computed : 1),
+                                  sizeof *net->next);
     free(slot_of);
     free(order);
     free(src_index);
@@ -140,10 +155,26 @@ neatm_network *neatm_network_compile(const neatm_genome *g, double slope)
     return net;
 }
 
+neatm_network *neatm_network_compile(const neatm_genome *g, double slope)
+{
+    return compile(g, slope, 0);
+}
+
+neatm_network *neatm_network_compile_recurrent(const neatm_genome *g, double slope)
+{
+    return compile(g, slope, 1);
+}
+
+void neatm_network_reset(neatm_network *net)
+{
+    memset(net->value, 0, (size_t)net->n_slots * sizeof *net->value);
+}
+
 void neatm_network_destroy(neatm_network *net)
 {
     if (!net)
         return;
+    free(net->next);
     free(net->first_in);
     free(net->in_slot);
     free(net->in_weight);
@@ -162,12 +193,17 @@ int neatm_network_activate(neatm_network *net, const double *inputs, int n_input
     for (int i = 0; i < net->n_inputs; i++)
         v[1 + i] = inputs[i];
     int base = 1 + net->n_inputs;
+    /* Feed-forward: each node in place, its sources already computed. Recurrent: the new
+     * values aside until every node has read the old ones. */
+    double *out = net->recurrent ? net->next : v + base;
     for (int k = 0; k < net->n_computed; k++) {
         double sum = 0.0;
         for (int j = net->first_in[k]; j < net->first_in[k + 1]; j++)
             sum += v[net->in_slot[j]] * net->in_weight[j];
-        v[base + k] = 1.0 / (1.0 + exp(-net->slope * sum));
+        out[k] = 1.0 / (1.0 + exp(-net->slope * sum));
     }
+    if (net->recurrent)
+        memcpy(v + base, net->next, (size_t)net->n_computed * sizeof *v);
     for (int o = 0; o < net->n_outputs; o++)
         outputs[o] = net->output_slot[o] >= 0 ? v[net->output_slot[o]] : 0.5;
     return 0;

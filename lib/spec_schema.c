@@ -136,6 +136,9 @@ static const spec_key schema[] = {
      "probability per offspring of removing a link. Source: Table I (\"add or remove\" 0.1)"},
     {"neat.slope", SPEC_DOUBLE, AT(neat.slope), 0, 1e6, 1, 0, NULL,
      "steepness of the sigmoid 1 / (1 + exp(-slope x)) of every node. Source: NEAT (4.9)"},
+    {"neat.recurrent", SPEC_BOOL, AT(neat.recurrent), 0, 0, 0, 0, NULL,
+     "links may form cycles (self-loops too), and a network keeps its state from one step to "
+     "the next, reset between trials; false: feed-forward. Source: NEAT paper 5.2"},
 
 };
 

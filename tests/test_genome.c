@@ -265,14 +265,48 @@ START_TEST(a_corrupted_genome_fails_its_checksum)
 }
 END_TEST
 
+START_TEST(cycles_pass_only_the_recurrent_check)
+{
+    /* input 1 -> hidden 3 -> output 2, then a loop on 3 and a link back out of the output. */
+    char err[200];
+    neatm_genome *g = bare_genome(1, 1);
+    neatm_genome_add_node(g, 3, NEATM_NODE_HIDDEN);
+    neatm_genome_add_conn(g, 0, 1, 3, 1.0, 1, 0);
+    neatm_genome_add_conn(g, 1, 3, 2, 1.0, 1, 0);
+    ck_assert_int_eq(neatm_genome_check(g, 1, 1, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_genome_check_recurrent(g, 1, 1, err, sizeof err), 0);
+    neatm_genome_add_conn(g, 2, 3, 3, 0.5, 1, 0);
+    ck_assert_int_eq(neatm_genome_check(g, 1, 1, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "cycle"));
+    ck_assert_msg(neatm_genome_check_recurrent(g, 1, 1, err, sizeof err) == 0, "%s", err);
+    neatm_genome_add_conn(g, 3, 2, 3, -1.0, 0, 0); /* disabled still counts, as in mutation */
+    ck_assert_int_eq(neatm_genome_check_recurrent(g, 1, 1, err, sizeof err), 0);
+    neatm_genome_remove_conn(g, 2);
+    ck_assert_int_eq(neatm_genome_check(g, 1, 1, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "out of an output"));
+    /* The rest is checked as before: here, the inputs the task has. */
+    ck_assert_int_eq(neatm_genome_check_recurrent(g, 2, 1, err, sizeof err), -1);
+    /* A file may hold it: it reads back (whoever runs it checks it fits). */
+    char *text = written(g);
+    FILE *f = fmemopen(text, strlen(text), "r");
+    neatm_genome *back = neatm_genome_read(f, err, sizeof err);
+    fclose(f);
+    ck_assert_msg(back != NULL, "%s", err);
+    ck_assert_int_eq(back->n_conns, 3);
+    neatm_genome_destroy(back);
+    free(text);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(a_genome_that_breaks_the_rules_is_refused_with_the_line)
 {
 #define HEAD "neatm-genome 1\nfitness 0\nscore 0\nsolved 0\n"
 #define NODES "nodes 4\n0 bias\n1 input\n2 output\n3 hidden\n"
     ck_assert_ptr_nonnull(strstr(read_error(HEAD "nodes 2\n1 input\n0 bias\n"),
                                  "line 7: node ids must be increasing"));
-    ck_assert_ptr_nonnull(strstr(read_error(HEAD NODES "conns 1\n0 2 3 0x1p+0 1 0\n"),
-                                 "line 11: connection goes into an input or out of an output"));
+    ck_assert_ptr_nonnull(strstr(read_error(HEAD NODES "conns 1\n0 3 1 0x1p+0 1 0\n"),
+                                 "line 11: connection goes into the bias or an input"));
     ck_assert_ptr_nonnull(strstr(read_error(HEAD NODES "conns 0\n"
                                             "sensors 1 0x1p-1 0x1p-1 0x1p-1 0x1p-1\n"
                                             "0 ir 0x0p+0 0x0p+0 2\n"),
@@ -338,6 +372,7 @@ int main(void)
     tcase_add_test(tc, the_check_names_each_broken_invariant);
     tcase_add_test(tc, a_well_formed_checksummed_but_invalid_genome_is_refused);
     tcase_add_test(tc, a_genome_that_breaks_the_rules_is_refused_with_the_line);
+    tcase_add_test(tc, cycles_pass_only_the_recurrent_check);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

@@ -582,6 +582,77 @@ START_TEST(add_node_never_splits_a_bias_link)
 }
 END_TEST
 
+START_TEST(recurrent_add_link_makes_loops_and_cycles)
+{
+    /* The same mutations with neat.recurrent: loops, links out of outputs and longer cycles
+     * all appear, and the genome passes the recurrent check but not the feed-forward one. */
+    neatm_neat_def def = small_def();
+    def.recurrent = 1;
+    neatm_innovations t;
+    innovations_init(&t, 4);
+    neatm_rng rng = neatm_rng_seeded(9);
+    neatm_genome *g = neatm_genome_create();
+    neat_start_genome(&def, &t, &rng, g);
+    for (int i = 0; i < 300; i++) {
+        if (neatm_rng_chance(&rng, 0.3))
+            neat_mutate_add_node(&def, &t, &rng, g);
+        else
+            neat_mutate_add_link(&def, &t, &rng, g);
+    }
+    int loops = 0, from_outputs = 0, cycles = 0;
+    for (int c = 0; c < g->n_conns; c++) {
+        loops += g->src[c] == g->dst[c];
+        from_outputs += g->node_kind[neatm_genome_find_node(g, g->src[c])] == NEATM_NODE_OUTPUT;
+        cycles += g->src[c] != g->dst[c] && neat_creates_cycle(g, g->src[c], g->dst[c]);
+    }
+    ck_assert_int_gt(loops, 0);
+    ck_assert_int_gt(from_outputs, 0);
+    ck_assert_int_gt(cycles, 0);
+    char err[200];
+    ck_assert_msg(neat_genome_fits(&def, g, err, sizeof err) == 0, "%s", err);
+    def.recurrent = 0;
+    ck_assert_int_eq(neat_genome_fits(&def, g, err, sizeof err), -1);
+    neatm_genome_destroy(g);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(a_recurrent_population_evolves_and_checkpoints)
+{
+    /* A few generations with cycles: evaluation compiles recurrent networks, and the written
+     * population (cycles and all) reads back and goes on the same. */
+    neatm_neat_def def = small_def();
+    def.recurrent = 1;
+    def.population = 30;
+    def.add_link = 0.5;
+    def.add_node = 0.2;
+    neatm_population *pop = neatm_population_create(&def, 5);
+    for (int gen = 0; gen < 8; gen++) {
+        neatm_population_evaluate(pop, eval_sum, NULL);
+        neatm_population_reproduce(pop);
+    }
+    int loops = 0;
+    for (int i = 0; i < neatm_population_size(pop); i++) {
+        const neatm_genome *g = neatm_population_genome(pop, i);
+        for (int c = 0; c < g->n_conns; c++)
+            loops += g->src[c] == g->dst[c];
+    }
+    ck_assert_int_gt(loops, 0);
+    char *text = NULL, err[300];
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    ck_assert_int_eq(neat_population_write(pop, f), 0);
+    fclose(f);
+    f = fmemopen(text, len, "r");
+    neatm_population *back = neat_population_read(&def, f, err, sizeof err);
+    fclose(f);
+    ck_assert_msg(back != NULL, "%s", err);
+    neatm_population_destroy(back);
+    free(text);
+    neatm_population_destroy(pop);
+}
+END_TEST
+
 START_TEST(add_link_never_starts_at_an_output)
 {
     /* With two outputs, output -> output would close no cycle: it must still not be made. */
@@ -736,6 +807,8 @@ int main(void)
     tcase_add_test(tc, a_bad_def_makes_no_population_and_says_why);
     tcase_add_test(tc, add_node_splits_with_weights_one_and_old);
     tcase_add_test(tc, add_link_never_makes_a_cycle);
+    tcase_add_test(tc, recurrent_add_link_makes_loops_and_cycles);
+    tcase_add_test(tc, a_recurrent_population_evolves_and_checkpoints);
     tcase_add_test(tc, crossover_aligns_by_innovation);
     tcase_add_test(tc, compatibility_matches_hand_computation);
     tcase_add_test(tc, offspring_allocation_is_exact);

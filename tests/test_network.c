@@ -153,6 +153,84 @@ START_TEST(a_million_node_chain_compiles_in_linear_work)
 }
 END_TEST
 
+/* Input 1 -> hidden 3 (w 1), 3 -> 3 (w 0.5, a loop), 3 -> output 2 (w 1), input -> output
+ * (w -1); slope 1. Each step every node reads the values of the step before (the input's of
+ * this one), so by hand, with x = 1 at every step and h, o starting at 0:
+ *   step 1: h = s(1 + 0.5 * 0)        o = s(0 - 1)        (h was 0)
+ *   step 2: h = s(1 + 0.5 * h1)       o = s(h1 - 1)
+ *   step 3: h = s(1 + 0.5 * h2)       o = s(h2 - 1)
+ * where s(x) = 1 / (1 + e^-x); the loop makes h grow step by step towards its fixed point. */
+START_TEST(a_recurrent_loop_accumulates_as_computed_by_hand)
+{
+    neatm_genome *g = bare_genome(1, 1);
+    neatm_genome_add_node(g, 3, NEATM_NODE_HIDDEN);
+    neatm_genome_add_conn(g, 0, 1, 3, 1.0, 1, 0);
+    neatm_genome_add_conn(g, 1, 3, 3, 0.5, 1, 0);
+    neatm_genome_add_conn(g, 2, 3, 2, 1.0, 1, 0);
+    neatm_genome_add_conn(g, 3, 1, 2, -1.0, 1, 0);
+    neatm_network *net = neatm_network_compile_recurrent(g, 1.0);
+    ck_assert_int_eq(net->n_computed, 2);
+    double x = 1.0, out, h = 0.0;
+    for (int step = 1; step <= 3; step++) {
+        ck_assert_int_eq(neatm_network_activate(net, &x, 1, &out, 1), 0);
+        ck_assert_double_eq_tol(out, 1.0 / (1.0 + exp(-(h - 1.0))), 1e-15);
+        h = 1.0 / (1.0 + exp(-(1.0 + 0.5 * h)));
+    }
+    /* The same numbers typed out (Python): s(-1), s(s(1) - 1), s(s(1 + s(1) / 2) - 1). */
+    neatm_network_reset(net);
+    double want[3] = {0.268941421369995104, 0.433166992979405419, 0.449338664336001392};
+    for (int step = 0; step < 3; step++) {
+        ck_assert_int_eq(neatm_network_activate(net, &x, 1, &out, 1), 0);
+        ck_assert_double_eq_tol(out, want[step], 1e-15);
+    }
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(reset_forgets_the_past)
+{
+    neatm_genome *g = bare_genome(1, 1);
+    neatm_genome_add_conn(g, 0, 2, 2, 2.0, 1, 0); /* the output feeds itself */
+    neatm_genome_add_conn(g, 1, 1, 2, 1.0, 1, 0);
+    neatm_network *net = neatm_network_compile_recurrent(g, 4.9);
+    double x = 0.3, first, out;
+    neatm_network_activate(net, &x, 1, &first, 1);
+    neatm_network_activate(net, &x, 1, &out, 1);
+    ck_assert_double_gt(fabs(out - first), 0.1); /* the loop remembered the first step */
+    neatm_network_reset(net);
+    neatm_network_activate(net, &x, 1, &out, 1);
+    ck_assert(out == first);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+/* On an acyclic genome the recurrent network is the feed-forward one delayed: a path through
+ * one hidden node answers one step later. The feed-forward network answers at once. */
+START_TEST(feed_forward_and_recurrent_differ_only_by_delay)
+{
+    neatm_genome *g = bare_genome(1, 1);
+    neatm_genome_add_node(g, 3, NEATM_NODE_HIDDEN);
+    neatm_genome_add_conn(g, 0, 1, 3, 1.0, 1, 0);
+    neatm_genome_add_conn(g, 1, 3, 2, 1.0, 1, 0);
+    neatm_network *ff = neatm_network_compile(g, 4.9);
+    neatm_network *rec = neatm_network_compile_recurrent(g, 4.9);
+    double x = 0.7, a, b;
+    neatm_network_activate(ff, &x, 1, &a, 1);
+    ck_assert_double_eq_tol(a, sigmoid(sigmoid(0.7)), 1e-15);
+    neatm_network_activate(rec, &x, 1, &b, 1);
+    ck_assert_double_eq_tol(b, sigmoid(0.0), 1e-15); /* the hidden node was 0 */
+    neatm_network_activate(rec, &x, 1, &b, 1);
+    ck_assert(b == a);
+    neatm_network_activate(ff, &x, 1, &a, 1);
+    ck_assert(b == a); /* and feed-forward still keeps no state */
+    neatm_network_destroy(ff);
+    neatm_network_destroy(rec);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("network");
@@ -164,6 +242,9 @@ int main(void)
     tcase_add_test(tc, buffers_of_another_size_are_refused);
     tcase_add_test(tc, links_to_missing_nodes_are_ignored);
     tcase_add_test(tc, a_million_node_chain_compiles_in_linear_work);
+    tcase_add_test(tc, a_recurrent_loop_accumulates_as_computed_by_hand);
+    tcase_add_test(tc, reset_forgets_the_past);
+    tcase_add_test(tc, feed_forward_and_recurrent_differ_only_by_delay);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

@@ -115,6 +115,16 @@ START_TEST(values_land_in_the_struct)
     ck_assert_str_eq(s.name, "t");
     /* An untouched key keeps its default. */
     ck_assert_double_eq(s.neat.c3, neatm_default_neat_def().c3);
+    ck_assert_int_eq(s.neat.recurrent, 0);
+}
+END_TEST
+
+START_TEST(recurrent_is_a_spec_key)
+{
+    neatm_spec s;
+    neatm_diag d = load("neat:\n  recurrent: true\n", &s);
+    ck_assert_int_eq(d.count, 0);
+    ck_assert_int_eq(s.neat.recurrent, 1);
 }
 END_TEST
 
@@ -581,6 +591,7 @@ int main(void)
     tcase_add_test(tc, numbers_take_pi_degrees_and_arithmetic);
     tcase_add_test(tc, distributions_parse_and_format_back);
     tcase_add_test(tc, values_land_in_the_struct);
+    tcase_add_test(tc, recurrent_is_a_spec_key);
     tcase_add_test(tc, yaml_syntax_error_has_line_and_column);
     tcase_add_test(tc, unknown_key_is_reported_with_a_suggestion);
     tcase_add_test(tc, wrong_type_is_reported_at_the_value);

@@ -92,11 +92,17 @@ NEATM_API int neatm_genome_count_enabled(const neatm_genome *g);
  * problem in err (err may be NULL). */
 NEATM_API int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
                        size_t err_size);
+/* The same for the genome of a recurrent network (neat.recurrent): its connections may form
+ * cycles, loops included, and may come out of outputs. */
+NEATM_API int neatm_genome_check_recurrent(const neatm_genome *g, int n_inputs, int n_outputs,
+                                           char *err, size_t err_size);
 
 /* Text format, "neatm-genome 1": exact round trip (weights as C99 hex floats). */
 NEATM_API int neatm_genome_write(const neatm_genome *g, FILE *out);
-/* Reads a genome and checks it (neatm_genome_check with any number of inputs and outputs); on
- * failure returns NULL and writes a message to err, naming the line where there is one. */
+/* Reads a genome and checks it (neatm_genome_check_recurrent with any number of inputs and
+ * outputs: a file may hold a recurrent network; whoever runs it checks it fits, as a population
+ * does with neat.recurrent); on failure returns NULL and writes a message to err, naming the
+ * line where there is one. */
 NEATM_API neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size);
 NEATM_API int neatm_genome_save(const neatm_genome *g, const char *path);
 /* The genome in words (network size, body, connections), and as a Graphviz digraph. */

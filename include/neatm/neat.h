@@ -81,6 +81,7 @@ typedef struct neatm_neat_def {
     double interspecies;         /* probability a mate comes from another species */
     double add_node, add_link, remove_link;
     double slope;                /* sigmoid steepness */
+    int recurrent;               /* links may form cycles; networks keep state (NEAT paper 5.2) */
     neatm_morph_def morph;       /* mode NONE unless a task has a body */
 } neatm_neat_def;
 

@@ -58,7 +58,7 @@ class NeatDef(ctypes.Structure):
         ("weight_perturb_dist", Dist), ("disable_inherit", c_double),
         ("mutation_only", c_double), ("mate_only", c_double), ("interspecies", c_double),
         ("add_node", c_double), ("add_link", c_double), ("remove_link", c_double),
-        ("slope", c_double), ("morph", MorphDef),
+        ("slope", c_double), ("recurrent", c_int), ("morph", MorphDef),
     ]
 
 
@@ -152,6 +152,7 @@ class Network(ctypes.Structure):
         ("n_inputs", c_int), ("n_outputs", c_int), ("n_slots", c_int), ("n_computed", c_int),
         ("first_in", P(c_int)), ("in_slot", P(c_int)), ("in_weight", P(c_double)),
         ("output_slot", P(c_int)), ("value", P(c_double)), ("slope", c_double),
+        ("recurrent", c_int), ("next", P(c_double)),
     ]
 
 
