@@ -7,7 +7,7 @@ neatm_sources = files(
   'neat_eval_mpi.c', 'neat_inspect.c', 'morph_genes.c',
   'spec_defaults.c', 'spec_value.c', 'spec_schema.c', 'spec_load.c', 'spec_reference.c',
   'task_registry.c', 'task_xor.c', 'task_gathering.c', 'task_gathering_replay.c',
-  'task_gathering_html.c',
+  'task_gathering_html.c', 'task_pole.c',
   'run_results.c', 'run_experiment.c', 'run_checkpoint.c', 'run_checkpoint_policy.c',
   'run_folder.c', 'run_progress.c',
   'foreign.c', # entry points for foreign callers (Python's ctypes), across the layers

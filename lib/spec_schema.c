@@ -139,7 +139,6 @@ static const spec_key schema[] = {
     {"neat.recurrent", SPEC_BOOL, AT(neat.recurrent), 0, 0, 0, 0, NULL,
      "links may form cycles (self-loops too), and a network keeps its state from one step to "
      "the next, reset between trials; false: feed-forward. Source: NEAT paper 5.2"},
-
 };
 
 #define N_KEYS ((int)(sizeof schema / sizeof schema[0]))

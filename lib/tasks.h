@@ -8,7 +8,9 @@
 
 #define NEATM_BUILTIN_TASKS(X) \
     X(task_xor)                \
-    X(task_gathering)
+    X(task_gathering)          \
+    X(task_pole_markov)        \
+    X(task_pole_nonmarkov)
 
 #define NEATM_DECLARE_TASK(name) const neatm_task *name(void);
 NEATM_BUILTIN_TASKS(NEATM_DECLARE_TASK)

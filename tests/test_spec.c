@@ -119,12 +119,17 @@ START_TEST(values_land_in_the_struct)
 }
 END_TEST
 
-START_TEST(recurrent_is_a_spec_key)
+START_TEST(the_pole_tasks_and_recurrent_networks_are_spec_keys)
 {
     neatm_spec s;
-    neatm_diag d = load("neat:\n  recurrent: true\n", &s);
+    neatm_diag d = load("task: pole_nonmarkov\nneat:\n  recurrent: true\n", &s);
     ck_assert_int_eq(d.count, 0);
+    ck_assert_ptr_eq(s.task, neatm_task_find("pole_nonmarkov"));
+    ck_assert_str_eq(neatm_spec_task_name(&s), "pole_nonmarkov");
     ck_assert_int_eq(s.neat.recurrent, 1);
+    d = load("task: pole_markov\n", &s);
+    ck_assert_int_eq(d.count, 0);
+    ck_assert_str_eq(neatm_spec_task_name(&s), "pole_markov");
 }
 END_TEST
 
@@ -591,7 +596,7 @@ int main(void)
     tcase_add_test(tc, numbers_take_pi_degrees_and_arithmetic);
     tcase_add_test(tc, distributions_parse_and_format_back);
     tcase_add_test(tc, values_land_in_the_struct);
-    tcase_add_test(tc, recurrent_is_a_spec_key);
+    tcase_add_test(tc, the_pole_tasks_and_recurrent_networks_are_spec_keys);
     tcase_add_test(tc, yaml_syntax_error_has_line_and_column);
     tcase_add_test(tc, unknown_key_is_reported_with_a_suggestion);
     tcase_add_test(tc, wrong_type_is_reported_at_the_value);
