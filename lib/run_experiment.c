@@ -76,6 +76,17 @@ static void summarize_generation(const neatm_spec *spec, const run_columns *cols
     free(fit);
 }
 
+/* The task's solution test on a genome, through a fresh network of the run's kind. */
+static int passes_solution_test(const neatm_task *task, const neatm_neat_def *def,
+                                const neatm_spec *spec, const neatm_genome *g)
+{
+    neatm_network *net = def->recurrent ? neatm_network_compile_recurrent(g, def->slope)
+                                        : neatm_network_compile(g, def->slope);
+    int passed = task->solution_test(neatm_spec_params_const(spec), net, g);
+    neatm_network_destroy(net);
+    return passed;
+}
+
 /* DIR/METHOD/run-NN, newly allocated. */
 static char *run_dir_named(const char *out_dir, const char *method, int run)
 {
@@ -251,7 +262,9 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         int size = neatm_population_size(pop);
         for (int i = 0; i < size && !rec->solved; i++) {
             const neatm_genome *g = neatm_population_genome(pop, i);
-            if (g->solved) {
+            if (task->solution_test ? i == neatm_population_best_index(pop) &&
+                                          passes_solution_test(task, &def, spec, g)
+                                    : g->solved) {
                 rec->solved = 1;
                 rec->evaluations = evaluations + i + 1;
                 rec->solve_generation = gen;

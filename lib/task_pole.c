@@ -184,11 +184,15 @@ static int generalisation_score(neatm_network *net)
     return passed;
 }
 
-/* NEAT tests one champion a generation (from the best species not yet checked) on the long
- * run and the generalisation test; the task interface sees one genome at a time, so every
- * genome that balances the 1000 steps takes both tests here (docs/results/pole/README.md). */
-static int nonmarkov_solved(neatm_network *net)
+/* The solution test: 100,000 steps from the start state, then 200 of the 625 generalisation
+ * starts. NEAT tries one champion a generation on it (from the best species not yet checked);
+ * the runner tries each generation's best genome (solution_test). Any genome that balances
+ * the 1000 steps would pass far sooner: docs/results/pole/README.md. */
+static int nonmarkov_solution_test(const void *params, neatm_network *net,
+                                   const neatm_genome *g)
 {
+    (void)params;
+    (void)g;
     double s[POLE_STATE];
     pole_start_state(s);
     neatm_network_reset(net);
@@ -222,7 +226,7 @@ static neatm_eval evaluate_nonmarkov(void *ctx, neatm_network *net, const neatm_
     neatm_eval e;
     e.fitness = pole_damping_fitness(steps, jiggle);
     e.score = steps;
-    e.solved = steps == DAMPING_STEPS && nonmarkov_solved(net);
+    e.solved = 0; /* the runner's solution test decides */
     return e;
 }
 
@@ -249,6 +253,7 @@ const neatm_task *task_pole_nonmarkov(void)
         .n_inputs = 3,
         .n_outputs = 1,
         .evaluate = evaluate_nonmarkov,
+        .solution_test = nonmarkov_solution_test,
     };
     return &task;
 }

@@ -34,6 +34,7 @@ done
 for runner in run_experiment.c.o run_results.c.o run_checkpoint.c.o; do
     check "$runner calls no task directly" refers_to_none "$runner" task_gathering.c.o
     check "$runner calls no task directly" refers_to_none "$runner" task_xor.c.o
+    check "$runner calls no task directly" refers_to_none "$runner" task_pole.c.o
 done
 check "morph_genes.c.o is an extension of the core (it uses it)" bash -c "nm -u '$archive' 2>/dev/null | grep -q neat_add_new_link"
 finish

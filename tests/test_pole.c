@@ -235,6 +235,55 @@ START_TEST(past_100_steps_the_damping_term_counts)
 }
 END_TEST
 
+/* A solution evolved by an early version of this task (no hidden node; the output feeds
+ * itself back, which is all the memory it has): it balances the 100,000 steps and 211 of the
+ * 625 generalisation starts, jiggling the cart as it goes (a damping fitness of only 0.11). */
+static neatm_genome *jiggling_solver(void)
+{
+    neatm_genome *g = bare_genome(3, 1);
+    neatm_genome_add_conn(g, 0, 0, 4, 0x1.d49755960641cp-1, 1, 0);
+    neatm_genome_add_conn(g, 1, 1, 4, -0x1.7bd2b1d5cde76p+1, 1, 0);
+    neatm_genome_add_conn(g, 2, 2, 4, -0x1p+3, 1, 0);
+    neatm_genome_add_conn(g, 3, 3, 4, 0x1.46d9c83c181ddp+2, 1, 0);
+    neatm_genome_add_conn(g, 48, 4, 4, -0x1.209b67355b058p+0, 1, 0);
+    return g;
+}
+
+START_TEST(the_nonmarkov_solution_test_is_the_long_run_and_generalisation)
+{
+    const neatm_task *task = task_pole_nonmarkov();
+    ck_assert(task->solution_test != NULL);
+    ck_assert(task_pole_markov()->solution_test == NULL);
+    neatm_genome *g = jiggling_solver();
+    neatm_network *net = neatm_network_compile_recurrent(g, 4.9);
+    neatm_trial trial;
+    memset(&trial, 0, sizeof trial);
+    neatm_eval e = task->evaluate(NULL, net, g, &trial);
+    ck_assert(e.score == 1000 && !e.solved); /* the evaluation never decides */
+    ck_assert_double_eq_tol(e.fitness, 0.10999, 1e-5);
+    /* Run after the evaluation: the test resets the network's memory itself. */
+    ck_assert(task->solution_test(NULL, net, g));
+    double s[POLE_STATE];
+    int passed = 0;
+    for (int k = 0; k < 625; k++) {
+        pole_generalisation_state(k, s);
+        neatm_network_reset(net);
+        passed += pole_balance(net, 0, s, 1000, NULL) == 1000;
+    }
+    ck_assert_int_eq(passed, 211);
+    neatm_network_destroy(net);
+    /* Without its loop it is no solution: the memory is what balances. */
+    neatm_genome_remove_conn(g, 4);
+    net = neatm_network_compile_recurrent(g, 4.9);
+    ck_assert(!task->solution_test(NULL, net, g));
+    neatm_network_destroy(net);
+    neatm_network *idle = idle_network(3, 1);
+    ck_assert(!task->solution_test(NULL, idle, NULL));
+    neatm_network_destroy(idle);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 /* The whole harness on the Markov task: a small run is solved, stops at that generation and
  * records the evaluations it took, as XOR does. */
 START_TEST(a_short_markov_run_is_solved_and_stops)
@@ -286,6 +335,7 @@ int main(void)
     tcase_add_test(tc, the_markov_fitness_is_the_steps_balanced);
     tcase_add_test(tc, the_damping_fitness_is_gruaus);
     tcase_add_test(tc, past_100_steps_the_damping_term_counts);
+    tcase_add_test(tc, the_nonmarkov_solution_test_is_the_long_run_and_generalisation);
     tcase_add_test(tc, a_short_markov_run_is_solved_and_stops);
     suite_add_tcase(s, tc);
     return run_suite(s);
