@@ -7,7 +7,6 @@ Table 1 and section 5.3: 3,600 evaluations with velocities, 33,184 without).
 
 RUNS_DIR holds markov/ and nonmarkov/, each a `neatm run` results folder."""
 import argparse
-import csv
 import json
 import os
 import statistics
@@ -16,16 +15,6 @@ import sys
 PAPER = {"markov": 3600, "nonmarkov": 33184}
 LABEL = {"markov": "with velocities (`pole_markov`)",
          "nonmarkov": "without velocities (`pole_nonmarkov`)"}
-
-
-def first_any_solver(run_dir, population):
-    """Evaluations up to the end of the first generation in which any genome, not only the
-    generation's best, passed the tests (generations.csv's `solved` column), or None."""
-    with open(os.path.join(run_dir, "generations.csv")) as f:
-        for row in csv.DictReader(f):
-            if int(row["solved"]) > 0:
-                return int(row["evaluations"])
-    return None
 
 
 def task_row(folder, task):
@@ -47,12 +36,6 @@ def task_row(folder, task):
         "cap": max(gens) * summary["population"],
         "population": summary["population"],
     }
-    if task == "nonmarkov":
-        any_solver = [first_any_solver(os.path.join(folder, r["method"], "run-%02d" % r["run"]),
-                                       summary["population"]) for r in records]
-        found = [e for e in any_solver if e is not None]
-        row["any_solved"] = len(found)
-        row["any_mean"] = statistics.mean(found) if found else None
     return row
 
 
@@ -71,13 +54,6 @@ def table(rows):
                    f"{fmt(r['mean'])} | {fmt(r['median'])} | {fmt(r['sd'])} | "
                    f"{fmt(r['min'])} - {fmt(r['max'])} | {fmt(r['hidden'], 2)} | "
                    f"{PAPER[r['task']]:,} |")
-    for r in rows:
-        if "any_solved" in r:
-            out.append("")
-            out.append(f"Without velocities, any genome (not only each generation's best) passed "
-                       f"both tests in {r['any_solved']} of {r['runs']} runs, after "
-                       f"{fmt(r['any_mean'])} evaluations on average (counted to the end of that "
-                       f"generation).")
     return "\n".join(out) + "\n"
 
 
