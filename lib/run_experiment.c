@@ -269,6 +269,11 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
                 rec->evaluations = evaluations + i + 1;
                 rec->solve_generation = gen;
                 rec->solution_hidden = neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
+                if (task->solution_test) { /* the solution is the run's champion */
+                    neatm_genome_copy(st.champion, g);
+                    st.champion->solved = 1;
+                    st.has_champion = 1;
+                }
             }
         }
         evaluations += size;

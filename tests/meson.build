@@ -7,6 +7,7 @@ if check_dep.found()
   unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment', 'sim', 'sim_api', 'morph', 'gathering', 'resume', 'motion', 'push', 'energy', 'team', 'foreign', 'eval_threads', 'pole']
   foreach name : unit_tests
     exe = executable('test_' + name, 'test_' + name + '.c', 'helpers.c',
+      c_args : '-DSOURCE_ROOT="@0@"'.format(meson.project_source_root()),
       dependencies : [neatm_static_dep, check_dep])
     # CK_FORK=no: OpenMP's thread pool does not survive Check's fork of each test.
     test(name, exe, suite : 'unit', env : ['CK_FORK=no'],
