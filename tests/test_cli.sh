@@ -87,6 +87,11 @@ check "--out '' is refused (it once overflowed the heap)" exits_saying 2 '--out 
 check "--out '' writes nothing" bash -c "[ -z \"\$(ls -A '$tmp/cwd')\" ]"
 
 check "validate accepts the shipped xor spec" "$neatm" validate "$src/specs/xor.spec"
+check "validate accepts the shipped pole specs" bash -c \
+    "'$neatm' validate '$src/specs/pole_markov.spec' && '$neatm' validate '$src/specs/pole_nonmarkov.spec'"
+check "the pole specs' recurrent settings survive show" bash -c \
+    "'$neatm' show '$src/specs/pole_nonmarkov.spec' | grep -q '^  recurrent: true' &&
+     '$neatm' show '$src/specs/pole_markov.spec' | grep -q '^  recurrent: false'"
 check "show output validates" bash -c "'$neatm' show '$src/specs/xor.spec' >'$tmp/shown.spec' &&
     '$neatm' validate '$tmp/shown.spec'"
 check "show output shows the same" bash -c "'$neatm' show '$tmp/shown.spec' | cmp - '$tmp/shown.spec'"
