@@ -9,7 +9,8 @@ counted as neatm counts them (the genomes before the generation's first solver, 
 
 Its settings are those of neat-python's own examples where the paper gives none, and the
 paper's where it does (population 150, c1 = c2 = 1, c3 = 0.4 against a threshold of 3,
-add-node 0.03, add-link 0.05, stagnation 15). Slow: pure Python, about a minute a run."""
+add-node 0.03, add-link 0.05, stagnation 15). Slow: pure Python, about 3 minutes for a run
+of 300 generations."""
 import argparse
 import math
 import os
