@@ -58,7 +58,7 @@ START_TEST(the_start_state_falls_as_computed_by_hand)
     ck_assert_double_eq_tol(ds[POLE_X_DOT], -0.04989, 1e-5);
     ck_assert_double_eq_tol(ds[POLE_THETA1_DOT], 1.10281, 1e-5);
     ck_assert_double_eq_tol(ds[POLE_THETA2_DOT], 0.74838, 1e-5);
-    /* The same from NEAT's CartPole::step, transliterated to Python (docs/results/pole). */
+    /* The same from NEAT's CartPole::step, transliterated (tests/pole_reference.py). */
     ck_assert_double_eq_tol(ds[POLE_X_DOT], -0.04989176577694153, 1e-15);
     ck_assert_double_eq_tol(ds[POLE_THETA1_DOT], 1.1028142271445174, 1e-14);
     ck_assert_double_eq_tol(ds[POLE_THETA2_DOT], 0.74837648665412282, 1e-14);
@@ -66,8 +66,8 @@ START_TEST(the_start_state_falls_as_computed_by_hand)
 END_TEST
 
 /* One step of 0.01 s against NEAT's CartPole::rk4 (its own arrangement of the four stages),
- * transliterated to Python and run once: from the start state without force, and from a
- * state with every variable moving under a push of 5 N (NEAT's action 0.75). */
+ * transliterated (tests/pole_reference.py) and run once: from the start state without force,
+ * and from a state with every variable moving under a push of 5 N (NEAT's action 0.75). */
 START_TEST(one_runge_kutta_step_matches_neats_code)
 {
     static const double start_want[POLE_STATE] = {
