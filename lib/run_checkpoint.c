@@ -47,6 +47,60 @@ static int read_row(FILE *in, const run_columns *cols, generation_row *r)
                : -1;
 }
 
+/* A heterogeneous team's state after the run's population: the other roles' populations,
+ * the collaborators and the champion's team. */
+static void write_roles(FILE *out, const run_state *st)
+{
+    fprintf(out, "roles %d\n", st->n_roles);
+    for (int k = 1; k < st->n_roles; k++)
+        neat_population_write(st->role_pop[k], out);
+    for (int k = 0; k < st->n_roles; k++)
+        neatm_genome_write(st->collaborator[k], out);
+    for (int k = 0; st->has_champion && k < st->n_roles; k++)
+        neatm_genome_write(st->team[k], out);
+}
+
+/* A genome of this run's shape, read into into; -1 with why in err. */
+static int read_fitting_genome(FILE *in, const neatm_neat_def *def, neatm_genome *into,
+                               char *err, size_t err_size)
+{
+    neatm_genome *g = neatm_genome_read(in, err, err_size);
+    if (g && neat_genome_fits(def, g, err, err_size)) {
+        neatm_genome_destroy(g);
+        g = NULL;
+    }
+    if (!g)
+        return -1;
+    neatm_genome_copy(into, g);
+    neatm_genome_destroy(g);
+    return 0;
+}
+
+/* What write_roles wrote, into st (its team and collaborator genomes allocated already). */
+static int read_roles(FILE *in, const neatm_neat_def *def, int rows, run_state *st, char *err,
+                      size_t err_size)
+{
+    int n = 0;
+    if (fscanf(in, " roles %d", &n) != 1 || n != st->n_roles)
+        return neatm_error(err, err_size, "not a team of %d roles", st->n_roles);
+    char inner[400];
+    for (int k = 1; k < n; k++) {
+        st->role_pop[k] = neat_population_read(def, in, inner, sizeof inner);
+        if (!st->role_pop[k])
+            return neatm_error(err, err_size, "role %d: %s", k, inner);
+        if (st->role_pop[k]->generation != rows)
+            return neatm_error(err, err_size, "role %d: its population is not at the "
+                               "generation after its rows", k);
+    }
+    for (int k = 0; k < n; k++)
+        if (read_fitting_genome(in, def, st->collaborator[k], inner, sizeof inner))
+            return neatm_error(err, err_size, "collaborator of role %d: %s", k, inner);
+    for (int k = 0; st->has_champion && k < n; k++)
+        if (read_fitting_genome(in, def, st->team[k], inner, sizeof inner))
+            return neatm_error(err, err_size, "champion team, role %d: %s", k, inner);
+    return 0;
+}
+
 int checkpoint_save(const char *path, const char *method, const run_columns *cols,
                     const run_state *st, const run_record *rec, long long evaluations,
                     const neatm_population *pop)
@@ -69,6 +123,8 @@ int checkpoint_save(const char *path, const char *method, const run_columns *col
     if (st->has_champion)
         neatm_genome_write(st->champion, mem);
     neat_population_write(pop, mem);
+    if (st->n_roles > 1)
+        write_roles(mem, st);
     int failed = ferror(mem) != 0;
     failed |= fclose(mem) != 0;
     int rc = failed ? -1 : neatm_write_checksummed(path, body, len);
@@ -80,11 +136,11 @@ int checkpoint_save(const char *path, const char *method, const run_columns *col
 
 /* Every generation evaluates the whole population, and the record points into the rows: a
  * checkpoint whose counts say otherwise was not written by a run (and would overflow them). */
-static int counts_fit(const neatm_neat_def *def, int rows, long long evaluations,
+static int counts_fit(const neatm_neat_def *def, int rows, int roles, long long evaluations,
                       const run_record *rec)
 {
     int last = rows > 0 ? rows - 1 : 0;
-    return evaluations == (long long)rows * def->population && rec->evaluations >= 0 &&
+    return evaluations == (long long)rows * def->population * roles && rec->evaluations >= 0 &&
            rec->evaluations <= evaluations && (rec->solved == 0 || rec->solved == 1) &&
            rec->solve_generation >= -1 && rec->solve_generation <= last &&
            rec->best_generation >= 0 && rec->best_generation <= last &&
@@ -124,7 +180,7 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, const run_colum
                  "%016llx)", path, fingerprint, (unsigned long long)rec->spec_fingerprint);
         goto bad;
     }
-    if (!counts_fit(def, rows, *evaluations, rec)) {
+    if (!counts_fit(def, rows, st->n_roles > 1 ? st->n_roles : 1, *evaluations, rec)) {
         snprintf(err, err_size, "%s: its evaluations or record do not fit its %d generations",
                  path, rows);
         goto bad;
@@ -165,6 +221,12 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, const run_colum
     if ((*pop)->generation != rows) {
         snprintf(err, err_size, "%s: its population is not at the generation after its rows",
                  path);
+        neatm_population_destroy(*pop);
+        *pop = NULL;
+        goto bad;
+    }
+    if (st->n_roles > 1 && read_roles(in, def, rows, st, inner, sizeof inner)) {
+        snprintf(err, err_size, "%s: %s", path, inner);
         neatm_population_destroy(*pop);
         *pop = NULL;
         goto bad;

@@ -87,6 +87,130 @@ static int passes_solution_test(const neatm_task *task, const neatm_neat_def *de
     return passed;
 }
 
+/* Cooperative coevolution (docs/model.md 11): the population of role k. */
+static neatm_population *role_population(const run_state *st, neatm_population *pop, int k)
+{
+    return k == 0 ? pop : st->role_pop[k];
+}
+
+static uint64_t role_seed(uint64_t run_seed, int role)
+{
+    /* Role 0 has the run's own seed: with one role, the run is the homogeneous one. */
+    return role == 0 ? run_seed
+                     : neatm_seed_derive(run_seed, 0x726f6c65ull /* "role" */, (uint64_t)role, 0);
+}
+
+static int roles_of(const neatm_spec *spec)
+{
+    return spec->task->roles ? spec->task->roles(neatm_spec_params_const(spec)) : 1;
+}
+
+/* Room for a team's genomes (the populations come from creation or a checkpoint). */
+static void team_state_init(run_state *st, int roles)
+{
+    st->n_roles = roles;
+    for (int k = 0; roles > 1 && k < roles; k++) {
+        st->team[k] = neatm_genome_create();
+        st->collaborator[k] = neatm_genome_create();
+    }
+}
+
+static void team_state_free(run_state *st)
+{
+    for (int k = 0; k < NEATM_MAX_BODIES; k++) {
+        neatm_genome_destroy(st->team[k]);
+        neatm_genome_destroy(st->collaborator[k]);
+        neatm_population_destroy(st->role_pop[k]);
+    }
+}
+
+/* The other roles' populations, each from its own seed; generation 0's collaborators are
+ * each population's first genome. */
+static void create_roles(run_state *st, const neatm_neat_def *def, uint64_t seed,
+                         neatm_population *pop)
+{
+    for (int k = 1; k < st->n_roles; k++)
+        st->role_pop[k] = neatm_population_create(def, role_seed(seed, k));
+    for (int k = 0; k < st->n_roles; k++)
+        neatm_genome_copy(st->collaborator[k],
+                          neatm_population_genome(role_population(st, pop, k), 0));
+}
+
+/* Each role's population, each member in a team with the other roles' collaborators: the
+ * populations are evaluated one after another, each with its own (genome, trial) jobs. */
+static void evaluate_roles(const neatm_spec *spec, const neatm_neat_def *def, run_state *st,
+                           neatm_population *pop, uint64_t seed)
+{
+    for (int k = 0; k < st->n_roles; k++) {
+        neatm_team_ctx ctx;
+        ctx.params = neatm_spec_params_const(spec);
+        ctx.role = k;
+        ctx.n_roles = st->n_roles;
+        ctx.members = (const neatm_genome *const *)st->collaborator;
+        ctx.run_seed = seed;
+        ctx.slope = def->slope;
+        ctx.recurrent = def->recurrent;
+        neatm_population_evaluate(role_population(st, pop, k), spec->task->evaluate_team, &ctx);
+    }
+}
+
+/* The next generation's collaborators: each role's best of this one. */
+static void choose_collaborators(run_state *st, neatm_population *pop)
+{
+    for (int k = 0; st->n_roles > 1 && k < st->n_roles; k++) {
+        const neatm_population *p = role_population(st, pop, k);
+        neatm_genome_copy(st->collaborator[k],
+                          neatm_population_genome(p, neatm_population_best_index(p)));
+    }
+}
+
+/* A team's generation row: the counts over every role's members, the best (and its body
+ * columns) of the best team, i.e. of the role whose best member scored highest (the lowest
+ * such role on a tie), then each role's best fitness and sensors. */
+static void summarize_team_generation(const neatm_spec *spec, const run_columns *cols,
+                                      const run_state *st, neatm_population *pop,
+                                      generation_row *row)
+{
+    int roles = st->n_roles, n = neatm_population_size(pop), best_role = 0;
+    double *fit = neatm_xmalloc((size_t)(n * roles) * sizeof *fit);
+    double sum = 0.0, hidden = 0.0, conns = 0.0, best_fitness = 0.0;
+    int solved = 0, species = 0;
+    int base = cols->n - RUN_ROLE_COLUMNS * roles;
+    for (int k = 0; k < roles; k++) {
+        const neatm_population *p = role_population(st, pop, k);
+        for (int i = 0; i < n; i++) {
+            const neatm_genome *g = neatm_population_genome(p, i);
+            fit[k * n + i] = g->fitness;
+            sum += g->fitness;
+            hidden += neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
+            conns += neatm_genome_count_enabled(g);
+            solved += g->solved;
+        }
+        species += neatm_population_species_count(p);
+        const neatm_genome *b = neatm_population_genome(p, neatm_population_best_index(p));
+        if (k == 0 || b->fitness > best_fitness) {
+            best_fitness = b->fitness;
+            best_role = k;
+        }
+        row->extra[base + RUN_ROLE_COLUMNS * k] = b->fitness;
+        row->extra[base + RUN_ROLE_COLUMNS * k + 1] = b->n_sensors;
+    }
+    const neatm_population *bp = role_population(st, pop, best_role);
+    const neatm_genome *best = neatm_population_genome(bp, neatm_population_best_index(bp));
+    row->generation = neatm_population_generation(pop);
+    row->best_fitness = best->fitness;
+    row->best_score = best->score;
+    row->best_hidden = neatm_genome_count_nodes(best, NEATM_NODE_HIDDEN);
+    row->mean_fitness = sum / (n * roles);
+    row->median_fitness = median_of(fit, n * roles);
+    row->species = species;
+    row->mean_hidden = hidden / (n * roles);
+    row->mean_connections = conns / (n * roles);
+    row->solved = solved;
+    run_columns_fill(cols, spec->task, neatm_spec_params_const(spec), bp, row);
+    free(fit);
+}
+
 /* DIR/METHOD/run-NN, newly allocated. */
 static char *run_dir_named(const char *out_dir, const char *method, int run)
 {
@@ -178,7 +302,10 @@ static int save_run_files(const char *dir, const run_columns *cols, const run_st
     rec->has_champion = st->has_champion;
     if (write_generations_csv(csv, cols, st->rows, st->n_rows, &rec->csv_checksum))
         failed = csv;
-    else if (st->has_champion &&
+    else if (st->has_champion && st->n_roles > 1 &&
+             save_champion_team(genome, st->team, st->n_roles, &rec->champion_checksum))
+        failed = genome;
+    else if (st->has_champion && st->n_roles <= 1 &&
              save_champion_genome(genome, st->champion, &rec->champion_checksum))
         failed = genome;
     else if (write_run_record(record, rec, method))
@@ -208,7 +335,9 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
                    int job, double t_start, uint64_t fingerprint, run_record *rec)
 {
     const neatm_task *task = spec->task;
+    int roles = roles_of(spec);
     run_columns cols = run_columns_of(task);
+    run_columns_add_roles(&cols, roles);
     const char *method_name = neatm_method_name(spec->methods[method]);
     neatm_neat_def def = neatm_experiment_def(spec, spec->methods[method]);
     uint64_t seed = run_seed(spec, method, run);
@@ -218,6 +347,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     run_state st;
     memset(&st, 0, sizeof st);
     st.champion = neatm_genome_create();
+    team_state_init(&st, roles);
     memset(rec, 0, sizeof *rec);
     rec->method = method;
     rec->run = run;
@@ -235,11 +365,15 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     } else if (!(pop = neatm_population_create(&def, seed))) {
         failed = "bad NEAT definition"; /* a valid spec makes a valid def: a bug, said plainly */
         neatm_neat_def_check(&def, err, sizeof err);
-    } else if (!opt->mirror) {
-        /* Started again from scratch: an older run.txt here no longer tells of this folder. */
-        char *record = neatm_path_join(dir, "run.txt");
-        remove(record);
-        free(record);
+    } else {
+        if (roles > 1)
+            create_roles(&st, &def, seed, pop);
+        if (!opt->mirror) {
+            /* Started again from scratch: an older run.txt here no longer tells of this folder. */
+            char *record = neatm_path_join(dir, "run.txt");
+            remove(record);
+            free(record);
+        }
     }
     if (!pop) {
         if (opt->message)
@@ -247,6 +381,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         free(st.rows);
         free(st.generation_ms);
         neatm_genome_destroy(st.champion);
+        team_state_free(&st);
         free(dir);
         free(checkpoint);
         return NEATM_RUN_BAD_INPUT;
@@ -258,34 +393,47 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     int interrupted = 0;
     for (int gen = st.n_rows; gen < spec->generations && status == NEATM_RUN_OK; gen++) {
         double t0 = neatm_now();
-        neatm_population_evaluate(pop, task->evaluate, (void *)neatm_spec_params_const(spec));
+        if (roles > 1)
+            evaluate_roles(spec, &def, &st, pop, seed);
+        else
+            neatm_population_evaluate(pop, task->evaluate, (void *)neatm_spec_params_const(spec));
         int size = neatm_population_size(pop);
-        for (int i = 0; i < size && !rec->solved; i++) {
-            const neatm_genome *g = neatm_population_genome(pop, i);
-            if (task->solution_test ? i == neatm_population_best_index(pop) &&
-                                          passes_solution_test(task, &def, spec, g)
-                                    : g->solved) {
-                rec->solved = 1;
-                rec->evaluations = evaluations + i + 1;
-                rec->solve_generation = gen;
-                rec->solution_hidden = neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
-                if (task->solution_test) { /* the solution is the run's champion */
+        for (int k = 0; k < roles; k++) {
+            const neatm_population *p = role_population(&st, pop, k);
+            for (int i = 0; i < size && !rec->solved; i++) {
+                const neatm_genome *g = neatm_population_genome(p, i);
+                if (task->solution_test ? i == neatm_population_best_index(p) &&
+                                              passes_solution_test(task, &def, spec, g)
+                                        : g->solved) {
+                    rec->solved = 1;
+                    rec->evaluations = evaluations + i + 1;
+                    rec->solve_generation = gen;
+                    rec->solution_hidden = neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
+                    if (task->solution_test) { /* the solution is the run's champion */
+                        neatm_genome_copy(st.champion, g);
+                        st.champion->solved = 1;
+                        st.has_champion = 1;
+                    }
+                }
+            }
+            evaluations += size;
+            for (int i = 0; i < size; i++) {
+                const neatm_genome *g = neatm_population_genome(p, i);
+                if (!st.has_champion || better_champion(g, st.champion)) {
                     neatm_genome_copy(st.champion, g);
-                    st.champion->solved = 1;
                     st.has_champion = 1;
+                    /* A team's champion is the team that earned its member's credit. */
+                    for (int j = 0; roles > 1 && j < roles; j++)
+                        neatm_genome_copy(st.team[j], j == k ? g : st.collaborator[j]);
                 }
             }
         }
-        evaluations += size;
-        for (int i = 0; i < size; i++) {
-            const neatm_genome *g = neatm_population_genome(pop, i);
-            if (!st.has_champion || better_champion(g, st.champion)) {
-                neatm_genome_copy(st.champion, g);
-                st.has_champion = 1;
-            }
-        }
         generation_row *row = run_state_reserve_row(&st);
-        summarize_generation(spec, &cols, pop, row);
+        if (roles > 1)
+            summarize_team_generation(spec, &cols, &st, pop, row);
+        else
+            summarize_generation(spec, &cols, pop, row);
+        choose_collaborators(&st, pop);
         if (row->best_fitness > rec->best_fitness) {
             rec->best_fitness = row->best_fitness;
             rec->best_generation = gen;
@@ -293,8 +441,8 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
         }
         rec->final_mean_fitness = row->mean_fitness;
         int last = gen + 1 == spec->generations || (rec->solved && spec->stop_when_solved);
-        if (!last)
-            neatm_population_reproduce(pop);
+        for (int k = 0; k < roles && !last; k++)
+            neatm_population_reproduce(role_population(&st, pop, k));
         double t1 = neatm_now();
         row->evaluations = evaluations;
         row->generation_seconds = t1 - t0;
@@ -355,6 +503,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     free(st.rows);
     free(st.generation_ms);
     neatm_genome_destroy(st.champion);
+    team_state_free(&st);
     neatm_population_destroy(pop);
     return status == NEATM_RUN_OK && interrupted ? NEATM_RUN_INTERRUPTED : status;
 }
@@ -480,6 +629,7 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
     run_state st;
     memset(&st, 0, sizeof st);
     st.champion = neatm_genome_create(); /* rows grow as the checkpoint is read */
+    team_state_init(&st, roles_of(spec));
     run_record rec;
     memset(&rec, 0, sizeof rec);
     rec.run = r;
@@ -488,10 +638,12 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
     long long evaluations;
     neatm_population *pop = NULL;
     run_columns cols = run_columns_of(spec->task);
+    run_columns_add_roles(&cols, st.n_roles);
     int rc = checkpoint_load(checkpoint, &def, &cols, spec->generations, &st, &rec, &evaluations,
                              &pop, err, err_size);
     neatm_population_destroy(pop);
     neatm_genome_destroy(st.champion);
+    team_state_free(&st);
     free(st.rows);
     free(st.generation_ms);
     return rc;

@@ -47,11 +47,23 @@ run_columns run_columns_of(const neatm_task *task)
     return c;
 }
 
+void run_columns_add_roles(run_columns *cols, int n_roles)
+{
+    for (int k = 0; n_roles > 1 && k < n_roles; k++) {
+        snprintf(cols->column[cols->n].name, sizeof cols->column[cols->n].name,
+                 "role%d_best_fitness", k);
+        cols->column[cols->n++].integer = 0;
+        snprintf(cols->column[cols->n].name, sizeof cols->column[cols->n].name,
+                 "role%d_best_sensors", k);
+        cols->column[cols->n++].integer = 1;
+    }
+}
+
 void run_columns_fill(const run_columns *cols, const neatm_task *task, const void *params,
                       const neatm_population *pop, generation_row *row)
 {
     morph_generation_values(pop, row->extra);
-    if (cols->n > cols->n_body)
+    if (task->n_columns > 0)
         task->generation_values(params, pop, row->extra + cols->n_body);
 }
 
@@ -111,6 +123,24 @@ int save_champion_genome(const char *path, const neatm_genome *g, uint64_t *chec
     if (!out)
         return -1;
     int failed = neatm_genome_write(g, out) != 0;
+    failed |= fclose(out) != 0;
+    if (failed) {
+        free(text);
+        return -1;
+    }
+    return write_with_checksum(path, text, len, checksum);
+}
+
+int save_champion_team(const char *path, neatm_genome *const *team, int n, uint64_t *checksum)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&text, &len);
+    if (!out)
+        return -1;
+    int failed = 0;
+    for (int k = 0; k < n; k++)
+        failed |= neatm_genome_write(team[k], out) != 0;
     failed |= fclose(out) != 0;
     if (failed) {
         free(text);

@@ -3,12 +3,15 @@
 #define NEATM_RUN_RESULTS_H
 
 #include "neatm/neat.h"
+#include "neatm/sim.h"
 #include "neatm/spec.h"
 #include "neatm/task.h"
 
 /* The columns of a run's rows between the network's and the counts: the body's (every task's
  * genomes carry sensor genes, none without a body), then the task's own. */
-#define RUN_MAX_EXTRA (4 * NEATM_SENSOR_TYPES + NEATM_MAX_TASK_COLUMNS)
+#define RUN_ROLE_COLUMNS 2   /* per role of a heterogeneous team: its best fitness and sensors */
+#define RUN_MAX_EXTRA \
+    (4 * NEATM_SENSOR_TYPES + NEATM_MAX_TASK_COLUMNS + RUN_ROLE_COLUMNS * NEATM_MAX_BODIES)
 typedef struct run_column {
     char name[64];
     int integer;                 /* written without a fraction */
@@ -21,6 +24,9 @@ typedef struct run_columns {
 
 /* The columns of a run of this task. */
 run_columns run_columns_of(const neatm_task *task);
+/* With a team of n_roles > 1 roles, the per-role columns after them: roleK_best_fitness and
+ * roleK_best_sensors for each role K. */
+void run_columns_add_roles(run_columns *cols, int n_roles);
 /* Their values for an evaluated population, into row->extra. */
 struct generation_row;
 void run_columns_fill(const run_columns *cols, const neatm_task *task, const void *params,
@@ -65,6 +71,14 @@ typedef struct run_state {
     double *generation_ms;       /* one per row */
     neatm_genome *champion;     /* solved beats unsolved, then higher fitness */
     int has_champion;
+    /* A heterogeneous team (n_roles > 1; 0 or 1: one population, the fields below unused):
+     * the champion's team (champion is its member team[r] of the role that earned it), the
+     * collaborators the next generation is evaluated with, and the populations of roles 1 to
+     * n_roles - 1 (role 0's is the run's population). */
+    int n_roles;
+    neatm_genome *team[NEATM_MAX_BODIES];
+    neatm_genome *collaborator[NEATM_MAX_BODIES];
+    neatm_population *role_pop[NEATM_MAX_BODIES];
 } run_state;
 
 /* Room for one more row, rows[n_rows] (and generation_ms[n_rows]), which it returns; n_rows is
@@ -101,6 +115,8 @@ int read_generation_ms(const char *path, double **ms);
 int write_generations_csv(const char *path, const run_columns *cols,
                           const generation_row *rows, int n, uint64_t *checksum);
 int save_champion_genome(const char *path, const neatm_genome *g, uint64_t *checksum);
+/* A team's champion: its n genomes in one file, role 0 first. */
+int save_champion_team(const char *path, neatm_genome *const *team, int n, uint64_t *checksum);
 int write_summary_json(const char *path, const neatm_spec *spec, int threads,
                        const run_record *records, int n, const double *generation_ms,
                        int n_generation_ms, const char *run_root);

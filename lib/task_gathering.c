@@ -71,6 +71,50 @@ neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g
     return f;
 }
 
+/* A team of roles: each robot's own role's network, fed as gathering_controller feeds it. */
+typedef struct gathering_roles {
+    neatm_network *const *nets;
+    int n_roles;
+    double inputs[NEATM_MAX_SENSORS + 1];
+} gathering_roles;
+
+static void gathering_roles_controller(void *ctx, int robot, const double *sensors, int n,
+                                       double *out)
+{
+    gathering_roles *t = ctx;
+    t->inputs[0] = sensors[n - 1];
+    memcpy(t->inputs + 1, sensors, (size_t)(n - 1) * sizeof *sensors);
+    neatm_network_activate(t->nets[robot % t->n_roles], t->inputs, n, out, 2);
+}
+
+neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_genome *const *genomes,
+                                      neatm_network *const *nets, int n_roles,
+                                      uint64_t layout_seed, neatm_world **keep,
+                                      double *energy_left)
+{
+    neatm_morphology bodies[NEATM_MAX_BODIES];
+    for (int k = 0; k < n_roles; k++)
+        bodies[k] = gathering_morphology(genomes[k]);
+    char err[200];
+    neatm_fitness f;
+    memset(&f, 0, sizeof f);
+    neatm_world *w = neatm_world_create_team(sim, bodies, n_roles, layout_seed, err, sizeof err);
+    if (!w)
+        return f;
+    gathering_roles t;
+    t.nets = nets;
+    t.n_roles = n_roles;
+    neatm_world_run(w, gathering_roles_controller, &t);
+    f = neatm_world_fitness(w);
+    if (energy_left)
+        *energy_left = neatm_world_mean_energy(w);
+    if (keep)
+        *keep = w;
+    else
+        neatm_world_destroy(w);
+    return f;
+}
+
 static const char *const motion_names[] = {"differential", "vector", NULL}; /* neatm_motion */
 
 #define AT(field) offsetof(neatm_gathering_params, field)
@@ -147,6 +191,14 @@ static const neatm_param params[] = {
     {"energy.per_fov", NEATM_PARAM_DOUBLE, AT(sim.energy_per_fov), SIM_LIMIT_ENERGY_COST, NULL,
      "drain per sensor per radian of its FOV per step, in idle steps. Source: ours (paper VI)"},
 
+    /* Heterogeneous teams (paper VI, docs/model.md 11): cooperative coevolution. */
+    {"team.roles", NEATM_PARAM_INT, AT(roles), 1, NEATM_MAX_BODIES, 0, 0, NULL,
+     "roles in the team (1 to sim.robots; 1: the paper's homogeneous team): robot i plays role "
+     "i % roles, each role its own controller and body, evolved by cooperative coevolution "
+     "(Potter and De Jong 2000): one population per role, a member's credit is the fitness of "
+     "its team with the other roles' best of the previous generation (generation 0: their "
+     "first genome). Source: ours (paper VI; docs/model.md 11.1)"},
+
     {"neatm.initial_density", NEATM_PARAM_DOUBLE, AT(neatm_initial_density), 0, 1, 0, 0, NULL,
      "NEAT-M's neat.initial_density: probability of each input -> output link at start. Source: "
      "Table I (initial connection density 0.5)"},
@@ -213,6 +265,7 @@ static void gathering_defaults(void *params_)
     p->sim = neatm_default_sim_def();
     p->neatm = neatm_default_morph_def();
     p->neatm_initial_density = 0.5;
+    p->roles = 1;
 }
 
 static void report(neatm_spec_problem_fn problem, void *ctx, const char *const *keys,
@@ -235,8 +288,12 @@ static void gathering_check(const void *params_, neatm_spec_problem_fn problem, 
     static const char *const sim_keys[] = {"sim.robot_diameter", "sim.robots", NULL};
     static const char *const arena_keys[] = {"sim.zone_x0", "sim.zone_y0", "sim.zone_x1",
                                              "sim.zone_y1", "sim.width", "sim.height", NULL};
+    static const char *const role_keys[] = {"team.roles", "sim.robots", NULL};
     const neatm_gathering_params *p = params_;
     const neatm_morph_def *n = &p->neatm;
+    if (p->roles > p->sim.robots)
+        report(problem, ctx, role_keys, "team.roles (%d) must be 1 to sim.robots (%d)", p->roles,
+               p->sim.robots);
     if (n->start_sensors[0] + n->start_sensors[1] < 1 ||
         n->start_sensors[0] + n->start_sensors[1] > n->max_sensors)
         report(problem, ctx, sensor_keys,
@@ -299,6 +356,44 @@ static neatm_eval evaluate_gathering(void *ctx, neatm_network *net, const neatm_
     return e;
 }
 
+/* One trial of a member of role c->role, in a team with the other roles' collaborators. */
+static neatm_eval evaluate_gathering_team(void *ctx, neatm_network *net, const neatm_genome *g,
+                                          neatm_trial *trial)
+{
+    const neatm_team_ctx *c = ctx;
+    const neatm_gathering_params *p = c->params;
+    const neatm_genome *genomes[NEATM_MAX_BODIES];
+    neatm_network *nets[NEATM_MAX_BODIES];
+    int ok = 1;
+    for (int k = 0; k < c->n_roles; k++) {
+        genomes[k] = k == c->role ? g : c->members[k];
+        /* The collaborators' networks are this trial's own: trials run on several threads. */
+        nets[k] = k == c->role       ? net
+                  : c->recurrent ? neatm_network_compile_recurrent(genomes[k], c->slope)
+                                 : neatm_network_compile(genomes[k], c->slope);
+        ok &= nets[k] != NULL;
+    }
+    neatm_eval e;
+    memset(&e, 0, sizeof e);
+    if (ok) {
+        uint64_t seed = gathering_layout_seed(c->run_seed, trial->generation, trial->trial);
+        neatm_fitness f = gathering_team_lifetime(&p->sim, genomes, nets, c->n_roles, seed, NULL,
+                                                  &trial->values[GATHERING_ENERGY_LEFT]);
+        e.fitness = f.normalized;
+        e.score = f.task_performance;
+        e.solved = f.all_gathered;
+    }
+    for (int k = 0; k < c->n_roles; k++)
+        if (k != c->role && nets[k])
+            neatm_network_destroy(nets[k]);
+    return e;
+}
+
+static int gathering_roles_of(const void *params)
+{
+    return ((const neatm_gathering_params *)params)->roles;
+}
+
 /* Its columns of generations.csv: the cost of a body (docs/model.md 11). */
 static const neatm_column gathering_columns[] = {
     {"mean_energy_left", 0}, /* the team's mean share of battery left at a lifetime's end,
@@ -344,6 +439,20 @@ static double gathering_replay(const void *params_, const neatm_spec *spec,
     return r.fitness;
 }
 
+static double gathering_replay_team(const void *params_, const neatm_spec *spec,
+                                    const neatm_genome *const *team, int n_roles,
+                                    uint64_t run_seed, int generation, FILE *out, char *err,
+                                    size_t err_size)
+{
+    neatm_replay_result r;
+    if (neatm_replay_team(spec, team, n_roles, run_seed, generation, &r, err, err_size))
+        return -1.0;
+    (void)params_;
+    fprintf(out, "team of %d roles: fitness %.17g (raw %.6g of 120), task performance %.4g%%, "
+            "over %d lifetimes\n", n_roles, r.fitness, r.raw, r.task_performance, r.epochs);
+    return r.fitness;
+}
+
 const neatm_task *task_gathering(void)
 {
     static const neatm_task task = {
@@ -364,6 +473,9 @@ const neatm_task *task_gathering(void)
         .generation_values = gathering_generation_values,
         .summary_fields = gathering_summary,
         .replay = gathering_replay,
+        .roles = gathering_roles_of,
+        .evaluate_team = evaluate_gathering_team,
+        .replay_team = gathering_replay_team,
     };
     return &task;
 }

@@ -23,6 +23,12 @@ uint64_t gathering_layout_seed(uint64_t run_seed, int generation, int epoch);
 neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g,
                                  neatm_network *net, uint64_t layout_seed, neatm_world **keep,
                                  double *energy_left);
+/* A team of roles: robot i is driven by nets[i % n_roles] and has the body of genomes[i %
+ * n_roles] (docs/model.md 11); otherwise as gathering_lifetime. */
+neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_genome *const *genomes,
+                                      neatm_network *const *nets, int n_roles,
+                                      uint64_t layout_seed, neatm_world **keep,
+                                      double *energy_left);
 /* Its measure in neatm_trial.values: the team's mean share of battery left (docs/model.md 11). */
 #define GATHERING_ENERGY_LEFT 0
 

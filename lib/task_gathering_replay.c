@@ -51,3 +51,43 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
     out->task_performance = score / epochs;
     return 0;
 }
+
+int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, int n_roles,
+                      uint64_t run_seed, int generation, neatm_replay_result *out, char *err,
+                      size_t err_size)
+{
+    memset(out, 0, sizeof *out);
+    const neatm_gathering_params *params = neatm_gathering_of(spec);
+    if (!params)
+        return neatm_error(err, err_size, "the spec's task is not gathering");
+    if (n_roles != params->roles)
+        return neatm_error(err, err_size, "a team of %d genomes, but the spec's team.roles is %d",
+                           n_roles, params->roles);
+    neatm_network *nets[NEATM_MAX_BODIES];
+    for (int k = 0; k < n_roles; k++) {
+        char why[200];
+        if (neatm_replay_check(team[k], why, sizeof why))
+            return neatm_error(err, err_size, "role %d: %s", k, why);
+    }
+    for (int k = 0; k < n_roles; k++)
+        nets[k] = spec->neat.recurrent ? neatm_network_compile_recurrent(team[k], spec->neat.slope)
+                                       : neatm_network_compile(team[k], spec->neat.slope);
+    double sum = 0.0, score = 0.0, raw = 0.0;
+    for (int e = 0; e < params->epochs; e++) {
+        uint64_t seed = gathering_layout_seed(run_seed, generation, e);
+        neatm_fitness f = gathering_team_lifetime(&params->sim, team, nets, n_roles, seed, NULL,
+                                                  NULL);
+        if (e < NEATM_MAX_REPLAY_EPOCHS)
+            out->epoch[e] = f;
+        sum += f.normalized;
+        raw += f.raw;
+        score += f.task_performance;
+    }
+    for (int k = 0; k < n_roles; k++)
+        neatm_network_destroy(nets[k]);
+    out->epochs = params->epochs;
+    out->fitness = sum / params->epochs;
+    out->raw = raw / params->epochs;
+    out->task_performance = score / params->epochs;
+    return 0;
+}

@@ -17,6 +17,7 @@ typedef struct neatm_gathering_params {
     neatm_sim_def sim;
     neatm_morph_def neatm;   /* NEAT-M's operators (its mode is set per method) */
     double neatm_initial_density; /* NEAT-M start links; NEAT starts fully connected */
+    int roles;               /* team.roles: robot i plays role i % roles (docs/model.md 11) */
 } neatm_gathering_params;
 
 /* The gathering parameters of a spec, or NULL if its task is another. */
@@ -52,6 +53,11 @@ NEATM_API int neatm_replay_check(const neatm_genome *g, char *err, size_t err_si
  * genome, neatm_replay_check says why). */
 NEATM_API int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                  int generation, neatm_replay_result *out, FILE *svg);
+/* The same for a team of n_roles genomes (role k's is team[k]; spec's team.roles must be
+ * n_roles): robot i is driven by team[i % n_roles]. Returns 0, or -1 with why in err. */
+NEATM_API int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team,
+                                int n_roles, uint64_t run_seed, int generation,
+                                neatm_replay_result *out, char *err, size_t err_size);
 /* Those lifetimes (the first NEATM_MAX_REPLAY_EPOCHS) as one self-contained HTML page that
  * animates them, one at a time by choice. source names the genome in the page's title (e.g.
  * "NEAT-M, run 3"); NULL for none. */

@@ -93,7 +93,29 @@ typedef struct neatm_task {
      * with why in err if the genome cannot do the task. */
     double (*replay)(const void *params, const neatm_spec *spec, const neatm_genome *g,
                      uint64_t run_seed, int generation, FILE *out, char *err, size_t err_size);
+
+    /* Heterogeneous teams (may be NULL: one role). roles: how many roles the spec's team has;
+     * with more than one the runner evolves one population per role by cooperative
+     * coevolution and calls evaluate_team, whose ctx is a neatm_team_ctx, instead of
+     * evaluate. replay_team: replay as above, of a team (one genome per role, role 0 first). */
+    int (*roles)(const void *params);
+    neatm_evaluate_fn evaluate_team;
+    double (*replay_team)(const void *params, const neatm_spec *spec,
+                          const neatm_genome *const *team, int n_roles, uint64_t run_seed,
+                          int generation, FILE *out, char *err, size_t err_size);
 } neatm_task;
+
+/* What evaluate_team reads: the member being evaluated plays role `role`; every other role k
+ * is played by members[k] (its collaborator; members[role] is unused). Layouts come from
+ * run_seed, the same for every role's population. */
+typedef struct neatm_team_ctx {
+    const void *params;          /* the task's parameter struct */
+    int role, n_roles;
+    const neatm_genome *const *members;
+    uint64_t run_seed;
+    double slope;                /* of the networks the collaborators are compiled to */
+    int recurrent;               /* neat.recurrent: they are compiled recurrent, as the run's */
+} neatm_team_ctx;
 
 /* Adds a task to the registry (the pointer is kept: the struct must outlive its use). Call it
  * before loading specs, from one thread. Returns 0, or -1 with why in err: a name taken or

@@ -98,7 +98,7 @@ class Spec(ctypes.Structure):
 
 class GatheringParams(ctypes.Structure):
     _fields_ = [("epochs", c_int), ("sim", SimDef), ("neatm", MorphDef),
-                ("neatm_initial_density", c_double)]
+                ("neatm_initial_density", c_double), ("roles", c_int)]
 
 
 class Diag(ctypes.Structure):
