@@ -19,7 +19,10 @@ static const char usage_replay[] =
     "lifetime; --html FILE writes one self-contained page (it works offline) that animates\n"
     "the lifetimes, one at a time by choice, with play, pause, speed, scrubbing, a legend,\n"
     "and sensor cones and trails on demand; FILE#paused&cones&trails&lifetime=K&step=S\n"
-    "opens it at that view. Exits 4 if the fitness is not the recorded one.\n";
+    "opens it at that view. Exits 4 if the fitness is not the recorded one.\n"
+    "With team.roles above 1 GENOME is a team's file (one genome per role, role 0 first,\n"
+    "each carrying the team's fitness): the team is replayed, robot i driven by role\n"
+    "i % roles (--html draws homogeneous teams only).\n";
 
 /* The seed and generation the run.txt beside the genome records, if there is one. Returns -1
  * (having said why) if there is one that does not verify. */
@@ -155,6 +158,92 @@ static int replay_generic(const neatm_spec *spec, const char *genome_path, int p
     return rc;
 }
 
+static void destroy_team(neatm_genome **team, int n)
+{
+    for (int k = 0; k < n; k++)
+        neatm_genome_destroy(team[k]);
+}
+
+typedef struct team_replay_job {
+    const neatm_spec *spec;
+    const neatm_genome *const *team;
+    int n;
+    uint64_t seed;
+    int generation;
+    neatm_replay_result result;
+    char why[256];
+    int rc;
+} team_replay_job;
+
+static int draw_team_replay(FILE *out, void *ctx)
+{
+    team_replay_job *job = ctx;
+    job->rc = neatm_replay_team(job->spec, job->team, job->n, job->seed, job->generation,
+                                &job->result, out, job->why, sizeof job->why);
+    return job->rc;
+}
+
+/* The replay of a heterogeneous team (team.roles above 1): its file holds one genome per
+ * role, each carrying the team's fitness. */
+static int replay_team(const neatm_spec *spec, const char *genome_path, const char *svg,
+                       const char *html, const unsigned long long *seed,
+                       const unsigned long long *generation)
+{
+    if (html) {
+        fprintf(stderr, "neatm replay: --html draws homogeneous teams only (team.roles is %d); "
+                        "use --svg\n", neatm_gathering_of(spec)->roles);
+        return EXIT_USAGE;
+    }
+    neatm_genome *team[NEATM_MAX_BODIES];
+    char err[512];
+    int n = neatm_team_load(genome_path, team, NEATM_MAX_BODIES, err, sizeof err);
+    if (n < 0) {
+        fprintf(stderr, "neatm replay: %s: %s\n", genome_path, err);
+        return EXIT_USAGE;
+    }
+    team_replay_job job;
+    memset(&job, 0, sizeof job);
+    job.spec = spec;
+    job.team = (const neatm_genome *const *)team;
+    job.n = n;
+    if ((!seed || !generation) && recorded_origin(genome_path, &job.seed, &job.generation)) {
+        destroy_team(team, n);
+        return EXIT_USAGE;
+    }
+    if (seed)
+        job.seed = (uint64_t)*seed;
+    if (generation)
+        job.generation = (int)*generation;
+    int rc = svg ? write_file_atomically(svg, draw_team_replay, &job)
+                 : draw_team_replay(NULL, &job);
+    if (job.rc) {
+        fprintf(stderr, "neatm replay: %s cannot drive this spec's team: %s\n", genome_path,
+                job.why);
+        destroy_team(team, n);
+        return EXIT_USAGE;
+    }
+    const neatm_replay_result *r = &job.result;
+    if (rc == 0) {
+        printf("team of %d roles: fitness %.17g (raw %.6g of 120), task performance %.4g%%, "
+               "over %d lifetimes (seed %llu, generation %d)\n",
+               n, r->fitness, r->raw, r->task_performance, r->epochs,
+               (unsigned long long)job.seed, job.generation);
+        int listed = r->epochs < NEATM_MAX_REPLAY_EPOCHS ? r->epochs : NEATM_MAX_REPLAY_EPOCHS;
+        for (int k = 0; k < listed; k++)
+            printf("  lifetime %d: %.4g%% gathered in %d steps\n", k + 1,
+                   r->epoch[k].task_performance, r->epoch[k].steps);
+        printf("recorded fitness %.17g: %s\n", team[0]->fitness,
+               team[0]->fitness == r->fitness ? "the same" : "different");
+        if (team[0]->fitness != r->fitness) {
+            fprintf(stderr, "neatm replay: the replay does not give the recorded fitness (a "
+                            "different spec, seed or generation?)\n");
+            rc = EXIT_REPLAY_DIFFERS;
+        }
+    }
+    destroy_team(team, n);
+    return rc;
+}
+
 static int run_replay(int argc, char **argv)
 {
     cli_args a = {0};
@@ -200,6 +289,9 @@ static int run_replay(int argc, char **argv)
     if (!neatm_gathering_of(&spec))
         return replay_generic(&spec, genome_path, svg || html, seed.given ? &seed.value : NULL,
                               generation.given ? &generation.value : NULL);
+    if (neatm_gathering_of(&spec)->roles > 1)
+        return replay_team(&spec, genome_path, svg, html, seed.given ? &seed.value : NULL,
+                           generation.given ? &generation.value : NULL);
     neatm_genome *g = load_genome_or_complain("replay", genome_path);
     if (!g)
         return EXIT_USAGE;

@@ -30,7 +30,7 @@ static const char usage_main[] =
     "  validate   --set KEY=VALUE\n"
     "  show       --set KEY=VALUE\n"
     "  bench      --steps N  --threads N  --seconds S  --case NAME\n"
-    "  inspect    --dot  --svg FILE\n"
+    "  inspect    --dot  --svg FILE  --role K\n"
     "  replay     --spec SPEC  --seed N  --generation G  --svg FILE  --html FILE\n"
     "             --set KEY=VALUE\n"
     "  summarize  (none)\n"

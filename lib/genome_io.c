@@ -289,3 +289,36 @@ neatm_genome *neatm_genome_load(const char *path, char *err, size_t err_size)
     fclose(in);
     return g;
 }
+
+int neatm_team_load(const char *path, neatm_genome **team, int max, char *err,
+                    size_t err_size)
+{
+    FILE *in = neatm_fopen_regular(path, err, err_size);
+    if (!in)
+        return -1;
+    int n = 0, c, failed = 0;
+    while (!failed && (c = fgetc(in)) != EOF) {
+        if (c == ' ' || c == '\t' || c == '\n' || c == '\r')
+            continue;
+        ungetc(c, in);
+        char inner[400];
+        if (n == max) {
+            failed = neatm_error(err, err_size, "more than %d genomes", max);
+        } else if (!(team[n] = neatm_genome_read(in, inner, sizeof inner))) {
+            /* The first as neatm_genome_load says it: a lone genome is a team of one. */
+            failed = n ? neatm_error(err, err_size, "genome %d of the team: %s", n + 1, inner)
+                       : neatm_error(err, err_size, "%s", inner);
+        } else {
+            n++;
+        }
+    }
+    fclose(in);
+    if (!failed && n == 0)
+        failed = neatm_error(err, err_size, "no genome in it");
+    if (failed) {
+        while (n > 0)
+            neatm_genome_destroy(team[--n]);
+        return -1;
+    }
+    return n;
+}

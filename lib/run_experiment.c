@@ -422,9 +422,14 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
                 if (!st.has_champion || better_champion(g, st.champion)) {
                     neatm_genome_copy(st.champion, g);
                     st.has_champion = 1;
-                    /* A team's champion is the team that earned its member's credit. */
-                    for (int j = 0; roles > 1 && j < roles; j++)
+                    /* A team's champion is the team that earned its member's credit; each
+                     * of its genomes carries that team's fitness, which a replay checks. */
+                    for (int j = 0; roles > 1 && j < roles; j++) {
                         neatm_genome_copy(st.team[j], j == k ? g : st.collaborator[j]);
+                        st.team[j]->fitness = g->fitness;
+                        st.team[j]->score = g->score;
+                        st.team[j]->solved = g->solved;
+                    }
                 }
             }
         }

@@ -445,7 +445,7 @@ static double gathering_replay_team(const void *params_, const neatm_spec *spec,
                                     size_t err_size)
 {
     neatm_replay_result r;
-    if (neatm_replay_team(spec, team, n_roles, run_seed, generation, &r, err, err_size))
+    if (neatm_replay_team(spec, team, n_roles, run_seed, generation, &r, NULL, err, err_size))
         return -1.0;
     (void)params_;
     fprintf(out, "team of %d roles: fitness %.17g (raw %.6g of 120), task performance %.4g%%, "

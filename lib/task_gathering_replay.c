@@ -53,8 +53,8 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
 }
 
 int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, int n_roles,
-                      uint64_t run_seed, int generation, neatm_replay_result *out, char *err,
-                      size_t err_size)
+                      uint64_t run_seed, int generation, neatm_replay_result *out, FILE *svg,
+                      char *err, size_t err_size)
 {
     memset(out, 0, sizeof *out);
     const neatm_gathering_params *params = neatm_gathering_of(spec);
@@ -75,8 +75,13 @@ int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, i
     double sum = 0.0, score = 0.0, raw = 0.0;
     for (int e = 0; e < params->epochs; e++) {
         uint64_t seed = gathering_layout_seed(run_seed, generation, e);
-        neatm_fitness f = gathering_team_lifetime(&params->sim, team, nets, n_roles, seed, NULL,
-                                                  NULL);
+        neatm_world *end = NULL;
+        neatm_fitness f = gathering_team_lifetime(&params->sim, team, nets, n_roles, seed,
+                                                  svg && e == 0 ? &end : NULL, NULL);
+        if (end) {
+            neatm_world_svg(end, svg);
+            neatm_world_destroy(end);
+        }
         if (e < NEATM_MAX_REPLAY_EPOCHS)
             out->epoch[e] = f;
         sum += f.normalized;

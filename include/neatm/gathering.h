@@ -57,7 +57,8 @@ NEATM_API int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64
  * n_roles): robot i is driven by team[i % n_roles]. Returns 0, or -1 with why in err. */
 NEATM_API int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team,
                                 int n_roles, uint64_t run_seed, int generation,
-                                neatm_replay_result *out, char *err, size_t err_size);
+                                neatm_replay_result *out, FILE *svg, char *err,
+                                size_t err_size);
 /* Those lifetimes (the first NEATM_MAX_REPLAY_EPOCHS) as one self-contained HTML page that
  * animates them, one at a time by choice. source names the genome in the page's title (e.g.
  * "NEAT-M, run 3"); NULL for none. */

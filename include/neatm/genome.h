@@ -109,5 +109,10 @@ NEATM_API int neatm_genome_save(const neatm_genome *g, const char *path);
 NEATM_API int neatm_genome_describe(const neatm_genome *g, FILE *out);
 NEATM_API int neatm_genome_dot(const neatm_genome *g, FILE *out);
 NEATM_API neatm_genome *neatm_genome_load(const char *path, char *err, size_t err_size);
+/* A team's file (a heterogeneous team's champion.genome: its roles' genomes one after
+ * another, role 0 first; a homogeneous champion is a team of one): up to max genomes into
+ * team. Returns how many, or -1 with why in err (nothing left allocated). */
+NEATM_API int neatm_team_load(const char *path, neatm_genome **team, int max, char *err,
+                              size_t err_size);
 
 #endif
