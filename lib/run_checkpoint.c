@@ -64,6 +64,8 @@ static void write_roles(FILE *out, const run_state *st)
 static int read_fitting_genome(FILE *in, const neatm_neat_def *def, neatm_genome *into,
                                char *err, size_t err_size)
 {
+    if (fscanf(in, " ") < 0) /* the genome reader starts at its first line */
+        return neatm_error(err, err_size, "missing");
     neatm_genome *g = neatm_genome_read(in, err, err_size);
     if (g && neat_genome_fits(def, g, err, err_size)) {
         neatm_genome_destroy(g);
