@@ -555,4 +555,40 @@ two_runs_into_one_folder() {
 }
 check "a second run into a folder in use is refused" two_runs_into_one_folder
 
+# Heterogeneous teams (team.roles): the champion is a team that replays to its recorded
+# fitness and inspects role by role; kill -9 and --resume end with a never-killed run's files.
+cat >"$tmp/roles.spec" <<EOF2
+include: $tmp/tiny.spec
+methods: [neatm]
+runs: 1
+generations: 60
+team:
+  roles: 2
+EOF2
+check "team run" "$neatm" run "$tmp/roles.spec" --threads 2 --out "$tmp/roles" --quiet
+check "a team's champion replays to its fitness" "$neatm" replay "$tmp/roles/neatm/run-00/champion.genome"
+check "inspect describes each role of a team" bash -c "'$neatm' inspect '$tmp/roles/neatm/run-00/champion.genome' | grep -q '^role 1 of 2:'"
+check "inspect --role K draws one role's body" "$neatm" inspect "$tmp/roles/neatm/run-00/champion.genome" --role 1 --svg "$tmp/role1.svg"
+check "inspect --svg of a team needs --role" exits_saying 2 "a team of 2 roles: --dot and --svg need --role" \
+    "$neatm" inspect "$tmp/roles/neatm/run-00/champion.genome" --svg "$tmp/team.svg"
+check "a team replay under a one-role spec is refused" exits_saying 2 "a team of 2 genomes, but the spec's team.roles is 3" \
+    "$neatm" replay "$tmp/roles/neatm/run-00/champion.genome" --set team.roles=3
+team_killed_then_resume() {
+    "$neatm" run "$tmp/roles.spec" --threads 2 --out "$tmp/roles-kill" --quiet &
+    local pid=$!
+    for _ in $(seq 400); do
+        [ -e "$tmp/roles-kill/neatm/run-00/checkpoint" ] && break
+        sleep 0.05
+    done
+    sleep 0.3
+    kill -9 "$pid"
+    wait "$pid" 2>/dev/null
+    [ ! -e "$tmp/roles-kill/neatm/run-00/run.txt" ] || { echo "the run ended before the kill"; return 1; }
+    "$neatm" run "$tmp/roles.spec" --threads 2 --out "$tmp/roles-kill" --quiet --resume || return 1
+    cmp "$tmp/roles/neatm/run-00/champion.genome" "$tmp/roles-kill/neatm/run-00/champion.genome" || return 1
+    diff <(cut -d, -f1-$(( $(head -1 "$tmp/roles/neatm/run-00/generations.csv" | tr , '\n' | wc -l) - 2 )) "$tmp/roles/neatm/run-00/generations.csv") \
+         <(cut -d, -f1-$(( $(head -1 "$tmp/roles/neatm/run-00/generations.csv" | tr , '\n' | wc -l) - 2 )) "$tmp/roles-kill/neatm/run-00/generations.csv")
+}
+check "a team run killed (kill -9) and resumed ends as one never killed" team_killed_then_resume
+
 finish
