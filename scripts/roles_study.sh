@@ -11,13 +11,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-docs/results/roles}
 neatm=${NEATM:-build/cli/neatm}
+python=${NEATM_PYTHON:-.venv/bin/python3} # the analysis packages: scripts/setup.sh's .venv
 evaluations=${EVALUATIONS:-60}
 folders=()
 for k in ${ROLES:-1 2 4}; do
-    "$neatm" run specs/table2_env1.spec --runs "${RUNS:-3}" --generations "${GENERATIONS:-20}" \
+    "$neatm" run specs/table2_env1.spec --runs "${RUNS:-5}" --generations "${GENERATIONS:-20}" \
         --set neat.population=$((evaluations / k)) --set team.roles="$k" \
         --set epochs="${EPOCHS:-2}" --set sim.steps="${STEPS:-3000}" --set 'methods=[neatm]' \
         --out "$out/roles-$k" --resume --quiet
     folders+=("$out/roles-$k")
 done
-python3 analysis/roles.py "${folders[@]}" --out "$out"
+"$python" analysis/roles.py "${folders[@]}" --out "$out"

@@ -193,4 +193,24 @@ check "a report folder that cannot be made is named, with the reason" exits_sayi
     "cannot write the report to .*summary.json/x: Not a directory" \
     "$neatm" report "$tmp/env1" --out "$tmp/env1/summary.json/x"
 
+# Heterogeneous teams: roles.py against the homogeneous run of the same spec.
+check "a real team run (2 roles)" "$neatm" run "$tmp/env1.spec" --set team.roles=2 --out "$tmp/roles2" --quiet
+check "roles.py runs" python3 "$src/analysis/roles.py" "$tmp/env1" "$tmp/roles2" --out "$tmp/roles"
+for f in roles.png roles.svg table.md; do
+    check "roles.py wrote $f" test -s "$tmp/roles/$f"
+done
+check "roles.py's table has the runs' best fitness over the run" python3 -c "
+import json
+import numpy as np
+cells = {}
+for l in open('$tmp/roles/table.md'):
+    if l.startswith('| best fitness over the run |'):
+        cells = [c.strip() for c in l.split('|')[2:-1]]
+for k, folder in enumerate(['env1', 'roles2']):
+    s = json.load(open('$tmp/' + folder + '/summary.json'))
+    best = [r['best_fitness'] for r in s['records'] if r['method'] == 'neatm']
+    assert cells[k] == '%.4g (%.4g)' % (np.median(best), np.mean(best)), (cells, best)
+assert '2 roles' in open('$tmp/roles/table.md').readline()
+"
+
 finish
