@@ -22,7 +22,7 @@ static const char usage_replay[] =
     "opens it at that view. Exits 4 if the fitness is not the recorded one.\n"
     "With team.roles above 1 GENOME is a team's file (one genome per role, role 0 first,\n"
     "each carrying the team's fitness): the team is replayed, robot i driven by role\n"
-    "i % roles (--html draws homogeneous teams only).\n";
+    "i % roles, and drawn with its role's body.\n";
 
 /* The seed and generation the run.txt beside the genome records, if there is one. Returns -1
  * (having said why) if there is one that does not verify. */
@@ -168,6 +168,7 @@ typedef struct team_replay_job {
     const neatm_spec *spec;
     const neatm_genome *const *team;
     int n;
+    const char *path;
     uint64_t seed;
     int generation;
     neatm_replay_result result;
@@ -183,17 +184,21 @@ static int draw_team_replay(FILE *out, void *ctx)
     return job->rc;
 }
 
+static int draw_team_html(FILE *out, void *ctx)
+{
+    team_replay_job *job = ctx;
+    char source[4200];
+    genome_source(job->path, source, sizeof source);
+    return neatm_replay_team_html(job->spec, job->team, job->n, job->seed, job->generation,
+                                  source, out);
+}
+
 /* The replay of a heterogeneous team (team.roles above 1): its file holds one genome per
  * role, each carrying the team's fitness. */
 static int replay_team(const neatm_spec *spec, const char *genome_path, const char *svg,
                        const char *html, const unsigned long long *seed,
                        const unsigned long long *generation)
 {
-    if (html) {
-        fprintf(stderr, "neatm replay: --html draws homogeneous teams only (team.roles is %d); "
-                        "use --svg\n", neatm_gathering_of(spec)->roles);
-        return EXIT_USAGE;
-    }
     neatm_genome *team[NEATM_MAX_BODIES];
     char err[512];
     int n = neatm_team_load(genome_path, team, NEATM_MAX_BODIES, err, sizeof err);
@@ -206,6 +211,7 @@ static int replay_team(const neatm_spec *spec, const char *genome_path, const ch
     job.spec = spec;
     job.team = (const neatm_genome *const *)team;
     job.n = n;
+    job.path = genome_path;
     if ((!seed || !generation) && recorded_origin(genome_path, &job.seed, &job.generation)) {
         destroy_team(team, n);
         return EXIT_USAGE;
@@ -216,6 +222,8 @@ static int replay_team(const neatm_spec *spec, const char *genome_path, const ch
         job.generation = (int)*generation;
     int rc = svg ? write_file_atomically(svg, draw_team_replay, &job)
                  : draw_team_replay(NULL, &job);
+    if (rc == 0 && job.rc == 0 && html)
+        rc = write_file_atomically(html, draw_team_html, &job);
     if (job.rc) {
         fprintf(stderr, "neatm replay: %s cannot drive this spec's team: %s\n", genome_path,
                 job.why);

@@ -71,15 +71,7 @@ neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g
     return f;
 }
 
-/* A team of roles: each robot's own role's network, fed as gathering_controller feeds it. */
-typedef struct gathering_roles {
-    neatm_network *const *nets;
-    int n_roles;
-    double inputs[NEATM_MAX_SENSORS + 1];
-} gathering_roles;
-
-static void gathering_roles_controller(void *ctx, int robot, const double *sensors, int n,
-                                       double *out)
+void gathering_roles_controller(void *ctx, int robot, const double *sensors, int n, double *out)
 {
     gathering_roles *t = ctx;
     t->inputs[0] = sensors[n - 1];

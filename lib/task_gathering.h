@@ -14,6 +14,15 @@ typedef struct gathering_team {
     double inputs[NEATM_MAX_SENSORS + 1];
 } gathering_team;
 void gathering_controller(void *team, int robot, const double *sensors, int n, double *out);
+/* A team of roles (team.roles): robot i is driven by nets[i % n_roles], fed as
+ * gathering_controller feeds its network. */
+typedef struct gathering_roles {
+    neatm_network *const *nets;
+    int n_roles;
+    double inputs[NEATM_MAX_SENSORS + 1];
+} gathering_roles;
+void gathering_roles_controller(void *roles, int robot, const double *sensors, int n,
+                                double *out);
 
 /* Gathering helpers shared with replay: the body of a genome, the layout of an epoch, and one
  * lifetime (keep: if not NULL, receives the world at its end, for pictures; energy_left: if not

@@ -52,11 +52,14 @@ static void write_js_string(FILE *out, const char *s)
 
 /* One lifetime, lived step by step as the replay lives it: its blocks' types, how many steps
  * a frame stands for, what the replay measured, and the frames. */
-static int write_lifetime(FILE *out, const neatm_sim_def *d, const neatm_morphology *body,
-                          gathering_team *team, uint64_t seed, int frames, int first)
+static int write_lifetime(FILE *out, const neatm_sim_def *d, const neatm_morphology *bodies,
+                          int n_bodies, neatm_controller_fn controller, void *team,
+                          uint64_t seed, int frames, int first)
 {
     char err[200];
-    neatm_world *w = neatm_world_create(d, body, seed, err, sizeof err);
+    neatm_world *w = n_bodies == 1
+                         ? neatm_world_create(d, bodies, seed, err, sizeof err)
+                         : neatm_world_create_team(d, bodies, n_bodies, seed, err, sizeof err);
     if (!w)
         return -1;
     int stride = (d->steps + frames - 1) / frames;
@@ -66,7 +69,7 @@ static int write_lifetime(FILE *out, const neatm_sim_def *d, const neatm_morphol
     fprintf(out, "],\"frames\":[\n");
     write_frame(out, w, 1);
     while (!neatm_world_done(w)) {
-        neatm_world_step(w, gathering_controller, team);
+        neatm_world_step(w, controller, team);
         if (neatm_world_steps(w) % stride == 0 || neatm_world_done(w))
             write_frame(out, w, 0);
     }
@@ -114,6 +117,10 @@ static const char *const page_script[] = {
     "   sensor names its type. */\n"
     "const BLOCKS = WORLD.block_types, SENSORS = WORLD.sensor_types;\n"
     "for (const s of WORLD.sensors) s.t = SENSORS.findIndex(t => t.name === s.type);\n"
+    "/* A heterogeneous team (team.roles) lists each role's body: robot r has role r mod K. */\n"
+    "const BODIES = WORLD.roles || [{sensors: WORLD.sensors, fov: WORLD.fov, range: WORLD.range}];\n"
+    "for (const b of WORLD.roles || []) for (const s of b.sensors)\n"
+    "  s.t = SENSORS.findIndex(t => t.name === s.type);\n"
     "const COLOR = {zone: '#cfe8cf', block: BLOCKS.map(t => t.colour),\n"
     "  gathered: '#2e7d32', robot: '#222222', holding: '#8a8a8a', heading: '#ffffff',\n"
     "  cone: SENSORS.map(t => t.colour), trail: '#7b52ae'};\n"
@@ -140,17 +147,21 @@ static const char *const page_script[] = {
     "  rows.push(['gathered', COLOR.gathered, 'outline: block gathered']);\n"
     "  rows.push(['robot', COLOR.robot,\n"
     "             plural(WORLD.robots, 'robot') + ', white line the heading' +\n"
+    "             (BODIES.length > 1 ? '; robot r plays role r mod ' + BODIES.length : '') +\n"
     "             (R_DRAWN > R_TRUE ? ' (drawn ' + (R_DRAWN / R_TRUE).toFixed(1) +\n"
     "              'x their size)' : '')]);\n"
     "  rows.push(['holding', COLOR.holding, 'robot attached to a block']);\n"
     "  const kinds = SENSORS.map(t => t.label), keys = SENSORS.map(t => t.name);\n"
     "  for (let t = 0; t < SENSORS.length; t++) {\n"
-    "    const n = WORLD.sensors.filter(s => s.t === t).length;\n"
-    "    if (n > 0)\n"
-    "      rows.push([keys[t], COLOR.cone[t], plural(n, kinds[t] + ' cone') + ' a robot: FOV ' +\n"
-    "                 degrees(WORLD.fov[t]) + ', range ' +\n"
-    "                 Number(WORLD.range[t].toPrecision(3)) +\n"
-    "                 ' of the arena']);\n"
+    "    const text = BODIES.map((b, k) => {\n"
+    "      const n = b.sensors.filter(s => s.t === t).length;\n"
+    "      return (BODIES.length > 1 ? 'role ' + k + ': ' : '') +\n"
+    "        plural(n, kinds[t] + ' cone') + ' a robot' + (n === 0 ? '' : ': FOV ' +\n"
+    "        degrees(b.fov[t]) + ', range ' + Number(b.range[t].toPrecision(3)) +\n"
+    "        ' of the arena');\n"
+    "    });\n"
+    "    if (BODIES.some(b => b.sensors.some(s => s.t === t)))\n"
+    "      rows.push([keys[t], COLOR.cone[t], text.join('; ')]);\n"
     "  }\n"
     "  rows.push(['trail', COLOR.trail, 'trail: the last ' + TRAIL_STEPS + ' steps']);\n"
     "  for (const [key, color, text] of rows) {\n"
@@ -177,14 +188,14 @@ static const char *const page_script[] = {
     "  $('title').textContent = text;\n"
     "  document.title = 'neatm replay: ' + text;\n"
     "}\n"
-    "function draw_cones(x, y, th) {\n"
-    "  for (const s of WORLD.sensors) {\n"
+    "function draw_cones(x, y, th, body) {\n"
+    "  for (const s of body.sensors) {\n"
     "    const ax = x + WORLD.radius * Math.cos(th + s.bearing);\n"
     "    const ay = y + WORLD.radius * Math.sin(th + s.bearing);\n"
-    "    const axis = th + s.bearing + s.orientation, half = WORLD.fov[s.t] / 2;\n"
+    "    const axis = th + s.bearing + s.orientation, half = body.fov[s.t] / 2;\n"
     "    ctx.beginPath();\n"
     "    ctx.moveTo(X(ax), Y(ay));\n"
-    "    ctx.arc(X(ax), Y(ay), WORLD.range[s.t] * scale, -(axis + half), -(axis - half));\n"
+    "    ctx.arc(X(ax), Y(ay), body.range[s.t] * scale, -(axis + half), -(axis - half));\n"
     "    ctx.closePath();\n"
     "    ctx.fillStyle = CONE_FILL[s.t];\n"
     "    ctx.fill();\n"
@@ -231,7 +242,7 @@ static const char *const page_script[] = {
     "  for (let r = 0; r < WORLD.robots; r++) {\n"
     "    const x = F.r[4 * r], y = F.r[4 * r + 1], th = F.r[4 * r + 2];\n"
     "    if (cones.checked)\n"
-    "      draw_cones(x, y, th);\n"
+    "      draw_cones(x, y, th, BODIES[r % BODIES.length]);\n"
     "    ctx.beginPath();\n"
     "    ctx.arc(X(x), Y(y), R_DRAWN, 0, 2 * Math.PI);\n"
     "    ctx.fillStyle = F.r[4 * r + 3] ? COLOR.holding : COLOR.robot;\n"
@@ -352,13 +363,30 @@ static void write_types(FILE *out, const neatm_sim_def *d, const neatm_morpholog
     fputs("]", out);
 }
 
-int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
-                      int generation, const char *source, FILE *out)
+static void write_sensors(FILE *out, const neatm_morphology *body)
+{
+    fprintf(out, "\"sensors\":[");
+    for (int s = 0; s < body->n_sensors; s++)
+        fprintf(out, "%s{\"type\":\"%s\",\"bearing\":%.5f,\"orientation\":%.5f}", s ? "," : "",
+                neatm_sensor_types(body->sensors[s].type)->name, body->sensors[s].bearing,
+                body->sensors[s].orientation);
+    fprintf(out, "]");
+}
+
+/* The page of a team of n genomes: one is the homogeneous team; more are roles, robot i of
+ * team[i % n], each role's body listed in WORLD.roles. */
+static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, int n,
+                       uint64_t run_seed, int generation, const char *source, FILE *out)
 {
     char err[200];
-    if (!neatm_gathering_of(spec) || neatm_replay_check(g, err, sizeof err))
+    if (!neatm_gathering_of(spec) || n < 1 || n > NEATM_MAX_BODIES)
         return -1;
-    neatm_morphology body = gathering_morphology(g);
+    neatm_morphology bodies[NEATM_MAX_BODIES];
+    for (int k = 0; k < n; k++) {
+        if (neatm_replay_check(team[k], err, sizeof err))
+            return -1;
+        bodies[k] = gathering_morphology(team[k]);
+    }
     const neatm_sim_def *d = &neatm_gathering_of(spec)->sim;
     fputs(page_head, out);
     fprintf(out, "const WORLD = {\"source\":");
@@ -370,24 +398,57 @@ int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t ru
                  "\"robots\":%d,\n",
             d->width, d->height, d->zone_x0, d->zone_y0, d->zone_x1, d->zone_y1,
             d->robot_diameter / 2, d->steps, d->robots);
-    write_types(out, d, &body);
-    fprintf(out, ",\"sensors\":[");
-    for (int s = 0; s < body.n_sensors; s++)
-        fprintf(out, "%s{\"type\":\"%s\",\"bearing\":%.5f,\"orientation\":%.5f}", s ? "," : "",
-                neatm_sensor_types(body.sensors[s].type)->name, body.sensors[s].bearing,
-                body.sensors[s].orientation);
-    fprintf(out, "]};\nconst LIFETIMES = [\n");
+    write_types(out, d, &bodies[0]);
+    fputc(',', out);
+    write_sensors(out, &bodies[0]);
+    if (n > 1) {
+        fprintf(out, ",\n\"roles\":[");
+        for (int k = 0; k < n; k++) {
+            fprintf(out, "%s{", k ? "," : "");
+            write_list(out, "fov", bodies[k].fov, NEATM_SENSOR_TYPES, "%.5f");
+            write_list(out, "range", bodies[k].range, NEATM_SENSOR_TYPES, "%.5f");
+            write_sensors(out, &bodies[k]);
+            fputc('}', out);
+        }
+        fputc(']', out);
+    }
+    fprintf(out, "};\nconst LIFETIMES = [\n");
     int epochs = neatm_gathering_of(spec)->epochs;
     int lifetimes = epochs < NEATM_MAX_REPLAY_EPOCHS ? epochs : NEATM_MAX_REPLAY_EPOCHS;
     int frames = frames_per_lifetime(lifetimes), rc = 0;
-    gathering_team team;
-    team.net = neatm_network_compile(g, spec->neat.slope);
+    neatm_network *nets[NEATM_MAX_BODIES];
+    /* A team's networks as its run compiled them (recurrent under neat.recurrent); a lone
+     * genome's as neatm_replay compiles it. */
+    for (int k = 0; k < n; k++)
+        nets[k] = n > 1 && spec->neat.recurrent
+                      ? neatm_network_compile_recurrent(team[k], spec->neat.slope)
+                      : neatm_network_compile(team[k], spec->neat.slope);
+    gathering_team one;
+    gathering_roles roles;
+    one.net = nets[0];
+    roles.nets = nets;
+    roles.n_roles = n;
     for (int k = 0; k < lifetimes && rc == 0; k++)
-        rc = write_lifetime(out, d, &body, &team, gathering_layout_seed(run_seed, generation, k),
-                            frames, k == 0);
-    neatm_network_destroy(team.net);
+        rc = write_lifetime(out, d, bodies, n, n == 1 ? gathering_controller
+                                                      : gathering_roles_controller,
+                            n == 1 ? (void *)&one : (void *)&roles,
+                            gathering_layout_seed(run_seed, generation, k), frames, k == 0);
+    for (int k = 0; k < n; k++)
+        neatm_network_destroy(nets[k]);
     fprintf(out, "];\n");
     for (const char *const *piece = page_script; *piece; piece++)
         fputs(*piece, out);
     return rc || ferror(out) ? -1 : 0;
+}
+
+int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
+                      int generation, const char *source, FILE *out)
+{
+    return replay_page(spec, &g, 1, run_seed, generation, source, out);
+}
+
+int neatm_replay_team_html(const neatm_spec *spec, const neatm_genome *const *team, int n_roles,
+                           uint64_t run_seed, int generation, const char *source, FILE *out)
+{
+    return replay_page(spec, team, n_roles, run_seed, generation, source, out);
 }

@@ -573,6 +573,8 @@ check "inspect --svg of a team needs --role" exits_saying 2 "a team of 2 roles: 
     "$neatm" inspect "$tmp/roles/neatm/run-00/champion.genome" --svg "$tmp/team.svg"
 check "a team replay under a one-role spec is refused" exits_saying 2 "a team of 2 genomes, but the spec's team.roles is 3" \
     "$neatm" replay "$tmp/roles/neatm/run-00/champion.genome" --set team.roles=3
+check "a team's HTML replay lists each role's body" bash -c "'$neatm' replay '$tmp/roles/neatm/run-00/champion.genome' --html '$tmp/roles.html' >/dev/null &&
+    grep -q '\"roles\":\[{\"fov\":' '$tmp/roles.html' && [ \$(grep -o '\"sensors\":\[' '$tmp/roles.html' | wc -l) -eq 3 ]"
 team_killed_then_resume() {
     "$neatm" run "$tmp/roles.spec" --threads 2 --out "$tmp/roles-kill" --quiet &
     local pid=$!

@@ -75,6 +75,20 @@ check "a later frame without trails" shoot notrails "#paused&step=400" 1000
 check "the same frame with trails" shoot trails "#paused&step=400&trails" 1000
 check "lifetime 2's DOM" dom second "#paused&lifetime=2"
 check "the playing page's DOM" dom playing ""
+# A heterogeneous team's page: each robot drawn with its role's body, the legend per role.
+cat >"$tmp/roles.spec" <<EOF2
+include: $tmp/tiny.spec
+methods: [neatm]
+team:
+  roles: 2
+EOF2
+check "a real team run" "$neatm" run "$tmp/roles.spec" --out "$tmp/roles" --quiet
+check "replay --html of a team" bash -c \
+    "'$neatm' replay '$tmp/roles/neatm/run-00/champion.genome' --html '$tmp/roles.html' >/dev/null"
+page=roles.html check "the team page with cones" shoot rolescones "#paused&cones" 1000
+page=roles.html check "the team page's DOM" dom rolesdom "#paused&cones"
+check "the team page's legend names each role's sensors" bash -c \
+    "grep -q 'robot r plays role r mod 2' '$tmp/rolesdom.html' && grep -q 'role 1: ' '$tmp/rolesdom.html'"
 check "no console errors" bash -c "! grep -hiE 'CONSOLE.*(error|uncaught)|Uncaught' '$tmp'/*.log"
 check "the page ran and drew frames, without script errors" bash -c \
     "grep -q '<title>neatm replay: NEAT' '$tmp/playing.html' &&

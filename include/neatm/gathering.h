@@ -75,6 +75,11 @@ NEATM_API uint64_t neatm_replay_layout_seed(uint64_t run_seed, int generation, i
  * network that does not take n inputs and give 2 outputs leaves the outputs as they are. */
 NEATM_API void neatm_gathering_controller(void *net, int robot, const double *sensors, int n,
                                           double *outputs);
+/* The same page for a team of n_roles genomes (neatm_replay_team): each robot drawn with its
+ * role's body, the legend saying each role's sensors. */
+NEATM_API int neatm_replay_team_html(const neatm_spec *spec, const neatm_genome *const *team,
+                                     int n_roles, uint64_t run_seed, int generation,
+                                     const char *source, FILE *out);
 /* The robot body a gathering genome describes. */
 NEATM_API neatm_morphology neatm_genome_morphology(const neatm_genome *g);
 
