@@ -354,7 +354,16 @@ static void write_aggregates(FILE *out, const run_record *records, int n, int me
     free(evals);
 }
 
-/* The run's champion.genome, in words: network size and body. */
+static void write_genome_words(FILE *out, const neatm_genome *g)
+{
+    fprintf(out, "{\"hidden_nodes\": %d, \"connections\": %d",
+            neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN), neatm_genome_count_enabled(g));
+    morph_champion_json(g, out);
+    fprintf(out, "}");
+}
+
+/* The run's champion.genome, in words: network size and body; a team's (team.roles above 1)
+ * role 0 as the champion and every role in "team". */
 static void write_champion(FILE *out, const char *run_root, const neatm_spec *spec,
                            const run_record *r)
 {
@@ -362,15 +371,20 @@ static void write_champion(FILE *out, const char *run_root, const neatm_spec *sp
     snprintf(leaf, sizeof leaf, "%s/run-%02d/champion.genome",
              neatm_method_name(spec->methods[r->method]), r->run);
     char *path = neatm_path_join(run_root, leaf);
-    neatm_genome *g = neatm_genome_load(path, err, sizeof err);
+    neatm_genome *team[NEATM_MAX_BODIES];
+    int n = neatm_team_load(path, team, NEATM_MAX_BODIES, err, sizeof err);
     free(path);
-    if (!g)
+    if (n < 1)
         return;
-    fprintf(out, ", \"champion\": {\"hidden_nodes\": %d, \"connections\": %d",
-            neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN), neatm_genome_count_enabled(g));
-    morph_champion_json(g, out);
-    fprintf(out, "}");
-    neatm_genome_destroy(g);
+    fprintf(out, ", \"champion\": ");
+    write_genome_words(out, team[0]);
+    for (int k = 0; n > 1 && k < n; k++) {
+        fprintf(out, "%s", k ? ", " : ", \"team\": [");
+        write_genome_words(out, team[k]);
+    }
+    fprintf(out, "%s", n > 1 ? "]" : "");
+    for (int k = 0; k < n; k++)
+        neatm_genome_destroy(team[k]);
 }
 
 int write_summary_json(const char *path, const neatm_spec *spec, int threads,

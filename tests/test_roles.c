@@ -179,6 +179,16 @@ START_TEST(the_champion_is_a_team_that_replays_to_its_fitness)
     ck_assert_ptr_nonnull(strstr(csv, ",96,"));
     free(csv);
     free(csv_path);
+    /* summary.json describes every role of the champion team. */
+    char *summary_path = file_in(root, "summary.json");
+    char *summary = read_text(summary_path);
+    ck_assert_ptr_nonnull(strstr(summary, "\"team\": [{\"hidden_nodes\""));
+    int described = 0; /* the champion (role 0), then the team's 3 roles */
+    for (const char *c = summary; (c = strstr(c, "\"hidden_nodes\"")); c++)
+        described++;
+    ck_assert_int_eq(described, 4);
+    free(summary);
+    free(summary_path);
     free(path);
     free(record);
     remove_tree(root);
