@@ -71,7 +71,9 @@ neat:
 EOF
 xor=("$src/specs/xor.spec" --runs 2 --generations 12 --set stop_when_solved=false)
 gathering=("$tmp/tiny.spec")
-for name in xor gathering; do
+# A heterogeneous team: every rank evaluates the roles' populations in the same order.
+team=("$tmp/tiny.spec" --set team.roles=2 --set 'methods=[neatm]')
+for name in xor gathering team; do
     declare -n spec=$name
     check "$name: a plain run" "$neatm" run "${spec[@]}" --threads 1 --out "$tmp/$name-plain" --quiet
     for np in 1 2 3; do
