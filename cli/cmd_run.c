@@ -123,7 +123,7 @@ static int start_mpi(int argc, char **argv, const neatm_spec *spec, neatm_run_op
     if (neatm_mpi_start(argc, argv, &stop_requested, &mpi, err, sizeof err)) {
         if (mpi.rank == 0)
             fprintf(stderr, "neatm run: --mpi: %s\n", err);
-        return EXIT_USAGE;
+        return neatm_mpi_finish(EXIT_USAGE); /* after rank 0 has said why */
     }
     *rank = mpi.rank;
     int jobs = fewest_jobs(spec);
@@ -139,6 +139,9 @@ static int start_mpi(int argc, char **argv, const neatm_spec *spec, neatm_run_op
         opt->progress = NULL;
     return 0;
 }
+
+static void report_run(int rc, progress_display *display, const neatm_run_options *opt,
+                       const char *message, int quiet);
 
 static int run_run(int argc, char **argv)
 {
@@ -192,21 +195,26 @@ static int run_run(int argc, char **argv)
         return rc;
     install_signals();
     rc = neatm_experiment_run(&spec, &opt);
-    if (mpi)
-        rc = neatm_mpi_finish(rc); /* rank 0's status on every rank */
-    if (rank != 0)
-        return rc; /* rank 0 says how it went */
-    progress_finish(&display);
+    /* Rank 0 says how it went before MPI ends: once a rank exits with a failure, mpirun may
+     * kill the others, rank 0 among them, before it has printed. */
+    if (rank == 0)
+        report_run(rc, &display, &opt, message, quiet);
+    return mpi ? neatm_mpi_finish(rc) : rc; /* rank 0's status on every rank */
+}
+
+static void report_run(int rc, progress_display *display, const neatm_run_options *opt,
+                       const char *message, int quiet)
+{
+    progress_finish(display);
     if (rc == NEATM_RUN_INTERRUPTED)
         fprintf(stderr, "neatm run: interrupted; checkpoints are in %s: the same command "
-                        "with --resume goes on from there\n", opt.out_dir);
+                        "with --resume goes on from there\n", opt->out_dir);
     else if (rc != NEATM_RUN_OK && message[0])
         fprintf(stderr, "neatm run: %s\n", message);
     else if (rc != NEATM_RUN_OK)
-        fprintf(stderr, "neatm run: could not write results to %s\n", opt.out_dir);
+        fprintf(stderr, "neatm run: could not write results to %s\n", opt->out_dir);
     else if (!quiet)
-        fprintf(stderr, "results in %s\n", opt.out_dir);
-    return rc;
+        fprintf(stderr, "results in %s\n", opt->out_dir);
 }
 
 const cli_command cmd_run = {"run", usage_run, run_run};

@@ -28,6 +28,7 @@ static struct {
     volatile sig_atomic_t agreed_stop; /* what every rank's runner reads */
     int rank0_ended;                   /* no exchange is left to take part in */
     int rank0_status;
+    int failed_start;                  /* started, refused: finish only waits and ends MPI */
 } mpi;
 
 /* The word: the maximum over the ranks of each. */
@@ -204,7 +205,9 @@ int neatm_mpi_start(int argc, char **argv, volatile sig_atomic_t *stop, neatm_mp
     MPI_Allreduce(&h, &lo, 1, MPI_UINT64_T, MPI_MIN, MPI_COMM_WORLD);
     MPI_Allreduce(&h, &hi, 1, MPI_UINT64_T, MPI_MAX, MPI_COMM_WORLD);
     if (lo != hi) {
-        MPI_Finalize();
+        /* MPI stays up until neatm_mpi_finish: rank 0 must say why before any rank exits, or
+         * mpirun, seeing a rank end badly, kills rank 0 before it has. */
+        mpi.failed_start = 1;
         return neatm_error(err, err_size, "the %d MPI ranks were not started with the same "
                            "arguments (one command line for all)", info->size);
     }
@@ -220,6 +223,12 @@ int neatm_mpi_start(int argc, char **argv, volatile sig_atomic_t *stop, neatm_mp
 
 int neatm_mpi_finish(int status)
 {
+    if (mpi.failed_start) { /* every rank waits for the others (and rank 0's message) */
+        mpi.failed_start = 0;
+        MPI_Barrier(MPI_COMM_WORLD);
+        MPI_Finalize();
+        return status;
+    }
     if (!mpi.active)
         return status;
     if (!mpi.rank0_ended) {

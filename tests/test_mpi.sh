@@ -95,7 +95,9 @@ check "the comparison sees a one-line difference" differ "$tmp/xor-plain" "$tmp/
 # A signal to one rank (Ctrl-C reaches them all) stops every rank after the same generation,
 # rank 0 leaving its checkpoint: stopped twice through different ranks and rank counts, then
 # resumed with a third, the run ends as the whole plain run.
-long=("$tmp/tiny.spec" --runs 1 --generations 40 --set methods=[neatm])
+# Lifetimes of 1500 steps: a generation long enough (about 0.1 s) that the signal, sent when a
+# new checkpoint appears, lands well before the run's end even on an idle machine.
+long=("$tmp/tiny.spec" --runs 1 --generations 40 --set methods=[neatm] --set sim.steps=1500)
 checkpoint=$tmp/long/neatm/run-00/checkpoint
 check "a long plain run" "$neatm" run "${long[@]}" --threads 1 --out "$tmp/long-plain" --quiet
 # stop_rank RANK NP [--resume]: SIGTERM to RANK once a (new) checkpoint is written.
