@@ -51,24 +51,8 @@ neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g
                                  neatm_network *net, uint64_t layout_seed, neatm_world **keep,
                                  double *energy_left)
 {
-    neatm_morphology body = gathering_morphology(g);
-    char err[200];
-    neatm_fitness f;
-    memset(&f, 0, sizeof f);
-    neatm_world *w = neatm_world_create(sim, &body, layout_seed, err, sizeof err);
-    if (!w)
-        return f; /* the spec was validated; an arena too full to place is scored 0 */
-    gathering_team t;
-    t.net = net;
-    neatm_world_run(w, gathering_controller, &t);
-    f = neatm_world_fitness(w);
-    if (energy_left)
-        *energy_left = neatm_world_mean_energy(w);
-    if (keep)
-        *keep = w;
-    else
-        neatm_world_destroy(w);
-    return f;
+    /* A homogeneous team is a team of one role: the same world and controller, bit for bit. */
+    return gathering_team_lifetime(sim, &g, &net, 1, layout_seed, keep, energy_left);
 }
 
 void gathering_roles_controller(void *ctx, int robot, const double *sensors, int n, double *out)
