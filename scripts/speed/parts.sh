@@ -7,8 +7,9 @@
 # away: the trajectories, and so all other work, stay the same, and the extra CPU time is the
 # part's cost. Prints, per case, the CPU milliseconds (the best of N interleaved rounds, default
 # 5: CPU time, not wall time, so that a shared machine's load matters less) and each part's
-# share of the plain run. The parts overlap nothing but are not all of it: what they leave out
-# is the rest of the step, the bench's setup and its network-rate loop.
+# share of the plain run. "sense" holds the sensing parts listed after it; the others do not
+# overlap, and all of them together are not the whole run: the rest of the step, the bench's
+# setup and its network-rate loop are no part.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ref=HEAD
