@@ -10,11 +10,22 @@
 #include <string.h>
 #include <time.h>
 
-static double now(void)
+static double clock_seconds(clockid_t clock)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(clock, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double now(void)
+{
+    return clock_seconds(CLOCK_MONOTONIC);
+}
+
+/* The calling thread's CPU time: what its work cost, however busy the machine. */
+static double cpu_now(void)
+{
+    return clock_seconds(CLOCK_THREAD_CPUTIME_ID);
 }
 
 /* A controller network fully connected with random weights, as a start genome would be. */
@@ -166,10 +177,13 @@ static double lifetime(const bench_case *c, int k)
     return robot_steps;
 }
 
-/* Lifetimes until at least min_seconds have passed (at least one). */
-static double single_thread_rate(const bench_case *c, double min_seconds, int *lifetimes)
+/* Lifetimes until at least min_seconds have passed (at least one): robot-steps per second of
+ * wall time, and in *per_cpu_second per second of this thread's CPU time (which a shared
+ * machine's other work disturbs much less). */
+static double single_thread_rate(const bench_case *c, double min_seconds, int *lifetimes,
+                                 double *per_cpu_second)
 {
-    double t0 = now(), work = 0.0;
+    double t0 = now(), cpu0 = cpu_now(), work = 0.0;
     int n = 0;
     do {
         double r = lifetime(c, n);
@@ -178,8 +192,10 @@ static double single_thread_rate(const bench_case *c, double min_seconds, int *l
         work += r;
         n++;
     } while (now() - t0 < min_seconds);
+    double cpu = cpu_now() - cpu0, wall = now() - t0;
     *lifetimes = n;
-    return work / (now() - t0);
+    *per_cpu_second = work / (cpu > 0.0 ? cpu : wall);
+    return work / wall;
 }
 
 /* The single-threaded run's lifetimes once per thread, all threads at once: the same work
@@ -242,15 +258,17 @@ int bench_main(int steps, int threads, double min_seconds, const char *only_case
         if (only_case && strcmp(only_case, cases[i].name))
             continue;
         int lifetimes = 1;
+        double one_cpu = 0.0;
         fprintf(stderr, "bench: %s...\n", cases[i].name);
-        double one = single_thread_rate(&cases[i], min_seconds, &lifetimes);
+        double one = single_thread_rate(&cases[i], min_seconds, &lifetimes, &one_cpu);
         double all = one < 0 ? -1 : all_threads_rate(&cases[i], threads, lifetimes);
         if (one < 0 || all < 0)
             return 1;
         fprintf(out, "  \"%s\": {\"robot_steps_per_second\": %.0f, "
+                     "\"robot_steps_per_cpu_second\": %.0f, "
                      "\"robot_steps_per_second_all_threads\": %.0f, \"threads\": %d, "
                      "\"robots\": %d, \"lifetimes_per_thread\": %d},\n",
-                cases[i].name, one, all, threads, cases[i].def.robots, lifetimes);
+                cases[i].name, one, one_cpu, all, threads, cases[i].def.robots, lifetimes);
     }
     fprintf(out, "  \"network_activations_per_second\": %.0f\n}\n", network_rate(min_seconds));
     return 0;

@@ -126,6 +126,8 @@ d = json.loads(out)
 for case in ['env1_fixed', 'env1_largest', 'swarm_2000']:
     c = d[case]
     assert c['robot_steps_per_second'] > 0 and c['robot_steps_per_second_all_threads'] > 0, case
+    # one thread spends at most the wall time on the CPU (5% for the clocks' rounding)
+    assert c['robot_steps_per_cpu_second'] >= 0.95 * c['robot_steps_per_second'], case
     assert c['threads'] == 2, case
 assert d['network_activations_per_second'] > 0
 "
