@@ -22,7 +22,7 @@ static double now(void)
     return clock_seconds(CLOCK_MONOTONIC);
 }
 
-/* The calling thread's CPU time: what its work cost, however busy the machine. */
+/* The calling thread's CPU time: its work's time without its waits for a core. */
 static double cpu_now(void)
 {
     return clock_seconds(CLOCK_THREAD_CPUTIME_ID);
@@ -178,8 +178,8 @@ static double lifetime(const bench_case *c, int k)
 }
 
 /* Lifetimes until at least min_seconds have passed (at least one): robot-steps per second of
- * wall time, and in *per_cpu_second per second of this thread's CPU time (which a shared
- * machine's other work disturbs much less). */
+ * wall time, and in *per_cpu_second per second of this thread's CPU time (without the time it
+ * waited for a core on a busy machine). */
 static double single_thread_rate(const bench_case *c, double min_seconds, int *lifetimes,
                                  double *per_cpu_second)
 {

@@ -16,8 +16,8 @@ static const char usage_bench[] =
     "  env1_evolved  environment 1 with an evolved NEAT-M champion's body (long range, wide\n"
     "                FOV)\n"
     "each on one thread (lifetimes repeated for at least S seconds, default 1; 0 for one;\n"
-    "robot_steps_per_cpu_second counts that thread's CPU time, not wall time, which a\n"
-    "busy machine disturbs much less) and with every thread (--threads, default all\n"
+    "robot_steps_per_cpu_second counts that thread's CPU time, leaving out the time it\n"
+    "waited for a core on a busy machine) and with every thread (--threads, default all\n"
     "cores) running the same lifetimes at once;\n"
     "and network_activations_per_second for the fixed morphology's start network.\n"
     "--case NAME runs that case alone.\n";

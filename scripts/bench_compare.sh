@@ -89,17 +89,19 @@ for name, n in new.items():
         print(f"{name:<20} {r1:9.2f} {one:9.2f} {one / r1:8.2f}x  {ra:9.2f} {allt:9.2f} {allt / ra:8.2f}x {allt / one:9.2f}")
     else:
         print(f"{name:<20} {'-':>9} {one:9.2f} {'-':>8}   {'-':>9} {allt:9.2f} {'-':>8} {allt / one:9.2f}")
-# The same single-thread work per second of CPU time (the load of a shared machine moves it
-# much less than wall time); a reference from before the field was added prints "-".
+# The same single-thread work per second of CPU time, which leaves out the time the thread
+# waited for a core (not the slowdown from other work beside it); a reference from before the
+# field was added prints "-".
+print("one thread, robot-steps per CPU second:")
 for name, n in new.items():
     if isinstance(n, dict) and "robot_steps_per_cpu_second" in n:
         r = ref.get(name) or {}
         nc = n["robot_steps_per_cpu_second"] / 1e6
         if "robot_steps_per_cpu_second" in r:
             rc = r["robot_steps_per_cpu_second"] / 1e6
-            print(f"{name + ' (CPU)':<20} {rc:9.2f} {nc:9.2f} {nc / rc:8.2f}x")
+            print(f"{name:<20} {rc:9.2f} {nc:9.2f} {nc / rc:8.2f}x")
         else:
-            print(f"{name + ' (CPU)':<20} {'-':>9} {nc:9.2f} {'-':>8}")
+            print(f"{name:<20} {'-':>9} {nc:9.2f} {'-':>8}")
 r, n = ref["network_activations_per_second"] / 1e6, new["network_activations_per_second"] / 1e6
 print(f"{'network activations':<20} {r:9.2f} {n:9.2f} {n / r:8.2f}x")
 fixed = new["env1_fixed"]["robot_steps_per_second"]
