@@ -26,22 +26,11 @@ while [ $# -gt 0 ]; do
 done
 git rev-parse --verify -q "$ref^{commit}" >/dev/null || { echo "bench_compare: no commit '$ref'" >&2; exit 2; }
 
-work=$(mktemp -d)
-cleanup() {
-    git worktree remove --force "$work/ref" >/dev/null 2>&1 || true
-    rm -rf "$work"
-}
-trap cleanup EXIT INT TERM
-
 echo "bench_compare: building $ref and the working tree" >&2
-git worktree add -q --detach "$work/ref" "$ref"
-# -Dtests was a boolean before it became a feature option (auto): the ref may be either.
-ref_tests=false
-grep -q "type : 'feature'" "$work/ref/meson_options.txt" && ref_tests=disabled
-meson setup "$work/ref/build" "$work/ref" --buildtype=release -Dtests=$ref_tests >/dev/null
-ninja -C "$work/ref/build" >/dev/null
-meson setup "$work/new" . --buildtype=release -Dtests=disabled >/dev/null
-ninja -C "$work/new" >/dev/null
+. scripts/build_ref.sh
+ref_worktree "$ref"
+release_build "$work/ref" "$work/ref/build"
+release_build . "$work/new"
 ref_bin=$work/ref/build/cli/neatm
 new_bin=$work/new/cli/neatm
 

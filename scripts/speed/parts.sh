@@ -25,18 +25,12 @@ while [ $# -gt 0 ]; do
 done
 git rev-parse --verify -q "$ref^{commit}" >/dev/null || { echo "parts.sh: no commit '$ref'" >&2; exit 2; }
 
-work=$(mktemp -d)
-cleanup() {
-    git worktree remove --force "$work/tree" >/dev/null 2>&1 || true
-    rm -rf "$work"
-}
-trap cleanup EXIT INT TERM
-git worktree add -q --detach "$work/tree" "$ref"
-git -C "$work/tree" apply "$PWD/scripts/speed/parts.patch" ||
+. scripts/build_ref.sh
+ref_worktree "$ref"
+git -C "$work/ref" apply "$PWD/scripts/speed/parts.patch" ||
     { echo "parts.sh: scripts/speed/parts.patch does not apply to $ref: update it" >&2; exit 1; }
 echo "parts.sh: building $ref with the parts patch" >&2
-meson setup "$work/build" "$work/tree" --buildtype=release -Dtests=disabled >/dev/null
-ninja -C "$work/build" >/dev/null
+release_build "$work/ref" "$work/build"
 
 python3 - "$work/build/cli/neatm" "$rounds" $cases <<'EOF'
 import os, resource, subprocess, sys
