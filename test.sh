@@ -52,3 +52,12 @@ cat build/meson-logs/testlog.txt build-sanitize/meson-logs/testlog.txt build/ins
     /^[a-z]*:? ?[0-9]+ passed, [0-9]+ failed$/ {
         for (i = 1; i <= NF; i++) { if ($(i + 1) ~ /^passed/) pass += $i; if ($(i + 1) ~ /^failed/) fail += $i } }
     END { printf "%d passed, %d failed\n", pass, fail }'
+# ... and the suites that did not run, by name (meson's SKIP: exit 77), so a skip is never
+# silent. CI sets NEATM_NO_SKIP=1, under which a skip fails its suite instead.
+.venv/bin/python3 - build/meson-logs/testlog.json build-sanitize/meson-logs/testlog.json <<'EOF2'
+import json, sys
+for log, build in zip(sys.argv[1:], ["release", "sanitized"]):
+    skipped = [t["name"] for t in map(json.loads, open(log)) if t["result"] == "SKIP"]
+    if skipped:
+        print(f"skipped in the {build} build: {', '.join(skipped)}")
+EOF2

@@ -6,6 +6,9 @@ cd "$(dirname "$0")/.."
 stage=$(mktemp -d)
 trap 'rm -rf "$stage"' EXIT
 trap 'echo "install: check failed at line $LINENO: $BASH_COMMAND" >&2' ERR
+# The project's Python (scripts/setup.sh's .venv, made from Debian's python3), not whichever
+# python3 comes first on PATH.
+python=${NEATM_PYTHON:-$PWD/.venv/bin/python3}
 # A user's machine without Check: pkg-config sees libyaml alone. -Dtests=auto (the default)
 # must still build and install the library and neatm, and say that the tests are skipped.
 mkdir "$stage/pkgconfig"
@@ -14,7 +17,7 @@ PKG_CONFIG_LIBDIR=$stage/pkgconfig meson setup "$stage/build" --prefix="$stage/p
     --buildtype=release >"$stage/setup.log"
 grep -q "Check not found.*unit tests are skipped" "$stage/setup.log"
 # Users' builds: warnings are not errors (build/, the tests' build, has -Dwerror=true).
-option_value() { meson introspect "$1" --buildoptions | python3 -c \
+option_value() { meson introspect "$1" --buildoptions | "$python" -c \
     "import json, sys; print([o['value'] for o in json.load(sys.stdin) if o['name'] == '$2'][0])"; }
 [ "$(option_value "$stage/build" werror)" = False ]
 [ "$(option_value build werror)" = True ]
@@ -32,9 +35,10 @@ cc -std=c99 -Wall -Werror examples/own_task.c $(pkg-config --cflags --libs neatm
 grep -q '"task": "majority"' "$stage/own/summary.json"
 test -x "$stage/prefix/bin/neatm"
 test -f "$stage/prefix/include/neatm/neatm.h"
-# The Python package, pip-installed from the source tree into a venv (numpy from the system),
-# run from elsewhere: it finds the installed library through pkg-config.
-python3 -m venv --system-site-packages "$stage/venv"
+# The Python package, pip-installed from the source tree into a venv (numpy from the system:
+# the venv's base is .venv's, Debian's python3 with python3-numpy), run from elsewhere: it
+# finds the installed library through pkg-config.
+"$python" -m venv --system-site-packages "$stage/venv"
 cp -r python "$stage/python" # the build writes beside the sources: not into the tree
 "$stage/venv/bin/python" -m pip install -q "$stage/python" 2>&1 | grep -v "^WARNING: Running pip as" ||
     true
@@ -51,7 +55,7 @@ EOF2
 man -l "$stage/prefix/share/man/man1/neatm.1" 2>/dev/null | grep -q -- "--only METHOD:RUN"
 man -l "$stage/prefix/share/man/man5/neatm-spec.5" 2>/dev/null | grep -q "neat.population"
 # One version, meson.build's, in the installed header and in `neatm --version`.
-version=$(meson introspect "$stage/build" --projectinfo | python3 -c \
+version=$(meson introspect "$stage/build" --projectinfo | "$python" -c \
     "import json, sys; print(json.load(sys.stdin)['version'])")
 grep -q "#define NEATM_VERSION \"$version\"" "$stage/prefix/include/neatm/version.h"
 [ "$("$stage/prefix/bin/neatm" --version)" = "neatm $version" ]

@@ -4,26 +4,12 @@
 set -u
 neatm=$1
 src=$2
-# The Python `neatm report` uses: $NEATM_PYTHON, else scripts/setup.sh's .venv, else python3.
-if [ -n "${NEATM_PYTHON:-}" ]; then
-    python=$NEATM_PYTHON
-elif [ -x "$src/.venv/bin/python3" ]; then
-    python=$src/.venv/bin/python3
-else
-    python=python3
-fi
-if ! "$python" -c "import numpy, scipy, matplotlib" 2>/dev/null; then
-    echo "numpy, scipy or matplotlib missing in $python: run scripts/setup.sh"
-    exit 77 # meson: skipped (test.sh installs them)
-fi
-python3() { command "$python" "$@"; } # every check below runs that Python, in bash -c too
-export python
-export -f python3
+. "$(dirname "$0")/lib.sh"
+use_project_python "$src" numpy scipy matplotlib
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/neatm-test-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 trap 'exit 130' INT # a signal's exit runs the EXIT trap too (meson stops a test with TERM)
 trap 'exit 143' TERM
-. "$(dirname "$0")/lib.sh"
 
 for env in 1 3; do
     cat >"$tmp/env$env.spec" <<EOF2
@@ -183,7 +169,7 @@ with_python() { # with_python PYTHON COMMAND...: the command with NEATM_PYTHON s
 check "neatm report with a Python that cannot be run" exits_saying 3 \
     "cannot run NEATM_PYTHON's Python '$tmp/no-python'" \
     with_python "$tmp/no-python" "$neatm" report "$tmp/env1" --out "$tmp/broken"
-printf '#!/bin/sh\nexec "%s" -S "$@"\n' "$(type -P "$python")" >"$tmp/bare-python"
+printf '#!/bin/sh\nexec "%s" -S "$@"\n' "$project_python" >"$tmp/bare-python"
 chmod +x "$tmp/bare-python" # -S: no site-packages, so no numpy, scipy or matplotlib
 check "neatm report with a Python that lacks the packages names them" exits_saying 3 \
     "lacks numpy, scipy, matplotlib" \

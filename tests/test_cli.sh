@@ -8,6 +8,7 @@ trap 'umount "$tmp/full" 2>/dev/null; rm -rf "$tmp"' EXIT
 trap 'exit 130' INT # a signal's exit runs the EXIT trap too (meson stops a test with TERM)
 trap 'exit 143' TERM
 . "$(dirname "$0")/lib.sh"
+use_project_python "$src"
 
 check "--help lists the commands" bash -c "'$neatm' --help | grep -q 'run SPEC'"
 check "run --help names every option" bash -c \

@@ -6,16 +6,14 @@
 set -u
 neatm=$1
 src=$2
+. "$(dirname "$0")/lib.sh"
 browser=$(command -v chromium || command -v chromium-browser || true)
-if [ -z "$browser" ] || ! python3 -c "import matplotlib" 2>/dev/null; then
-    echo "chromium or matplotlib missing (test.sh installs them)"
-    exit 77 # meson: skipped
-fi
+[ -n "$browser" ] || skip "no chromium (test.sh installs it)"
+use_project_python "$src" matplotlib
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/neatm-test-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 trap 'exit 130' INT # a signal's exit runs the EXIT trap too (meson stops a test with TERM)
 trap 'exit 143' TERM
-. "$(dirname "$0")/lib.sh"
 cat >"$tmp/tiny.spec" <<EOF2
 include: $src/specs/table2_env3.spec
 runs: 1

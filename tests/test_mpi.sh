@@ -21,8 +21,7 @@ if [ "$built_with" != mpi ]; then
     exit
 fi
 if ! command -v mpirun >/dev/null 2>&1; then
-    echo "test_mpi: skipped: no mpirun here (Debian: apt-get install openmpi-bin libopenmpi-dev)"
-    exit 77
+    skip "no mpirun here (Debian: apt-get install openmpi-bin libopenmpi-dev)"
 fi
 # Oversubscribed (more ranks than cores), and as root where Open MPI asks for it; a watchdog
 # against a hang, never a time limit on the work.

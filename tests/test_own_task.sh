@@ -8,6 +8,7 @@ root=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . "$root/tests/lib.sh"
+use_project_python "$root"
 spec=$(cd "$root" && pwd)/examples/own_task.spec
 runs=(neat/run-00 neat/run-01)
 

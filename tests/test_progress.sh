@@ -9,6 +9,7 @@ trap 'rm -rf "$tmp"' EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
 . "$(dirname "$0")/lib.sh"
+use_project_python "$src"
 
 xor=(run "$src/specs/xor.spec" --runs 2 --generations 4 --set stop_when_solved=false)
 "$neatm" "${xor[@]}" --out "$tmp/xor" 2>"$tmp/xor.log" >/dev/null

@@ -5,15 +5,8 @@ lib=$1
 neatm=$2
 src=$3
 generated_include=$4 # the build's generated headers (neatm/version.h), for the layout test
-if ! python3 -c "import numpy, pytest" 2>/dev/null; then
-    echo "numpy or pytest missing: apt-get install python3-numpy python3-pytest (scripts/setup.sh does)"
-    # CI sets NEATM_REQUIRE_PYTHON=1: there a skip is a failure (the suite must run).
-    if [ "${NEATM_REQUIRE_PYTHON:-0}" = 1 ]; then
-        echo "NEATM_REQUIRE_PYTHON=1: failing instead"
-        exit 1
-    fi
-    exit 77 # meson: skipped
-fi
+. "$(dirname "$0")/lib.sh"
+use_project_python "$src" numpy pytest
 export NEATM_LIB=$lib NEATM_EXE=$neatm NEATM_BUILD_INCLUDE=$generated_include
 export PYTHONDONTWRITEBYTECODE=1
 python3 -m pytest -q -p no:cacheprovider "$src/python/tests" 2>&1 | tee "${TMPDIR:-/tmp}/neatm-pytest.$$"

@@ -8,12 +8,8 @@
 set -u
 neatm=$1
 src=$2
-# CI sets NEATM_REQUIRE_SLURM=1: there a skip is a failure, so the test cannot quietly not run.
-skip() {
-    echo "slurm test skipped: $*"
-    [ "${NEATM_REQUIRE_SLURM:-0}" = 1 ] && { echo "NEATM_REQUIRE_SLURM=1: failing instead"; exit 1; }
-    exit 77 # meson: skipped
-}
+. "$(dirname "$0")/lib.sh" # skip: CI's NEATM_NO_SKIP=1 makes it a failure
+use_project_python "$src"
 [ "$(id -u)" -eq 0 ] || skip "needs root to start slurmd (run as root, e.g. in CI)"
 for daemon in munged slurmctld slurmd sbatch squeue scontrol sinfo; do
     command -v "$daemon" >/dev/null ||
@@ -35,7 +31,6 @@ stop_daemons() {
 trap stop_daemons EXIT
 trap 'exit 130' INT # a signal's exit runs the EXIT trap too (meson stops a test with TERM)
 trap 'exit 143' TERM
-. "$(dirname "$0")/lib.sh"
 
 # wait_for WHAT SECONDS COMMAND...: until the command succeeds, checking once a second; the
 # seconds are a watchdog against a hang, not a timing.
