@@ -32,6 +32,18 @@ uint64_t neatm_replay_layout_seed(uint64_t run_seed, int generation, int epoch)
     return gathering_layout_seed(run_seed, generation, epoch);
 }
 
+int neatm_replay_seeds(const neatm_spec *spec, uint64_t run_seed, int generation, int epoch,
+                       uint64_t *layout, uint64_t *order)
+{
+    const neatm_gathering_params *params = spec ? neatm_gathering_of(spec) : NULL;
+    if (!params || !layout || !order)
+        return -1;
+    gathering_seeds seeds = gathering_lifetime_seeds(params, run_seed, generation, epoch);
+    *layout = seeds.layout;
+    *order = seeds.order;
+    return 0;
+}
+
 void neatm_gathering_controller(void *net, int robot, const double *sensors, int n,
                                 double *outputs)
 {

@@ -23,6 +23,10 @@
 #define SIM_LIMIT_MAX_STEP 0, 1, 1, 0
 #define SIM_LIMIT_MOTION 0, 1, 0, 0                /* a neatm_motion */
 #define SIM_LIMIT_WHEEL_BASE 0, 0.1, 1, 0
+#define SIM_LIMIT_SENSING 0, 1, 0, 0               /* a neatm_sensing */
+#define SIM_LIMIT_IR_RESPONSE 0, 1, 0, 0           /* a neatm_ir_response */
+#define SIM_LIMIT_GRIP 0, 1, 0, 0                  /* a neatm_grip */
+#define SIM_LIMIT_GRIP_WIDTH 0, 0.1, 1, 0
 #define SIM_LIMIT_STEPS 1, 1e6, 0, 0               /* the paper: 10^4 */
 #define SIM_LIMIT_WAIT_FOR_HELP -1, 1e6, 0, 0      /* -1: forever */
 #define SIM_LIMIT_ENERGY_CAPACITY 0, 1e9, 0, 0   /* steps of idle drain; 0: no battery */

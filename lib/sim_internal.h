@@ -2,6 +2,7 @@
 #ifndef NEATM_SIM_INTERNAL_H
 #define NEATM_SIM_INTERNAL_H
 
+#include "neatm/rng.h"
 #include "neatm/sim.h"
 #include "sim_cone.h"
 #include "sim_grid.h"
@@ -91,6 +92,11 @@ struct neatm_world {
     int step;
     int n_gathered;
     double value_gathered, value_total;
+
+    double move_radius;       /* what one robot's move and grip can touch */
+    neatm_rng order_rng;      /* draws the move order of a snapshot step (docs/model.md 2.1) */
+    int *order;               /* per robot (scratch): the robots to move this step */
+    double *decided;          /* per robot (scratch): its two outputs, decided at the step's start */
 
     grid grid;
     grid_entry *near_robots, *near_blocks; /* query scratch */

@@ -46,14 +46,28 @@ int neatm_morphology_inputs(const neatm_morphology *m)
     return m ? m->n_sensors + 1 : 0;
 }
 
+/* The authors' IR curve (docs/model.md 3.5): the Khepera's 0.2 m sensor read as
+ * min(1, 6.64 f(x)), f the Gamma(shape 2.5, scale 2) density and x the distance in
+ * millimetres scaled to that sensor's range: x = 200 d / range. */
+static double ir_gamma(double d, double range)
+{
+    /* f(x) = x^1.5 e^(-x/2) / (Gamma(2.5) 2^2.5), Gamma(2.5) = 0.75 sqrt(pi). */
+    const double norm = 0.75 * 1.7724538509055160273 * 5.6568542494923801952;
+    double x = 200.0 * d / range;
+    double v = 6.64 * x * sqrt(x) * exp(-0.5 * x) / norm;
+    return v < 1.0 ? v : 1.0;
+}
+
 /* Response curves (docs/model.md section 3, Sensors): ultrasonic linear, IR a bounded inverse
- * square. */
-static double response(int type, double d, double range)
+ * square or the authors' Gamma curve. */
+static double response(int type, int ir_response, double d, double range)
 {
     if (d > range)
         return 0.0;
     if (type == NEATM_SENSOR_ULTRASONIC)
         return 1.0 - d / range;
+    if (ir_response == NEATM_IR_GAMMA)
+        return ir_gamma(d, range);
     double d0 = 0.05 * range;
     if (d <= d0)
         return 1.0;
@@ -225,7 +239,7 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
         double d = near_wall ? cone_to_walls(&c, w->def.width, w->def.height) : INFINITY;
         /* Beyond the range every distance reads 0: nothing there needs to be looked at. */
         d = nearest_in_cone(seen, sorted, &c, r, d, d < ss->range ? d : ss->range);
-        values[s] = response(ss->type, d, ss->range);
+        values[s] = response(ss->type, w->def.ir_response, d, ss->range);
     }
     const neatm_sim_def *def = &w->def;
     int in_zone = me->x >= def->zone_x0 && me->x <= def->zone_x1 && me->y >= def->zone_y0 &&

@@ -43,6 +43,10 @@ neatm_sim_def neatm_default_sim_def(void)
     d.wait_for_help = -1;
     d.robots_in_zone = 0;
     d.spatial_hash = 1;
+    d.sensing = NEATM_SENSING_SNAPSHOT;
+    d.ir_response = NEATM_IR_INVERSE_SQUARE;
+    d.grip = NEATM_GRIP_ANY;
+    d.grip_width = 0.005; /* the authors' pickup box, 0.2 m of a 40 m arena (docs/model.md 4.1) */
     return d;
 }
 
@@ -104,15 +108,17 @@ static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology
     double move = def->max_step + def->grip_distance;
     double around = 2.0 * w->radius + 1.5 * w->max_half;
     w->query_radius = (reach > move ? reach : move) + around;
+    w->move_radius = move + around;
     w->order_cell = w->query_radius;
     /* Sensors that see across most of the arena would leave a grid of their size too coarse
      * to pay (grid_init's rule): they scan every object instead, and the grid serves moves. */
     w->sense_all =
         ceil(def->width / w->query_radius) < 4 || ceil(def->height / w->query_radius) < 4;
     if (w->sense_all)
-        w->query_radius = move + around;
+        w->query_radius = w->move_radius;
     grid_init(&w->grid, def->spatial_hash, def->width, def->height, grid_cell(w));
     w->inputs = neatm_xcalloc((size_t)w->max_inputs, sizeof *w->inputs);
+    neatm_world_seed_order(w, 0);
     return w;
 }
 
@@ -155,6 +161,8 @@ void neatm_world_destroy(neatm_world *w)
     free(w->robots);
     free(w->grips);
     free(w->life);
+    free(w->order);
+    free(w->decided);
     free(w->bodies);
     free(w->near_robots);
     free(w->near_blocks);
@@ -235,6 +243,8 @@ int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
         w->robots = neatm_xrealloc(w->robots, (size_t)w->cap_robots * sizeof *w->robots);
         w->grips = neatm_xrealloc(w->grips, (size_t)w->cap_robots * sizeof *w->grips);
         w->life = neatm_xrealloc(w->life, (size_t)w->cap_robots * sizeof *w->life);
+        w->order = neatm_xrealloc(w->order, (size_t)w->cap_robots * sizeof *w->order);
+        w->decided = neatm_xrealloc(w->decided, 2 * (size_t)w->cap_robots * sizeof *w->decided);
     }
     int i = w->n_robots++;
     sim_robot *r = &w->robots[i];
@@ -412,7 +422,14 @@ neatm_world *neatm_world_create_team(const neatm_sim_def *def, const neatm_morph
         }
     }
     spatial_order(w);
+    neatm_world_seed_order(w, seed);
     return w;
+}
+
+void neatm_world_seed_order(neatm_world *w, uint64_t seed)
+{
+    if (w)
+        w->order_rng = neatm_rng_derive(seed, 0x6F72646572ull /* "order" */, 0, 0);
 }
 
 neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
@@ -522,8 +539,27 @@ static int block_needed(const neatm_world *w, const sim_block *b)
     return need > 0 ? need : 1;
 }
 
-/* The gripping heuristic: attach to the nearest open block within reach, on its sticky
- * side if it has one. */
+/* NEATM_GRIP_AHEAD: does the square at (x, y) of half side h meet the box in front of the
+ * robot, from its rim grip_distance deep and grip_width wide? Separating axes: the robot's
+ * two and the world's two. */
+static int block_ahead(const neatm_world *w, const sim_robot *me, double x, double y, double h)
+{
+    double depth = w->def.grip_distance, half_width = 0.5 * w->def.grip_width;
+    double ax = fabs(me->hx), ay = fabs(me->hy);
+    double dx = x - me->x, dy = y - me->y;
+    double forward = dx * me->hx + dy * me->hy, lateral = dy * me->hx - dx * me->hy;
+    double spread = h * (ax + ay); /* the square's half extent along either robot axis */
+    if (forward + spread < w->radius || forward - spread > w->radius + depth ||
+        fabs(lateral) > half_width + spread)
+        return 0;
+    double mid = w->radius + 0.5 * depth; /* the box's centre, ahead of the robot's */
+    double bx = me->x + mid * me->hx, by = me->y + mid * me->hy;
+    return fabs(bx - x) <= h + 0.5 * depth * ax + half_width * ay &&
+           fabs(by - y) <= h + 0.5 * depth * ay + half_width * ax;
+}
+
+/* The gripping heuristic: attach to the nearest open block within reach (or, under
+ * NEATM_GRIP_AHEAD, in the box ahead), on its sticky side if it has one. */
 static void try_attach(neatm_world *w, int i, int n_blocks)
 {
     sim_robot *me = &w->robots[i];
@@ -532,7 +568,8 @@ static void try_attach(neatm_world *w, int i, int n_blocks)
     for (int k = 0; k < n_blocks; k++) {
         const grid_entry *e = &w->near_blocks[k];
         double d = square_distance(me->x, me->y, e->x, e->y, e->half) - w->radius;
-        if (d > w->def.grip_distance)
+        if (w->def.grip == NEATM_GRIP_AHEAD ? !block_ahead(w, me, e->x, e->y, e->half)
+                                            : d > w->def.grip_distance)
             continue;
         int b = e->index;
         const sim_block *o = &w->blocks[b];
@@ -603,19 +640,28 @@ static void vector_motion(const neatm_world *w, sim_robot *me, const double *out
     me->hy = *vy / len;
 }
 
-static void robot_step(neatm_world *w, int i, neatm_controller_fn controller, void *ctx)
+/* Robot i senses the world as it is now and decides its two outputs, written to out. Leaves
+ * what is near it in the world's query scratch. */
+static void robot_decide(neatm_world *w, int i, neatm_controller_fn controller, void *ctx,
+                         double *out, int *n_robots, int *n_blocks)
 {
-    sim_robot *me = &w->robots[i];
-    int n_robots, n_blocks;
-    sim_near(w, me->x, me->y, w->query_radius, &n_robots, &n_blocks);
+    const sim_robot *me = &w->robots[i];
+    sim_near(w, me->x, me->y, w->query_radius, n_robots, n_blocks);
     if (w->sense_all)
         sim_sense(w, i, NULL, 0, NULL, 0, w->inputs);
     else
-        sim_sense(w, i, w->near_robots, n_robots, w->near_blocks, n_blocks, w->inputs);
-    double out[2] = {0.5, 0.5};
+        sim_sense(w, i, w->near_robots, *n_robots, w->near_blocks, *n_blocks, w->inputs);
+    out[0] = out[1] = 0.5;
     controller(ctx, i, w->inputs, sim_body_of(w, i)->n_inputs, out);
     for (int k = 0; k < 2; k++) /* a controller's garbage must not break the world */
         out[k] = isnan(out[k]) ? 0.5 : out[k] < 0.0 ? 0.0 : out[k] > 1.0 ? 1.0 : out[k];
+}
+
+/* Robot i turns and moves by its outputs, swept against the world as it is now (the objects
+ * near it are in the query scratch), then tries to grip. */
+static void robot_move(neatm_world *w, int i, const double *out, int n_robots, int n_blocks)
+{
+    sim_robot *me = &w->robots[i];
     double vx, vy;
     if (w->def.motion == NEATM_MOTION_VECTOR)
         vector_motion(w, me, out, &vx, &vy);
@@ -628,6 +674,53 @@ static void robot_step(neatm_world *w, int i, neatm_controller_fn controller, vo
         grid_place(&w->grid, &w->grid.robots, i, me->x, me->y, w->radius);
     }
     try_attach(w, i, n_blocks);
+}
+
+/* May robot i act this step: free, and with energy left? */
+static int robot_acts(const neatm_world *w, int i)
+{
+    return w->grips[i].block < 0 && w->step < w->life[i];
+}
+
+/* docs/model.md 2.1, sequential: each robot senses, decides and moves in index order. */
+static void robots_sequential(neatm_world *w, neatm_controller_fn controller, void *ctx)
+{
+    for (int i = 0; i < w->n_robots; i++) {
+        if (!robot_acts(w, i))
+            continue;
+        double out[2];
+        int n_robots, n_blocks;
+        robot_decide(w, i, controller, ctx, out, &n_robots, &n_blocks);
+        robot_move(w, i, out, n_robots, n_blocks);
+    }
+}
+
+/* docs/model.md 2.1, snapshot: every robot decides on the step-start world in one pass; then
+ * they move one at a time in an order shuffled every step (Fisher-Yates on the world's order
+ * stream), each move swept against the others' current positions. */
+static void robots_snapshot(neatm_world *w, neatm_controller_fn controller, void *ctx)
+{
+    int n = 0;
+    for (int i = 0; i < w->n_robots; i++) {
+        if (!robot_acts(w, i))
+            continue;
+        int n_robots, n_blocks;
+        robot_decide(w, i, controller, ctx, &w->decided[2 * i], &n_robots, &n_blocks);
+        w->order[n++] = i;
+    }
+    for (int k = n - 1; k > 0; k--) {
+        int j = (int)neatm_rng_below(&w->order_rng, (uint32_t)k + 1);
+        int t = w->order[k];
+        w->order[k] = w->order[j];
+        w->order[j] = t;
+    }
+    for (int k = 0; k < n; k++) {
+        int i = w->order[k];
+        const sim_robot *me = &w->robots[i];
+        int n_robots, n_blocks;
+        sim_near(w, me->x, me->y, w->move_radius, &n_robots, &n_blocks);
+        robot_move(w, i, &w->decided[2 * i], n_robots, n_blocks);
+    }
 }
 
 /* How far a block and its robots can move together by (vx, vy). */
@@ -830,9 +923,10 @@ void neatm_world_step(neatm_world *w, neatm_controller_fn controller, void *ctx)
     for (int i = 0; i < w->n_robots; i++)
         if (w->life[i] == w->step)
             run_dry(w, i);
-    for (int i = 0; i < w->n_robots; i++)
-        if (w->grips[i].block < 0 && w->step < w->life[i])
-            robot_step(w, i, controller, ctx);
+    if (w->def.sensing == NEATM_SENSING_SEQUENTIAL)
+        robots_sequential(w, controller, ctx);
+    else
+        robots_snapshot(w, controller, ctx);
     /* Only blocks with robots on them can change; they stay in the list while they keep some. */
     int kept = 0;
     for (int a = 0; a < w->n_active; a++) {

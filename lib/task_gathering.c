@@ -47,12 +47,24 @@ uint64_t gathering_layout_seed(uint64_t run_seed, int generation, int epoch)
                              (uint64_t)epoch);
 }
 
+gathering_seeds gathering_lifetime_seeds(const neatm_gathering_params *params,
+                                         uint64_t run_seed, int generation, int epoch)
+{
+    gathering_seeds s;
+    s.layout = params->layouts == NEATM_LAYOUTS_PER_RUN
+                   ? neatm_seed_derive(run_seed, 0x72756E6C61796F75ull /* "runlayou" */, 0, 0)
+                   : gathering_layout_seed(run_seed, generation, epoch);
+    s.order = neatm_seed_derive(run_seed, 0x6F72646572ull /* "order" */, (uint64_t)generation,
+                                (uint64_t)epoch);
+    return s;
+}
+
 neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g,
-                                 neatm_network *net, uint64_t layout_seed, neatm_world **keep,
+                                 neatm_network *net, gathering_seeds seeds, neatm_world **keep,
                                  double *energy_left)
 {
     /* A homogeneous team is a team of one role: the same world and controller, bit for bit. */
-    return gathering_team_lifetime(sim, &g, &net, 1, layout_seed, keep, energy_left);
+    return gathering_team_lifetime(sim, &g, &net, 1, seeds, keep, energy_left);
 }
 
 void gathering_roles_controller(void *ctx, int robot, const double *sensors, int n, double *out)
@@ -65,7 +77,7 @@ void gathering_roles_controller(void *ctx, int robot, const double *sensors, int
 
 neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_genome *const *genomes,
                                       neatm_network *const *nets, int n_roles,
-                                      uint64_t layout_seed, neatm_world **keep,
+                                      gathering_seeds seeds, neatm_world **keep,
                                       double *energy_left)
 {
     neatm_morphology bodies[NEATM_MAX_BODIES];
@@ -74,9 +86,10 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
     char err[200];
     neatm_fitness f;
     memset(&f, 0, sizeof f);
-    neatm_world *w = neatm_world_create_team(sim, bodies, n_roles, layout_seed, err, sizeof err);
+    neatm_world *w = neatm_world_create_team(sim, bodies, n_roles, seeds.layout, err, sizeof err);
     if (!w)
         return f;
+    neatm_world_seed_order(w, seeds.order);
     gathering_roles t;
     t.nets = nets;
     t.n_roles = n_roles;
@@ -92,6 +105,10 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
 }
 
 static const char *const motion_names[] = {"differential", "vector", NULL}; /* neatm_motion */
+static const char *const sensing_names[] = {"snapshot", "sequential", NULL}; /* neatm_sensing */
+static const char *const ir_response_names[] = {"inverse_square", "gamma", NULL};
+static const char *const grip_names[] = {"any", "ahead", NULL};              /* neatm_grip */
+static const char *const layouts_names[] = {"per_generation", "per_run", NULL}; /* neatm_layouts */
 
 #define AT(field) offsetof(neatm_gathering_params, field)
 /* Lifetimes per genome per generation, each a slot of the generation's results: with the
@@ -103,6 +120,29 @@ static const neatm_param params[] = {
     {"epochs", NEATM_PARAM_INT, AT(epochs), 1, MAX_EPOCHS, 0, 0, NULL,
      "team lifetimes per genome per generation; its fitness is their mean. Source: Table I "
      "(epochs 5)"},
+    {"layouts", NEATM_PARAM_ENUM, AT(layouts), 0, 0, 0, 0, layouts_names,
+     "per_generation: the k-th lifetime of every genome of a generation shares a layout, new "
+     "ones each generation; per_run: one layout, from the run's seed, for every lifetime of "
+     "the run (lifetimes then differ in their move orders alone). Source: V (\"different "
+     "starting positions\"); per_run: the authors' code (Simulation.java:69, "
+     "ScoreCalculator.java:60-66)"},
+    {"fixed_body.ir_at_180", NEATM_PARAM_BOOL, AT(fixed_body.ir_at_180), 0, 0, 0, 0, NULL,
+     "NEAT's fixed body gets a third IR sensor at 180 degrees (7 inputs, a reading of IV-A's "
+     "\"three infrared\"); false: IR at +-40 only, 6 inputs with the ground sensor. Source: the "
+     "authors' code (KheperaIIIMorphology.java:27-30), IV-D (six sensory inputs)"},
+    {"fixed_body.ir_fov", NEATM_PARAM_DOUBLE, AT(fixed_body.fov[NEATM_SENSOR_IR]), SIM_LIMIT_FOV,
+     NULL, "FOV of the fixed body's IR sensors, in radians. Source: Table I (0.2)"},
+    {"fixed_body.ir_range", NEATM_PARAM_DOUBLE, AT(fixed_body.range[NEATM_SENSOR_IR]),
+     SIM_LIMIT_RANGE, NULL,
+     "range of the fixed body's IR sensors, in arena units. Source: the authors' code (0.2 m "
+     "of a 40 m arena, ProximitySensor.java:18; Table I's 0.05 is ten times that)"},
+    {"fixed_body.ultrasonic_fov", NEATM_PARAM_DOUBLE,
+     AT(fixed_body.fov[NEATM_SENSOR_ULTRASONIC]), SIM_LIMIT_FOV, NULL,
+     "FOV of the fixed body's ultrasonic sensors, in radians. Source: Table I (1.22)"},
+    {"fixed_body.ultrasonic_range", NEATM_PARAM_DOUBLE,
+     AT(fixed_body.range[NEATM_SENSOR_ULTRASONIC]), SIM_LIMIT_RANGE, NULL,
+     "range of the fixed body's ultrasonic sensors, in arena units. Source: Table I (0.1; the "
+     "code's 4 m of 40)"},
 
     /* The simulator's limits come from its own table (sim_check.h): a spec that loads runs. */
     {"sim.width", NEATM_PARAM_DOUBLE, AT(sim.width), SIM_LIMIT_ARENA, NULL,
@@ -130,14 +170,31 @@ static const neatm_param params[] = {
     {"sim.steps", NEATM_PARAM_INT, AT(sim.steps), SIM_LIMIT_STEPS, NULL,
      "simulation steps per lifetime. Source: Table I (iterations per epoch 10000)"},
     {"sim.max_step", NEATM_PARAM_DOUBLE, AT(sim.max_step), SIM_LIMIT_MAX_STEP, NULL,
-     "d_max, the farthest a robot moves in one step, in arena units. Source: ours (Table I: "
-     "0.013; docs/results/sensitivity)"},
+     "d_max, the farthest a robot moves in one step, in arena units. Source: the authors' code "
+     "(top speed 0.5 m/s, RobotObject.java:48-49, and 0.1 s a step, Simulation.java:39-41, in a "
+     "40 m arena: 0.00125; Table I's 0.013 is about ten times that)"},
     {"sim.motion", NEATM_PARAM_ENUM, AT(sim.motion), 0, 0, 0, 0, motion_names,
      "differential: two wheel motors (docs/model.md 2); vector: the earlier model, for "
      "comparison. Source: IV-C"},
     {"sim.wheel_base", NEATM_PARAM_DOUBLE, AT(sim.wheel_base), SIM_LIMIT_WHEEL_BASE, NULL,
      "distance between the two wheels, in arena units (differential motion). Source: the "
      "authors' code (0.75 of the radius each side)"},
+    {"sim.sensing", NEATM_PARAM_ENUM, AT(sim.sensing), 0, 0, 0, 0, sensing_names,
+     "snapshot: every robot senses and decides on the world as it was at the step's start, "
+     "then they move one at a time in an order shuffled every step; sequential: each robot in "
+     "index order senses, decides and moves, seeing the moves before it. Source: the authors' "
+     "code (Simulation.java:84-94, RobotObject.java:143-162; the paper does not say)"},
+    {"sim.ir_response", NEATM_PARAM_ENUM, AT(sim.ir_response), 0, 0, 0, 0, ir_response_names,
+     "what IR reads at distance d: inverse_square, 1 up to 5% of the range then (0.05 range / "
+     "d)^2; gamma, the authors' min(1, 6.64 Gamma(2.5, 2) density of 200 d / range). Source: "
+     "IV-B (squared norm); gamma: the authors' code (ProximitySensor.java:65)"},
+    {"sim.grip", NEATM_PARAM_ENUM, AT(sim.grip), 0, 0, 0, 0, grip_names,
+     "which blocks a robot grips: any, within sim.grip_distance of its rim; ahead, only one "
+     "meeting the box in front of it, sim.grip_distance deep and sim.grip_width wide. Source: "
+     "IV-C (any); ahead: the authors' code (HeuristicPhenotype.java:31-32, PickupSensor.java)"},
+    {"sim.grip_width", NEATM_PARAM_DOUBLE, AT(sim.grip_width), SIM_LIMIT_GRIP_WIDTH, NULL,
+     "width of the box ahead that sim.grip: ahead grips in, in arena units. Source: the "
+     "authors' code (0.2 m of 40 m)"},
     {"sim.robot_diameter", NEATM_PARAM_DOUBLE, AT(sim.robot_diameter), SIM_LIMIT_ROBOT_DIAMETER, NULL,
      "robot diameter, in arena units. Source: Table I (robot size)"},
     {"sim.grip_distance", NEATM_PARAM_DOUBLE, AT(sim.grip_distance), SIM_LIMIT_GRIP_DISTANCE, NULL,
@@ -238,6 +295,14 @@ static void gathering_defaults(void *params_)
 {
     neatm_gathering_params *p = params_;
     p->epochs = 5;
+    p->layouts = NEATM_LAYOUTS_PER_GENERATION;
+    /* The authors' fixed body (docs/model.md 3.8): Table I's FOVs, and its ranges in the
+     * arena's unit as the code has them (0.2 m and 4 m of 40 m; Table I's IR 0.05 is 10x). */
+    p->fixed_body.ir_at_180 = 0;
+    p->fixed_body.fov[NEATM_SENSOR_IR] = 0.2;
+    p->fixed_body.range[NEATM_SENSOR_IR] = 0.005;
+    p->fixed_body.fov[NEATM_SENSOR_ULTRASONIC] = 1.22;
+    p->fixed_body.range[NEATM_SENSOR_ULTRASONIC] = 0.1;
     p->sim = neatm_default_sim_def();
     p->neatm = neatm_default_morph_def();
     p->neatm_initial_density = 0.5;
@@ -302,6 +367,19 @@ void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body)
     }
 }
 
+neatm_morphology neatm_fixed_morphology(const neatm_fixed_body *body)
+{
+    /* The authors' Khepera III (KheperaIIIMorphology.java:27-30): ultrasonic at 0 and +-90
+     * degrees, IR at +-40, all facing outward; IR at 180 too in the 7-input reading. */
+    neatm_morphology m = neatm_khepera_morphology();
+    m.n_sensors = body->ir_at_180 ? 6 : 5;
+    for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+        m.fov[t] = body->fov[t];
+        m.range[t] = body->range[t];
+    }
+    return m;
+}
+
 /* The epochs and the body: evolved for neatm, the fixed Khepera III-like one for neat (fully
  * connected, as NEAT runs on those robots). */
 static void gathering_configure(const void *params_, neatm_method method, neatm_neat_def *def)
@@ -314,17 +392,18 @@ static void gathering_configure(const void *params_, neatm_method method, neatm_
         def->initial_density = p->neatm_initial_density;
         return;
     }
-    neatm_morphology body = neatm_khepera_morphology();
+    neatm_morphology body = neatm_fixed_morphology(&p->fixed_body);
     neatm_morph_fix_body(&def->morph, &body);
 }
 
 static neatm_eval evaluate_gathering(void *ctx, neatm_network *net, const neatm_genome *g,
                                      neatm_trial *trial)
 {
-    const neatm_sim_def *sim = &((const neatm_gathering_params *)ctx)->sim;
-    uint64_t seed = gathering_layout_seed(trial->run_seed, trial->generation, trial->trial);
+    const neatm_gathering_params *p = ctx;
+    gathering_seeds seeds =
+        gathering_lifetime_seeds(p, trial->run_seed, trial->generation, trial->trial);
     neatm_fitness f =
-        gathering_lifetime(sim, g, net, seed, NULL, &trial->values[GATHERING_ENERGY_LEFT]);
+        gathering_lifetime(&p->sim, g, net, seeds, NULL, &trial->values[GATHERING_ENERGY_LEFT]);
     neatm_eval e;
     e.fitness = f.normalized;
     e.score = f.task_performance;
@@ -352,8 +431,9 @@ static neatm_eval evaluate_gathering_team(void *ctx, neatm_network *net, const n
     neatm_eval e;
     memset(&e, 0, sizeof e);
     if (ok) {
-        uint64_t seed = gathering_layout_seed(c->run_seed, trial->generation, trial->trial);
-        neatm_fitness f = gathering_team_lifetime(&p->sim, genomes, nets, c->n_roles, seed, NULL,
+        gathering_seeds seeds =
+            gathering_lifetime_seeds(p, c->run_seed, trial->generation, trial->trial);
+        neatm_fitness f = gathering_team_lifetime(&p->sim, genomes, nets, c->n_roles, seeds, NULL,
                                                   &trial->values[GATHERING_ENERGY_LEFT]);
         e.fitness = f.normalized;
         e.score = f.task_performance;

@@ -29,14 +29,24 @@ void gathering_roles_controller(void *roles, int robot, const double *sensors, i
  * NULL, the team's mean share of battery left at the end). */
 neatm_morphology gathering_morphology(const neatm_genome *g);
 uint64_t gathering_layout_seed(uint64_t run_seed, int generation, int epoch);
+/* A lifetime's two seeds: its layout's, and its snapshot steps' move order's. */
+typedef struct gathering_seeds {
+    uint64_t layout, order;
+} gathering_seeds;
+/* The seeds of lifetime `epoch` of generation `generation` of the run with seed run_seed,
+ * under the spec's `layouts` (docs/model.md 8.4): per generation, every genome of a
+ * generation meets the same layouts; per run, one layout serves the whole run. Either way
+ * the move orders differ from lifetime to lifetime and generation to generation. */
+gathering_seeds gathering_lifetime_seeds(const neatm_gathering_params *params,
+                                         uint64_t run_seed, int generation, int epoch);
 neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g,
-                                 neatm_network *net, uint64_t layout_seed, neatm_world **keep,
+                                 neatm_network *net, gathering_seeds seeds, neatm_world **keep,
                                  double *energy_left);
 /* A team of roles: robot i is driven by nets[i % n_roles] and has the body of genomes[i %
  * n_roles] (docs/model.md 11); otherwise as gathering_lifetime. */
 neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_genome *const *genomes,
                                       neatm_network *const *nets, int n_roles,
-                                      uint64_t layout_seed, neatm_world **keep,
+                                      gathering_seeds seeds, neatm_world **keep,
                                       double *energy_left);
 /* Its measure in neatm_trial.values: the team's mean share of battery left (docs/model.md 11). */
 #define GATHERING_ENERGY_LEFT 0

@@ -54,14 +54,13 @@ static void write_js_string(FILE *out, const char *s)
  * a frame stands for, what the replay measured, and the frames. */
 static int write_lifetime(FILE *out, const neatm_sim_def *d, const neatm_morphology *bodies,
                           int n_bodies, neatm_controller_fn controller, void *team,
-                          uint64_t seed, int frames, int first)
+                          gathering_seeds seeds, int frames, int first)
 {
     char err[200];
-    neatm_world *w = n_bodies == 1
-                         ? neatm_world_create(d, bodies, seed, err, sizeof err)
-                         : neatm_world_create_team(d, bodies, n_bodies, seed, err, sizeof err);
+    neatm_world *w = neatm_world_create_team(d, bodies, n_bodies, seeds.layout, err, sizeof err);
     if (!w)
         return -1;
+    neatm_world_seed_order(w, seeds.order);
     int stride = (d->steps + frames - 1) / frames;
     fprintf(out, "%s{\"stride\":%d,\"blocks\":[", first ? "" : ",\n", stride);
     for (int k = 0; k < neatm_world_block_count(w); k++)
@@ -432,7 +431,9 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
         rc = write_lifetime(out, d, bodies, n, n == 1 ? gathering_controller
                                                       : gathering_roles_controller,
                             n == 1 ? (void *)&one : (void *)&roles,
-                            gathering_layout_seed(run_seed, generation, k), frames, k == 0);
+                            gathering_lifetime_seeds(neatm_gathering_of(spec), run_seed,
+                                                     generation, k),
+                            frames, k == 0);
     for (int k = 0; k < n; k++)
         neatm_network_destroy(nets[k]);
     fprintf(out, "];\n");

@@ -31,8 +31,9 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
     double sum = 0.0, score = 0.0, raw = 0.0;
     for (int k = 0; k < epochs; k++) {
         neatm_world *end = NULL;
-        uint64_t seed = gathering_layout_seed(run_seed, generation, k);
-        neatm_fitness f = gathering_lifetime(&params->sim, g, net, seed, svg && k == 0 ? &end : NULL, NULL);
+        gathering_seeds seeds = gathering_lifetime_seeds(params, run_seed, generation, k);
+        neatm_fitness f =
+            gathering_lifetime(&params->sim, g, net, seeds, svg && k == 0 ? &end : NULL, NULL);
         if (k < NEATM_MAX_REPLAY_EPOCHS)
             out->epoch[k] = f;
         sum += f.normalized;
@@ -74,9 +75,9 @@ int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, i
                                        : neatm_network_compile(team[k], spec->neat.slope);
     double sum = 0.0, score = 0.0, raw = 0.0;
     for (int e = 0; e < params->epochs; e++) {
-        uint64_t seed = gathering_layout_seed(run_seed, generation, e);
+        gathering_seeds seeds = gathering_lifetime_seeds(params, run_seed, generation, e);
         neatm_world *end = NULL;
-        neatm_fitness f = gathering_team_lifetime(&params->sim, team, nets, n_roles, seed,
+        neatm_fitness f = gathering_team_lifetime(&params->sim, team, nets, n_roles, seeds,
                                                   svg && e == 0 ? &end : NULL, NULL);
         if (end) {
             neatm_world_svg(end, svg);

@@ -10,16 +10,30 @@ generations: 250              # T1: generations per run
 seed: 1                       # ours
 stop_when_solved: false       # ours: gathering runs go the whole way
 epochs: 5                     # T1: epochs (team lifetimes) per generation
+layouts: per_generation       # V: "different robot starting positions, orientations, and block
+                              # locations"; common to a generation's genomes: ours (orig: per_run)
+
+fixed_body:                   # NEAT's Khepera III-like robots (IV-A, Fig. 1: six sensory inputs)
+  ir_at_180: false            # orig: IR at +-40 only (IV-A lists five bearings for three IR)
+  ir_fov: 0.2                 # T1
+  ir_range: 0.005             # orig: 0.2 m of the 40 m arena; T1's 0.05 is ten times that
+  ultrasonic_fov: 1.22        # T1
+  ultrasonic_range: 0.1       # T1 (orig: 4 m of 40)
 
 sim:
   robots: 20                  # T1: robot team size
   steps: 10000                # T1: iterations per epoch
-  max_step: 0.0013            # ours, from the sensitivity study (docs/results/sensitivity/):
-                              # Table I's 0.013 lets random start teams gather most blocks;
-                              # `--set sim.max_step=0.013` restores it
+  max_step: 0.0013            # orig: top speed 0.5 m/s, 0.1 s a step, 40 m arena: 0.00125 a
+                              # step, which T1's 0.013 gives with its decimal point one place
+                              # off (as its robot size and IR range); two digits kept
   motion: differential        # IV-C "two wheel motors"; orig: outputs are the wheel commands
-  wheel_base: 0.003           # orig: wheels at 0.75 of the radius each side of the centre
-  robot_diameter: 0.004       # T1: robot size
+  sensing: snapshot           # orig: every robot senses the step-start world, moves in a
+                              # shuffled order (the paper does not say)
+  robot_diameter: 0.0075      # orig: radius 0.15 m of 40 m; T1's "diameter 0.004" is the radius
+                              # in another unit
+  wheel_base: 0.005625        # orig: wheels at 0.75 of the radius each side of the centre
+  ir_response: inverse_square # IV-B: "squared Euclidean norm, bounded by a minimum distance"
+  grip: any                   # IV-C: within gripping distance (orig: only a block ahead)
   grip_distance: 0.002        # T1: gripping distance
   wait_for_help: -1           # T1: "remaining lifetime" (-1: wait until help comes)
   robots_in_zone: false       # T1: initial positions random outside the zone

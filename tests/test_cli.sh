@@ -160,7 +160,7 @@ import json
 d = json.load(open('$tmp/g/summary.json'))
 assert set(d['methods']) == {'neatm', 'neat'}
 r = [r for r in d['records'] if r['method'] == 'neat'][0]
-assert len(r['champion']['sensors']) == 6, r
+assert len(r['champion']['sensors']) == 5, r
 assert all(k in r for k in ['best_fitness', 'best_generation', 'final_mean_fitness'])
 "
 check "seeds are in the summary as strings too (64 bits survive jq and JavaScript)" python3 -c "
@@ -210,14 +210,14 @@ check "replay --html over 70 epochs keeps the first 64 lifetimes" bash -c \
 check "replay draws the end of a lifetime" bash -c \
     "'$neatm' replay '$tmp/g/neat/run-00/champion.genome' --spec '$tmp/tiny.spec' --svg '$tmp/end.svg' >/dev/null &&
      grep -q 'class=\"robot\"' '$tmp/end.svg'"
-check "inspect describes the body" bash -c "'$neatm' inspect '$tmp/g/neat/run-00/champion.genome' | grep -q 'body: 3 IR and 3 ultrasonic'"
+check "inspect describes the body" bash -c "'$neatm' inspect '$tmp/g/neat/run-00/champion.genome' | grep -q 'body: 2 IR and 3 ultrasonic'"
 check "inspect --dot is Graphviz" bash -c "'$neatm' inspect '$tmp/g/neatm/run-00/champion.genome' --dot | head -1 | grep -q '^digraph'"
 check "inspect --svg draws every sensor" bash -c \
-    "'$neatm' inspect '$tmp/g/neat/run-00/champion.genome' --svg '$tmp/body.svg' && [ \$(grep -c 'class=\"cone\"' '$tmp/body.svg') -eq 6 ]"
+    "'$neatm' inspect '$tmp/g/neat/run-00/champion.genome' --svg '$tmp/body.svg' && [ \$(grep -c 'class=\"cone\"' '$tmp/body.svg') -eq 5 ]"
 check "inspect --svg writes FOV and range per sensor type" bash -c \
-    "grep -q '>IR: FOV 11.5° (0.2 rad), range 0.05<' '$tmp/body.svg' &&
+    "grep -q '>IR: FOV 11.5° (0.2 rad), range 0.005<' '$tmp/body.svg' &&
      grep -q '>ultrasonic: FOV 69.9° (1.22 rad), range 0.1<' '$tmp/body.svg'"
-# The body's picture: cones to the scale its bar states (NEAT's fixed body: IR range 0.05,
+# The body's picture: cones to the scale its bar states (NEAT's fixed body: IR range 0.005,
 # ultrasonic 0.1), on a canvas cropped to what is drawn.
 cat >"$tmp/body_svg.py" <<'EOF2'
 import math, re, sys
@@ -228,12 +228,12 @@ bar = re.search(r'<line class="scale-bar" x1="([\d.]+)" y1="[\d.]+" x2="([\d.]+)
 value = float(re.search(r'>scale: the bar is ([\d.]+) of the arena\'s side', svg).group(1))
 px_per_unit = (float(bar.group(2)) - float(bar.group(1))) / value
 cones = re.findall(r'<path class="cone" d="([^"]*)" fill="(#\w+)"', svg)
-assert len(cones) == 6, cones
+assert len(cones) == 5, cones
 xs, ys = [], []
 for d, fill in cones:
     numbers = [float(v) for v in re.findall(r'-?[\d.]+', d)]
     radius = numbers[4]
-    true_range = {'#d62728': 0.05, '#1f77b4': 0.1}[fill]
+    true_range = {'#d62728': 0.005, '#1f77b4': 0.1}[fill]
     assert abs(radius / true_range / px_per_unit - 1) < 0.01, (radius, true_range, px_per_unit)
     (ax, ay, x1, y1), (x2, y2) = numbers[:4], numbers[9:11]
     a1 = math.atan2(y1 - ay, x1 - ax)
@@ -287,7 +287,10 @@ for node, name in zip(outputs, ('left wheel', 'right wheel')):
     assert re.search(r'n%s \[label="%s' % (node, name), dot), (node, name)
 edges = re.findall(r'n\d+ -> n\d+ \[([^]]*)\]', dot)
 disabled = [e for e in edges if 'dashed' in e]
-assert len(disabled) == 1 and 'color="#aaaaaa"' in disabled[0], disabled
+conns = re.search(r'^conns (\d+)\n((?:.*\n)*?)(?:sensors|end)', genome, re.M).group(2).split('\n')
+off = sum(1 for line in conns if line and line.split()[4] == '0')  # the one we disabled, and any before
+assert off >= 1 and len(disabled) == off, (disabled, off)
+assert all('color="#aaaaaa"' in e for e in disabled), disabled
 assert all('color="#aaaaaa"' not in e for e in edges if 'dashed' not in e), edges
 width = [(abs(float(re.search(r'label="([-\d.]+)"', e).group(1))),
           float(re.search(r'penwidth=([\d.]+)', e).group(1))) for e in edges]
@@ -338,7 +341,7 @@ EOF2
 }
 with_extra_node "$tmp/g/neat/run-00/champion.genome" "$tmp/more_inputs.genome" "999999 input"
 with_extra_node "$tmp/g/neat/run-00/champion.genome" "$tmp/more_outputs.genome" "999999 output"
-check "replay refuses a genome with more inputs than its sensors + 1" exits_saying 2 'needs 7 inputs' \
+check "replay refuses a genome with more inputs than its sensors + 1" exits_saying 2 'needs 6 inputs' \
     "$neatm" replay "$tmp/more_inputs.genome" --spec "$tmp/tiny.spec"
 check "inspect refuses it too" exits_with 2 "$neatm" inspect "$tmp/more_inputs.genome"
 check "replay refuses a genome with more outputs than the two motors" exits_saying 2 \

@@ -64,8 +64,8 @@ START_TEST(evaluate_into_gives_what_evaluate_gives)
 }
 END_TEST
 
-/* A world laid out by neatm_replay_layout_seed and driven by neatm_gathering_controller lives
- * the lifetime neatm_replay re-evaluates. */
+/* A world laid out and ordered by neatm_replay_seeds and driven by neatm_gathering_controller
+ * lives the lifetime neatm_replay re-evaluates. */
 START_TEST(layout_seed_and_controller_give_the_replayed_lifetime)
 {
     neatm_spec spec = tiny_gathering_spec(6, 2, 300);
@@ -80,9 +80,12 @@ START_TEST(layout_seed_and_controller_give_the_replayed_lifetime)
         ck_assert_int_eq(neatm_replay(&spec, g, 99, 3, &want, NULL), 0);
         for (int epoch = 0; epoch < params->epochs; epoch++) {
             neatm_morphology body = neatm_genome_morphology(g);
-            neatm_world *w = neatm_world_create(&params->sim, &body,
-                                                neatm_replay_layout_seed(99, 3, epoch), NULL, 0);
+            uint64_t layout, order;
+            ck_assert_int_eq(neatm_replay_seeds(&spec, 99, 3, epoch, &layout, &order), 0);
+            ck_assert_uint_eq(layout, neatm_replay_layout_seed(99, 3, epoch));
+            neatm_world *w = neatm_world_create(&params->sim, &body, layout, NULL, 0);
             ck_assert_ptr_nonnull(w);
+            neatm_world_seed_order(w, order);
             neatm_network *net = neatm_network_compile(g, spec.neat.slope);
             neatm_world_run(w, neatm_gathering_controller, net);
             neatm_fitness got = neatm_world_fitness(w);

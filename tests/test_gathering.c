@@ -69,8 +69,8 @@ START_TEST(every_genome_meets_the_same_layouts_in_a_generation)
     /* Its three lifetimes of generation 1, one by one: three different layouts. */
     double life[3], sum = 0.0;
     for (int k = 0; k < 3; k++) {
-        life[k] = gathering_lifetime(sim, g, net, gathering_layout_seed(77, 1, k), NULL, NULL)
-                      .normalized;
+        gathering_seeds seeds = gathering_lifetime_seeds(neatm_gathering_of(&spec), 77, 1, k);
+        life[k] = gathering_lifetime(sim, g, net, seeds, NULL, NULL).normalized;
         sum += life[k];
     }
     ck_assert_double_gt(life[0], 0.5);
@@ -124,16 +124,28 @@ START_TEST(methods_get_their_bodies)
     ck_assert_double_eq(neatm.initial_density, neatm_gathering_of(&spec)->neatm_initial_density);
     neatm_population *p1 = neatm_population_create(&neat, 1), *p2 = neatm_population_create(&neatm, 1);
     const neatm_genome *g1 = neatm_population_genome(p1, 0), *g2 = neatm_population_genome(p2, 0);
-    ck_assert_int_eq(g1->n_sensors, 6);
+    ck_assert_int_eq(g1->n_sensors, 5); /* the authors' body (docs/model.md 3.8) */
     ck_assert_int_eq(g2->n_sensors, 2);
-    /* Fully connected NEAT: 7 inputs (ground + 6) to 2 outputs, plus the fixed bias links. */
-    ck_assert_int_eq(g1->n_conns, 7 * 2 + 2);
-    neatm_morphology body = gathering_morphology(g1), khepera = neatm_khepera_morphology();
-    ck_assert_int_eq(body.n_sensors, khepera.n_sensors);
-    for (int s = 0; s < body.n_sensors; s++) {
-        ck_assert_int_eq(body.sensors[s].type, khepera.sensors[s].type);
-        ck_assert(body.sensors[s].bearing == khepera.sensors[s].bearing);
+    /* Fully connected NEAT: 6 inputs (ground + 5) to 2 outputs, plus the fixed bias links. */
+    ck_assert_int_eq(g1->n_conns, 6 * 2 + 2);
+    /* Ultrasonic at 0, +90, -90 degrees, IR at +40, -40, with the code's ranges. */
+    neatm_morphology body = gathering_morphology(g1);
+    static const int type[5] = {NEATM_SENSOR_ULTRASONIC, NEATM_SENSOR_ULTRASONIC,
+                                NEATM_SENSOR_ULTRASONIC, NEATM_SENSOR_IR, NEATM_SENSOR_IR};
+    static const double degrees[5] = {0, 90, -90, 40, -40};
+    for (int s = 0; s < 5; s++) {
+        ck_assert_int_eq(body.sensors[s].type, type[s]);
+        ck_assert(body.sensors[s].bearing == degrees[s] * M_PI / 180.0);
+        ck_assert(body.sensors[s].orientation == 0.0);
     }
+    ck_assert(body.range[NEATM_SENSOR_IR] == 0.005 && body.fov[NEATM_SENSOR_IR] == 0.2);
+    ck_assert(body.range[NEATM_SENSOR_ULTRASONIC] == 0.1 &&
+              body.fov[NEATM_SENSOR_ULTRASONIC] == 1.22);
+    /* fixed_body.ir_at_180 gives the 7-input body of the earlier reading. */
+    neatm_gathering_edit(&spec)->fixed_body.ir_at_180 = 1;
+    neatm_neat_def seven = neatm_experiment_def(&spec, NEATM_METHOD_NEAT);
+    ck_assert_int_eq(seven.morph.n_fixed, 6);
+    ck_assert(seven.morph.fixed[5].bearing == M_PI && seven.morph.fixed[5].type == NEATM_SENSOR_IR);
     neatm_population_destroy(p1);
     neatm_population_destroy(p2);
 }
@@ -146,7 +158,8 @@ START_TEST(a_team_that_never_moves_scores_zero)
     neatm_genome *g = khepera_genome();
     neatm_network *net = neatm_network_compile(g, 4.9);
     neatm_fitness f =
-        gathering_lifetime(&neatm_gathering_edit(&spec)->sim, g, net, 3, NULL, NULL);
+        gathering_lifetime(&neatm_gathering_edit(&spec)->sim, g, net, (gathering_seeds){3, 3},
+                           NULL, NULL);
     ck_assert_double_eq(f.raw, 0.0);
     ck_assert_int_eq(f.steps, 300);
     neatm_network_destroy(net);
@@ -171,8 +184,8 @@ START_TEST(a_network_that_does_not_fit_the_body_is_not_run)
 }
 END_TEST
 
-/* The cost of a body in generations.csv (docs/model.md 11): NEAT's Khepera body has six
- * cone sensors, so energy.per_sensor 1 drains 1 + 6 = 7 a step. */
+/* The cost of a body in generations.csv (docs/model.md 11): NEAT's Khepera body has five
+ * cone sensors, so energy.per_sensor 1 drains 1 + 5 = 6 a step. */
 static void energy_columns(double capacity, double *values)
 {
     neatm_spec spec = tiny_gathering_spec(6, 2, 300);
@@ -195,10 +208,10 @@ START_TEST(the_energy_columns_report_battery_left_and_body_cost)
     double v[2];
     energy_columns(0, v); /* no battery: all of it left, and the body still has its cost */
     ck_assert_double_eq(v[0], 1.0);
-    ck_assert_double_eq(v[1], 6.0);
-    energy_columns(10000, v); /* 300 steps of 7 from 10000: no team gathers all 8 blocks */
-    ck_assert_double_eq_tol(v[0], (10000 - 300 * 7.0) / 10000, 1e-12);
-    energy_columns(1000, v); /* empty after ceil(1000 / 7) = 143 steps */
+    ck_assert_double_eq(v[1], 5.0);
+    energy_columns(10000, v); /* 300 steps of 6 from 10000: no team gathers all 8 blocks */
+    ck_assert_double_eq_tol(v[0], (10000 - 300 * 6.0) / 10000, 1e-12);
+    energy_columns(1000, v); /* empty after ceil(1000 / 6) = 167 steps */
     ck_assert_double_eq(v[0], 0.0);
 }
 END_TEST

@@ -23,6 +23,8 @@ sim:
   steps: 600
 neat:
   population: 6
+fixed_body:
+  ir_range: 0.05   # cones long enough for the screenshots to count their pixels
 EOF2
 check "a real run" "$neatm" run "$tmp/tiny.spec" --out "$tmp/r" --quiet
 check "replay --html writes the page" bash -c "'$neatm' replay '$tmp/r/neat/run-00/champion.genome' \

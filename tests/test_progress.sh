@@ -59,8 +59,8 @@ check "--quiet says nothing" bash -c \
 gathering=(run "$src/specs/table2_env1.spec" --runs 1 --generations 2 --set neat.population=6
            --set epochs=1 --set sim.steps=100)
 "$neatm" "${gathering[@]}" --out "$tmp/gathering" 2>"$tmp/gathering.log" >/dev/null
-check "NEAT's best has the fixed body's 6 sensors" \
-    test "$(grep -c '^neat/run-00 gen [12]/2: .*, sensors 6, ' "$tmp/gathering.log")" -eq 2
+check "NEAT's best has the fixed body's 5 sensors" \
+    test "$(grep -c '^neat/run-00 gen [12]/2: .*, sensors 5, ' "$tmp/gathering.log")" -eq 2
 check "NEAT-M's lines say what its generations.csv says" \
     same_as_csv "$tmp/gathering.log" "$tmp/gathering/neatm/run-00" neatm/run-00
 check "both methods in the table" bash -c \

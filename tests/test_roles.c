@@ -56,7 +56,8 @@ START_TEST(each_role_drives_its_robots_with_its_own_network_and_body)
     neatm_world *start = neatm_world_create_team(&d, bodies, 2, seed, err, sizeof err);
     ck_assert_ptr_nonnull(start);
     neatm_world *end = NULL;
-    gathering_team_lifetime(&d, (const neatm_genome *const *)team, nets, 2, seed, &end, NULL);
+    gathering_team_lifetime(&d, (const neatm_genome *const *)team, nets, 2, (gathering_seeds){seed, seed},
+                            &end, NULL);
     ck_assert_ptr_nonnull(end);
     ck_assert_int_eq(neatm_world_steps(end), STEPS);
     /* What role 0's network makes of its inputs: one speed for both wheels. */

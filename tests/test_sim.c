@@ -82,7 +82,9 @@ END_TEST
 
 START_TEST(a_robot_cannot_attach_on_a_second_side)
 {
-    neatm_world *w = scene(empty_def());
+    neatm_sim_def d = empty_def();
+    d.sensing = NEATM_SENSING_SEQUENTIAL; /* robot 0 grips first, as it moves first */
+    neatm_world *w = scene(d);
     neatm_world_add_block(w, 1, 0.5, 0.5); /* medium, half 0.0075 */
     neatm_world_add_robot(w, 0.5 - 0.0075 - 0.004, 0.5, 0.0);    /* west, facing east */
     neatm_world_add_robot(w, 0.5, 0.5 + 0.0075 + 0.004, -M_PI / 2); /* north, facing south */
@@ -476,7 +478,9 @@ START_TEST(no_more_robots_attach_than_a_block_needs)
 {
     /* Three robots reach the west side of a medium block (2 needed) in the same step: the
      * third, last in index order, finds it full. */
-    neatm_world *w = scene(empty_def());
+    neatm_sim_def d = empty_def();
+    d.sensing = NEATM_SENSING_SEQUENTIAL;
+    neatm_world *w = scene(d);
     neatm_world_add_block(w, 1, 0.5, 0.5);
     for (int k = 0; k < 3; k++)
         ck_assert_int_eq(neatm_world_add_robot(w, 0.5 - 0.0075 - 0.003, 0.495 + 0.005 * k, 0.0), k);

@@ -12,8 +12,24 @@
 #include <stdio.h>
 
 /* Task gathering's parameters: the spec keys epochs, sim.* and neatm.*. */
+/* Which layouts a run's lifetimes meet (docs/model.md 8.4). */
+typedef enum neatm_layouts {
+    NEATM_LAYOUTS_PER_GENERATION = 0, /* the k-th lifetime of every genome of a generation
+                                           * shares a layout; new ones every generation */
+    NEATM_LAYOUTS_PER_RUN = 1         /* one layout for every lifetime of the run (the
+                                           * authors' code) */
+} neatm_layouts;
+
+/* NEAT's fixed body (docs/model.md 3.8): the Khepera III-like layout and its scales. */
+typedef struct neatm_fixed_body {
+    int ir_at_180;           /* a third IR sensor at the back (the 7-input reading of IV-A) */
+    double fov[NEATM_SENSOR_TYPES], range[NEATM_SENSOR_TYPES];
+} neatm_fixed_body;
+
 typedef struct neatm_gathering_params {
     int epochs;              /* lifetimes per genome per generation; fitness is their mean */
+    int layouts;             /* a neatm_layouts */
+    neatm_fixed_body fixed_body;
     neatm_sim_def sim;
     neatm_morph_def neatm;   /* NEAT-M's operators (its mode is set per method) */
     double neatm_initial_density; /* NEAT-M start links; NEAT starts fully connected */
@@ -69,6 +85,13 @@ NEATM_API int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g,
  * with seed run_seed with (in evaluation and replay alike: every genome of a generation meets
  * the same layouts). */
 NEATM_API uint64_t neatm_replay_layout_seed(uint64_t run_seed, int generation, int epoch);
+/* The two seeds of that lifetime under the spec's `layouts`: its layout's (for
+ * neatm_world_create) and its move order's (for neatm_world_seed_order), as evaluation and
+ * replay use them. -1 (writing nothing) for a spec that is not gathering or a NULL argument. */
+NEATM_API int neatm_replay_seeds(const neatm_spec *spec, uint64_t run_seed, int generation,
+                                 int epoch, uint64_t *layout, uint64_t *order);
+/* The fixed body a spec gives NEAT's robots (its fixed_body.* keys). */
+NEATM_API neatm_morphology neatm_fixed_morphology(const neatm_fixed_body *body);
 /* A neatm_controller_fn driving every robot by one gathering network (ctx: the
  * neatm_network of a genome that passes neatm_replay_check), as evaluation does: the ground
  * sensor is the network's first input. A NULL argument, a sensor count outside [1, 17] or a

@@ -87,6 +87,38 @@ typedef enum neatm_motion {
     NEATM_MOTION_VECTOR = 1
 } neatm_motion;
 
+/* When robots sense and in what order they move (docs/model.md 2.1). */
+typedef enum neatm_sensing {
+    /* Every free robot senses and decides on the world as it was when the step began; then
+     * the robots move one at a time, each move swept against the others' current positions,
+     * in an order drawn every step from the world's order stream (neatm_world_seed_order).
+     * The authors' code (MASON steppables, physics after every robot's step). The default. */
+    NEATM_SENSING_SNAPSHOT = 0,
+    /* Each free robot in index order senses, decides and moves: it sees where the robots
+     * before it moved in this step. The earlier model. */
+    NEATM_SENSING_SEQUENTIAL = 1
+} neatm_sensing;
+
+/* What an IR sensor reads at distance d within its range (docs/model.md 3.5). */
+typedef enum neatm_ir_response {
+    /* 1 up to 5% of the range, then (0.05 range / d)^2: the paper's "squared Euclidean norm,
+     * bounded by a minimum observation distance". The default. */
+    NEATM_IR_INVERSE_SQUARE = 0,
+    /* The authors' code: min(1, 6.64 Gamma(2.5, 2) density of 200 d / range), the distance in
+     * millimetres of a 0.2 m Khepera IR sensor: 0 at contact, 1 near 1.5% of the range, 0.19
+     * at 5%, 0.004 at 10%. */
+    NEATM_IR_GAMMA = 1
+} neatm_ir_response;
+
+/* Which blocks a free robot may grip (docs/model.md 4.1). */
+typedef enum neatm_grip {
+    /* Any block whose square lies within grip_distance of the robot's rim. The default. */
+    NEATM_GRIP_ANY = 0,
+    /* Only a block ahead: its square meets the box in front of the robot, grip_distance deep
+     * from the rim and grip_width wide (the authors' pickup sensor). */
+    NEATM_GRIP_AHEAD = 1
+} neatm_grip;
+
 /* The limits neatm_sim_def_check holds a def to are noted on its fields. */
 typedef struct neatm_sim_def {
     double width, height;                    /* the arena, [0, width] x [0, height]; finite, > 0,
@@ -108,6 +140,10 @@ typedef struct neatm_sim_def {
                                               * [-1, 1e6] */
     int robots_in_zone;                      /* place robots inside the zone, not outside */
     int spatial_hash;                        /* use the grid; results are the same without */
+    int sensing;                             /* a neatm_sensing */
+    int ir_response;                         /* a neatm_ir_response */
+    int grip;                                /* a neatm_grip */
+    double grip_width;                       /* NEATM_GRIP_AHEAD's box width; (0, 0.1] */
     /* A battery per robot (paper VI's "reducing robot lifetime", docs/model.md 11): it holds
      * energy_capacity steps of idle drain (0: no battery, the paper); each step a robot costs
      * 1 + neatm_body_cost; a robot out of energy stops where it is, lets go of its block and
@@ -130,7 +166,8 @@ NEATM_API int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t er
 typedef struct neatm_world neatm_world;
 
 /* Computes a robot's two motor outputs in (0, 1) from its sensor values. Called once per free
- * robot per step, robots in index order. */
+ * robot per step, robots in index order (under NEATM_SENSING_SNAPSHOT all of them before any
+ * moves). */
 typedef void (*neatm_controller_fn)(void *ctx, int robot, const double *sensors, int n,
                                     double *outputs);
 
@@ -154,6 +191,10 @@ NEATM_API neatm_world *neatm_world_create_empty_team(const neatm_sim_def *def,
 NEATM_API neatm_world *neatm_world_create_empty(const neatm_sim_def *def, const neatm_morphology *m);
 /* Does nothing for NULL. */
 NEATM_API void neatm_world_destroy(neatm_world *w);
+/* Restarts the stream that draws the move order of NEATM_SENSING_SNAPSHOT's steps. A placed
+ * world's stream starts from its layout seed; an empty one's from 0. Lifetimes on one layout
+ * then differ by this seed alone. Does nothing for NULL. */
+NEATM_API void neatm_world_seed_order(neatm_world *w, uint64_t seed);
 /* Place by hand; return the new index, or -1 if it would overlap something or a wall, if a
  * coordinate or the heading is not finite, if type is not a block type, or if w is NULL. */
 NEATM_API int neatm_world_add_robot(neatm_world *w, double x, double y, double heading);

@@ -72,6 +72,7 @@ class SimDef(ctypes.Structure):
         ("robot_diameter", c_double), ("grip_distance", c_double), ("max_step", c_double),
         ("motion", c_int), ("wheel_base", c_double), ("steps", c_int),
         ("wait_for_help", c_int), ("robots_in_zone", c_int), ("spatial_hash", c_int),
+        ("sensing", c_int), ("ir_response", c_int), ("grip", c_int), ("grip_width", c_double),
         ("energy_capacity", c_double), ("energy_per_sensor", c_double),
         ("energy_per_range", c_double), ("energy_per_fov", c_double),
     ]
@@ -96,8 +97,14 @@ class Spec(ctypes.Structure):
     ]
 
 
+class FixedBody(ctypes.Structure):
+    _fields_ = [("ir_at_180", c_int), ("fov", c_double * 2),
+                ("range", c_double * 2)]
+
+
 class GatheringParams(ctypes.Structure):
-    _fields_ = [("epochs", c_int), ("sim", SimDef), ("neatm", MorphDef),
+    _fields_ = [("epochs", c_int), ("layouts", c_int), ("fixed_body", FixedBody),
+                ("sim", SimDef), ("neatm", MorphDef),
                 ("neatm_initial_density", c_double), ("roles", c_int)]
 
 
@@ -242,6 +249,8 @@ PROTOTYPES = {
     "neatm_replay": (c_int, [P(Spec), P(Genome), c_uint64, c_int, P(ReplayResult), _vp]),
     "neatm_replay_html": (c_int, [P(Spec), P(Genome), c_uint64, c_int, _cp, _vp]),
     "neatm_replay_layout_seed": (c_uint64, [c_uint64, c_int, c_int]),
+    "neatm_replay_seeds": (c_int, [P(Spec), c_uint64, c_int, c_int, P(c_uint64), P(c_uint64)]),
+    "neatm_world_seed_order": (None, [_vp, c_uint64]),
     "neatm_run_origin": (c_int, [_cp, P(c_uint64), P(c_int), _vp, _sz]),
     "neatm_network_compile": (P(Network), [P(Genome), c_double]),
     "neatm_network_destroy": (None, [P(Network)]),

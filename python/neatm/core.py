@@ -538,8 +538,8 @@ def _fitness_dict(f):
 class World:
     """A gathering world of spec's arena with genome's body, every robot driven by genome's
     network as in evaluation. seed lays it out; or give run_seed, generation and epoch for
-    the layout that lifetime of a run had (neatm_replay_layout_seed): stepped to the end, it
-    then scores what the run scored."""
+    the layout and move order that lifetime of a run had (neatm_replay_seeds): stepped to the
+    end, it then scores what the run scored."""
 
     def __init__(self, spec, genome, seed=None, run_seed=None, generation=0, epoch=0):
         if spec.task != "gathering":
@@ -549,8 +549,12 @@ class World:
             raise NeatmError("the genome cannot drive a team: %s" % _text(err))
         if (seed is None) == (run_seed is None):
             raise ValueError("give either seed or run_seed (with generation and epoch)")
+        order = seed
         if seed is None:
-            seed = lib.neatm_replay_layout_seed(run_seed, generation, epoch)
+            layout, order_seed = ctypes.c_uint64(), ctypes.c_uint64()
+            lib.neatm_replay_seeds(ctypes.byref(spec._s), run_seed, generation, epoch,
+                                   ctypes.byref(layout), ctypes.byref(order_seed))
+            seed, order = layout.value, order_seed.value
         self.seed = seed
         self._spec = spec
         self._genome = genome.copy()
@@ -561,6 +565,7 @@ class World:
                                          seed, ctypes.cast(err, ctypes.c_void_p), size)
         if not self._w:
             raise NeatmError("cannot make the world: %s" % _text(err))
+        lib.neatm_world_seed_order(self._w, order)  # a run's lifetime: its move order too
         self.n_inputs = lib.neatm_morphology_inputs(ctypes.byref(self._body))
         self._controller = ctypes.cast(lib.neatm_gathering_controller, ctypes.c_void_p)
 
