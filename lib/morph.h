@@ -14,6 +14,8 @@ int morph_start_inputs(const neatm_morph_def *m);
 void morph_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g);
 /* The operators; each returns 1 if it changed the genome. */
 int morph_mutate_position(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g);
+/* The authors' position operator: 1 or 2 sensors' bearings or orientations. */
+int morph_mutate_positions(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g);
 int morph_mutate_fov_range(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g);
 int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                      neatm_genome *g);

@@ -36,6 +36,12 @@ neatm_morph_def neatm_default_morph_def(void)
     m.c5 = 0.1;
     m.c6 = 0.25;
     m.c7 = 0.25;
+    m.remove_sensor = NEATM_REMOVE_SENSOR_OPERATOR;
+    m.new_sensor_linked = 0;
+    /* The authors' NEAT-M rates of the body's operators (NEATMUtil.java:117, 134, 146). */
+    m.rate_position = 0.1;
+    m.rate_fov_range = 0.05;
+    m.rate_number = 0.05;
     return m;
 }
 
@@ -124,6 +130,31 @@ int morph_mutate_position(const neatm_morph_def *m, neatm_rng *rng, neatm_genome
     return 1;
 }
 
+int morph_mutate_positions(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g)
+{
+    /* The authors' operator (NEATMUtil.java:105-115): 1 or 2 distinct sensors, all their
+     * bearings or all their orientations, each by its own draw. */
+    int count = neatm_rng_chance(rng, 0.5) ? 2 : 1;
+    int bearing = neatm_rng_chance(rng, 0.5);
+    if (count > g->n_sensors)
+        count = g->n_sensors;
+    int first = -1;
+    for (int k = 0; k < count; k++) {
+        int s;
+        do
+            s = (int)neatm_rng_below(rng, (uint32_t)g->n_sensors);
+        while (s == first);
+        first = s;
+        neatm_sensor_gene *sg = &g->sensors[s];
+        double delta = neatm_dist_sample(&m->position_dist, rng);
+        if (bearing)
+            sg->bearing = morph_wrap_bearing(sg->bearing + delta);
+        else
+            sg->orientation = clamp(sg->orientation + delta, -M_PI / 2, M_PI / 2);
+    }
+    return count > 0;
+}
+
 int morph_mutate_fov_range(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g)
 {
     /* One type at random; with the paper's two, a coin, as runs have always drawn it. */
@@ -151,6 +182,27 @@ static double free_bearing(const neatm_morph_def *m, neatm_rng *rng, const neatm
     return NAN;
 }
 
+/* A link from a new sensor's node, its weight N(0, the type's sigma), clamped (7.7). */
+static int link_new_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                           neatm_genome *g, int node, int dst, int type)
+{
+    double w = neatm_rng_gaussian(rng, 0.0, def->morph.weight_sigma[type]);
+    return neat_add_new_link(g, t, node, dst, clamp(w, def->weight_min, def->weight_max), 0);
+}
+
+/* A hidden or output node uniformly (a genome always has its outputs). */
+static int random_target(neatm_rng *rng, const neatm_genome *g)
+{
+    int n = 0;
+    for (int k = 0; k < g->n_nodes; k++)
+        n += g->node_kind[k] == NEATM_NODE_HIDDEN || g->node_kind[k] == NEATM_NODE_OUTPUT;
+    int pick = (int)neatm_rng_below(rng, (uint32_t)n);
+    for (int k = 0;; k++)
+        if ((g->node_kind[k] == NEATM_NODE_HIDDEN || g->node_kind[k] == NEATM_NODE_OUTPUT) &&
+            pick-- == 0)
+            return g->node_id[k];
+}
+
 int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                      neatm_genome *g)
 {
@@ -171,29 +223,59 @@ int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng 
     sg->orientation = random_in(rng, -M_PI / 2, M_PI / 2);
     sg->node = node;
     /* Sparse, small links, so that the new sense changes behaviour without breaking it. */
+    int links = 0;
     for (int k = 0; k < g->n_nodes; k++) {
         int kind = g->node_kind[k], dst = g->node_id[k];
         if (kind != NEATM_NODE_HIDDEN && kind != NEATM_NODE_OUTPUT)
             continue;
         if (!neatm_rng_chance(rng, m->new_link_density))
             continue;
-        double w = neatm_rng_gaussian(rng, 0.0, m->weight_sigma[type]);
-        w = clamp(w, def->weight_min, def->weight_max);
-        neat_add_new_link(g, t, node, dst, w, 0);
+        links += link_new_sensor(def, t, rng, g, node, dst, type);
     }
+    if (links == 0 && m->new_sensor_linked)
+        link_new_sensor(def, t, rng, g, node, random_target(rng, g), type);
     return 1;
+}
+
+static void remove_sensor_at(neatm_genome *g, int s)
+{
+    neatm_genome_remove_node(g, g->sensors[s].node);
+    memmove(&g->sensors[s], &g->sensors[s + 1],
+            (size_t)(g->n_sensors - s - 1) * sizeof g->sensors[0]);
+    g->n_sensors--;
 }
 
 int morph_remove_sensor(neatm_rng *rng, neatm_genome *g)
 {
     if (g->n_sensors <= 1)
         return 0; /* never fewer than one evolvable sensor */
-    int s = (int)neatm_rng_below(rng, (uint32_t)g->n_sensors);
-    neatm_genome_remove_node(g, g->sensors[s].node);
-    memmove(&g->sensors[s], &g->sensors[s + 1],
-            (size_t)(g->n_sensors - s - 1) * sizeof g->sensors[0]);
-    g->n_sensors--;
+    remove_sensor_at(g, (int)neatm_rng_below(rng, (uint32_t)g->n_sensors));
     return 1;
+}
+
+/* remove_sensor unlinked (docs/model.md 7.8): the sensor whose input lost its last link
+ * goes, as in the authors' NEATMMutateRemoveLink.java:23-58; one always stays (the genome's
+ * body needs a sensor). */
+static void morph_node_unlinked(const neatm_neat_def *def, neatm_genome *g, int node)
+{
+    if (def->morph.mode != NEATM_MORPH_EVOLVE ||
+        def->morph.remove_sensor != NEATM_REMOVE_SENSOR_UNLINKED || g->n_sensors <= 1)
+        return;
+    for (int s = 0; s < g->n_sensors; s++) {
+        if (g->sensors[s].node == node) {
+            remove_sensor_at(g, s);
+            return;
+        }
+    }
+}
+
+/* The number operator: add or remove 50/50, or (remove_sensor unlinked) only add. */
+static int morph_mutate_number(const neatm_neat_def *def, neatm_innovations *t,
+                               neatm_rng *rng, neatm_genome *g)
+{
+    if (def->morph.remove_sensor == NEATM_REMOVE_SENSOR_UNLINKED || neatm_rng_chance(rng, 0.5))
+        return morph_add_sensor(def, t, rng, g);
+    return morph_remove_sensor(rng, g);
 }
 
 int morph_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
@@ -207,13 +289,33 @@ int morph_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng
         changed |= morph_mutate_position(m, rng, g);
     if (neatm_rng_chance(rng, m->fov_range_mutation))
         changed |= morph_mutate_fov_range(m, rng, g);
-    if (neatm_rng_chance(rng, m->number_mutation)) {
-        if (neatm_rng_chance(rng, 0.5))
-            changed |= morph_add_sensor(def, t, rng, g);
-        else
-            changed |= morph_remove_sensor(rng, g);
-    }
+    if (neatm_rng_chance(rng, m->number_mutation))
+        changed |= morph_mutate_number(def, t, rng, g);
     return changed;
+}
+
+/* One-operator variation (docs/model.md 6.21): position, FOV/range, number. */
+static int morph_operators(const neatm_neat_def *def, double *rates)
+{
+    if (def->morph.mode != NEATM_MORPH_EVOLVE)
+        return 0;
+    rates[0] = def->morph.rate_position;
+    rates[1] = def->morph.rate_fov_range;
+    rates[2] = def->morph.rate_number;
+    return 3;
+}
+
+static int morph_apply_operator(const neatm_neat_def *def, neatm_innovations *t,
+                                neatm_rng *rng, neatm_genome *g, int k)
+{
+    switch (k) {
+    case 0:
+        return morph_mutate_positions(&def->morph, rng, g);
+    case 1:
+        return morph_mutate_fov_range(&def->morph, rng, g);
+    default:
+        return morph_mutate_number(def, t, rng, g);
+    }
 }
 
 double morph_distance(const neatm_morph_def *m, const neatm_genome *a, const neatm_genome *b)
@@ -312,6 +414,9 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
     }
     if (m->mode != NEATM_MORPH_EVOLVE)
         return neatm_error(err, err_size, "unknown morphology mode %d", (int)m->mode);
+    if (m->remove_sensor != NEATM_REMOVE_SENSOR_OPERATOR &&
+        m->remove_sensor != NEATM_REMOVE_SENSOR_UNLINKED)
+        return neatm_error(err, err_size, "unknown remove_sensor %d", (int)m->remove_sensor);
     int start = m->start_sensors[0] + m->start_sensors[1];
     if (m->max_sensors < 1 || m->max_sensors > NEATM_MAX_SENSOR_GENES ||
         m->start_sensors[0] < 0 || m->start_sensors[1] < 0 || start < 1 ||
@@ -326,7 +431,10 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
                        {"fov_range_mutation", m->fov_range_mutation},
                        {"number_mutation", m->number_mutation},
                        {"add_ir", m->add_ir},
-                       {"new_link_density", m->new_link_density}};
+                       {"new_link_density", m->new_link_density},
+                       {"rate_position", m->rate_position},
+                       {"rate_fov_range", m->rate_fov_range},
+                       {"rate_number", m->rate_number}};
     neat_named_value v[] = {{"position_dist", m->position_dist.a},
                        {"position_dist", m->position_dist.b},
                        {"fov_range_dist", m->fov_range_dist.a},
@@ -466,7 +574,18 @@ static int morph_below_counters(const neatm_genome *g, const neatm_innovations *
 }
 
 const neat_extension morph_extension = {
-    "neatm-sensors", morph_active,  morph_check_def, morph_inputs,         morph_start,
-    morph_mutate,    morph_extension_distance,       morph_fits,           morph_below_counters,
-    morph_write,     morph_read,
+    .name = "neatm-sensors",
+    .active = morph_active,
+    .check_def = morph_check_def,
+    .inputs = morph_inputs,
+    .start = morph_start,
+    .mutate = morph_mutate,
+    .operators = morph_operators,
+    .apply_operator = morph_apply_operator,
+    .node_unlinked = morph_node_unlinked,
+    .distance = morph_extension_distance,
+    .fits = morph_fits,
+    .below_counters = morph_below_counters,
+    .write = morph_write,
+    .read = morph_read,
 };

@@ -1,5 +1,6 @@
 /* NEAT's genetic operators: innovations, start genome, mutation, crossover. */
 #include "neat_internal.h"
+#include "neat_extension.h"
 #include "util.h"
 
 #include <limits.h>
@@ -240,7 +241,15 @@ int neat_mutate_add_link(const neatm_neat_def *def, neatm_innovations *t, neatm_
     return 0;
 }
 
-int neat_mutate_remove_link(neatm_rng *rng, neatm_genome *g)
+static int has_links(const neatm_genome *g, int node)
+{
+    for (int c = 0; c < g->n_conns; c++)
+        if (g->src[c] == node || g->dst[c] == node)
+            return 1;
+    return 0;
+}
+
+int neat_mutate_remove_link(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
 {
     int candidates = 0;
     for (int c = 0; c < g->n_conns; c++)
@@ -250,25 +259,43 @@ int neat_mutate_remove_link(neatm_rng *rng, neatm_genome *g)
     int pick = (int)neatm_rng_below(rng, (uint32_t)candidates);
     for (int c = 0; c < g->n_conns; c++) {
         if (!g->frozen[c] && pick-- == 0) {
+            int src = g->src[c];
             neatm_genome_remove_conn(g, c);
+            /* A source left with no link may take what it stands for along (NEAT-M: its
+             * sensor, docs/model.md 7.8). */
+            if (!has_links(g, src))
+                neat_extensions_node_unlinked(def, g, src);
             return 1;
         }
     }
     return 0;
 }
 
+/* One weight perturbed by weight_perturb_dist with p weight_perturb, else redrawn (6.19). */
+static void mutate_one_weight(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g, int c)
+{
+    double w;
+    if (neatm_rng_chance(rng, def->weight_perturb))
+        w = g->weight[c] + neatm_dist_sample(&def->weight_perturb_dist, rng);
+    else
+        w = neatm_dist_sample(&def->weight_init, rng);
+    g->weight[c] = clamp_weight(def, w);
+}
+
 void neat_mutate_weights(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
 {
-    for (int c = 0; c < g->n_conns; c++) {
-        if (g->frozen[c])
-            continue;
-        double w;
-        if (neatm_rng_chance(rng, def->weight_perturb))
-            w = g->weight[c] + neatm_dist_sample(&def->weight_perturb_dist, rng);
-        else
-            w = neatm_dist_sample(&def->weight_init, rng);
-        g->weight[c] = clamp_weight(def, w);
-    }
+    for (int c = 0; c < g->n_conns; c++)
+        if (!g->frozen[c])
+            mutate_one_weight(def, rng, g, c);
+}
+
+/* The paper's reading (II-B, "each gene in each genotype with a given probability"): every
+ * weight by itself with p weight_mutation. */
+static void mutate_each_weight(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
+{
+    for (int c = 0; c < g->n_conns; c++)
+        if (!g->frozen[c] && neatm_rng_chance(rng, def->weight_mutation))
+            mutate_one_weight(def, rng, g, c);
 }
 
 void neat_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
@@ -282,9 +309,129 @@ void neat_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng
     else if (neatm_rng_chance(rng, def->add_link))
         structural = neat_mutate_add_link(def, t, rng, g);
     if (def->remove_link > 0.0 && neatm_rng_chance(rng, def->remove_link))
-        structural |= neat_mutate_remove_link(rng, g);
-    if (!structural && neatm_rng_chance(rng, def->weight_mutation))
+        structural |= neat_mutate_remove_link(def, rng, g);
+    if (def->weight_mutation_scope == NEATM_WEIGHT_SCOPE_GENE)
+        mutate_each_weight(def, rng, g);
+    else if (!structural && neatm_rng_chance(rng, def->weight_mutation))
         neat_mutate_weights(def, rng, g);
+}
+
+/* The one-operator weight operator (docs/model.md 6.21): one row drawn by its rate, which
+ * perturbs 1, 2 or 3 links, or a share of them, by N(0, sigma), or redraws them (sigma 0).
+ * The authors' table, NEATMUtil.java:65-91 and NEATUtil.java:49-74; proportion < 0 is the
+ * def's weight_proportion (the one row where the two tables differ). */
+typedef struct weight_row {
+    double rate;
+    int links;         /* this many distinct links, or 0: each with p proportion */
+    double proportion;
+    double sigma;      /* perturbation; 0: redraw from weight_init */
+} weight_row;
+
+static const weight_row weight_rows[] = {
+    {0.1125, 1, 0, 0.004}, {0.1125, 2, 0, 0.004}, {0.1125, 3, 0, 0.004}, {0.1125, 0, -1, 0.004},
+    {0.1125, 1, 0, 0.2},   {0.1125, 2, 0, 0.2},   {0.1125, 3, 0, 0.2},   {0.1125, 0, 0.02, 0.2},
+    {0.03, 1, 0, 0},       {0.03, 2, 0, 0},       {0.03, 3, 0, 0},       {0.01, 0, 0.02, 0},
+};
+#define N_WEIGHT_ROWS ((int)(sizeof weight_rows / sizeof weight_rows[0]))
+
+int neat_draw_operator(neatm_rng *rng, const double *rates, int n)
+{
+    double sum = 0.0;
+    int last = -1;
+    for (int k = 0; k < n; k++) {
+        if (rates[k] > 0.0) {
+            sum += rates[k];
+            last = k;
+        }
+    }
+    if (last < 0)
+        return -1;
+    double u = neatm_rng_uniform(rng) * sum, cum = 0.0;
+    for (int k = 0; k < last; k++) {
+        cum += rates[k] > 0.0 ? rates[k] : 0.0;
+        if (rates[k] > 0.0 && u < cum)
+            return k;
+    }
+    return last; /* also what rounding leaves past the sum */
+}
+
+/* Mark the links a row changes: `links` distinct ones uniformly (all if fewer), or each with
+ * p proportion and one uniformly if that took none, as Encog's SelectFixed and
+ * SelectProportion do. Fixed bias links are never candidates. Returns how many. */
+static int select_links(neatm_rng *rng, const neatm_genome *g, const weight_row *row,
+                        double proportion, int *out)
+{
+    int n = 0;
+    for (int c = 0; c < g->n_conns; c++)
+        if (!g->frozen[c])
+            out[n++] = c;
+    if (n == 0)
+        return 0;
+    if (row->links > 0) {
+        int k = row->links < n ? row->links : n;
+        for (int i = 0; i < k; i++) { /* a partial shuffle: the first k are the pick */
+            int j = i + (int)neatm_rng_below(rng, (uint32_t)(n - i));
+            int swap = out[i];
+            out[i] = out[j];
+            out[j] = swap;
+        }
+        return k;
+    }
+    int kept = 0;
+    for (int i = 0; i < n; i++)
+        if (neatm_rng_chance(rng, proportion))
+            out[kept++] = out[i];
+    if (kept == 0)
+        out[kept++] = out[neatm_rng_below(rng, (uint32_t)n)];
+    return kept;
+}
+
+int neat_mutate_weights_one_operator(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
+{
+    double rates[N_WEIGHT_ROWS];
+    for (int r = 0; r < N_WEIGHT_ROWS; r++)
+        rates[r] = weight_rows[r].rate;
+    const weight_row *row = &weight_rows[neat_draw_operator(rng, rates, N_WEIGHT_ROWS)];
+    double proportion = row->proportion < 0 ? def->weight_proportion : row->proportion;
+    int *picked = neatm_xmalloc((size_t)(g->n_conns ? g->n_conns : 1) * sizeof *picked);
+    int n = select_links(rng, g, row, proportion, picked);
+    for (int i = 0; i < n; i++) {
+        int c = picked[i];
+        double w = row->sigma > 0.0 ? g->weight[c] + neatm_rng_gaussian(rng, 0.0, row->sigma)
+                                    : neatm_dist_sample(&def->weight_init, rng);
+        g->weight[c] = clamp_weight(def, w);
+    }
+    free(picked);
+    return n > 0;
+}
+
+int neat_operator_rates(const neatm_neat_def *def, double *rates)
+{
+    rates[NEAT_OP_CROSSOVER] = def->rate_crossover;
+    rates[NEAT_OP_WEIGHTS] = def->rate_weights;
+    rates[NEAT_OP_ADD_NODE] = def->rate_add_node;
+    rates[NEAT_OP_ADD_LINK] = def->rate_add_link;
+    rates[NEAT_OP_REMOVE_LINK] = def->rate_remove_link;
+    return NEAT_N_CORE_OPS + neat_extensions_operators(def, rates + NEAT_N_CORE_OPS);
+}
+
+int neat_apply_operator(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                        neatm_genome *g, int op)
+{
+    switch (op) {
+    case NEAT_OP_WEIGHTS:
+        return neat_mutate_weights_one_operator(def, rng, g);
+    case NEAT_OP_ADD_NODE:
+        return neat_mutate_add_node(def, t, rng, g);
+    case NEAT_OP_ADD_LINK:
+        return neat_mutate_add_link(def, t, rng, g);
+    case NEAT_OP_REMOVE_LINK:
+        return neat_mutate_remove_link(def, rng, g);
+    default:
+        return op > NEAT_OP_REMOVE_LINK
+                   ? neat_extensions_apply_operator(def, t, rng, g, op - NEAT_N_CORE_OPS)
+                   : 0;
+    }
 }
 
 void neat_crossover(const neatm_neat_def *def, neatm_rng *rng, const neatm_genome *a,

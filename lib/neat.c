@@ -42,6 +42,15 @@ neatm_neat_def neatm_default_neat_def(void)
     d.add_node = 0.03;
     d.add_link = 0.05;
     d.remove_link = 0.0;
+    d.weight_mutation_scope = NEATM_WEIGHT_SCOPE_CHILD;
+    d.variation = NEATM_VARIATION_INDEPENDENT;
+    /* The authors' NEAT rates (NEATUtil.java:77-81; docs/model.md 6.21). */
+    d.rate_crossover = 0.5;
+    d.rate_weights = 0.493;
+    d.rate_add_node = 0.001;
+    d.rate_add_link = 0.005;
+    d.rate_remove_link = 0.001;
+    d.weight_proportion = 0.02;
     d.slope = 4.9;
     d.morph = neatm_default_morph_def();
     return d;
@@ -172,6 +181,21 @@ int neat_check_finite(const neat_named_value *v, int n, char *err, size_t err_si
 
 #define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
+/* One-operator variation draws by the rates: some must be above 0. */
+static int check_operator_rates(const neatm_neat_def *def, char *err, size_t err_size)
+{
+    if (def->variation != NEATM_VARIATION_ONE_OPERATOR)
+        return 0;
+    double rates[NEAT_MAX_OPS], sum = 0.0;
+    int n = neat_operator_rates(def, rates);
+    for (int k = 0; k < n; k++)
+        sum += rates[k];
+    if (!(sum > 0.0))
+        return neatm_error(err, err_size, "variation one_operator needs an operator rate above "
+                                          "0 (rate_crossover, rate_weights, ...): all are 0");
+    return 0;
+}
+
 int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
 {
     if (def->population < 1 || def->population > MAX_POPULATION)
@@ -195,6 +219,13 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
         return neatm_error(err, err_size, "unknown bias mode %d", (int)def->bias);
     if (def->normalize != NEATM_NORMALIZE_NEAT && def->normalize != NEATM_NORMALIZE_NONE)
         return neatm_error(err, err_size, "unknown normalize mode %d", (int)def->normalize);
+    if (def->variation != NEATM_VARIATION_INDEPENDENT &&
+        def->variation != NEATM_VARIATION_ONE_OPERATOR)
+        return neatm_error(err, err_size, "unknown variation %d", (int)def->variation);
+    if (def->weight_mutation_scope != NEATM_WEIGHT_SCOPE_CHILD &&
+        def->weight_mutation_scope != NEATM_WEIGHT_SCOPE_GENE)
+        return neatm_error(err, err_size, "unknown weight_mutation_scope %d",
+                           (int)def->weight_mutation_scope);
     neat_named_value p[] = {{"initial_density", def->initial_density},
                        {"survival_threshold", def->survival_threshold},
                        {"weight_mutation", def->weight_mutation},
@@ -205,7 +236,13 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
                        {"interspecies", def->interspecies},
                        {"add_node", def->add_node},
                        {"add_link", def->add_link},
-                       {"remove_link", def->remove_link}};
+                       {"remove_link", def->remove_link},
+                       {"rate_crossover", def->rate_crossover},
+                       {"rate_weights", def->rate_weights},
+                       {"rate_add_node", def->rate_add_node},
+                       {"rate_add_link", def->rate_add_link},
+                       {"rate_remove_link", def->rate_remove_link},
+                       {"weight_proportion", def->weight_proportion}};
     neat_named_value v[] = {{"bias_weight", def->bias_weight},
                        {"weight_init", def->weight_init.a},
                        {"weight_init", def->weight_init.b},
@@ -222,7 +259,9 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
     if (def->weight_min > def->weight_max)
         return neatm_error(err, err_size, "weight_min (%g) must not exceed weight_max (%g)",
                            def->weight_min, def->weight_max);
-    return neat_extensions_check_def(def, err, err_size);
+    if (neat_extensions_check_def(def, err, err_size))
+        return -1;
+    return check_operator_rates(def, err, err_size);
 }
 
 neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed)
@@ -451,6 +490,55 @@ static void mutate_child(const neatm_neat_def *def, neatm_innovations *t, neatm_
     neat_extensions_mutate(def, t, rng, child);
 }
 
+/* A mate for a parent of species s: from s, or from another with p interspecies. */
+static const neatm_genome *pick_mate(neatm_population *pop, int s)
+{
+    const species *mate_species = &pop->species[s];
+    if (pop->n_species > 1 && neatm_rng_chance(&pop->rng, pop->def.interspecies)) {
+        int other = (int)neatm_rng_below(&pop->rng, (uint32_t)(pop->n_species - 1));
+        mate_species = &pop->species[other >= s ? other + 1 : other];
+    }
+    return pick_parent(pop, mate_species);
+}
+
+/* The independent scheme (docs/model.md 6.13): crossover or not, then the mutations. */
+static void breed_independent(neatm_population *pop, int s, neatm_genome *child)
+{
+    const neatm_neat_def *def = &pop->def;
+    species *sp = &pop->species[s];
+    const neatm_genome *mother = pick_parent(pop, sp);
+    if (sp->n_members == 1 || neatm_rng_chance(&pop->rng, def->mutation_only)) {
+        neatm_genome_copy(child, mother);
+        mutate_child(def, &pop->innovations, &pop->rng, child);
+        return;
+    }
+    const neatm_genome *father = pick_mate(pop, s);
+    neat_crossover(def, &pop->rng, mother, father, child);
+    if (mother == father || !neatm_rng_chance(&pop->rng, def->mate_only))
+        mutate_child(def, &pop->innovations, &pop->rng, child);
+}
+
+/* The one-operator scheme (docs/model.md 6.21, Encog's as the authors ran it): one operator
+ * drawn by the rates; a crossover child is not mutated. A species of one cannot cross over,
+ * so crossover leaves the draw there (Encog picks among the operators its parents allow). */
+static void breed_one_operator(neatm_population *pop, int s, neatm_genome *child)
+{
+    const neatm_neat_def *def = &pop->def;
+    double rates[NEAT_MAX_OPS];
+    int n = neat_operator_rates(def, rates);
+    if (pop->species[s].n_members == 1)
+        rates[NEAT_OP_CROSSOVER] = 0.0;
+    int op = neat_draw_operator(&pop->rng, rates, n);
+    const neatm_genome *mother = pick_parent(pop, &pop->species[s]);
+    if (op == NEAT_OP_CROSSOVER) {
+        neat_crossover(def, &pop->rng, mother, pick_mate(pop, s), child);
+        return;
+    }
+    neatm_genome_copy(child, mother);
+    if (op >= 0) /* none left to draw: the child is a copy */
+        neat_apply_operator(def, &pop->innovations, &pop->rng, child, op);
+}
+
 static void breed_species(neatm_population *pop, int s, int *slot)
 {
     const neatm_neat_def *def = &pop->def;
@@ -462,21 +550,10 @@ static void breed_species(neatm_population *pop, int s, int *slot)
     }
     for (; made < sp->offspring; made++) {
         neatm_genome *child = pop->next[(*slot)++];
-        const neatm_genome *mother = pick_parent(pop, sp);
-        if (sp->n_members == 1 || neatm_rng_chance(&pop->rng, def->mutation_only)) {
-            neatm_genome_copy(child, mother);
-            mutate_child(def, &pop->innovations, &pop->rng, child);
-            continue;
-        }
-        const species *mate_species = sp;
-        if (pop->n_species > 1 && neatm_rng_chance(&pop->rng, def->interspecies)) {
-            int other = (int)neatm_rng_below(&pop->rng, (uint32_t)(pop->n_species - 1));
-            mate_species = &pop->species[other >= s ? other + 1 : other];
-        }
-        const neatm_genome *father = pick_parent(pop, mate_species);
-        neat_crossover(def, &pop->rng, mother, father, child);
-        if (mother == father || !neatm_rng_chance(&pop->rng, def->mate_only))
-            mutate_child(def, &pop->innovations, &pop->rng, child);
+        if (def->variation == NEATM_VARIATION_ONE_OPERATOR)
+            breed_one_operator(pop, s, child);
+        else
+            breed_independent(pop, s, child);
     }
 }
 

@@ -34,6 +34,13 @@ typedef struct neat_extension {
     /* Its mutations of an offspring, after the network's; 1 if it changed the genome. */
     int (*mutate)(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                   neatm_genome *g);
+    /* One-operator variation: its operators' rates into rates, returning how many (at most
+     * NEAT_MAX_EXTENSION_OPS), and operator k of them applied to g (1 if it changed it). */
+    int (*operators)(const neatm_neat_def *def, double *rates);
+    int (*apply_operator)(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                          neatm_genome *g, int k);
+    /* Link removal left node (an input) with no link. */
+    void (*node_unlinked)(const neatm_neat_def *def, neatm_genome *g, int node);
     /* Its terms of the compatibility distance. */
     double (*distance)(const neatm_neat_def *def, const neatm_genome *a,
                        const neatm_genome *b);
@@ -56,6 +63,10 @@ int neat_extensions_inputs(const neatm_neat_def *def);
 void neat_extensions_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g);
 int neat_extensions_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                            neatm_genome *g);
+int neat_extensions_operators(const neatm_neat_def *def, double *rates);
+int neat_extensions_apply_operator(const neatm_neat_def *def, neatm_innovations *t,
+                                   neatm_rng *rng, neatm_genome *g, int k);
+void neat_extensions_node_unlinked(const neatm_neat_def *def, neatm_genome *g, int node);
 double neat_extensions_distance(const neatm_neat_def *def, const neatm_genome *a,
                                 const neatm_genome *b);
 int neat_extensions_fit(const neatm_neat_def *def, const neatm_genome *g, char *err,

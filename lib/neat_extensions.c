@@ -42,6 +42,38 @@ int neat_extensions_mutate(const neatm_neat_def *def, neatm_innovations *t, neat
     return changed;
 }
 
+/* The active extensions' operators follow each other, in table order. */
+int neat_extensions_operators(const neatm_neat_def *def, double *rates)
+{
+    int n = 0;
+    for (int k = 0; k < neat_n_extensions; k++)
+        if (neat_extensions[k]->active(def))
+            n += neat_extensions[k]->operators(def, rates + n);
+    return n;
+}
+
+int neat_extensions_apply_operator(const neatm_neat_def *def, neatm_innovations *t,
+                                   neatm_rng *rng, neatm_genome *g, int op)
+{
+    double rates[NEAT_MAX_EXTENSION_OPS];
+    for (int k = 0; k < neat_n_extensions; k++) {
+        if (!neat_extensions[k]->active(def))
+            continue;
+        int n = neat_extensions[k]->operators(def, rates);
+        if (op < n)
+            return neat_extensions[k]->apply_operator(def, t, rng, g, op);
+        op -= n;
+    }
+    return 0;
+}
+
+void neat_extensions_node_unlinked(const neatm_neat_def *def, neatm_genome *g, int node)
+{
+    for (int k = 0; k < neat_n_extensions; k++)
+        if (neat_extensions[k]->active(def))
+            neat_extensions[k]->node_unlinked(def, g, node);
+}
+
 double neat_extensions_distance(const neatm_neat_def *def, const neatm_genome *a,
                                 const neatm_genome *b)
 {

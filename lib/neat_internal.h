@@ -68,10 +68,36 @@ int neat_mutate_add_node(const neatm_neat_def *def, neatm_innovations *t, neatm_
                          neatm_genome *g);
 int neat_mutate_add_link(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                          neatm_genome *g);
-int neat_mutate_remove_link(neatm_rng *rng, neatm_genome *g);
+/* Removes one link (not a fixed bias link); a source left unlinked goes to the extensions. */
+int neat_mutate_remove_link(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g);
+/* Every weight (bar fixed bias links) perturbed or redrawn (docs/model.md 6.19). */
 void neat_mutate_weights(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g);
+/* The independent scheme's mutations of a child (6.15). */
 void neat_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                  neatm_genome *g);
+
+/* The one-operator scheme (docs/model.md 6.21): the operators, the core's then the
+ * extensions', each drawn with its rate over their sum. */
+enum {
+    NEAT_OP_CROSSOVER,
+    NEAT_OP_WEIGHTS,
+    NEAT_OP_ADD_NODE,
+    NEAT_OP_ADD_LINK,
+    NEAT_OP_REMOVE_LINK,
+    NEAT_N_CORE_OPS
+};
+#define NEAT_MAX_EXTENSION_OPS 8
+#define NEAT_MAX_OPS (NEAT_N_CORE_OPS + NEAT_MAX_EXTENSION_OPS)
+/* The rates of the def's operators into rates (NEAT_MAX_OPS of room); returns how many. */
+int neat_operator_rates(const neatm_neat_def *def, double *rates);
+/* An index drawn with p rates[k] / sum (negative rates count as 0), or -1 if all are 0. */
+int neat_draw_operator(neatm_rng *rng, const double *rates, int n);
+/* Apply mutation operator op (not crossover) to g; 1 if it changed it. */
+int neat_apply_operator(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                        neatm_genome *g, int op);
+/* The weight operator: one row of the authors' table (1, 2, 3 links or a share of them,
+ * perturbed or redrawn). 1 if it changed a weight's gene. */
+int neat_mutate_weights_one_operator(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g);
 /* Child of a and b aligned by innovation number; disjoint and excess genes from the fitter
  * parent (chosen at random on equal fitness). */
 void neat_crossover(const neatm_neat_def *def, neatm_rng *rng, const neatm_genome *a,

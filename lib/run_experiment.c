@@ -445,7 +445,10 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
             rec->best_score = row->best_score;
         }
         rec->final_mean_fitness = row->mean_fitness;
-        int last = gen + 1 == spec->generations || (rec->solved && spec->stop_when_solved);
+        /* stop_at_fitness: the authors' runs stopped at a best score of 110 (Main.java:103). */
+        int reached = spec->stop_at_fitness > 0.0 && row->best_fitness >= spec->stop_at_fitness;
+        int last = gen + 1 == spec->generations || (rec->solved && spec->stop_when_solved) ||
+                   reached;
         for (int k = 0; k < roles && !last; k++)
             neatm_population_reproduce(role_population(&st, pop, k));
         double t1 = neatm_now();

@@ -1,5 +1,7 @@
 #include "spec_schema.h"
 #include "spec_internal.h"
+#include "neat_internal.h"
+#include "neatm/experiment.h"
 #include "sim_check.h"
 #include "util.h"
 
@@ -14,6 +16,8 @@
 static const char *const method_names[] = {"neat", "neatm", NULL};
 static const char *const bias_names[] = {"evolvable", "fixed", NULL};
 static const char *const normalize_names[] = {"neat", "none", NULL};
+static const char *const variation_names[] = {"independent", "one_operator", NULL};
+static const char *const scope_names[] = {"child", "gene", NULL};
 
 #define AT(field) offsetof(neatm_spec, field)
 
@@ -56,6 +60,10 @@ static const spec_key schema[] = {
      "Source: ours"},
     {"stop_when_solved", SPEC_BOOL, AT(stop_when_solved), 0, 0, 0, 0, NULL,
      "end a run at the first generation with a solution (XOR: every output right). Source: ours"},
+    {"stop_at_fitness", SPEC_DOUBLE, AT(stop_at_fitness), 0, 1e9, 0, 0, NULL,
+     "end a run after the first generation whose best genome's fitness (the task's, gathering: "
+     "normalised) is at least this; 0: never. Source: the authors' code (gathering: 110 of 120 "
+     "raw, 0.9167; Main.java:35, 103)"},
     /* How often a run saves its state; results do not depend on it (a resume may change it). */
     {"checkpoint_generations", SPEC_INT, AT(checkpoint_generations), 0, MAX_GENERATIONS, 0, 0,
      NULL,
@@ -134,6 +142,35 @@ static const spec_key schema[] = {
      "probability per offspring of an add-link mutation. Source: Table I (0.1)"},
     {"neat.remove_link", SPEC_DOUBLE, AT(neat.remove_link), 0, 1, 0, 0, NULL,
      "probability per offspring of removing a link. Source: Table I (\"add or remove\" 0.1)"},
+    {"neat.weight_mutation_scope", SPEC_ENUM, AT(neat.weight_mutation_scope), 0, 0, 0, 0,
+     scope_names,
+     "what neat.weight_mutation is the probability of (neat.variation: independent): child: all "
+     "of a child's weights at once, none after a structural change; gene: each weight of each "
+     "child by itself, structural change or not. Source: child: NEAT's code; gene: II-B (\"each "
+     "gene in each genotype with a given probability\")"},
+    {"neat.variation", SPEC_ENUM, AT(neat.variation), 0, 0, 0, 0, variation_names,
+     "independent: a child is a crossover or a copy, then mutated by each operator with its "
+     "own probability (neat.add_node, ...); one_operator: a child comes from exactly one "
+     "operator, drawn by the rates neat.rate_* (neatm.rate_* for method neatm) over their sum, "
+     "and a crossover child is not mutated. Source: independent: NEAT, II-B; one_operator: the "
+     "authors' code (Encog; NEATUtil.java:77-81, NEATMUtil.java:98-146)"},
+    {"neat.rate_crossover", SPEC_DOUBLE, AT(neat.rate_crossover), 0, 1, 0, 0, NULL,
+     "one_operator: rate of crossover (not in a species of one). Source: the authors' code "
+     "(NEATUtil.java:77, 0.5)"},
+    {"neat.rate_weights", SPEC_DOUBLE, AT(neat.rate_weights), 0, 1, 0, 0, NULL,
+     "one_operator: rate of the weight operator (1, 2 or 3 links or a share of them, perturbed "
+     "by N(0, 0.004) or N(0, 0.2), or redrawn from neat.weight_init; docs/model.md 6.21). "
+     "Source: the authors' code (NEATUtil.java:49-78, 0.493)"},
+    {"neat.rate_add_node", SPEC_DOUBLE, AT(neat.rate_add_node), 0, 1, 0, 0, NULL,
+     "one_operator: rate of add node. Source: the authors' code (NEATUtil.java:79, 0.001)"},
+    {"neat.rate_add_link", SPEC_DOUBLE, AT(neat.rate_add_link), 0, 1, 0, 0, NULL,
+     "one_operator: rate of add link. Source: the authors' code (NEATUtil.java:80, 0.005)"},
+    {"neat.rate_remove_link", SPEC_DOUBLE, AT(neat.rate_remove_link), 0, 1, 0, 0, NULL,
+     "one_operator: rate of remove link. Source: the authors' code (NEATUtil.java:81, 0.001)"},
+    {"neat.weight_proportion", SPEC_DOUBLE, AT(neat.weight_proportion), 0, 1, 0, 0, NULL,
+     "one_operator: the share of links the weight operator's N(0, 0.004) proportion row "
+     "perturbs, each with this probability (one if none). Source: the authors' code "
+     "(NEATUtil.java:56, 0.02)"},
     {"neat.slope", SPEC_DOUBLE, AT(neat.slope), 0, 1e6, 1, 0, NULL,
      "steepness of the sigmoid 1 / (1 + exp(-slope x)) of every node. Source: NEAT (4.9)"},
     {"neat.recurrent", SPEC_BOOL, AT(neat.recurrent), 0, 0, 0, 0, NULL,
@@ -524,6 +561,34 @@ static void report_task_problem(void *ctx, const char *const *keys, const char *
     report_keys(tp->where, keys, tp->diag, "%s", message);
 }
 
+/* One-operator variation draws a child's operator by the rates of its method's def (the
+ * task may set its own for a method, as gathering does for neatm): some must be above 0. */
+static void check_operator_rates(const neatm_spec *spec, const spec_where *where,
+                                 neatm_diag *diag)
+{
+    static const char *const rate_keys[] = {
+        "neat.variation", "neat.rate_crossover", "neat.rate_weights", "neat.rate_add_node",
+        "neat.rate_add_link", "neat.rate_remove_link", "neatm.rate_crossover",
+        "neatm.rate_weights", "neatm.rate_add_node", "neatm.rate_add_link",
+        "neatm.rate_remove_link", "neatm.rate_position", "neatm.rate_fov_range",
+        "neatm.rate_number", NULL};
+    if (spec->neat.variation != NEATM_VARIATION_ONE_OPERATOR)
+        return;
+    for (int m = 0; m < spec->n_methods; m++) {
+        neatm_neat_def def = neatm_experiment_def(spec, spec->methods[m]);
+        double rates[NEAT_MAX_OPS], sum = 0.0;
+        int n = neat_operator_rates(&def, rates);
+        for (int k = 0; k < n; k++)
+            sum += rates[k];
+        if (sum > 0.0)
+            continue;
+        report_keys(where, rate_keys, diag,
+                    "neat.variation one_operator: every operator rate of method %s is 0: set "
+                    "one of %s.rate_* above 0", neatm_method_name(spec->methods[m]),
+                    spec->methods[m] == NEATM_METHOD_NEATM ? "neatm" : "neat");
+    }
+}
+
 void spec_schema_check(const neatm_spec *spec, const spec_where *where, neatm_diag *diag)
 {
     static const char *const method_keys[] = {"methods", "task", NULL};
@@ -537,6 +602,7 @@ void spec_schema_check(const neatm_spec *spec, const spec_where *where, neatm_di
         report_keys(where, weight_keys, diag,
                     "neat.weight_min (%g) must be below neat.weight_max (%g)",
                     spec->neat.weight_min, spec->neat.weight_max);
+    check_operator_rates(spec, where, diag);
     /* The task's rules between its keys (each key alone is in range by now). */
     if (spec->task->check) {
         task_problem tp = {where, diag};

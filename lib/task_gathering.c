@@ -109,6 +109,7 @@ static const char *const sensing_names[] = {"snapshot", "sequential", NULL}; /* 
 static const char *const ir_response_names[] = {"inverse_square", "gamma", NULL};
 static const char *const grip_names[] = {"any", "ahead", NULL};              /* neatm_grip */
 static const char *const layouts_names[] = {"per_generation", "per_run", NULL}; /* neatm_layouts */
+static const char *const remove_sensor_names[] = {"operator", "unlinked", NULL};
 
 #define AT(field) offsetof(neatm_gathering_params, field)
 /* Lifetimes per genome per generation, each a slot of the generation's results: with the
@@ -280,6 +281,41 @@ static const neatm_param params[] = {
      "ours)"},
     {"neatm.range_max", NEATM_PARAM_DOUBLE, AT(neatm.range_max), SIM_LIMIT_RANGE, NULL,
      "longest sensor range, in arena units. Source: Table I (1)"},
+    {"neatm.remove_sensor", NEATM_PARAM_ENUM, AT(neatm.remove_sensor), 0, 0, 0, 0,
+     remove_sensor_names,
+     "operator: the number mutation removes a sensor half the time; unlinked: it only adds, and "
+     "a sensor goes when link removal leaves its input with no link (one always stays). Source: "
+     "operator: ours (II-D); unlinked: the authors' code (NEATMMutateRemoveLink.java:23-58)"},
+    {"neatm.new_sensor_linked", NEATM_PARAM_BOOL, AT(neatm.new_sensor_linked), 0, 0, 0, 0, NULL,
+     "a new sensor whose new_link_density draws made no link gets one to a random hidden or "
+     "output node. Source: the authors' code (NEATMMutateAddSensor.java:120-128)"},
+    {"neatm.rate_crossover", NEATM_PARAM_DOUBLE, AT(neatm_rate_crossover), 0, 1, 0, 0, NULL,
+     "neat.rate_crossover for method neatm (neat.variation: one_operator). Source: the authors' "
+     "code (NEATMUtil.java:98, 0.32)"},
+    {"neatm.rate_weights", NEATM_PARAM_DOUBLE, AT(neatm_rate_weights), 0, 1, 0, 0, NULL,
+     "neat.rate_weights for method neatm. Source: the authors' code (NEATMUtil.java:99, 0.375)"},
+    {"neatm.rate_add_node", NEATM_PARAM_DOUBLE, AT(neatm_rate_add_node), 0, 1, 0, 0, NULL,
+     "neat.rate_add_node for method neatm. Source: the authors' code (NEATMUtil.java:100, 0.05)"},
+    {"neatm.rate_add_link", NEATM_PARAM_DOUBLE, AT(neatm_rate_add_link), 0, 1, 0, 0, NULL,
+     "neat.rate_add_link for method neatm. Source: the authors' code (NEATMUtil.java:101, 0.05)"},
+    {"neatm.rate_remove_link", NEATM_PARAM_DOUBLE, AT(neatm_rate_remove_link), 0, 1, 0, 0, NULL,
+     "neat.rate_remove_link for method neatm. Source: the authors' code (NEATMUtil.java:102, "
+     "0.005)"},
+    {"neatm.weight_proportion", NEATM_PARAM_DOUBLE, AT(neatm_weight_proportion), 0, 1, 0, 0,
+     NULL,
+     "neat.weight_proportion for method neatm. Source: the authors' code (NEATMUtil.java:73, "
+     "0.004)"},
+    {"neatm.rate_position", NEATM_PARAM_DOUBLE, AT(neatm.rate_position), 0, 1, 0, 0, NULL,
+     "one_operator: rate of the position operator (1 or 2 sensors' bearings or orientations, "
+     "each by a draw of neatm.position_dist). Source: the authors' code (NEATMUtil.java:105-117, "
+     "0.1)"},
+    {"neatm.rate_fov_range", NEATM_PARAM_DOUBLE, AT(neatm.rate_fov_range), 0, 1, 0, 0, NULL,
+     "one_operator: rate of the FOV/range operator (one type's FOV or range, one draw of "
+     "neatm.fov_range_dist). Source: the authors' code (NEATMUtil.java:120-134, 0.05)"},
+    {"neatm.rate_number", NEATM_PARAM_DOUBLE, AT(neatm.rate_number), 0, 1, 0, 0, NULL,
+     "one_operator: rate of the number operator (add a sensor; with neatm.remove_sensor: "
+     "operator, add or remove 50/50). Source: the authors' code (NEATMUtil.java:137-146, 0.05, "
+     "add only)"},
     {"neatm.c4", NEATM_PARAM_DOUBLE, AT(neatm.c4), 0, 1e6, 0, 0, NULL,
      "compatibility coefficient of the sensors' bearing differences (equation 1). Source: Table "
      "I"},
@@ -307,6 +343,13 @@ static void gathering_defaults(void *params_)
     p->neatm = neatm_default_morph_def();
     p->neatm_initial_density = 0.5;
     p->roles = 1;
+    /* The authors' NEAT-M table (NEATMUtil.java:73, 98-102). */
+    p->neatm_rate_crossover = 0.32;
+    p->neatm_rate_weights = 0.375;
+    p->neatm_rate_add_node = 0.05;
+    p->neatm_rate_add_link = 0.05;
+    p->neatm_rate_remove_link = 0.005;
+    p->neatm_weight_proportion = 0.004;
 }
 
 static void report(neatm_spec_problem_fn problem, void *ctx, const char *const *keys,
@@ -390,6 +433,13 @@ static void gathering_configure(const void *params_, neatm_method method, neatm_
     if (method == NEATM_METHOD_NEATM) {
         def->morph.mode = NEATM_MORPH_EVOLVE;
         def->initial_density = p->neatm_initial_density;
+        /* NEAT-M's own rates of the network's operators (one-operator variation). */
+        def->rate_crossover = p->neatm_rate_crossover;
+        def->rate_weights = p->neatm_rate_weights;
+        def->rate_add_node = p->neatm_rate_add_node;
+        def->rate_add_link = p->neatm_rate_add_link;
+        def->rate_remove_link = p->neatm_rate_remove_link;
+        def->weight_proportion = p->neatm_weight_proportion;
         return;
     }
     neatm_morphology body = neatm_fixed_morphology(&p->fixed_body);

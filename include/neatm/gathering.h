@@ -34,6 +34,10 @@ typedef struct neatm_gathering_params {
     neatm_morph_def neatm;   /* NEAT-M's operators (its mode is set per method) */
     double neatm_initial_density; /* NEAT-M start links; NEAT starts fully connected */
     int roles;               /* team.roles: robot i plays role i % roles (docs/model.md 11) */
+    /* NEAT-M's rates of the network's operators under neat.variation one_operator, in place
+     * of the neat.rate_* (and its weight_proportion): the authors' NEAT-M table. */
+    double neatm_rate_crossover, neatm_rate_weights, neatm_rate_add_node, neatm_rate_add_link,
+        neatm_rate_remove_link, neatm_weight_proportion;
 } neatm_gathering_params;
 
 /* The gathering parameters of a spec, or NULL if its task is another. */

@@ -19,6 +19,26 @@ typedef enum neatm_normalize {
     NEATM_NORMALIZE_NONE = 1
 } neatm_normalize;
 
+/* How a child is varied (docs/model.md 6.13, 6.21). */
+typedef enum neatm_variation {
+    NEATM_VARIATION_INDEPENDENT = 0, /* crossover, then each operator with its own probability */
+    NEATM_VARIATION_ONE_OPERATOR = 1 /* exactly one operator, drawn by the rates (Encog's) */
+} neatm_variation;
+
+/* What neat.weight_mutation is the probability of (docs/model.md 6.19). */
+typedef enum neatm_weight_scope {
+    NEATM_WEIGHT_SCOPE_CHILD = 0, /* all of a child's weights at once, none after a structural
+                                   * change (NEAT's code) */
+    NEATM_WEIGHT_SCOPE_GENE = 1   /* each weight of each child by itself (paper II-B) */
+} neatm_weight_scope;
+
+/* How a sensor leaves a body (docs/model.md 7.8). */
+typedef enum neatm_remove_sensor {
+    NEATM_REMOVE_SENSOR_OPERATOR = 0, /* the number mutation removes one half the time */
+    NEATM_REMOVE_SENSOR_UNLINKED = 1  /* when link removal leaves its input unlinked (the
+                                       * authors' code) */
+} neatm_remove_sensor;
+
 typedef enum neatm_morph_mode {
     NEATM_MORPH_NONE = 0,     /* no sensor genes (XOR, your own tasks) */
     NEATM_MORPH_FIXED = 1,    /* sensor genes copied from `fixed`, never mutated (NEAT) */
@@ -41,6 +61,11 @@ typedef struct neatm_morph_def {
     double min_spacing;          /* radians of rim between a new sensor and the others */
     double fov_min, fov_max, range_min, range_max;
     double c4, c5, c6, c7;       /* bearing, orientation, range, FOV coefficients */
+    neatm_remove_sensor remove_sensor;
+    int new_sensor_linked;       /* a new sensor always gets at least one link */
+    /* One-operator variation: the body's operators' rates (beside the network's, in the
+     * NEAT def), normalised with them by their sum. */
+    double rate_position, rate_fov_range, rate_number;
     int n_fixed;                 /* FIXED mode: the body */
     struct {
         int type;
@@ -80,6 +105,13 @@ typedef struct neatm_neat_def {
     double mate_only;            /* fraction of crossover offspring left unmutated */
     double interspecies;         /* probability a mate comes from another species */
     double add_node, add_link, remove_link;
+    neatm_weight_scope weight_mutation_scope;
+    neatm_variation variation;
+    /* One-operator variation: the rate of each operator, normalised by their sum with the
+     * body's (morph.rate_*); weight_proportion is the share of links the weight operator's
+     * small-sigma proportion row perturbs (docs/model.md 6.21). */
+    double rate_crossover, rate_weights, rate_add_node, rate_add_link, rate_remove_link;
+    double weight_proportion;
     double slope;                /* sigmoid steepness */
     int recurrent;               /* links may form cycles; networks keep state (NEAT paper 5.2) */
     neatm_morph_def morph;       /* mode NONE unless a task has a body */

@@ -34,6 +34,7 @@ typedef struct neatm_spec {
     uint64_t seed;
     int threads;             /* 0: all cores */
     int stop_when_solved;    /* end a run at the first generation with a solution */
+    double stop_at_fitness;  /* end a run once a generation's best fitness reaches it; 0: not */
     int checkpoint_generations; /* a run's checkpoint every this many generations; 0: not */
     double checkpoint_seconds;  /* also when this much wall time passed since the last; 0: not */
     neatm_neat_def neat;
