@@ -322,6 +322,221 @@ START_TEST(genome_file_keeps_the_body)
 }
 END_TEST
 
+/* Links from or to a node. */
+static int links_of(const neatm_genome *g, int node)
+{
+    int n = 0;
+    for (int c = 0; c < g->n_conns; c++)
+        n += g->src[c] == node || g->dst[c] == node;
+    return n;
+}
+
+static int has_sensor(const neatm_genome *g, int id)
+{
+    for (int s = 0; s < g->n_sensors; s++)
+        if (g->sensors[s].id == id)
+            return 1;
+    return 0;
+}
+
+START_TEST(remove_sensor_unlinked_removes_a_sensor_exactly_when_its_last_link_goes)
+{
+    /* The authors' rule: with remove_sensor unlinked a sensor goes when link removal takes
+     * its input's last link (and only then: a sensor that never had a link stays), one
+     * always stays, and the number mutation only adds. With remove_sensor operator, link
+     * removal never takes a sensor. */
+    for (int mode = 0; mode < 2; mode++) {
+        neatm_neat_def def = evolve_def();
+        def.morph.remove_sensor = mode ? NEATM_REMOVE_SENSOR_UNLINKED : NEATM_REMOVE_SENSOR_OPERATOR;
+        def.morph.min_spacing = 0.0;
+        def.morph.new_link_density = 0.5;
+        neatm_innovations t;
+        innovations_init(&t, 10);
+        t.next_ext_gene = 2;
+        neatm_rng rng = neatm_rng_seeded(40 + mode);
+        int removed = 0, kept_unlinked = 0;
+        for (int k = 0; k < 200; k++) {
+            neatm_genome *g = start(&def, &t, &rng);
+            for (int i = 0; i < 4; i++)
+                morph_add_sensor(&def, &t, &rng, g);
+            neatm_genome *before = neatm_genome_create();
+            while (g->n_conns > 2) { /* the two fixed bias links stay */
+                neatm_genome_copy(before, g);
+                ck_assert(neat_mutate_remove_link(&def, &rng, g));
+                for (int s = 0; s < before->n_sensors; s++) {
+                    const neatm_sensor_gene *sg = &before->sensors[s];
+                    int lost_last = links_of(before, sg->node) > 0 && links_of(g, sg->node) == 0;
+                    int goes = mode && lost_last && before->n_sensors > 1;
+                    ck_assert_int_eq(has_sensor(g, sg->id), !goes);
+                    removed += goes;
+                    kept_unlinked += !has_sensor(g, sg->id) ? 0 : links_of(g, sg->node) == 0;
+                }
+                ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), g->n_sensors + 1);
+            }
+            neatm_genome_destroy(before);
+            int n = g->n_sensors;
+            for (int i = 0; i < 20; i++)
+                morph_mutate(&def, &t, &rng, g);
+            if (mode)
+                ck_assert_int_ge(g->n_sensors, n); /* no remove-sensor operator */
+            neatm_genome_destroy(g);
+        }
+        if (mode)
+            ck_assert_int_gt(removed, 200);
+        ck_assert_int_gt(kept_unlinked, 0);
+        innovations_free(&t);
+    }
+}
+END_TEST
+
+START_TEST(a_new_sensor_linked_always_gets_a_link)
+{
+    /* new_sensor_linked: a new sensor whose density draws made no link gets one (the
+     * authors' NEATMMutateAddSensor); without it, density 0 makes none. */
+    for (int linked = 0; linked < 2; linked++) {
+        neatm_neat_def def = evolve_def();
+        def.morph.new_link_density = 0.0;
+        def.morph.new_sensor_linked = linked;
+        def.morph.min_spacing = 0.0;
+        neatm_innovations t;
+        innovations_init(&t, 10);
+        neatm_rng rng = neatm_rng_seeded(12);
+        for (int k = 0; k < 100; k++) {
+            neatm_genome *g = start(&def, &t, &rng);
+            ck_assert(morph_add_sensor(&def, &t, &rng, g));
+            int node = g->sensors[g->n_sensors - 1].node;
+            ck_assert_int_eq(links_of(g, node), linked);
+            neatm_genome_destroy(g);
+        }
+        innovations_free(&t);
+    }
+}
+END_TEST
+
+START_TEST(the_position_operator_moves_one_or_two_sensors_one_way)
+{
+    /* The authors' position operator: 1 or 2 distinct sensors, all bearings or all
+     * orientations; both counts and both angles happen. */
+    neatm_neat_def def = evolve_def();
+    def.morph.min_spacing = 0.0;
+    neatm_innovations t;
+    innovations_init(&t, 10);
+    neatm_rng rng = neatm_rng_seeded(13);
+    int seen[3][2] = {{0}};
+    neatm_genome *g = start(&def, &t, &rng), *before = neatm_genome_create();
+    for (int i = 0; i < 3; i++)
+        morph_add_sensor(&def, &t, &rng, g);
+    for (int k = 0; k < 400; k++) {
+        neatm_genome_copy(before, g);
+        ck_assert(morph_mutate_positions(&def.morph, &rng, g));
+        int bearings = 0, orientations = 0;
+        for (int s = 0; s < g->n_sensors; s++) {
+            bearings += g->sensors[s].bearing != before->sensors[s].bearing;
+            orientations += g->sensors[s].orientation != before->sensors[s].orientation;
+        }
+        ck_assert_msg(!(bearings && orientations), "both angles moved");
+        int moved = bearings + orientations;
+        ck_assert_int_le(moved, 2);
+        seen[moved][bearings > 0]++;
+        ck_assert(!memcmp(g->fov, before->fov, sizeof g->fov));
+    }
+    /* A clamped orientation may not move: a few 0s and 1s of a 2 are fine. */
+    ck_assert_int_gt(seen[1][1], 50);
+    ck_assert_int_gt(seen[2][1], 50);
+    ck_assert_int_gt(seen[1][0] + seen[2][0], 100);
+    ck_assert_int_gt(seen[2][0], 20);
+    neatm_genome_destroy(g);
+    neatm_genome_destroy(before);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(one_operator_body_operators_change_only_the_body_and_follow_the_rates)
+{
+    /* NEAT-M under one_operator: the body's three operators follow the network's in the
+     * table; position and FOV/range change only sensor genes, the number operator adds
+     * (remove_sensor unlinked) a sensor and its links but no old weight. 16000 draws of the
+     * authors' eight rates: a chi-square below 40 with 7 degrees of freedom (fixed seed). */
+    neatm_neat_def def = evolve_def();
+    def.variation = NEATM_VARIATION_ONE_OPERATOR;
+    def.morph.remove_sensor = NEATM_REMOVE_SENSOR_UNLINKED;
+    def.morph.min_spacing = 0.0;
+    def.rate_crossover = 0.32;
+    def.rate_weights = 0.375;
+    def.rate_add_node = 0.05;
+    def.rate_add_link = 0.05;
+    def.rate_remove_link = 0.005;
+    double rates[NEAT_MAX_OPS];
+    int n = neat_operator_rates(&def, rates);
+    ck_assert_int_eq(n, NEAT_N_CORE_OPS + 3);
+    neatm_innovations t;
+    innovations_init(&t, 10);
+    t.next_ext_gene = 2;
+    neatm_rng rng = neatm_rng_seeded(14);
+    neatm_genome *parent = NULL, *child = neatm_genome_create();
+    enum { DRAWS = 16000 };
+    int count[NEAT_MAX_OPS] = {0};
+    for (int k = 0; k < DRAWS; k++) {
+        if (k % 200 == 0) {
+            neatm_genome_destroy(parent);
+            parent = start(&def, &t, &rng);
+        }
+        int op = neat_draw_operator(&rng, rates, n);
+        count[op]++;
+        if (op < NEAT_N_CORE_OPS)
+            continue;
+        neatm_genome_copy(child, parent);
+        neat_apply_operator(&def, &t, &rng, child, op);
+        int same_net = child->n_conns == parent->n_conns && child->n_nodes == parent->n_nodes;
+        for (int c = 0; same_net && c < parent->n_conns; c++)
+            same_net = child->weight[c] == parent->weight[c] && child->innov[c] == parent->innov[c];
+        if (op < NEAT_N_CORE_OPS + 2) {
+            ck_assert(same_net);
+        } else {
+            ck_assert_int_eq(child->n_sensors, parent->n_sensors + 1);
+            for (int c = 0; c < parent->n_conns; c++) /* old genes unchanged, in place */
+                ck_assert_double_eq(child->weight[c], parent->weight[c]);
+        }
+    }
+    double chi2 = 0.0;
+    for (int op = 0; op < n; op++) {
+        double expected = DRAWS * rates[op] / 1.0;
+        chi2 += (count[op] - expected) * (count[op] - expected) / expected;
+    }
+    ck_assert_msg(chi2 < 40.0, "chi-square %g", chi2);
+    neatm_genome_destroy(parent);
+    neatm_genome_destroy(child);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(a_fov_or_range_mutation_changes_the_whole_type_by_one_draw)
+{
+    /* FOV and range are genes of the type, not of a sensor (docs/model.md 7.5): one draw
+     * changes what every sensor of that type sees, and one value of one type only. */
+    neatm_neat_def def = evolve_def();
+    def.morph.min_spacing = 0.0;
+    def.morph.fov_range_dist = neatm_dist_make(NEATM_DIST_UNIFORM, 0.01, 0.01);
+    neatm_innovations t;
+    innovations_init(&t, 10);
+    neatm_rng rng = neatm_rng_seeded(15);
+    neatm_genome *g = start(&def, &t, &rng), *before = neatm_genome_create();
+    for (int k = 0; k < 100; k++) {
+        g->fov[0] = g->fov[1] = 1.0;
+        g->range[0] = g->range[1] = 0.5;
+        neatm_genome_copy(before, g);
+        morph_mutate_fov_range(&def.morph, &rng, g);
+        int changed = 0;
+        for (int ty = 0; ty < NEATM_SENSOR_TYPES; ty++)
+            changed += (g->fov[ty] != before->fov[ty]) + (g->range[ty] != before->range[ty]);
+        ck_assert_int_eq(changed, 1);
+    }
+    neatm_genome_destroy(g);
+    neatm_genome_destroy(before);
+    innovations_free(&t);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("morph");
@@ -336,6 +551,11 @@ int main(void)
     tcase_add_test(tc, equation_1_matches_hand_computation);
     tcase_add_test(tc, neat_never_changes_a_fixed_morphology);
     tcase_add_test(tc, genome_file_keeps_the_body);
+    tcase_add_test(tc, remove_sensor_unlinked_removes_a_sensor_exactly_when_its_last_link_goes);
+    tcase_add_test(tc, a_new_sensor_linked_always_gets_a_link);
+    tcase_add_test(tc, the_position_operator_moves_one_or_two_sensors_one_way);
+    tcase_add_test(tc, one_operator_body_operators_change_only_the_body_and_follow_the_rates);
+    tcase_add_test(tc, a_fov_or_range_mutation_changes_the_whole_type_by_one_draw);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

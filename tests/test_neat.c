@@ -743,6 +743,281 @@ START_TEST(fixed_bias_is_never_mutated)
 }
 END_TEST
 
+/* What a mutation changed between parent and child: the network's structure (its nodes, its
+ * genes by innovation, their enabled flags), the weights of the genes both have. */
+enum { CHANGED_STRUCTURE = 1, CHANGED_WEIGHTS = 2 };
+
+static int changes(const neatm_genome *parent, const neatm_genome *child)
+{
+    int kinds = 0;
+    if (parent->n_nodes != child->n_nodes || parent->n_conns != child->n_conns)
+        kinds |= CHANGED_STRUCTURE;
+    for (int i = 0; i < parent->n_conns; i++) {
+        int c = 0;
+        while (c < child->n_conns && child->innov[c] != parent->innov[i])
+            c++;
+        if (c == child->n_conns || child->enabled[c] != parent->enabled[i]) {
+            kinds |= CHANGED_STRUCTURE;
+            continue;
+        }
+        if (child->weight[c] != parent->weight[i])
+            kinds |= CHANGED_WEIGHTS;
+    }
+    return kinds;
+}
+
+/* A genome with some structure to mutate: 4 inputs, 2 outputs, a few splits. */
+static neatm_neat_def grown_def(void)
+{
+    neatm_neat_def def = small_def();
+    def.n_inputs = 4;
+    def.n_outputs = 2;
+    def.weight_min = -1.0;
+    def.weight_max = 1.0;
+    def.weight_init = neatm_dist_make(NEATM_DIST_UNIFORM, -1.0, 1.0);
+    return def;
+}
+
+static void grow(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
+                 neatm_genome *g)
+{
+    neat_start_genome(def, t, rng, g);
+    for (int i = 0; i < 3; i++)
+        neat_mutate_add_node(def, t, rng, g);
+}
+
+START_TEST(one_operator_changes_one_kind_and_follows_the_rates)
+{
+    /* Each mutation operator of the one-operator scheme changes only its own kind of gene,
+     * and 20000 draws follow the rates: a chi-square below 30 with 4 degrees of freedom (a
+     * chance of 5e-6 for a right draw; the seed is fixed, so it never flakes), and an
+     * operator at rate 0 never happens. */
+    neatm_neat_def def = grown_def();
+    def.variation = NEATM_VARIATION_ONE_OPERATOR;
+    double rates[NEAT_MAX_OPS];
+    def.rate_crossover = 0.3;
+    def.rate_weights = 0.4;
+    def.rate_add_node = 0.2;
+    def.rate_add_link = 0.0;
+    def.rate_remove_link = 0.1;
+    int n = neat_operator_rates(&def, rates);
+    ck_assert_int_eq(n, NEAT_N_CORE_OPS); /* no body, no body operators */
+    neatm_innovations t;
+    innovations_init(&t, 7);
+    neatm_rng rng = neatm_rng_seeded(21);
+    neatm_genome *parent = neatm_genome_create(), *child = neatm_genome_create();
+    enum { DRAWS = 20000 };
+    int count[NEAT_MAX_OPS] = {0}, changed[NEAT_MAX_OPS] = {0};
+    for (int k = 0; k < DRAWS; k++) {
+        if (k % 100 == 0)
+            grow(&def, &t, &rng, parent);
+        int op = neat_draw_operator(&rng, rates, n);
+        count[op]++;
+        if (op == NEAT_OP_CROSSOVER)
+            continue;
+        neatm_genome_copy(child, parent);
+        neat_apply_operator(&def, &t, &rng, child, op);
+        int kinds = changes(parent, child);
+        int own = op == NEAT_OP_WEIGHTS ? CHANGED_WEIGHTS : CHANGED_STRUCTURE;
+        ck_assert_msg((kinds & ~own) == 0, "operator %d changed kinds %d", op, kinds);
+        changed[op] += kinds == own;
+    }
+    ck_assert_int_eq(count[NEAT_OP_ADD_LINK], 0);
+    double chi2 = 0.0;
+    for (int op = 0; op < n; op++) {
+        double expected = DRAWS * rates[op]; /* the rates sum to 1 here */
+        if (expected > 0)
+            chi2 += (count[op] - expected) * (count[op] - expected) / expected;
+    }
+    ck_assert_msg(chi2 < 30.0, "chi-square %g: the draws do not follow the rates", chi2);
+    /* And they do change something, nearly always. */
+    ck_assert_int_gt(changed[NEAT_OP_WEIGHTS], count[NEAT_OP_WEIGHTS] * 9 / 10);
+    ck_assert_int_gt(changed[NEAT_OP_ADD_NODE], count[NEAT_OP_ADD_NODE] * 9 / 10);
+    ck_assert_int_gt(changed[NEAT_OP_REMOVE_LINK], count[NEAT_OP_REMOVE_LINK] * 9 / 10);
+    neatm_genome_destroy(parent);
+    neatm_genome_destroy(child);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(the_weight_operator_changes_one_to_three_links_or_a_share)
+{
+    /* The authors' weight operator: 1, 2 or 3 links, or a share of them (at least one), each
+     * perturbed by a small Gaussian or redrawn; never a fixed bias link, always clamped. With
+     * 40 links and weight_proportion 0.5, the share rows change about 20. */
+    neatm_neat_def def = grown_def();
+    def.n_inputs = 19;
+    def.bias = NEATM_BIAS_FIXED;
+    def.weight_proportion = 0.5;
+    neatm_innovations t;
+    innovations_init(&t, 22);
+    neatm_rng rng = neatm_rng_seeded(8);
+    neatm_genome *parent = neatm_genome_create(), *child = neatm_genome_create();
+    neat_start_genome(&def, &t, &rng, parent);
+    int by_count[41] = {0};
+    for (int k = 0; k < 4000; k++) {
+        neatm_genome_copy(child, parent);
+        ck_assert(neat_mutate_weights_one_operator(&def, &rng, child));
+        int n = 0;
+        for (int c = 0; c < child->n_conns; c++) {
+            ck_assert_double_ge(child->weight[c], -1.0);
+            ck_assert_double_le(child->weight[c], 1.0);
+            if (child->frozen[c])
+                ck_assert_double_eq(child->weight[c], parent->weight[c]);
+            n += child->weight[c] != parent->weight[c];
+        }
+        ck_assert_int_le(n, 40);
+        by_count[n]++;
+    }
+    /* Rows of 1, 2, 3 links: 0.255 each (a redraw may hit no change, never in practice);
+     * the share rows 0.235: about 20 links (0.1125 of them at the 0.5 share). */
+    for (int n = 1; n <= 3; n++)
+        ck_assert_int_gt(by_count[n], 800);
+    int many = 0;
+    for (int n = 10; n <= 30; n++)
+        many += by_count[n];
+    ck_assert_int_gt(many, 300);
+    ck_assert_int_eq(by_count[0], 0);
+    neatm_genome_destroy(parent);
+    neatm_genome_destroy(child);
+    innovations_free(&t);
+}
+END_TEST
+
+START_TEST(one_operator_crossover_children_are_not_mutated)
+{
+    /* With only crossover (and no elitism), no generation makes a new gene or a new weight:
+     * every child's genes are its fitter parent's, each weight one of its parents'. */
+    neatm_neat_def def = small_def();
+    def.population = 60;
+    def.elitism_min_size = 1000;
+    def.variation = NEATM_VARIATION_ONE_OPERATOR;
+    def.rate_crossover = 1.0;
+    def.rate_weights = def.rate_add_node = def.rate_add_link = def.rate_remove_link = 0.0;
+    neatm_population *pop = neatm_population_create(&def, 9);
+    int64_t next_innov = pop->innovations.next_innov;
+    neatm_genome **before = malloc((size_t)def.population * sizeof *before);
+    for (int i = 0; i < def.population; i++)
+        before[i] = neatm_genome_create();
+    for (int gen = 0; gen < 5; gen++) {
+        neatm_population_evaluate(pop, eval_sum, NULL);
+        for (int i = 0; i < def.population; i++)
+            neatm_genome_copy(before[i], neatm_population_genome(pop, i));
+        neatm_population_reproduce(pop);
+        for (int i = 0; i < def.population; i++) {
+            const neatm_genome *g = neatm_population_genome(pop, i);
+            for (int c = 0; c < g->n_conns; c++) {
+                int seen = 0;
+                for (int j = 0; j < def.population && !seen; j++)
+                    for (int d = 0; d < before[j]->n_conns && !seen; d++)
+                        seen = before[j]->innov[d] == g->innov[c] &&
+                               before[j]->weight[d] == g->weight[c];
+                ck_assert_msg(seen, "a crossover child has a weight no parent had");
+            }
+        }
+    }
+    ck_assert_int_eq(pop->innovations.next_innov, next_innov);
+    for (int i = 0; i < def.population; i++)
+        neatm_genome_destroy(before[i]);
+    free(before);
+    neatm_population_destroy(pop);
+}
+END_TEST
+
+START_TEST(one_operator_rates_at_zero_never_happen)
+{
+    /* Through the population: with only the weight operator, 20 generations add no node and
+     * no link, and the weights move; with every rate 0 the def is refused, naming why. */
+    neatm_neat_def def = small_def();
+    def.variation = NEATM_VARIATION_ONE_OPERATOR;
+    def.rate_crossover = def.rate_add_node = def.rate_add_link = def.rate_remove_link = 0.0;
+    def.rate_weights = 1.0;
+    neatm_population *pop = neatm_population_create(&def, 4);
+    int64_t next_innov = pop->innovations.next_innov;
+    neatm_genome *first = neatm_genome_create();
+    neatm_genome_copy(first, neatm_population_genome(pop, 0));
+    for (int gen = 0; gen < 20; gen++) {
+        neatm_population_evaluate(pop, eval_sum, NULL);
+        neatm_population_reproduce(pop);
+    }
+    int moved = 0;
+    for (int i = 0; i < neatm_population_size(pop); i++) {
+        const neatm_genome *g = neatm_population_genome(pop, i);
+        ck_assert_int_eq(g->n_nodes, first->n_nodes);
+        ck_assert_int_eq(g->n_conns, first->n_conns);
+        moved += changes(first, g) == CHANGED_WEIGHTS;
+    }
+    ck_assert_int_eq(pop->innovations.next_innov, next_innov);
+    ck_assert_int_gt(moved, neatm_population_size(pop) / 2);
+    neatm_population_destroy(pop);
+    neatm_genome_destroy(first);
+
+    char err[200];
+    def.rate_weights = 0.0;
+    ck_assert_ptr_null(neatm_population_create(&def, 4));
+    ck_assert_int_eq(neatm_neat_def_check(&def, err, sizeof err), -1);
+    ck_assert_msg(strstr(err, "one_operator") && strstr(err, "rate"), "%s", err);
+    def.variation = NEATM_VARIATION_INDEPENDENT; /* the rates matter only to one_operator */
+    ck_assert_int_eq(neatm_neat_def_check(&def, err, sizeof err), 0);
+}
+END_TEST
+
+START_TEST(weight_scope_gene_mutates_about_p_of_the_weights)
+{
+    /* Paper II-B: each weight of each child with p weight_mutation (0.1), a structural change
+     * or not: of 20400 weights about 2040 change (sd 43; 10%% +- 1.5%%), and children get a
+     * part of their weights changed. Scope child changes all or none, none after a split. */
+    neatm_neat_def def = small_def();
+    def.n_inputs = 50;
+    def.n_outputs = 2;
+    def.weight_mutation = 0.1;
+    def.add_node = def.add_link = def.remove_link = 0.0;
+    def.weight_mutation_scope = NEATM_WEIGHT_SCOPE_GENE;
+    neatm_innovations t;
+    innovations_init(&t, 53);
+    neatm_rng rng = neatm_rng_seeded(30);
+    neatm_genome *parent = neatm_genome_create(), *child = neatm_genome_create();
+    neat_start_genome(&def, &t, &rng, parent);
+    ck_assert_int_eq(parent->n_conns, 102);
+    int total = 0, partial = 0;
+    for (int k = 0; k < 200; k++) {
+        neatm_genome_copy(child, parent);
+        neat_mutate(&def, &t, &rng, child);
+        int n = 0;
+        for (int c = 0; c < child->n_conns; c++)
+            n += child->weight[c] != parent->weight[c];
+        total += n;
+        partial += n > 0 && n < child->n_conns;
+    }
+    ck_assert_int_gt(total, 1734);
+    ck_assert_int_lt(total, 2346);
+    ck_assert_int_gt(partial, 190);
+    /* After a split, gene scope still mutates the old weights. */
+    def.add_node = 1.0;
+    int after_split = 0;
+    for (int k = 0; k < 50; k++) {
+        neatm_genome_copy(child, parent);
+        neat_mutate(&def, &t, &rng, child);
+        after_split += (changes(parent, child) & CHANGED_WEIGHTS) != 0;
+    }
+    ck_assert_int_gt(after_split, 40);
+    /* Scope child: every weight or none. */
+    def.add_node = 0.0;
+    def.weight_mutation_scope = NEATM_WEIGHT_SCOPE_CHILD;
+    for (int k = 0; k < 200; k++) {
+        neatm_genome_copy(child, parent);
+        neat_mutate(&def, &t, &rng, child);
+        int n = 0;
+        for (int c = 0; c < child->n_conns; c++)
+            n += child->weight[c] != parent->weight[c];
+        ck_assert_msg(n == 0 || n > 95, "scope child changed %d of 102 weights", n);
+    }
+    neatm_genome_destroy(parent);
+    neatm_genome_destroy(child);
+    innovations_free(&t);
+}
+END_TEST
+
 /* One bad field per case, and a word of what the check must say about it. */
 static const char *break_def(neatm_neat_def *def, int how)
 {
@@ -765,6 +1040,15 @@ static const char *break_def(neatm_neat_def *def, int how)
         return "start sensors";
     case 12: def->morph.mode = NEATM_MORPH_EVOLVE; def->morph.add_ir = -0.1; return "add_ir";
     case 13: def->morph.mode = NEATM_MORPH_FIXED; def->morph.n_fixed = 0; return "fixed body";
+    case 14: def->variation = (neatm_variation)7; return "variation";
+    case 15: def->weight_mutation_scope = (neatm_weight_scope)2; return "weight_mutation_scope";
+    case 16: def->rate_add_node = -0.5; return "rate_add_node";
+    case 17: def->weight_proportion = NAN; return "weight_proportion";
+    case 18:
+        def->morph.mode = NEATM_MORPH_EVOLVE;
+        def->morph.remove_sensor = (neatm_remove_sensor)5;
+        return "remove_sensor";
+    case 19: def->morph.mode = NEATM_MORPH_EVOLVE; def->morph.rate_number = 2.0; return "rate_number";
     default: return NULL;
     }
 }
@@ -822,6 +1106,11 @@ int main(void)
     tcase_add_test(tc, add_link_never_starts_at_an_output);
     tcase_add_test(tc, a_structural_mutation_leaves_the_weights);
     tcase_add_test(tc, fixed_bias_is_never_mutated);
+    tcase_add_test(tc, one_operator_changes_one_kind_and_follows_the_rates);
+    tcase_add_test(tc, the_weight_operator_changes_one_to_three_links_or_a_share);
+    tcase_add_test(tc, one_operator_crossover_children_are_not_mutated);
+    tcase_add_test(tc, one_operator_rates_at_zero_never_happen);
+    tcase_add_test(tc, weight_scope_gene_mutates_about_p_of_the_weights);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

@@ -183,6 +183,60 @@ START_TEST(a_resumed_run_equals_an_uninterrupted_one)
 }
 END_TEST
 
+/* Column best_fitness (the second) of each row of a run's generations.csv; returns rows. */
+static int best_fitness_column(const char *dir, const char *run, double *out, int max)
+{
+    char leaf[128];
+    snprintf(leaf, sizeof leaf, "%s/generations.csv", run);
+    char *path = path_in(dir, leaf), *text = read_text(path);
+    ck_assert_msg(text != NULL, "missing %s", leaf);
+    int n = 0;
+    char *line = strchr(text, '\n'); /* past the header */
+    while (line && line[1] && n < max) {
+        char *comma = strchr(line + 1, ',');
+        out[n++] = strtod(comma + 1, NULL);
+        line = strchr(line + 1, '\n');
+    }
+    free(text);
+    free(path);
+    return n;
+}
+
+START_TEST(stop_at_fitness_stops_at_the_first_generation_that_reaches_it_and_resumes)
+{
+    /* A threshold met first at generation g ends the run after g, with the rows of the
+     * unstopped run up to g; stopped before g and resumed, it ends the same. 0 never stops. */
+    char *root = make_temp_dir(), message[1024];
+    char *whole = path_in(root, "whole"), *stopped = path_in(root, "stopped");
+    neatm_spec spec = xor_spec();
+    spec.runs = 1;
+    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_RUN_OK);
+    double best[12];
+    ck_assert_int_eq(best_fitness_column(whole, "neat/run-00", best, 12), 12);
+    spec.stop_at_fitness = best[7];
+    int g = 0;
+    while (best[g] < spec.stop_at_fitness)
+        g++;
+    ck_assert_int_ge(g, 2); /* XOR's best climbs: there is a generation to resume from */
+    ck_assert_int_eq(run(&spec, stopped, NULL, 0, message), NEATM_RUN_OK);
+    double got[12];
+    ck_assert_int_eq(best_fitness_column(stopped, "neat/run-00", got, 12), g + 1);
+    for (int i = 0; i <= g; i++)
+        ck_assert_double_eq(got[i], best[i]);
+
+    char *split = path_in(root, "split");
+    stopper s = {0, 0, g - 1};
+    ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, split, NULL, 1, message), NEATM_RUN_OK);
+    assert_same_run(stopped, split, "neat/run-00");
+    free(split);
+    free(whole);
+    free(stopped);
+    remove_tree(root);
+    free(root);
+}
+END_TEST
+
 START_TEST(gathering_with_bodies_resumes_exactly)
 {
     char *root = make_temp_dir(), message[1024];
@@ -821,6 +875,7 @@ int main(void)
     TCase *tc = tcase_create("resume");
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, a_resumed_run_equals_an_uninterrupted_one);
+    tcase_add_test(tc, stop_at_fitness_stops_at_the_first_generation_that_reaches_it_and_resumes);
     tcase_add_test(tc, gathering_with_bodies_resumes_exactly);
     tcase_add_test(tc, broken_checkpoints_are_refused_with_a_reason);
     tcase_add_test(tc, a_changed_spec_is_refused_naming_the_change);

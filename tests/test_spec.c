@@ -480,6 +480,62 @@ START_TEST(checks_of_several_keys_point_at_one_of_them)
 }
 END_TEST
 
+START_TEST(the_variation_keys_land_in_the_defs_and_bad_values_are_refused)
+{
+    /* The authors' scheme as spec keys: neat.* for NEAT, neatm.* in place of them for NEAT-M
+     * (gathering), and each bad value refused, naming its key. */
+    neatm_spec s;
+    neatm_diag d = load("task: gathering\nmethods: [neatm, neat]\nstop_at_fitness: 0.9167\n"
+                        "neat:\n  variation: one_operator\n  weight_mutation_scope: gene\n"
+                        "  rate_crossover: 0.5\n  rate_add_node: 0.25\n"
+                        "neatm:\n  rate_crossover: 0.32\n  rate_add_node: 0.05\n"
+                        "  weight_proportion: 0.004\n  rate_number: 0.07\n"
+                        "  remove_sensor: unlinked\n  new_sensor_linked: true\n",
+                        &s);
+    ck_assert_int_eq(d.count, 0);
+    ck_assert_double_eq(s.stop_at_fitness, 0.9167);
+    neatm_neat_def neatm = neatm_experiment_def(&s, NEATM_METHOD_NEATM);
+    neatm_neat_def neat = neatm_experiment_def(&s, NEATM_METHOD_NEAT);
+    ck_assert_int_eq(neatm.variation, NEATM_VARIATION_ONE_OPERATOR);
+    ck_assert_int_eq(neat.weight_mutation_scope, NEATM_WEIGHT_SCOPE_GENE);
+    ck_assert_double_eq(neat.rate_crossover, 0.5);
+    ck_assert_double_eq(neat.rate_add_node, 0.25);
+    ck_assert_double_eq(neat.weight_proportion, 0.02);
+    ck_assert_double_eq(neatm.rate_crossover, 0.32);
+    ck_assert_double_eq(neatm.rate_add_node, 0.05);
+    ck_assert_double_eq(neatm.rate_weights, 0.375);
+    ck_assert_double_eq(neatm.weight_proportion, 0.004);
+    ck_assert_double_eq(neatm.morph.rate_number, 0.07);
+    ck_assert_int_eq(neatm.morph.remove_sensor, NEATM_REMOVE_SENSOR_UNLINKED);
+    ck_assert_int_eq(neatm.morph.new_sensor_linked, 1);
+    ck_assert_int_eq(neatm_neat_def_check(&neatm, NULL, 0), 0);
+    ck_assert_int_eq(neatm_neat_def_check(&neat, NULL, 0), 0);
+    /* The defaults: today's scheme. */
+    neatm_spec dflt = neatm_default_spec();
+    ck_assert_int_eq(dflt.neat.variation, NEATM_VARIATION_INDEPENDENT);
+    ck_assert_int_eq(dflt.neat.weight_mutation_scope, NEATM_WEIGHT_SCOPE_CHILD);
+    ck_assert_double_eq(dflt.stop_at_fitness, 0.0);
+
+    expect_error("neat:\n  variation: one\n", 2, 14, "not a valid value for neat.variation");
+    expect_error("neat:\n  weight_mutation_scope: all\n", 2, 26,
+                 "not a valid value for neat.weight_mutation_scope");
+    expect_error("neat:\n  rate_weights: 1.5\n", 2, 17, "neat.rate_weights = 1.5 is out of range");
+    expect_error("neat:\n  weight_proportion: -0.1\n", 2, 22, "neat.weight_proportion");
+    expect_error("stop_at_fitness: -1\n", 1, 18, "stop_at_fitness = -1 is out of range");
+    expect_error("task: gathering\nneatm:\n  remove_sensor: never\n", 3, 18,
+                 "not a valid value for neatm.remove_sensor");
+    expect_error("task: gathering\nneatm:\n  rate_position: 2\n", 3, 18, "neatm.rate_position");
+    expect_error("neat:\n  variation: one_operator\n  rate_crossover: 0\n  rate_weights: 0\n"
+                 "  rate_add_node: 0\n  rate_add_link: 0\n  rate_remove_link: 0\n",
+                 2, 14, "every operator rate of method neat is 0");
+    expect_error("task: gathering\nmethods: [neatm]\nneat:\n  variation: one_operator\n"
+                 "neatm:\n  rate_crossover: 0\n  rate_weights: 0\n  rate_add_node: 0\n"
+                 "  rate_add_link: 0\n  rate_remove_link: 0\n  rate_position: 0\n"
+                 "  rate_fov_range: 0\n  rate_number: 0\n",
+                 4, 14, "set one of neatm.rate_* above 0");
+}
+END_TEST
+
 START_TEST(tasks_are_named_and_own_their_keys)
 {
     /* An unknown task is an error naming the known ones (it used to become XOR). */
@@ -615,6 +671,7 @@ int main(void)
     tcase_add_test(tc, includes_cannot_multiply_the_files_read);
     tcase_add_test(tc, limits_admit_only_what_can_run);
     tcase_add_test(tc, checks_of_several_keys_point_at_one_of_them);
+    tcase_add_test(tc, the_variation_keys_land_in_the_defs_and_bad_values_are_refused);
     tcase_add_test(tc, tasks_are_named_and_own_their_keys);
     tcase_add_test(tc, registering_a_task_checks_it);
     tcase_add_test(tc, set_values_are_reported_at_their_column);
