@@ -331,6 +331,17 @@ static int links_of(const neatm_genome *g, int node)
     return n;
 }
 
+/* Does g still have before's (only) link from or to node? */
+static int still_has_link_of(const neatm_genome *g, const neatm_genome *before, int node)
+{
+    for (int c = 0; c < before->n_conns; c++)
+        if (before->src[c] == node || before->dst[c] == node)
+            for (int d = 0; d < g->n_conns; d++)
+                if (g->innov[d] == before->innov[c])
+                    return 1;
+    return 0;
+}
+
 static int has_sensor(const neatm_genome *g, int id)
 {
     for (int s = 0; s < g->n_sensors; s++)
@@ -363,9 +374,11 @@ START_TEST(remove_sensor_unlinked_removes_a_sensor_exactly_when_its_last_link_go
             while (g->n_conns > 2) { /* the two fixed bias links stay */
                 neatm_genome_copy(before, g);
                 ck_assert(neat_mutate_remove_link(&def, &rng, g));
+                /* One link goes, and only it: a sensor goes only with no links left. */
+                ck_assert_int_eq(g->n_conns, before->n_conns - 1);
                 for (int s = 0; s < before->n_sensors; s++) {
                     const neatm_sensor_gene *sg = &before->sensors[s];
-                    int lost_last = links_of(before, sg->node) > 0 && links_of(g, sg->node) == 0;
+                    int lost_last = links_of(before, sg->node) == 1 && !still_has_link_of(g, before, sg->node);
                     int goes = mode && lost_last && before->n_sensors > 1;
                     ck_assert_int_eq(has_sensor(g, sg->id), !goes);
                     removed += goes;
@@ -498,10 +511,15 @@ START_TEST(one_operator_body_operators_change_only_the_body_and_follow_the_rates
                 ck_assert_double_eq(child->weight[c], parent->weight[c]);
         }
     }
+    /* The authors' table, NEATMUtil.java:98-146 (it sums to 1). */
+    static const double authors[] = {0.32, 0.375, 0.05, 0.05, 0.005, 0.1, 0.05, 0.05};
     double chi2 = 0.0;
     for (int op = 0; op < n; op++) {
-        double expected = DRAWS * rates[op] / 1.0;
+        double expected = DRAWS * authors[op];
         chi2 += (count[op] - expected) * (count[op] - expected) / expected;
+        /* And each alone within 5 standard deviations. */
+        ck_assert_msg(fabs(count[op] - expected) < 5 * sqrt(expected), "operator %d: %d draws, "
+                      "%g expected", op, count[op], expected);
     }
     ck_assert_msg(chi2 < 40.0, "chi-square %g", chi2);
     neatm_genome_destroy(parent);
