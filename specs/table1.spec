@@ -56,6 +56,7 @@ neat:
   stagnation: 15              # NEAT
   elitism_min_size: 5         # NEAT
   weight_mutation: 0.1        # T1: connection weight mutation probability
+  weight_mutation_scope: gene # II-B: "each gene in each genotype with a given probability"
   weight_perturb: 0.9         # NEAT: perturb, else replace
   weight_perturb_dist: gaussian(0, 0.2)  # II-B: Gaussian; sigma ours (weights live in [-1, 1])
   disable_inherit: 0.75       # NEAT
