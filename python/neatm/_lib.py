@@ -40,6 +40,8 @@ class MorphDef(ctypes.Structure):
         ("fov_min", c_double), ("fov_max", c_double),
         ("range_min", c_double), ("range_max", c_double),
         ("c4", c_double), ("c5", c_double), ("c6", c_double), ("c7", c_double),
+        ("remove_sensor", c_int), ("new_sensor_linked", c_int),
+        ("rate_position", c_double), ("rate_fov_range", c_double), ("rate_number", c_double),
         ("n_fixed", c_int), ("fixed", FixedSensor * MAX_SENSOR_GENES),
         ("fixed_fov", c_double * 2), ("fixed_range", c_double * 2),
     ]
@@ -58,6 +60,10 @@ class NeatDef(ctypes.Structure):
         ("weight_perturb_dist", Dist), ("disable_inherit", c_double),
         ("mutation_only", c_double), ("mate_only", c_double), ("interspecies", c_double),
         ("add_node", c_double), ("add_link", c_double), ("remove_link", c_double),
+        ("weight_mutation_scope", c_int), ("variation", c_int),
+        ("rate_crossover", c_double), ("rate_weights", c_double), ("rate_add_node", c_double),
+        ("rate_add_link", c_double), ("rate_remove_link", c_double),
+        ("weight_proportion", c_double),
         ("slope", c_double), ("recurrent", c_int), ("morph", MorphDef),
     ]
 
@@ -92,6 +98,7 @@ class Spec(ctypes.Structure):
         ("n_methods", c_int),
         ("methods", c_int * MAX_METHODS), ("runs", c_int), ("generations", c_int),
         ("seed", c_uint64), ("threads", c_int), ("stop_when_solved", c_int),
+        ("stop_at_fitness", c_double),
         ("checkpoint_generations", c_int), ("checkpoint_seconds", c_double),
         ("neat", NeatDef), ("task_params", TaskParams),
     ]
@@ -105,7 +112,10 @@ class FixedBody(ctypes.Structure):
 class GatheringParams(ctypes.Structure):
     _fields_ = [("epochs", c_int), ("layouts", c_int), ("fixed_body", FixedBody),
                 ("sim", SimDef), ("neatm", MorphDef),
-                ("neatm_initial_density", c_double), ("roles", c_int)]
+                ("neatm_initial_density", c_double), ("roles", c_int),
+                ("neatm_rate_crossover", c_double), ("neatm_rate_weights", c_double),
+                ("neatm_rate_add_node", c_double), ("neatm_rate_add_link", c_double),
+                ("neatm_rate_remove_link", c_double), ("neatm_weight_proportion", c_double)]
 
 
 class Diag(ctypes.Structure):
