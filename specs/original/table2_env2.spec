@@ -1,0 +1,7 @@
+# The paper's Table II, environment 2, under the authors' code's reading (table1.spec here).
+#   neatm run specs/original/table2_env2.spec     NEAT-M and NEAT, 20 runs of 250 generations
+include: table1.spec
+sim:
+  small_blocks: 5
+  medium_blocks: 5
+  large_blocks: 5
