@@ -8,9 +8,11 @@ specs/table2_env1.spec). Writes DIR/figure2.png (300 dpi), .svg and .pdf: box pl
 environment and method, of each run's average team fitness (the mean fitness of its last
 generation) and of its maximum (the best team's fitness), both normalised to [0, 1] as in
 equation (2); each run is a point over its box, and each environment is labelled with its block
-mix, the runs per method (n) and the t-test's p. Prints, and writes to DIR/table.md, our task
-performance beside the paper's and a two-tailed t-test per environment on both fitnesses,
-saying which method is better and whether significantly.
+mix, the runs per method (n) and Welch's p. Prints, and writes to DIR/table.md, our task
+performance beside the paper's and, per environment and fitness, the difference of the means
+with its 95% CI, Welch's t-test and the Mann-Whitney U test (two-tailed) and their p values
+after Holm's correction over the table's comparisons, saying which method is better and
+whether significantly (comparisons.py).
 """
 
 import argparse
@@ -21,10 +23,11 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
+import comparisons as st  # noqa: E402
 from plotting import COLORS, ORDER, plt, save_figure  # noqa: E402
 from results import METHOD_NAMES, PAPER, ResultsError, load  # noqa: E402
 
-SIGNIFICANCE = 0.05
+SIGNIFICANCE = st.SIGNIFICANCE
 MEASURES = [(0, "average", "Average team fitness"), (1, "maximum", "Maximum team fitness")]
 
 
@@ -40,27 +43,18 @@ def methods_of(exp):
 
 
 def compare(a, b):
-    """Two-tailed Student's t-test (Numerical Recipes' ttest, the paper's [13]) of NEAT-M's
-    runs a against NEAT's b: t and p (None when there is nothing to test), the method with
-    the higher mean, and the verdict: the better method if p < 0.05, else neither."""
-    higher = "NEAT-M" if a.mean() > b.mean() else "NEAT" if b.mean() > a.mean() else "equal"
-    if min(len(a), len(b)) < 2:
-        return {"t": None, "p": None, "higher": higher, "verdict": "n too small"}
-    if np.var(a) == 0 and np.var(b) == 0:
-        return {"t": None, "p": None, "higher": higher, "verdict": "no spread to test"}
-    t, p = stats.ttest_ind(a, b, equal_var=True)
-    verdict = higher if p < SIGNIFICANCE else "neither (not significant)"
-    return {"t": float(t), "p": float(p), "higher": higher, "verdict": verdict}
+    """NEAT-M's runs a against NEAT's b (comparisons.compare)."""
+    return st.compare(a, b)
 
 
 def plot_note(a, b):
     """n and p for the top of an environment's boxes."""
     c = compare(a, b)
     n = f"n = {len(a)}, {len(b)}"
-    if c["p"] is None:
-        return f"{n}\n{c['verdict']}"
-    star = " *" if c["p"] < SIGNIFICANCE else ""
-    return f"{n}\np = {c['p']:.2g}{star}"
+    if c["p_welch"] is None:
+        return f"{n}\n{c['why']}"
+    star = " *" if c["p_welch"] < SIGNIFICANCE else ""
+    return f"{n}\nWelch p = {c['p_welch']:.2g}{star}"
 
 
 def plot_panel(ax, experiments, which, title):
@@ -106,8 +100,9 @@ def figure(experiments):
                               markeredgecolor="black", markersize=4))
     fig.legend(handles, [METHOD_NAMES[m] for m in ORDER] + ["median", "one run"],
                loc="upper center", ncol=len(handles), frameon=False)
-    fig.text(0.5, -0.02, "n: runs per method (NEAT-M, NEAT); p: two-tailed t-test, "
-             "* p < 0.05. Boxes: quartiles; whiskers: 1.5 IQR.", ha="center", fontsize=8)
+    fig.text(0.5, -0.02, "n: runs per method (NEAT-M, NEAT); p: two-tailed Welch t-test, "
+             "uncorrected, * p < 0.05 (table.md: Holm-corrected, with Mann-Whitney). Boxes: "
+             "quartiles; whiskers: 1.5 IQR.", ha="center", fontsize=8)
     fig.tight_layout(rect=(0, 0, 1, 0.93))
     return fig
 
@@ -141,18 +136,29 @@ def table(experiments):
                 f"| {perf.max():.1f}% | {str(paper[0]) + '%' if paper else 'n/a'} "
                 f"| {best['best_generation'] if best else '?'} / "
                 f"{paper[1] if paper else 'n/a'} | {ir} + {len(sensors) - ir} | {hidden} |")
-    lines += ["", "| environment | fitness | NEAT-M mean | NEAT mean | t | p (two-tailed) "
-              "| higher mean | which is better (p < 0.05) |", "|---|---|---|---|---|---|---|---|"]
+    lines += ["", "| environment | fitness | NEAT-M mean | NEAT mean | difference (95% CI) "
+              "| Welch t | p Welch (Holm) | Mann-Whitney U | p MW (Holm) | higher mean "
+              "| which is better (both p < 0.05 after Holm) |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    rows = []
     for exp in experiments:
         if methods_of(exp) != ORDER:
             continue
         for which, name, _ in MEASURES:
             a, b = per_run(exp, "neatm")[which], per_run(exp, "neat")[which]
-            c = compare(a, b)
-            t = "-" if c["t"] is None else f"{c['t']:.2f}"
-            p = "-" if c["p"] is None else f"{c['p']:.3g}"
-            lines.append(f"| {exp.label} | {name} | {a.mean():.3f} | {b.mean():.3f} "
-                         f"| {t} | {p} | {c['higher']} | {c['verdict']} |")
+            rows.append((exp, name, a, b, compare(a, b)))
+    # Holm over the table: every Welch p and every Mann-Whitney p is one comparison.
+    welch = st.holm([c["p_welch"] for *_, c in rows])
+    mw = st.holm([c["p_mw"] for *_, c in rows])
+    fmt = lambda x: "-" if x is None else f"{x:.3g}"  # noqa: E731
+    for (exp, name, a, b, c), pw, pm in zip(rows, welch, mw):
+        ci = "-" if c["ci"] is None else f"{c['diff']:+.3f} ({c['ci'][0]:+.3f}, {c['ci'][1]:+.3f})"
+        t = "-" if c["t"] is None else f"{c['t']:.2f}"
+        raw = lambda p, q: "-" if p is None else f"{p:.3g} ({q:.3g})"  # noqa: E731
+        worst = None if pw is None else max(pw, pm)
+        lines.append(f"| {exp.label} | {name} | {a.mean():.3f} | {b.mean():.3f} | {ci} | {t} "
+                     f"| {raw(c['p_welch'], pw)} | {fmt(c['u'])} | {raw(c['p_mw'], pm)} "
+                     f"| {c['higher']} | {st.verdict(c, worst) if worst is not None else c['why']} |")
     return "\n".join(lines) + "\n"
 
 

@@ -63,11 +63,14 @@ FIGURE2_CAPTION = (
     "Figure 2 of the paper from these runs: per environment and method, each run's average "
     "team fitness (its last generation's mean) and maximum (its best team), normalised as in "
     "equation (2). Boxes: quartiles, black line: median, whiskers: 1.5 IQR, points: the runs. "
-    "n: runs per method (NEAT-M, NEAT); p: two-tailed Student's t-test, * p < 0.05.")
+    "n: runs per method (NEAT-M, NEAT); p: two-tailed Welch t-test, uncorrected, * p < 0.05.")
 TABLE_CAPTION = (
-    "Task performance beside the paper's (section VI), then the t-tests: the higher mean, and "
-    "which method is better at p < 0.05 (either way; 'neither' when not significant, "
-    "'n too small' with fewer than two runs a method).")
+    "Task performance beside the paper's (section VI), then per environment and fitness the "
+    "difference of the means (NEAT-M - NEAT) with its 95% confidence interval, Welch's t-test "
+    "and the Mann-Whitney U test, two-tailed, their p values raw and (in brackets) after Holm's "
+    "correction over every comparison of the table; a method is better when both corrected p "
+    "are below 0.05 (either way; 'neither' when not, 'n too small' with fewer than two runs a "
+    "method).")
 
 
 def sections(experiments, table_md):
@@ -79,7 +82,7 @@ def sections(experiments, table_md):
         ("h2", "Figure 2: fitness per environment"),
         ("img", ("figure2.png", "Figure 2: box plots of the runs' average and maximum fitness")),
         ("p", FIGURE2_CAPTION + " Also figure2.svg and figure2.pdf."),
-        ("h2", "Results beside the paper, and t-tests"),
+        ("h2", "Results beside the paper, and the tests"),
         ("p", TABLE_CAPTION),
         ("table", table_md),
         ("h2", "Learning curves"),

@@ -49,22 +49,54 @@ assert cells[5] == '%.1f%%' % max(perf), (cells, perf)
 "
 check "t-tests printed for both fitness measures" bash -c \
     "grep -c '^| env [13] | \(average\|maximum\) |' '$tmp/figure2.out' | grep -qx 4"
-check "the t-test is scipy's on the runs' values" python3 -c "
+check "the tests are scipy's Welch and Mann-Whitney on the runs' values, Holm-corrected" python3 -c "
 import json
 import numpy as np
 from scipy import stats
 s = json.load(open('$tmp/env3/summary.json'))
 a = [r['best_fitness'] for r in s['records'] if r['method'] == 'neatm']
 b = [r['best_fitness'] for r in s['records'] if r['method'] == 'neat']
-t, p = stats.ttest_ind(a, b)
+t, p = stats.ttest_ind(a, b, equal_var=False)
+u, q = stats.mannwhitneyu(a, b, alternative='two-sided')
 assert p == p, ('the runs do not differ: nothing is tested', a, b)
-row = [l for l in open('$tmp/fig/table.md') if l.startswith('| env 3 | maximum')][0]
-assert ('| %.2f | %.3g |' % (t, p)) in row, (row, t, p)
+rows = [l for l in open('$tmp/fig/table.md') if l.startswith('| env ') and ('| average |' in l or '| maximum |' in l)]
+assert len(rows) == 4, rows
+row = [l for l in rows if l.startswith('| env 3 | maximum')][0]
+cells = [c.strip() for c in row.split('|')]
+assert cells[6] == '%.2f' % t, (cells, t)
+# Holm over the table's four Welch p values (and, apart, its four Mann-Whitney ones), each
+# computed here from the runs: environments 1 and 3, average and maximum fitness.
+family = []
+for env in ('env1', 'env3'):
+    runs = json.load(open('$tmp/%s/summary.json' % env))['records']
+    for key in ('final_mean_fitness', 'best_fitness'):
+        x = [r[key] for r in runs if r['method'] == 'neatm']
+        y = [r[key] for r in runs if r['method'] == 'neat']
+        family.append(stats.ttest_ind(x, y, equal_var=False).pvalue)
+order = sorted(family)
+k = order.index(p)
+adjusted = max(min(1, (4 - j) * w) for j, w in enumerate(order[:k + 1]))
+assert cells[7] == '%.3g (%.3g)' % (p, adjusted), (cells[7], p, adjusted)
+assert cells[8] == '%.3g' % u and cells[9].startswith('%.3g (' % q), (cells, u, q)
+# The difference of the means and Welch's 95% interval around it.
+va, vb = np.var(a, ddof=1) / len(a), np.var(b, ddof=1) / len(b)
+df = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1))
+half = stats.t.ppf(0.975, df) * np.sqrt(va + vb)
+d = np.mean(a) - np.mean(b)
+assert cells[5] == '%+.3f (%+.3f, %+.3f)' % (d, d - half, d + half), (cells[5], d, half)
 # Which is better, said both ways: a significant NEAT win is not hidden behind a 'no'.
-want = ('neither (not significant)' if p >= 0.05 else
+worst = max(float(cells[7].split('(')[1].rstrip(')')), float(cells[9].split('(')[1].rstrip(')')))
+want = ('neither (not significant)' if worst >= 0.05 else
         'NEAT-M' if np.mean(a) > np.mean(b) else 'NEAT')
 assert row.rstrip().endswith('| %s |' % want), (row, want)
 "
+check "Holm's correction: the k-th smallest of m times m - k + 1, kept monotone" bash -c \
+    "cd '$src/analysis' && python3 -c \"
+import comparisons as c
+got = c.holm([0.01, 0.04, 0.03, None])
+assert [round(p, 12) if p is not None else None for p in got] == [0.03, 0.06, 0.06, None], got
+assert c.holm([0.5, 0.9]) == [1.0, 1.0]
+\""
 check "curves.py runs" python3 "$src/analysis/curves.py" "$tmp/env1" "$tmp/env3" --out "$tmp/fig"
 check "curves.py wrote the figure" test -s "$tmp/fig/curves.png"
 check "a folder that is not a results folder is refused" bash -c \
