@@ -112,6 +112,13 @@ static int check_layout(const neatm_sim_def *d, char *err, size_t err_size)
         check_zone_axis("zone_y0", d->zone_y0, "zone_y1", d->zone_y1, "height", d->height, err,
                         err_size))
         return -1;
+    /* Robots placed inside the zone must fit in it (docs/model.md 1.10). */
+    if (d->robots_in_zone && d->robots > 0 &&
+        (d->robot_diameter > d->zone_x1 - d->zone_x0 || d->robot_diameter > d->zone_y1 - d->zone_y0))
+        return neatm_error(err, err_size,
+                           "robots_in_zone: the zone (%g x %g) is narrower than a robot "
+                           "(robot_diameter = %g)",
+                           d->zone_x1 - d->zone_x0, d->zone_y1 - d->zone_y0, d->robot_diameter);
     double shorter = d->width < d->height ? d->width : d->height;
     if (d->robot_diameter > shorter)
         return neatm_error(err, err_size, "robot_diameter = %g does not fit the arena (%g x %g)",
@@ -141,7 +148,10 @@ int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size)
     return check_layout(def, err, err_size);
 }
 
-static const limit finite_limit = {SIM_LIMIT_FINITE};
+/* The limits sim.h documents, as the genome reader holds them (lib/genome.c): a front
+ * sensor turned by more than pi/2 would see through its own robot. */
+static const limit bearing_limit = {SIM_LIMIT_BEARING};
+static const limit orientation_limit = {SIM_LIMIT_ORIENTATION};
 
 static int check_sensor(const neatm_sensor *s, int i, char *err, size_t err_size)
 {
@@ -158,10 +168,10 @@ static int check_sensor(const neatm_sensor *s, int i, char *err, size_t err_size
                            type, known);
     }
     snprintf(name, sizeof name, "sensors[%d].bearing", i);
-    if (check_value(name, s->bearing, &finite_limit, err, err_size))
+    if (check_value(name, s->bearing, &bearing_limit, err, err_size))
         return -1;
     snprintf(name, sizeof name, "sensors[%d].orientation", i);
-    return check_value(name, s->orientation, &finite_limit, err, err_size);
+    return check_value(name, s->orientation, &orientation_limit, err, err_size);
 }
 
 int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size)

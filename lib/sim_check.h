@@ -33,6 +33,8 @@
 #define SIM_LIMIT_ENERGY_COST 0, 1e6, 0, 0       /* each coefficient of a body's cost */
 #define SIM_LIMIT_FOV 0, M_PI + 1e-9, 1, 0         /* pi, with room for pi written in decimal */
 #define SIM_LIMIT_RANGE 0, 1, 1, 0
+#define SIM_LIMIT_BEARING -M_PI - 1e-9, M_PI + 1e-9, 0, 0          /* pi written in decimal */
+#define SIM_LIMIT_ORIENTATION -M_PI / 2 - 1e-9, M_PI / 2 + 1e-9, 0, 0
 
 /* Both neatm_sim_def_check and neatm_morphology_check: 0, or -1 with the first reason. */
 int sim_check_defs(const neatm_sim_def *def, const neatm_morphology *m, char *err,

@@ -393,8 +393,8 @@ neatm_world *neatm_world_create_team(const neatm_sim_def *def, const neatm_morph
                     placed = neatm_world_add_block(w, t, x, y);
             }
             if (placed < 0) {
-                snprintf(err, err_size, "cannot place block %d of type %d: the arena is full",
-                         k + 1, t);
+                neatm_error(err, err_size, "cannot place block %d of type %d: the arena is full",
+                            k + 1, t);
                 neatm_world_destroy(w);
                 return NULL;
             }
@@ -415,8 +415,8 @@ neatm_world *neatm_world_create_team(const neatm_sim_def *def, const neatm_morph
                 placed = neatm_world_add_robot(w, x, y, heading);
         }
         if (placed < 0) {
-            snprintf(err, err_size, "cannot place robot %d: no free room %s the zone", i + 1,
-                     def->robots_in_zone ? "inside" : "outside");
+            neatm_error(err, err_size, "cannot place robot %d: no free room %s the zone", i + 1,
+                        def->robots_in_zone ? "inside" : "outside");
             neatm_world_destroy(w);
             return NULL;
         }

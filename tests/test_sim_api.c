@@ -133,6 +133,10 @@ static const morph_attack morph_attacks[] = {
     {"sensors[1].bearing", BEARING, 1, NAN},
     {"sensors[2].bearing", BEARING, 2, INFINITY},
     {"sensors[5].orientation", ORIENTATION, 5, NAN},
+    {"sensors[0].orientation", ORIENTATION, 0, 3.14159265358979}, /* faces into its robot */
+    {"sensors[0].orientation", ORIENTATION, 0, -1.6},
+    {"sensors[3].bearing", BEARING, 3, 4.0},
+    {"sensors[3].bearing", BEARING, 3, -3.2},
     {"fov[0]", FOV, 0, 0},
     {"fov[1]", FOV, 1, -1},
     {"fov[1]", FOV, 1, 3.2},
@@ -243,6 +247,50 @@ START_TEST(a_body_picture_names_only_what_it_draws)
     ck_assert_ptr_null(strstr(svg, "scale:"));
     ck_assert_ptr_null(strstr(svg, "scale-bar"));
     free(svg);
+}
+END_TEST
+
+START_TEST(the_angle_limits_take_their_ends)
+{
+    /* pi and pi/2 written in decimal are inside (as the genome reader has them). */
+    neatm_morphology m = neatm_khepera_morphology();
+    m.sensors[0].bearing = 3.14159265359;
+    m.sensors[1].bearing = -3.14159265359;
+    m.sensors[2].orientation = 1.5707963268;
+    m.sensors[3].orientation = -1.5707963268;
+    ck_assert_int_eq(neatm_morphology_check(&m, NULL, 0), 0);
+}
+END_TEST
+
+START_TEST(robots_in_zone_need_a_zone_they_fit)
+{
+    char err[256];
+    neatm_sim_def d = neatm_default_sim_def();
+    d.robots_in_zone = 1;
+    ck_assert_int_eq(neatm_sim_def_check(&d, err, sizeof err), 0);
+    d.zone_y1 = 0.003; /* thinner than the robot's 0.004 */
+    ck_assert_int_eq(neatm_sim_def_check(&d, err, sizeof err), -1);
+    ck_assert_msg(strstr(err, "robots_in_zone") && strstr(err, "narrower than a robot"), "%s", err);
+    d.robots = 0; /* no robots to place: nothing to refuse */
+    ck_assert_int_eq(neatm_sim_def_check(&d, err, sizeof err), 0);
+    d.robots = 20;
+    d.robots_in_zone = 0; /* outside the zone, any zone will do */
+    ck_assert_int_eq(neatm_sim_def_check(&d, err, sizeof err), 0);
+}
+END_TEST
+
+START_TEST(a_failed_placement_with_no_room_for_a_reason_says_nothing)
+{
+    /* err NULL with a size: the layout fails (far too many large blocks) and nothing is
+     * written through the NULL pointer. */
+    neatm_sim_def d = neatm_default_sim_def();
+    d.blocks[NEATM_BLOCK_LARGE] = 5000;
+    neatm_morphology m = neatm_khepera_morphology();
+    ck_assert_ptr_null(neatm_world_create(&d, &m, 1, NULL, 200));
+    d.blocks[NEATM_BLOCK_LARGE] = 0;
+    d.robots = 10000;
+    d.robot_diameter = 0.01; /* 79% of the arena: more than random placement can pack */
+    ck_assert_ptr_null(neatm_world_create(&d, &m, 1, NULL, 200));
 }
 END_TEST
 
@@ -488,6 +536,9 @@ int main(void)
     tcase_add_loop_test(tc, a_bad_morphology_is_refused_naming_the_field, 0, N_MORPH_ATTACKS);
     tcase_add_test(tc, fov_and_range_of_an_unused_type_are_not_read);
     tcase_add_test(tc, a_body_picture_names_only_what_it_draws);
+    tcase_add_test(tc, the_angle_limits_take_their_ends);
+    tcase_add_test(tc, robots_in_zone_need_a_zone_they_fit);
+    tcase_add_test(tc, a_failed_placement_with_no_room_for_a_reason_says_nothing);
     tcase_add_test(tc, null_defs_are_refused);
     tcase_add_loop_test(tc, a_robot_at_a_non_finite_pose_is_refused, 0, N_BAD_POSES);
     tcase_add_loop_test(tc, a_block_of_unknown_type_or_at_a_non_finite_place_is_refused, 0,
