@@ -496,10 +496,14 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     }
     if (!rec->solved)
         rec->evaluations = evaluations;
-    double *ms_copy = neatm_xmalloc((size_t)st.n_rows * sizeof *ms_copy);
-    memcpy(ms_copy, st.generation_ms, (size_t)st.n_rows * sizeof *ms_copy);
-    rec->ms_per_generation = median_of(ms_copy, st.n_rows);
-    free(ms_copy);
+    /* A run that failed before its first generation (its folder could not be made) has no
+     * times, and no array of them. */
+    if (st.n_rows > 0) {
+        double *ms_copy = neatm_xmalloc((size_t)st.n_rows * sizeof *ms_copy);
+        memcpy(ms_copy, st.generation_ms, (size_t)st.n_rows * sizeof *ms_copy);
+        rec->ms_per_generation = median_of(ms_copy, st.n_rows);
+        free(ms_copy);
+    }
 
     if (status == NEATM_RUN_OK && !interrupted && !opt->mirror) {
         status = save_run_files(dir, &cols, &st, rec, method_name, opt);

@@ -599,4 +599,13 @@ team_killed_then_resume() {
 }
 check "a team run killed (kill -9) and resumed ends as one never killed" team_killed_then_resume
 
+# A run whose folder cannot be made (a file named like the method's folder) fails before its
+# first generation: a clear message, exit 1, and no undefined behaviour on the way out (the
+# sanitized build's UBSan once caught a memcpy from the empty list of generation times).
+mkdir -p "$tmp/blocked"
+: >"$tmp/blocked/neat"
+check "a run folder that cannot be made fails cleanly" bash -c \
+    "'$neatm' run '$src/specs/xor.spec' --runs 1 --generations 2 --out '$tmp/blocked' --quiet \
+         2>'$tmp/blocked.err'; [ \$? -eq 1 ] && grep -q 'blocked/neat' '$tmp/blocked.err' &&
+     ! grep -q 'runtime error' '$tmp/blocked.err'"
 finish
