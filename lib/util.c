@@ -354,6 +354,25 @@ char *neatm_read_checksummed(const char *path, const char *magic, const char *wh
     return NULL;
 }
 
+/* Who holds the lock we could not take: "" when only shared holders do (a shared lock is
+ * still free), else what the exclusive holder wrote. An exclusive holder writes after it has
+ * taken the lock, so for a moment the file may still be empty: wait up to a second for it. */
+static void read_holder(int fd, int exclusive, char *holder, size_t holder_size)
+{
+    if (exclusive && flock(fd, LOCK_SH | LOCK_NB) == 0)
+        return; /* closing fd lets go of this shared lock */
+    for (int tries = 0; tries < 100; tries++) {
+        ssize_t n = pread(fd, holder, holder_size - 1, 0);
+        holder[n > 0 ? n : 0] = '\0';
+        holder[strcspn(holder, "\n")] = '\0';
+        if (holder[0])
+            return;
+        struct timespec pause = {0, 10 * 1000 * 1000};
+        nanosleep(&pause, NULL);
+    }
+    snprintf(holder, holder_size, "a run of the whole spec, which has not written its pid");
+}
+
 int neatm_lock_file(const char *path, int exclusive, char *holder, size_t holder_size)
 {
     int fd = open(path, O_RDWR | O_CREAT | O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0666);
@@ -367,9 +386,9 @@ int neatm_lock_file(const char *path, int exclusive, char *holder, size_t holder
     }
     if (flock(fd, (exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
         int e = errno;
-        ssize_t n = e == EWOULDBLOCK ? pread(fd, holder, holder_size - 1, 0) : -1;
-        holder[n > 0 ? n : 0] = '\0';
-        holder[strcspn(holder, "\n")] = '\0';
+        holder[0] = '\0';
+        if (e == EWOULDBLOCK)
+            read_holder(fd, exclusive, holder, holder_size);
         close(fd);
         errno = e;
         return e == EWOULDBLOCK ? -1 : -2;

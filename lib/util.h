@@ -50,9 +50,10 @@ char *neatm_read_checksummed(const char *path, const char *magic, const char *wh
                              size_t max_bytes, size_t *body_len, char *err, size_t err_size);
 
 /* An advisory lock (flock) on the file at path, created if missing: shared or exclusive,
- * never waiting. An exclusive holder writes its pid and host into the file. Returns the
- * descriptor to keep, -1 if another process holds a conflicting lock (holder then receives
- * what it wrote, or "" for shared holders), or -2 with errno if the file cannot be opened. */
+ * never waiting for it. An exclusive holder writes its pid and host into the file. Returns
+ * the descriptor to keep, -1 if another process holds a conflicting lock (holder then
+ * receives what the exclusive holder wrote, waiting up to a second for it to be written, or
+ * "" when only shared holders hold it), or -2 with errno if the file cannot be opened. */
 int neatm_lock_file(const char *path, int exclusive, char *holder, size_t holder_size);
 void neatm_unlock_file(int fd);
 

@@ -608,4 +608,25 @@ check "a run folder that cannot be made fails cleanly" bash -c \
     "'$neatm' run '$src/specs/xor.spec' --runs 1 --generations 2 --out '$tmp/blocked' --quiet \
          2>'$tmp/blocked.err'; [ \$? -eq 1 ] && grep -q 'blocked/neat' '$tmp/blocked.err' &&
      ! grep -q 'runtime error' '$tmp/blocked.err'"
+# The moment between a whole-spec run's taking the folder's lock and its writing its pid there
+# (flock(1) holds the lock with nothing written): a second run waits for the holder's words,
+# and never mistakes it for --only runs; a shared holder is --only runs.
+mkdir -p "$tmp/lockrace"
+held_while() { # MODE COMMAND...: COMMAND while flock(1) holds the folder's lock in MODE
+    local mode=$1
+    shift
+    flock "$mode" "$tmp/lockrace/.neatm-lock" sleep 2.5 &
+    local holder=$!
+    sleep 0.5
+    "$@"
+    local rc=$?
+    wait "$holder" # its sleep holds the lock too: let it end rather than orphan it
+    return $rc
+}
+check "an exclusive holder that has not written its pid is a whole-spec run, not --only runs" \
+    held_while -x exits_saying 3 "in use by another neatm (a run of the whole spec" \
+        "$neatm" run "$src/specs/xor.spec" --runs 1 --generations 1 --out "$tmp/lockrace" --quiet
+check "a shared holder is --only runs" \
+    held_while -s exits_saying 3 "in use by neatm --only runs" \
+        "$neatm" run "$src/specs/xor.spec" --runs 1 --generations 1 --out "$tmp/lockrace" --quiet
 finish
