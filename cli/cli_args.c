@@ -100,6 +100,22 @@ static int take_value(const char *command, const cli_option *o, const char *valu
     }
 }
 
+/* An unknown option, with the closest of the command's own as spec keys get one. */
+static int unknown_option(const char *command, const cli_option *options, int n_options,
+                          const char *arg)
+{
+    const char *names[64];
+    int n = 0;
+    for (int k = 0; k < n_options && n < 64; k++)
+        names[n++] = options[k].name;
+    const char *close = neatm_closest_name(arg, names, n);
+    if (!close)
+        return usage_error(command, "unknown option '%s'", arg);
+    char fmt[160];
+    snprintf(fmt, sizeof fmt, "unknown option '%%s' (did you mean '%s'?)", close);
+    return usage_error(command, fmt, arg);
+}
+
 int cli_parse(const char *command, const char *usage, const cli_option *options, int n_options,
               const char *positional, int min_positional, int max_positional, int argc,
               char **argv, cli_args *a)
@@ -126,7 +142,7 @@ int cli_parse(const char *command, const char *usage, const cli_option *options,
             if (rc)
                 return rc;
         } else if (arg[0] == '-' && arg[1] != '\0') {
-            return usage_error(command, "unknown option '%s'", arg);
+            return unknown_option(command, options, n_options, arg);
         } else if (a->n_positional < max_positional) {
             a->positional[a->n_positional++] = arg;
         } else {

@@ -357,10 +357,17 @@ static int parse_yaml(loader *ld, const yaml_source *src, yaml_document_t *doc)
     int ok = yaml_parser_load(&parser, doc);
     if (!ok) {
         yaml_mark_t m = parser.problem_mark;
-        diag_add(ld->diag, src->file, source_line(src, m), source_col(src, m),
-                 "%sYAML syntax error: %s%s%s%s", src->prefix,
-                 parser.problem ? parser.problem : "?", parser.context ? " (" : "",
-                 parser.context ? parser.context : "", parser.context ? ")" : "");
+        /* libyaml's words for a tab where indentation is read do not say "tab". */
+        int tab = m.index < src->len && src->text[m.index] == '\t';
+        if (tab)
+            diag_add(ld->diag, src->file, source_line(src, m), source_col(src, m),
+                     "%sa tab: tabs are not allowed in YAML indentation; indent with spaces",
+                     src->prefix);
+        else
+            diag_add(ld->diag, src->file, source_line(src, m), source_col(src, m),
+                     "%sYAML syntax error: %s%s%s%s", src->prefix,
+                     parser.problem ? parser.problem : "?", parser.context ? " (" : "",
+                     parser.context ? parser.context : "", parser.context ? ")" : "");
     }
     yaml_parser_delete(&parser);
     return ok ? 0 : -1;

@@ -355,14 +355,10 @@ static void bad_name(const spec_key *key, const spec_value *v, const char *s, ne
     const char *tasks[NEATM_MAX_TASKS + 16];
     const char *const *names = key->type == SPEC_TASK ? task_names(tasks) : key->names;
     list_names(names, all, sizeof all);
-    int best = 3; /* suggest only names within two edits, the closest first */
-    for (int i = 0; names[i]; i++) {
-        int d = spec_edit_distance(s, names[i]);
-        if (d < best) {
-            best = d;
-            close = names[i];
-        }
-    }
+    int n = 0;
+    while (names[n])
+        n++;
+    close = neatm_closest_name(s, names, n);
     char shown[SPEC_EXCERPT_SIZE];
     spec_excerpt(s, shown);
     if (close)
@@ -372,6 +368,22 @@ static void bad_name(const spec_key *key, const spec_value *v, const char *s, ne
     else
         diag_add(diag, v->file, v->line, v->col,
                  "'%s' is not a valid value for %s (expected one of: %s)", shown, key->path, all);
+}
+
+/* A limit as a reader wrote it: the angle limits carry 1e-9 of slack so that pi written in
+ * decimal passes (SIM_LIMIT_FOV), and "must be in (0, 3.141592654589793]" would hide that. */
+static void format_limit(double v, char *buf, size_t size)
+{
+    static const struct {
+        double value;
+        const char *name;
+    } angles[] = {{M_PI, "pi"}, {-M_PI, "-pi"}, {M_PI / 2, "pi/2"}, {-M_PI / 2, "-pi/2"}};
+    for (size_t k = 0; k < sizeof angles / sizeof angles[0]; k++)
+        if (fabs(v - angles[k].value) <= 2e-9) {
+            snprintf(buf, size, "%s", angles[k].name);
+            return;
+        }
+    spec_format_double(v, buf, size);
 }
 
 static int check_range(const spec_key *key, const spec_value *v, double x, neatm_diag *diag)
@@ -385,8 +397,8 @@ static int check_range(const spec_key *key, const spec_value *v, double x, neatm
         snprintf(lo, sizeof lo, "%.0f", key->min);
         snprintf(hi, sizeof hi, "%.0f", key->max);
     } else {
-        spec_format_double(key->min, lo, sizeof lo);
-        spec_format_double(key->max, hi, sizeof hi);
+        format_limit(key->min, lo, sizeof lo);
+        format_limit(key->max, hi, sizeof hi);
     }
     diag_add(diag, v->file, v->line, v->col, "%s = %s is out of range: must be in %s%s, %s%s",
              key->path, spec_excerpt(v->items[0], shown), key->min_open ? "(" : "[", lo, hi,

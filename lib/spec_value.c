@@ -237,6 +237,20 @@ void spec_format_dist(const neatm_dist *d, char *buf, size_t size)
     snprintf(buf, size, "%s(%s, %s)", dist_names[d->kind].name, a, b);
 }
 
+const char *neatm_closest_name(const char *word, const char *const *names, int n)
+{
+    const char *close = NULL;
+    int best = 3; /* within two edits, the closest first */
+    for (int i = 0; word && names && i < n; i++) {
+        int d = names[i] ? spec_edit_distance(word, names[i]) : best;
+        if (d < best) {
+            best = d;
+            close = names[i];
+        }
+    }
+    return close;
+}
+
 int spec_edit_distance(const char *a, const char *b)
 {
     size_t n = strlen(a), m = strlen(b);

@@ -629,4 +629,18 @@ check "an exclusive holder that has not written its pid is a whole-spec run, not
 check "a shared holder is --only runs" \
     held_while -s exits_saying 3 "in use by neatm --only runs" \
         "$neatm" run "$src/specs/xor.spec" --runs 1 --generations 1 --out "$tmp/lockrace" --quiet
+# Small words that point at the problem: an option's "did you mean", a tab in YAML, an angle's
+# limit written as pi.
+check "an unknown option gets the closest of the command's own" exits_saying 2 \
+    "unknown option '--generation' (did you mean '--generations'?)" \
+    "$neatm" run "$src/specs/xor.spec" --generation 2 --out "$tmp/never"
+check "an option far from all gets no guess" exits_saying 2 "unknown option '--bogus' (see" \
+    "$neatm" validate "$src/specs/xor.spec" --bogus
+printf 'include: %s/specs/xor.spec\nneat:\n\tpopulation: 10\n' "$src" >"$tmp/tab.spec"
+check "a tab in YAML says so, where it is" exits_saying 2 \
+    "tab.spec:3:1: a tab: tabs are not allowed in YAML indentation" \
+    "$neatm" validate "$tmp/tab.spec"
+check "an angle's limit reads pi, not pi plus the decimal slack" exits_saying 2 \
+    "neatm.fov_max = 200deg is out of range: must be in (0, pi]" \
+    "$neatm" validate "$src/specs/table2_env1.spec" --set neatm.fov_max=200deg
 finish

@@ -66,6 +66,10 @@ NEATM_API int neatm_spec_load(const char *path, const char *const *overrides, in
                     neatm_spec *out, neatm_diag *diag);
 /* The resolved spec as YAML, every key present; loading it gives the same spec back. */
 NEATM_API void neatm_spec_write(const neatm_spec *spec, FILE *out);
+/* The name of names[0 .. n-1] closest to word (Levenshtein distance, the first of equals)
+ * if it is within two edits, else NULL: the "did you mean" of spec keys, values and the
+ * command's options. */
+NEATM_API const char *neatm_closest_name(const char *word, const char *const *names, int n);
 
 /* The keys whose values differ between two specs, comma-separated into out, leaving out the
  * keys listed in ignore (NULL-terminated). Returns how many differ. */
