@@ -24,9 +24,9 @@ static void *grown(void *p, size_t bytes)
     return p;
 }
 
+/* cli_parse sizes the lists for every argument at once: no realloc an override. */
 static void add_override(cli_args *a, const char *text)
 {
-    a->overrides = grown(a->overrides, (size_t)(a->n_overrides + 1) * sizeof(char *));
     a->overrides[a->n_overrides++] = text;
 }
 
@@ -35,7 +35,6 @@ static void add_keyed_override(cli_args *a, const char *key, const char *value)
     size_t n = strlen(key) + strlen(value) + 2;
     char *s = grown(NULL, n);
     snprintf(s, n, "%s=%s", key, value);
-    a->owned = grown(a->owned, (size_t)(a->n_owned + 1) * sizeof(char *));
     a->owned[a->n_owned++] = s;
     add_override(a, s);
 }
@@ -120,6 +119,9 @@ int cli_parse(const char *command, const char *usage, const cli_option *options,
               const char *positional, int min_positional, int max_positional, int argc,
               char **argv, cli_args *a)
 {
+    /* At most one override an argument (a --set takes two). */
+    a->overrides = grown(a->overrides, (size_t)(a->n_overrides + argc + 1) * sizeof(char *));
+    a->owned = grown(a->owned, (size_t)(a->n_owned + argc + 1) * sizeof(char *));
     for (int i = 0; i < argc; i++) {
         const char *arg = argv[i];
         if (!strcmp(arg, "--help") || !strcmp(arg, "-h")) {

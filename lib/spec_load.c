@@ -42,6 +42,10 @@ typedef struct loader {
 
 static const char *keep_file_name(loader *ld, const char *name)
 {
+    /* Every --set shares one "--set": 60,000 of them must not make 60,000 copies, each by a
+     * realloc one longer (quadratic, and a minute under AddressSanitizer). */
+    if (ld->n_files > 0 && !strcmp(ld->files[ld->n_files - 1], name))
+        return ld->files[ld->n_files - 1];
     ld->files = neatm_xrealloc(ld->files, (size_t)(ld->n_files + 1) * sizeof(char *));
     ld->files[ld->n_files] = neatm_xstrdup(name);
     return ld->files[ld->n_files++];

@@ -643,4 +643,9 @@ check "a tab in YAML says so, where it is" exits_saying 2 \
 check "an angle's limit reads pi, not pi plus the decimal slack" exits_saying 2 \
     "neatm.fov_max = 200deg is out of range: must be in (0, pi]" \
     "$neatm" validate "$src/specs/table2_env1.spec" --set neatm.fov_max=200deg
+# 60,000 overrides: the last one wins. (They once cost a realloc each, quadratic: 40 s under
+# AddressSanitizer; their time is measured by hand, not here.)
+check "60,000 --set overrides load, the last one winning" bash -c "
+    args=(); for i in \$(seq 60000); do args+=(--set neat.c1=\$((i % 7 + 1))); done
+    '$neatm' show '$src/specs/xor.spec' \"\${args[@]}\" --set neat.c1=9.5 | grep -qx '  c1: 9.5'"
 finish
