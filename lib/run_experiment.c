@@ -661,6 +661,17 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
     return rc;
 }
 
+/* A finished run that ran to a generation limit other than the spec's: a resume may change
+ * `generations` for the runs still going, but a finished run keeps no population to go on
+ * from, so the folder would hold runs of two lengths under one spec.resolved.yaml. A run that
+ * ended early (solved under stop_when_solved, or at stop_at_fitness) fits any limit. */
+static int finished_at_another_limit(const neatm_spec *spec, const run_record *rec)
+{
+    int ended_early = (rec->solved && spec->stop_when_solved) ||
+                      (spec->stop_at_fitness > 0.0 && rec->best_fitness >= spec->stop_at_fitness);
+    return rec->generations != spec->generations && !(ended_early && rec->generations < spec->generations);
+}
+
 /* Before a resume runs anything, every run folder it covers is finished and intact, has a
  * checkpoint of this spec that loads, or is not started: anything else (another
  * experiment's run, a corrupted file, a FIFO) refuses the whole resume. On the way, the
@@ -684,6 +695,15 @@ static int check_run_folders(const neatm_spec *spec, const neatm_run_options *op
                                      sizeof err);
             if (state == 0 && (lstat(checkpoint, &st) == 0 || errno != ENOENT))
                 state = checkpoint_loads(spec, fingerprint, m, r, checkpoint, err, sizeof err);
+            if (state == 1 && finished_at_another_limit(spec, &rec)) {
+                if (opt->message)
+                    snprintf(opt->message, opt->message_size,
+                             "cannot resume with generations %d: %s finished at %d generations, "
+                             "and a finished run cannot go on (resume with --generations %d, "
+                             "or start the longer runs in another --out)",
+                             spec->generations, dir, rec.generations, rec.generations);
+                status = NEATM_RUN_BAD_INPUT;
+            }
             if (state < 0) {
                 if (opt->message)
                     snprintf(opt->message, opt->message_size, "cannot resume: %s (move %s away "

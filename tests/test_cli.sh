@@ -648,4 +648,15 @@ check "an angle's limit reads pi, not pi plus the decimal slack" exits_saying 2 
 check "60,000 --set overrides load, the last one winning" bash -c "
     args=(); for i in \$(seq 60000); do args+=(--set neat.c1=\$((i % 7 + 1))); done
     '$neatm' show '$src/specs/xor.spec' \"\${args[@]}\" --set neat.c1=9.5 | grep -qx '  c1: 9.5'"
+# A resume may lengthen runs still going, not finished ones (they keep no population): the
+# folder would mix two lengths under one spec.resolved.yaml.
+check "two finished runs of 3 generations" "$neatm" run "$src/specs/xor.spec" --runs 2 \
+    --generations 3 --set stop_when_solved=false --out "$tmp/lengths" --quiet
+check "a resume to 5 generations is refused, naming the finished run" exits_saying 2 \
+    "cannot resume with generations 5: .*lengths/neat/run-00 finished at 3 generations" \
+    "$neatm" run "$src/specs/xor.spec" --runs 2 --generations 5 --set stop_when_solved=false \
+    --out "$tmp/lengths" --resume --quiet
+check "and changes nothing: the spec still says 3" grep -qx 'generations: 3' "$tmp/lengths/spec.resolved.yaml"
+check "more runs of the same length still resume" "$neatm" run "$src/specs/xor.spec" --runs 3 \
+    --generations 3 --set stop_when_solved=false --out "$tmp/lengths" --resume --quiet
 finish
