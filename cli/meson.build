@@ -9,7 +9,10 @@ report_args = [
 neatm_exe = executable('neatm', 'neatm.c', 'cli_args.c', 'cmd_run.c', 'cmd_spec.c',
   'cmd_bench.c', 'cmd_inspect.c', 'cmd_replay.c', 'cmd_summarize.c', 'cmd_report.c', 'bench.c',
   'progress.c', dependencies : [neatm_dep, omp_dep, m_dep],
-  c_args : report_args, install : true)
+  c_args : report_args, install : true,
+  # Installed, it finds libneatm beside itself (PREFIX/bin/../LIBDIR), so a prefix in a home
+  # folder works without LD_LIBRARY_PATH or root, as HPC users install.
+  install_rpath : '$ORIGIN/..' / get_option('libdir'))
 
 # The man pages, from the binary's own help, so they cannot say other than `neatm help`:
 # neatm(1) the commands and their options, neatm-spec(5) every spec key.

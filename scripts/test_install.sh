@@ -22,6 +22,9 @@ option_value() { meson introspect "$1" --buildoptions | "$python" -c \
 [ "$(option_value "$stage/build" werror)" = False ]
 [ "$(option_value build werror)" = True ]
 meson install -C "$stage/build" >/dev/null
+# The installed command starts with nothing set: its RUNPATH finds the library beside it.
+env -u LD_LIBRARY_PATH "$stage/prefix/bin/neatm" --version | grep -q '^neatm '
+readelf -d "$stage/prefix/bin/neatm" | grep -q 'RUNPATH.*\$ORIGIN/\.\./'
 pcdir=$(dirname "$(find "$stage/prefix" -name neatm.pc | head -n 1)")
 export PKG_CONFIG_PATH=$pcdir
 cc -std=c99 -Wall -Werror examples/xor_api.c $(pkg-config --cflags --libs neatm) -lm \
