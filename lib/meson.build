@@ -19,7 +19,10 @@ neatm_sources = files(
 neatm_libs = both_libraries('neatm', neatm_sources,
   include_directories : inc,
   dependencies : [m_dep, yaml_dep, omp_dep, mpi_dep],
-  c_args : mpi_dep.found() ? ['-DNEATM_HAVE_MPI'] : [],
+  # NEATM_SPECS_DIR: where an include not found beside its spec is looked for (the
+  # installed specs, so that `include: table1.spec` works from any folder).
+  c_args : (mpi_dep.found() ? ['-DNEATM_HAVE_MPI'] : []) + ['-DNEATM_SPECS_DIR="@0@"'.format(
+    get_option('prefix') / get_option('datadir') / 'neatm' / 'specs')],
   version : meson.project_version(),
   gnu_symbol_visibility : 'hidden', # only what include/neatm marks NEATM_API leaves the .so
   install : true)

@@ -8,6 +8,7 @@
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <sys/stat.h>
 #include <yaml.h>
 
@@ -35,6 +36,8 @@ typedef struct loader {
     char **files;            /* names used in messages, owned here */
     int n_files;
     int files_read;          /* spec files opened so far, includes counted */
+    int include_failed;      /* an include could not be read: stop there (its keys are missing,
+                              * and every error after it would follow from that) */
     char *stack[MAX_INCLUDE_DEPTH]; /* real paths of the files being read, for cycles */
     int depth;
     neatm_diag *diag;
@@ -261,6 +264,31 @@ static void flatten(loader *ld, yaml_document_t *doc, yaml_node_t *map, const ch
 static void load_file(loader *ld, const char *path, const char *written, const char *from_file,
                       int from_line, int from_col);
 
+/* Where `include: written` in file points: an absolute path as it is; a relative one in the
+ * including file's folder, else, if it is not there, among the installed specs
+ * (NEATM_SPECS_DIR), so that a spec anywhere may include table1.spec. Caller frees. */
+static char *include_target(const char *file, const char *written)
+{
+    if (written[0] == '/')
+        return neatm_xstrdup(written);
+    const char *slash = strrchr(file, '/');
+    int dir_len = slash ? (int)(slash - file) + 1 : 0;
+    size_t len = (size_t)dir_len + strlen(written) + 1;
+    char *beside = neatm_xmalloc(len);
+    snprintf(beside, len, "%.*s%s", dir_len, file, written);
+#ifdef NEATM_SPECS_DIR
+    if (access(beside, F_OK) != 0) {
+        char *installed = neatm_path_join(NEATM_SPECS_DIR, written);
+        if (access(installed, F_OK) == 0) {
+            free(beside);
+            return installed;
+        }
+        free(installed);
+    }
+#endif
+    return beside;
+}
+
 static void load_includes(loader *ld, yaml_document_t *doc, yaml_node_t *root,
                           const yaml_source *src)
 {
@@ -275,16 +303,8 @@ static void load_includes(loader *ld, yaml_document_t *doc, yaml_node_t *root,
         spec_value v;
         if (read_value(ld, doc, yaml_document_get_node(doc, pairs[i].value), src, "include", &v))
             return;
-        /* Included paths are relative to the including file's directory. */
-        const char *slash = strrchr(file, '/');
-        size_t dir_len = slash ? (size_t)(slash - file) + 1 : 0;
-        for (int j = 0; j < v.n_items; j++) {
-            size_t len = dir_len + strlen(v.items[j]) + 1;
-            char *target = neatm_xmalloc(len);
-            if (v.items[j][0] == '/')
-                snprintf(target, len, "%s", v.items[j]);
-            else
-                snprintf(target, len, "%.*s%s", (int)dir_len, file, v.items[j]);
+        for (int j = 0; j < v.n_items && !ld->include_failed; j++) {
+            char *target = include_target(file, v.items[j]);
             load_file(ld, target, v.items[j], file, v.line, v.col);
             free(target);
         }
@@ -395,6 +415,7 @@ static unsigned char *read_spec_text(loader *ld, FILE *in, const char *file, siz
 static void report_at_include(loader *ld, const char *from_file, int from_line, int from_col,
                               const char *path, const char *msg, const char *written)
 {
+    ld->include_failed = 1;
     if (from_file)
         diag_add(ld->diag, from_file, from_line, from_col, "cannot include '%s': %s", written,
                  msg);
@@ -408,6 +429,7 @@ static void load_file(loader *ld, const char *path, const char *written, const c
 {
     char real[PATH_MAX];
     if (ld->files_read >= MAX_SPEC_FILES) {
+        ld->include_failed = 1;
         if (ld->files_read++ == MAX_SPEC_FILES) /* once: the rest would repeat it */
             diag_add(ld->diag, from_file, from_line, from_col,
                      "cannot include '%s': a spec may read at most %d files with its includes",
@@ -433,6 +455,7 @@ static void load_file(loader *ld, const char *path, const char *written, const c
     }
     for (int i = 0; i < ld->depth; i++) {
         if (strcmp(ld->stack[i], real) == 0) {
+            ld->include_failed = 1;
             diag_add(ld->diag, from_file, from_line, from_col,
                      "include cycle: '%s' is already being read", written);
             fclose(in);
@@ -440,6 +463,7 @@ static void load_file(loader *ld, const char *path, const char *written, const c
         }
     }
     if (ld->depth == MAX_INCLUDE_DEPTH) {
+        ld->include_failed = 1;
         diag_add(ld->diag, from_file, from_line, from_col, "includes nested too deeply");
         fclose(in);
         return;
@@ -565,12 +589,13 @@ int neatm_spec_load(const char *path, const char *const *overrides, int n_overri
     memset(&ld, 0, sizeof ld);
     ld.diag = diag;
     load_file(&ld, path, path, NULL, 0, 0);
-    for (int i = 0; i < n_overrides; i++)
+    for (int i = 0; i < n_overrides && !ld.include_failed; i++)
         load_override(&ld, overrides[i]);
 
     neatm_spec spec = neatm_default_spec();
     spec_name_from_path(path, spec.name, sizeof spec.name);
-    apply_leaves(&ld, &spec, diag);
+    if (!ld.include_failed) /* else the missing file's keys would make errors of their own */
+        apply_leaves(&ld, &spec, diag);
     if (diag->count == 0) {
         spec_where where = {path, locate_leaf, &ld};
         spec_schema_check(&spec, &where, diag);

@@ -54,6 +54,11 @@ spec = neatm.load_spec(sys.argv[1], ["runs=1"])
 assert neatm.evolve(spec, lambda net, g, t: 1.0 + net.activate([0.0, 1.0])[0]).evaluations > 0
 EOF2
 )
+# A spec anywhere may include the installed specs by name: includes look beside the spec, then
+# in PREFIX/share/neatm/specs.
+mkdir "$stage/mine"
+printf 'include: table2_env3.spec\nruns: 2\n' >"$stage/mine/my.spec"
+"$stage/prefix/bin/neatm" show "$stage/mine/my.spec" | grep -qx '  small_blocks: 10'
 # The man pages: the commands, and every spec key.
 man -l "$stage/prefix/share/man/man1/neatm.1" 2>/dev/null | grep -q -- "--only METHOD:RUN"
 man -l "$stage/prefix/share/man/man5/neatm-spec.5" 2>/dev/null | grep -q "neat.population"

@@ -659,4 +659,11 @@ check "a resume to 5 generations is refused, naming the finished run" exits_sayi
 check "and changes nothing: the spec still says 3" grep -qx 'generations: 3' "$tmp/lengths/spec.resolved.yaml"
 check "more runs of the same length still resume" "$neatm" run "$src/specs/xor.spec" --runs 3 \
     --generations 3 --set stop_when_solved=false --out "$tmp/lengths" --resume --quiet
+# A failed include stops there: one error, not the follow-on errors of the keys it would have
+# brought (task gathering's sim.* read as unknown to xor).
+printf 'include: nothere.spec\nruns: 2\nsim:\n  steps: 100\n' >"$tmp/badinclude.spec"
+check "a failed include is the one error" bash -c \
+    "! '$neatm' validate '$tmp/badinclude.spec' 2>'$tmp/badinclude.err' &&
+     grep -q \"badinclude.spec:1:10: cannot include 'nothere.spec': No such file\" '$tmp/badinclude.err' &&
+     grep -qx '1 error in .*badinclude.spec' '$tmp/badinclude.err'"
 finish
