@@ -61,6 +61,9 @@ int usage_error(const char *command, const char *fmt, const char *arg);
 /* The spec at path with the overrides, or -1 having printed the errors. */
 int load_spec(const char *path, const cli_args *a, neatm_spec *spec);
 neatm_genome *load_genome_or_complain(const char *command, const char *path);
+/* DIR/spec.resolved.yaml for a genome at DIR/METHOD/run-NN/FILE, if it exists; newly
+ * allocated, or NULL. */
+char *cli_results_folder_spec(const char *genome_path);
 /* Write a file through a temporary name, so a failure leaves nothing half-written. */
 int write_file_atomically(const char *path, int (*draw)(FILE *, void *), void *ctx);
 
@@ -71,6 +74,6 @@ typedef struct cli_command {
     int (*run)(int argc, char **argv);
 } cli_command;
 extern const cli_command cmd_run, cmd_validate, cmd_show, cmd_bench, cmd_inspect, cmd_replay,
-    cmd_summarize, cmd_report;
+    cmd_export, cmd_summarize, cmd_report;
 
 #endif

@@ -196,3 +196,24 @@ int write_file_atomically(const char *path, int (*draw)(FILE *, void *), void *c
     }
     return rc ? -1 : 0;
 }
+
+/* DIR/spec.resolved.yaml for a genome at DIR/METHOD/run-NN/FILE, if it exists; newly
+ * allocated, or NULL. */
+char *cli_results_folder_spec(const char *genome_path)
+{
+    size_t n = strlen(genome_path);
+    char *path = malloc(n + sizeof "/../../spec.resolved.yaml");
+    if (!path)
+        return NULL;
+    strcpy(path, genome_path);
+    char *slash = strrchr(path, '/');
+    if (slash)
+        strcpy(slash, "/../../spec.resolved.yaml");
+    else
+        strcpy(path, "../../spec.resolved.yaml");
+    if (access(path, R_OK) != 0) {
+        free(path);
+        return NULL;
+    }
+    return path;
+}

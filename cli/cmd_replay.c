@@ -94,27 +94,6 @@ static int draw_html(FILE *out, void *ctx)
     return neatm_replay_html(job->spec, job->genome, job->seed, job->generation, source, out);
 }
 
-/* DIR/spec.resolved.yaml for a genome at DIR/METHOD/run-NN/FILE, if it exists; newly
- * allocated, or NULL. */
-static char *results_folder_spec(const char *genome_path)
-{
-    size_t n = strlen(genome_path);
-    char *path = malloc(n + sizeof "/../../spec.resolved.yaml");
-    if (!path)
-        return NULL;
-    strcpy(path, genome_path);
-    char *slash = strrchr(path, '/');
-    if (slash)
-        strcpy(slash, "/../../spec.resolved.yaml");
-    else
-        strcpy(path, "../../spec.resolved.yaml");
-    if (access(path, R_OK) != 0) {
-        free(path);
-        return NULL;
-    }
-    return path;
-}
-
 /* The replay of a task other than gathering, through its replay hook: no pictures. */
 static int replay_generic(const neatm_spec *spec, const char *genome_path, int pictures,
                           const unsigned long long *seed, const unsigned long long *generation)
@@ -275,7 +254,7 @@ static int run_replay(int argc, char **argv)
      * beside DIR/spec.resolved.yaml. */
     char *folder_spec = NULL;
     if (!spec_path) {
-        folder_spec = results_folder_spec(genome_path);
+        folder_spec = cli_results_folder_spec(genome_path);
         if (!folder_spec) {
             cli_free(&a);
             return usage_error("replay", "%s", "needs --spec SPEC (no spec.resolved.yaml two "

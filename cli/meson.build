@@ -7,7 +7,7 @@ report_args = [
   '-DNEATM_INSTALLED_DATADIR="@0@"'.format(get_option('prefix') / datadir_neatm),
 ]
 neatm_exe = executable('neatm', 'neatm.c', 'cli_args.c', 'cmd_run.c', 'cmd_spec.c',
-  'cmd_bench.c', 'cmd_inspect.c', 'cmd_replay.c', 'cmd_summarize.c', 'cmd_report.c', 'bench.c',
+  'cmd_bench.c', 'cmd_inspect.c', 'cmd_replay.c', 'cmd_export.c', 'cmd_summarize.c', 'cmd_report.c', 'bench.c',
   'progress.c', dependencies : [neatm_dep, omp_dep, m_dep],
   c_args : report_args, install : true,
   # Installed, it finds libneatm beside itself (PREFIX/bin/../LIBDIR), so a prefix in a home

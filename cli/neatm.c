@@ -19,6 +19,7 @@ static const char usage_main[] =
     "  inspect GENOME  a genome's body and network in words (--dot, --svg FILE)\n"
     "  replay GENOME   re-evaluate a gathering genome (--spec SPEC: its run's by default; --svg,\n"
     "                  --html FILE)\n"
+    "  export GENOME --c FILE   its controller as one C99 file for a robot's firmware\n"
     "  summarize DIR   rebuild DIR/summary.json from its run folders\n"
     "  report DIR...   Figure 2, learning curves, tables and an HTML report (--out REPORT)\n"
     "  help [COMMAND]  this text, or a command's options in full (also: neatm COMMAND --help)\n"
@@ -34,6 +35,7 @@ static const char usage_main[] =
     "  inspect    --dot  --svg FILE  --role K\n"
     "  replay     --spec SPEC  --seed N  --generation G  --svg FILE  --html FILE\n"
     "             --set KEY=VALUE\n"
+    "  export     --c FILE  --spec SPEC\n"
     "  summarize  (none)\n"
     "  report     --out REPORT\n"
     "  every one  --help\n"
@@ -41,7 +43,7 @@ static const char usage_main[] =
 
 static const cli_command *const commands[] = {&cmd_run,     &cmd_validate, &cmd_show,
                                                &cmd_bench,   &cmd_inspect,  &cmd_replay,
-                                               &cmd_summarize, &cmd_report};
+                                               &cmd_export,  &cmd_summarize, &cmd_report};
 enum { N_COMMANDS = sizeof commands / sizeof commands[0] };
 
 /* troff of a usage text: verbatim, with what troff would read as requests or escapes made

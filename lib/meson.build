@@ -4,7 +4,7 @@
 neatm_sources = files(
   'rng.c', 'util.c', 'genome.c', 'genome_io.c', 'network.c', 'mutation.c', 'neat.c',
   'neat_extensions.c', 'neat_eval_backends.c', 'neat_eval_serial.c', 'neat_eval_openmp.c',
-  'neat_eval_mpi.c', 'neat_inspect.c', 'morph_genes.c',
+  'neat_eval_mpi.c', 'neat_inspect.c', 'neat_export.c', 'morph_genes.c',
   'spec_defaults.c', 'spec_value.c', 'spec_schema.c', 'spec_load.c', 'spec_reference.c',
   'task_registry.c', 'task_xor.c', 'task_gathering.c', 'task_gathering_replay.c',
   'task_gathering_html.c', 'task_pole.c',

@@ -666,4 +666,14 @@ check "a failed include is the one error" bash -c \
     "! '$neatm' validate '$tmp/badinclude.spec' 2>'$tmp/badinclude.err' &&
      grep -q \"badinclude.spec:1:10: cannot include 'nothere.spec': No such file\" '$tmp/badinclude.err' &&
      grep -qx '1 error in .*badinclude.spec' '$tmp/badinclude.err'"
+# neatm export: the champion's controller as one C99 file that compiles alone.
+check "export writes a C file that compiles with -std=c99 -Wall -Werror" bash -c \
+    "'$neatm' export '$tmp/g/neatm/run-00/champion.genome' --c '$tmp/ctrl.c' &&
+     grep -q '^void neatm_controller(' '$tmp/ctrl.c' &&
+     cc -std=c99 -Wall -Wextra -Werror -pedantic -c '$tmp/ctrl.c' -o '$tmp/ctrl.o'"
+check "export without --c says what it needs" exits_saying 2 "needs --c FILE" \
+    "$neatm" export "$tmp/g/neatm/run-00/champion.genome"
+check "export of an XOR genome is refused, writing nothing" bash -c \
+    "! '$neatm' export '$tmp/xor-dot/neat/run-00/champion.genome' --c '$tmp/xor.c' 2>'$tmp/xor.err' &&
+     grep -q 'no body' '$tmp/xor.err' && [ ! -e '$tmp/xor.c' ]"
 finish

@@ -94,6 +94,15 @@ NEATM_API uint64_t neatm_replay_layout_seed(uint64_t run_seed, int generation, i
  * replay use them. -1 (writing nothing) for a spec that is not gathering or a NULL argument. */
 NEATM_API int neatm_replay_seeds(const neatm_spec *spec, uint64_t run_seed, int generation,
                                  int epoch, uint64_t *layout, uint64_t *order);
+/* A gathering genome's controller as one C99 file for a robot's firmware: a function
+ * neatm_controller(readings, outputs) from the sensor readings (cone sensors in body order,
+ * then the ground sensor) to the two wheel commands, the network flattened into straight-line
+ * code with its weights as hexadecimal floats, the body as constants and comments. Compiled
+ * without fused multiply-add it gives neatm_network_activate's outputs bit for bit. slope is
+ * the spec's neat.slope; source (may be NULL) is named in the file's first comment. Returns 0,
+ * or -1 with the reason in err (no body, a network that does not fit it, a write error). */
+NEATM_API int neatm_export_c(const neatm_genome *g, double slope, const char *source, FILE *out,
+                             char *err, size_t err_size);
 /* The fixed body a spec gives NEAT's robots (its fixed_body.* keys). */
 NEATM_API neatm_morphology neatm_fixed_morphology(const neatm_fixed_body *body);
 /* A neatm_controller_fn driving every robot by one gathering network (ctx: the
