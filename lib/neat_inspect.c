@@ -11,6 +11,15 @@ static const char *type_name(int type)
     return neatm_sensor_types(type)->label;
 }
 
+/* Enabled links leaving node id: a sensor with none is read but changes nothing. */
+static int enabled_links_from(const neatm_genome *g, int id)
+{
+    int n = 0;
+    for (int c = 0; c < g->n_conns; c++)
+        n += g->src[c] == id && g->enabled[c];
+    return n;
+}
+
 int neatm_genome_describe(const neatm_genome *g, FILE *out)
 {
     int inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
@@ -29,16 +38,24 @@ int neatm_genome_describe(const neatm_genome *g, FILE *out)
             fprintf(out, "%s%d %s", t == 0 ? "" : t + 1 < NEATM_SENSOR_TYPES ? ", " : " and ", n,
                     type_name(t));
         }
-        fprintf(out, " sensors, plus the ground sensor (node 1)\n");
+        int unlinked = 0;
+        for (int s = 0; s < g->n_sensors; s++)
+            unlinked += enabled_links_from(g, g->sensors[s].node) == 0;
+        fprintf(out, " sensors, plus the ground sensor (node 1)");
+        if (unlinked)
+            fprintf(out, "; %d of them with no enabled link: the network ignores %s", unlinked,
+                    unlinked == 1 ? "it" : "them");
+        fprintf(out, "\n");
         for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
             fprintf(out, "  %s: FOV %.4g rad (%.1f deg), range %.4g\n", type_name(t), g->fov[t],
                     g->fov[t] * 180 / M_PI, g->range[t]);
         for (int s = 0; s < g->n_sensors; s++) {
             const neatm_sensor_gene *sg = &g->sensors[s];
             fprintf(out, "  sensor %d (gene %d, node %d): %s at bearing %.4g rad (%.1f deg), "
-                         "facing %.4g rad from the normal\n",
+                         "facing %.4g rad from the normal%s\n",
                     s + 1, sg->id, sg->node, type_name(sg->type), sg->bearing,
-                    sg->bearing * 180 / M_PI, sg->orientation);
+                    sg->bearing * 180 / M_PI, sg->orientation,
+                    enabled_links_from(g, sg->node) ? "" : "; unlinked");
         }
     }
     fprintf(out, "connections:\n");

@@ -676,4 +676,11 @@ check "export without --c says what it needs" exits_saying 2 "needs --c FILE" \
 check "export of an XOR genome is refused, writing nothing" bash -c \
     "! '$neatm' export '$tmp/xor-dot/neat/run-00/champion.genome' --c '$tmp/xor.c' 2>'$tmp/xor.err' &&
      grep -q 'no body' '$tmp/xor.err' && [ ! -e '$tmp/xor.c' ]"
+# inspect names the sensors the network ignores: a NEAT-M champion with one sensor unlinked
+# (its only link removed or never made), and a fully linked NEAT one.
+check "inspect says which sensors have no enabled link" bash -c \
+    "'$neatm' inspect '$src/docs/results/runs/env1/neatm/run-01/champion.genome' >'$tmp/unlinked.txt' &&
+     grep -q '; 1 of them with no enabled link: the network ignores it\$' '$tmp/unlinked.txt' &&
+     [ \$(grep -c '; unlinked\$' '$tmp/unlinked.txt') -eq 1 ] &&
+     ! '$neatm' inspect '$src/docs/results/runs/env1/neat/run-00/champion.genome' | grep -q unlinked"
 finish
