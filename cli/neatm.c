@@ -78,7 +78,34 @@ static void write_man_page(void)
         write_troff_verbatim(commands[c]->usage);
         puts(".fi");
     }
-    puts(".SH SEE ALSO\nneatm\\-spec(5): every spec key (also `neatm help spec`)");
+    puts(".SH EXIT STATUS\n.nf\n"
+         "0    done\n"
+         "1    a file could not be written (the message names it and the reason)\n"
+         "2    bad input: a spec, genome, checkpoint or results folder refused, or a usage error\n"
+         "3    run: the results folder is in use by another neatm; report: no Python, a\n"
+         "     package or the analysis scripts missing\n"
+         "4    replay: the fitness is not the one the run recorded\n"
+         "130  run: interrupted (Ctrl\\-C or SIGTERM) after a checkpoint; \\-\\-resume goes on\n"
+         ".fi");
+    puts(".SH ENVIRONMENT\n.TP\nNEATM_PYTHON\nthe Python `neatm report` runs (else the .venv "
+         "scripts/setup.sh makes, else python3)\n.TP\nOMP_NUM_THREADS\nthe threads of "
+         "`threads: 0` (every core by default); results are the same for any count\n.TP\n"
+         "NEATM_NO_SKIP\nthe test scripts fail a suite that cannot run instead of skipping it");
+    puts(".SH FILES\n.TP\nDIR/spec.resolved.yaml, DIR/summary.json\nthe spec a results "
+         "folder was made with, and its summary\n.TP\nDIR/METHOD/run\\-NN/\ngenerations.csv, "
+         "champion.genome, run.txt (a finished run), checkpoint (an unfinished one)\n.TP\n"
+         "PREFIX/share/neatm/specs\nthe paper's specs (table2_env1.spec ...; original/: the "
+         "authors' code's reading), looked in by include:\n.TP\nPREFIX/share/neatm/analysis\n"
+         "the scripts `neatm report` runs");
+    puts(".SH EXAMPLES\n.nf\n"
+         "neatm run specs/quick.spec                       # a small experiment, both methods\n"
+         "neatm run specs/table2_env1.spec \\-\\-only neatm:3 \\-\\-threads 1 \\-\\-resume\n"
+         "neatm report results/table2_env1 \\-\\-out report   # Figure 2, curves, tests\n"
+         "neatm replay results/quick/neatm/run\\-00/champion.genome \\-\\-html champion.html\n"
+         "neatm export results/quick/neatm/run\\-00/champion.genome \\-\\-c controller.c\n"
+         "neatm show specs/original/table2_env1.spec        # every key, resolved\n"
+         ".fi");
+    puts(".SH SEE ALSO\nneatm\\-spec(5): every spec key and the language (also `neatm help spec`)");
 }
 
 /* neatm help spec [--markdown | --man]: the key reference, as text, docs/spec.md or

@@ -177,9 +177,76 @@ static void write_table_head(FILE *out, neatm_reference_format format)
               out);
 }
 
+/* The language itself, before its keys (docs/model.md 8.8). */
+static const char *const language[] = {
+    "A spec is one YAML mapping. A key is written nested (`neat:` then `  population: 150`) "
+    "or dotted (`neat.population: 150`); an unknown key, a value of the wrong type or out of "
+    "its limits is an error at FILE:LINE:COL, with the closest key when one is near. YAML's "
+    "indentation takes spaces: a tab is an error.",
+    "include: FILE, or a list [A, B], reads those specs first, in order; every key after them "
+    "overrides theirs (a deep merge: `sim: {steps: 100}` changes sim.steps alone). A relative "
+    "path is looked for beside the including spec, then among the installed specs "
+    "(PREFIX/share/neatm/specs, so `include: table1.spec` works anywhere). An include that "
+    "cannot be read is the one error reported.",
+    "Numbers may be written as expressions: + - * / and parentheses over numbers, pi, and "
+    "degrees (`pi/2`, `-pi`, `40deg`, `2 * pi / 3`). A distribution is `uniform(a, b)`, "
+    "`gaussian(mean, sigma)` or `cauchy(x0, gamma)`. Lists are YAML's: `methods: [neatm, "
+    "neat]`. Booleans are true or false.",
+    "On the command line --set KEY=VALUE sets a key on top of the file (VALUE is read as YAML: "
+    "--set methods=[neat] works); `neatm show SPEC` prints the resolved spec with every "
+    "default filled in, which loads again as it is; `neatm validate SPEC` lists every error.",
+    NULL,
+};
+
+static const char example[] =
+    "# My experiment: the paper's environment 3, shorter, with a cost of a body.\n"
+    "include: table2_env3.spec      # the paper's settings and its block mix\n"
+    "runs: 5\n"
+    "generations: 60\n"
+    "sim:\n"
+    "  steps: 3000\n"
+    "energy:\n"
+    "  capacity: 4000              # a battery per robot (docs/model.md 11)\n"
+    "  per_sensor: 0.2\n"
+    "neatm:\n"
+    "  fov_max: 120deg\n"
+    "  position_dist: cauchy(0, pi/8)\n";
+
+static void write_language(FILE *out, neatm_reference_format format)
+{
+    write_section(out, format, "THE LANGUAGE", language[0]);
+    for (int k = 1; language[k]; k++) {
+        if (format == NEATM_REFERENCE_MAN) {
+            fputs(".PP\n", out);
+            write_troff(out, language[k]);
+            fputs("\n", out);
+        } else if (format == NEATM_REFERENCE_MARKDOWN) {
+            fprintf(out, "%s\n\n", language[k]);
+        } else {
+            fputs("\n", out);
+            write_wrapped(out, language[k], "  ");
+        }
+    }
+    if (format == NEATM_REFERENCE_MAN) {
+        fputs(".PP\nAn example:\n.nf\n", out);
+        write_troff(out, example);
+        fputs(".fi\n", out);
+    } else if (format == NEATM_REFERENCE_MARKDOWN) {
+        fprintf(out, "An example:\n\n```yaml\n%s```\n", example);
+    } else {
+        fputs("\n  An example:\n\n", out);
+        for (const char *line = example; *line;) {
+            const char *end = strchr(line, '\n');
+            fprintf(out, "    %.*s\n", (int)(end - line), line);
+            line = end + 1;
+        }
+    }
+}
+
 void neatm_spec_write_reference(FILE *out, neatm_reference_format format)
 {
     neatm_spec spec = neatm_default_spec();
+    write_language(out, format);
     write_section(out, format, "THE SPEC'S OWN KEYS",
                   "Every task has these. The default is what a spec that does not set the key "
                   "gets (the paper's values are in specs/table1.spec). Sources: Table I or a "

@@ -74,4 +74,15 @@ every_option_listed() {
 }
 check "neatm --help lists every option of every command" every_option_listed
 
+# neatm(1) has the sections a man page reader looks for; the spec reference explains the
+# language, and its example is a spec that loads (its include found among the specs).
+for section in "EXIT STATUS" "ENVIRONMENT" "FILES" "EXAMPLES"; do
+    check "neatm(1) has $section" grep -q "^\.SH $section" "$man1"
+done
+check "neatm-spec(5) has the language" grep -q '^\.SH THE LANGUAGE' "$man5"
+check "the reference's example spec validates" bash -c "
+    '$neatm' help spec --markdown | sed -n '/^\`\`\`yaml/,/^\`\`\`\$/p' | sed '1d;\$d' >'$tmp/example.spec' &&
+    grep -q '^include: table2_env3.spec' '$tmp/example.spec' &&
+    cp '$src/specs/table1.spec' '$src/specs/table2_env3.spec' '$tmp/' &&
+    '$neatm' validate '$tmp/example.spec'"
 finish
