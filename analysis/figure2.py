@@ -94,11 +94,13 @@ def figure(experiments):
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
     for ax, (which, _, title) in zip(axes, MEASURES):
         plot_panel(ax, experiments, which, title)
-    handles = [plt.Rectangle((0, 0), 1, 1, color=COLORS[m], alpha=0.45) for m in ORDER]
+    # The legend names the methods the folders have: a NEAT-M-only report shows no NEAT.
+    present = [m for m in ORDER if any(m in methods_of(e) for e in experiments)]
+    handles = [plt.Rectangle((0, 0), 1, 1, color=COLORS[m], alpha=0.45) for m in present]
     handles.append(plt.Line2D([], [], color="black", linewidth=2.2))
     handles.append(plt.Line2D([], [], marker="o", linestyle="", markerfacecolor="white",
                               markeredgecolor="black", markersize=4))
-    fig.legend(handles, [METHOD_NAMES[m] for m in ORDER] + ["median", "one run"],
+    fig.legend(handles, [METHOD_NAMES[m] for m in present] + ["median", "one run"],
                loc="upper center", ncol=len(handles), frameon=False)
     fig.text(0.5, -0.02, "n: runs per method (NEAT-M, NEAT); p: two-tailed Welch t-test, "
              "uncorrected, * p < 0.05 (table.md: Holm-corrected, with Mann-Whitney). Boxes: "
@@ -127,15 +129,25 @@ def table(experiments):
             runs = exp.runs(m)
             perf = np.array([r["best_task_performance"] for r in runs])
             best = champion_of(exp, m)
-            paper = PAPER.get(exp.environment, {}).get(m)
+            # The paper's numbers only beside runs at its scale (the notes below say why not).
+            paper = PAPER.get(exp.environment, {}).get(m) if not exp.scale_differences() else None
             sensors = best.get("champion", {}).get("sensors", []) if best else []
             ir = sum(s["type"] == "ir" for s in sensors)
             hidden = best.get("champion", {}).get("hidden_nodes", "?") if best else "?"
             lines.append(
                 f"| {exp.label} | {METHOD_NAMES[m]} | {len(runs)} | {perf.mean():.1f}% "
-                f"| {perf.max():.1f}% | {str(paper[0]) + '%' if paper else 'n/a'} "
+                f"| {perf.max():.1f}% | {str(paper[0]) + '%' if paper else '-'} "
                 f"| {best['best_generation'] if best else '?'} / "
-                f"{paper[1] if paper else 'n/a'} | {ir} + {len(sensors) - ir} | {hidden} |")
+                f"{paper[1] if paper else '-'} | {ir} + {len(sensors) - ir} | {hidden} |")
+    for exp in experiments:
+        differences = exp.scale_differences()
+        if differences and exp.environment in PAPER:
+            lines.append(f"\n{exp.label} has the paper's block mix but not its scale "
+                         f"({'; '.join(differences)}): its numbers are not set beside the "
+                         "paper's.")
+    if not any(methods_of(exp) == ORDER for exp in experiments):
+        lines += ["", "(One method only: there is nothing to compare, so no tests.)"]
+        return "\n".join(lines) + "\n"
     lines += ["", "| environment | fitness | NEAT-M mean | NEAT mean | difference (95% CI) "
               "| Welch t | p Welch (Holm) | Mann-Whitney U | p MW (Holm) | higher mean "
               "| which is better (both p < 0.05 after Holm) |",

@@ -7,6 +7,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# SVG text stays text: a reader (or a test) can search it, an editor can change it.
+matplotlib.rcParams["svg.fonttype"] = "none"
+
 COLORS = {"neatm": "#1f77b4", "neat": "#ff7f0e"}
 ORDER = ["neatm", "neat"]
 FIXED_BODY_COLOR = "#777777"  # NEAT's body does not evolve: one grey reference line

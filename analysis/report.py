@@ -16,6 +16,7 @@ import base64
 import html
 import importlib.util
 import os
+import time
 import sys
 
 REQUIRED = ["numpy", "scipy", "matplotlib"]  # analysis/requirements.txt
@@ -56,7 +57,8 @@ def describe(exp):
     counts = ", ".join(f"{runs_of(len(exp.runs(m)))} of {METHOD_NAMES.get(m, m)}"
                        for m in exp.methods)
     gens = exp.summary.get("generations", "?")
-    return f"`{exp.folder}`: {exp.label}, {exp.mix} blocks; {counts}; {gens} generations"
+    return (f"`{exp.folder}`: {exp.label}, {exp.mix} blocks; {counts}; {gens} generations. "
+            f"Made by {exp.provenance()}")
 
 
 FIGURE2_CAPTION = (
@@ -77,6 +79,8 @@ def sections(experiments, table_md):
     """The report as (kind, content) pieces, written out as Markdown and as HTML."""
     return [
         ("h1", "neatm report"),
+        ("p", "Written " + time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()) + " by neatm "
+              "report from the folders below, each with what made it."),
         ("p", "Results folders:"),
         ("ul", [describe(e) for e in experiments]),
         ("h2", "Figure 2: fitness per environment"),

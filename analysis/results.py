@@ -20,6 +20,7 @@ import argparse
 import csv
 import json
 import os
+import time
 import sys
 
 # The paper's Table II, and its reported results (section VI), per environment.
@@ -35,6 +36,30 @@ PAPER = {
     3: {"neatm": (93, 235), "neat": (88, 217)},
 }
 METHOD_NAMES = {"neatm": "NEAT-M", "neat": "NEAT"}
+# The scale of the paper's runs (Table I): only a folder at it is set beside its numbers.
+PAPER_SCALE = [("generations", 250), ("neat.population", 100), ("epochs", 5),
+               ("sim.steps", 10000), ("sim.robots", 20), ("sim.width", 1), ("sim.height", 1)]
+
+
+def resolved_spec(folder):
+    """A results folder's spec.resolved.yaml as {"section.key": text} ({} without one): the
+    file is neatm's own output, one key a line, sections two spaces in."""
+    found, section = {}, ""
+    try:
+        lines = open(os.path.join(folder, "spec.resolved.yaml")).read().splitlines()
+    except OSError:
+        return found
+    for line in lines:
+        if not line.strip() or line.lstrip().startswith("#") or ":" not in line:
+            continue
+        key, value = line.split(":", 1)
+        if line.startswith("  "):
+            found[f"{section}.{key.strip()}"] = value.strip()
+        elif value.strip():
+            found[key.strip()] = value.strip()
+        else:
+            section = key.strip()
+    return found
 
 # The long table's own columns, before generations.csv's.
 KEY_COLUMNS = ["folder", "environment", "blocks", "method", "run"]
@@ -71,7 +96,33 @@ class Experiment:
         except (KeyError, TypeError) as e:
             raise ResultsError(f"{path}: not a gathering experiment's summary (no {e})") from None
         self.environment = ENVIRONMENTS.get(self.blocks)
+        self.spec = resolved_spec(folder)
         self._rows = {}
+
+    def scale_differences(self):
+        """How the folder's runs differ from the paper's scale, in words ("generations 40,
+        not 250"); [] at the paper's scale. A key the folder does not say counts as a
+        difference: nothing is assumed."""
+        out = []
+        for key, paper in PAPER_SCALE:
+            ours = self.spec.get(key)
+            try:
+                same = ours is not None and float(ours) == paper
+            except ValueError:
+                same = False
+            if not same:
+                out.append(f"{key} {ours if ours is not None else 'unknown'}, not {paper}")
+        return out
+
+    def provenance(self):
+        """What made the folder: neatm's version and commit, the spec and its fingerprint,
+        the master seed, and when its summary was written."""
+        s = self.summary
+        when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime(
+            os.path.getmtime(os.path.join(self.folder, "summary.json"))))
+        return (f"neatm {s.get('version', '?')} (commit {s.get('commit', 'not recorded')}), "
+                f"spec {s.get('spec', '?')} (fingerprint {s.get('spec_fingerprint', 'not recorded')}), "
+                f"seed {s.get('seed_string', s.get('seed', '?'))}, summary written {when}")
 
     @property
     def label(self):

@@ -15,8 +15,12 @@ neatm_sources = files(
   'sim_types.c',
 )
 
+commit_h = vcs_tag(command : ['git', '-C', meson.project_source_root(), 'describe', '--always',
+                              '--dirty', '--abbrev=12'],
+  input : 'commit.h.in', output : 'commit.h', fallback : 'unknown')
+
 # Built once as objects; the tests link the static archive to reach internal functions.
-neatm_libs = both_libraries('neatm', neatm_sources,
+neatm_libs = both_libraries('neatm', neatm_sources, commit_h,
   include_directories : inc,
   dependencies : [m_dep, yaml_dep, omp_dep, mpi_dep],
   # NEATM_SPECS_DIR: where an include not found beside its spec is looked for (the

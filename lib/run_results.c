@@ -1,4 +1,5 @@
 #include "run_results.h"
+#include "commit.h"
 #include "morph.h"
 #include "neatm/neatm.h"
 #include "util.h"
@@ -403,8 +404,11 @@ int write_summary_json(const char *path, const neatm_spec *spec, int threads,
 
     fprintf(out, "{\n  \"spec\": ");
     json_string(out, spec->name);
-    fprintf(out, ",\n  \"task\": \"%s\",\n  \"version\": \"%s\",\n", spec->task->name,
-            NEATM_VERSION);
+    fprintf(out, ",\n  \"task\": \"%s\",\n  \"version\": \"%s\",\n  \"commit\": \"%s\",\n",
+            spec->task->name, NEATM_VERSION, NEATM_COMMIT);
+    if (n > 0) /* every run of a folder is of one spec (the runner checks) */
+        fprintf(out, "  \"spec_fingerprint\": \"%016llx\",\n",
+                (unsigned long long)records[0].spec_fingerprint);
     /* Seeds also as strings: jq and JavaScript round numbers past 2^53. */
     fprintf(out, "  \"seed\": %llu,\n  \"seed_string\": \"%llu\",\n  \"threads\": %d,\n",
             (unsigned long long)spec->seed, (unsigned long long)spec->seed, threads);

@@ -31,13 +31,31 @@ cp "$tmp/out" "$tmp/figure2.out"
 for f in figure2.png figure2.svg figure2.pdf table.md; do
     check "figure2.py wrote $f" test -s "$tmp/fig/$f"
 done
-check "the table lists both environments in order, both methods, beside the paper" python3 -c "
-lines = open('$tmp/fig/table.md').read().splitlines()
-rows = [l for l in lines if l.startswith('| env ')]
+check "the table lists both environments in order, both methods, not beside the paper" python3 -c "
+text = open('$tmp/fig/table.md').read()
+rows = [l for l in text.splitlines() if l.startswith('| env ')]
 assert [r.split('|')[1].strip() for r in rows[:4]] == ['env 1'] * 2 + ['env 3'] * 2, rows
-assert '| 65% |' in rows[0] and '| 45% |' in rows[1], rows[:2]   # the paper's env 1 maxima
-assert '| 93% |' in rows[2] and '| 88% |' in rows[3], rows[2:4]
+assert all('%' not in r.split('|')[6] for r in rows[:4]), rows   # no paper maxima at this scale
+assert 'env 1 has the paper\'s block mix but not its scale (generations 3, not 250; ' \
+       'neat.population 8, not 100; epochs 2, not 5; sim.steps 150, not 10000)' in text, text
 "
+# The same runs said to be at the paper's scale (their resolved spec rewritten): now the
+# paper's maxima stand beside them.
+cp -r "$tmp/env1" "$tmp/env1-scaled"
+sed -i 's/^generations: .*/generations: 250/; s/^epochs: .*/epochs: 5/; s/^  steps: .*/  steps: 10000/;
+        s/^  population: .*/  population: 100/' "$tmp/env1-scaled/spec.resolved.yaml"
+check "at the paper's scale the paper's maxima are beside ours" bash -c "
+    python3 '$src/analysis/figure2.py' '$tmp/env1-scaled' --out '$tmp/fig-scaled' >/dev/null &&
+    grep -q '^| env 1 | NEAT-M | .* | 65% | ' '$tmp/fig-scaled/table.md' &&
+    grep -q '^| env 1 | NEAT | .* | 45% | ' '$tmp/fig-scaled/table.md' &&
+    ! grep -q 'not its scale' '$tmp/fig-scaled/table.md'"
+check "a run of NEAT-M alone" "$neatm" run "$tmp/env1.spec" --set 'methods=[neatm]' --runs 2 \
+    --out "$tmp/neatm-only" --quiet
+check "a one-method report has no tests table and no NEAT in its legend" bash -c "
+    python3 '$src/analysis/figure2.py' '$tmp/neatm-only' --out '$tmp/fig-one' >/dev/null &&
+    grep -q 'One method only' '$tmp/fig-one/table.md' && ! grep -q 'Welch' '$tmp/fig-one/table.md' &&
+    ! grep -q '>NEAT<' '$tmp/fig-one/figure2.svg'"
+
 check "the table's numbers are the run's" python3 -c "
 import json
 s = json.load(open('$tmp/env1/summary.json'))
@@ -134,8 +152,11 @@ env1, env3 = [['env 1', 'NEAT-M'], ['env 1', 'NEAT']], [['env 3', 'NEAT-M'], ['e
 assert methods == env1 * 2 + env3, methods   # env1 and the single run (also env 1), env3
 tests = [c for c in cells if c[1] in ('average', 'maximum')]
 assert len(tests) == 6, tests
-assert '![' in text and '| 65% |' in text
+assert '![' in text and 'not its scale' in text
 "
+check "the report says what made each folder" bash -c "
+    grep -q 'Made by neatm [0-9.]* (commit [0-9a-f]' '$tmp/report/report.md' &&
+    grep -q 'spec env1 (fingerprint [0-9a-f]\{16\}), seed 1, summary written 20' '$tmp/report/report.md'"
 check "a single run says 'n too small', never nan" python3 -c "
 text = open('$tmp/report/table.md').read()
 assert 'nan' not in text.lower(), text
