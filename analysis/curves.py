@@ -3,10 +3,11 @@
 
     python3 analysis/curves.py RESULTS... [--out DIR]
 
-Writes DIR/curves.png (300 dpi), .svg and .pdf: per environment (a row each) and method, the
-best-so-far and the mean fitness, the best team's sensor counts, and its sensor range and FOV
-per type, over generations. Each line is the median over runs, its band the interquartile
-range (25th to 75th percentile). NEAT's body does not evolve: it is one grey reference line.
+Writes DIR/curves.png (300 dpi), .svg and .pdf: per environment a 2 x 2 block: the
+best-so-far and the mean fitness per method; the sensor counts, range and FOV per sensor type
+(a colour each) of NEAT-M's best team so far, beside its population's mean sensor counts, and
+NEAT's fixed body as reference lines. Each line is the median over runs, its band the
+interquartile range (25th to 75th percentile).
 """
 
 import argparse
@@ -17,18 +18,24 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
-from plotting import COLORS, FIXED_BODY_COLOR, ORDER, plt, save_figure  # noqa: E402
+from plotting import COLORS, ORDER, plt, save_figure  # noqa: E402
 from results import METHOD_NAMES, ResultsError, load  # noqa: E402
 
 CAPTION = ("Lines: median over runs; bands: interquartile range (25th to 75th percentile). "
-           "Fitness normalised as in equation (2); FOV in units of pi. NEAT's fixed body is the "
-           "grey line.")
-SENSOR_TYPES = [("ir", "IR", "-"), ("ultrasonic", "ultrasonic", "--")]
-PANELS = [  # title, y label
+           "Fitness normalised as in equation (2). Body panels: NEAT-M's best team so far (the "
+           "team that set the run's best-so-far fitness, solid) and its population's mean "
+           "sensor counts (dotted), a colour a sensor type; NEAT's fixed body dash-dotted. "
+           "FOV in units of pi.")
+SENSOR_TYPES = ["ir", "ultrasonic"]
+SENSOR_NAMES = {"ir": "IR", "ultrasonic": "ultrasonic"}
+# A colour a sensor type, none of them a method's colour: the body panels speak of types.
+SENSOR_COLORS = {"ir": "#d62728", "ultrasonic": "#2ca02c"}
+BEST, MEAN, FIXED = "-", ":", "-."
+PANELS = [  # title, y label (range's is set from the arena)
     ("fitness", "fitness (normalised)"),
-    ("sensors of the best team", "sensors"),
-    ("sensor range of the best team", "range (share of arena side)"),
-    ("sensor FOV of the best team", "FOV / pi"),
+    ("sensors", "sensors"),
+    ("sensor range", "range"),
+    ("sensor FOV", "FOV / pi"),
 ]
 
 
@@ -45,7 +52,20 @@ def best_so_far(data):
     return np.maximum.accumulate(data, axis=1)
 
 
-def band(ax, data, color, style="-"):
+def best_team_so_far(exp, method, column):
+    """runs x generations: COLUMN of the team that holds each run's best-so-far fitness (the
+    first generation to reach it), so that the body follows the fitness curve instead of
+    jumping with every generation's best."""
+    fitness = series(exp, method, "best_fitness")
+    data = series(exp, method, column)
+    holder = np.zeros(fitness.shape, dtype=int)
+    for g in range(1, fitness.shape[1]):
+        better = fitness[:, g] > fitness[np.arange(len(fitness)), holder[:, g - 1]]
+        holder[:, g] = np.where(better, g, holder[:, g - 1])
+    return np.take_along_axis(data, holder, axis=1)
+
+
+def band(ax, data, color, style=BEST):
     """The median over runs with the interquartile band."""
     x = np.arange(data.shape[1])
     q1, median, q3 = np.percentile(data, [25, 50, 75], axis=0)
@@ -53,59 +73,82 @@ def band(ax, data, color, style="-"):
     ax.fill_between(x, q1, q3, color=color, alpha=0.18, linewidth=0)
 
 
-def fixed_line(ax, data, style):
-    """NEAT's body is the same in every generation of every run: one grey line."""
-    ax.axhline(float(np.median(data)), color=FIXED_BODY_COLOR, linestyle=style, linewidth=1.2)
+def fixed_line(ax, data, color):
+    """NEAT's body is the same in every generation of every run: one reference line."""
+    ax.axhline(float(np.median(data)), color=color, linestyle=FIXED, linewidth=1.2)
 
 
-def morphology(ax, exp, method, column_of, scale=1.0):
-    for kind, _, style in SENSOR_TYPES:
-        data = series(exp, method, column_of(kind)) * scale
+def morphology(ax, exp, method, what, scale=1.0):
+    """One body panel: per sensor type NEAT's fixed value, or NEAT-M's best team so far and,
+    for the sensor counts, the population's mean (generations.csv records no mean range or
+    FOV)."""
+    for kind in SENSOR_TYPES:
+        color = SENSOR_COLORS[kind]
+        best = series(exp, method, f"best_{kind}_{what}") * scale
         if method == "neat":
-            fixed_line(ax, data, style)
-        else:
-            band(ax, data, COLORS.get(method, "#555"), style)
+            fixed_line(ax, best, color)
+            continue
+        band(ax, best_team_so_far(exp, method, f"best_{kind}_{what}") * scale, color, BEST)
+        if what == "sensors":
+            band(ax, series(exp, method, f"mean_{kind}_sensors"), color, MEAN)
 
 
-def plot_row(row, exp):
-    methods = [m for m in ORDER if exp.runs(m)]
-    for m in methods:
+def range_label(exp):
+    """Range is in the world's length unit; the arena's side says what that unit is."""
+    w, h = exp.spec.get("sim.width"), exp.spec.get("sim.height")
+    if w is None or h is None:
+        return "range (world length units)"
+    if float(w) == float(h):
+        return f"range (arena side = {float(w):g})"
+    return f"range (arena {float(w):g} x {float(h):g})"
+
+
+def plot_env(axes, exp):
+    """The four panels of one environment, axes in reading order."""
+    for m in [m for m in ORDER if exp.runs(m)]:
         color = COLORS.get(m, "#555")
-        band(row[0], best_so_far(series(exp, m, "best_fitness")), color, "-")
-        band(row[0], series(exp, m, "mean_fitness"), color, ":")
-        morphology(row[1], exp, m, lambda k: f"best_{k}_sensors")
-        morphology(row[2], exp, m, lambda k: f"best_{k}_range")
-        morphology(row[3], exp, m, lambda k: f"best_{k}_fov", 1 / np.pi)
-    for ax, (title, ylabel) in zip(row, PANELS):
-        ax.set_title(title, fontsize=9)
+        band(axes[0], best_so_far(series(exp, m, "best_fitness")), color, BEST)
+        band(axes[0], series(exp, m, "mean_fitness"), color, MEAN)
+        morphology(axes[1], exp, m, "sensors")
+        morphology(axes[2], exp, m, "range")
+        morphology(axes[3], exp, m, "fov", 1 / np.pi)
+    for ax, (title, ylabel) in zip(axes, PANELS):
+        ax.set_title(title, fontsize=10)
         ax.set_xlabel("generation")
         ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3)
+    axes[1].yaxis.set_major_locator(MaxNLocator(integer=True))  # a body has whole sensors
+    axes[2].set_ylabel(range_label(exp))
 
 
-def legend_handles():
+def legend_handles(experiments):
     line = plt.Line2D
-    handles = [line([], [], color=COLORS[m], linewidth=6, alpha=0.5) for m in ORDER]
-    labels = [METHOD_NAMES[m] for m in ORDER]
-    handles += [line([], [], color=FIXED_BODY_COLOR), line([], [], color="black"),
-                line([], [], color="black", linestyle=":")]
-    handles.append(line([], [], color="black", linestyle="--"))
-    labels += ["NEAT's fixed body", "best so far (fitness), IR (body)", "mean fitness",
-               "ultrasonic (body)"]
+    present = [m for m in ORDER if any(e.runs(m) for e in experiments)]
+    handles = [line([], [], color=COLORS[m], linewidth=6, alpha=0.5) for m in present]
+    labels = [f"{METHOD_NAMES[m]} (fitness)" for m in present]
+    handles += [line([], [], color=SENSOR_COLORS[k], linewidth=6, alpha=0.5)
+                for k in SENSOR_TYPES]
+    labels += [f"{SENSOR_NAMES[k]} (body)" for k in SENSOR_TYPES]
+    handles += [line([], [], color="black", linestyle=BEST),
+                line([], [], color="black", linestyle=MEAN)]
+    labels += ["best so far / best team so far", "population mean"]
+    if "neat" in present:
+        handles.append(line([], [], color="black", linestyle=FIXED))
+        labels.append("NEAT's fixed body")
     return handles, labels
 
 
 def figure(experiments):
-    fig = plt.figure(figsize=(16, 3.6 * len(experiments) + 0.9), layout="constrained")
-    # One row per environment, each under a heading that names it and its block mix.
-    rows = fig.subfigures(len(experiments), 1, squeeze=False)[:, 0]
-    for sub, exp in zip(rows, experiments):
-        sub.suptitle(f"{exp.label}: {exp.mix} blocks", fontsize=10, fontweight="bold")
-        plot_row(sub.subplots(1, len(PANELS)), exp)
-    handles, labels = legend_handles()
-    fig.legend(handles, labels, loc="outside upper center", ncol=len(handles), frameon=False)
-    fig.text(0.5, 0.0, CAPTION, ha="center", va="top", fontsize=9)
+    fig = plt.figure(figsize=(10, 7.2 * len(experiments) + 0.9), layout="constrained")
+    # One 2 x 2 block per environment, under a heading that names it and its block mix.
+    blocks = fig.subfigures(len(experiments), 1, squeeze=False)[:, 0]
+    for sub, exp in zip(blocks, experiments):
+        sub.suptitle(f"{exp.label}: {exp.mix} blocks", fontsize=11, fontweight="bold")
+        plot_env(sub.subplots(2, 2).ravel(), exp)
+    handles, labels = legend_handles(experiments)
+    fig.legend(handles, labels, loc="outside upper center", ncol=4, frameon=False)
+    fig.text(0.5, 0.0, CAPTION, ha="center", va="top", fontsize=9, wrap=True)
     return fig
 
 

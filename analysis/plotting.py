@@ -12,7 +12,6 @@ matplotlib.rcParams["svg.fonttype"] = "none"
 
 COLORS = {"neatm": "#1f77b4", "neat": "#ff7f0e"}
 ORDER = ["neatm", "neat"]
-FIXED_BODY_COLOR = "#777777"  # NEAT's body does not evolve: one grey reference line
 FORMATS = ("png", "svg", "pdf")
 DPI = 300
 

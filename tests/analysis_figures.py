@@ -73,12 +73,18 @@ check("curves: the caption says median and interquartile band",
 check("curves: one shared legend, none on the panels",
       len(fig.legends) == 1 and all(ax.get_legend() is None for ax in axes))
 neat = plotting.COLORS["neat"]
-grey = plotting.FIXED_BODY_COLOR
+type_colors = {to_hex(c) for c in curves.SENSOR_COLORS.values()}
+method_colors = {to_hex(c) for c in plotting.COLORS.values()}
+check("curves: a colour per sensor type, none a method's",
+      len(type_colors) == 2 and not type_colors & method_colors)
+check(f"curves: the legend names both types and the population mean ({fig.legends[0].texts})",
+      {"IR (body)", "ultrasonic (body)", "population mean"}
+      <= {t.get_text() for t in fig.legends[0].texts})
 for i, ax in enumerate(axes):
     kind = i % 4
+    exp = experiments[i // 4]
     lines = ax.get_lines()
     if kind == 0:
-        exp = experiments[i // 4]
         mean = [line for line in lines if line.get_linestyle() == ":"][0]  # NEAT-M's first
         want = np.median(curves.series(exp, "neatm", "mean_fitness"), axis=0)
         check(f"curves panel {i}: the line is the median over runs",
@@ -87,12 +93,55 @@ for i, ax in enumerate(axes):
         check(f"curves panel {i}: best-so-far fitness never falls",
               len(best) == 2 and all((line.get_ydata()[1:] >= line.get_ydata()[:-1]).all()
                                      for line in best))
-    else:
-        fixed = [line for line in lines if to_hex(line.get_color()) == grey]
-        check(f"curves panel {i}: NEAT's fixed body as grey reference lines, one a sensor type",
-              len(fixed) == 2 and all(len(set(line.get_ydata())) == 1 for line in fixed))
-        check(f"curves panel {i}: no NEAT curve beside them",
-              not any(to_hex(line.get_color()) == neat for line in lines))
+        continue
+    fixed = [line for line in lines if line.get_linestyle() == "-."]
+    check(f"curves panel {i}: NEAT's fixed body as reference lines, one a sensor type",
+          len(fixed) == 2 and all(len(set(line.get_ydata())) == 1 for line in fixed)
+          and {to_hex(line.get_color()) for line in fixed} == type_colors)
+    check(f"curves panel {i}: no NEAT curve beside them",
+          not any(to_hex(line.get_color()) == neat for line in lines))
+    solid = [line for line in lines if line.get_linestyle() == "-"]
+    check(f"curves panel {i}: NEAT-M's best team so far, a line a type",
+          len(solid) == 2 and {to_hex(line.get_color()) for line in solid} == type_colors)
+    dotted = [line for line in lines if line.get_linestyle() == ":"]
+    check(f"curves panel {i}: the population's mean sensor counts on the sensor panel only",
+          len(dotted) == (2 if kind == 1 else 0))
+    if kind == 1:
+        check(f"curves panel {i}: whole-number ticks for sensor counts",
+              all(float(t).is_integer() for t in ax.get_yticks()))
+        # The body of the team holding the best-so-far fitness, found here another way:
+        # the first generation up to g with the highest best fitness.
+        fit = curves.series(exp, "neatm", "best_fitness")
+        ir = curves.series(exp, "neatm", "best_ir_sensors")
+        held = np.array([[run_ir[np.argmax(run_fit[:g + 1])] for g in range(len(run_fit))]
+                         for run_fit, run_ir in zip(fit, ir)])
+        red = [line for line in solid
+               if to_hex(line.get_color()) == to_hex(curves.SENSOR_COLORS["ir"])][0]
+        check(f"curves panel {i}: the IR count is the best-so-far team's, median over runs",
+              np.allclose(red.get_ydata(), np.median(held, axis=0)))
+    if kind == 2:
+        check(f"curves panel {i}: range in the arena's unit ({ax.get_ylabel()})",
+              ax.get_ylabel() == "range (arena side = 1)")
+
+
+class FakeRuns:
+    """Two runs' generations as results.Experiment gives them, for best_team_so_far."""
+    def __init__(self, fitness, ir):
+        self.data = {k: [{"best_fitness": f, "best_ir_sensors": s} for f, s in zip(fs, ss)]
+                     for k, (fs, ss) in enumerate(zip(fitness, ir))}
+
+    def runs(self, method):
+        return [{"run": k} for k in self.data]
+
+    def rows(self, method, run):
+        return self.data[run]
+
+
+held = curves.best_team_so_far(FakeRuns([[1, 3, 2, 3, 5], [2, 1, 4, 4, 0]],
+                                        [[4, 6, 1, 2, 7], [1, 2, 3, 4, 5]]),
+                               "neatm", "best_ir_sensors")
+check(f"curves: the body is the team's that first reached the best-so-far fitness ({held})",
+      held.tolist() == [[4, 6, 6, 6, 7], [1, 1, 3, 3, 3]])
 
 
 def png_dpi(path):
