@@ -18,8 +18,9 @@ static const char usage_replay[] =
     "fitness equals the one the run recorded. --svg FILE draws the end of the first\n"
     "lifetime; --html FILE writes one self-contained page (it works offline) that animates\n"
     "the lifetimes, one at a time by choice, with play, pause, speed, scrubbing, a legend,\n"
-    "and sensor cones and trails on demand; FILE#paused&cones&trails&lifetime=K&step=S\n"
-    "opens it at that view. Exits 4 if the fitness is not the recorded one.\n"
+    "and sensor cones (every robot's outlined, or one robot's filled) and trails on demand;\n"
+    "FILE#paused&cones&robot=R&trails&lifetime=K&step=S opens it at that view. Exits 4 if\n"
+    "the fitness is not the recorded one.\n"
     "With team.roles above 1 GENOME is a team's file (one genome per role, role 0 first,\n"
     "each carrying the team's fitness): the team is replayed, robot i driven by role\n"
     "i % roles, and drawn with its role's body.\n";

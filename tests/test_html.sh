@@ -188,6 +188,44 @@ r, g, b = on[..., 0], on[..., 1], on[..., 2]
 ir = changed & (r > g + 0.1) & (np.abs(g - b) < 0.06)             # pale red over the floor
 assert ir.sum() > 2000, ir.sum()                                  # 60 cones
 "
+# Cones of range 1 (as evolved bodies often have) over the whole arena: every robot's are
+# outlined and the zone still shows; a chosen robot's are filled, under the blocks.
+cat >"$tmp/wide.spec" <<EOF2
+include: $tmp/tiny.spec
+methods: [neat]
+fixed_body:
+  ir_range: 1.0
+  ir_fov: 1.5
+  ultrasonic_range: 1.0
+EOF2
+check "a run with cones of range 1" "$neatm" run "$tmp/wide.spec" --out "$tmp/w" --quiet
+check "its replay page" bash -c \
+    "'$neatm' replay '$tmp/w/neat/run-00/champion.genome' --html '$tmp/wide.html' >/dev/null"
+page=wide.html check "a wide body's frame" shoot widestill "#paused" 1000
+page=wide.html check "a wide body's frame, cones on" shoot widecones "#paused&cones" 1000
+page=wide.html check "a wide body's frame, robot 3's cones" shoot wideone "#paused&cones&robot=3" 1000
+page=wide.html check "its DOM" dom wideonedom "#paused&cones&robot=3"
+small=$(grep -o '"block_types":\[{"name":"small","colour":"#[0-9a-f]*"' "$tmp/wide.html" | grep -o '#[0-9a-f]*')
+check "cones of range 1 leave the zone and the blocks in sight" python3 -c "
+import re
+import matplotlib.image as im
+import numpy as np
+off = im.imread('$tmp/widestill.png')[..., :3]
+every = im.imread('$tmp/widecones.png')[..., :3]
+one = im.imread('$tmp/wideone.png')[..., :3]
+def near(img, hex_color, tol=0.03):
+    c = np.array([int(hex_color[i:i + 2], 16) / 255 for i in (1, 3, 5)])
+    return (np.abs(img - c).max(axis=2) < tol).sum()
+changed = lambda img: (np.abs(img - off).max(axis=2) > 0.05).sum()
+assert changed(every) > 5000 and changed(one) > 5000, (changed(every), changed(one))
+zone, small = '#cfe8cf', '$small'
+assert near(off, small) > 100, near(off, small)
+assert near(every, zone) > 0.6 * near(off, zone), ('zone', near(every, zone), near(off, zone))
+for name, img in (('every robot', every), ('robot 3', one)):
+    assert near(img, small) > 0.9 * near(off, small), (name, near(img, small), near(off, small))
+dom = open('$tmp/wideonedom.html').read()
+assert 'data-cones=\"robot 3 filled\"' in dom, re.findall(r'data-cones=\"[^\"]*\"', dom)
+"
 check "trails show when trails are on" python3 -c "
 import re
 import matplotlib.image as im
