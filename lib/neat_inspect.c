@@ -257,6 +257,46 @@ static caption body_caption(const neatm_morphology *m, const int in_use[NEATM_SE
     return c;
 }
 
+/* Where each sensor's number goes, relative to the body's centre: just inside the rim at its
+ * bearing, or, where an earlier number is already there (sensors at nearly one bearing), the
+ * nearest free point of a grid over the body's face, so numbers never overlap and each stays
+ * as near its sensor as it can. Numbers are about 7 px wide; LABEL_GAP apart they do not
+ * touch. The order is fixed, so the picture is the same every time. */
+#define LABEL_GAP 13.0
+#define LABEL_GRID 4.0
+static int label_free(const double *x, const double *y, int placed, double px, double py)
+{
+    for (int k = 0; k < placed; k++)
+        if (hypot(px - x[k], py - y[k]) < LABEL_GAP)
+            return 0;
+    return 1;
+}
+
+static void place_labels(const neatm_morphology *m, double *x, double *y)
+{
+    const double face = 0.85 * BODY_RADIUS; /* inside the rim line */
+    const int cells = (int)(face / LABEL_GRID);
+    for (int s = 0; s < m->n_sensors; s++) {
+        double want_x = 0.8 * BODY_RADIUS * page_x(m->sensors[s].bearing);
+        double want_y = 0.8 * BODY_RADIUS * page_y(m->sensors[s].bearing);
+        x[s] = want_x;
+        y[s] = want_y;
+        if (label_free(x, y, s, want_x, want_y))
+            continue;
+        double best = INFINITY;
+        for (int i = -cells; i <= cells; i++)
+            for (int j = -cells; j <= cells; j++) {
+                double px = i * LABEL_GRID, py = j * LABEL_GRID;
+                double d = hypot(px - want_x, py - want_y);
+                if (hypot(px, py) <= face && d < best && label_free(x, y, s, px, py)) {
+                    best = d;
+                    x[s] = px;
+                    y[s] = py;
+                }
+            }
+    }
+}
+
 int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
 {
     if (!m || !out || neatm_morphology_check(m, NULL, 0))
@@ -308,14 +348,13 @@ int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
             cx, cy, BODY_RADIUS);
     fprintf(out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#333\" "
                  "stroke-width=\"3\"/>\n", cx, cy, cx, cy - BODY_RADIUS);
-    /* The sensors' numbers (as `inspect` lists them) just inside the rim, over the body. */
-    for (int s = 0; s < m->n_sensors; s++) {
-        double ax, ay;
-        cone_apex(&m->sensors[s], &ax, &ay);
-        fprintf(out, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"middle\" "
-                     "dominant-baseline=\"middle\">%d</text>\n",
-                cx + ax * 0.8, cy + ay * 0.8, s + 1);
-    }
+    /* The sensors' numbers (as `inspect` lists them) over the body, each near its sensor. */
+    double label_x[NEATM_MAX_SENSORS], label_y[NEATM_MAX_SENSORS];
+    place_labels(m, label_x, label_y);
+    for (int s = 0; s < m->n_sensors; s++)
+        fprintf(out, "<text class=\"sensor-number\" x=\"%.1f\" y=\"%.1f\" font-size=\"11\" "
+                     "text-anchor=\"middle\" dominant-baseline=\"middle\">%d</text>\n",
+                cx + label_x[s], cy + label_y[s], s + 1);
     fprintf(out, "</svg>\n");
     return ferror(out) ? -1 : 0;
 }

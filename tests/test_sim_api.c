@@ -250,6 +250,58 @@ START_TEST(a_body_picture_names_only_what_it_draws)
 }
 END_TEST
 
+/* The sensor numbers' places in a body picture, in the order written; returns how many. */
+static int sensor_numbers(const char *svg, double *x, double *y, int *number, int max)
+{
+    int n = 0;
+    for (const char *p = strstr(svg, "class=\"sensor-number\""); p && n < max;
+         p = strstr(p + 1, "class=\"sensor-number\"")) {
+        ck_assert_int_eq(sscanf(p, "class=\"sensor-number\" x=\"%lf\" y=\"%lf\"", &x[n], &y[n]),
+                         2);
+        const char *text = strchr(p, '>');
+        ck_assert_int_eq(sscanf(text + 1, "%d", &number[n]), 1);
+        n++;
+    }
+    return n;
+}
+
+/* Sensors at nearly one bearing (evolution packs them so) get numbers that do not overlap;
+ * sensors far apart keep theirs just inside the rim at their bearing. */
+START_TEST(a_body_pictures_sensor_numbers_do_not_overlap)
+{
+    neatm_morphology m = neatm_khepera_morphology();
+    m.n_sensors = 9;
+    for (int s = 0; s < m.n_sensors; s++) {
+        m.sensors[s].type = s % 2 ? NEATM_SENSOR_IR : NEATM_SENSOR_ULTRASONIC;
+        m.sensors[s].bearing = 0.3 + 0.02 * s;
+        m.sensors[s].orientation = 0.0;
+    }
+    char *svg = body_svg(&m);
+    double x[NEATM_MAX_SENSORS], y[NEATM_MAX_SENSORS];
+    int number[NEATM_MAX_SENSORS];
+    ck_assert_int_eq(sensor_numbers(svg, x, y, number, NEATM_MAX_SENSORS), 9);
+    for (int i = 0; i < 9; i++) {
+        ck_assert_int_eq(number[i], i + 1);
+        for (int j = 0; j < i; j++)
+            ck_assert_msg(hypot(x[i] - x[j], y[i] - y[j]) >= 12.0,
+                          "numbers %d and %d overlap: (%g, %g) and (%g, %g)", j + 1, i + 1,
+                          x[j], y[j], x[i], y[i]);
+    }
+    free(svg);
+    /* The fixed body's five sensors are far apart: each number 40 px from the centre (0.8
+     * of the 50 px body), the same distance for all. */
+    m = neatm_khepera_morphology();
+    svg = body_svg(&m);
+    int n = sensor_numbers(svg, x, y, number, NEATM_MAX_SENSORS);
+    ck_assert_int_eq(n, m.n_sensors);
+    for (int i = 1; i < n; i++) {
+        double ri = hypot(x[i] - x[0], y[i] - y[0]);
+        ck_assert_msg(ri > 12.0, "number %d on number 1", i + 1);
+    }
+    free(svg);
+}
+END_TEST
+
 START_TEST(the_angle_limits_take_their_ends)
 {
     /* pi and pi/2 written in decimal are inside (as the genome reader has them). */
@@ -536,6 +588,7 @@ int main(void)
     tcase_add_loop_test(tc, a_bad_morphology_is_refused_naming_the_field, 0, N_MORPH_ATTACKS);
     tcase_add_test(tc, fov_and_range_of_an_unused_type_are_not_read);
     tcase_add_test(tc, a_body_picture_names_only_what_it_draws);
+    tcase_add_test(tc, a_body_pictures_sensor_numbers_do_not_overlap);
     tcase_add_test(tc, the_angle_limits_take_their_ends);
     tcase_add_test(tc, robots_in_zone_need_a_zone_they_fit);
     tcase_add_test(tc, a_failed_placement_with_no_room_for_a_reason_says_nothing);
