@@ -16,7 +16,7 @@ static const char usage_replay[] =
     "layouts are those of generation G of the run with seed N; both default to what the\n"
     "run.txt beside the genome records (the generation the champion was found in), so the\n"
     "fitness equals the one the run recorded. --svg FILE draws the end of the first\n"
-    "lifetime; --html FILE writes one self-contained page (it works offline) that animates\n"
+    "lifetime, titled, with a legend; --html FILE writes one self-contained page (it works offline) that animates\n"
     "the lifetimes, one at a time by choice, with play, pause, speed, scrubbing, a legend,\n"
     "and sensor cones (every robot's outlined, or one robot's filled) and trails on demand;\n"
     "FILE#paused&cones&robot=R&trails&lifetime=K&step=S opens it at that view. Exits 4 if\n"
@@ -54,12 +54,6 @@ typedef struct replay_job {
     int rc;
 } replay_job;
 
-static int draw_replay(FILE *out, void *ctx)
-{
-    replay_job *job = ctx;
-    job->rc = neatm_replay(job->spec, job->genome, job->seed, job->generation, &job->result, out);
-    return job->rc;
-}
 
 /* Whose genome it is, for the replay page's title: "NEAT-M, run 3" for a genome in
  * METHOD/run-03/ of a results folder, else its path as given. */
@@ -85,6 +79,18 @@ static void genome_source(const char *path, char *out, size_t size)
         snprintf(out, size, "NEAT, run %d", n);
     else
         snprintf(out, size, "%.*s, run %d", len, method, n);
+}
+
+/* The replay, and with out its picture under a title naming the genome. */
+static int draw_replay(FILE *out, void *ctx)
+{
+    replay_job *job = ctx;
+    job->rc = neatm_replay(job->spec, job->genome, job->seed, job->generation, &job->result, NULL);
+    if (job->rc || !out)
+        return job->rc;
+    char source[4200];
+    genome_source(job->path, source, sizeof source);
+    return neatm_replay_svg(job->spec, job->genome, job->seed, job->generation, source, out);
 }
 
 static int draw_html(FILE *out, void *ctx)
@@ -160,8 +166,13 @@ static int draw_team_replay(FILE *out, void *ctx)
 {
     team_replay_job *job = ctx;
     job->rc = neatm_replay_team(job->spec, job->team, job->n, job->seed, job->generation,
-                                &job->result, out, job->why, sizeof job->why);
-    return job->rc;
+                                &job->result, NULL, job->why, sizeof job->why);
+    if (job->rc || !out)
+        return job->rc;
+    char source[4200];
+    genome_source(job->path, source, sizeof source);
+    return neatm_replay_team_svg(job->spec, job->team, job->n, job->seed, job->generation,
+                                 source, out);
 }
 
 static int draw_team_html(FILE *out, void *ctx)

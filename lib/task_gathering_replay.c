@@ -3,6 +3,8 @@
 #include "task_gathering.h"
 #include "util.h"
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 neatm_morphology neatm_genome_morphology(const neatm_genome *g)
@@ -15,6 +17,15 @@ int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size)
     if (g->n_sensors == 0)
         return neatm_error(err, err_size, "it has no body: not a gathering genome");
     return neatm_genome_check(g, 0, task_gathering()->n_outputs, err, err_size);
+}
+
+/* A replay picture's title, as the HTML page's: "SOURCE, generation G, lifetime 1 of E,
+ * seed S" (without SOURCE for NULL). */
+static void replay_title(char *out, size_t size, const char *source, int generation,
+                         int epochs, uint64_t run_seed)
+{
+    snprintf(out, size, "%s%sgeneration %d, lifetime 1 of %d, seed %llu", source ? source : "",
+             source ? ", " : "", generation, epochs, (unsigned long long)run_seed);
 }
 
 int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
@@ -40,7 +51,9 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
         raw += f.raw;
         score += f.task_performance;
         if (end) {
-            neatm_world_svg(end, svg);
+            char title[128];
+            replay_title(title, sizeof title, NULL, generation, epochs, run_seed);
+            neatm_world_svg_titled(end, title, svg);
             neatm_world_destroy(end);
         }
     }
@@ -80,7 +93,9 @@ int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, i
         neatm_fitness f = gathering_team_lifetime(&params->sim, team, nets, n_roles, seeds,
                                                   svg && e == 0 ? &end : NULL, NULL);
         if (end) {
-            neatm_world_svg(end, svg);
+            char title[128];
+            replay_title(title, sizeof title, NULL, generation, params->epochs, run_seed);
+            neatm_world_svg_titled(end, title, svg);
             neatm_world_destroy(end);
         }
         if (e < NEATM_MAX_REPLAY_EPOCHS)
@@ -96,4 +111,55 @@ int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, i
     out->raw = raw / params->epochs;
     out->task_performance = score / params->epochs;
     return 0;
+}
+
+/* The first lifetime again, to its end, drawn under a title naming the source. */
+static int replay_picture(const neatm_spec *spec, const neatm_genome *const *team, int n,
+                          uint64_t run_seed, int generation, const char *source, FILE *out)
+{
+    char err[200];
+    const neatm_gathering_params *params = neatm_gathering_of(spec);
+    if (!params || !out || n < 1 || n > NEATM_MAX_BODIES || (n > 1 && n != params->roles))
+        return -1;
+    for (int k = 0; k < n; k++)
+        if (neatm_replay_check(team[k], err, sizeof err))
+            return -1;
+    neatm_network *nets[NEATM_MAX_BODIES];
+    for (int k = 0; k < n; k++)
+        nets[k] = n > 1 && spec->neat.recurrent
+                      ? neatm_network_compile_recurrent(team[k], spec->neat.slope)
+                      : neatm_network_compile(team[k], spec->neat.slope);
+    gathering_seeds seeds = gathering_lifetime_seeds(params, run_seed, generation, 0);
+    neatm_world *end = NULL;
+    if (n == 1)
+        gathering_lifetime(&params->sim, team[0], nets[0], seeds, &end, NULL);
+    else
+        gathering_team_lifetime(&params->sim, team, nets, n, seeds, &end, NULL);
+    for (int k = 0; k < n; k++)
+        neatm_network_destroy(nets[k]);
+    if (!end)
+        return -1;
+    /* The source may be a whole path: room for it beside the rest. */
+    size_t size = (source ? strlen(source) : 0) + 128;
+    char *title = malloc(size);
+    int rc = -1;
+    if (title) {
+        replay_title(title, size, source, generation, params->epochs, run_seed);
+        rc = neatm_world_svg_titled(end, title, out);
+        free(title);
+    }
+    neatm_world_destroy(end);
+    return rc;
+}
+
+int neatm_replay_svg(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
+                     int generation, const char *source, FILE *out)
+{
+    return replay_picture(spec, &g, 1, run_seed, generation, source, out);
+}
+
+int neatm_replay_team_svg(const neatm_spec *spec, const neatm_genome *const *team, int n_roles,
+                          uint64_t run_seed, int generation, const char *source, FILE *out)
+{
+    return replay_picture(spec, team, n_roles, run_seed, generation, source, out);
 }

@@ -210,6 +210,13 @@ check "replay --html over 70 epochs keeps the first 64 lifetimes" bash -c \
 check "replay draws the end of a lifetime" bash -c \
     "'$neatm' replay '$tmp/g/neat/run-00/champion.genome' --spec '$tmp/tiny.spec' --svg '$tmp/end.svg' >/dev/null &&
      grep -q 'class=\"robot\"' '$tmp/end.svg'"
+g_seed=$(sed -n 's/^seed //p' "$tmp/g/neat/run-00/run.txt")
+g_gen=$(sed -n 's/^best_generation //p' "$tmp/g/neat/run-00/run.txt")
+g_steps=$(sed -n 's/^  steps: //p' "$tmp/g/spec.resolved.yaml")
+check "replay --svg has a title naming genome, generation, lifetime and seed, and the state" \
+    bash -c "grep -q '>NEAT, run 0, generation $g_gen, lifetime 1 of [0-9]*, seed $g_seed</text>' '$tmp/end.svg' &&
+             grep -q '>step $g_steps of $g_steps, [0-9]* of [0-9]* blocks gathered<' '$tmp/end.svg' &&
+             grep -q 'class=\"swatch\"' '$tmp/end.svg' && grep -q '>gathering zone<' '$tmp/end.svg'"
 check "inspect describes the body" bash -c "'$neatm' inspect '$tmp/g/neat/run-00/champion.genome' | grep -q 'body: 2 IR and 3 ultrasonic'"
 check "inspect --dot is Graphviz" bash -c "'$neatm' inspect '$tmp/g/neatm/run-00/champion.genome' --dot | head -1 | grep -q '^digraph'"
 check "inspect --svg draws every sensor" bash -c \

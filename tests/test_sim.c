@@ -556,6 +556,33 @@ START_TEST(svg_draws_every_object)
     ck_assert_int_eq(blocks, 15);
     ck_assert_int_eq(cones, 20 * 6);
     ck_assert_ptr_nonnull(strstr(text, "</svg>"));
+    /* Cones first, cut at the walls, then blocks and robots over them. */
+    char *clip = strstr(text, "<g clip-path=\"url(#arena)\">"), *end = strstr(text, "</g>");
+    ck_assert_ptr_nonnull(clip);
+    ck_assert_ptr_nonnull(end);
+    ck_assert(clip < strstr(text, "class=\"cone\""));
+    ck_assert(end < strstr(text, "class=\"block\""));
+    ck_assert_ptr_null(strstr(end, "class=\"cone\""));
+    /* A legend of every colour: zone, the block types present, gathered, robot, holding, the
+     * two sensor types; no title unless asked. */
+    int swatches = 0;
+    for (char *p = text; (p = strstr(p, "class=\"swatch\"")) != NULL; p++)
+        swatches++;
+    int types = 0;
+    for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
+        types += d.blocks[t] > 0;
+    ck_assert_int_eq(swatches, 1 + types + 3 + 2);
+    ck_assert_ptr_nonnull(strstr(text, ">3 IR cones a robot: FOV "));
+    ck_assert_ptr_nonnull(strstr(text, ">3 ultrasonic cones a robot: FOV "));
+    ck_assert_ptr_nonnull(strstr(text, ">gathering zone<"));
+    ck_assert_ptr_nonnull(strstr(text, ">step 0 of "));
+    ck_assert_ptr_null(strstr(text, "class=\"title\""));
+    free(text);
+    text = NULL;
+    f = open_memstream(&text, &len);
+    ck_assert_int_eq(neatm_world_svg_titled(w, "runs/<odd> & co", f), 0);
+    fclose(f);
+    ck_assert_ptr_nonnull(strstr(text, "font-weight=\"bold\">runs/&lt;odd&gt; &amp; co</text>"));
     free(text);
     neatm_world_destroy(w);
 }

@@ -116,6 +116,14 @@ NEATM_API void neatm_gathering_controller(void *net, int robot, const double *se
 NEATM_API int neatm_replay_team_html(const neatm_spec *spec, const neatm_genome *const *team,
                                      int n_roles, uint64_t run_seed, int generation,
                                      const char *source, FILE *out);
+/* The end of the replay's first lifetime (what neatm_replay's svg shows) under a title that
+ * names source, generation, lifetime and seed, as the HTML page's does; source NULL for
+ * none. 0, or -1 for a spec or genome that is not a gathering one or a write error. */
+NEATM_API int neatm_replay_svg(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
+                               int generation, const char *source, FILE *out);
+NEATM_API int neatm_replay_team_svg(const neatm_spec *spec, const neatm_genome *const *team,
+                                    int n_roles, uint64_t run_seed, int generation,
+                                    const char *source, FILE *out);
 /* The robot body a gathering genome describes. */
 NEATM_API neatm_morphology neatm_genome_morphology(const neatm_genome *g);
 

@@ -266,8 +266,11 @@ NEATM_API int neatm_world_body_count(const neatm_world *w);
 NEATM_API uint64_t neatm_world_hash(const neatm_world *w);
 
 /* An SVG picture of the world: zone, blocks by type and state, robots with heading and
- * sensor cones (like the paper's Figure 1, right). -1 on a write error or a NULL argument. */
+ * sensor cones (like the paper's Figure 1, right), the step and what is gathered above it, a
+ * legend of every colour beside it. -1 on a write error or a NULL argument. */
 NEATM_API int neatm_world_svg(const neatm_world *w, FILE *out);
+/* The same under a title (NULL for none). */
+NEATM_API int neatm_world_svg_titled(const neatm_world *w, const char *title, FILE *out);
 /* A robot body with its sensor cones, heading up (like the paper's Figure 1, left). -1 on a
  * write error, a NULL argument or a morphology that fails its check. */
 NEATM_API int neatm_morphology_svg(const neatm_morphology *m, FILE *out);
