@@ -23,6 +23,12 @@ inc = include_directories('include')
 
 subdir('include/neatm')
 subdir('lib')
+if get_option('python_package')
+  # What `pip install .` builds (pyproject.toml): the library inside the Python package, and
+  # nothing of the C install (the command, headers, specs: `meson install` gives those).
+  subdir('python')
+  subdir_done()
+endif
 subdir('cli')
 subdir('examples')
 subdir('tests')

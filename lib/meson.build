@@ -19,16 +19,28 @@ commit_h = vcs_tag(command : ['git', '-C', meson.project_source_root(), 'describ
                               '--dirty', '--abbrev=12'],
   input : 'commit.h.in', output : 'commit.h', fallback : 'unknown')
 
-# Built once as objects; the tests link the static archive to reach internal functions.
-neatm_libs = both_libraries('neatm', neatm_sources, commit_h,
-  include_directories : inc,
-  dependencies : [m_dep, yaml_dep, omp_dep, mpi_dep],
+lib_kwargs = {
+  'include_directories' : inc,
+  'dependencies' : [m_dep, yaml_dep, omp_dep, mpi_dep],
   # NEATM_SPECS_DIR: where an include not found beside its spec is looked for (the
   # installed specs, so that `include: table1.spec` works from any folder).
-  c_args : (mpi_dep.found() ? ['-DNEATM_HAVE_MPI'] : []) + ['-DNEATM_SPECS_DIR="@0@"'.format(
+  'c_args' : (mpi_dep.found() ? ['-DNEATM_HAVE_MPI'] : []) + ['-DNEATM_SPECS_DIR="@0@"'.format(
     get_option('prefix') / get_option('datadir') / 'neatm' / 'specs')],
+  'gnu_symbol_visibility' : 'hidden', # only what include/neatm marks NEATM_API leaves the .so
+}
+
+if get_option('python_package')
+  # `pip install .` (pyproject.toml): libneatm alone, unversioned, inside the Python package
+  # beside the ctypes loader that looks there first (python/meson.build installs the rest).
+  py = import('python').find_installation(pure : false)
+  neatm_python_lib = shared_library('neatm', neatm_sources, commit_h, kwargs : lib_kwargs,
+    install : true, install_dir : py.get_install_dir() / 'neatm', install_tag : 'python-runtime')
+  subdir_done()
+endif
+
+# Built once as objects; the tests link the static archive to reach internal functions.
+neatm_libs = both_libraries('neatm', neatm_sources, commit_h, kwargs : lib_kwargs,
   version : meson.project_version(),
-  gnu_symbol_visibility : 'hidden', # only what include/neatm marks NEATM_API leaves the .so
   install : true)
 
 neatm_dep = declare_dependency(link_with : neatm_libs.get_shared_lib(),

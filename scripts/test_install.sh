@@ -38,18 +38,21 @@ cc -std=c99 -Wall -Werror examples/own_task.c $(pkg-config --cflags --libs neatm
 grep -q '"task": "majority"' "$stage/own/summary.json"
 test -x "$stage/prefix/bin/neatm"
 test -f "$stage/prefix/include/neatm/neatm.h"
-# The Python package, pip-installed from the source tree into a venv (numpy from the system:
-# the venv's base is .venv's, Debian's python3 with python3-numpy), run from elsewhere: it
-# finds the installed library through pkg-config.
+# The Python package as a user installs it: `pip install .` from the repository root
+# (meson-python downloaded into pip's isolated build environment compiles libneatm into the
+# wheel) into a venv (numpy from the system: the venv's base is .venv's, Debian's python3 with
+# python3-numpy), then run from elsewhere with no NEATM_LIB: it loads the library inside it.
+# pip leaves nothing in the tree (meson-python builds in a temporary folder).
 "$python" -m venv --system-site-packages "$stage/venv"
-cp -r python "$stage/python" # the build writes beside the sources: not into the tree
-"$stage/venv/bin/python" -m pip install -q "$stage/python" 2>&1 | grep -v "^WARNING: Running pip as" ||
-    true
-(cd "$stage" && env -u NEATM_LIB "$stage/venv/bin/python" - "$OLDPWD/specs/xor.spec" <<'EOF2'
+before=$(git status --porcelain --ignored)
+"$stage/venv/bin/python" -m pip install -q "$PWD" 2>&1 | grep -v "^WARNING: Running pip as" || true
+[ "$(git status --porcelain --ignored)" = "$before" ]
+(cd "$stage" && env -u NEATM_LIB -u PYTHONPATH "$stage/venv/bin/python" - "$OLDPWD/specs/xor.spec" <<'EOF2'
+import os
 import sys
 import neatm
 assert "site-packages" in neatm.__file__, neatm.__file__
-assert neatm.core.lib._name.startswith(sys.prefix.rsplit("/venv", 1)[0] + "/prefix/"), neatm.core.lib._name
+assert neatm.LIBRARY == os.path.join(os.path.dirname(neatm.__file__), "libneatm.so"), neatm.LIBRARY
 spec = neatm.load_spec(sys.argv[1], ["runs=1"])
 assert neatm.evolve(spec, lambda net, g, t: 1.0 + net.activate([0.0, 1.0])[0]).evaluations > 0
 EOF2

@@ -12,12 +12,10 @@ Each cell below (# %%) can be run alone in an editor that knows them.
 import argparse
 import csv
 import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-import neatm  # noqa: E402
+import neatm  # pip install . (the repository root), or PYTHONPATH=python
 
 here = os.path.dirname(os.path.abspath(__file__))
 parser = argparse.ArgumentParser(description="Evolve a small gathering team, replay, plot.")

@@ -7,15 +7,16 @@
     world = neatm.World(spec, champion, seed=1)
     world.step(100); world.robots; world.blocks; world.sensors(0); world.fitness
 
-The library is found through $NEATM_LIB, the source tree's build/lib, or pkg-config.
+`pip install .` (the repository root) puts libneatm inside the package; $NEATM_LIB overrides
+it. neatm.LIBRARY says which one was loaded.
 """
-from .core import (METHODS, NODE_KINDS, SENSOR_TYPES, TASKS, Genome, NeatmError, Network,
+from .core import (LIBRARY, METHODS, NODE_KINDS, SENSOR_TYPES, TASKS, Genome, NeatmError, Network,
                    Population, ProgressInfo, RunError, RunResult, Spec, SpecError, TrialInfo,
                    World, evolve, load_genome, load_spec, replay, run_experiment, run_origin,
                    save_replay_html, summarize, validate_spec)
 
 __version__ = "0.1.0"
-__all__ = ["METHODS", "NODE_KINDS", "SENSOR_TYPES", "TASKS", "Genome", "NeatmError", "Network",
+__all__ = ["LIBRARY", "METHODS", "NODE_KINDS", "SENSOR_TYPES", "TASKS", "Genome", "NeatmError", "Network",
            "Population", "ProgressInfo", "RunError", "RunResult", "Spec", "SpecError",
            "TrialInfo", "World", "evolve", "load_genome", "load_spec", "replay",
            "run_experiment", "run_origin", "save_replay_html", "summarize", "validate_spec"]

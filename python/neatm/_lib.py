@@ -296,13 +296,17 @@ PROTOTYPES = {
 
 
 def _candidates():
-    """Where libneatm may be, in order: $NEATM_LIB, the build folder of the source tree this
-    package sits in (python/ beside build/), pkg-config's libdir, the linker's search path."""
+    """Where libneatm may be, in order: $NEATM_LIB (an override: only there), the library
+    `pip install` put inside this package, the build folder of the source tree this package
+    sits in (python/ beside build/, for PYTHONPATH=python), pkg-config's libdir, the linker's
+    search path."""
     if os.environ.get("NEATM_LIB"):
         yield os.environ["NEATM_LIB"]
         return
     here = os.path.dirname(os.path.abspath(__file__))
-    yield os.path.join(here, "..", "..", "build", "lib", "libneatm.so")
+    yield os.path.join(here, "libneatm.so")
+    if os.path.isdir(os.path.join(here, "..", "..", "lib")):  # a source tree's python/neatm
+        yield os.path.join(here, "..", "..", "build", "lib", "libneatm.so")
     try:
         libdir = subprocess.run(["pkg-config", "--variable=libdir", "neatm"], check=True,
                                 capture_output=True, text=True).stdout.strip()

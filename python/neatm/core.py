@@ -18,6 +18,8 @@ from . import _lib
 
 lib = _lib.load()
 _libc = _lib.libc()
+# The libneatm this package runs on (NEATM_LIB, else the one pip installed beside it, ...).
+LIBRARY = os.path.abspath(lib._name)
 
 # The tasks libneatm registers (a neatm_task starts with its name: C puts the first member at
 # the struct's address).

@@ -1,12 +1,12 @@
-"""Shared fixtures: the source tree, the neatm command of the same build, small specs."""
+"""Shared fixtures: the source tree (its specs and examples), the neatm command of the same
+build, small specs. The package under test is whichever `import neatm` finds: meson's python
+suite (tests/test_python.sh) pip-installs it into a scratch folder and puts that first."""
 import os
 import subprocess
-import sys
 
 import pytest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "python"))  # the package from this tree, not another
 
 
 @pytest.fixture(scope="session")
