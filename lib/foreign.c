@@ -2,6 +2,7 @@
  * which cannot return a struct from a callback nor reach the library's internal helpers):
  * each is a thin, checked wrapper around what the library itself does. */
 #include "neatm/neatm.h"
+#include "neat_internal.h"
 #include "task_gathering.h"
 
 typedef struct evaluate_into {
@@ -25,6 +26,22 @@ int neatm_population_evaluate_into(neatm_population *pop, neatm_evaluate_into_fn
     evaluate_into into = {fn, ctx};
     neatm_population_evaluate(pop, evaluate_through, &into);
     return 0;
+}
+
+int neatm_population_write(const neatm_population *pop, FILE *out)
+{
+    return pop && out ? neat_population_write(pop, out) : -1;
+}
+
+neatm_population *neatm_population_read(const neatm_neat_def *def, FILE *in, char *err,
+                                        size_t err_size)
+{
+    if (!def || !in) {
+        if (err && err_size)
+            snprintf(err, err_size, "no def or no file");
+        return NULL;
+    }
+    return neat_population_read(def, in, err, err_size);
 }
 
 uint64_t neatm_replay_layout_seed(uint64_t run_seed, int generation, int epoch)

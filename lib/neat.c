@@ -611,6 +611,11 @@ int neatm_population_species_of(const neatm_population *pop, int index)
     return pop->species_of[index];
 }
 
+int neatm_population_species_id(const neatm_population *pop, int s)
+{
+    return pop->species[s].id;
+}
+
 const neatm_genome *neatm_population_genome(const neatm_population *pop, int index)
 {
     return pop->genomes[index];

@@ -9,7 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define CHECKPOINT_MAGIC "neatm-checkpoint 2"
+/* Version 3 added the species rows (species.csv); a version 2 checkpoint still resumes, its
+ * run then writing no species.csv (its earlier generations' species are not known). */
+#define CHECKPOINT_MAGIC "neatm-checkpoint 3"
+#define CHECKPOINT_MAGIC_2 "neatm-checkpoint 2"
 #define MAX_CHECKPOINT_BYTES ((size_t)1 << 30)
 
 static void write_row(FILE *out, const run_columns *cols, const generation_row *r)
@@ -121,6 +124,12 @@ int checkpoint_save(const char *path, const char *method, const run_columns *col
     fprintf(mem, "rows %d\n", st->n_rows);
     for (int i = 0; i < st->n_rows; i++)
         write_row(mem, cols, &st->rows[i]);
+    fprintf(mem, "species-rows %d\n", st->n_species);
+    for (int i = 0; i < st->n_species; i++) {
+        const neatm_species_stats *sp = &st->species[i];
+        fprintf(mem, "%d %d %d %d %a %a %a\n", st->species_generation[i], sp->role, sp->id,
+                sp->size, sp->min_fitness, sp->mean_fitness, sp->max_fitness);
+    }
     fprintf(mem, "run-champion %d\n", st->has_champion);
     if (st->has_champion)
         neatm_genome_write(st->champion, mem);
@@ -154,16 +163,22 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, const run_colum
                     neatm_population **pop, char *err, size_t err_size)
 {
     size_t len;
+    char old_err[8];
+    int version = 3;
     char *data = neatm_read_checksummed(path, CHECKPOINT_MAGIC, "checkpoint",
                                         MAX_CHECKPOINT_BYTES, &len, err, err_size);
+    if (!data && (data = neatm_read_checksummed(path, CHECKPOINT_MAGIC_2, "checkpoint",
+                                                MAX_CHECKPOINT_BYTES, &len, old_err,
+                                                sizeof old_err)))
+        version = 2;
     if (!data)
         return -1;
     FILE *in = fmemopen(data, len, "r");
     char method[64], inner[400];
     unsigned long long seed, fingerprint;
-    int rows = -1, has_champion = -1, run;
-    int ok = fscanf(in, CHECKPOINT_MAGIC " run %63s %d %llu spec %16llx evaluations %lld", method,
-                    &run, &seed, &fingerprint, evaluations) == 5 &&
+    int rows = -1, has_champion = -1, run, species_rows = 0;
+    int ok = fscanf(in, "%*[^\n] run %63s %d %llu spec %16llx evaluations %lld", method, &run,
+                    &seed, &fingerprint, evaluations) == 5 &&
              fscanf(in, " record %d %lld %d %d %la %d %la %la", &rec->solved, &rec->evaluations,
                     &rec->solve_generation, &rec->solution_hidden, &rec->best_fitness,
                     &rec->best_generation, &rec->best_score, &rec->final_mean_fitness) == 8 &&
@@ -182,7 +197,8 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, const run_colum
                  "%016llx)", path, fingerprint, (unsigned long long)rec->spec_fingerprint);
         goto bad;
     }
-    if (!counts_fit(def, rows, st->n_roles > 1 ? st->n_roles : 1, *evaluations, rec)) {
+    int roles = st->n_roles > 1 ? st->n_roles : 1;
+    if (!counts_fit(def, rows, roles, *evaluations, rec)) {
         snprintf(err, err_size, "%s: its evaluations or record do not fit its %d generations",
                  path, rows);
         goto bad;
@@ -196,6 +212,24 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, const run_colum
         st->generation_ms[st->n_rows] = 1000.0 * row->generation_seconds;
     }
     rec->generations = rows;
+    st->species_unknown = version == 2;
+    if (version >= 3 && (fscanf(in, " species-rows %d", &species_rows) != 1 || species_rows < 0 ||
+                         species_rows > (long long)rows * def->population * roles)) {
+        snprintf(err, err_size, "%s: malformed species rows", path);
+        goto bad;
+    }
+    for (int i = 0; i < species_rows; i++) {
+        int gen, role, id, size;
+        double lo, mean, hi;
+        int prev = i ? st->species_generation[i - 1] : 0;
+        if (fscanf(in, " %d %d %d %d %la %la %la", &gen, &role, &id, &size, &lo, &mean, &hi) != 7 ||
+            gen < prev || gen >= rows || role < 0 || role >= roles || id < 0 || size < 1 ||
+            size > def->population) {
+            snprintf(err, err_size, "%s: species row %d is malformed", path, i);
+            goto bad;
+        }
+        run_state_add_species_row(st, gen, (neatm_species_stats){role, id, size, lo, mean, hi});
+    }
     if (fscanf(in, " run-champion %d ", &has_champion) != 1 || has_champion < 0 ||
         has_champion > 1) {
         snprintf(err, err_size, "%s: malformed run champion", path);

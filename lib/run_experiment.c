@@ -255,7 +255,7 @@ static int is_key_line(const char *line, const char *const *keys)
 /* FNV-1a of the spec as neatm_spec_write puts it, without the (top-level) lines of the keys
  * that may change: what every checkpoint and run.txt carries, so that a folder's runs are
  * known to be of one experiment even without spec.resolved.yaml. */
-static uint64_t spec_fingerprint(const neatm_spec *spec)
+uint64_t neatm_spec_fingerprint(const neatm_spec *spec)
 {
     char *text = NULL;
     size_t len = 0;
@@ -296,12 +296,17 @@ static int save_run_files(const char *dir, const run_columns *cols, const run_st
     if (neatm_mkdirs(dir))
         return write_failed(opt, dir);
     char *csv = neatm_path_join(dir, "generations.csv");
+    char *species = neatm_path_join(dir, "species.csv");
     char *genome = neatm_path_join(dir, "champion.genome");
     char *record = neatm_path_join(dir, "run.txt");
     const char *failed = NULL;
     rec->has_champion = st->has_champion;
+    if (st->species_unknown)
+        remove(species); /* resumed from an older neatm's checkpoint: no species before it */
     if (write_generations_csv(csv, cols, st->rows, st->n_rows, &rec->csv_checksum))
         failed = csv;
+    else if (!st->species_unknown && write_species_csv(species, st))
+        failed = species;
     else if (st->has_champion && st->n_roles > 1 &&
              save_champion_team(genome, st->team, st->n_roles, &rec->champion_checksum))
         failed = genome;
@@ -312,6 +317,7 @@ static int save_run_files(const char *dir, const run_columns *cols, const run_st
         failed = record;
     int rc = failed ? write_failed(opt, failed) : NEATM_RUN_OK;
     free(csv);
+    free(species);
     free(genome);
     free(record);
     return rc;
@@ -380,6 +386,8 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
             snprintf(opt->message, opt->message_size, "%s: %s", failed, err);
         free(st.rows);
         free(st.generation_ms);
+        free(st.species);
+        free(st.species_generation);
         neatm_genome_destroy(st.champion);
         team_state_free(&st);
         free(dir);
@@ -438,6 +446,9 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
             summarize_team_generation(spec, &cols, &st, pop, row);
         else
             summarize_generation(spec, &cols, pop, row);
+        int first_species = st.n_species;
+        for (int k = 0; k < roles; k++)
+            run_state_add_species(&st, role_population(&st, pop, k), k, gen);
         choose_collaborators(&st, pop);
         if (row->best_fitness > rec->best_fitness) {
             rec->best_fitness = row->best_fitness;
@@ -482,6 +493,8 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
             p.run_finished = last;
             p.elapsed_seconds = neatm_now() - t_start;
             run_progress_of_row(&p, row, &cols, task->has_body);
+            run_progress_of_species(&p, row, st.species + first_species,
+                                    st.n_species - first_species);
             opt->progress(opt->progress_ctx, &p);
         }
         /* A stop (Ctrl-C, or asked for by the progress callback) takes effect here, after a
@@ -514,6 +527,8 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     free(checkpoint);
     free(st.rows);
     free(st.generation_ms);
+    free(st.species);
+    free(st.species_generation);
     neatm_genome_destroy(st.champion);
     team_state_free(&st);
     neatm_population_destroy(pop);
@@ -658,6 +673,8 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
     team_state_free(&st);
     free(st.rows);
     free(st.generation_ms);
+    free(st.species);
+    free(st.species_generation);
     return rc;
 }
 
@@ -720,7 +737,7 @@ static int check_run_folders(const neatm_spec *spec, const neatm_run_options *op
 int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads,
                                FILE *warnings)
 {
-    uint64_t fingerprint = spec_fingerprint(spec);
+    uint64_t fingerprint = neatm_spec_fingerprint(spec);
     int jobs = spec->runs * spec->n_methods, n = 0, n_ms = 0;
     run_record *records = neatm_xcalloc((size_t)(jobs ? jobs : 1), sizeof *records);
     double *all_ms = NULL;
@@ -867,7 +884,7 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
     int threads = neatm_spec_threads(spec);
     if (opt->message && opt->message_size)
         opt->message[0] = '\0';
-    uint64_t fingerprint = spec_fingerprint(spec);
+    uint64_t fingerprint = neatm_spec_fingerprint(spec);
     if (opt->mirror) /* the same runs as the writer (which checks the folder), nothing written */
         return run_jobs(spec, opt, fingerprint);
     if (neatm_mkdirs(opt->out_dir))

@@ -13,8 +13,8 @@
 
 /* What a run writes into its folder DIR/METHOD/run-NN: the finished run's files, and the
  * checkpoint of an unfinished one. */
-static const char *const run_files[] = {"run.txt", "generations.csv", "champion.genome",
-                                        "checkpoint", NULL};
+static const char *const run_files[] = {"run.txt", "generations.csv", "species.csv",
+                                        "champion.genome", "checkpoint", NULL};
 /* What a run of the whole spec writes into DIR. */
 static const char *const folder_files[] = {"summary.json", NULL}; /* spec.resolved.yaml is
                                                                    * written anew anyway */

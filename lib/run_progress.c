@@ -1,5 +1,6 @@
 #include "run_progress.h"
 
+#include <math.h>
 #include <string.h>
 
 /* The body's columns start with the best genome's count of each sensor type
@@ -23,4 +24,18 @@ void run_progress_of_row(neatm_progress *p, const generation_row *row, const run
     p->mean_hidden = row->mean_hidden;
     p->best_sensors = best_sensors(row, cols, has_body);
     p->generation_seconds = row->generation_seconds;
+}
+
+void run_progress_of_species(neatm_progress *p, const generation_row *row,
+                             const neatm_species_stats *species, int n)
+{
+    p->min_fitness = INFINITY;
+    p->max_fitness = -INFINITY;
+    for (int s = 0; s < n; s++) {
+        p->min_fitness = fmin(p->min_fitness, species[s].min_fitness);
+        p->max_fitness = fmax(p->max_fitness, species[s].max_fitness);
+    }
+    p->median_fitness = row->median_fitness;
+    p->n_species_stats = n;
+    p->species_stats = species;
 }

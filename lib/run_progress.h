@@ -7,5 +7,8 @@
 
 void run_progress_of_row(neatm_progress *p, const generation_row *row, const run_columns *cols,
                          int has_body);
+/* The generation's spread of fitness and its species (n of them, every role's). */
+void run_progress_of_species(neatm_progress *p, const generation_row *row,
+                             const neatm_species_stats *species, int n);
 
 #endif

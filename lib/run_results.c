@@ -34,6 +34,38 @@ generation_row *run_state_reserve_row(run_state *st)
     return &st->rows[st->n_rows];
 }
 
+void run_state_add_species_row(run_state *st, int gen, neatm_species_stats stats)
+{
+    if (st->n_species == st->cap_species) {
+        st->cap_species = st->cap_species ? 2 * st->cap_species : 64;
+        st->species = neatm_xrealloc(st->species, (size_t)st->cap_species * sizeof *st->species);
+        st->species_generation = neatm_xrealloc(
+            st->species_generation, (size_t)st->cap_species * sizeof *st->species_generation);
+    }
+    st->species_generation[st->n_species] = gen;
+    st->species[st->n_species++] = stats;
+}
+
+void run_state_add_species(run_state *st, const neatm_population *pop, int role, int gen)
+{
+    int first = st->n_species, n = neatm_population_species_count(pop);
+    for (int s = 0; s < n; s++)
+        run_state_add_species_row(st, gen, (neatm_species_stats){
+            role, neatm_population_species_id(pop, s), 0, INFINITY, 0.0, -INFINITY});
+    /* Members in index order: the same sums, so the same doubles, on every machine. */
+    neatm_species_stats *rows = st->species + first;
+    for (int i = 0; i < neatm_population_size(pop); i++) {
+        neatm_species_stats *sp = &rows[neatm_population_species_of(pop, i)];
+        double f = neatm_population_genome(pop, i)->fitness;
+        sp->size++;
+        sp->mean_fitness += f;
+        sp->min_fitness = fmin(sp->min_fitness, f);
+        sp->max_fitness = fmax(sp->max_fitness, f);
+    }
+    for (int s = 0; s < n; s++)
+        rows[s].mean_fitness /= rows[s].size;
+}
+
 run_columns run_columns_of(const neatm_task *task)
 {
     run_columns c;
@@ -114,6 +146,27 @@ int write_generations_csv(const char *path, const run_columns *cols,
         return -1;
     }
     return write_with_checksum(path, text, len, checksum);
+}
+
+int write_species_csv(const char *path, const run_state *st)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&text, &len);
+    if (!out)
+        return -1;
+    fprintf(out, "generation,role,species,size,min_fitness,mean_fitness,max_fitness\n");
+    for (int i = 0; i < st->n_species; i++) {
+        const neatm_species_stats *s = &st->species[i];
+        fprintf(out, "%d,%d,%d,%d,%.17g,%.17g,%.17g\n", st->species_generation[i], s->role, s->id,
+                s->size, s->min_fitness, s->mean_fitness, s->max_fitness);
+    }
+    if (fclose(out) != 0) {
+        free(text);
+        return -1;
+    }
+    uint64_t checksum;
+    return write_with_checksum(path, text, len, &checksum);
 }
 
 int save_champion_genome(const char *path, const neatm_genome *g, uint64_t *checksum)

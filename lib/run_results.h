@@ -2,6 +2,7 @@
 #ifndef NEATM_RUN_RESULTS_H
 #define NEATM_RUN_RESULTS_H
 
+#include "neatm/experiment.h"
 #include "neatm/neat.h"
 #include "neatm/sim.h"
 #include "neatm/spec.h"
@@ -68,6 +69,13 @@ typedef struct run_record {
 typedef struct run_state {
     generation_row *rows;        /* grown by run_state_reserve_row */
     int n_rows, cap_rows;
+    /* Every generation's species, in order, species.csv's rows (run_state_add_species), and
+     * the generation of each. species_unknown: a checkpoint of an older neatm, without them,
+     * started this run, so it writes none. */
+    neatm_species_stats *species;
+    int *species_generation;
+    int n_species, cap_species;
+    int species_unknown;
     double *generation_ms;       /* one per row */
     neatm_genome *champion;     /* solved beats unsolved, then higher fitness */
     int has_champion;
@@ -85,6 +93,10 @@ typedef struct run_state {
  * left to the caller. Rows grow as generations are made, so a run takes memory for the
  * generations it makes, not for the spec's cap. */
 generation_row *run_state_reserve_row(run_state *st);
+
+/* Appends a population's species in generation gen (evaluated) as role's; or one row. */
+void run_state_add_species(run_state *st, const neatm_population *pop, int role, int gen);
+void run_state_add_species_row(run_state *st, int gen, neatm_species_stats stats);
 
 /* DIR/METHOD/run-NN/checkpoint: everything a run needs to go on after its last finished
  * generation (its rows, champion, record so far and the population), with a format version
@@ -114,6 +126,8 @@ int read_generation_ms(const char *path, double **ms);
 /* Write generations.csv and champion.genome, each giving back the checksum run.txt records. */
 int write_generations_csv(const char *path, const run_columns *cols,
                           const generation_row *rows, int n, uint64_t *checksum);
+/* species.csv: generation,role,species,size,min_fitness,mean_fitness,max_fitness. */
+int write_species_csv(const char *path, const run_state *st);
 int save_champion_genome(const char *path, const neatm_genome *g, uint64_t *checksum);
 /* A team's champion: its n genomes in one file, role 0 first. */
 int save_champion_team(const char *path, neatm_genome *const *team, int n, uint64_t *checksum);

@@ -226,6 +226,108 @@ START_TEST(a_run_reports_what_its_population_did)
 }
 END_TEST
 
+/* What progress reports of each generation's species and spread, kept for after the run. */
+typedef struct species_seen {
+    char text[8192];             /* as species.csv's rows */
+    size_t len;
+    double min[4], median[4], max[4];
+} species_seen;
+
+static void keep_species(void *ctx, const neatm_progress *p)
+{
+    species_seen *seen = ctx;
+    for (int s = 0; s < p->n_species_stats; s++) {
+        const neatm_species_stats *st = &p->species_stats[s];
+        seen->len += (size_t)snprintf(seen->text + seen->len, sizeof seen->text - seen->len,
+                                      "%d,%d,%d,%d,%.17g,%.17g,%.17g\n", p->generation,
+                                      st->role, st->id, st->size, st->min_fitness,
+                                      st->mean_fitness, st->max_fitness);
+    }
+    seen->min[p->generation] = p->min_fitness;
+    seen->median[p->generation] = p->median_fitness;
+    seen->max[p->generation] = p->max_fitness;
+}
+
+static int compare_doubles(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+START_TEST(a_run_records_each_generations_species)
+{
+    /* species.csv and the progress reports hold, per generation, each species' id, size and
+     * its members' least, mean and greatest fitness, as the population worked out again
+     * through the public API has them; the reports add the generation's spread. */
+    char *dir = make_temp_dir();
+    neatm_spec spec = neatm_default_spec();
+    spec.runs = 1;
+    spec.generations = 4;
+    spec.seed = 7;
+    spec.threads = 1;
+    species_seen seen = {{0}, 0, {0}, {0}, {0}};
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    opt.progress = keep_species;
+    opt.progress_ctx = &seen;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    char *summary_path = path_in(dir, "summary.json");
+    char *summary = read_text(summary_path);
+    neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEAT);
+    neatm_population *pop = neatm_population_create(&def, first_record_seed(summary));
+    char want[8192] = "generation,role,species,size,min_fitness,mean_fitness,max_fitness\n";
+    size_t len = strlen(want);
+    double *fit = malloc((size_t)def.population * sizeof *fit);
+    for (int gen = 0; gen < spec.generations; gen++) {
+        neatm_population_evaluate(pop, task_xor()->evaluate, NULL);
+        int sizes = 0;
+        for (int s = 0; s < neatm_population_species_count(pop); s++) {
+            double lo = INFINITY, hi = -INFINITY, sum = 0.0;
+            int n = 0;
+            for (int i = 0; i < def.population; i++) {
+                if (neatm_population_species_of(pop, i) != s)
+                    continue;
+                double f = neatm_population_genome(pop, i)->fitness;
+                lo = fmin(lo, f);
+                hi = fmax(hi, f);
+                sum += f;
+                n++;
+            }
+            ck_assert_int_eq(n, neatm_population_species_size(pop, s));
+            sizes += n;
+            len += (size_t)snprintf(want + len, sizeof want - len,
+                                    "%d,0,%d,%d,%.17g,%.17g,%.17g\n", gen,
+                                    neatm_population_species_id(pop, s), n, lo, sum / n, hi);
+        }
+        ck_assert_int_eq(sizes, def.population);
+        for (int i = 0; i < def.population; i++)
+            fit[i] = neatm_population_genome(pop, i)->fitness;
+        qsort(fit, (size_t)def.population, sizeof *fit, compare_doubles);
+        ck_assert_double_eq(seen.min[gen], fit[0]);
+        ck_assert_double_eq(seen.max[gen], fit[def.population - 1]);
+        ck_assert_double_eq(seen.median[gen], (fit[def.population / 2 - 1] +
+                                               fit[def.population / 2]) / 2);
+        neatm_population_reproduce(pop);
+    }
+    char *csv_path = path_in(dir, "neat/run-00/species.csv");
+    char *csv = read_text(csv_path);
+    ck_assert_msg(csv != NULL, "no species.csv");
+    /* Long texts: Check cannot print them, so say which differs. */
+    ck_assert_msg(strcmp(csv, want) == 0, "species.csv is not the population's:\n%.600s", csv);
+    ck_assert_msg(strcmp(seen.text, strchr(want, '\n') + 1) == 0,
+                  "progress species are not the population's:\n%.600s", seen.text);
+    free(fit);
+    free(csv);
+    free(csv_path);
+    neatm_population_destroy(pop);
+    free(summary);
+    free(summary_path);
+    remove_tree(dir);
+    free(dir);
+}
+END_TEST
+
 static volatile sig_atomic_t stop_now = 1;
 
 START_TEST(a_stop_request_keeps_only_finished_runs)
@@ -497,6 +599,7 @@ int main(void)
     tcase_add_test(tc, same_seed_same_results_for_any_thread_count);
     tcase_add_test(tc, threads_are_the_populations_own);
     tcase_add_test(tc, summary_counts_evaluations_up_to_the_first_solution);
+    tcase_add_test(tc, a_run_records_each_generations_species);
     tcase_add_test(tc, a_run_reports_what_its_population_did);
     tcase_add_test(tc, a_stop_request_keeps_only_finished_runs);
     tcase_add_test(tc, a_stop_in_a_runs_last_generation_ends_the_experiment_after_that_run);

@@ -130,6 +130,15 @@ static void assert_same_run(const char *a, const char *b, const char *run)
     free(csv_a);
     free(csv_b);
     ck_assert_str_eq(ca, cb);
+    snprintf(leaf, sizeof leaf, "%s/species.csv", run); /* every species of every generation */
+    char *sa = path_in(a, leaf), *sb = path_in(b, leaf);
+    char *species_a = read_text(sa), *species_b = read_text(sb);
+    ck_assert_msg(species_a && species_b, "missing %s", leaf);
+    ck_assert_msg(strcmp(species_a, species_b) == 0, "%s differs", leaf); /* long: no dump */
+    free(sa);
+    free(sb);
+    free(species_a);
+    free(species_b);
     snprintf(leaf, sizeof leaf, "%s/run.txt", run); /* the record, every bit of it */
     char *ra = path_in(a, leaf), *rb = path_in(b, leaf);
     char *ta = record_without_timing(ra), *tb = record_without_timing(rb);
@@ -361,6 +370,44 @@ static int resume_with_line(const char *after, const char *prefix, const char *l
     edits[0][2] = line;
     return resume_after(edit_and_reseal, message);
 }
+
+/* A checkpoint as neatm before species.csv wrote it: version 2, no species rows. */
+static void as_version_2(const char *path)
+{
+    char *text = read_text(path);
+    char *rows = strstr(text, "\nspecies-rows ") + 1, *champion = strstr(rows, "\nrun-champion ");
+    memmove(rows, champion + 1, strlen(champion + 1) + 1);
+    text[strlen("neatm-checkpoint ")] = '2';
+    reseal(text);
+    write_text(path, text);
+    free(text);
+}
+
+START_TEST(a_version_2_checkpoint_resumes_without_species_csv)
+{
+    /* The run goes on; its species before the checkpoint are unknown, so it writes no
+     * species.csv rather than one without them. */
+    char *root = make_temp_dir(), message[1024];
+    neatm_spec spec = xor_spec();
+    stopper s = {0, 0, 4};
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    char *checkpoint = path_in(root, "neat/run-00/checkpoint");
+    as_version_2(checkpoint);
+    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_RUN_OK);
+    char *csv = path_in(root, "neat/run-00/generations.csv");
+    char *species = path_in(root, "neat/run-00/species.csv");
+    char *other = path_in(root, "neat/run-01/species.csv");
+    ck_assert_int_eq(access(csv, F_OK), 0);
+    ck_assert_int_ne(access(species, F_OK), 0);
+    ck_assert_int_eq(access(other, F_OK), 0); /* a run started afresh has its species */
+    free(checkpoint);
+    free(csv);
+    free(species);
+    free(other);
+    remove_tree(root);
+    free(root);
+}
+END_TEST
 
 /* The first population genome with one input node more: 3 inputs where XOR has 2. */
 static void add_an_input(const char *path)
@@ -877,6 +924,7 @@ int main(void)
     tcase_add_test(tc, a_resumed_run_equals_an_uninterrupted_one);
     tcase_add_test(tc, stop_at_fitness_stops_at_the_first_generation_that_reaches_it_and_resumes);
     tcase_add_test(tc, gathering_with_bodies_resumes_exactly);
+    tcase_add_test(tc, a_version_2_checkpoint_resumes_without_species_csv);
     tcase_add_test(tc, broken_checkpoints_are_refused_with_a_reason);
     tcase_add_test(tc, a_changed_spec_is_refused_naming_the_change);
     tcase_add_test(tc, a_checkpoint_genome_that_does_not_fit_the_task_is_refused);

@@ -10,6 +10,14 @@
 
 #include <signal.h>
 
+/* One species of one generation: a row of a run folder's species.csv. */
+typedef struct neatm_species_stats {
+    int role;                    /* its population: 0, or a heterogeneous team's role */
+    int id;                      /* the species' id, the same in every generation it lives */
+    int size;                    /* members */
+    double min_fitness, mean_fitness, max_fitness;
+} neatm_species_stats;
+
 /* Where a running experiment is, for a progress display. */
 typedef struct neatm_progress {
     const char *method;
@@ -27,6 +35,11 @@ typedef struct neatm_progress {
     double mean_hidden;
     int best_sensors;            /* cone sensors of its best genome; -1 for a task without body */
     double generation_seconds;   /* its evaluation and reproduction */
+    /* Its spread of fitness over every genome (of every role), and its species, which are
+     * species_stats[0 .. n_species_stats - 1], valid during the call. */
+    double min_fitness, median_fitness, max_fitness;
+    int n_species_stats;
+    const neatm_species_stats *species_stats;
 } neatm_progress;
 
 typedef void (*neatm_progress_fn)(void *ctx, const neatm_progress *progress);
@@ -91,6 +104,11 @@ NEATM_API neatm_neat_def neatm_experiment_def(const neatm_spec *spec, neatm_meth
  * created with and run.txt records. 0 for a NULL spec. */
 NEATM_API uint64_t neatm_experiment_run_seed(const neatm_spec *spec, neatm_method method,
                                              int run);
+
+/* What every checkpoint and run.txt carries to tell a spec's runs: FNV-1a of the spec as
+ * neatm_spec_write puts it, without the keys a resume may change (runs, generations, threads,
+ * checkpoint_generations, checkpoint_seconds). */
+NEATM_API uint64_t neatm_spec_fingerprint(const neatm_spec *spec);
 
 /* The thread count a spec resolves to (threads: 0 means every core). */
 NEATM_API int neatm_spec_threads(const neatm_spec *spec);

@@ -180,11 +180,23 @@ NEATM_API int neatm_population_species_count(const neatm_population *pop);
 NEATM_API int neatm_population_species_size(const neatm_population *pop, int s);
 /* The species index of genome i in the current generation. */
 NEATM_API int neatm_population_species_of(const neatm_population *pop, int index);
+/* The id of species s: an index changes as species die, the id stays while it lives. */
+NEATM_API int neatm_population_species_id(const neatm_population *pop, int s);
 NEATM_API const neatm_genome *neatm_population_genome(const neatm_population *pop, int index);
 /* Best genome of the current (evaluated) generation; ties go to the lower index. */
 NEATM_API int neatm_population_best_index(const neatm_population *pop);
 /* Best genome seen so far, over all evaluated generations. */
 NEATM_API const neatm_genome *neatm_population_champion(const neatm_population *pop);
+
+/* A population's whole state as text ("population 1": genomes, species, innovation counters,
+ * random state, weights as C99 hex floats), taken after create or reproduce, before evaluate:
+ * read back with the same def, it goes on bit for bit as this one would have. Returns 0, or
+ * -1 on a write error. */
+NEATM_API int neatm_population_write(const neatm_population *pop, FILE *out);
+/* Reads what neatm_population_write wrote, checking it against def (its size, every genome
+ * fitting def); NULL with the reason in err if it does not. */
+NEATM_API neatm_population *neatm_population_read(const neatm_neat_def *def, FILE *in,
+                                                  char *err, size_t err_size);
 
 /* The compatibility distance: delta_n, plus the sensor terms of equation (1) when the def has
  * a morphology. */
