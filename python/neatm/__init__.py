@@ -10,13 +10,13 @@
 `pip install .` (the repository root) puts libneatm inside the package; $NEATM_LIB overrides
 it. neatm.LIBRARY says which one was loaded.
 """
-from .core import (LIBRARY, METHODS, NODE_KINDS, SENSOR_TYPES, TASKS, Genome, NeatmError, Network,
-                   Population, ProgressInfo, RunError, RunResult, Spec, SpecError, TrialInfo,
-                   World, evolve, load_genome, load_spec, replay, run_experiment, run_origin,
-                   save_replay_html, summarize, validate_spec)
+from .core import (LIBRARY, METHODS, NODE_KINDS, SENSOR_TYPES, TASKS, Genome, NeatmError,
+                   Network, Population, ProgressInfo, RunError, RunResult, Species, Spec,
+                   SpecError, TrialInfo, World, evolve, load_genome, load_spec, replay,
+                   run_experiment, run_origin, save_replay_html, summarize, validate_spec)
 
 __version__ = "0.1.0"
-__all__ = ["LIBRARY", "METHODS", "NODE_KINDS", "SENSOR_TYPES", "TASKS", "Genome", "NeatmError", "Network",
-           "Population", "ProgressInfo", "RunError", "RunResult", "Spec", "SpecError",
-           "TrialInfo", "World", "evolve", "load_genome", "load_spec", "replay",
+__all__ = ["LIBRARY", "METHODS", "NODE_KINDS", "SENSOR_TYPES", "TASKS", "Genome", "NeatmError",
+           "Network", "Population", "ProgressInfo", "RunError", "RunResult", "Species", "Spec",
+           "SpecError", "TrialInfo", "World", "evolve", "load_genome", "load_spec", "replay",
            "run_experiment", "run_origin", "save_replay_html", "summarize", "validate_spec"]

@@ -122,6 +122,11 @@ class Diag(ctypes.Structure):
     _fields_ = [("count", c_int), ("messages", P(ctypes.c_char_p)), ("omitted", c_int)]
 
 
+class SpeciesStats(ctypes.Structure):
+    _fields_ = [("role", c_int), ("id", c_int), ("size", c_int), ("min_fitness", c_double),
+                ("mean_fitness", c_double), ("max_fitness", c_double)]
+
+
 class Progress(ctypes.Structure):
     _fields_ = [
         ("method", ctypes.c_char_p), ("run", c_int), ("runs", c_int), ("job", c_int),
@@ -130,6 +135,8 @@ class Progress(ctypes.Structure):
         ("elapsed_seconds", c_double), ("mean_fitness", c_double), ("species", c_int),
         ("best_hidden", c_int), ("mean_hidden", c_double), ("best_sensors", c_int),
         ("generation_seconds", c_double),
+        ("min_fitness", c_double), ("median_fitness", c_double), ("max_fitness", c_double),
+        ("n_species_stats", c_int), ("species_stats", P(SpeciesStats)),
     ]
 
 
@@ -225,7 +232,7 @@ C_NAMES = {
     Dist: "neatm_dist", MorphDef: "neatm_morph_def", NeatDef: "neatm_neat_def",
     SimDef: "neatm_sim_def", Spec: "neatm_spec",
     GatheringParams: "neatm_gathering_params", Diag: "neatm_diag", Progress: "neatm_progress",
-    RunOptions: "neatm_run_options", SensorGene: "neatm_sensor_gene", Genome: "neatm_genome",
+    RunOptions: "neatm_run_options", SpeciesStats: "neatm_species_stats", SensorGene: "neatm_sensor_gene", Genome: "neatm_genome",
     Network: "neatm_network", Eval: "neatm_eval", Rng: "neatm_rng", Trial: "neatm_trial",
     Sensor: "neatm_sensor", Morphology: "neatm_morphology", RobotState: "neatm_robot_state",
     BlockState: "neatm_block_state", Fitness: "neatm_fitness", ReplayResult: "neatm_replay_result",
@@ -273,6 +280,14 @@ PROTOTYPES = {
     "neatm_population_size": (c_int, [_vp]),
     "neatm_population_generation": (c_int, [_vp]),
     "neatm_population_species_count": (c_int, [_vp]),
+    "neatm_population_species_of": (c_int, [_vp, c_int]),
+    "neatm_population_species_id": (c_int, [_vp, c_int]),
+    "neatm_population_write": (c_int, [_vp, _vp]),
+    "neatm_population_read": (_vp, [P(NeatDef), _vp, _vp, _sz]),
+    "neatm_spec_fingerprint": (c_uint64, [P(Spec)]),
+    "neatm_genome_write": (c_int, [P(Genome), _vp]),
+    "neatm_genome_read": (P(Genome), [_vp, _vp, _sz]),
+    "neatm_genome_dot": (c_int, [P(Genome), _vp]),
     "neatm_population_genome": (P(Genome), [_vp, c_int]),
     "neatm_population_best_index": (c_int, [_vp]),
     "neatm_population_champion": (P(Genome), [_vp]),
@@ -347,4 +362,11 @@ def libc():
     c.fopen.argtypes = [ctypes.c_char_p, ctypes.c_char_p]
     c.fclose.restype = c_int
     c.fclose.argtypes = [ctypes.c_void_p]
+    # C text to and from Python bytes, without a file between (POSIX 2008).
+    c.open_memstream.restype = ctypes.c_void_p
+    c.open_memstream.argtypes = [P(ctypes.c_void_p), P(ctypes.c_size_t)]
+    c.fmemopen.restype = ctypes.c_void_p
+    c.fmemopen.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_char_p]
+    c.free.restype = None
+    c.free.argtypes = [ctypes.c_void_p]
     return c

@@ -6,10 +6,17 @@ tree's build/, pkg-config).
 """
 import contextlib
 import ctypes
+import hashlib
+import inspect
+import json
 import math
 import os
+import shutil
 import signal
+import subprocess
 import threading
+import time
+import warnings
 from collections import namedtuple
 
 import numpy as np
@@ -66,6 +73,34 @@ def _path(p):
     return os.fsencode(os.fspath(p))
 
 
+def _c_text(write):
+    """What write(FILE *) prints, as bytes (through open_memstream: no file between)."""
+    buf, size = ctypes.c_void_p(), ctypes.c_size_t()
+    fp = _libc.open_memstream(ctypes.byref(buf), ctypes.byref(size))
+    if not fp:
+        raise MemoryError("open_memstream failed")
+    rc = write(fp)
+    rc |= _libc.fclose(fp) != 0
+    try:
+        if rc:
+            raise NeatmError("could not write the text")
+        return ctypes.string_at(buf, size.value)
+    finally:
+        _libc.free(buf)
+
+
+def _c_reader(data, read):
+    """read(FILE *) on the bytes data (through fmemopen)."""
+    buf = ctypes.create_string_buffer(data, len(data))
+    fp = _libc.fmemopen(buf, max(1, len(data)), b"r")
+    if not fp:
+        raise MemoryError("fmemopen failed")
+    try:
+        return read(fp)
+    finally:
+        _libc.fclose(fp)
+
+
 # --- Specs -----------------------------------------------------------------------------------
 
 class Spec:
@@ -106,6 +141,12 @@ class Spec:
     epochs = property(lambda self: self.gathering.epochs if self.gathering else None)
     stop_when_solved = property(lambda self: bool(self._s.stop_when_solved))
     threads = property(lambda self: lib.neatm_spec_threads(ctypes.byref(self._s)))
+
+    @property
+    def fingerprint(self):
+        """What tells this spec's runs from another's (neatm_spec_fingerprint): the keys a
+        resume may change (runs, generations, threads, checkpoints) left out."""
+        return lib.neatm_spec_fingerprint(ctypes.byref(self._s))
 
     def run_seed(self, method, run):
         """The seed of run `run` of `method` ('neat' or 'neatm'): what run.txt records."""
@@ -159,8 +200,40 @@ def load_spec(path, overrides=()):
 
 # --- Experiments -----------------------------------------------------------------------------
 
+Species = namedtuple("Species", "role id size min_fitness mean_fitness max_fitness")
+Species.__doc__ = """One species of one generation: its population's role (0 but in a
+heterogeneous team), its id (the same in every generation it lives), its size and its members'
+least, mean and greatest fitness; a row of a run folder's species.csv."""
+
 ProgressInfo = namedtuple("ProgressInfo", "method run runs job jobs generation generations "
-                          "best_fitness solved run_finished elapsed_seconds")
+                          "best_fitness solved run_finished elapsed_seconds mean_fitness "
+                          "median_fitness min_fitness max_fitness species population")
+ProgressInfo.__doc__ = """What run_experiment's and evolve's progress(info) are given after each
+generation: where the run is (method, run of runs, job of jobs, generation of generations), the
+run's best fitness so far and whether it is solved, run_finished on its last report, the
+seconds since it started; of the generation just finished, its mean, median, least and greatest
+fitness and its species (a tuple of Species); population is the Population itself under
+evolve (None under run_experiment: C owns that one)."""
+
+
+def _progress_callback(progress):
+    """progress as progress(info). evolve's callbacks used to be progress(generation,
+    population): one that takes two arguments is still called so, with a DeprecationWarning."""
+    if progress is None:
+        return None
+    try:
+        inspect.signature(progress).bind(None)
+    except TypeError:
+        try:
+            inspect.signature(progress).bind(None, None)
+        except TypeError:
+            raise TypeError("progress must take one argument, a ProgressInfo") from None
+        warnings.warn("progress(generation, population) is deprecated: take one ProgressInfo "
+                      "(info.generation, info.population)", DeprecationWarning, stacklevel=3)
+        return lambda info: progress(info.generation, info.population)
+    except ValueError:  # a builtin without a signature: take it as progress(info)
+        pass
+    return progress
 
 
 @contextlib.contextmanager
@@ -188,7 +261,7 @@ def _ctrl_c_recorded(raised, stop=None):
 
 def run_experiment(spec, out_dir, progress=None, only=None, resume=False, force=False):
     """Run the spec into the results folder out_dir, as `neatm run` does. progress, if given,
-    is called after every generation with a ProgressInfo; an exception it raises stops the
+    is called after every generation with a ProgressInfo (as evolve's); an exception it raises stops the
     run at its next safe point, with a valid checkpoint, and is raised here. So does a Ctrl-C
     (KeyboardInterrupt), with or without progress: it is seen after the current generation.
     only=(METHOD, RUN) runs that run alone (summary.json is then left to summarize()).
@@ -197,15 +270,21 @@ def run_experiment(spec, out_dir, progress=None, only=None, resume=False, force=
     Raises RunError if the run fails."""
     stop = ctypes.c_int(0)
     raised = []
+    progress = _progress_callback(progress)
 
     def report(_ctx, p):
         p = p.contents
         try:
             if progress is None:
                 return
+            species = tuple(Species(s.role, s.id, s.size, s.min_fitness, s.mean_fitness,
+                                    s.max_fitness)
+                            for s in p.species_stats[:p.n_species_stats])
             progress(ProgressInfo(p.method.decode(), p.run, p.runs, p.job, p.jobs,
                                   p.generation, p.generations, p.best_fitness, bool(p.solved),
-                                  bool(p.run_finished), p.elapsed_seconds))
+                                  bool(p.run_finished), p.elapsed_seconds, p.mean_fitness,
+                                  p.median_fitness, p.min_fitness, p.max_fitness, species,
+                                  None))
         except BaseException as e:  # noqa: B036 -- a Ctrl-C must stop the run too
             raised.append(e)
             stop.value = 1
@@ -336,6 +415,27 @@ class Genome:
         if lib.neatm_genome_save(self._p, _path(path)) != 0:
             raise NeatmError("cannot write %s" % os.fspath(path))
 
+    def to_dot(self):
+        """The network as a Graphviz digraph (what `neatm inspect --dot` prints): inputs and
+        bias on the left, outputs on the right, blue positive and red negative weights,
+        disabled links grey and dashed, line width by |weight|."""
+        return _c_text(lambda fp: lib.neatm_genome_dot(self._p, fp)).decode()
+
+    def draw(self, path, format=None):
+        """The network drawn by Graphviz's dot into path, in format (default: path's
+        extension: svg, png, pdf...). Returns path."""
+        path = os.fspath(path)
+        format = format or os.path.splitext(path)[1].lstrip(".") or "svg"
+        dot = shutil.which("dot")
+        if not dot:
+            raise NeatmError("drawing a network needs Graphviz's dot (apt install graphviz); "
+                             "Genome.to_dot() gives the text without it")
+        out = subprocess.run([dot, "-T" + format, "-o", path], input=self.to_dot().encode(),
+                             capture_output=True)
+        if out.returncode != 0:
+            raise NeatmError("dot -T%s failed: %s" % (format, out.stderr.decode().strip()))
+        return path
+
     def network(self, slope):
         """The compiled network (neatm_network_compile), sigmoid steepness slope."""
         return Network(lib.neatm_network_compile(self._p, slope))
@@ -413,9 +513,45 @@ class Population:
         if lib.neatm_neat_def_check(ctypes.byref(neat_def), ctypes.cast(err, ctypes.c_void_p),
                                     size):
             raise NeatmError("bad NEAT definition: %s" % _text(err))
-        self._p = lib.neatm_population_create(ctypes.byref(neat_def), seed)
+        self._adopt(lib.neatm_population_create(ctypes.byref(neat_def), seed), neat_def)
+
+    def _adopt(self, ptr, neat_def):
+        self._p = ptr
         self.slope = neat_def.slope
         self._bred = 0  # reproduce() calls: a genome view is of one generation
+        self._evaluated = False  # evaluate() since the last reproduce(): not to be saved
+
+    @classmethod
+    def load(cls, neat_def, path):
+        """The population save() wrote, checked against neat_def (the one it was made with):
+        it goes on bit for bit as the saved one would have."""
+        with open(path, "rb") as f:
+            data = f.read()
+        return cls._read(neat_def, data, os.fspath(path))
+
+    @classmethod
+    def _read(cls, neat_def, data, name):
+        err, size = _err_buffer()
+        ptr = _c_reader(data, lambda fp: lib.neatm_population_read(
+            ctypes.byref(neat_def), fp, ctypes.cast(err, ctypes.c_void_p), size))
+        if not ptr:
+            raise NeatmError("%s: %s" % (name, _text(err)))
+        pop = cls.__new__(cls)
+        pop._adopt(ptr, neat_def)
+        return pop
+
+    def _text(self):
+        if self._evaluated:
+            raise NeatmError("a population is saved before evaluate() or after reproduce(), "
+                             "not between them (what breeding needs of an evaluation is not "
+                             "saved)")
+        return _c_text(lambda fp: lib.neatm_population_write(self._p, fp))
+
+    def save(self, path):
+        """Write the whole population (genomes, species, innovation counters, random state;
+        doubles exact) through a temporary name; Population.load() goes on from it bit for
+        bit. Only before evaluate() or after reproduce()."""
+        _atomic_write(path, self._text())
 
     def __del__(self):
         if getattr(self, "_p", None):
@@ -426,6 +562,28 @@ class Population:
     generation = property(lambda self: lib.neatm_population_generation(self._p))
     species_count = property(lambda self: lib.neatm_population_species_count(self._p))
     best_index = property(lambda self: lib.neatm_population_best_index(self._p))
+
+    @property
+    def fitnesses(self):
+        """Every genome's fitness (of the last evaluate()), a numpy array in genome order."""
+        return np.array([self.genome(i).fitness for i in range(self.size)], dtype=np.float64)
+
+    def species(self):
+        """The species of the generation, a list of Species (role 0): after evaluate(), as
+        species.csv has them (its members' sums in genome order, so the same doubles)."""
+        n = self.species_count
+        members = [[] for _ in range(n)]
+        for i in range(self.size):
+            members[lib.neatm_population_species_of(self._p, i)].append(
+                lib.neatm_population_genome(self._p, i).contents.fitness)
+        out = []
+        for s, fit in enumerate(members):
+            total = 0.0
+            for f in fit:
+                total += f
+            out.append(Species(0, lib.neatm_population_species_id(self._p, s), len(fit),
+                               min(fit), total / len(fit), max(fit)))
+        return out
 
     def genome(self, index):
         if not 0 <= index < self.size:
@@ -469,12 +627,14 @@ class Population:
         callback = _lib.EVALUATE_INTO_FN(evaluate_into)
         with _ctrl_c_recorded(raised):  # a Ctrl-C: raised once the generation is evaluated
             lib.neatm_population_evaluate_into(self._p, callback, None)
+        self._evaluated = True
         if raised:
             raise raised[0]
 
     def reproduce(self):
         """Breed the next generation (genome views of this one become invalid)."""
         self._bred += 1
+        self._evaluated = False
         lib.neatm_population_reproduce(self._p)
 
 
@@ -489,37 +649,165 @@ def _better_champion(g, than):
     return g.fitness > than.fitness
 
 
-def evolve(spec, fitness, method=None, run=0, progress=None):
+def _median(values):
+    """As generations.csv's median: the mean of the middle two of an even count."""
+    v = sorted(values)
+    n = len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+CHECKPOINT_MAGIC = b"neatm-python-checkpoint 1\n"
+
+
+def _save_checkpoint(path, state, pop):
+    """evolve's state after a reproduce(): a header line (JSON), the run's champion, the
+    population, and a SHA-256 of all that, so a damaged file is refused, not half-read."""
+    header = dict(state, best=float(state["best"]).hex(),
+                  champion=state["champion"] is not None)
+    body = CHECKPOINT_MAGIC + json.dumps(header, sort_keys=True).encode() + b"\n"
+    if state["champion"] is not None:
+        body += _c_text(lambda fp: lib.neatm_genome_write(state["champion"]._p, fp))
+    body += pop._text()
+    _atomic_write(path, body + b"checksum " + hashlib.sha256(body).hexdigest().encode() + b"\n")
+
+
+def _load_checkpoint(path, spec, method, run, neat_def):
+    path = os.fspath(path)
+    with open(path, "rb") as f:
+        data = f.read()
+    if not data.startswith(CHECKPOINT_MAGIC):
+        raise NeatmError("%s: not a checkpoint of neatm.evolve (expected %r)"
+                         % (path, CHECKPOINT_MAGIC.decode().strip()))
+    body, sep, tail = data.rpartition(b"checksum ")
+    if not sep or tail.strip().decode() != hashlib.sha256(body).hexdigest():
+        raise NeatmError("%s: corrupted or truncated (checksum mismatch)" % path)
+    header_line, rest = body[len(CHECKPOINT_MAGIC):].split(b"\n", 1)
+    state = json.loads(header_line)
+    want = {"method": method, "run": run, "seed": spec.run_seed(method, run),
+            "spec": "%016x" % spec.fingerprint}
+    for key, value in want.items():
+        if state.get(key) != value:
+            raise NeatmError("%s: belongs to another run (%s %r, this run's is %r)"
+                             % (path, key, state.get(key), value))
+    if state["generation"] > spec.generations:
+        raise NeatmError("%s: already at generation %d, beyond the spec's %d"
+                         % (path, state["generation"], spec.generations))
+    err, size = _err_buffer()
+
+    def read(fp):
+        champion = None
+        if state["champion"]:
+            g = lib.neatm_genome_read(fp, ctypes.cast(err, ctypes.c_void_p), size)
+            if not g:
+                raise NeatmError("%s: run champion: %s" % (path, _text(err)))
+            champion = Genome(g)
+        p = lib.neatm_population_read(ctypes.byref(neat_def), fp,
+                                      ctypes.cast(err, ctypes.c_void_p), size)
+        if not p:
+            raise NeatmError("%s: %s" % (path, _text(err)))
+        pop = Population.__new__(Population)
+        pop._adopt(p, neat_def)
+        return champion, pop
+
+    state["champion"], pop = _c_reader(rest, read)
+    state["best"] = float.fromhex(state["best"])
+    if pop.generation != state["generation"]:
+        raise NeatmError("%s: its population is not at its generation" % path)
+    return state, pop
+
+
+def _atomic_write(path, data):
+    path = os.fspath(path)
+    tmp = "%s.tmp.%d.%s" % (path, os.getpid(), os.urandom(4).hex())
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def evolve(spec, fitness, method=None, run=0, progress=None, fitness_threshold=None,
+           checkpoint=None, resume=False):
     """One run of spec's method (default: its first) with a Python fitness function (see
     Population.evaluate), as `neatm run` runs it: the same seed, the same evaluation count (up
     to and including the first solution), the same champion (a solver before a better
-    fitness, the first found on a tie), the same stop when solved. progress(generation,
-    population) is called after each generation."""
+    fitness, the first found on a tie), the same stops (stop_when_solved, stop_at_fitness).
+
+    fitness_threshold: a genome whose fitness reaches it is solved (whatever the function
+    said), and the run stops after that generation, as neat-python's fitness_threshold.
+    progress(info) is called after each generation with a ProgressInfo (as run_experiment's),
+    info.population the evaluated Population.
+    checkpoint: a file the run's whole state is saved to after every generation but the last
+    (and removed when the run ends); with resume=True, a run goes on from it if it is there,
+    bit for bit as if it had never stopped. An exception raised by progress still leaves the
+    checkpoint of the generation it was called for."""
     method = method or spec.methods[0]
     seed = spec.run_seed(method, run)
-    pop = Population(spec.neat_def(method), seed)
-    champion, evaluations, solved_at, best = None, 0, None, -1.0
-    generation = 0
-    for generation in range(spec.generations):
+    neat_def = spec.neat_def(method)
+    progress = _progress_callback(progress)
+    if fitness_threshold is not None:
+        if isinstance(fitness_threshold, bool) or not isinstance(fitness_threshold, (int, float)) \
+                or not math.isfinite(fitness_threshold):
+            raise ValueError("fitness_threshold must be a finite number, got %r"
+                             % (fitness_threshold,))
+    state, pop = None, None
+    if resume and checkpoint is not None and os.path.exists(checkpoint):
+        state, pop = _load_checkpoint(checkpoint, spec, method, run, neat_def)
+    if state is None:
+        pop = Population(neat_def, seed)
+        state = {"method": method, "run": run, "seed": seed, "spec": "%016x" % spec.fingerprint,
+                 "generation": 0, "evaluations": 0, "solved_at": None, "best": -1.0,
+                 "champion": None}
+    started = time.monotonic()
+    generation = state["generation"]
+    for generation in range(state["generation"], spec.generations):
         pop.evaluate(fitness)
         genomes = pop.genomes()
-        if solved_at is None:
+        if fitness_threshold is not None:
+            for g in genomes:
+                if g.fitness >= fitness_threshold:
+                    g._g.solved = 1
+        if state["solved_at"] is None:
             first = next((i for i, g in enumerate(genomes) if g.solved), None)
             if first is not None:
-                solved_at = (generation, evaluations + first + 1)
-        evaluations += len(genomes)
+                state["solved_at"] = (generation, state["evaluations"] + first + 1)
+        state["evaluations"] += len(genomes)
         for g in genomes:
-            if champion is None or _better_champion(g, champion):
-                champion = g.copy()
-        best = max(best, max(g.fitness for g in genomes))
-        if progress:
-            progress(generation, pop)
-        if generation + 1 == spec.generations or (solved_at and spec.stop_when_solved):
+            if state["champion"] is None or _better_champion(g, state["champion"]):
+                state["champion"] = g.copy()
+        fit = [g.fitness for g in genomes]
+        state["best"] = max(state["best"], max(fit))
+        solved = state["solved_at"] is not None
+        reached = spec.struct.stop_at_fitness > 0 and max(fit) >= spec.struct.stop_at_fitness
+        last = (generation + 1 == spec.generations or reached or
+                (solved and (spec.stop_when_solved or fitness_threshold is not None)))
+        try:
+            if progress:
+                total = 0.0
+                for f in fit:
+                    total += f
+                progress(ProgressInfo(method, run, spec.runs, 0, 1, generation,
+                                      spec.generations, state["best"], solved, last,
+                                      time.monotonic() - started, total / len(fit),
+                                      _median(fit), min(fit), max(fit), tuple(pop.species()),
+                                      pop))
+        finally:
+            if not last:
+                pop.reproduce()
+                state["generation"] = generation + 1
+                if checkpoint is not None:
+                    _save_checkpoint(checkpoint, state, pop)
+        if last:
             break
-        pop.reproduce()
+    if checkpoint is not None and os.path.exists(checkpoint):
+        os.remove(checkpoint)  # the run is over: nothing to go on from
+    solved_at = state["solved_at"]
     return RunResult(method, run, seed, generation + 1,
-                     solved_at[1] if solved_at else evaluations, solved_at is not None,
-                     solved_at[0] if solved_at else -1, best, champion)
+                     solved_at[1] if solved_at else state["evaluations"],
+                     solved_at is not None, solved_at[0] if solved_at else -1, state["best"],
+                     state["champion"])
 
 
 # --- Worlds ----------------------------------------------------------------------------------
