@@ -43,6 +43,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         neatm_population_destroy(pop);
     free(st.rows);
     free(st.generation_ms);
+    free(st.species);
+    free(st.species_generation);
     neatm_genome_destroy(st.champion);
     remove(path);
     return 0;
