@@ -741,7 +741,8 @@ def evolve(spec, fitness, method=None, run=0, progress=None, fitness_threshold=N
     info.population the evaluated Population.
     checkpoint: a file the run's whole state is saved to after every generation but the last
     (and removed when the run ends); with resume=True, a run goes on from it if it is there,
-    bit for bit as if it had never stopped. An exception raised by progress still leaves the
+    bit for bit as if it had never stopped; without, an existing one is refused (NeatmError),
+    not overwritten. An exception raised by progress still leaves the
     checkpoint of the generation it was called for."""
     method = method or spec.methods[0]
     seed = spec.run_seed(method, run)
@@ -753,6 +754,11 @@ def evolve(spec, fitness, method=None, run=0, progress=None, fitness_threshold=N
             raise ValueError("fitness_threshold must be a finite number, got %r"
                              % (fitness_threshold,))
     state, pop = None, None
+    if not resume and checkpoint is not None and os.path.exists(checkpoint):
+        # A stopped run's state is not thrown away unasked (as `neatm run` refuses a folder
+        # with results unless --resume or --force).
+        raise NeatmError("%s: a checkpoint is there already: resume=True goes on from it; "
+                         "remove it to start anew" % (checkpoint,))
     if resume and checkpoint is not None and os.path.exists(checkpoint):
         state, pop = _load_checkpoint(checkpoint, spec, method, run, neat_def)
     if state is None:

@@ -139,6 +139,9 @@ def test_a_damaged_or_foreign_checkpoint_is_refused(xor, xor_spec, tmp_path):
     with pytest.raises(KeyboardInterrupt):
         neatm.evolve(spec, xor.xor_fitness, progress=stop_at_2, checkpoint=checkpoint)
     good = checkpoint.read_bytes()
+    with pytest.raises(neatm.NeatmError, match="a checkpoint is there already: resume=True"):
+        neatm.evolve(spec, xor.xor_fitness, checkpoint=checkpoint)
+    assert checkpoint.read_bytes() == good  # not overwritten
     with pytest.raises(neatm.NeatmError, match="belongs to another run"):
         neatm.evolve(spec, xor.xor_fitness, run=1, checkpoint=checkpoint, resume=True)
     other = xor_spec("generations=5", "neat.add_node=0.5")
