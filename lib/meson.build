@@ -11,9 +11,20 @@ neatm_sources = files(
   'run_results.c', 'run_experiment.c', 'run_checkpoint.c', 'run_checkpoint_policy.c',
   'run_folder.c', 'run_progress.c',
   'foreign.c', # entry points for foreign callers (Python's ctypes), across the layers
-  'sim_geom.c', 'sim_grid.c', 'sim_sensors.c', 'sim_world.c', 'sim_svg.c', 'sim_check.c',
-  'sim_types.c',
+  'sim_geom.c', 'sim_grid.c', 'sim_candidates.c', 'sim_kernels.c', 'sim_sensors.c',
+  'sim_world.c', 'sim_svg.c', 'sim_check.c', 'sim_types.c',
 )
+
+# The sensing kernels' AVX2 build (sim_kernels_avx2.c) is compiled alone with -mavx2 and called
+# only when the CPU has AVX2 (sim_use_vector); elsewhere the portable kernels run alone.
+sim_args = []
+avx2_objects = []
+if host_machine.cpu_family() == 'x86_64' and cc.has_argument('-mavx2')
+  sim_args = ['-DNEATM_HAVE_AVX2']
+  avx2_objects = static_library('neatm_kernels_avx2', 'sim_kernels_avx2.c',
+    include_directories : inc, c_args : sim_args + ['-mavx2'], pic : true,
+    gnu_symbol_visibility : 'hidden')
+endif
 
 commit_h = vcs_tag(command : ['git', '-C', meson.project_source_root(), 'describe', '--always',
                               '--dirty', '--abbrev=12'],
@@ -25,7 +36,8 @@ neatm_libs = both_libraries('neatm', neatm_sources, commit_h,
   dependencies : [m_dep, yaml_dep, omp_dep, mpi_dep],
   # NEATM_SPECS_DIR: where an include not found beside its spec is looked for (the
   # installed specs, so that `include: table1.spec` works from any folder).
-  c_args : (mpi_dep.found() ? ['-DNEATM_HAVE_MPI'] : []) + ['-DNEATM_SPECS_DIR="@0@"'.format(
+  link_whole : avx2_objects,
+  c_args : sim_args + (mpi_dep.found() ? ['-DNEATM_HAVE_MPI'] : []) + ['-DNEATM_SPECS_DIR="@0@"'.format(
     get_option('prefix') / get_option('datadir') / 'neatm' / 'specs')],
   version : meson.project_version(),
   gnu_symbol_visibility : 'hidden', # only what include/neatm marks NEATM_API leaves the .so

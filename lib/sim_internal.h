@@ -41,21 +41,39 @@ typedef struct sim_sensor {
     double axis_x, axis_y;    /* unit cone axis */
     double e1_x, e1_y, e2_x, e2_y;
     double cos_half, range;
+    int wide;                 /* half angle at least SIM_WIDE_HALF: scanned near to far when
+                               * its body sorts (sim_sensors.c) */
 } sim_sensor;
+
+/* A cone at least this wide (half angle, radians) usually finds its nearest object among the
+ * few nearest to the robot, so that a near-to-far scan stops early. */
+#define SIM_WIDE_HALF 0.6
 
 /* What one robot's cones may see this step (scratch), as parallel arrays: each candidate's
  * position, a block's half side (negative for a robot), its extent (the radius of the exact
  * tests' half-plane rejection: a robot's radius, a block's bounding radius) and a lower bound
- * on its distance from any point of the robot's rim, so that a cone whose best distance is
- * below the bound can skip it. order[] lists them near to far by bound (in bins), later_min[k] is the smallest bound
- * from order[k] on: a cone's scan stops where that exceeds its best. */
+ * on its distance from any point of the robot's rim (INFINITY: never seen, e.g. the robot
+ * itself), so that a cone whose best distance is below the bound can skip it. The arrays are
+ * padded with never-seen candidates to a multiple of SIM_LANES, for the vector filter
+ * (sim_kernels.h). order[] lists them near to far by bound (in bins), later_min[k] is the
+ * smallest bound from order[k] on: a sorted scan stops where that exceeds its best.
+ * passed[] is one cone's filtered candidates. */
 typedef struct sim_candidates {
     int n;
     double *x, *y, *half, *extent, *bound;
     unsigned char *bin;
     int *order;
     double *later_min;
+    int *passed;
 } sim_candidates;
+
+/* Where every robot and block is, as arrays beside robots[] and blocks[], kept up to date
+ * wherever something moves (sim_world.c place_robot, place_block): the sensing pass of a
+ * robot that scans every object reads them in order, several at a time. */
+typedef struct sim_places {
+    double *rx, *ry;          /* robot centres */
+    double *bx, *by, *bhalf;  /* block centres and half sides */
+} sim_places;
 
 /* One body of the team, with its sensors' trigonometry done once. */
 typedef struct sim_body {
@@ -63,6 +81,8 @@ typedef struct sim_body {
     sim_sensor sensors[NEATM_MAX_SENSORS];
     int n_inputs;
     double max_range;         /* its longest sensor */
+    int sorted;               /* its cones share a near-to-far order of the candidates when it
+                               * has several wide ones (sim_sensors.c) */
     double drain;             /* energy it spends per step: 1 + its cost (docs/model.md 11) */
 } sim_body;
 
@@ -76,10 +96,12 @@ struct neatm_world {
     double max_half;          /* the largest block's half side */
     double query_radius;      /* what one robot's step can touch, or see unless sense_all */
     double order_cell;        /* the cell of the Z-order that numbers a fresh layout */
+    int vector;               /* the cone filter's AVX2 path (sim_kernels.h) */
     int sense_all;            /* sensors reach so far that they scan every object, not a grid
                                * query, and the grid's cells are sized for moves alone */
 
     sim_robot *robots;
+    sim_places places;        /* robots' and blocks' positions as arrays, for sensing */
     sim_grip *grips;
     int *life;                /* per robot: the steps it acts before its battery is empty;
                                * INT_MAX without a battery (docs/model.md 11) */
@@ -132,6 +154,8 @@ static inline cone sim_robot_cone(const sim_robot *me, const sim_sensor *ss, dou
  * NULL lists, every object of the world. Uses the world's `seen` scratch only. */
 void sim_sense(neatm_world *w, int i, const grid_entry *robots, int n_robots,
                const grid_entry *blocks, int n_blocks, double *values);
+/* Whether the cone filter may use AVX2: the CPU has it and NEATM_NO_SIMD is not set. */
+int sim_use_vector(void);
 /* Sizes the scratch arrays for the objects in the world. */
 void sim_reserve_scratch(neatm_world *w);
 /* Fills the world's scratch lists with what is near (x, y) within radius. */

@@ -1,4 +1,7 @@
-/* Robot bodies and what their sensors read. */
+/* Robot bodies and what their sensors read: per cone the nearest object (the candidates of
+ * sim_candidates.c, scanned near to far or through the filter of sim_kernels.h) and wall. */
+#include "sim_candidates.h"
+#include "sim_kernels.h"
 #include "sim_internal.h"
 
 #include <math.h>
@@ -75,105 +78,17 @@ static double response(int type, int ir_response, double d, double range)
     return q * q;
 }
 
-/* Bounds may undercut the exact distances by this much: rounding can never make a cone skip
- * something it would have seen. */
-#define BOUND_SLACK 1e-9
-/* With more than SORT_MIN_CANDIDATES candidates and at least SORT_MIN_SENSORS cones to share
- * the work, candidates are ordered near to far in SENSE_BINS bins of bound (a counting sort);
- * otherwise cones scan them as they come. */
-#define SORT_MIN_CANDIDATES 8
-#define SORT_MIN_SENSORS 3
-#define SENSE_BINS 32
-
-/* Writes the candidate at (x, y) into slot n: half is a block's half side, or negative for a
- * robot of radius r. Returns whether it is within reach, i.e. whether to keep it; *nearest
- * becomes the least bound written (one beyond reach changes no sensor's "anything in range"). */
-static int put_candidate(sim_candidates *seen, int n, const sim_robot *me, double r,
-                         double reach, double x, double y, double half, double *nearest)
-{
-    double dx = x - me->x, dy = y - me->y;
-    double extent = half < 0.0 ? r : 1.4142135623730951 * half; /* the object's bounding radius */
-    double bound = sqrt(dx * dx + dy * dy) - r - extent - BOUND_SLACK;
-    seen->x[n] = x;
-    seen->y[n] = y;
-    seen->half[n] = half;
-    seen->extent[n] = extent;
-    seen->bound[n] = bound;
-    *nearest = bound < *nearest ? bound : *nearest;
-    return bound <= reach;
-}
-
-/* Everything near robot `self` that some sensor of it may reach, with the lower bound on its
- * distance from any apex on the rim: centre distance less the robot's radius and the object's
- * bounding radius. What lies beyond the longest range reads 0 in every sensor and is left out.
- * Returns the least bound (a lower bound on every candidate's distance). */
-static double gather_candidates(neatm_world *w, const sim_robot *me, int self,
-                                const grid_entry *near_robots, int n_near_robots,
-                                const grid_entry *near_blocks, int n_near_blocks)
-{
-    sim_candidates *seen = &w->seen;
-    double r = w->radius, reach = sim_body_of(w, self)->max_range;
-    /* Branch-free filters: write every candidate, keep it by advancing the count (the robot
-     * itself is skipped first: its bound must not count as the nearest). */
-    int n = 0;
-    double nearest = INFINITY;
-    if (!near_robots) {
-        for (int j = 0; j < w->n_robots; j++) {
-            if (j == self)
-                continue;
-            n += put_candidate(seen, n, me, r, reach, w->robots[j].x, w->robots[j].y, -1.0,
-                               &nearest);
-        }
-        for (int b = 0; b < w->n_blocks; b++)
-            n += put_candidate(seen, n, me, r, reach, w->blocks[b].x, w->blocks[b].y,
-                               w->blocks[b].half, &nearest);
-    } else {
-        for (int k = 0; k < n_near_robots; k++) {
-            if (near_robots[k].index == self)
-                continue;
-            n += put_candidate(seen, n, me, r, reach, near_robots[k].x, near_robots[k].y, -1.0,
-                               &nearest);
-        }
-        for (int k = 0; k < n_near_blocks; k++)
-            n += put_candidate(seen, n, me, r, reach, near_blocks[k].x, near_blocks[k].y,
-                               near_blocks[k].half, &nearest);
-    }
-    seen->n = n;
-    return nearest;
-}
-
-/* Near to far, so that each cone stops at the first bound above its best distance. */
-static void order_candidates(sim_candidates *seen, double reach)
-{
-    int n = seen->n;
-    int start[SENSE_BINS + 1] = {0};
-    double per_bin = SENSE_BINS / (reach > 0.0 ? reach : 1.0);
-    for (int k = 0; k < n; k++) {
-        double bound = seen->bound[k];
-        int b = bound > 0.0 ? (int)(bound * per_bin) : 0;
-        b = b < SENSE_BINS ? b : SENSE_BINS - 1;
-        seen->bin[k] = (unsigned char)b;
-        start[b + 1]++;
-    }
-    for (int b = 0; b < SENSE_BINS; b++)
-        start[b + 1] += start[b];
-    for (int k = 0; k < n; k++)
-        seen->order[start[seen->bin[k]]++] = k;
-    double least = INFINITY;
-    for (int k = n - 1; k >= 0; k--) {
-        double bound = seen->bound[seen->order[k]];
-        least = bound < least ? bound : least;
-        seen->later_min[k] = least;
-    }
-}
-
 /* The exact distance from the apex to candidate j within the cone, or a value above the
  * range if the cone misses it. */
-static double exact_distance(const sim_candidates *seen, int j, const cone *c, double r)
+static inline __attribute__((always_inline)) double
+exact_distance(const sim_candidates *seen, int j, const cone *c, double r)
 {
     return seen->half[j] < 0.0 ? cone_to_disc(c, seen->x[j], seen->y[j], r)
                                : cone_to_square(c, seen->x[j], seen->y[j], seen->half[j]);
 }
+
+/* From this many candidates on, a cone filters them first (or scans them sorted). */
+#define SIM_FILTER_MIN_CANDIDATES 8
 
 /* Whether candidate j may be seen: within limit by its bound, and not rejected by the exact
  * tests' own first test (sim_cone.h misses_cone, the same expressions), so that skipping what
@@ -185,20 +100,14 @@ static int may_see(const sim_candidates *seen, int j, const cone *c, double limi
            (dx * c->e2y - dy * c->e2x >= e);
 }
 
-/* The distance from the apex to the nearest candidate inside the cone, or d if none is nearer;
- * candidates whose bound exceeds limit are skipped (the answer then only needs to be right up
- * to limit). sorted: scan them in `order`, stopping where later_min exceeds the limit. */
-static double nearest_in_cone(const sim_candidates *seen, int sorted, const cone *c, double r,
-                              double d, double limit)
+/* A wide cone: the candidates near to far (sim_order), stopping where no later bound is
+ * within the limit; returns the nearest distance, or d if none is nearer. */
+static __attribute__((noinline)) double scan_sorted(const sim_candidates *seen, const cone *c, double r, double d,
+                          double limit)
 {
-    for (int k = 0; k < seen->n; k++) {
-        int j = k;
-        if (sorted) {
-            if (seen->later_min[k] > limit)
-                break;
-            j = seen->order[k];
-        }
-        if (!may_see(seen, j, c, limit)) /* one branch, mostly taken for a narrow cone */
+    for (int k = 0; k < seen->n && seen->later_min[k] <= limit; k++) {
+        int j = seen->order[k];
+        if (!may_see(seen, j, c, limit)) /* one branch, mostly taken */
             continue;
         double dj = exact_distance(seen, j, c, r);
         if (dj < d) {
@@ -209,19 +118,82 @@ static double nearest_in_cone(const sim_candidates *seen, int sorted, const cone
     return d;
 }
 
+/* A few candidates (the grid's neighbours): one pass, each tested where it comes. */
+static double scan_few(const sim_candidates *seen, const cone *c, double r, double d,
+                       double limit)
+{
+    for (int j = 0; j < seen->n; j++) {
+        if (!may_see(seen, j, c, limit)) /* one branch, mostly taken */
+            continue;
+        double dj = exact_distance(seen, j, c, r);
+        if (dj < d) {
+            d = dj;
+            limit = d < limit ? d : limit;
+        }
+    }
+    return d;
+}
+
+/* Any other cone: the filter over every candidate (sim_kernels.h), then the exact tests of
+ * those it passes, the least bound first, the others only while their bound is within the
+ * best distance so far. */
+static __attribute__((noinline)) double scan_filtered(neatm_world *w, const cone *c, double d, double limit)
+{
+    sim_candidates *seen = &w->seen;
+    int *passed = seen->passed;
+#ifdef NEATM_HAVE_AVX2
+    int m = w->vector ? sim_filter_avx2(seen, c, limit, passed)
+                      : sim_filter_portable(seen, c, limit, passed);
+#else
+    int m = sim_filter_portable(seen, c, limit, passed);
+#endif
+    if (m == 0)
+        return d;
+    int first = 0;
+    for (int k = 1; k < m; k++)
+        first = seen->bound[passed[k]] < seen->bound[passed[first]] ? k : first;
+    int jf = passed[first];
+    passed[first] = passed[0];
+    passed[0] = jf;
+    for (int k = 0; k < m; k++) {
+        int j = passed[k];
+        if (seen->bound[j] > limit)
+            continue;
+        double dj = exact_distance(seen, j, c, w->radius);
+        if (dj < d) {
+            d = dj;
+            limit = d < limit ? d : limit;
+        }
+    }
+    return d;
+}
+
+/* The sensor's distance reading before its response: the walls first (their distance
+ * limits the scan), then the nearest object in the cone. */
+static double cone_distance(neatm_world *w, const sim_sensor *ss, const sim_robot *me,
+                            int near_wall, int sorted)
+{
+    cone c = sim_robot_cone(me, ss, w->radius);
+    double d = near_wall ? cone_to_walls(&c, w->def.width, w->def.height) : INFINITY;
+    /* Beyond the range every distance reads 0: nothing there needs to be looked at. */
+    double limit = d < ss->range ? d : ss->range;
+    if (w->seen.n < SIM_FILTER_MIN_CANDIDATES)
+        return scan_few(&w->seen, &c, w->radius, d, limit);
+    return sorted && ss->wide ? scan_sorted(&w->seen, &c, w->radius, d, limit)
+                              : scan_filtered(w, &c, d, limit);
+}
+
 void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_robots,
                const grid_entry *near_blocks, int n_near_blocks, double *values)
 {
     const sim_robot *me = &w->robots[i];
     double r = w->radius;
-    double nearest =
-        gather_candidates(w, me, i, near_robots, n_near_robots, near_blocks, n_near_blocks);
-    const sim_candidates *seen = &w->seen;
+    double nearest = sim_gather(w, i, near_robots, n_near_robots, near_blocks, n_near_blocks);
     const sim_body *body = sim_body_of(w, i);
     int n_sensors = body->morphology.n_sensors;
-    int sorted = seen->n > SORT_MIN_CANDIDATES && n_sensors >= SORT_MIN_SENSORS;
+    int sorted = body->sorted && w->seen.n > SIM_SORT_MIN_CANDIDATES;
     if (sorted)
-        order_candidates(&w->seen, body->max_range);
+        sim_order(&w->seen, body->max_range);
     /* How close any apex on the rim comes to a wall. */
     double wall_gap = me->x < me->y ? me->x : me->y;
     if (w->def.width - me->x < wall_gap)
@@ -235,10 +207,7 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
         values[s] = 0.0;
         if (nearest > ss->range && !near_wall)
             continue; /* nothing in reach: no need to build the cone */
-        cone c = sim_robot_cone(me, ss, r);
-        double d = near_wall ? cone_to_walls(&c, w->def.width, w->def.height) : INFINITY;
-        /* Beyond the range every distance reads 0: nothing there needs to be looked at. */
-        d = nearest_in_cone(seen, sorted, &c, r, d, d < ss->range ? d : ss->range);
+        double d = cone_distance(w, ss, me, near_wall, sorted);
         values[s] = response(ss->type, w->def.ir_response, d, ss->range);
     }
     const neatm_sim_def *def = &w->def;

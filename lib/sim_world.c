@@ -1,4 +1,6 @@
 /* The gathering world: placement, one step of robots and blocks, fitness. */
+#include "sim_candidates.h"
+#include "sim_kernels.h"
 #include "sim_internal.h"
 #include "sim_check.h"
 #include "neatm/rng.h"
@@ -55,6 +57,7 @@ static void set_body(sim_body *b, const neatm_sim_def *def, const neatm_morpholo
     b->morphology = *m;
     b->n_inputs = neatm_morphology_inputs(m);
     b->max_range = 0.0;
+    int wide = 0;
     for (int s = 0; s < m->n_sensors; s++) {
         const neatm_sensor *in = &m->sensors[s];
         sim_sensor *ss = &b->sensors[s];
@@ -71,9 +74,12 @@ static void set_body(sim_body *b, const neatm_sim_def *def, const neatm_morpholo
         ss->e2_y = sin(facing + half);
         ss->cos_half = cos(half);
         ss->range = m->range[in->type];
+        ss->wide = half >= SIM_WIDE_HALF;
         if (ss->range > b->max_range)
             b->max_range = ss->range;
+        wide += ss->wide;
     }
+    b->sorted = wide >= SIM_SORT_MIN_WIDE;
     b->drain = 1.0 + neatm_body_cost(def, m);
 }
 
@@ -90,6 +96,7 @@ static neatm_world *world_alloc(const neatm_sim_def *def, const neatm_morphology
     neatm_world *w = neatm_xcalloc(1, sizeof *w);
     w->def = *def;
     w->radius = 0.5 * def->robot_diameter;
+    w->vector = sim_use_vector();
     w->bodies = neatm_xcalloc((size_t)n_bodies, sizeof *w->bodies);
     w->n_bodies = n_bodies;
     for (int k = 0; k < n_bodies; k++) {
@@ -167,14 +174,11 @@ void neatm_world_destroy(neatm_world *w)
     free(w->near_robots);
     free(w->near_blocks);
     sim_candidates *seen = &w->seen;
-    free(seen->x);
-    free(seen->y);
-    free(seen->half);
-    free(seen->extent);
-    free(seen->bound);
-    free(seen->bin);
-    free(seen->order);
-    free(seen->later_min);
+    void *arrays[] = {seen->x, seen->y, seen->half, seen->extent, seen->bound, seen->bin,
+                      seen->order, seen->later_min, seen->passed, w->places.rx, w->places.ry,
+                      w->places.bx, w->places.by, w->places.bhalf};
+    for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++)
+        free(arrays[a]);
     free(w->inputs);
     grid_free(&w->grid);
     free(w);
@@ -232,6 +236,24 @@ static int battery_life(const neatm_world *w, int robot)
     return steps < INT_MAX ? (int)steps : INT_MAX;
 }
 
+/* Robot i has moved, or is new: filed again in the grid and in the sensing arrays. */
+static void place_robot(neatm_world *w, int i)
+{
+    const sim_robot *r = &w->robots[i];
+    w->places.rx[i] = r->x;
+    w->places.ry[i] = r->y;
+    grid_place(&w->grid, &w->grid.robots, i, r->x, r->y, w->radius);
+}
+
+static void place_block(neatm_world *w, int k)
+{
+    const sim_block *b = &w->blocks[k];
+    w->places.bx[k] = b->x;
+    w->places.by[k] = b->y;
+    w->places.bhalf[k] = b->half;
+    grid_place(&w->grid, &w->grid.blocks, k, b->x, b->y, b->half);
+}
+
 int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
 {
     if (!w || !sim_pose_ok(x, y, heading))
@@ -245,6 +267,9 @@ int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
         w->life = neatm_xrealloc(w->life, (size_t)w->cap_robots * sizeof *w->life);
         w->order = neatm_xrealloc(w->order, (size_t)w->cap_robots * sizeof *w->order);
         w->decided = neatm_xrealloc(w->decided, 2 * (size_t)w->cap_robots * sizeof *w->decided);
+        size_t size = (size_t)w->cap_robots * sizeof(double);
+        w->places.rx = neatm_xrealloc(w->places.rx, size);
+        w->places.ry = neatm_xrealloc(w->places.ry, size);
     }
     int i = w->n_robots++;
     sim_robot *r = &w->robots[i];
@@ -258,7 +283,7 @@ int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
     w->life[i] = battery_life(w, i);
     if (w->life[i] > w->longest_life)
         w->longest_life = w->life[i];
-    grid_place(&w->grid, &w->grid.robots, i, x, y, w->radius);
+    place_robot(w, i);
     return i;
 }
 
@@ -272,6 +297,10 @@ int neatm_world_add_block(neatm_world *w, int type, double x, double y)
     if (w->n_blocks == w->cap_blocks) {
         w->cap_blocks = w->cap_blocks ? 2 * w->cap_blocks : 32;
         w->blocks = neatm_xrealloc(w->blocks, (size_t)w->cap_blocks * sizeof *w->blocks);
+        size_t size = (size_t)w->cap_blocks * sizeof(double);
+        w->places.bx = neatm_xrealloc(w->places.bx, size);
+        w->places.by = neatm_xrealloc(w->places.by, size);
+        w->places.bhalf = neatm_xrealloc(w->places.bhalf, size);
     }
     int k = w->n_blocks++;
     sim_block *b = &w->blocks[k];
@@ -289,7 +318,7 @@ int neatm_world_add_block(neatm_world *w, int type, double x, double y)
     b->attached = neatm_xmalloc((size_t)need * sizeof *b->attached);
     w->active = neatm_xrealloc(w->active, (size_t)w->cap_blocks * sizeof *w->active);
     w->value_total += w->def.block_value[type];
-    grid_place(&w->grid, &w->grid.blocks, k, x, y, h);
+    place_block(w, k);
     return k;
 }
 
@@ -365,10 +394,9 @@ static void spatial_order(neatm_world *w)
     grid_free(&w->grid);
     grid_init(&w->grid, w->def.spatial_hash, w->def.width, w->def.height, grid_cell(w));
     for (int i = 0; i < w->n_robots; i++)
-        grid_place(&w->grid, &w->grid.robots, i, w->robots[i].x, w->robots[i].y, w->radius);
+        place_robot(w, i);
     for (int k = 0; k < w->n_blocks; k++)
-        grid_place(&w->grid, &w->grid.blocks, k, w->blocks[k].x, w->blocks[k].y,
-                   w->blocks[k].half);
+        place_block(w, k);
     free(keys);
     free(robots);
     free(blocks);
@@ -447,16 +475,15 @@ void sim_reserve_scratch(neatm_world *w)
     size_t nr = (size_t)w->scratch_robots + 1, nb = (size_t)w->scratch_blocks + 1;
     w->near_robots = neatm_xrealloc(w->near_robots, nr * sizeof(grid_entry));
     w->near_blocks = neatm_xrealloc(w->near_blocks, nb * sizeof(grid_entry));
-    size_t n_seen = nr + nb;
+    size_t n_seen = (size_t)sim_padded((int)(nr + nb)); /* the vector filter's padding */
     sim_candidates *seen = &w->seen;
-    seen->x = neatm_xrealloc(seen->x, n_seen * sizeof *seen->x);
-    seen->y = neatm_xrealloc(seen->y, n_seen * sizeof *seen->y);
-    seen->half = neatm_xrealloc(seen->half, n_seen * sizeof *seen->half);
-    seen->extent = neatm_xrealloc(seen->extent, n_seen * sizeof *seen->extent);
-    seen->bound = neatm_xrealloc(seen->bound, n_seen * sizeof *seen->bound);
+    double **doubles[] = {&seen->x, &seen->y, &seen->half, &seen->extent, &seen->bound,
+                          &seen->later_min};
+    for (size_t a = 0; a < sizeof doubles / sizeof doubles[0]; a++)
+        *doubles[a] = neatm_xrealloc(*doubles[a], n_seen * sizeof(double));
     seen->bin = neatm_xrealloc(seen->bin, n_seen * sizeof *seen->bin);
     seen->order = neatm_xrealloc(seen->order, n_seen * sizeof *seen->order);
-    seen->later_min = neatm_xrealloc(seen->later_min, n_seen * sizeof *seen->later_min);
+    seen->passed = neatm_xrealloc(seen->passed, n_seen * sizeof *seen->passed);
 }
 
 void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks)
@@ -671,7 +698,7 @@ static void robot_move(neatm_world *w, int i, const double *out, int n_robots, i
         double s = travel(sweep_robot(w, i, vx, vy, -1, n_robots, n_blocks), vx, vy);
         me->x += s * vx;
         me->y += s * vy;
-        grid_place(&w->grid, &w->grid.robots, i, me->x, me->y, w->radius);
+        place_robot(w, i);
     }
     try_attach(w, i, n_blocks);
 }
@@ -764,12 +791,12 @@ static void shift_group(neatm_world *w, int k, double s, double vx, double vy)
     sim_block *b = &w->blocks[k];
     b->x += s * vx;
     b->y += s * vy;
-    grid_place(&w->grid, &w->grid.blocks, k, b->x, b->y, b->half);
+    place_block(w, k);
     for (int a = 0; a < b->n_attached; a++) {
         sim_robot *r = &w->robots[b->attached[a]];
         r->x += s * vx;
         r->y += s * vy;
-        grid_place(&w->grid, &w->grid.robots, b->attached[a], r->x, r->y, w->radius);
+        place_robot(w, b->attached[a]);
     }
 }
 

@@ -4,10 +4,10 @@ if not check_dep.found()
 endif
 
 if check_dep.found()
-  unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment', 'sim', 'sim_api', 'morph', 'gathering', 'resume', 'motion', 'push', 'energy', 'team', 'foreign', 'eval_threads', 'pole', 'roles', 'original', 'export']
+  unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment', 'sim', 'sim_api', 'morph', 'gathering', 'resume', 'motion', 'push', 'energy', 'team', 'foreign', 'eval_threads', 'pole', 'roles', 'original', 'export', 'kernels']
   foreach name : unit_tests
     exe = executable('test_' + name, 'test_' + name + '.c', 'helpers.c',
-      c_args : '-DSOURCE_ROOT="@0@"'.format(meson.project_source_root()),
+      c_args : sim_args + ['-DSOURCE_ROOT="@0@"'.format(meson.project_source_root())],
       dependencies : [neatm_static_dep, check_dep])
     # CK_FORK=no: OpenMP's thread pool does not survive Check's fork of each test.
     test(name, exe, suite : 'unit', env : ['CK_FORK=no'],
@@ -17,6 +17,9 @@ if check_dep.found()
     dependencies : [neatm_static_dep, check_dep])
   test('golden', golden, args : [meson.project_source_root()], suite : 'unit',
     env : ['CK_FORK=no'], timeout : 600)
+  # The same results from the portable sensing kernels (lib/sim_kernels.h, issue 21).
+  test('golden_no_simd', golden, args : [meson.project_source_root()], suite : 'unit',
+    env : ['CK_FORK=no', 'NEATM_NO_SIMD=1'], timeout : 600)
 endif
 
 test('cli', find_program('test_cli.sh'),

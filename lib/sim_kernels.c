@@ -1,0 +1,69 @@
+/* The sensing kernels, portable: one candidate at a time (sim_kernels.h). */
+#include "sim_candidates.h"
+#include "sim_kernels.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A square's bounding radius (sim_cone.h cone_to_square rejects with the same value). */
+#define SQRT2 1.4142135623730951
+
+double sim_gather_portable(sim_candidates *seen, const sim_places *places, int nr, int nb,
+                           double mx, double my, double r, int self)
+{
+    int n = nr + nb;
+    for (int j = 0; j < n; j++) {
+        int robot = j < nr;
+        double x = robot ? places->rx[j] : places->bx[j - nr];
+        double y = robot ? places->ry[j] : places->by[j - nr];
+        double half = robot ? -1.0 : places->bhalf[j - nr];
+        double extent = robot ? r : SQRT2 * half;
+        double dx = x - mx, dy = y - my;
+        seen->x[j] = x;
+        seen->y[j] = y;
+        seen->half[j] = half;
+        seen->extent[j] = extent;
+        seen->bound[j] = sqrt(dx * dx + dy * dy) - r - extent - BOUND_SLACK;
+    }
+    if (self >= 0)
+        seen->bound[self] = INFINITY;
+    double nearest = INFINITY;
+    for (int j = 0; j < n; j++)
+        nearest = seen->bound[j] < nearest ? seen->bound[j] : nearest;
+    for (int j = n; j < sim_padded(n); j++) {
+        seen->x[j] = seen->y[j] = seen->extent[j] = 0.0;
+        seen->half[j] = -1.0;
+        seen->bound[j] = INFINITY;
+    }
+    seen->n = n;
+    return nearest;
+}
+
+int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit, int *passed)
+{
+    int m = 0;
+    for (int j = 0; j < seen->n; j++) {
+        double dx = seen->x[j] - c->ax, dy = seen->y[j] - c->ay, e = -seen->extent[j];
+        passed[m] = j; /* kept by advancing the count: no branch */
+        m += (seen->bound[j] <= limit) & (dx * -c->e1y + dy * c->e1x >= e) &
+             (dx * c->e2y - dy * c->e2x >= e);
+    }
+    return m;
+}
+
+int sim_use_vector(void)
+{
+#ifdef NEATM_HAVE_AVX2
+    static int chosen = -1; /* looked up once; every thread finds the same */
+    int c = __atomic_load_n(&chosen, __ATOMIC_RELAXED);
+    if (c < 0) {
+        const char *off = getenv("NEATM_NO_SIMD");
+        c = !(off && *off && strcmp(off, "0")) && __builtin_cpu_supports("avx2");
+        __atomic_store_n(&chosen, c, __ATOMIC_RELAXED);
+    }
+    return c;
+#else
+    return 0;
+#endif
+}

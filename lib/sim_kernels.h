@@ -1,0 +1,39 @@
+/* The sensing pass's two loops over every candidate (docs/model.md 3.9), each built twice:
+ * portable C one candidate at a time (sim_kernels.c), and AVX2 four at a time
+ * (sim_kernels_avx2.c, compiled alone with -mavx2 and called only when the CPU has it,
+ * sim_use_vector). The two builds compute the same expressions lane by lane, without fused
+ * multiply-add, so they write the same values; and both only prune, which changes no
+ * reading anyway.
+ * - gather: every object of the world as a candidate of one robot, with its bound.
+ * - filter: which candidates one cone may see. A candidate passes when its bound is within
+ *   the limit and the exact tests' own first test (sim_cone.h misses_cone, the same
+ *   expressions) does not reject it, so that what fails changes no distance. */
+#ifndef NEATM_SIM_KERNELS_H
+#define NEATM_SIM_KERNELS_H
+
+#include "sim_internal.h"
+
+/* The candidate arrays are padded to a multiple of this with never-seen candidates. */
+#define SIM_LANES 4
+
+static inline int sim_padded(int n)
+{
+    return (n + SIM_LANES - 1) / SIM_LANES * SIM_LANES;
+}
+
+/* Fills seen with every robot and block of places (nr and nb of them) as candidates of the
+ * robot at (mx, my) of radius r, robots first, each with its bound (sim_candidates.h
+ * BOUND_SLACK), padded with never-seen ones. Robot self (or -1) gets the bound INFINITY.
+ * Returns the least bound. */
+double sim_gather_portable(sim_candidates *seen, const sim_places *places, int nr, int nb,
+                           double mx, double my, double r, int self);
+/* Writes the indices of the candidates cone c may see within limit to passed[] (room for
+ * the padded count), in index order; returns how many. */
+int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit, int *passed);
+#ifdef NEATM_HAVE_AVX2
+double sim_gather_avx2(sim_candidates *seen, const sim_places *places, int nr, int nb,
+                       double mx, double my, double r, int self);
+int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, int *passed);
+#endif
+
+#endif

@@ -1,0 +1,112 @@
+/* The sensing kernels four candidates at a time in AVX2 (sim_kernels.h). This file alone is
+ * compiled with -mavx2 (not -mfma: no fused multiply-add, so every lane rounds as the
+ * portable kernels do), and only called when the CPU has AVX2 (sim_use_vector). */
+#include "sim_candidates.h"
+#include "sim_kernels.h"
+
+#include <immintrin.h>
+#include <math.h>
+
+#define SQRT2 1.4142135623730951
+
+/* Four objects from (x, y) with extents e, as candidates of the robot at (mx, my): written
+ * at j, their bound returned. */
+static __m256d put4(sim_candidates *seen, int j, __m256d x, __m256d y, __m256d half,
+                    __m256d e, __m256d mx, __m256d my, __m256d r)
+{
+    __m256d dx = _mm256_sub_pd(x, mx), dy = _mm256_sub_pd(y, my);
+    __m256d d = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+    __m256d bound = _mm256_sub_pd(_mm256_sub_pd(_mm256_sub_pd(d, r), e),
+                                  _mm256_set1_pd(BOUND_SLACK));
+    _mm256_storeu_pd(seen->x + j, x);
+    _mm256_storeu_pd(seen->y + j, y);
+    _mm256_storeu_pd(seen->half + j, half);
+    _mm256_storeu_pd(seen->extent + j, e);
+    _mm256_storeu_pd(seen->bound + j, bound);
+    return bound;
+}
+
+double sim_gather_avx2(sim_candidates *seen, const sim_places *places, int nr, int nb,
+                       double mx, double my, double r, int self)
+{
+    const __m256d vmx = _mm256_set1_pd(mx), vmy = _mm256_set1_pd(my), vr = _mm256_set1_pd(r);
+    const __m256d robot = _mm256_set1_pd(-1.0), sqrt2 = _mm256_set1_pd(SQRT2);
+    int j = 0;
+    /* Whole groups of four robots, then of four blocks; the rest one at a time, below. */
+    for (; j + SIM_LANES <= nr; j += SIM_LANES)
+        put4(seen, j, _mm256_loadu_pd(places->rx + j), _mm256_loadu_pd(places->ry + j), robot,
+             vr, vmx, vmy, vr);
+    for (; j < nr; j++) {
+        double dx = places->rx[j] - mx, dy = places->ry[j] - my;
+        seen->x[j] = places->rx[j];
+        seen->y[j] = places->ry[j];
+        seen->half[j] = -1.0;
+        seen->extent[j] = r;
+        seen->bound[j] = sqrt(dx * dx + dy * dy) - r - r - BOUND_SLACK;
+    }
+    int k = 0;
+    for (; k + SIM_LANES <= nb; k += SIM_LANES, j += SIM_LANES) {
+        __m256d half = _mm256_loadu_pd(places->bhalf + k);
+        put4(seen, j, _mm256_loadu_pd(places->bx + k), _mm256_loadu_pd(places->by + k), half,
+             _mm256_mul_pd(sqrt2, half), vmx, vmy, vr);
+    }
+    for (; k < nb; k++, j++) {
+        double dx = places->bx[k] - mx, dy = places->by[k] - my, half = places->bhalf[k];
+        seen->x[j] = places->bx[k];
+        seen->y[j] = places->by[k];
+        seen->half[j] = half;
+        seen->extent[j] = SQRT2 * half;
+        seen->bound[j] = sqrt(dx * dx + dy * dy) - r - seen->extent[j] - BOUND_SLACK;
+    }
+    int n = nr + nb;
+    for (; j < sim_padded(n); j++) {
+        seen->x[j] = seen->y[j] = seen->extent[j] = 0.0;
+        seen->half[j] = -1.0;
+        seen->bound[j] = INFINITY;
+    }
+    if (self >= 0)
+        seen->bound[self] = INFINITY;
+    __m256d least = _mm256_set1_pd(INFINITY);
+    for (j = 0; j < n; j += SIM_LANES)
+        least = _mm256_min_pd(least, _mm256_loadu_pd(seen->bound + j));
+    double lanes[SIM_LANES];
+    _mm256_storeu_pd(lanes, least);
+    double nearest = lanes[0];
+    for (int l = 1; l < SIM_LANES; l++)
+        nearest = lanes[l] < nearest ? lanes[l] : nearest;
+    seen->n = n;
+    return nearest;
+}
+
+/* For each 4-bit mask of passing lanes, the lanes that pass, packed to the front. */
+static const int packed[16][4] = {
+    {0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+    {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+    {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3},
+};
+
+int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, int *passed)
+{
+    /* The portable filter's expressions lane by lane: dx * -e1y + dy * e1x >= -extent and
+     * dx * e2y - dy * e2x >= -extent. */
+    const __m256d ax = _mm256_set1_pd(c->ax), ay = _mm256_set1_pd(c->ay);
+    const __m256d n1x = _mm256_set1_pd(-c->e1y), n1y = _mm256_set1_pd(c->e1x);
+    const __m256d e2y = _mm256_set1_pd(c->e2y), e2x = _mm256_set1_pd(c->e2x);
+    const __m256d lim = _mm256_set1_pd(limit), sign = _mm256_set1_pd(-0.0);
+    int m = 0;
+    for (int j = 0; j < seen->n; j += SIM_LANES) {
+        __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(seen->x + j), ax);
+        __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(seen->y + j), ay);
+        __m256d e = _mm256_xor_pd(_mm256_loadu_pd(seen->extent + j), sign);
+        __m256d s1 = _mm256_add_pd(_mm256_mul_pd(dx, n1x), _mm256_mul_pd(dy, n1y));
+        __m256d s2 = _mm256_sub_pd(_mm256_mul_pd(dx, e2y), _mm256_mul_pd(dy, e2x));
+        __m256d near = _mm256_cmp_pd(_mm256_loadu_pd(seen->bound + j), lim, _CMP_LE_OQ);
+        __m256d in = _mm256_and_pd(near, _mm256_and_pd(_mm256_cmp_pd(s1, e, _CMP_GE_OQ),
+                                                       _mm256_cmp_pd(s2, e, _CMP_GE_OQ)));
+        int mask = _mm256_movemask_pd(in);
+        __m128i lanes = _mm_loadu_si128((const __m128i *)packed[mask]);
+        _mm_storeu_si128((__m128i *)(passed + m), _mm_add_epi32(lanes, _mm_set1_epi32(j)));
+        m += __builtin_popcount((unsigned)mask);
+    }
+    return m;
+}

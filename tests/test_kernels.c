@@ -1,0 +1,148 @@
+/* The sensing kernels (lib/sim_kernels.h): the AVX2 build writes what the portable one
+ * writes, and the filter never drops a candidate the exact tests would see (issue 21). */
+#include "helpers.h"
+#include "sim_candidates.h"
+#include "sim_cone.h"
+#include "sim_kernels.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX = 64 };
+
+typedef struct scene {
+    double rx[MAX], ry[MAX], bx[MAX], by[MAX], bhalf[MAX];
+    sim_places places;
+    int nr, nb;
+} scene;
+
+typedef struct scratch {
+    double x[MAX * 2], y[MAX * 2], half[MAX * 2], extent[MAX * 2], bound[MAX * 2];
+    int passed[MAX * 2];
+    sim_candidates seen;
+} scratch;
+
+static void scratch_init(scratch *s)
+{
+    memset(s, 0, sizeof *s);
+    s->seen.x = s->x;
+    s->seen.y = s->y;
+    s->seen.half = s->half;
+    s->seen.extent = s->extent;
+    s->seen.bound = s->bound;
+    s->seen.passed = s->passed;
+}
+
+/* A random arena of side 1 with up to MAX robots and blocks, some counts not a multiple of
+ * the lanes. */
+static void random_scene(scene *sc, neatm_rng *rng)
+{
+    sc->nr = 1 + (int)(neatm_rng_uniform(rng) * (MAX - 1));
+    sc->nb = (int)(neatm_rng_uniform(rng) * MAX);
+    for (int j = 0; j < sc->nr; j++) {
+        sc->rx[j] = neatm_rng_uniform(rng);
+        sc->ry[j] = neatm_rng_uniform(rng);
+    }
+    for (int k = 0; k < sc->nb; k++) {
+        sc->bx[k] = neatm_rng_uniform(rng);
+        sc->by[k] = neatm_rng_uniform(rng);
+        sc->bhalf[k] = 0.005 + 0.005 * (int)(neatm_rng_uniform(rng) * 3);
+    }
+    sc->places = (sim_places){sc->rx, sc->ry, sc->bx, sc->by, sc->bhalf};
+}
+
+/* A cone on robot 0's rim, any bearing, orientation and FOV up to pi. */
+static cone random_cone(const scene *sc, neatm_rng *rng, double r)
+{
+    double heading = 2 * M_PI * neatm_rng_uniform(rng), bearing = 2 * M_PI * neatm_rng_uniform(rng);
+    double facing = bearing + (neatm_rng_uniform(rng) - 0.5) * M_PI;
+    double half = 0.5 * (0.01 + neatm_rng_uniform(rng) * (M_PI - 0.01));
+    cone c;
+    c.ax = sc->rx[0] + r * cos(heading + bearing);
+    c.ay = sc->ry[0] + r * sin(heading + bearing);
+    c.ux = cos(heading + facing);
+    c.uy = sin(heading + facing);
+    c.e1x = cos(heading + facing - half);
+    c.e1y = sin(heading + facing - half);
+    c.e2x = cos(heading + facing + half);
+    c.e2y = sin(heading + facing + half);
+    c.cos_half = cos(half);
+    c.range = 0.01 + neatm_rng_uniform(rng);
+    return c;
+}
+
+START_TEST(the_filter_keeps_everything_a_cone_sees)
+{
+    neatm_rng rng = neatm_rng_seeded(21);
+    double r = 0.002;
+    int kept = 0;
+    for (int t = 0; t < 2000; t++) {
+        scene sc;
+        scratch s;
+        random_scene(&sc, &rng);
+        scratch_init(&s);
+        sim_gather_portable(&s.seen, &sc.places, sc.nr, sc.nb, sc.rx[0], sc.ry[0], r, 0);
+        cone c = random_cone(&sc, &rng, r);
+        int m = sim_filter_portable(&s.seen, &c, c.range, s.passed);
+        char in[MAX * 2] = {0};
+        for (int k = 0; k < m; k++)
+            in[s.passed[k]] = 1;
+        for (int j = 1; j < s.seen.n; j++) {
+            double d = s.half[j] < 0.0 ? cone_to_disc(&c, s.x[j], s.y[j], r)
+                                       : cone_to_square(&c, s.x[j], s.y[j], s.half[j]);
+            if (d <= c.range)
+                ck_assert_msg(in[j], "scene %d: candidate %d at %g dropped", t, j, d);
+            kept += d <= c.range;
+        }
+        ck_assert(!in[0]); /* the robot itself */
+    }
+    ck_assert_int_gt(kept, 1000);
+}
+END_TEST
+
+START_TEST(the_avx2_kernels_write_what_the_portable_ones_write)
+{
+#ifdef NEATM_HAVE_AVX2
+    if (!__builtin_cpu_supports("avx2"))
+        return;
+    neatm_rng rng = neatm_rng_seeded(2121);
+    double r = 0.002;
+    for (int t = 0; t < 2000; t++) {
+        scene sc;
+        scratch a, b;
+        random_scene(&sc, &rng);
+        scratch_init(&a);
+        scratch_init(&b);
+        int self = t % 3 ? 0 : -1;
+        double na = sim_gather_portable(&a.seen, &sc.places, sc.nr, sc.nb, sc.rx[0], sc.ry[0],
+                                        r, self);
+        double nb = sim_gather_avx2(&b.seen, &sc.places, sc.nr, sc.nb, sc.rx[0], sc.ry[0], r,
+                                    self);
+        ck_assert(na == nb);
+        ck_assert_int_eq(a.seen.n, b.seen.n);
+        size_t bytes = (size_t)sim_padded(a.seen.n) * sizeof(double);
+        ck_assert(!memcmp(a.x, b.x, bytes) && !memcmp(a.y, b.y, bytes));
+        ck_assert(!memcmp(a.half, b.half, bytes) && !memcmp(a.extent, b.extent, bytes));
+        ck_assert(!memcmp(a.bound, b.bound, bytes));
+        cone c = random_cone(&sc, &rng, r);
+        double limit = t % 2 ? c.range : 0.5 * c.range;
+        int ma = sim_filter_portable(&a.seen, &c, limit, a.passed);
+        int mb = sim_filter_avx2(&a.seen, &c, limit, b.passed);
+        ck_assert_int_eq(ma, mb);
+        ck_assert(!memcmp(a.passed, b.passed, (size_t)ma * sizeof(int)));
+    }
+#endif
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("kernels");
+    TCase *tc = tcase_create("kernels");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, the_filter_keeps_everything_a_cone_sees);
+    tcase_add_test(tc, the_avx2_kernels_write_what_the_portable_ones_write);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}
