@@ -668,16 +668,21 @@ static void vector_motion(const neatm_world *w, sim_robot *me, const double *out
 }
 
 /* Robot i senses the world as it is now and decides its two outputs, written to out. Leaves
- * what is near it in the world's query scratch. */
+ * what is near it in the world's query scratch, unless it scans every object (sense_all:
+ * *n_robots is then -1). */
 static void robot_decide(neatm_world *w, int i, neatm_controller_fn controller, void *ctx,
                          double *out, int *n_robots, int *n_blocks)
 {
     const sim_robot *me = &w->robots[i];
-    sim_near(w, me->x, me->y, w->query_radius, n_robots, n_blocks);
-    if (w->sense_all)
+    /* Sensors that scan every object need no query: the move makes its own (n_robots -1). */
+    *n_robots = *n_blocks = -1;
+    if (w->sense_all) {
+        sim_reserve_scratch(w);
         sim_sense(w, i, NULL, 0, NULL, 0, w->inputs);
-    else
+    } else {
+        sim_near(w, me->x, me->y, w->query_radius, n_robots, n_blocks);
         sim_sense(w, i, w->near_robots, *n_robots, w->near_blocks, *n_blocks, w->inputs);
+    }
     out[0] = out[1] = 0.5;
     controller(ctx, i, w->inputs, sim_body_of(w, i)->n_inputs, out);
     for (int k = 0; k < 2; k++) /* a controller's garbage must not break the world */
@@ -718,6 +723,8 @@ static void robots_sequential(neatm_world *w, neatm_controller_fn controller, vo
         double out[2];
         int n_robots, n_blocks;
         robot_decide(w, i, controller, ctx, out, &n_robots, &n_blocks);
+        if (n_robots < 0) /* the same query the move radius makes (sense_all: the same radius) */
+            sim_near(w, w->robots[i].x, w->robots[i].y, w->move_radius, &n_robots, &n_blocks);
         robot_move(w, i, out, n_robots, n_blocks);
     }
 }
