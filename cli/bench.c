@@ -156,46 +156,58 @@ static int make_cases(bench_case *cases, int steps)
     return 5;
 }
 
-/* One whole lifetime; returns robot-steps, or -1 if the world could not be made. */
-static double lifetime(const bench_case *c, int k)
+/* Robot-steps of some lifetimes: all of them (every robot every step), and those simulated
+ * (a robot acted: free, with energy left). A robot holding a block costs almost nothing, so
+ * the second is the simulator's real work. */
+typedef struct work {
+    double all, simulated;
+} work;
+
+/* One whole lifetime; returns its work, all -1 if the world could not be made. */
+static work lifetime(const bench_case *c, int k)
 {
     char err[200];
+    work done = {-1.0, -1.0};
     const neatm_morphology *body = &c->bodies[k % c->n_bodies];
     neatm_world *w = neatm_world_create(&c->def, body, FIRST_LAYOUT + (uint64_t)k, err,
                                         sizeof err);
     if (!w) {
         fprintf(stderr, "neatm bench: %s: %s\n", c->name, err);
-        return -1.0;
+        return done;
     }
     /* One random network for every case and lifetime, so that cases differ only in their
      * world: the same controller behaves alike, and costs compare. */
     neatm_network *net = random_network(neatm_morphology_inputs(body), NETWORK_SEED);
     int steps = neatm_world_run(w, network_controller, net);
-    double robot_steps = (double)steps * neatm_world_robot_count(w);
+    done.all = (double)steps * neatm_world_robot_count(w);
+    done.simulated = (double)neatm_world_robot_steps_acted(w);
     neatm_network_destroy(net);
     neatm_world_destroy(w);
-    return robot_steps;
+    return done;
 }
 
 /* Lifetimes until at least min_seconds have passed (at least one): robot-steps per second of
  * wall time, and in *per_cpu_second per second of this thread's CPU time (without the time it
- * waited for a core on a busy machine). */
+ * waited for a core on a busy machine); *simulated the share of them simulated. */
 static double single_thread_rate(const bench_case *c, double min_seconds, int *lifetimes,
-                                 double *per_cpu_second)
+                                 double *per_cpu_second, double *simulated)
 {
-    double t0 = now(), cpu0 = cpu_now(), work = 0.0;
+    double t0 = now(), cpu0 = cpu_now();
+    work sum = {0.0, 0.0};
     int n = 0;
     do {
-        double r = lifetime(c, n);
-        if (r < 0)
+        work r = lifetime(c, n);
+        if (r.all < 0)
             return -1.0;
-        work += r;
+        sum.all += r.all;
+        sum.simulated += r.simulated;
         n++;
     } while (now() - t0 < min_seconds);
     double cpu = cpu_now() - cpu0, wall = now() - t0;
     *lifetimes = n;
-    *per_cpu_second = work / (cpu > 0.0 ? cpu : wall);
-    return work / wall;
+    *per_cpu_second = sum.all / (cpu > 0.0 ? cpu : wall);
+    *simulated = sum.all > 0.0 ? sum.simulated / sum.all : 0.0;
+    return sum.all / wall;
 }
 
 /* The single-threaded run's lifetimes once per thread, all threads at once: the same work
@@ -206,7 +218,7 @@ static double all_threads_rate(const bench_case *c, int threads, int lifetimes)
     double work = 0.0, t0 = now();
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : work, failed)
     for (int k = 0; k < total; k++) {
-        double r = lifetime(c, k % lifetimes);
+        double r = lifetime(c, k % lifetimes).all;
         if (r < 0)
             failed++;
         else
@@ -258,17 +270,19 @@ int bench_main(int steps, int threads, double min_seconds, const char *only_case
         if (only_case && strcmp(only_case, cases[i].name))
             continue;
         int lifetimes = 1;
-        double one_cpu = 0.0;
+        double one_cpu = 0.0, simulated = 0.0;
         fprintf(stderr, "bench: %s...\n", cases[i].name);
-        double one = single_thread_rate(&cases[i], min_seconds, &lifetimes, &one_cpu);
+        double one = single_thread_rate(&cases[i], min_seconds, &lifetimes, &one_cpu, &simulated);
         double all = one < 0 ? -1 : all_threads_rate(&cases[i], threads, lifetimes);
         if (one < 0 || all < 0)
             return 1;
         fprintf(out, "  \"%s\": {\"robot_steps_per_second\": %.0f, "
                      "\"robot_steps_per_cpu_second\": %.0f, "
+                     "\"simulated_robot_steps_per_second\": %.0f, "
+                     "\"simulated_robot_steps_per_cpu_second\": %.0f, "
                      "\"robot_steps_per_second_all_threads\": %.0f, \"threads\": %d, "
                      "\"robots\": %d, \"lifetimes_per_thread\": %d},\n",
-                cases[i].name, one, one_cpu, all, threads, cases[i].def.robots, lifetimes);
+                cases[i].name, one, one_cpu, simulated * one, simulated * one_cpu, all, threads, cases[i].def.robots, lifetimes);
     }
     fprintf(out, "  \"network_activations_per_second\": %.0f\n}\n", network_rate(min_seconds));
     return 0;

@@ -17,7 +17,9 @@ static const char usage_bench[] =
     "                FOV)\n"
     "each on one thread (lifetimes repeated for at least S seconds, default 1; 0 for one;\n"
     "robot_steps_per_cpu_second counts that thread's CPU time, leaving out the time it\n"
-    "waited for a core on a busy machine) and with every thread (--threads, default all\n"
+    "waited for a core on a busy machine; simulated_robot_steps_per_second and _per_cpu_second\n"
+    "count only the robot-steps simulated, in which a robot acted: not those of a robot\n"
+    "holding a block or with an empty battery) and with every thread (--threads, default all\n"
     "cores) running the same lifetimes at once;\n"
     "and network_activations_per_second for the fixed morphology's start network.\n"
     "--case NAME runs that case alone.\n";

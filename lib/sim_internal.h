@@ -112,6 +112,7 @@ struct neatm_world {
     int *active;              /* blocks with robots attached, in index order */
     int n_active;
     int step;
+    long long acted;          /* robot-steps in which a robot acted (neatm bench reports them) */
     int n_gathered;
     double value_gathered, value_total;
 

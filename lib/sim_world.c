@@ -722,6 +722,7 @@ static void robots_sequential(neatm_world *w, neatm_controller_fn controller, vo
             continue;
         double out[2];
         int n_robots, n_blocks;
+        w->acted++;
         robot_decide(w, i, controller, ctx, out, &n_robots, &n_blocks);
         if (n_robots < 0) /* the same query the move radius makes (sense_all: the same radius) */
             sim_near(w, w->robots[i].x, w->robots[i].y, w->move_radius, &n_robots, &n_blocks);
@@ -742,6 +743,7 @@ static void robots_snapshot(neatm_world *w, neatm_controller_fn controller, void
         robot_decide(w, i, controller, ctx, &w->decided[2 * i], &n_robots, &n_blocks);
         w->order[n++] = i;
     }
+    w->acted += n;
     for (int k = n - 1; k > 0; k--) {
         int j = (int)neatm_rng_below(&w->order_rng, (uint32_t)k + 1);
         int t = w->order[k];
@@ -984,6 +986,11 @@ int neatm_world_run(neatm_world *w, neatm_controller_fn controller, void *ctx)
     while (!neatm_world_done(w))
         neatm_world_step(w, controller, ctx);
     return w->step;
+}
+
+long long neatm_world_robot_steps_acted(const neatm_world *w)
+{
+    return w ? w->acted : 0;
 }
 
 int neatm_world_robot_count(const neatm_world *w)

@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Speed of the working tree against a reference commit, side by side in one go, so that the
 # ratios are taken on one machine in one state of load:
-#   scripts/bench_compare.sh REF [--seconds S] [--generations G] [--threads T] [--no-run]
+#   scripts/bench_compare.sh REF [--seconds S] [--generations G] [--threads T] [--repeats R]
+#                                [--no-run]
 # builds REF (in a temporary worktree) and the working tree (release), runs both benches
-# (single thread and all threads), then one short paper-scale run of each method
+# (single thread and all threads), then each case alone on one thread, one lifetime
+# (--seconds 0), the two builds in turn R times (default 5), keeping each build's best CPU-time
+# rate of all and of simulated robot-steps (the fairest ratio on a shared, noisy machine), then
+# one short paper-scale run of each method
 # (specs/table2_env1.spec --only METHOD:0 --generations G, T threads) with each build, and
 # prints every rate with the ratio new / ref. Cases the reference does not have print "-".
 # A bench case is the same work in both only if the simulator's model did not change between
@@ -14,12 +18,13 @@ cd "$(dirname "$0")/.."
 [ $# -ge 1 ] || { echo "usage: scripts/bench_compare.sh REF [--seconds S] [--generations G] [--threads T] [--no-run]" >&2; exit 2; }
 ref=$1
 shift
-seconds=2 generations=2 threads=2 paper_runs=1
+seconds=2 generations=2 threads=2 paper_runs=1 repeats=5
 while [ $# -gt 0 ]; do
     case $1 in
         --seconds) seconds=$2; shift 2 ;;
         --generations) generations=$2; shift 2 ;;
         --threads) threads=$2; shift 2 ;;
+        --repeats) repeats=$2; shift 2 ;;
         --no-run) paper_runs=0; shift ;;
         *) echo "bench_compare: unknown option '$1'" >&2; exit 2 ;;
     esac
@@ -37,6 +42,21 @@ new_bin=$work/new/cli/neatm
 echo "bench_compare: benches ($seconds s a case)" >&2
 "$ref_bin" bench --seconds "$seconds" --threads "$threads" 2>/dev/null >"$work/ref.json"
 "$new_bin" bench --seconds "$seconds" --threads "$threads" 2>/dev/null >"$work/new.json"
+
+# Each case alone, one lifetime, the builds interleaved: new.json's cases, one JSON object a
+# line per run in best.jsonl.
+echo "bench_compare: each case $repeats times a build, interleaved" >&2
+: >"$work/best.jsonl"
+for case in $(python3 -c "import json,sys; print(' '.join(k for k, v in json.load(open(sys.argv[1])).items() if isinstance(v, dict)))" "$work/new.json"); do
+    for _ in $(seq "$repeats"); do
+        for build in ref new; do
+            bin=$ref_bin
+            [ $build = new ] && bin=$new_bin
+            "$bin" bench --case "$case" --seconds 0 --threads 1 2>/dev/null |
+                python3 -c "import json,sys; d=json.load(sys.stdin); print(json.dumps({'build': sys.argv[1], 'case': sys.argv[2], **d[sys.argv[2]]}))" "$build" "$case" >>"$work/best.jsonl" || true
+        done
+    done
+done
 
 # Wall seconds of one generation: the median of generation_seconds over the run's rows. Each
 # build runs its own tree's spec (a newer spec may have keys an older build does not know), so
@@ -62,9 +82,9 @@ if [ "$paper_runs" -eq 1 ]; then
     done
 fi
 
-python3 - "$ref" "$work/ref.json" "$work/new.json" "$work/paper.txt" "$threads" <<'EOF'
+python3 - "$ref" "$work/ref.json" "$work/new.json" "$work/paper.txt" "$threads" "$work/best.jsonl" "$repeats" <<'EOF'
 import json, sys
-ref_name, ref_path, new_path, paper_path, threads = sys.argv[1:]
+ref_name, ref_path, new_path, paper_path, threads, best_path, repeats = sys.argv[1:]
 ref, new = json.load(open(ref_path)), json.load(open(new_path))
 print(f"{'case':<20} {'ref M/s':>9} {'new M/s':>9} {'new/ref':>8}   "
       f"{'ref ' + threads + 'T':>9} {'new ' + threads + 'T':>9} {'new/ref':>8} {'new ' + threads + 'T/1T':>9}")
@@ -91,6 +111,25 @@ for name, n in new.items():
             print(f"{name:<20} {rc:9.2f} {nc:9.2f} {nc / rc:8.2f}x")
         else:
             print(f"{name:<20} {'-':>9} {nc:9.2f} {'-':>8}")
+# Best of the interleaved runs, CPU time: all robot-steps and the simulated ones (a reference
+# from before the field was added prints "-" for those).
+best = {}
+for line in open(best_path):
+    d = json.loads(line)
+    for key in ("robot_steps_per_cpu_second", "simulated_robot_steps_per_cpu_second"):
+        if key in d:
+            k = (d["case"], d["build"], key)
+            best[k] = max(best.get(k, 0.0), d[key] / 1e6)
+print(f"one lifetime each, best of {repeats}, builds interleaved, M robot-steps per CPU second:")
+print(f"{'case':<20} {'ref all':>9} {'new all':>9} {'new/ref':>8}   {'ref sim':>9} {'new sim':>9} {'new/ref':>8}")
+for name in [k for k, v in new.items() if isinstance(v, dict)]:
+    cells = []
+    for key in ("robot_steps_per_cpu_second", "simulated_robot_steps_per_cpu_second"):
+        r, n = best.get((name, "ref", key)), best.get((name, "new", key))
+        cells.append(f"{r:9.3f}" if r else f"{'-':>9}")
+        cells.append(f"{n:9.3f}" if n else f"{'-':>9}")
+        cells.append(f"{n / r:7.2f}x" if r and n else f"{'-':>8}")
+    print(f"{name:<20} {cells[0]} {cells[1]} {cells[2]}   {cells[3]} {cells[4]} {cells[5]}")
 r, n = ref["network_activations_per_second"] / 1e6, new["network_activations_per_second"] / 1e6
 print(f"{'network activations':<20} {r:9.2f} {n:9.2f} {n / r:8.2f}x")
 fixed = new["env1_fixed"]["robot_steps_per_second"]

@@ -129,6 +129,10 @@ for case in ['env1_fixed', 'env1_largest', 'swarm_2000']:
     assert c['robot_steps_per_second'] > 0 and c['robot_steps_per_second_all_threads'] > 0, case
     # one thread spends at most the wall time on the CPU (5% for the clocks' rounding)
     assert c['robot_steps_per_cpu_second'] >= 0.95 * c['robot_steps_per_second'], case
+    # the robot-steps simulated are some of all robot-steps, the same share per wall and CPU
+    s, a = c['simulated_robot_steps_per_second'], c['robot_steps_per_second']
+    assert 0 < s <= a, case
+    assert abs(c['simulated_robot_steps_per_cpu_second'] / c['robot_steps_per_cpu_second'] - s / a) < 1e-3, case
     assert c['threads'] == 2, case
 assert d['network_activations_per_second'] > 0
 "

@@ -244,6 +244,9 @@ NEATM_API double neatm_world_mean_energy(const neatm_world *w);
 NEATM_API int neatm_world_robot_count(const neatm_world *w);
 NEATM_API int neatm_world_block_count(const neatm_world *w);
 NEATM_API int neatm_world_steps(const neatm_world *w);
+/* Robot-steps simulated so far: the steps in which a robot acted (sensed, decided and moved),
+ * not counting a robot holding a block or with its battery empty; 0 for a NULL world. */
+NEATM_API long long neatm_world_robot_steps_acted(const neatm_world *w);
 /* An index outside [0, count), or a NULL world, gives NaN coordinates and heading, and -1 for
  * the robot's block and the block's type and sticky side (0 attached, not gathered). */
 NEATM_API neatm_robot_state neatm_world_robot(const neatm_world *w, int robot);

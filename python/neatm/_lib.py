@@ -286,6 +286,7 @@ PROTOTYPES = {
     "neatm_world_robot_count": (c_int, [_vp]),
     "neatm_world_block_count": (c_int, [_vp]),
     "neatm_world_steps": (c_int, [_vp]),
+    "neatm_world_robot_steps_acted": (c_int64, [_vp]),
     "neatm_world_robot": (RobotState, [_vp, c_int]),
     "neatm_world_block": (BlockState, [_vp, c_int]),
     "neatm_world_sense": (None, [_vp, c_int, P(c_double)]),
