@@ -16,9 +16,10 @@ static const char usage_replay[] =
     "layouts are those of generation G of the run with seed N; both default to what the\n"
     "run.txt beside the genome records (the generation the champion was found in), so the\n"
     "fitness equals the one the run recorded. --svg FILE draws the end of the first\n"
-    "lifetime, titled, with a legend; --html FILE writes one self-contained page (it works offline) that animates\n"
-    "the lifetimes, one at a time by choice, with play, pause, speed, scrubbing, a legend,\n"
-    "and sensor cones (every robot's outlined, or one robot's filled) and trails on demand;\n"
+    "lifetime under a title naming genome, generation, lifetime and seed, with a legend.\n"
+    "--html FILE writes one self-contained page (it works offline) that animates the\n"
+    "lifetimes, one at a time by choice, with play, pause, speed, scrubbing, a legend, and\n"
+    "sensor cones (every robot's outlined, or one robot's filled) and trails on demand;\n"
     "FILE#paused&cones&robot=R&trails&lifetime=K&step=S opens it at that view. Exits 4 if\n"
     "the fitness is not the recorded one.\n"
     "With team.roles above 1 GENOME is a team's file (one genome per role, role 0 first,\n"
@@ -48,12 +49,12 @@ typedef struct replay_job {
     const neatm_spec *spec;
     const neatm_genome *genome;
     const char *path;
+    char source[4200]; /* whose genome it is, for the pictures' titles (genome_source) */
     uint64_t seed;
     int generation;
     neatm_replay_result result;
     int rc;
 } replay_job;
-
 
 /* Whose genome it is, for the replay page's title: "NEAT-M, run 3" for a genome in
  * METHOD/run-03/ of a results folder, else its path as given. */
@@ -88,17 +89,13 @@ static int draw_replay(FILE *out, void *ctx)
     job->rc = neatm_replay(job->spec, job->genome, job->seed, job->generation, &job->result, NULL);
     if (job->rc || !out)
         return job->rc;
-    char source[4200];
-    genome_source(job->path, source, sizeof source);
-    return neatm_replay_svg(job->spec, job->genome, job->seed, job->generation, source, out);
+    return neatm_replay_svg(job->spec, job->genome, job->seed, job->generation, job->source, out);
 }
 
 static int draw_html(FILE *out, void *ctx)
 {
     replay_job *job = ctx;
-    char source[4200];
-    genome_source(job->path, source, sizeof source);
-    return neatm_replay_html(job->spec, job->genome, job->seed, job->generation, source, out);
+    return neatm_replay_html(job->spec, job->genome, job->seed, job->generation, job->source, out);
 }
 
 /* The replay of a task other than gathering, through its replay hook: no pictures. */
@@ -155,6 +152,7 @@ typedef struct team_replay_job {
     const neatm_genome *const *team;
     int n;
     const char *path;
+    char source[4200]; /* as replay_job's */
     uint64_t seed;
     int generation;
     neatm_replay_result result;
@@ -169,19 +167,15 @@ static int draw_team_replay(FILE *out, void *ctx)
                                 &job->result, NULL, job->why, sizeof job->why);
     if (job->rc || !out)
         return job->rc;
-    char source[4200];
-    genome_source(job->path, source, sizeof source);
     return neatm_replay_team_svg(job->spec, job->team, job->n, job->seed, job->generation,
-                                 source, out);
+                                 job->source, out);
 }
 
 static int draw_team_html(FILE *out, void *ctx)
 {
     team_replay_job *job = ctx;
-    char source[4200];
-    genome_source(job->path, source, sizeof source);
     return neatm_replay_team_html(job->spec, job->team, job->n, job->seed, job->generation,
-                                  source, out);
+                                  job->source, out);
 }
 
 /* The replay of a heterogeneous team (team.roles above 1): its file holds one genome per
@@ -203,6 +197,7 @@ static int replay_team(const neatm_spec *spec, const char *genome_path, const ch
     job.team = (const neatm_genome *const *)team;
     job.n = n;
     job.path = genome_path;
+    genome_source(genome_path, job.source, sizeof job.source);
     if ((!seed || !generation) && recorded_origin(genome_path, &job.seed, &job.generation)) {
         destroy_team(team, n);
         return EXIT_USAGE;
@@ -310,7 +305,8 @@ static int run_replay(int argc, char **argv)
         run_seed = (uint64_t)seed.value;
     if (generation.given)
         gen = (int)generation.value;
-    replay_job job = {&spec, g, genome_path, run_seed, gen, {0}, 0};
+    replay_job job = {&spec, g, genome_path, {0}, run_seed, gen, {0}, 0};
+    genome_source(genome_path, job.source, sizeof job.source);
     int rc = svg ? write_file_atomically(svg, draw_replay, &job) : draw_replay(NULL, &job);
     if (rc == 0 && job.rc == 0 && html)
         rc = write_file_atomically(html, draw_html, &job);

@@ -258,14 +258,18 @@ static caption body_caption(const neatm_morphology *m, const int in_use[NEATM_SE
 }
 
 /* Where each sensor's number goes, relative to the body's centre: just inside the rim at its
- * bearing, or, where an earlier number is already there (sensors at nearly one bearing), the
- * nearest free point of a grid over the body's face, so numbers never overlap and each stays
- * as near its sensor as it can. Numbers are about 7 px wide; LABEL_GAP apart they do not
- * touch. The order is fixed, so the picture is the same every time. */
-#define LABEL_GAP 13.0
+ * bearing, or, where an earlier number or the heading bar is already there (sensors at
+ * nearly one bearing, or straight ahead), the nearest free point of a grid over the body's
+ * face, so numbers never overlap and each stays as near its sensor as it can. Numbers are
+ * 7 px wide (one digit) to 13 px (two) and 11 px high: LABEL_GAP apart they do not touch.
+ * The order is fixed, so the picture is the same every time. */
+#define LABEL_GAP 14.0
 #define LABEL_GRID 4.0
 static int label_free(const double *x, const double *y, int placed, double px, double py)
 {
+    /* The heading bar: 3 px wide from the centre up to the rim. */
+    if (fabs(px) < 9.0 && py < 6.0)
+        return 0;
     for (int k = 0; k < placed; k++)
         if (hypot(px - x[k], py - y[k]) < LABEL_GAP)
             return 0;

@@ -3,11 +3,12 @@
 #include "sim_internal.h"
 
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #define ARENA_PX 800.0 /* the arena's longer side */
 #define HEADER 46.0    /* the title and the state line above the arena */
 #define LEGEND_X 16.0  /* the legend's gap to the arena */
-#define LEGEND_W 420.0
 #define ROW 22.0
 #define SWATCH 14.0
 #define ZONE_COLOUR "#cfe8cf"
@@ -29,15 +30,20 @@ static void put_escaped(FILE *out, const char *text)
             fputc(*c, out);
 }
 
-static void swatch_row(FILE *out, double x, double *y, const char *fill, const char *stroke,
-                       const char *text)
+/* The legend's rows: a swatch (fill, and an outline colour or NULL) and its text; a row
+ * without fill is a note. Built first so that the picture is sized to hold them all. */
+typedef struct legend_row {
+    const char *fill, *stroke;
+    char text[200];
+} legend_row;
+#define MAX_LEGEND_ROWS (NEATM_BLOCK_TYPES + NEATM_SENSOR_TYPES * NEATM_MAX_BODIES + 8)
+
+static legend_row *add_row(legend_row *rows, int *n, const char *fill, const char *stroke)
 {
-    fprintf(out, "<rect class=\"swatch\" x=\"%.1f\" y=\"%.1f\" width=\"%g\" height=\"%g\" "
-                 "fill=\"%s\" stroke=\"%s\" stroke-width=\"%s\"/>\n"
-                 "<text class=\"legend\" x=\"%.1f\" y=\"%.1f\">%s</text>\n",
-            x, *y, SWATCH, SWATCH, fill, stroke ? stroke : "#888", stroke ? "2" : "1",
-            x + SWATCH + 8, *y + SWATCH - 2, text);
-    *y += ROW;
+    legend_row *r = &rows[(*n)++];
+    r->fill = fill;
+    r->stroke = stroke;
+    return r;
 }
 
 /* A robot of the paper's scale is 3 px across at 800 px an arena: drawn at least
@@ -50,46 +56,72 @@ static double robot_drawn_px(const neatm_world *w, double px)
 
 /* One row a block type on the floor, one a sensor type some body carries (per body for a
  * team of several), and the zone, gathered blocks and robots: what the picture shows. */
-static void legend(const neatm_world *w, FILE *out, double x, double y, double px)
+static int legend_rows(const neatm_world *w, double px, legend_row *rows)
 {
     const neatm_sim_def *d = &w->def;
-    char text[512];
-    swatch_row(out, x, &y, ZONE_COLOUR, NULL, "gathering zone");
+    int n = 0;
+    snprintf(add_row(rows, &n, ZONE_COLOUR, NULL)->text, sizeof rows->text, "gathering zone");
     for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
-        if (d->blocks[t] > 0) {
-            snprintf(text, sizeof text, "%d %s block%s, each needs %d robot%s", d->blocks[t],
+        if (d->blocks[t] > 0)
+            snprintf(add_row(rows, &n, neatm_block_types(t)->colour, NULL)->text,
+                     sizeof rows->text, "%d %s block%s, each needs %d robot%s", d->blocks[t],
                      neatm_block_types(t)->name, d->blocks[t] == 1 ? "" : "s",
                      d->block_needed[t], d->block_needed[t] == 1 ? "" : "s");
-            swatch_row(out, x, &y, neatm_block_types(t)->colour, NULL, text);
-        }
-    swatch_row(out, x, &y, "#fbfbf8", GATHERED_COLOUR, "outline: block gathered");
-    int at = snprintf(text, sizeof text, "%d robot%s, white line the heading", d->robots,
-                      d->robots == 1 ? "" : "s");
-    if (w->n_bodies > 1)
-        at += snprintf(text + at, sizeof text - (size_t)at, "; robot r has body r mod %d",
-                       w->n_bodies);
+    snprintf(add_row(rows, &n, "#fbfbf8", GATHERED_COLOUR)->text, sizeof rows->text,
+             "outline: block gathered");
+    snprintf(add_row(rows, &n, ROBOT_COLOUR, NULL)->text, sizeof rows->text,
+             "%d robot%s, white line the heading", d->robots, d->robots == 1 ? "" : "s");
     if (robot_drawn_px(w, px) > w->radius * px)
-        snprintf(text + at, sizeof text - (size_t)at, " (drawn %.1fx their size)",
-                 robot_drawn_px(w, px) / (w->radius * px));
-    swatch_row(out, x, &y, ROBOT_COLOUR, NULL, text);
-    swatch_row(out, x, &y, HOLDING_COLOUR, NULL, "robot attached to a block");
+        snprintf(add_row(rows, &n, NULL, NULL)->text, sizeof rows->text,
+                 "robots drawn %.1fx their size", robot_drawn_px(w, px) / (w->radius * px));
+    if (w->n_bodies > 1)
+        snprintf(add_row(rows, &n, NULL, NULL)->text, sizeof rows->text,
+                 "robot r has body r mod %d", w->n_bodies);
+    snprintf(add_row(rows, &n, HOLDING_COLOUR, NULL)->text, sizeof rows->text,
+             "robot attached to a block");
     for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
         for (int b = 0; b < w->n_bodies; b++) {
             const neatm_morphology *m = &w->bodies[b].morphology;
-            int n = 0;
+            int count = 0;
             for (int s = 0; s < m->n_sensors; s++)
-                n += (int)m->sensors[s].type == t;
-            if (n == 0)
+                count += (int)m->sensors[s].type == t;
+            if (count == 0)
                 continue;
-            at = 0;
-            if (w->n_bodies > 1)
-                at = snprintf(text, sizeof text, "body %d: ", b);
-            snprintf(text + at, sizeof text - (size_t)at,
-                     "%d %s cone%s a robot: FOV %.1f\u00b0, range %.3g", n,
-                     neatm_sensor_types(t)->label, n == 1 ? "" : "s", m->fov[t] * 180 / M_PI,
-                     m->range[t]);
-            swatch_row(out, x, &y, neatm_sensor_types(t)->colour, NULL, text);
+            legend_row *r = add_row(rows, &n, neatm_sensor_types(t)->colour, NULL);
+            int at = w->n_bodies > 1 ? snprintf(r->text, sizeof r->text, "body %d: ", b) : 0;
+            snprintf(r->text + at, sizeof r->text - (size_t)at,
+                     "%d %s cone%s a robot: FOV %.1f\u00b0, range %.3g", count,
+                     neatm_sensor_types(t)->label, count == 1 ? "" : "s",
+                     m->fov[t] * 180 / M_PI, m->range[t]);
         }
+    /* Ranges are in the world's unit, which the arena's size gives. */
+    snprintf(add_row(rows, &n, NULL, NULL)->text, sizeof rows->text,
+             "lengths in the arena's unit: it is %g x %g", d->width, d->height);
+    return n;
+}
+
+static void draw_legend(FILE *out, const legend_row *rows, int n, double x, double y)
+{
+    for (int i = 0; i < n; i++, y += ROW) {
+        if (rows[i].fill)
+            fprintf(out, "<rect class=\"swatch\" x=\"%.1f\" y=\"%.1f\" width=\"%g\" "
+                         "height=\"%g\" fill=\"%s\" stroke=\"%s\" stroke-width=\"%s\"/>\n",
+                    x, y, SWATCH, SWATCH, rows[i].fill, rows[i].stroke ? rows[i].stroke : "#888",
+                    rows[i].stroke ? "2" : "1");
+        fprintf(out, "<text class=\"legend\" x=\"%.1f\" y=\"%.1f\"%s>", x + SWATCH + 8,
+                y + SWATCH - 2, rows[i].fill ? "" : " fill=\"#555\"");
+        put_escaped(out, rows[i].text);
+        fputs("</text>\n", out);
+    }
+}
+
+/* The legend's width: its longest row at about 0.6 em a character (13 px text). */
+static double legend_width(const legend_row *rows, int n)
+{
+    double w = 0;
+    for (int i = 0; i < n; i++)
+        w = fmax(w, SWATCH + 8 + 0.6 * 13 * (double)strlen(rows[i].text));
+    return w;
 }
 
 /* Cones under the blocks and robots, outlined and cut at the arena's walls: filled, cones of
@@ -121,7 +153,12 @@ int neatm_world_svg_titled(const neatm_world *w, const char *title, FILE *out)
     const neatm_sim_def *d = &w->def;
     double px = ARENA_PX / (d->width > d->height ? d->width : d->height); /* pixels per unit */
     double W = d->width * px, H = d->height * px, top = HEADER;
-    double total_w = W + LEGEND_X + LEGEND_W, total_h = top + H + 1;
+    legend_row *rows = malloc(MAX_LEGEND_ROWS * sizeof *rows);
+    if (!rows)
+        return -1;
+    int n_rows = legend_rows(w, px, rows);
+    double total_w = ceil(W + LEGEND_X + legend_width(rows, n_rows));
+    double total_h = top + fmax(H, n_rows * ROW) + 1;
     /* SVG's y axis points down; the world's points up. */
 #define SX(x) ((x) * px)
 #define SY(y) (top + H - (y) * px)
@@ -166,7 +203,8 @@ int neatm_world_svg_titled(const neatm_world *w, const char *title, FILE *out)
                 SX(rb->x), SY(rb->y), SX(rb->x) + rb->hx * drawn, SY(rb->y) - rb->hy * drawn,
                 drawn / 3);
     }
-    legend(w, out, W + LEGEND_X, top, px);
+    draw_legend(out, rows, n_rows, W + LEGEND_X, top);
+    free(rows);
     fputs("</svg>\n", out);
 #undef SX
 #undef SY

@@ -158,7 +158,8 @@ static const char *const page_script[] = {
     "      return (BODIES.length > 1 ? 'role ' + k + ': ' : '') +\n"
     "        plural(n, kinds[t] + ' cone') + ' a robot' + (n === 0 ? '' : ': FOV ' +\n"
     "        degrees(b.fov[t]) + ', range ' + Number(b.range[t].toPrecision(3)) +\n"
-    "        ' of the arena') + (n === 0 ? '' : ' (outlined; a chosen robot\\'s filled)');\n"
+    "        ' (arena ' + WORLD.width + ' x ' + WORLD.height + ')') +\n"
+    "        (n === 0 ? '' : '; outlined, a chosen robot\\'s filled');\n"
     "    });\n"
     "    if (BODIES.some(b => b.sensors.some(s => s.t === t)))\n"
     "      rows.push([keys[t], COLOR.cone[t], text.join('; ')]);\n"
@@ -323,8 +324,9 @@ static const char *const page_script[] = {
     "for (let r = 0; r < WORLD.robots; r++)\n"
     "  cone_robot.add(new Option('robot ' + r + ', filled', r));\n"
     "cones.checked = view.has('cones');\n"
-    "if (view.has('robot') && Number(view.get('robot')) < WORLD.robots)\n"
-    "  cone_robot.value = String(Number(view.get('robot')));\n"
+    "const wanted = Number(view.get('robot')); /* a robot's number, else every robot's */\n"
+    "if (view.get('robot') && Number.isInteger(wanted) && wanted >= 0 && wanted < WORLD.robots)\n"
+    "  cone_robot.value = String(wanted);\n"
     "trails.checked = view.has('trails');\n"
     "legend();\n"
     "choose(Math.min(Math.max(Number(view.get('lifetime')) || 1, 1), LIFETIMES.length) - 1);\n"
@@ -439,12 +441,7 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
     int lifetimes = epochs < NEATM_MAX_REPLAY_EPOCHS ? epochs : NEATM_MAX_REPLAY_EPOCHS;
     int frames = frames_per_lifetime(lifetimes), rc = 0;
     neatm_network *nets[NEATM_MAX_BODIES];
-    /* A team's networks as its run compiled them (recurrent under neat.recurrent); a lone
-     * genome's as neatm_replay compiles it. */
-    for (int k = 0; k < n; k++)
-        nets[k] = n > 1 && spec->neat.recurrent
-                      ? neatm_network_compile_recurrent(team[k], spec->neat.slope)
-                      : neatm_network_compile(team[k], spec->neat.slope);
+    gathering_replay_networks(spec, team, n, n > 1, nets);
     gathering_team one;
     gathering_roles roles;
     one.net = nets[0];

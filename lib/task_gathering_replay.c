@@ -19,6 +19,15 @@ int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size)
     return neatm_genome_check(g, 0, task_gathering()->n_outputs, err, err_size);
 }
 
+void gathering_replay_networks(const neatm_spec *spec, const neatm_genome *const *team, int n,
+                               int as_team, neatm_network **nets)
+{
+    for (int k = 0; k < n; k++)
+        nets[k] = as_team && spec->neat.recurrent
+                      ? neatm_network_compile_recurrent(team[k], spec->neat.slope)
+                      : neatm_network_compile(team[k], spec->neat.slope);
+}
+
 /* A replay picture's title, as the HTML page's: "SOURCE, generation G, lifetime 1 of E,
  * seed S" (without SOURCE for NULL). */
 static void replay_title(char *out, size_t size, const char *source, int generation,
@@ -35,7 +44,8 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
     memset(out, 0, sizeof *out);
     if (!neatm_gathering_of(spec) || neatm_replay_check(g, err, sizeof err))
         return -1;
-    neatm_network *net = neatm_network_compile(g, spec->neat.slope);
+    neatm_network *net;
+    gathering_replay_networks(spec, &g, 1, 0, &net);
     /* Every epoch counts, as in the run; only the first ones are kept in detail. */
     const neatm_gathering_params *params = neatm_gathering_of(spec);
     int epochs = params->epochs;
@@ -83,9 +93,7 @@ int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, i
         if (neatm_replay_check(team[k], why, sizeof why))
             return neatm_error(err, err_size, "role %d: %s", k, why);
     }
-    for (int k = 0; k < n_roles; k++)
-        nets[k] = spec->neat.recurrent ? neatm_network_compile_recurrent(team[k], spec->neat.slope)
-                                       : neatm_network_compile(team[k], spec->neat.slope);
+    gathering_replay_networks(spec, team, n_roles, 1, nets);
     double sum = 0.0, score = 0.0, raw = 0.0;
     for (int e = 0; e < params->epochs; e++) {
         gathering_seeds seeds = gathering_lifetime_seeds(params, run_seed, generation, e);
@@ -113,28 +121,27 @@ int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, i
     return 0;
 }
 
-/* The first lifetime again, to its end, drawn under a title naming the source. */
+/* The first lifetime again, to its end, drawn under a title naming the source: a lone
+ * genome as neatm_replay lives it, a team (as_team) as neatm_replay_team does. */
 static int replay_picture(const neatm_spec *spec, const neatm_genome *const *team, int n,
-                          uint64_t run_seed, int generation, const char *source, FILE *out)
+                          int as_team, uint64_t run_seed, int generation, const char *source,
+                          FILE *out)
 {
     char err[200];
     const neatm_gathering_params *params = neatm_gathering_of(spec);
-    if (!params || !out || n < 1 || n > NEATM_MAX_BODIES || (n > 1 && n != params->roles))
+    if (!params || !out || n < 1 || n > NEATM_MAX_BODIES || (as_team && n != params->roles))
         return -1;
     for (int k = 0; k < n; k++)
         if (neatm_replay_check(team[k], err, sizeof err))
             return -1;
     neatm_network *nets[NEATM_MAX_BODIES];
-    for (int k = 0; k < n; k++)
-        nets[k] = n > 1 && spec->neat.recurrent
-                      ? neatm_network_compile_recurrent(team[k], spec->neat.slope)
-                      : neatm_network_compile(team[k], spec->neat.slope);
+    gathering_replay_networks(spec, team, n, as_team, nets);
     gathering_seeds seeds = gathering_lifetime_seeds(params, run_seed, generation, 0);
     neatm_world *end = NULL;
-    if (n == 1)
-        gathering_lifetime(&params->sim, team[0], nets[0], seeds, &end, NULL);
-    else
+    if (as_team)
         gathering_team_lifetime(&params->sim, team, nets, n, seeds, &end, NULL);
+    else
+        gathering_lifetime(&params->sim, team[0], nets[0], seeds, &end, NULL);
     for (int k = 0; k < n; k++)
         neatm_network_destroy(nets[k]);
     if (!end)
@@ -155,11 +162,11 @@ static int replay_picture(const neatm_spec *spec, const neatm_genome *const *tea
 int neatm_replay_svg(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                      int generation, const char *source, FILE *out)
 {
-    return replay_picture(spec, &g, 1, run_seed, generation, source, out);
+    return replay_picture(spec, &g, 1, 0, run_seed, generation, source, out);
 }
 
 int neatm_replay_team_svg(const neatm_spec *spec, const neatm_genome *const *team, int n_roles,
                           uint64_t run_seed, int generation, const char *source, FILE *out)
 {
-    return replay_picture(spec, team, n_roles, run_seed, generation, source, out);
+    return replay_picture(spec, team, n_roles, 1, run_seed, generation, source, out);
 }

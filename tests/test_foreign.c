@@ -77,7 +77,26 @@ START_TEST(layout_seed_and_controller_give_the_replayed_lifetime)
     for (int i = 0; i < neatm_population_size(pop); i++) {
         const neatm_genome *g = neatm_population_genome(pop, i);
         neatm_replay_result want;
-        ck_assert_int_eq(neatm_replay(&spec, g, 99, 3, &want, NULL), 0);
+        /* The replay's picture and neatm_replay_svg's are the first lifetime's end, the
+         * second under the source's name. */
+        char *drawn = NULL, *titled = NULL;
+        size_t len = 0;
+        FILE *f = open_memstream(&drawn, &len);
+        ck_assert_int_eq(neatm_replay(&spec, g, 99, 3, &want, f), 0);
+        fclose(f);
+        f = open_memstream(&titled, &len);
+        ck_assert_int_eq(neatm_replay_svg(&spec, g, 99, 3, "genome <7>", f), 0);
+        fclose(f);
+        ck_assert_ptr_nonnull(strstr(titled, ">genome &lt;7&gt;, generation 3, lifetime 1 of "));
+        ck_assert_ptr_null(strstr(drawn, "genome"));
+        const char *state = strstr(drawn, "<text class=\"state\"");
+        ck_assert_ptr_nonnull(state);
+        ck_assert_str_eq(state, strstr(titled, "<text class=\"state\""));
+        char gathered[64];
+        snprintf(gathered, sizeof gathered, ">step %d of ", want.epoch[0].steps);
+        ck_assert_ptr_nonnull(strstr(state, gathered));
+        free(drawn);
+        free(titled);
         for (int epoch = 0; epoch < params->epochs; epoch++) {
             neatm_morphology body = neatm_genome_morphology(g);
             uint64_t layout, order;

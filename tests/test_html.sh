@@ -205,6 +205,12 @@ page=wide.html check "a wide body's frame" shoot widestill "#paused" 1000
 page=wide.html check "a wide body's frame, cones on" shoot widecones "#paused&cones" 1000
 page=wide.html check "a wide body's frame, robot 3's cones" shoot wideone "#paused&cones&robot=3" 1000
 page=wide.html check "its DOM" dom wideonedom "#paused&cones&robot=3"
+# An address naming no robot (negative, fractional, empty, past the last, not a number)
+# leaves every robot's cones outlined, never robot 0's filled.
+outlined_for() { dom wide_bad "#paused&cones&robot=$1" && grep -q 'data-cones="outlined"' "$tmp/wide_bad.html"; }
+for bad in -1 1.5 "" 20 x; do
+    page=wide.html check "#cones&robot=$bad names no robot: every robot's cones outlined" outlined_for "$bad"
+done
 small=$(grep -o '"block_types":\[{"name":"small","colour":"#[0-9a-f]*"' "$tmp/wide.html" | grep -o '#[0-9a-f]*')
 check "cones of range 1 leave the zone and the blocks in sight" python3 -c "
 import re

@@ -170,6 +170,28 @@ START_TEST(the_champion_is_a_team_that_replays_to_its_fitness)
                                        generation, &r, NULL, err, sizeof err),
                      -1);
     ck_assert_ptr_nonnull(strstr(err, "team.roles is 3"));
+    /* The team's picture is the replay's first lifetime, drawn under the source's name;
+     * a team of another size gets none. */
+    char *drawn = NULL, *titled = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&drawn, &len);
+    ck_assert_int_eq(neatm_replay_team(&spec, (const neatm_genome *const *)team, 3, seed,
+                                       generation, &r, f, err, sizeof err),
+                     0);
+    fclose(f);
+    f = open_memstream(&titled, &len);
+    ck_assert_int_eq(neatm_replay_team_svg(&spec, (const neatm_genome *const *)team, 3, seed,
+                                           generation, "the team", f),
+                     0);
+    ck_assert_int_eq(neatm_replay_team_svg(&spec, (const neatm_genome *const *)team, 2, seed,
+                                           generation, "the team", f),
+                     -1);
+    fclose(f);
+    ck_assert_ptr_nonnull(strstr(titled, ">the team, generation "));
+    ck_assert_ptr_nonnull(strstr(titled, ">robot r has body r mod 3<"));
+    ck_assert_str_eq(strstr(drawn, "<text class=\"state\""), strstr(titled, "<text class=\"state\""));
+    free(drawn);
+    free(titled);
     for (int k = 0; k < 3; k++)
         neatm_genome_destroy(team[k]);
     char *csv_path = file_in(root, "neatm/run-00/generations.csv");

@@ -288,15 +288,25 @@ START_TEST(a_body_pictures_sensor_numbers_do_not_overlap)
                           x[j], y[j], x[i], y[i]);
     }
     free(svg);
-    /* The fixed body's five sensors are far apart: each number 40 px from the centre (0.8
-     * of the 50 px body), the same distance for all. */
+    /* The fixed body's sensors are far apart: each number just inside the rim at its
+     * bearing, 40 px from the centre (0.8 of the 50 px body), unless it would sit on the
+     * heading bar (a sensor straight ahead), and none on the bar. */
     m = neatm_khepera_morphology();
     svg = body_svg(&m);
+    double cx, cy;
+    const char *circle = strstr(svg, "<circle cx=\"");
+    ck_assert_ptr_nonnull(circle);
+    ck_assert_int_eq(sscanf(circle, "<circle cx=\"%lf\" cy=\"%lf\"", &cx, &cy), 2);
     int n = sensor_numbers(svg, x, y, number, NEATM_MAX_SENSORS);
     ck_assert_int_eq(n, m.n_sensors);
-    for (int i = 1; i < n; i++) {
-        double ri = hypot(x[i] - x[0], y[i] - y[0]);
-        ck_assert_msg(ri > 12.0, "number %d on number 1", i + 1);
+    for (int i = 0; i < n; i++) {
+        double dx = x[i] - cx, dy = y[i] - cy;
+        ck_assert_msg(fabs(dx) >= 9.0 || dy >= 6.0, "number %d on the heading bar", i + 1);
+        if (fabs(m.sensors[i].bearing) > 0.3)
+            ck_assert_msg(fabs(hypot(dx, dy) - 40.0) < 0.5, "number %d %g px from the centre",
+                          i + 1, hypot(dx, dy));
+        for (int j = 0; j < i; j++)
+            ck_assert(hypot(x[i] - x[j], y[i] - y[j]) >= 12.0);
     }
     free(svg);
 }

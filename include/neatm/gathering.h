@@ -121,6 +121,7 @@ NEATM_API int neatm_replay_team_html(const neatm_spec *spec, const neatm_genome 
  * none. 0, or -1 for a spec or genome that is not a gathering one or a write error. */
 NEATM_API int neatm_replay_svg(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                                int generation, const char *source, FILE *out);
+/* The same for a team, lived as neatm_replay_team lives it (n_roles must be team.roles). */
 NEATM_API int neatm_replay_team_svg(const neatm_spec *spec, const neatm_genome *const *team,
                                     int n_roles, uint64_t run_seed, int generation,
                                     const char *source, FILE *out);
