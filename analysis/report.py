@@ -16,8 +16,8 @@ import base64
 import html
 import importlib.util
 import os
-import time
 import sys
+import time
 
 REQUIRED = ["numpy", "scipy", "matplotlib"]  # analysis/requirements.txt
 EXIT_CANNOT_WRITE, EXIT_BAD_RESULTS, EXIT_MISSING_PACKAGE = 1, 2, 3
@@ -58,7 +58,7 @@ def describe(exp):
                        for m in exp.methods)
     gens = exp.summary.get("generations", "?")
     return (f"`{exp.folder}`: {exp.label}, {exp.mix} blocks; {counts}; {gens} generations. "
-            f"Made by {exp.provenance()}")
+            f"Made by: {exp.provenance()}")
 
 
 FIGURE2_CAPTION = (

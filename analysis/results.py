@@ -20,8 +20,8 @@ import argparse
 import csv
 import json
 import os
-import time
 import sys
+import time
 
 # The paper's Table II, and its reported results (section VI), per environment.
 ENVIRONMENTS = {
@@ -115,14 +115,18 @@ class Experiment:
         return out
 
     def provenance(self):
-        """What made the folder: neatm's version and commit, the spec and its fingerprint,
-        the master seed, and when its summary was written."""
+        """What made the folder: the commits of neatm that finished its runs (each run.txt
+        records its own), the spec and its fingerprint, the master seed, and which neatm wrote
+        the summary and when (the file's time: a copy or checkout resets it)."""
         s = self.summary
+        commits = sorted({r.get("commit", "not recorded") for r in self.records})
         when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime(
             os.path.getmtime(os.path.join(self.folder, "summary.json"))))
-        return (f"neatm {s.get('version', '?')} (commit {s.get('commit', 'not recorded')}), "
+        return (f"runs finished by neatm {s.get('version', '?')} at commit"
+                f"{'s' if len(commits) > 1 else ''} {', '.join(commits)}; "
                 f"spec {s.get('spec', '?')} (fingerprint {s.get('spec_fingerprint', 'not recorded')}), "
-                f"seed {s.get('seed_string', s.get('seed', '?'))}, summary written {when}")
+                f"seed {s.get('seed_string', s.get('seed', '?'))}; summary written by commit "
+                f"{s.get('commit', 'not recorded')}, {when}")
 
     @property
     def label(self):

@@ -203,8 +203,9 @@ int save_champion_team(const char *path, neatm_genome *const *team, int n, uint6
     return write_with_checksum(path, text, len, checksum);
 }
 
-int write_run_record(const char *path, const run_record *r, const char *method)
+int write_run_record(const char *path, run_record *r, const char *method)
 {
+    snprintf(r->commit, sizeof r->commit, "%s", NEATM_COMMIT); /* this build finished it */
     char *body = NULL;
     size_t len = 0;
     FILE *out = open_memstream(&body, &len);
@@ -217,11 +218,11 @@ int write_run_record(const char *path, const run_record *r, const char *method)
                  "solved %d\nevaluations %lld\nsolve_generation %d\nsolution_hidden %d\n"
                  "best_fitness %a\nbest_generation %d\nbest_score %a\n"
                  "final_mean_fitness %a\nms_per_generation %a\n"
-                 "generations.csv %016llx\nchampion.genome %s\nend\n",
+                 "generations.csv %016llx\nchampion.genome %s\ncommit %s\nend\n",
             method, r->run, (unsigned long long)r->seed, (unsigned long long)r->spec_fingerprint,
             r->generations, r->solved, r->evaluations, r->solve_generation, r->solution_hidden,
             r->best_fitness, r->best_generation, r->best_score, r->final_mean_fitness,
-            r->ms_per_generation, (unsigned long long)r->csv_checksum, champion);
+            r->ms_per_generation, (unsigned long long)r->csv_checksum, champion, r->commit);
     if (fclose(out) != 0) {
         free(body);
         return -1;
@@ -248,11 +249,25 @@ int read_run_record(const char *path, run_record *r, char *method, size_t method
                           "solved %d evaluations %lld solve_generation %d solution_hidden %d "
                           "best_fitness %la best_generation %d best_score %la "
                           "final_mean_fitness %la ms_per_generation %la generations.csv %16llx "
-                          "champion.genome %20s end%n",
+                          "champion.genome %20s%n",
                     name, &r->run, &seed, &fingerprint, &r->generations, &r->solved,
                     &r->evaluations, &r->solve_generation, &r->solution_hidden,
                     &r->best_fitness, &r->best_generation, &r->best_score,
                     &r->final_mean_fitness, &r->ms_per_generation, &csv, champion, &end);
+    /* Then the commit that finished the run, which run.txt files written before it was
+     * recorded lack, and "end". */
+    r->commit[0] = '\0';
+    if (ok == 16 && end >= 0) {
+        int at = end, tail = -1;
+        end = -1;
+        if (sscanf(body + at, " commit %47s%n", r->commit, &tail) == 1)
+            at += tail;
+        else
+            r->commit[0] = '\0';
+        tail = -1;
+        sscanf(body + at, " end%n", &tail);
+        end = tail >= 0 ? at + tail : -1;
+    }
     char *hex_end = NULL;
     unsigned long long champion_sum = strtoull(champion, &hex_end, 16);
     int champion_ok = !strcmp(champion, "none") || (strlen(champion) == 16 && !*hex_end);
@@ -457,11 +472,13 @@ int write_summary_json(const char *path, const neatm_spec *spec, int threads,
 
     fprintf(out, "{\n  \"spec\": ");
     json_string(out, spec->name);
-    fprintf(out, ",\n  \"task\": \"%s\",\n  \"version\": \"%s\",\n  \"commit\": \"%s\",\n",
-            spec->task->name, NEATM_VERSION, NEATM_COMMIT);
-    if (n > 0) /* every run of a folder is of one spec (the runner checks) */
-        fprintf(out, "  \"spec_fingerprint\": \"%016llx\",\n",
-                (unsigned long long)records[0].spec_fingerprint);
+    /* commit: the neatm that wrote this summary; each record names the one that finished
+     * its run. Every run of a folder is of the spec (the runner checks). */
+    fprintf(out, ",\n  \"task\": \"%s\",\n  \"version\": \"%s\",\n  \"commit\": ",
+            spec->task->name, NEATM_VERSION);
+    json_string(out, NEATM_COMMIT);
+    fprintf(out, ",\n  \"spec_fingerprint\": \"%016llx\",\n",
+            (unsigned long long)neatm_spec_fingerprint(spec));
     /* Seeds also as strings: jq and JavaScript round numbers past 2^53. */
     fprintf(out, "  \"seed\": %llu,\n  \"seed_string\": \"%llu\",\n  \"threads\": %d,\n",
             (unsigned long long)spec->seed, (unsigned long long)spec->seed, threads);
@@ -500,6 +517,10 @@ int write_summary_json(const char *path, const neatm_spec *spec, int threads,
         json_number(out, r->final_mean_fitness);
         fprintf(out, ", \"ms_per_generation\": ");
         json_number(out, r->ms_per_generation);
+        if (r->commit[0]) {
+            fprintf(out, ", \"commit\": ");
+            json_string(out, r->commit);
+        }
         write_champion(out, run_root, spec, r);
         fprintf(out, "}%s\n", i + 1 < n ? "," : "");
     }

@@ -64,6 +64,9 @@ typedef struct run_record {
     uint64_t csv_checksum;
     int has_champion;
     uint64_t champion_checksum;
+    /* The neatm that finished the run (git describe; "" from a run.txt written before it was
+     * recorded). */
+    char commit[48];
 } run_record;
 
 typedef struct run_state {
@@ -113,7 +116,8 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, const run_colum
 /* DIR/METHOD/run-NN/run.txt: one run's record, so that a summary can be rebuilt from the run
  * folders alone (runs spread over machines with --only, or `neatm summarize`). It carries
  * the spec's fingerprint, the checksums of generations.csv and champion.genome, and its own. */
-int write_run_record(const char *path, const run_record *rec, const char *method);
+/* Writes run.txt, stamping rec->commit with this build's commit (it finished the run). */
+int write_run_record(const char *path, run_record *rec, const char *method);
 /* Read and verify one (its checksum; not yet the files it names). On failure -1 with
  * "PATH: reason" in err. */
 int read_run_record(const char *path, run_record *rec, char *method, size_t method_size,

@@ -154,9 +154,12 @@ tests = [c for c in cells if c[1] in ('average', 'maximum')]
 assert len(tests) == 6, tests
 assert '![' in text and 'not its scale' in text
 "
+commit=$(sed -n 's/^commit //p' "$tmp/env1/neat/run-00/run.txt")
+check "each run.txt names the commit that finished it" test -n "$commit"
 check "the report says what made each folder" bash -c "
-    grep -q 'Made by neatm [0-9.]* (commit [0-9a-f]' '$tmp/report/report.md' &&
-    grep -q 'spec env1 (fingerprint [0-9a-f]\{16\}), seed 1, summary written 20' '$tmp/report/report.md'"
+    grep -qF 'Made by: runs finished by neatm ' '$tmp/report/report.md' &&
+    grep -qF ' at commit $commit; spec env1 (fingerprint ' '$tmp/report/report.md' &&
+    grep -q 'spec env1 (fingerprint [0-9a-f]\{16\}), seed 1; summary written by commit .*, 20' '$tmp/report/report.md'"
 check "a single run says 'n too small', never nan" python3 -c "
 text = open('$tmp/report/table.md').read()
 assert 'nan' not in text.lower(), text

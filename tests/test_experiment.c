@@ -387,6 +387,51 @@ START_TEST(a_stop_in_a_runs_last_generation_ends_the_experiment_after_that_run)
 }
 END_TEST
 
+/* A finished run's run.txt names the commit that finished it, as summary.json's record does;
+ * one written before the commit was recorded (an earlier neatm) still counts as finished. */
+START_TEST(a_run_records_the_commit_that_finished_it)
+{
+    char *dir = make_temp_dir();
+    neatm_spec spec = neatm_default_spec();
+    spec.runs = 1;
+    spec.generations = 2;
+    spec.threads = 1;
+    neatm_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    char *record = path_in(dir, "neat/run-00/run.txt"), *summary = path_in(dir, "summary.json");
+    size_t len;
+    char *body = neatm_read_checksummed(record, "neatm-run 2", "run record", 1 << 20, &len,
+                                        NULL, 0);
+    ck_assert_ptr_nonnull(body);
+    char *line = strstr(body, "\ncommit ");
+    ck_assert_ptr_nonnull(line);
+    char commit[64] = "";
+    ck_assert_int_eq(sscanf(line, "\ncommit %63s", commit), 1);
+    char *text = read_text(summary), want[96];
+    snprintf(want, sizeof want, "\"commit\": \"%s\"", commit);
+    ck_assert_ptr_nonnull(strstr(strstr(text, "\"records\""), want));
+    free(text);
+    /* The same record without its commit line, as neatm wrote them before. */
+    char *end = strchr(line + 1, '\n');
+    memmove(line, end, strlen(end) + 1);
+    ck_assert_ptr_null(strstr(body, "commit"));
+    ck_assert_int_eq(neatm_write_checksummed(record, body, strlen(body)), 0);
+    opt.resume = 1;
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    text = read_text(summary);
+    ck_assert_ptr_nonnull(strstr(text, "\"runs\": 1"));
+    ck_assert_ptr_null(strstr(strstr(text, "\"records\""), "\"commit\""));
+    free(text);
+    free(body);
+    free(record);
+    free(summary);
+    remove_tree(dir);
+    free(dir);
+}
+END_TEST
+
 /* A second experiment started into the same folder while the first runs (from the first's
  * progress callback: the same process, but its own lock file descriptions, as another
  * process would have). */
@@ -602,6 +647,7 @@ int main(void)
     tcase_add_test(tc, a_run_records_each_generations_species);
     tcase_add_test(tc, a_run_reports_what_its_population_did);
     tcase_add_test(tc, a_stop_request_keeps_only_finished_runs);
+    tcase_add_test(tc, a_run_records_the_commit_that_finished_it);
     tcase_add_test(tc, a_stop_in_a_runs_last_generation_ends_the_experiment_after_that_run);
     tcase_add_test(tc, a_folder_in_use_is_refused);
     tcase_add_test(tc, a_huge_generation_cap_costs_only_the_generations_made);
