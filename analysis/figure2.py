@@ -102,9 +102,11 @@ def figure(experiments):
                               markeredgecolor="black", markersize=4))
     fig.legend(handles, [METHOD_NAMES[m] for m in present] + ["median", "one run"],
                loc="upper center", ncol=len(handles), frameon=False)
-    fig.text(0.5, -0.02, "n: runs per method (NEAT-M, NEAT); p: two-tailed Welch t-test, "
-             "uncorrected, * p < 0.05 (table.md: Holm-corrected, with Mann-Whitney). Boxes: "
-             "quartiles; whiskers: 1.5 IQR.", ha="center", fontsize=8)
+    caption = ("n: runs per method (NEAT-M, NEAT); p: two-tailed Welch t-test, uncorrected, "
+               "* p < 0.05 (table.md: Holm-corrected, with Mann-Whitney). " if len(present) == 2
+               else "One method: no tests. ")
+    fig.text(0.5, -0.02, caption + "Boxes: quartiles; whiskers: 1.5 IQR.", ha="center",
+             fontsize=8)
     fig.tight_layout(rect=(0, 0, 1, 0.93))
     return fig
 
@@ -142,7 +144,7 @@ def table(experiments):
     for exp in experiments:
         differences = exp.scale_differences()
         if differences and exp.environment in PAPER:
-            lines.append(f"\n{exp.label} has the paper's block mix but not its scale "
+            lines.append(f"\n`{exp.folder}` ({exp.label}) has the paper's block mix but not its scale "
                          f"({'; '.join(differences)}): its numbers are not set beside the "
                          "paper's.")
     if not any(methods_of(exp) == ORDER for exp in experiments):
@@ -155,6 +157,8 @@ def table(experiments):
     rows = []
     for exp in experiments:
         if methods_of(exp) != ORDER:
+            lines.insert(len(lines) - 2, f"`{exp.folder}` ({exp.label}) has one method only: "
+                                         "it is left out of the tests.\n")
             continue
         for which, name, _ in MEASURES:
             a, b = per_run(exp, "neatm")[which], per_run(exp, "neat")[which]

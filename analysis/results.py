@@ -130,8 +130,12 @@ class Experiment:
 
     @property
     def label(self):
+        """"env N" for a folder of the paper's environment N at its scale; "env N's blocks"
+        for its block mix at another scale (a quick run is not the paper's experiment);
+        else the block counts."""
         if self.environment:
-            return f"env {self.environment}"
+            at_scale = not self.scale_differences()
+            return f"env {self.environment}" + ("" if at_scale else "'s blocks")
         return "{} / {} / {}".format(*self.blocks)
 
     @property

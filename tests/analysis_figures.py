@@ -51,7 +51,8 @@ for ax in fig.axes:
           len(notes) == 2 and all("n = 3, 3" in t and "p = " in t for t in notes))
     ticks = [t.get_text() for t in ax.get_xticklabels()]
     check(f"figure2 {title}: environments labelled with their block mix ({ticks})",
-          ticks == ["env 1\n0 small, 5 medium, 10 large", "env 3\n10 small, 5 medium, 0 large"])
+          ticks == ["env 1's blocks\n0 small, 5 medium, 10 large",
+                   "env 3's blocks\n10 small, 5 medium, 0 large"])
     check(f"figure2 {title}: y label", ax.get_ylabel() != "")
 
 fig = figure2.figure(load([single]))
@@ -62,6 +63,8 @@ check("figure2: a single run says 'n too small' on the plot",
 fig = curves.figure(experiments)
 axes = [ax for ax in fig.axes]
 check("curves: four panels an environment", len(axes) == 4 * len(experiments))
+check("curves: in a 2 x 2 block each",
+      all(ax.get_subplotspec().get_geometry()[:2] == (2, 2) for ax in axes))
 check("curves: a y label on every panel", all(ax.get_ylabel() for ax in axes))
 titles = [ax.get_title() for ax in axes[:4]]
 check(f"curves: range and FOV on panels of their own ({titles})",

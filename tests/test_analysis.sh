@@ -34,9 +34,9 @@ done
 check "the table lists both environments in order, both methods, not beside the paper" python3 -c "
 text = open('$tmp/fig/table.md').read()
 rows = [l for l in text.splitlines() if l.startswith('| env ')]
-assert [r.split('|')[1].strip() for r in rows[:4]] == ['env 1'] * 2 + ['env 3'] * 2, rows
+assert [r.split('|')[1].strip() for r in rows[:4]] == ['env 1\'s blocks'] * 2 + ['env 3\'s blocks'] * 2, rows
 assert all('%' not in r.split('|')[6] for r in rows[:4]), rows   # no paper maxima at this scale
-assert 'env 1 has the paper\'s block mix but not its scale (generations 3, not 250; ' \
+assert '/env1\` (env 1\'s blocks) has the paper\'s block mix but not its scale (generations 3, not 250; ' \
        'neat.population 8, not 100; epochs 2, not 5; sim.steps 150, not 10000)' in text, text
 "
 # The same runs said to be at the paper's scale (their resolved spec rewritten): now the
@@ -54,19 +54,23 @@ check "a run of NEAT-M alone" "$neatm" run "$tmp/env1.spec" --set 'methods=[neat
 check "a one-method report has no tests table and no NEAT in its legend" bash -c "
     python3 '$src/analysis/figure2.py' '$tmp/neatm-only' --out '$tmp/fig-one' >/dev/null &&
     grep -q 'One method only' '$tmp/fig-one/table.md' && ! grep -q 'Welch' '$tmp/fig-one/table.md' &&
-    ! grep -q '>NEAT<' '$tmp/fig-one/figure2.svg'"
+    ! grep -q '>NEAT<' '$tmp/fig-one/figure2.svg' && grep -q 'One method: no tests' '$tmp/fig-one/figure2.svg'"
+check "beside a two-method folder, a one-method folder is named as left out of the tests" bash -c "
+    python3 '$src/analysis/figure2.py' '$tmp/env3' '$tmp/neatm-only' --out '$tmp/fig-mixed' >/dev/null &&
+    grep -q 'neatm-only\` (env 1.s blocks) has one method only: it is left out of the tests' '$tmp/fig-mixed/table.md' &&
+    [ \$(grep -c '^| env 3.s blocks | \(average\|maximum\) |' '$tmp/fig-mixed/table.md') -eq 2 ]"
 
 check "the table's numbers are the run's" python3 -c "
 import json
 s = json.load(open('$tmp/env1/summary.json'))
 perf = [r['best_task_performance'] for r in s['records'] if r['method'] == 'neatm']
-row = [l for l in open('$tmp/fig/table.md') if l.startswith('| env 1 | NEAT-M')][0]
+row = [l for l in open('$tmp/fig/table.md') if l.startswith('| env 1\'s blocks | NEAT-M')][0]
 cells = [c.strip() for c in row.split('|')]
 assert cells[4] == '%.1f%%' % (sum(perf) / len(perf)), (cells, perf)
 assert cells[5] == '%.1f%%' % max(perf), (cells, perf)
 "
 check "t-tests printed for both fitness measures" bash -c \
-    "grep -c '^| env [13] | \(average\|maximum\) |' '$tmp/figure2.out' | grep -qx 4"
+    "grep -c \"^| env [13]'s blocks | \\(average\\|maximum\\) |\" '$tmp/figure2.out' | grep -qx 4"
 check "the tests are scipy's Welch and Mann-Whitney on the runs' values, Holm-corrected" python3 -c "
 import json
 import numpy as np
@@ -79,7 +83,7 @@ u, q = stats.mannwhitneyu(a, b, alternative='two-sided')
 assert p == p, ('the runs do not differ: nothing is tested', a, b)
 rows = [l for l in open('$tmp/fig/table.md') if l.startswith('| env ') and ('| average |' in l or '| maximum |' in l)]
 assert len(rows) == 4, rows
-row = [l for l in rows if l.startswith('| env 3 | maximum')][0]
+row = [l for l in rows if l.startswith('| env 3\'s blocks | maximum')][0]
 cells = [c.strip() for c in row.split('|')]
 assert cells[6] == '%.2f' % t, (cells, t)
 # Holm over the table's four Welch p values (and, apart, its four Mann-Whitney ones), each
@@ -148,7 +152,8 @@ text = open('$tmp/report/report.md').read()
 rows = [l for l in text.splitlines() if l.startswith('| env ')]
 cells = [[c.strip() for c in l.split('|')[1:3]] for l in rows]
 methods = [c for c in cells if c[1] in ('NEAT-M', 'NEAT')]
-env1, env3 = [['env 1', 'NEAT-M'], ['env 1', 'NEAT']], [['env 3', 'NEAT-M'], ['env 3', 'NEAT']]
+env1 = [['env 1\'s blocks', 'NEAT-M'], ['env 1\'s blocks', 'NEAT']]
+env3 = [['env 3\'s blocks', 'NEAT-M'], ['env 3\'s blocks', 'NEAT']]
 assert methods == env1 * 2 + env3, methods   # env1 and the single run (also env 1), env3
 tests = [c for c in cells if c[1] in ('average', 'maximum')]
 assert len(tests) == 6, tests
