@@ -9,7 +9,8 @@ environment and method, of each run's average team fitness (the mean fitness of 
 generation) and of its maximum (the best team's fitness), both normalised to [0, 1] as in
 equation (2); each run is a point over its box, and each environment is labelled with its block
 mix, the runs per method (n) and Welch's p. Prints, and writes to DIR/table.md, our task
-performance beside the paper's and, per environment and fitness, the difference of the means
+performance (beside the paper's for a folder at the paper's scale: any other is named "env
+N's blocks" and its differences listed) and, per environment and fitness, the difference of the means
 with its 95% CI, Welch's t-test and the Mann-Whitney U test (two-tailed) and their p values
 after Holm's correction over the table's comparisons, saying which method is better and
 whether significantly (comparisons.py).

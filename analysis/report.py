@@ -4,8 +4,8 @@
     python3 analysis/report.py RESULTS... [--out DIR]
 
 Writes to DIR (default: report): figure2.png / .svg / .pdf (the paper's Figure 2),
-curves.png / .svg / .pdf (the learning curves), table.md (task performance beside the paper's,
-and the t-tests), generations.csv (every generation of every run, long format), report.md (all
+curves.png / .svg / .pdf (the learning curves), table.md (task performance, beside the paper's
+for a folder at the paper's scale, and the tests), generations.csv (every generation of every run, long format), report.md (all
 of it in Markdown, the figures linked) and report.html (the same in one self-contained page, the
 figures inlined). Every file is written under a temporary name and renamed.
 Exit status: 0 done, 1 could not write, 2 not a results folder, 3 a Python package is missing.
@@ -67,7 +67,7 @@ FIGURE2_CAPTION = (
     "equation (2). Boxes: quartiles, black line: median, whiskers: 1.5 IQR, points: the runs. "
     "n: runs per method (NEAT-M, NEAT); p: two-tailed Welch t-test, uncorrected, * p < 0.05.")
 TABLE_CAPTION = (
-    "Task performance beside the paper's (section VI), then per environment and fitness the "
+    "Task performance, beside the paper's (section VI) for a folder at its scale, then per environment and fitness the "
     "difference of the means (NEAT-M - NEAT) with its 95% confidence interval, Welch's t-test "
     "and the Mann-Whitney U test, two-tailed, their p values raw and (in brackets) after Holm's "
     "correction over every comparison of the table; a method is better when both corrected p "
