@@ -36,9 +36,12 @@ fi
 meson configure build-sanitize -Dwerror=true -Dmpi=enabled # warnings are errors here, not in users' builds
 ninja -C build-sanitize >/dev/null
 # The Slurm test (the cluster scripts) and the Python package (a sanitized library does not
-# load into an unsanitized python3) run once, on the release build.
+# load into an unsanitized python3) run once, on the release build. The timeouts in
+# tests/meson.build are for the release build: a debug build under ASan runs 5 to 7 times
+# slower (sim_api: 11 s released, 58 s of CPU sanitized), so it gets four times as long.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    meson test -C build-sanitize --print-errorlogs --no-suite slurm --no-suite python
+    meson test -C build-sanitize --print-errorlogs --no-suite slurm --no-suite python \
+    --timeout-multiplier 4
 
 scripts/test_install.sh | tee build/install.log
 
