@@ -3,7 +3,7 @@
 # generations (20 x 80: the evaluations of 40 x 40, but the best of a start population of 20
 # is lower and 80 generations improve on it further: the best team grew 1.64x for NEAT and
 # 1.68x for NEAT-M, means of 3 runs, against 1.42x and 1.31x with 40 x 40).
-#   neatm run specs/quick.spec      two and a half minutes on 2 cores (measured, README)
+#   neatm run specs/quick.spec      about three minutes on 2 cores (measured, README)
 include: table1.spec
 runs: 3
 generations: 80
