@@ -157,8 +157,14 @@ void sim_sense(neatm_world *w, int i, const grid_entry *robots, int n_robots,
                const grid_entry *blocks, int n_blocks, double *values);
 /* Whether the cone filter may use AVX2: the CPU has it and NEATM_NO_SIMD is not set. */
 int sim_use_vector(void);
-/* Sizes the scratch arrays for the objects in the world. */
-void sim_reserve_scratch(neatm_world *w);
+/* Sizes the scratch arrays for the objects in the world: sim_reserve_scratch checks, inline
+ * (it runs twice a robot-step), sim_grow_scratch grows them. */
+void sim_grow_scratch(neatm_world *w);
+static inline void sim_reserve_scratch(neatm_world *w)
+{
+    if (w->scratch_robots < w->n_robots || w->scratch_blocks < w->n_blocks || !w->near_robots)
+        sim_grow_scratch(w);
+}
 /* Fills the world's scratch lists with what is near (x, y) within radius. */
 void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks);
 

@@ -87,9 +87,6 @@ exact_distance(const sim_candidates *seen, int j, const cone *c, double r)
                                : cone_to_square(c, seen->x[j], seen->y[j], seen->half[j]);
 }
 
-/* From this many candidates on, a cone filters them first (or scans them sorted). */
-#define SIM_FILTER_MIN_CANDIDATES 8
-
 /* Whether candidate j may be seen: within limit by its bound, and not rejected by the exact
  * tests' own first test (sim_cone.h misses_cone, the same expressions), so that skipping what
  * this rejects changes no distance. Branch-free: one branch on its result. */
@@ -168,19 +165,52 @@ static __attribute__((noinline)) double scan_filtered(neatm_world *w, const cone
     return d;
 }
 
-/* The sensor's distance reading before its response: the walls first (their distance
- * limits the scan), then the nearest object in the cone. */
-static double cone_distance(neatm_world *w, const sim_sensor *ss, const sim_robot *me,
-                            int near_wall, int sorted)
+/* The walls' distance to the cone, where any apex may be near a wall. */
+static inline double walls_distance(const neatm_world *w, const cone *c, int near_wall)
 {
-    cone c = sim_robot_cone(me, ss, w->radius);
-    double d = near_wall ? cone_to_walls(&c, w->def.width, w->def.height) : INFINITY;
-    /* Beyond the range every distance reads 0: nothing there needs to be looked at. */
-    double limit = d < ss->range ? d : ss->range;
-    if (w->seen.n < SIM_FILTER_MIN_CANDIDATES)
-        return scan_few(&w->seen, &c, w->radius, d, limit);
-    return sorted && ss->wide ? scan_sorted(&w->seen, &c, w->radius, d, limit)
-                              : scan_filtered(w, &c, d, limit);
+    return near_wall ? cone_to_walls(c, w->def.width, w->def.height) : INFINITY;
+}
+
+/* Every cone of a robot with few candidates (the grid's neighbours): the walls first (their
+ * distance limits the scan), then one plain pass. The cone never leaves this function, so
+ * that it stays in registers (passed to a function that is not inlined, it was built in
+ * memory, which cost env1_fixed 10%). */
+static void sense_few(neatm_world *w, const sim_robot *me, const sim_body *body,
+                      double nearest, double wall_gap, double *values)
+{
+    for (int s = 0; s < body->morphology.n_sensors; s++) {
+        const sim_sensor *ss = &body->sensors[s];
+        int near_wall = wall_gap <= ss->range;
+        values[s] = 0.0;
+        if (nearest > ss->range && !near_wall)
+            continue; /* nothing in reach: no need to build the cone */
+        cone c = sim_robot_cone(me, ss, w->radius);
+        double d = walls_distance(w, &c, near_wall);
+        /* Beyond the range every distance reads 0: nothing there needs to be looked at. */
+        double limit = d < ss->range ? d : ss->range;
+        d = scan_few(&w->seen, &c, w->radius, d, limit);
+        values[s] = response(ss->type, w->def.ir_response, d, ss->range);
+    }
+}
+
+/* Every cone of a robot with many candidates: the walls first, then the wide cones of a
+ * sorting body near to far, the others through the filter. */
+static void sense_many(neatm_world *w, const sim_robot *me, const sim_body *body,
+                       double nearest, double wall_gap, int sorted, double *values)
+{
+    for (int s = 0; s < body->morphology.n_sensors; s++) {
+        const sim_sensor *ss = &body->sensors[s];
+        int near_wall = wall_gap <= ss->range;
+        values[s] = 0.0;
+        if (nearest > ss->range && !near_wall)
+            continue;
+        cone c = sim_robot_cone(me, ss, w->radius);
+        double d = walls_distance(w, &c, near_wall);
+        double limit = d < ss->range ? d : ss->range;
+        d = sorted && ss->wide ? scan_sorted(&w->seen, &c, w->radius, d, limit)
+                               : scan_filtered(w, &c, d, limit);
+        values[s] = response(ss->type, w->def.ir_response, d, ss->range);
+    }
 }
 
 void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_robots,
@@ -188,12 +218,11 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
 {
     const sim_robot *me = &w->robots[i];
     double r = w->radius;
-    double nearest = sim_gather(w, i, near_robots, n_near_robots, near_blocks, n_near_blocks);
+    double nearest = near_robots ? sim_gather_near(w, me, i, near_robots, n_near_robots,
+                                                   near_blocks, n_near_blocks)
+                                 : sim_gather_all(w, i);
     const sim_body *body = sim_body_of(w, i);
     int n_sensors = body->morphology.n_sensors;
-    int sorted = body->sorted && w->seen.n > SIM_SORT_MIN_CANDIDATES;
-    if (sorted)
-        sim_order(&w->seen, body->max_range);
     /* How close any apex on the rim comes to a wall. */
     double wall_gap = me->x < me->y ? me->x : me->y;
     if (w->def.width - me->x < wall_gap)
@@ -201,14 +230,13 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
     if (w->def.height - me->y < wall_gap)
         wall_gap = w->def.height - me->y;
     wall_gap -= r + BOUND_SLACK;
-    for (int s = 0; s < n_sensors; s++) {
-        const sim_sensor *ss = &body->sensors[s];
-        int near_wall = wall_gap <= ss->range;
-        values[s] = 0.0;
-        if (nearest > ss->range && !near_wall)
-            continue; /* nothing in reach: no need to build the cone */
-        double d = cone_distance(w, ss, me, near_wall, sorted);
-        values[s] = response(ss->type, w->def.ir_response, d, ss->range);
+    if (w->seen.n < SIM_FILTER_MIN_CANDIDATES) {
+        sense_few(w, me, body, nearest, wall_gap, values);
+    } else {
+        int sorted = body->sorted && w->seen.n > SIM_SORT_MIN_CANDIDATES;
+        if (sorted)
+            sim_order(&w->seen, body->max_range);
+        sense_many(w, me, body, nearest, wall_gap, sorted, values);
     }
     const neatm_sim_def *def = &w->def;
     int in_zone = me->x >= def->zone_x0 && me->x <= def->zone_x1 && me->y >= def->zone_y0 &&

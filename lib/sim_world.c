@@ -466,10 +466,8 @@ neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology
     return neatm_world_create_team(def, m, 1, seed, err, err_size);
 }
 
-void sim_reserve_scratch(neatm_world *w)
+void sim_grow_scratch(neatm_world *w)
 {
-    if (w->scratch_robots >= w->n_robots && w->scratch_blocks >= w->n_blocks && w->near_robots)
-        return;
     w->scratch_robots = w->cap_robots;
     w->scratch_blocks = w->cap_blocks;
     size_t nr = (size_t)w->scratch_robots + 1, nb = (size_t)w->scratch_blocks + 1;
