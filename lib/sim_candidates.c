@@ -20,25 +20,31 @@ double sim_gather_all(neatm_world *w, int self)
 
 void sim_order(sim_candidates *seen, double reach)
 {
-    int n = seen->n;
-    int start[SIM_SORT_BINS + 1] = {0};
-    double per_bin = SIM_SORT_BINS / (reach > 0.0 ? reach : 1.0);
-    for (int k = 0; k < n; k++) {
-        double bound = seen->bound[k];
-        /* A bound beyond reach (or INFINITY) goes to the last bin, checked before the cast. */
-        int b = bound > 0.0 ? bound < reach ? (int)(bound * per_bin) : SIM_SORT_BINS - 1 : 0;
-        b = b < SIM_SORT_BINS ? b : SIM_SORT_BINS - 1;
-        seen->bin[k] = (unsigned char)b;
-        start[b + 1]++;
+    /* Bins of bound up to reach, clamped (a bound below 0 to the first bin, beyond reach or
+     * INFINITY to the last): q = (int)(c * per_bin) for the clamped bound c. Every bound of
+     * bin q >= 1 is at least (q - 0.5) / per_bin (c * per_bin rounded is at least q, so c is
+     * above q (1 - 2^-52) / per_bin, and the edge rounded is below that); bin 0 holds any
+     * bound, down to below 0. Each bin a list, filled in one pass: no counts, no prefix sum,
+     * no scatter (the order within a bin changes no reading, only what is tested first). */
+    const double top = reach > 0.0 ? reach : 1.0, per_bin = SIM_SORT_BINS / top;
+    if (seen->edge_reach != reach) {
+        seen->edge_reach = reach;
+        seen->edge[0] = -INFINITY;
+        for (int q = 1; q < SIM_SORT_BINS; q++)
+            seen->edge[q] = (q - 0.5) / per_bin;
     }
-    for (int b = 0; b < SIM_SORT_BINS; b++)
-        start[b + 1] += start[b];
-    for (int k = 0; k < n; k++)
-        seen->order[start[seen->bin[k]]++] = k;
-    double least = INFINITY;
-    for (int k = n - 1; k >= 0; k--) {
-        double bound = seen->bound[seen->order[k]];
-        least = bound < least ? bound : least;
-        seen->later_min[k] = least;
+    int *head = seen->head, *next = seen->next;
+    for (int q = 0; q < SIM_SORT_BINS; q++)
+        head[q] = -1;
+    const double *bound = seen->bound;
+    const int n = seen->n; /* in a local: next[] is int, as n is */
+    for (int k = 0; k < n; k++) {
+        double b = bound[k];
+        double c = b > 0.0 ? b : 0.0;
+        c = c < top ? c : top;
+        int q = (int)(c * per_bin);
+        q = q < SIM_SORT_BINS - 1 ? q : SIM_SORT_BINS - 1;
+        next[k] = head[q];
+        head[q] = k;
     }
 }

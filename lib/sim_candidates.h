@@ -10,8 +10,6 @@
 /* Bounds may undercut the exact distances by this much: rounding can never make a cone skip
  * something it would have seen (docs/model.md 3.9). */
 #define BOUND_SLACK 1e-9
-/* The bins of the near-to-far order (a counting sort by bound). */
-#define SIM_SORT_BINS 32
 /* A body sorts its candidates when at least SIM_SORT_MIN_WIDE of its cones are wide
  * (SIM_WIDE_HALF) and, per robot-step, when it has more than SIM_SORT_MIN_CANDIDATES: the
  * order's cost is then shared by enough early stops. */
@@ -81,7 +79,7 @@ static inline double sim_gather_near(neatm_world *w, const sim_robot *me, int se
 }
 
 
-/* Orders the candidates near to far in bins of bound up to reach (order, later_min). */
+/* Orders the candidates near to far in bins of bound up to reach (head, next, edge). */
 void sim_order(sim_candidates *seen, double reach);
 
 #endif

@@ -98,15 +98,15 @@ static inline double cone_to_square(const cone *c, double cx, double cy, double 
     return t1 < t2 ? t1 : t2;
 }
 
-/* One wall: the half-plane beyond it, with outward normal (nx, ny) at distance dist. */
-static inline double cone_to_wall(const cone *c, double nx, double ny, double dist)
+/* One wall: the half-plane beyond it at distance dist from the apex, where a is the cone
+ * axis's and s1, s2 its edges' components along the wall's outward normal. */
+static inline double cone_to_wall(const cone *c, double a, double s1, double s2, double dist)
 {
     if (dist > c->range)
         return INFINITY;
-    if (nx * c->ux + ny * c->uy >= c->cos_half)
+    if (a >= c->cos_half)
         return dist;
     double best = INFINITY;
-    double s1 = c->e1x * nx + c->e1y * ny, s2 = c->e2x * nx + c->e2y * ny;
     if (s1 > 0.0)
         best = dist / s1;
     if (s2 > 0.0 && dist / s2 < best)
@@ -114,20 +114,23 @@ static inline double cone_to_wall(const cone *c, double nx, double ny, double di
     return best;
 }
 
-/* The outside of the arena [0, w] x [0, h]: its four walls. */
+/* The outside of the arena [0, w] x [0, h]: its four walls, outward normals (-1, 0), (1, 0),
+ * (0, -1) and (0, 1). A component along a normal is the vector's coordinate or its negation:
+ * the same value as the dot product n.v (which adds a product with 0: the same but for the
+ * sign of a zero, which no test below sees), without the multiplications. */
 static inline double cone_to_walls(const cone *c, double w, double h)
 {
     double east = w - c->ax, north = h - c->ay;
     if (c->ax > c->range && east > c->range && c->ay > c->range && north > c->range)
         return INFINITY; /* the usual case, decided in four comparisons */
-    double d = cone_to_wall(c, -1.0, 0.0, c->ax);
-    double k = cone_to_wall(c, 1.0, 0.0, east);
+    double d = cone_to_wall(c, -c->ux, -c->e1x, -c->e2x, c->ax);
+    double k = cone_to_wall(c, c->ux, c->e1x, c->e2x, east);
     if (k < d)
         d = k;
-    k = cone_to_wall(c, 0.0, -1.0, c->ay);
+    k = cone_to_wall(c, -c->uy, -c->e1y, -c->e2y, c->ay);
     if (k < d)
         d = k;
-    k = cone_to_wall(c, 0.0, 1.0, north);
+    k = cone_to_wall(c, c->uy, c->e1y, c->e2y, north);
     return k < d ? k : d;
 }
 

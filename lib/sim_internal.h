@@ -7,6 +7,8 @@
 #include "sim_cone.h"
 #include "sim_grid.h"
 
+#include <stddef.h>
+
 /* A robot's body, read by its neighbours' sensors and moves: kept to 32 bytes, two to a
  * cache line, which matters for large swarms. */
 typedef struct sim_robot {
@@ -41,6 +43,9 @@ typedef struct sim_sensor {
     double axis_x, axis_y;    /* unit cone axis */
     double e1_x, e1_y, e2_x, e2_y;
     double cos_half, range;
+    /* The same four directions as pairs for sim_robot_cone_to: dir[k] = (x, y) and
+     * perp[k] = (-y, x) of rim, axis, e1, e2 in turn. */
+    double dir[4][2], perp[4][2];
     int wide;                 /* half angle at least SIM_WIDE_HALF: scanned near to far when
                                * its body sorts (sim_sensors.c) */
 } sim_sensor;
@@ -55,15 +60,18 @@ typedef struct sim_sensor {
  * on its distance from any point of the robot's rim (INFINITY: never seen, e.g. the robot
  * itself), so that a cone whose best distance is below the bound can skip it. The arrays are
  * padded with never-seen candidates to a multiple of SIM_LANES, for the vector filter
- * (sim_kernels.h). order[] lists them near to far by bound (in bins), later_min[k] is the
- * smallest bound from order[k] on: a sorted scan stops where that exceeds its best.
- * passed[] is one cone's filtered candidates. */
+ * (sim_kernels.h). The near-to-far order is SIM_SORT_BINS bins of bound (sim_order), each
+ * a list: head[q] its first candidate, next[j] the one after j, -1 the end. Every bound of
+ * bin q is at least edge[q] (edge_reach: the reach they were worked out for), so that a
+ * sorted scan stops at the first bin whose edge exceeds its best. passed[] is one cone's
+ * filtered candidates. */
+#define SIM_SORT_BINS 32
 typedef struct sim_candidates {
     int n;
     double *x, *y, *half, *extent, *bound;
-    unsigned char *bin;
-    int *order;
-    double *later_min;
+    int *next;
+    int head[SIM_SORT_BINS];
+    double edge[SIM_SORT_BINS], edge_reach;
     int *passed;
 } sim_candidates;
 
@@ -149,6 +157,34 @@ static inline cone sim_robot_cone(const sim_robot *me, const sim_sensor *ss, dou
     c.cos_half = ss->cos_half;
     c.range = ss->range;
     return c;
+}
+
+/* Pairs of doubles (GCC's and Clang's vector extension: SSE2 on x86-64, plain code where
+ * there is no such unit). Each lane rounds as the same scalar expression does. */
+typedef double sim_v2 __attribute__((vector_size(16)));
+
+/* sim_robot_cone written to *c two coordinates at a time: (x, y) = h_x (dx, dy) +
+ * h_y (-dy, dx) is, lane by lane, the same sums of the same products (a - b as a + (-b),
+ * exact; a sum's order swapped, exact), so every field holds what sim_robot_cone gives.
+ * For cones that are passed on in memory. */
+static inline void sim_robot_cone_to(const sim_robot *me, const sim_sensor *ss, double radius,
+                                     cone *c)
+{
+    const sim_v2 hx = {me->hx, me->hx}, hy = {me->hy, me->hy};
+    sim_v2 v[4];
+    for (int k = 0; k < 4; k++) {
+        sim_v2 d, p;
+        __builtin_memcpy(&d, ss->dir[k], sizeof d);
+        __builtin_memcpy(&p, ss->perp[k], sizeof p);
+        v[k] = hx * d + hy * p;
+    }
+    const sim_v2 centre = {me->x, me->y}, r = {radius, radius};
+    v[0] = centre + r * v[0];
+    _Static_assert(offsetof(cone, e2y) - offsetof(cone, ax) == 7 * sizeof(double),
+                   "cone: ax .. e2y contiguous");
+    __builtin_memcpy(&c->ax, v, sizeof v);
+    c->cos_half = ss->cos_half;
+    c->range = ss->range;
 }
 
 /* Sensor values of robot i given the objects near it (a superset of what it sees), or, with

@@ -93,14 +93,18 @@ int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, int
     const __m256d n1x = _mm256_set1_pd(-c->e1y), n1y = _mm256_set1_pd(c->e1x);
     const __m256d e2y = _mm256_set1_pd(c->e2y), e2x = _mm256_set1_pd(c->e2x);
     const __m256d lim = _mm256_set1_pd(limit), sign = _mm256_set1_pd(-0.0);
+    /* The arrays in locals: the stores to passed[] would otherwise make the compiler load
+     * seen's pointers again for every group. */
+    const double *x = seen->x, *y = seen->y, *extent = seen->extent, *bound = seen->bound;
+    const int n = seen->n;
     int m = 0;
-    for (int j = 0; j < seen->n; j += SIM_LANES) {
-        __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(seen->x + j), ax);
-        __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(seen->y + j), ay);
-        __m256d e = _mm256_xor_pd(_mm256_loadu_pd(seen->extent + j), sign);
+    for (int j = 0; j < n; j += SIM_LANES) {
+        __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + j), ax);
+        __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + j), ay);
+        __m256d e = _mm256_xor_pd(_mm256_loadu_pd(extent + j), sign);
         __m256d s1 = _mm256_add_pd(_mm256_mul_pd(dx, n1x), _mm256_mul_pd(dy, n1y));
         __m256d s2 = _mm256_sub_pd(_mm256_mul_pd(dx, e2y), _mm256_mul_pd(dy, e2x));
-        __m256d near = _mm256_cmp_pd(_mm256_loadu_pd(seen->bound + j), lim, _CMP_LE_OQ);
+        __m256d near = _mm256_cmp_pd(_mm256_loadu_pd(bound + j), lim, _CMP_LE_OQ);
         __m256d in = _mm256_and_pd(near, _mm256_and_pd(_mm256_cmp_pd(s1, e, _CMP_GE_OQ),
                                                        _mm256_cmp_pd(s2, e, _CMP_GE_OQ)));
         int mask = _mm256_movemask_pd(in);

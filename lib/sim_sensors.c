@@ -97,19 +97,21 @@ static int may_see(const sim_candidates *seen, int j, const cone *c, double limi
            (dx * c->e2y - dy * c->e2x >= e);
 }
 
-/* A wide cone: the candidates near to far (sim_order), stopping where no later bound is
- * within the limit; returns the nearest distance, or d if none is nearer. */
-static __attribute__((noinline)) double scan_sorted(const sim_candidates *seen, const cone *c, double r, double d,
-                          double limit)
+/* A wide cone: the candidates near to far (sim_order), bin by bin, stopping at the first bin
+ * whose edge (a lower bound on it and every later bin) is beyond the limit; returns the nearest distance, or d if none is
+ * nearer. */
+static __attribute__((noinline)) double scan_sorted(const sim_candidates *seen, const cone *c,
+                                                    double r, double d, double limit)
 {
-    for (int k = 0; k < seen->n && seen->later_min[k] <= limit; k++) {
-        int j = seen->order[k];
-        if (!may_see(seen, j, c, limit)) /* one branch, mostly taken */
-            continue;
-        double dj = exact_distance(seen, j, c, r);
-        if (dj < d) {
-            d = dj;
-            limit = d < limit ? d : limit;
+    for (int q = 0; q < SIM_SORT_BINS && seen->edge[q] <= limit; q++) {
+        for (int j = seen->head[q]; j >= 0; j = seen->next[j]) {
+            if (!may_see(seen, j, c, limit)) /* one branch, mostly taken */
+                continue;
+            double dj = exact_distance(seen, j, c, r);
+            if (dj < d) {
+                d = dj;
+                limit = d < limit ? d : limit;
+            }
         }
     }
     return d;
@@ -204,7 +206,8 @@ static void sense_many(neatm_world *w, const sim_robot *me, const sim_body *body
         values[s] = 0.0;
         if (nearest > ss->range && !near_wall)
             continue;
-        cone c = sim_robot_cone(me, ss, w->radius);
+        cone c;
+        sim_robot_cone_to(me, ss, w->radius, &c);
         double d = walls_distance(w, &c, near_wall);
         double limit = d < ss->range ? d : ss->range;
         d = sorted && ss->wide ? scan_sorted(&w->seen, &c, w->radius, d, limit)

@@ -73,6 +73,14 @@ static void set_body(sim_body *b, const neatm_sim_def *def, const neatm_morpholo
         ss->e2_x = cos(facing + half);
         ss->e2_y = sin(facing + half);
         ss->cos_half = cos(half);
+        const double xy[4][2] = {{ss->rim_x, ss->rim_y}, {ss->axis_x, ss->axis_y},
+                                 {ss->e1_x, ss->e1_y}, {ss->e2_x, ss->e2_y}};
+        for (int k = 0; k < 4; k++) {
+            ss->dir[k][0] = xy[k][0];
+            ss->dir[k][1] = xy[k][1];
+            ss->perp[k][0] = -xy[k][1];
+            ss->perp[k][1] = xy[k][0];
+        }
         ss->range = m->range[in->type];
         ss->wide = half >= SIM_WIDE_HALF;
         if (ss->range > b->max_range)
@@ -174,8 +182,8 @@ void neatm_world_destroy(neatm_world *w)
     free(w->near_robots);
     free(w->near_blocks);
     sim_candidates *seen = &w->seen;
-    void *arrays[] = {seen->x, seen->y, seen->half, seen->extent, seen->bound, seen->bin,
-                      seen->order, seen->later_min, seen->passed, w->places.rx, w->places.ry,
+    void *arrays[] = {seen->x, seen->y, seen->half, seen->extent, seen->bound, seen->next,
+                      seen->passed, w->places.rx, w->places.ry,
                       w->places.bx, w->places.by, w->places.bhalf};
     for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++)
         free(arrays[a]);
@@ -475,12 +483,10 @@ void sim_grow_scratch(neatm_world *w)
     w->near_blocks = neatm_xrealloc(w->near_blocks, nb * sizeof(grid_entry));
     size_t n_seen = (size_t)sim_padded((int)(nr + nb)); /* the vector filter's padding */
     sim_candidates *seen = &w->seen;
-    double **doubles[] = {&seen->x, &seen->y, &seen->half, &seen->extent, &seen->bound,
-                          &seen->later_min};
+    double **doubles[] = {&seen->x, &seen->y, &seen->half, &seen->extent, &seen->bound};
     for (size_t a = 0; a < sizeof doubles / sizeof doubles[0]; a++)
         *doubles[a] = neatm_xrealloc(*doubles[a], n_seen * sizeof(double));
-    seen->bin = neatm_xrealloc(seen->bin, n_seen * sizeof *seen->bin);
-    seen->order = neatm_xrealloc(seen->order, n_seen * sizeof *seen->order);
+    seen->next = neatm_xrealloc(seen->next, n_seen * sizeof *seen->next);
     seen->passed = neatm_xrealloc(seen->passed, n_seen * sizeof *seen->passed);
 }
 
