@@ -98,6 +98,10 @@ static inline double cone_to_square(const cone *c, double cx, double cy, double 
     return t1 < t2 ? t1 : t2;
 }
 
+/* Pairs of doubles (GCC's and Clang's vector extension: SSE2 on x86-64, plain code where
+ * there is no such unit). Each lane rounds as the same scalar expression does. */
+typedef double sim_v2 __attribute__((vector_size(16)));
+
 /* One wall: the half-plane beyond it at distance dist from the apex, where a is the cone
  * axis's and s1, s2 its edges' components along the wall's outward normal. */
 static inline double cone_to_wall(const cone *c, double a, double s1, double s2, double dist)

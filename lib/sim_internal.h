@@ -8,6 +8,7 @@
 #include "sim_grid.h"
 
 #include <stddef.h>
+#include <stdint.h>
 
 /* A robot's body, read by its neighbours' sensors and moves: kept to 32 bytes, two to a
  * cache line, which matters for large swarms. */
@@ -64,7 +65,7 @@ typedef struct sim_sensor {
  * a list: head[q] its first candidate, next[j] the one after j, -1 the end. Every bound of
  * bin q is at least edge[q] (edge_reach: the reach they were worked out for), so that a
  * sorted scan stops at the first bin whose edge exceeds its best. passed[] is one cone's
- * filtered candidates. */
+ * filtered candidates as a bit set: bit j % 64 of word j / 64 for candidate j. */
 #define SIM_SORT_BINS 32
 typedef struct sim_candidates {
     int n;
@@ -72,8 +73,14 @@ typedef struct sim_candidates {
     int *next;
     int head[SIM_SORT_BINS];
     double edge[SIM_SORT_BINS], edge_reach;
-    int *passed;
+    uint64_t *passed;
 } sim_candidates;
+
+/* The words of a bit set of n candidates. */
+static inline int sim_words(int n)
+{
+    return (n + 63) / 64;
+}
 
 /* Where every robot and block is, as arrays beside robots[] and blocks[], kept up to date
  * wherever something moves (sim_world.c place_robot, place_block): the sensing pass of a
@@ -158,10 +165,6 @@ static inline cone sim_robot_cone(const sim_robot *me, const sim_sensor *ss, dou
     c.range = ss->range;
     return c;
 }
-
-/* Pairs of doubles (GCC's and Clang's vector extension: SSE2 on x86-64, plain code where
- * there is no such unit). Each lane rounds as the same scalar expression does. */
-typedef double sim_v2 __attribute__((vector_size(16)));
 
 /* sim_robot_cone written to *c two coordinates at a time: (x, y) = h_x (dx, dy) +
  * h_y (-dy, dx) is, lane by lane, the same sums of the same products (a - b as a + (-b),

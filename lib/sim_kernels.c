@@ -40,14 +40,21 @@ double sim_gather_portable(sim_candidates *seen, const sim_places *places, int n
     return nearest;
 }
 
-int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit, int *passed)
+int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit,
+                        uint64_t *passed)
 {
+    const int n = seen->n;
     int m = 0;
-    for (int j = 0; j < seen->n; j++) {
-        double dx = seen->x[j] - c->ax, dy = seen->y[j] - c->ay, e = -seen->extent[j];
-        passed[m] = j; /* kept by advancing the count: no branch */
-        m += (seen->bound[j] <= limit) & (dx * -c->e1y + dy * c->e1x >= e) &
-             (dx * c->e2y - dy * c->e2x >= e);
+    for (int w = 0; w < sim_words(n); w++) {
+        uint64_t bits = 0;
+        for (int j = 64 * w; j < n && j < 64 * w + 64; j++) {
+            double dx = seen->x[j] - c->ax, dy = seen->y[j] - c->ay, e = -seen->extent[j];
+            uint64_t in = (seen->bound[j] <= limit) & (dx * -c->e1y + dy * c->e1x >= e) &
+                          (dx * c->e2y - dy * c->e2x >= e); /* no branch */
+            bits |= in << (j % 64);
+        }
+        passed[w] = bits;
+        m += __builtin_popcountll(bits);
     }
     return m;
 }

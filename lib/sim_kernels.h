@@ -27,13 +27,15 @@ static inline int sim_padded(int n)
  * Returns the least bound. */
 double sim_gather_portable(sim_candidates *seen, const sim_places *places, int nr, int nb,
                            double mx, double my, double r, int self);
-/* Writes the indices of the candidates cone c may see within limit to passed[] (room for
- * the padded count), in index order; returns how many. */
-int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit, int *passed);
+/* Writes which candidates cone c may see within limit to the bit set passed (sim_words of
+ * the count: bit j % 64 of word j / 64 for candidate j, padding and beyond clear); returns
+ * how many. */
+int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit,
+                        uint64_t *passed);
 #ifdef NEATM_HAVE_AVX2
 double sim_gather_avx2(sim_candidates *seen, const sim_places *places, int nr, int nb,
                        double mx, double my, double r, int self);
-int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, int *passed);
+int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, uint64_t *passed);
 #endif
 
 #endif

@@ -78,14 +78,7 @@ double sim_gather_avx2(sim_candidates *seen, const sim_places *places, int nr, i
     return nearest;
 }
 
-/* For each 4-bit mask of passing lanes, the lanes that pass, packed to the front. */
-static const int packed[16][4] = {
-    {0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
-    {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
-    {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3},
-};
-
-int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, int *passed)
+int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, uint64_t *passed)
 {
     /* The portable filter's expressions lane by lane: dx * -e1y + dy * e1x >= -extent and
      * dx * e2y - dy * e2x >= -extent. */
@@ -98,19 +91,23 @@ int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, int
     const double *x = seen->x, *y = seen->y, *extent = seen->extent, *bound = seen->bound;
     const int n = seen->n;
     int m = 0;
-    for (int j = 0; j < n; j += SIM_LANES) {
-        __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + j), ax);
-        __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + j), ay);
-        __m256d e = _mm256_xor_pd(_mm256_loadu_pd(extent + j), sign);
-        __m256d s1 = _mm256_add_pd(_mm256_mul_pd(dx, n1x), _mm256_mul_pd(dy, n1y));
-        __m256d s2 = _mm256_sub_pd(_mm256_mul_pd(dx, e2y), _mm256_mul_pd(dy, e2x));
-        __m256d near = _mm256_cmp_pd(_mm256_loadu_pd(bound + j), lim, _CMP_LE_OQ);
-        __m256d in = _mm256_and_pd(near, _mm256_and_pd(_mm256_cmp_pd(s1, e, _CMP_GE_OQ),
-                                                       _mm256_cmp_pd(s2, e, _CMP_GE_OQ)));
-        int mask = _mm256_movemask_pd(in);
-        __m128i lanes = _mm_loadu_si128((const __m128i *)packed[mask]);
-        _mm_storeu_si128((__m128i *)(passed + m), _mm_add_epi32(lanes, _mm_set1_epi32(j)));
-        m += __builtin_popcount((unsigned)mask);
+    for (int w = 0; w < sim_words(n); w++) {
+        /* Whole groups up to the padded count: the padding never passes. */
+        int end = 64 * w + 64 < n ? 64 * w + 64 : n;
+        uint64_t bits = 0;
+        for (int j = 64 * w; j < end; j += SIM_LANES) {
+            __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + j), ax);
+            __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + j), ay);
+            __m256d e = _mm256_xor_pd(_mm256_loadu_pd(extent + j), sign);
+            __m256d s1 = _mm256_add_pd(_mm256_mul_pd(dx, n1x), _mm256_mul_pd(dy, n1y));
+            __m256d s2 = _mm256_sub_pd(_mm256_mul_pd(dx, e2y), _mm256_mul_pd(dy, e2x));
+            __m256d near = _mm256_cmp_pd(_mm256_loadu_pd(bound + j), lim, _CMP_LE_OQ);
+            __m256d in = _mm256_and_pd(near, _mm256_and_pd(_mm256_cmp_pd(s1, e, _CMP_GE_OQ),
+                                                           _mm256_cmp_pd(s2, e, _CMP_GE_OQ)));
+            bits |= (uint64_t)_mm256_movemask_pd(in) << (j % 64);
+        }
+        passed[w] = bits;
+        m += __builtin_popcountll(bits);
     }
     return m;
 }

@@ -136,10 +136,11 @@ static double scan_few(const sim_candidates *seen, const cone *c, double r, doub
 /* Any other cone: the filter over every candidate (sim_kernels.h), then the exact tests of
  * those it passes, the least bound first, the others only while their bound is within the
  * best distance so far. */
-static __attribute__((noinline)) double scan_filtered(neatm_world *w, const cone *c, double d, double limit)
+static __attribute__((noinline)) double scan_filtered(neatm_world *w, const cone *c, double d,
+                                                      double limit)
 {
-    sim_candidates *seen = &w->seen;
-    int *passed = seen->passed;
+    const sim_candidates *seen = &w->seen;
+    uint64_t *passed = seen->passed;
 #ifdef NEATM_HAVE_AVX2
     int m = w->vector ? sim_filter_avx2(seen, c, limit, passed)
                       : sim_filter_portable(seen, c, limit, passed);
@@ -148,22 +149,36 @@ static __attribute__((noinline)) double scan_filtered(neatm_world *w, const cone
 #endif
     if (m == 0)
         return d;
-    int first = 0;
-    for (int k = 1; k < m; k++)
-        first = seen->bound[passed[k]] < seen->bound[passed[first]] ? k : first;
-    int jf = passed[first];
-    passed[first] = passed[0];
-    passed[0] = jf;
-    for (int k = 0; k < m; k++) {
-        int j = passed[k];
-        if (seen->bound[j] > limit)
-            continue;
-        double dj = exact_distance(seen, j, c, w->radius);
+    const double *bound = seen->bound;
+    const int words = sim_words(seen->n);
+    int first = -1;
+    double least = INFINITY;
+    for (int k = 0; k < words; k++)
+        for (uint64_t bits = passed[k]; bits; bits &= bits - 1) {
+            int j = 64 * k + __builtin_ctzll(bits);
+            first = bound[j] < least ? j : first;
+            least = bound[j] < least ? bound[j] : least;
+        }
+    /* That least bound's candidate first, then the others while their bound is within the
+     * best distance so far (the order changes no reading, only what is skipped). */
+    if (first >= 0) {
+        double dj = exact_distance(seen, first, c, w->radius);
         if (dj < d) {
             d = dj;
             limit = d < limit ? d : limit;
         }
     }
+    for (int k = 0; k < words; k++)
+        for (uint64_t bits = passed[k]; bits; bits &= bits - 1) {
+            int j = 64 * k + __builtin_ctzll(bits);
+            if (j == first || bound[j] > limit)
+                continue;
+            double dj = exact_distance(seen, j, c, w->radius);
+            if (dj < d) {
+                d = dj;
+                limit = d < limit ? d : limit;
+            }
+        }
     return d;
 }
 
@@ -186,7 +201,8 @@ static void sense_few(neatm_world *w, const sim_robot *me, const sim_body *body,
         values[s] = 0.0;
         if (nearest > ss->range && !near_wall)
             continue; /* nothing in reach: no need to build the cone */
-        cone c = sim_robot_cone(me, ss, w->radius);
+        cone c;
+        sim_robot_cone_to(me, ss, w->radius, &c);
         double d = walls_distance(w, &c, near_wall);
         /* Beyond the range every distance reads 0: nothing there needs to be looked at. */
         double limit = d < ss->range ? d : ss->range;

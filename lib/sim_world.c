@@ -487,7 +487,8 @@ void sim_grow_scratch(neatm_world *w)
     for (size_t a = 0; a < sizeof doubles / sizeof doubles[0]; a++)
         *doubles[a] = neatm_xrealloc(*doubles[a], n_seen * sizeof(double));
     seen->next = neatm_xrealloc(seen->next, n_seen * sizeof *seen->next);
-    seen->passed = neatm_xrealloc(seen->passed, n_seen * sizeof *seen->passed);
+    seen->passed = neatm_xrealloc(seen->passed,
+                                  (size_t)sim_words((int)n_seen) * sizeof *seen->passed);
 }
 
 void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks)

@@ -19,7 +19,7 @@ typedef struct scene {
 
 typedef struct scratch {
     double x[MAX * 2], y[MAX * 2], half[MAX * 2], extent[MAX * 2], bound[MAX * 2];
-    int passed[MAX * 2];
+    uint64_t passed[(MAX * 2 + 63) / 64];
     sim_candidates seen;
 } scratch;
 
@@ -86,8 +86,14 @@ START_TEST(the_filter_keeps_everything_a_cone_sees)
         cone c = random_cone(&sc, &rng, r);
         int m = sim_filter_portable(&s.seen, &c, c.range, s.passed);
         char in[MAX * 2] = {0};
-        for (int k = 0; k < m; k++)
-            in[s.passed[k]] = 1;
+        int counted = 0;
+        for (int j = 0; j < sim_padded(s.seen.n); j++) {
+            in[j] = (char)(s.passed[j / 64] >> (j % 64) & 1);
+            counted += in[j];
+        }
+        ck_assert_int_eq(counted, m);
+        for (int j = s.seen.n; j < sim_padded(s.seen.n); j++)
+            ck_assert(!in[j]); /* the padding */
         for (int j = 1; j < s.seen.n; j++) {
             double d = s.half[j] < 0.0 ? cone_to_disc(&c, s.x[j], s.y[j], r)
                                        : cone_to_square(&c, s.x[j], s.y[j], s.half[j]);
@@ -130,7 +136,7 @@ START_TEST(the_avx2_kernels_write_what_the_portable_ones_write)
         int ma = sim_filter_portable(&a.seen, &c, limit, a.passed);
         int mb = sim_filter_avx2(&a.seen, &c, limit, b.passed);
         ck_assert_int_eq(ma, mb);
-        ck_assert(!memcmp(a.passed, b.passed, (size_t)ma * sizeof(int)));
+        ck_assert(!memcmp(a.passed, b.passed, (size_t)sim_words(a.seen.n) * sizeof(uint64_t)));
     }
 #endif
 }
