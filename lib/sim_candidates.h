@@ -79,7 +79,8 @@ static inline double sim_gather_near(neatm_world *w, const sim_robot *me, int se
 }
 
 
-/* Orders the candidates near to far in bins of bound up to reach (head, next, edge). */
-void sim_order(sim_candidates *seen, double reach);
+/* Orders the candidates near to far in bins of bound up to reach (head, next, edge); vector:
+ * the bins through AVX2 (sim_kernels.h). The candidates must be padded (sim_padded). */
+void sim_order(sim_candidates *seen, double reach, int vector);
 
 #endif

@@ -70,6 +70,7 @@ typedef struct sim_sensor {
 typedef struct sim_candidates {
     int n;
     double *x, *y, *half, *extent, *bound;
+    int *bin;                 /* each candidate's bin (sim_kernels.h sim_bins_*) */
     int *next;
     int head[SIM_SORT_BINS];
     double edge[SIM_SORT_BINS], edge_reach;

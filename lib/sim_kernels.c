@@ -59,6 +59,20 @@ int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit,
     return m;
 }
 
+void sim_bins_portable(sim_candidates *seen, double top, double per_bin)
+{
+    const double *bound = seen->bound;
+    int *bin = seen->bin;
+    const int n = sim_padded(seen->n);
+    for (int k = 0; k < n; k++) {
+        double b = bound[k];
+        double c = b > 0.0 ? b : 0.0;
+        c = c < top ? c : top;
+        int q = (int)(c * per_bin);
+        bin[k] = q < SIM_SORT_BINS - 1 ? q : SIM_SORT_BINS - 1;
+    }
+}
+
 int sim_use_vector(void)
 {
 #ifdef NEATM_HAVE_AVX2

@@ -32,7 +32,11 @@ double sim_gather_portable(sim_candidates *seen, const sim_places *places, int n
  * how many. */
 int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit,
                         uint64_t *passed);
+/* Writes each candidate's bin of the near-to-far order to seen->bin (the padded count):
+ * (int)(c * per_bin) for its bound c clamped to [0, top], at most SIM_SORT_BINS - 1. */
+void sim_bins_portable(sim_candidates *seen, double top, double per_bin);
 #ifdef NEATM_HAVE_AVX2
+void sim_bins_avx2(sim_candidates *seen, double top, double per_bin);
 double sim_gather_avx2(sim_candidates *seen, const sim_places *places, int nr, int nb,
                        double mx, double my, double r, int self);
 int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, uint64_t *passed);

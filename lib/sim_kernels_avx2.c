@@ -111,3 +111,20 @@ int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, uin
     }
     return m;
 }
+
+void sim_bins_avx2(sim_candidates *seen, double top, double per_bin)
+{
+    /* The portable expressions lane by lane: max_pd(b, 0) is b > 0 ? b : 0, min_pd(c, top)
+     * is c < top ? c : top, cvttpd truncates as (int) does. */
+    const __m256d zero = _mm256_setzero_pd(), vtop = _mm256_set1_pd(top);
+    const __m256d vper = _mm256_set1_pd(per_bin);
+    const __m128i last = _mm_set1_epi32(SIM_SORT_BINS - 1);
+    const double *bound = seen->bound;
+    int *bin = seen->bin;
+    const int n = seen->n;
+    for (int k = 0; k < n; k += SIM_LANES) {
+        __m256d c = _mm256_min_pd(_mm256_max_pd(_mm256_loadu_pd(bound + k), zero), vtop);
+        __m128i q = _mm256_cvttpd_epi32(_mm256_mul_pd(c, vper));
+        _mm_storeu_si128((__m128i *)(bin + k), _mm_min_epi32(q, last));
+    }
+}

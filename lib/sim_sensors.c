@@ -100,7 +100,7 @@ static int may_see(const sim_candidates *seen, int j, const cone *c, double limi
 /* A wide cone: the candidates near to far (sim_order), bin by bin, stopping at the first bin
  * whose edge (a lower bound on it and every later bin) is beyond the limit; returns the nearest distance, or d if none is
  * nearer. */
-static __attribute__((noinline)) double scan_sorted(const sim_candidates *seen, const cone *c,
+static inline __attribute__((always_inline)) double scan_sorted(const sim_candidates *seen, const cone *c,
                                                     double r, double d, double limit)
 {
     for (int q = 0; q < SIM_SORT_BINS && seen->edge[q] <= limit; q++) {
@@ -254,7 +254,7 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
     } else {
         int sorted = body->sorted && w->seen.n > SIM_SORT_MIN_CANDIDATES;
         if (sorted)
-            sim_order(&w->seen, body->max_range);
+            sim_order(&w->seen, body->max_range, w->vector);
         sense_many(w, me, body, nearest, wall_gap, sorted, values);
     }
     const neatm_sim_def *def = &w->def;

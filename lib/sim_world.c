@@ -182,7 +182,7 @@ void neatm_world_destroy(neatm_world *w)
     free(w->near_robots);
     free(w->near_blocks);
     sim_candidates *seen = &w->seen;
-    void *arrays[] = {seen->x, seen->y, seen->half, seen->extent, seen->bound, seen->next,
+    void *arrays[] = {seen->x, seen->y, seen->half, seen->extent, seen->bound, seen->next, seen->bin,
                       seen->passed, w->places.rx, w->places.ry,
                       w->places.bx, w->places.by, w->places.bhalf};
     for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++)
@@ -487,6 +487,7 @@ void sim_grow_scratch(neatm_world *w)
     for (size_t a = 0; a < sizeof doubles / sizeof doubles[0]; a++)
         *doubles[a] = neatm_xrealloc(*doubles[a], n_seen * sizeof(double));
     seen->next = neatm_xrealloc(seen->next, n_seen * sizeof *seen->next);
+    seen->bin = neatm_xrealloc(seen->bin, n_seen * sizeof *seen->bin);
     seen->passed = neatm_xrealloc(seen->passed,
                                   (size_t)sim_words((int)n_seen) * sizeof *seen->passed);
 }

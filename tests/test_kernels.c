@@ -20,6 +20,7 @@ typedef struct scene {
 typedef struct scratch {
     double x[MAX * 2], y[MAX * 2], half[MAX * 2], extent[MAX * 2], bound[MAX * 2];
     uint64_t passed[(MAX * 2 + 63) / 64];
+    int bin[MAX * 2];
     sim_candidates seen;
 } scratch;
 
@@ -32,6 +33,7 @@ static void scratch_init(scratch *s)
     s->seen.extent = s->extent;
     s->seen.bound = s->bound;
     s->seen.passed = s->passed;
+    s->seen.bin = s->bin;
 }
 
 /* A random arena of side 1 with up to MAX robots and blocks, some counts not a multiple of
@@ -131,6 +133,10 @@ START_TEST(the_avx2_kernels_write_what_the_portable_ones_write)
         ck_assert(!memcmp(a.x, b.x, bytes) && !memcmp(a.y, b.y, bytes));
         ck_assert(!memcmp(a.half, b.half, bytes) && !memcmp(a.extent, b.extent, bytes));
         ck_assert(!memcmp(a.bound, b.bound, bytes));
+        double top = 0.05 + neatm_rng_uniform(&rng), per_bin = SIM_SORT_BINS / top;
+        sim_bins_portable(&a.seen, top, per_bin);
+        sim_bins_avx2(&b.seen, top, per_bin);
+        ck_assert(!memcmp(a.bin, b.bin, (size_t)sim_padded(a.seen.n) * sizeof(int)));
         cone c = random_cone(&sc, &rng, r);
         double limit = t % 2 ? c.range : 0.5 * c.range;
         int ma = sim_filter_portable(&a.seen, &c, limit, a.passed);
