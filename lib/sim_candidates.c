@@ -9,13 +9,17 @@
 double sim_gather_all(neatm_world *w, int self)
 {
     const sim_robot *me = &w->robots[self];
+    sim_candidates *seen = &w->seen;
+    seen->x = w->places.x; /* every object as it is: only the bounds to work out */
+    seen->y = w->places.y;
+    seen->half = w->places.half;
+    seen->extent = w->places.extent;
+    int n = w->n_robots + w->n_blocks;
 #ifdef NEATM_HAVE_AVX2
     if (w->vector)
-        return sim_gather_avx2(&w->seen, &w->places, w->n_robots, w->n_blocks, me->x, me->y,
-                               w->radius, self);
+        return sim_gather_avx2(seen, n, me->x, me->y, w->radius, self);
 #endif
-    return sim_gather_portable(&w->seen, &w->places, w->n_robots, w->n_blocks, me->x, me->y,
-                               w->radius, self);
+    return sim_gather_portable(seen, n, me->x, me->y, w->radius, self);
 }
 
 void sim_order(sim_candidates *seen, double reach, int vector)

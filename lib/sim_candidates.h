@@ -58,6 +58,10 @@ static inline double sim_gather_near(neatm_world *w, const sim_robot *me, int se
                         const grid_entry *near_blocks, int n_near_blocks)
 {
     sim_candidates *seen = &w->seen;
+    seen->x = seen->own_x; /* the scratch, not the world's places (sim_gather_all) */
+    seen->y = seen->own_y;
+    seen->half = seen->own_half;
+    seen->extent = seen->own_extent;
     double r = w->radius, reach = sim_body_of(w, self)->max_range;
     int n = 0; /* branch-free: every candidate written, kept by advancing the count */
     double nearest = INFINITY;

@@ -70,6 +70,8 @@ typedef struct sim_sensor {
 typedef struct sim_candidates {
     int n;
     double *x, *y, *half, *extent, *bound;
+    double *own_x, *own_y, *own_half, *own_extent; /* the scratch x, y, half, extent point to
+                                                    * when they are not the world's places */
     int *bin;                 /* each candidate's bin (sim_kernels.h sim_bins_*) */
     int *next;
     int head[SIM_SORT_BINS];
@@ -83,12 +85,14 @@ static inline int sim_words(int n)
     return (n + 63) / 64;
 }
 
-/* Where every robot and block is, as arrays beside robots[] and blocks[], kept up to date
- * wherever something moves (sim_world.c place_robot, place_block): the sensing pass of a
- * robot that scans every object reads them in order, several at a time. */
+/* Every robot and block as a sensing candidate, kept up to date wherever something moves
+ * (sim_world.c place_robot, place_block): robot i at i, block k at n_robots + k, padded with
+ * never-seen ones to a multiple of SIM_LANES (sim_kernels.h). A robot that scans every object
+ * reads them as they are (its candidates' x, y, half and extent point here): its gather only
+ * works out the bounds. */
 typedef struct sim_places {
-    double *rx, *ry;          /* robot centres */
-    double *bx, *by, *bhalf;  /* block centres and half sides */
+    double *x, *y, *half, *extent; /* as sim_candidates' */
+    int cap;
 } sim_places;
 
 /* One body of the team, with its sensors' trigonometry done once. */

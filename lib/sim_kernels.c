@@ -6,36 +6,22 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* A square's bounding radius (sim_cone.h cone_to_square rejects with the same value). */
-#define SQRT2 1.4142135623730951
-
-double sim_gather_portable(sim_candidates *seen, const sim_places *places, int nr, int nb,
-                           double mx, double my, double r, int self)
+double sim_gather_portable(sim_candidates *seen, int n, double mx, double my, double r,
+                           int self)
 {
-    int n = nr + nb;
+    const double *x = seen->x, *y = seen->y, *extent = seen->extent;
+    double *bound = seen->bound;
     for (int j = 0; j < n; j++) {
-        int robot = j < nr;
-        double x = robot ? places->rx[j] : places->bx[j - nr];
-        double y = robot ? places->ry[j] : places->by[j - nr];
-        double half = robot ? -1.0 : places->bhalf[j - nr];
-        double extent = robot ? r : SQRT2 * half;
-        double dx = x - mx, dy = y - my;
-        seen->x[j] = x;
-        seen->y[j] = y;
-        seen->half[j] = half;
-        seen->extent[j] = extent;
-        seen->bound[j] = sqrt(dx * dx + dy * dy) - r - extent - BOUND_SLACK;
+        double dx = x[j] - mx, dy = y[j] - my;
+        bound[j] = sqrt(dx * dx + dy * dy) - r - extent[j] - BOUND_SLACK;
     }
     if (self >= 0)
-        seen->bound[self] = INFINITY;
+        bound[self] = INFINITY;
     double nearest = INFINITY;
     for (int j = 0; j < n; j++)
-        nearest = seen->bound[j] < nearest ? seen->bound[j] : nearest;
-    for (int j = n; j < sim_padded(n); j++) {
-        seen->x[j] = seen->y[j] = seen->extent[j] = 0.0;
-        seen->half[j] = -1.0;
-        seen->bound[j] = INFINITY;
-    }
+        nearest = bound[j] < nearest ? bound[j] : nearest;
+    for (int j = n; j < sim_padded(n); j++)
+        bound[j] = INFINITY;
     seen->n = n;
     return nearest;
 }

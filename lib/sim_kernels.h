@@ -4,7 +4,8 @@
  * sim_use_vector). The two builds compute the same expressions lane by lane, without fused
  * multiply-add, so they write the same values; and both only prune, which changes no
  * reading anyway.
- * - gather: every object of the world as a candidate of one robot, with its bound.
+ * - gather: the bound of every object of the world (sim_places, read as it is) as a
+ *   candidate of one robot.
  * - filter: which candidates one cone may see. A candidate passes when its bound is within
  *   the limit and the exact tests' own first test (sim_cone.h misses_cone, the same
  *   expressions) does not reject it, so that what fails changes no distance. */
@@ -21,12 +22,12 @@ static inline int sim_padded(int n)
     return (n + SIM_LANES - 1) / SIM_LANES * SIM_LANES;
 }
 
-/* Fills seen with every robot and block of places (nr and nb of them) as candidates of the
- * robot at (mx, my) of radius r, robots first, each with its bound (sim_candidates.h
- * BOUND_SLACK), padded with never-seen ones. Robot self (or -1) gets the bound INFINITY.
+/* The n candidates of seen (x, y, extent filled and padded, as the world's places are) as
+ * those of the robot at (mx, my) of radius r: each one's bound (sim_candidates.h
+ * BOUND_SLACK) written, the padding's INFINITY, and robot self's (or -1) INFINITY too.
  * Returns the least bound. */
-double sim_gather_portable(sim_candidates *seen, const sim_places *places, int nr, int nb,
-                           double mx, double my, double r, int self);
+double sim_gather_portable(sim_candidates *seen, int n, double mx, double my, double r,
+                           int self);
 /* Writes which candidates cone c may see within limit to the bit set passed (sim_words of
  * the count: bit j % 64 of word j / 64 for candidate j, padding and beyond clear); returns
  * how many. */
@@ -37,8 +38,7 @@ int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit,
 void sim_bins_portable(sim_candidates *seen, double top, double per_bin);
 #ifdef NEATM_HAVE_AVX2
 void sim_bins_avx2(sim_candidates *seen, double top, double per_bin);
-double sim_gather_avx2(sim_candidates *seen, const sim_places *places, int nr, int nb,
-                       double mx, double my, double r, int self);
+double sim_gather_avx2(sim_candidates *seen, int n, double mx, double my, double r, int self);
 int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, uint64_t *passed);
 #endif
 

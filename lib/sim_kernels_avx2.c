@@ -7,68 +7,28 @@
 #include <immintrin.h>
 #include <math.h>
 
-#define SQRT2 1.4142135623730951
-
-/* Four objects from (x, y) with extents e, as candidates of the robot at (mx, my): written
- * at j, their bound returned. */
-static __m256d put4(sim_candidates *seen, int j, __m256d x, __m256d y, __m256d half,
-                    __m256d e, __m256d mx, __m256d my, __m256d r)
+double sim_gather_avx2(sim_candidates *seen, int n, double mx, double my, double r, int self)
 {
-    __m256d dx = _mm256_sub_pd(x, mx), dy = _mm256_sub_pd(y, my);
-    __m256d d = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
-    __m256d bound = _mm256_sub_pd(_mm256_sub_pd(_mm256_sub_pd(d, r), e),
-                                  _mm256_set1_pd(BOUND_SLACK));
-    _mm256_storeu_pd(seen->x + j, x);
-    _mm256_storeu_pd(seen->y + j, y);
-    _mm256_storeu_pd(seen->half + j, half);
-    _mm256_storeu_pd(seen->extent + j, e);
-    _mm256_storeu_pd(seen->bound + j, bound);
-    return bound;
-}
-
-double sim_gather_avx2(sim_candidates *seen, const sim_places *places, int nr, int nb,
-                       double mx, double my, double r, int self)
-{
+    /* The portable expression lane by lane: sqrt(dx * dx + dy * dy) - r - extent - slack. */
     const __m256d vmx = _mm256_set1_pd(mx), vmy = _mm256_set1_pd(my), vr = _mm256_set1_pd(r);
-    const __m256d robot = _mm256_set1_pd(-1.0), sqrt2 = _mm256_set1_pd(SQRT2);
-    int j = 0;
-    /* Whole groups of four robots, then of four blocks; the rest one at a time, below. */
-    for (; j + SIM_LANES <= nr; j += SIM_LANES)
-        put4(seen, j, _mm256_loadu_pd(places->rx + j), _mm256_loadu_pd(places->ry + j), robot,
-             vr, vmx, vmy, vr);
-    for (; j < nr; j++) {
-        double dx = places->rx[j] - mx, dy = places->ry[j] - my;
-        seen->x[j] = places->rx[j];
-        seen->y[j] = places->ry[j];
-        seen->half[j] = -1.0;
-        seen->extent[j] = r;
-        seen->bound[j] = sqrt(dx * dx + dy * dy) - r - r - BOUND_SLACK;
+    const __m256d slack = _mm256_set1_pd(BOUND_SLACK);
+    const double *x = seen->x, *y = seen->y, *extent = seen->extent;
+    double *bound = seen->bound;
+    for (int j = 0; j < n; j += SIM_LANES) { /* whole groups: the padding is there */
+        __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + j), vmx);
+        __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + j), vmy);
+        __m256d d = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+        __m256d b = _mm256_sub_pd(_mm256_sub_pd(_mm256_sub_pd(d, vr), _mm256_loadu_pd(extent + j)),
+                                  slack);
+        _mm256_storeu_pd(bound + j, b);
     }
-    int k = 0;
-    for (; k + SIM_LANES <= nb; k += SIM_LANES, j += SIM_LANES) {
-        __m256d half = _mm256_loadu_pd(places->bhalf + k);
-        put4(seen, j, _mm256_loadu_pd(places->bx + k), _mm256_loadu_pd(places->by + k), half,
-             _mm256_mul_pd(sqrt2, half), vmx, vmy, vr);
-    }
-    for (; k < nb; k++, j++) {
-        double dx = places->bx[k] - mx, dy = places->by[k] - my, half = places->bhalf[k];
-        seen->x[j] = places->bx[k];
-        seen->y[j] = places->by[k];
-        seen->half[j] = half;
-        seen->extent[j] = SQRT2 * half;
-        seen->bound[j] = sqrt(dx * dx + dy * dy) - r - seen->extent[j] - BOUND_SLACK;
-    }
-    int n = nr + nb;
-    for (; j < sim_padded(n); j++) {
-        seen->x[j] = seen->y[j] = seen->extent[j] = 0.0;
-        seen->half[j] = -1.0;
-        seen->bound[j] = INFINITY;
-    }
+    for (int j = n; j < sim_padded(n); j++)
+        bound[j] = INFINITY;
     if (self >= 0)
-        seen->bound[self] = INFINITY;
+        bound[self] = INFINITY;
     __m256d least = _mm256_set1_pd(INFINITY);
-    for (j = 0; j < n; j += SIM_LANES)
-        least = _mm256_min_pd(least, _mm256_loadu_pd(seen->bound + j));
+    for (int j = 0; j < n; j += SIM_LANES)
+        least = _mm256_min_pd(least, _mm256_loadu_pd(bound + j));
     double lanes[SIM_LANES];
     _mm256_storeu_pd(lanes, least);
     double nearest = lanes[0];

@@ -182,9 +182,9 @@ void neatm_world_destroy(neatm_world *w)
     free(w->near_robots);
     free(w->near_blocks);
     sim_candidates *seen = &w->seen;
-    void *arrays[] = {seen->x, seen->y, seen->half, seen->extent, seen->bound, seen->next, seen->bin,
-                      seen->passed, w->places.rx, w->places.ry,
-                      w->places.bx, w->places.by, w->places.bhalf};
+    void *arrays[] = {seen->own_x, seen->own_y, seen->own_half, seen->own_extent, seen->bound,
+                      seen->next, seen->bin, seen->passed, w->places.x, w->places.y,
+                      w->places.half, w->places.extent};
     for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++)
         free(arrays[a]);
     free(w->inputs);
@@ -248,18 +248,37 @@ static int battery_life(const neatm_world *w, int robot)
 static void place_robot(neatm_world *w, int i)
 {
     const sim_robot *r = &w->robots[i];
-    w->places.rx[i] = r->x;
-    w->places.ry[i] = r->y;
+    w->places.x[i] = r->x;
+    w->places.y[i] = r->y;
     grid_place(&w->grid, &w->grid.robots, i, r->x, r->y, w->radius);
 }
 
 static void place_block(neatm_world *w, int k)
 {
     const sim_block *b = &w->blocks[k];
-    w->places.bx[k] = b->x;
-    w->places.by[k] = b->y;
-    w->places.bhalf[k] = b->half;
+    int j = w->n_robots + k;
+    w->places.x[j] = b->x;
+    w->places.y[j] = b->y;
+    w->places.half[j] = b->half;
+    w->places.extent[j] = 1.4142135623730951 * b->half; /* sim_candidates.h square_extent */
     grid_place(&w->grid, &w->grid.blocks, k, b->x, b->y, b->half);
+}
+
+/* Room in the sensing arrays for every object and the padding; the padding written. */
+static void reserve_places(neatm_world *w)
+{
+    sim_places *p = &w->places;
+    int n = w->n_robots + w->n_blocks, need = sim_padded(n);
+    if (need > p->cap) {
+        p->cap = need > 2 * p->cap ? need : 2 * p->cap;
+        double **arrays[] = {&p->x, &p->y, &p->half, &p->extent};
+        for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++)
+            *arrays[a] = neatm_xrealloc(*arrays[a], (size_t)p->cap * sizeof(double));
+    }
+    for (int j = n; j < need; j++) { /* never seen (their bound is INFINITY) */
+        p->x[j] = p->y[j] = p->extent[j] = 0.0;
+        p->half[j] = -1.0;
+    }
 }
 
 int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
@@ -275,11 +294,16 @@ int neatm_world_add_robot(neatm_world *w, double x, double y, double heading)
         w->life = neatm_xrealloc(w->life, (size_t)w->cap_robots * sizeof *w->life);
         w->order = neatm_xrealloc(w->order, (size_t)w->cap_robots * sizeof *w->order);
         w->decided = neatm_xrealloc(w->decided, 2 * (size_t)w->cap_robots * sizeof *w->decided);
-        size_t size = (size_t)w->cap_robots * sizeof(double);
-        w->places.rx = neatm_xrealloc(w->places.rx, size);
-        w->places.ry = neatm_xrealloc(w->places.ry, size);
     }
     int i = w->n_robots++;
+    reserve_places(w);
+    /* The blocks follow the robots in the sensing arrays: one place on. */
+    sim_places *p = &w->places;
+    double *arrays[] = {p->x, p->y, p->half, p->extent};
+    for (size_t a = 0; a < sizeof arrays / sizeof arrays[0]; a++)
+        memmove(arrays[a] + i + 1, arrays[a] + i, (size_t)w->n_blocks * sizeof(double));
+    p->half[i] = -1.0;
+    p->extent[i] = w->radius;
     sim_robot *r = &w->robots[i];
     r->x = x;
     r->y = y;
@@ -305,12 +329,9 @@ int neatm_world_add_block(neatm_world *w, int type, double x, double y)
     if (w->n_blocks == w->cap_blocks) {
         w->cap_blocks = w->cap_blocks ? 2 * w->cap_blocks : 32;
         w->blocks = neatm_xrealloc(w->blocks, (size_t)w->cap_blocks * sizeof *w->blocks);
-        size_t size = (size_t)w->cap_blocks * sizeof(double);
-        w->places.bx = neatm_xrealloc(w->places.bx, size);
-        w->places.by = neatm_xrealloc(w->places.by, size);
-        w->places.bhalf = neatm_xrealloc(w->places.bhalf, size);
     }
     int k = w->n_blocks++;
+    reserve_places(w);
     sim_block *b = &w->blocks[k];
     b->x = x;
     b->y = y;
@@ -483,7 +504,8 @@ void sim_grow_scratch(neatm_world *w)
     w->near_blocks = neatm_xrealloc(w->near_blocks, nb * sizeof(grid_entry));
     size_t n_seen = (size_t)sim_padded((int)(nr + nb)); /* the vector filter's padding */
     sim_candidates *seen = &w->seen;
-    double **doubles[] = {&seen->x, &seen->y, &seen->half, &seen->extent, &seen->bound};
+    double **doubles[] = {&seen->own_x, &seen->own_y, &seen->own_half, &seen->own_extent,
+                          &seen->bound};
     for (size_t a = 0; a < sizeof doubles / sizeof doubles[0]; a++)
         *doubles[a] = neatm_xrealloc(*doubles[a], n_seen * sizeof(double));
     seen->next = neatm_xrealloc(seen->next, n_seen * sizeof *seen->next);

@@ -11,26 +11,27 @@
 
 enum { MAX = 64 };
 
+/* Robots then blocks, padded, as the world's sensing arrays (sim_internal.h sim_places). */
 typedef struct scene {
-    double rx[MAX], ry[MAX], bx[MAX], by[MAX], bhalf[MAX];
-    sim_places places;
+    double x[MAX * 2], y[MAX * 2], half[MAX * 2], extent[MAX * 2];
     int nr, nb;
 } scene;
 
 typedef struct scratch {
-    double x[MAX * 2], y[MAX * 2], half[MAX * 2], extent[MAX * 2], bound[MAX * 2];
+    double bound[MAX * 2];
     uint64_t passed[(MAX * 2 + 63) / 64];
     int bin[MAX * 2];
     sim_candidates seen;
 } scratch;
 
-static void scratch_init(scratch *s)
+/* The candidates of a scene: its arrays, with this scratch's bounds. */
+static void scratch_init(scratch *s, scene *sc)
 {
     memset(s, 0, sizeof *s);
-    s->seen.x = s->x;
-    s->seen.y = s->y;
-    s->seen.half = s->half;
-    s->seen.extent = s->extent;
+    s->seen.x = sc->x;
+    s->seen.y = sc->y;
+    s->seen.half = sc->half;
+    s->seen.extent = sc->extent;
     s->seen.bound = s->bound;
     s->seen.passed = s->passed;
     s->seen.bin = s->bin;
@@ -38,20 +39,21 @@ static void scratch_init(scratch *s)
 
 /* A random arena of side 1 with up to MAX robots and blocks, some counts not a multiple of
  * the lanes. */
-static void random_scene(scene *sc, neatm_rng *rng)
+static void random_scene(scene *sc, neatm_rng *rng, double r)
 {
     sc->nr = 1 + (int)(neatm_rng_uniform(rng) * (MAX - 1));
     sc->nb = (int)(neatm_rng_uniform(rng) * MAX);
-    for (int j = 0; j < sc->nr; j++) {
-        sc->rx[j] = neatm_rng_uniform(rng);
-        sc->ry[j] = neatm_rng_uniform(rng);
+    int n = sc->nr + sc->nb;
+    for (int j = 0; j < n; j++) {
+        sc->x[j] = neatm_rng_uniform(rng);
+        sc->y[j] = neatm_rng_uniform(rng);
+        sc->half[j] = j < sc->nr ? -1.0 : 0.005 + 0.005 * (int)(neatm_rng_uniform(rng) * 3);
+        sc->extent[j] = j < sc->nr ? r : square_extent(sc->half[j]);
     }
-    for (int k = 0; k < sc->nb; k++) {
-        sc->bx[k] = neatm_rng_uniform(rng);
-        sc->by[k] = neatm_rng_uniform(rng);
-        sc->bhalf[k] = 0.005 + 0.005 * (int)(neatm_rng_uniform(rng) * 3);
+    for (int j = n; j < sim_padded(n); j++) {
+        sc->x[j] = sc->y[j] = sc->extent[j] = 0.0;
+        sc->half[j] = -1.0;
     }
-    sc->places = (sim_places){sc->rx, sc->ry, sc->bx, sc->by, sc->bhalf};
 }
 
 /* A cone on robot 0's rim, any bearing, orientation and FOV up to pi. */
@@ -61,8 +63,8 @@ static cone random_cone(const scene *sc, neatm_rng *rng, double r)
     double facing = bearing + (neatm_rng_uniform(rng) - 0.5) * M_PI;
     double half = 0.5 * (0.01 + neatm_rng_uniform(rng) * (M_PI - 0.01));
     cone c;
-    c.ax = sc->rx[0] + r * cos(heading + bearing);
-    c.ay = sc->ry[0] + r * sin(heading + bearing);
+    c.ax = sc->x[0] + r * cos(heading + bearing);
+    c.ay = sc->y[0] + r * sin(heading + bearing);
     c.ux = cos(heading + facing);
     c.uy = sin(heading + facing);
     c.e1x = cos(heading + facing - half);
@@ -82,9 +84,9 @@ START_TEST(the_filter_keeps_everything_a_cone_sees)
     for (int t = 0; t < 2000; t++) {
         scene sc;
         scratch s;
-        random_scene(&sc, &rng);
-        scratch_init(&s);
-        sim_gather_portable(&s.seen, &sc.places, sc.nr, sc.nb, sc.rx[0], sc.ry[0], r, 0);
+        random_scene(&sc, &rng, r);
+        scratch_init(&s, &sc);
+        sim_gather_portable(&s.seen, sc.nr + sc.nb, sc.x[0], sc.y[0], r, 0);
         cone c = random_cone(&sc, &rng, r);
         int m = sim_filter_portable(&s.seen, &c, c.range, s.passed);
         char in[MAX * 2] = {0};
@@ -97,8 +99,8 @@ START_TEST(the_filter_keeps_everything_a_cone_sees)
         for (int j = s.seen.n; j < sim_padded(s.seen.n); j++)
             ck_assert(!in[j]); /* the padding */
         for (int j = 1; j < s.seen.n; j++) {
-            double d = s.half[j] < 0.0 ? cone_to_disc(&c, s.x[j], s.y[j], r)
-                                       : cone_to_square(&c, s.x[j], s.y[j], s.half[j]);
+            double d = sc.half[j] < 0.0 ? cone_to_disc(&c, sc.x[j], sc.y[j], r)
+                                        : cone_to_square(&c, sc.x[j], sc.y[j], sc.half[j]);
             if (d <= c.range)
                 ck_assert_msg(in[j], "scene %d: candidate %d at %g dropped", t, j, d);
             kept += d <= c.range;
@@ -119,19 +121,15 @@ START_TEST(the_avx2_kernels_write_what_the_portable_ones_write)
     for (int t = 0; t < 2000; t++) {
         scene sc;
         scratch a, b;
-        random_scene(&sc, &rng);
-        scratch_init(&a);
-        scratch_init(&b);
+        random_scene(&sc, &rng, r);
+        scratch_init(&a, &sc);
+        scratch_init(&b, &sc);
         int self = t % 3 ? 0 : -1;
-        double na = sim_gather_portable(&a.seen, &sc.places, sc.nr, sc.nb, sc.rx[0], sc.ry[0],
-                                        r, self);
-        double nb = sim_gather_avx2(&b.seen, &sc.places, sc.nr, sc.nb, sc.rx[0], sc.ry[0], r,
-                                    self);
+        double na = sim_gather_portable(&a.seen, sc.nr + sc.nb, sc.x[0], sc.y[0], r, self);
+        double nb = sim_gather_avx2(&b.seen, sc.nr + sc.nb, sc.x[0], sc.y[0], r, self);
         ck_assert(na == nb);
         ck_assert_int_eq(a.seen.n, b.seen.n);
         size_t bytes = (size_t)sim_padded(a.seen.n) * sizeof(double);
-        ck_assert(!memcmp(a.x, b.x, bytes) && !memcmp(a.y, b.y, bytes));
-        ck_assert(!memcmp(a.half, b.half, bytes) && !memcmp(a.extent, b.extent, bytes));
         ck_assert(!memcmp(a.bound, b.bound, bytes));
         double top = 0.05 + neatm_rng_uniform(&rng), per_bin = SIM_SORT_BINS / top;
         sim_bins_portable(&a.seen, top, per_bin);
