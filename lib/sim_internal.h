@@ -7,6 +7,9 @@
 #include "sim_cone.h"
 #include "sim_grid.h"
 
+#include <stddef.h>
+#include <stdint.h>
+
 /* A robot's body, read by its neighbours' sensors and moves: kept to 32 bytes, two to a
  * cache line, which matters for large swarms. */
 typedef struct sim_robot {
@@ -41,6 +44,9 @@ typedef struct sim_sensor {
     double axis_x, axis_y;    /* unit cone axis */
     double e1_x, e1_y, e2_x, e2_y;
     double cos_half, range;
+    /* The same four directions as pairs for sim_robot_cone_to: dir[k] = (x, y) and
+     * perp[k] = (-y, x) of rim, axis, e1, e2 in turn. */
+    double dir[4][2], perp[4][2];
     int wide;                 /* half angle at least SIM_WIDE_HALF: scanned near to far when
                                * its body sorts (sim_sensors.c) */
 } sim_sensor;
@@ -55,24 +61,38 @@ typedef struct sim_sensor {
  * on its distance from any point of the robot's rim (INFINITY: never seen, e.g. the robot
  * itself), so that a cone whose best distance is below the bound can skip it. The arrays are
  * padded with never-seen candidates to a multiple of SIM_LANES, for the vector filter
- * (sim_kernels.h). order[] lists them near to far by bound (in bins), later_min[k] is the
- * smallest bound from order[k] on: a sorted scan stops where that exceeds its best.
- * passed[] is one cone's filtered candidates. */
+ * (sim_kernels.h). The near-to-far order is SIM_SORT_BINS bins of bound (sim_order), each
+ * a list: head[q] its first candidate, next[j] the one after j, -1 the end. Every bound of
+ * bin q is at least edge[q] (edge_reach: the reach they were worked out for), so that a
+ * sorted scan stops at the first bin whose edge exceeds its best. passed[] is one cone's
+ * filtered candidates as a bit set: bit j % 64 of word j / 64 for candidate j. */
+#define SIM_SORT_BINS 32
 typedef struct sim_candidates {
     int n;
     double *x, *y, *half, *extent, *bound;
-    unsigned char *bin;
-    int *order;
-    double *later_min;
-    int *passed;
+    double *own_x, *own_y, *own_half, *own_extent; /* the scratch x, y, half, extent point to
+                                                    * when they are not the world's places */
+    int *bin;                 /* each candidate's bin (sim_kernels.h sim_bins_*) */
+    int *next;
+    int head[SIM_SORT_BINS];
+    double edge[SIM_SORT_BINS], edge_reach;
+    uint64_t *passed;
 } sim_candidates;
 
-/* Where every robot and block is, as arrays beside robots[] and blocks[], kept up to date
- * wherever something moves (sim_world.c place_robot, place_block): the sensing pass of a
- * robot that scans every object reads them in order, several at a time. */
+/* The words of a bit set of n candidates. */
+static inline int sim_words(int n)
+{
+    return (n + 63) / 64;
+}
+
+/* Every robot and block as a sensing candidate, kept up to date wherever something moves
+ * (sim_world.c place_robot, place_block): robot i at i, block k at n_robots + k, padded with
+ * never-seen ones to a multiple of SIM_LANES (sim_kernels.h). A robot that scans every object
+ * reads them as they are (its candidates' x, y, half and extent point here): its gather only
+ * works out the bounds. */
 typedef struct sim_places {
-    double *rx, *ry;          /* robot centres */
-    double *bx, *by, *bhalf;  /* block centres and half sides */
+    double *x, *y, *half, *extent; /* as sim_candidates' */
+    int cap;
 } sim_places;
 
 /* One body of the team, with its sensors' trigonometry done once. */
@@ -151,14 +171,44 @@ static inline cone sim_robot_cone(const sim_robot *me, const sim_sensor *ss, dou
     return c;
 }
 
+/* sim_robot_cone written to *c two coordinates at a time: (x, y) = h_x (dx, dy) +
+ * h_y (-dy, dx) is, lane by lane, the same sums of the same products (a - b as a + (-b),
+ * exact; a sum's order swapped, exact), so every field holds what sim_robot_cone gives.
+ * For cones that are passed on in memory. */
+static inline void sim_robot_cone_to(const sim_robot *me, const sim_sensor *ss, double radius,
+                                     cone *c)
+{
+    const sim_v2 hx = {me->hx, me->hx}, hy = {me->hy, me->hy};
+    sim_v2 v[4];
+    for (int k = 0; k < 4; k++) {
+        sim_v2 d, p;
+        __builtin_memcpy(&d, ss->dir[k], sizeof d);
+        __builtin_memcpy(&p, ss->perp[k], sizeof p);
+        v[k] = hx * d + hy * p;
+    }
+    const sim_v2 centre = {me->x, me->y}, r = {radius, radius};
+    v[0] = centre + r * v[0];
+    _Static_assert(offsetof(cone, e2y) - offsetof(cone, ax) == 7 * sizeof(double),
+                   "cone: ax .. e2y contiguous");
+    __builtin_memcpy(&c->ax, v, sizeof v);
+    c->cos_half = ss->cos_half;
+    c->range = ss->range;
+}
+
 /* Sensor values of robot i given the objects near it (a superset of what it sees), or, with
  * NULL lists, every object of the world. Uses the world's `seen` scratch only. */
 void sim_sense(neatm_world *w, int i, const grid_entry *robots, int n_robots,
                const grid_entry *blocks, int n_blocks, double *values);
 /* Whether the cone filter may use AVX2: the CPU has it and NEATM_NO_SIMD is not set. */
 int sim_use_vector(void);
-/* Sizes the scratch arrays for the objects in the world. */
-void sim_reserve_scratch(neatm_world *w);
+/* Sizes the scratch arrays for the objects in the world: sim_reserve_scratch checks, inline
+ * (it runs twice a robot-step), sim_grow_scratch grows them. */
+void sim_grow_scratch(neatm_world *w);
+static inline void sim_reserve_scratch(neatm_world *w)
+{
+    if (w->scratch_robots < w->n_robots || w->scratch_blocks < w->n_blocks || !w->near_robots)
+        sim_grow_scratch(w);
+}
 /* Fills the world's scratch lists with what is near (x, y) within radius. */
 void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks);
 

@@ -6,50 +6,57 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* A square's bounding radius (sim_cone.h cone_to_square rejects with the same value). */
-#define SQRT2 1.4142135623730951
-
-double sim_gather_portable(sim_candidates *seen, const sim_places *places, int nr, int nb,
-                           double mx, double my, double r, int self)
+double sim_gather_portable(sim_candidates *seen, int n, double mx, double my, double r,
+                           int self)
 {
-    int n = nr + nb;
+    const double *x = seen->x, *y = seen->y, *extent = seen->extent;
+    double *bound = seen->bound;
     for (int j = 0; j < n; j++) {
-        int robot = j < nr;
-        double x = robot ? places->rx[j] : places->bx[j - nr];
-        double y = robot ? places->ry[j] : places->by[j - nr];
-        double half = robot ? -1.0 : places->bhalf[j - nr];
-        double extent = robot ? r : SQRT2 * half;
-        double dx = x - mx, dy = y - my;
-        seen->x[j] = x;
-        seen->y[j] = y;
-        seen->half[j] = half;
-        seen->extent[j] = extent;
-        seen->bound[j] = sqrt(dx * dx + dy * dy) - r - extent - BOUND_SLACK;
+        double dx = x[j] - mx, dy = y[j] - my;
+        bound[j] = sqrt(dx * dx + dy * dy) - r - extent[j] - BOUND_SLACK;
     }
     if (self >= 0)
-        seen->bound[self] = INFINITY;
+        bound[self] = INFINITY;
     double nearest = INFINITY;
     for (int j = 0; j < n; j++)
-        nearest = seen->bound[j] < nearest ? seen->bound[j] : nearest;
-    for (int j = n; j < sim_padded(n); j++) {
-        seen->x[j] = seen->y[j] = seen->extent[j] = 0.0;
-        seen->half[j] = -1.0;
-        seen->bound[j] = INFINITY;
-    }
+        nearest = bound[j] < nearest ? bound[j] : nearest;
+    for (int j = n; j < sim_padded(n); j++)
+        bound[j] = INFINITY;
     seen->n = n;
     return nearest;
 }
 
-int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit, int *passed)
+int sim_filter_portable(const sim_candidates *seen, const cone *c, double limit,
+                        uint64_t *passed)
 {
+    const int n = seen->n;
     int m = 0;
-    for (int j = 0; j < seen->n; j++) {
-        double dx = seen->x[j] - c->ax, dy = seen->y[j] - c->ay, e = -seen->extent[j];
-        passed[m] = j; /* kept by advancing the count: no branch */
-        m += (seen->bound[j] <= limit) & (dx * -c->e1y + dy * c->e1x >= e) &
-             (dx * c->e2y - dy * c->e2x >= e);
+    for (int w = 0; w < sim_words(n); w++) {
+        uint64_t bits = 0;
+        for (int j = 64 * w; j < n && j < 64 * w + 64; j++) {
+            double dx = seen->x[j] - c->ax, dy = seen->y[j] - c->ay, e = -seen->extent[j];
+            uint64_t in = (seen->bound[j] <= limit) & (dx * -c->e1y + dy * c->e1x >= e) &
+                          (dx * c->e2y - dy * c->e2x >= e); /* no branch */
+            bits |= in << (j % 64);
+        }
+        passed[w] = bits;
+        m += __builtin_popcountll(bits);
     }
     return m;
+}
+
+void sim_bins_portable(sim_candidates *seen, double top, double per_bin)
+{
+    const double *bound = seen->bound;
+    int *bin = seen->bin;
+    const int n = sim_padded(seen->n);
+    for (int k = 0; k < n; k++) {
+        double b = bound[k];
+        double c = b > 0.0 ? b : 0.0;
+        c = c < top ? c : top;
+        int q = (int)(c * per_bin);
+        bin[k] = q < SIM_SORT_BINS - 1 ? q : SIM_SORT_BINS - 1;
+    }
 }
 
 int sim_use_vector(void)

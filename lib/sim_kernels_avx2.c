@@ -7,68 +7,28 @@
 #include <immintrin.h>
 #include <math.h>
 
-#define SQRT2 1.4142135623730951
-
-/* Four objects from (x, y) with extents e, as candidates of the robot at (mx, my): written
- * at j, their bound returned. */
-static __m256d put4(sim_candidates *seen, int j, __m256d x, __m256d y, __m256d half,
-                    __m256d e, __m256d mx, __m256d my, __m256d r)
+double sim_gather_avx2(sim_candidates *seen, int n, double mx, double my, double r, int self)
 {
-    __m256d dx = _mm256_sub_pd(x, mx), dy = _mm256_sub_pd(y, my);
-    __m256d d = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
-    __m256d bound = _mm256_sub_pd(_mm256_sub_pd(_mm256_sub_pd(d, r), e),
-                                  _mm256_set1_pd(BOUND_SLACK));
-    _mm256_storeu_pd(seen->x + j, x);
-    _mm256_storeu_pd(seen->y + j, y);
-    _mm256_storeu_pd(seen->half + j, half);
-    _mm256_storeu_pd(seen->extent + j, e);
-    _mm256_storeu_pd(seen->bound + j, bound);
-    return bound;
-}
-
-double sim_gather_avx2(sim_candidates *seen, const sim_places *places, int nr, int nb,
-                       double mx, double my, double r, int self)
-{
+    /* The portable expression lane by lane: sqrt(dx * dx + dy * dy) - r - extent - slack. */
     const __m256d vmx = _mm256_set1_pd(mx), vmy = _mm256_set1_pd(my), vr = _mm256_set1_pd(r);
-    const __m256d robot = _mm256_set1_pd(-1.0), sqrt2 = _mm256_set1_pd(SQRT2);
-    int j = 0;
-    /* Whole groups of four robots, then of four blocks; the rest one at a time, below. */
-    for (; j + SIM_LANES <= nr; j += SIM_LANES)
-        put4(seen, j, _mm256_loadu_pd(places->rx + j), _mm256_loadu_pd(places->ry + j), robot,
-             vr, vmx, vmy, vr);
-    for (; j < nr; j++) {
-        double dx = places->rx[j] - mx, dy = places->ry[j] - my;
-        seen->x[j] = places->rx[j];
-        seen->y[j] = places->ry[j];
-        seen->half[j] = -1.0;
-        seen->extent[j] = r;
-        seen->bound[j] = sqrt(dx * dx + dy * dy) - r - r - BOUND_SLACK;
+    const __m256d slack = _mm256_set1_pd(BOUND_SLACK);
+    const double *x = seen->x, *y = seen->y, *extent = seen->extent;
+    double *bound = seen->bound;
+    for (int j = 0; j < n; j += SIM_LANES) { /* whole groups: the padding is there */
+        __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + j), vmx);
+        __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + j), vmy);
+        __m256d d = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+        __m256d b = _mm256_sub_pd(_mm256_sub_pd(_mm256_sub_pd(d, vr), _mm256_loadu_pd(extent + j)),
+                                  slack);
+        _mm256_storeu_pd(bound + j, b);
     }
-    int k = 0;
-    for (; k + SIM_LANES <= nb; k += SIM_LANES, j += SIM_LANES) {
-        __m256d half = _mm256_loadu_pd(places->bhalf + k);
-        put4(seen, j, _mm256_loadu_pd(places->bx + k), _mm256_loadu_pd(places->by + k), half,
-             _mm256_mul_pd(sqrt2, half), vmx, vmy, vr);
-    }
-    for (; k < nb; k++, j++) {
-        double dx = places->bx[k] - mx, dy = places->by[k] - my, half = places->bhalf[k];
-        seen->x[j] = places->bx[k];
-        seen->y[j] = places->by[k];
-        seen->half[j] = half;
-        seen->extent[j] = SQRT2 * half;
-        seen->bound[j] = sqrt(dx * dx + dy * dy) - r - seen->extent[j] - BOUND_SLACK;
-    }
-    int n = nr + nb;
-    for (; j < sim_padded(n); j++) {
-        seen->x[j] = seen->y[j] = seen->extent[j] = 0.0;
-        seen->half[j] = -1.0;
-        seen->bound[j] = INFINITY;
-    }
+    for (int j = n; j < sim_padded(n); j++)
+        bound[j] = INFINITY;
     if (self >= 0)
-        seen->bound[self] = INFINITY;
+        bound[self] = INFINITY;
     __m256d least = _mm256_set1_pd(INFINITY);
-    for (j = 0; j < n; j += SIM_LANES)
-        least = _mm256_min_pd(least, _mm256_loadu_pd(seen->bound + j));
+    for (int j = 0; j < n; j += SIM_LANES)
+        least = _mm256_min_pd(least, _mm256_loadu_pd(bound + j));
     double lanes[SIM_LANES];
     _mm256_storeu_pd(lanes, least);
     double nearest = lanes[0];
@@ -78,14 +38,7 @@ double sim_gather_avx2(sim_candidates *seen, const sim_places *places, int nr, i
     return nearest;
 }
 
-/* For each 4-bit mask of passing lanes, the lanes that pass, packed to the front. */
-static const int packed[16][4] = {
-    {0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
-    {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
-    {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3},
-};
-
-int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, int *passed)
+int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, uint64_t *passed)
 {
     /* The portable filter's expressions lane by lane: dx * -e1y + dy * e1x >= -extent and
      * dx * e2y - dy * e2x >= -extent. */
@@ -93,20 +46,45 @@ int sim_filter_avx2(const sim_candidates *seen, const cone *c, double limit, int
     const __m256d n1x = _mm256_set1_pd(-c->e1y), n1y = _mm256_set1_pd(c->e1x);
     const __m256d e2y = _mm256_set1_pd(c->e2y), e2x = _mm256_set1_pd(c->e2x);
     const __m256d lim = _mm256_set1_pd(limit), sign = _mm256_set1_pd(-0.0);
+    /* The arrays in locals: the stores to passed[] would otherwise make the compiler load
+     * seen's pointers again for every group. */
+    const double *x = seen->x, *y = seen->y, *extent = seen->extent, *bound = seen->bound;
+    const int n = seen->n;
     int m = 0;
-    for (int j = 0; j < seen->n; j += SIM_LANES) {
-        __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(seen->x + j), ax);
-        __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(seen->y + j), ay);
-        __m256d e = _mm256_xor_pd(_mm256_loadu_pd(seen->extent + j), sign);
-        __m256d s1 = _mm256_add_pd(_mm256_mul_pd(dx, n1x), _mm256_mul_pd(dy, n1y));
-        __m256d s2 = _mm256_sub_pd(_mm256_mul_pd(dx, e2y), _mm256_mul_pd(dy, e2x));
-        __m256d near = _mm256_cmp_pd(_mm256_loadu_pd(seen->bound + j), lim, _CMP_LE_OQ);
-        __m256d in = _mm256_and_pd(near, _mm256_and_pd(_mm256_cmp_pd(s1, e, _CMP_GE_OQ),
-                                                       _mm256_cmp_pd(s2, e, _CMP_GE_OQ)));
-        int mask = _mm256_movemask_pd(in);
-        __m128i lanes = _mm_loadu_si128((const __m128i *)packed[mask]);
-        _mm_storeu_si128((__m128i *)(passed + m), _mm_add_epi32(lanes, _mm_set1_epi32(j)));
-        m += __builtin_popcount((unsigned)mask);
+    for (int w = 0; w < sim_words(n); w++) {
+        /* Whole groups up to the padded count: the padding never passes. */
+        int end = 64 * w + 64 < n ? 64 * w + 64 : n;
+        uint64_t bits = 0;
+        for (int j = 64 * w; j < end; j += SIM_LANES) {
+            __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + j), ax);
+            __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + j), ay);
+            __m256d e = _mm256_xor_pd(_mm256_loadu_pd(extent + j), sign);
+            __m256d s1 = _mm256_add_pd(_mm256_mul_pd(dx, n1x), _mm256_mul_pd(dy, n1y));
+            __m256d s2 = _mm256_sub_pd(_mm256_mul_pd(dx, e2y), _mm256_mul_pd(dy, e2x));
+            __m256d near = _mm256_cmp_pd(_mm256_loadu_pd(bound + j), lim, _CMP_LE_OQ);
+            __m256d in = _mm256_and_pd(near, _mm256_and_pd(_mm256_cmp_pd(s1, e, _CMP_GE_OQ),
+                                                           _mm256_cmp_pd(s2, e, _CMP_GE_OQ)));
+            bits |= (uint64_t)_mm256_movemask_pd(in) << (j % 64);
+        }
+        passed[w] = bits;
+        m += __builtin_popcountll(bits);
     }
     return m;
+}
+
+void sim_bins_avx2(sim_candidates *seen, double top, double per_bin)
+{
+    /* The portable expressions lane by lane: max_pd(b, 0) is b > 0 ? b : 0, min_pd(c, top)
+     * is c < top ? c : top, cvttpd truncates as (int) does. */
+    const __m256d zero = _mm256_setzero_pd(), vtop = _mm256_set1_pd(top);
+    const __m256d vper = _mm256_set1_pd(per_bin);
+    const __m128i last = _mm_set1_epi32(SIM_SORT_BINS - 1);
+    const double *bound = seen->bound;
+    int *bin = seen->bin;
+    const int n = seen->n;
+    for (int k = 0; k < n; k += SIM_LANES) {
+        __m256d c = _mm256_min_pd(_mm256_max_pd(_mm256_loadu_pd(bound + k), zero), vtop);
+        __m128i q = _mm256_cvttpd_epi32(_mm256_mul_pd(c, vper));
+        _mm_storeu_si128((__m128i *)(bin + k), _mm_min_epi32(q, last));
+    }
 }
