@@ -87,9 +87,6 @@ int innovations_split(neatm_innovations *t, int64_t conn_innov, int *node, int64
     return 0;
 }
 
-/* Below this many connection genes, add-node prefers old links (see neat_mutate_add_node). */
-#define SPLIT_OLD_GENES_BELOW 15
-
 static double clamp_weight(const neatm_neat_def *def, double w)
 {
     return w < def->weight_min ? def->weight_min : w > def->weight_max ? def->weight_max : w;
@@ -142,12 +139,11 @@ static int splittable(const neatm_genome *g, int c)
 int neat_mutate_add_node(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                          neatm_genome *g)
 {
-    (void)def;
     int c = 0;
-    if (g->n_conns < SPLIT_OLD_GENES_BELOW) {
+    if (g->n_conns < def->split_old_below) {
         /* Small genomes split their oldest links first, each taken with p 0.7 in innovation
-         * order, as in NEAT's own code: it avoids chains of splits of the newest link. On the
-         * XOR benchmark it cuts the evaluations needed by about a fifth. */
+         * order, as in NEAT's earlier code (1.2.1 keeps it under `if (false)` and picks
+         * uniformly): it avoids chains of splits of the newest link (docs/model.md 6.16). */
         while (c < g->n_conns && (!splittable(g, c) || neatm_rng_chance(rng, 0.3)))
             c++;
         if (c == g->n_conns)
@@ -305,9 +301,9 @@ void neat_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng
      * new structure is tried with the weights that made its parent good. */
     int structural = 0;
     if (neatm_rng_chance(rng, def->add_node))
-        structural = neat_mutate_add_node(def, t, rng, g);
+        structural = neat_mutate_add_node(def, t, rng, g) || !def->weights_after_failed_structure;
     else if (neatm_rng_chance(rng, def->add_link))
-        structural = neat_mutate_add_link(def, t, rng, g);
+        structural = neat_mutate_add_link(def, t, rng, g) || !def->weights_after_failed_structure;
     if (def->remove_link > 0.0 && neatm_rng_chance(rng, def->remove_link))
         structural |= neat_mutate_remove_link(def, rng, g);
     if (def->weight_mutation_scope == NEATM_WEIGHT_SCOPE_GENE)
@@ -443,6 +439,9 @@ void neat_crossover(const neatm_neat_def *def, neatm_rng *rng, const neatm_genom
     else
         a_fitter = neatm_rng_chance(rng, 0.5);
     const neatm_genome *fit = a_fitter ? a : b, *other = a_fitter ? b : a;
+    /* NEAT's code averages the matching weights in some crossovers (mate_multipoint_avg);
+     * drawn only when asked for, so other specs keep their random streams. */
+    int average = def->crossover_average > 0.0 && neatm_rng_chance(rng, def->crossover_average);
 
     /* The child has the fitter parent's structure; matching genes take either parent's
      * weight, so only weights and enabled flags can differ from it. */
@@ -453,7 +452,9 @@ void neat_crossover(const neatm_neat_def *def, neatm_rng *rng, const neatm_genom
             j++;
         if (j >= other->n_conns || other->innov[j] != child->innov[i])
             continue;
-        if (!child->frozen[i] && neatm_rng_chance(rng, 0.5))
+        if (average && !child->frozen[i])
+            child->weight[i] = 0.5 * (child->weight[i] + other->weight[j]);
+        else if (!child->frozen[i] && neatm_rng_chance(rng, 0.5))
             child->weight[i] = other->weight[j];
         if (!fit->enabled[i] || !other->enabled[j])
             child->enabled[i] = !neatm_rng_chance(rng, def->disable_inherit);

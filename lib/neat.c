@@ -53,6 +53,10 @@ neatm_neat_def neatm_default_neat_def(void)
     d.weight_proportion = 0.02;
     d.slope = 4.9;
     d.morph = neatm_default_morph_def();
+    d.weights_after_failed_structure = 1;
+    d.bias_value = 1.0;
+    d.split_old_below = 15;
+    d.compat_adjust = 0.3;
     return d;
 }
 
@@ -130,7 +134,7 @@ static void speciate(neatm_population *pop)
         int found = -1;
         for (int s = 0; s < pop->n_species && found < 0; s++)
             if (neatm_compatibility(&pop->def, g, pop->species[s].representative) <
-                pop->def.compat_threshold)
+                pop->compat_threshold)
                 found = s;
         if (found < 0) {
             add_species(pop, g);
@@ -146,8 +150,12 @@ static void speciate(neatm_population *pop)
             free_species(sp);
             continue;
         }
-        int pick = sp->members[neatm_rng_below(&pop->rng, (uint32_t)sp->n_members)];
-        neatm_genome_copy(sp->representative, pop->genomes[pick]);
+        /* NEAT's code keeps the representative its species had (its last champion, set in
+         * reproduce, or its founder) and draws nothing. */
+        if (!pop->def.representative_champion) {
+            int pick = sp->members[neatm_rng_below(&pop->rng, (uint32_t)sp->n_members)];
+            neatm_genome_copy(sp->representative, pop->genomes[pick]);
+        }
         pop->species[kept++] = *sp;
     }
     pop->n_species = kept;
@@ -222,6 +230,10 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
     if (def->variation != NEATM_VARIATION_INDEPENDENT &&
         def->variation != NEATM_VARIATION_ONE_OPERATOR)
         return neatm_error(err, err_size, "unknown variation %d", (int)def->variation);
+    if (def->solution_candidate != NEATM_CANDIDATE_BEST &&
+        def->solution_candidate != NEATM_CANDIDATE_SPECIES)
+        return neatm_error(err, err_size, "unknown solution_candidate %d",
+                           (int)def->solution_candidate);
     if (def->weight_mutation_scope != NEATM_WEIGHT_SCOPE_CHILD &&
         def->weight_mutation_scope != NEATM_WEIGHT_SCOPE_GENE)
         return neatm_error(err, err_size, "unknown weight_mutation_scope %d",
@@ -242,7 +254,8 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
                        {"rate_add_node", def->rate_add_node},
                        {"rate_add_link", def->rate_add_link},
                        {"rate_remove_link", def->rate_remove_link},
-                       {"weight_proportion", def->weight_proportion}};
+                       {"weight_proportion", def->weight_proportion},
+                       {"crossover_average", def->crossover_average}};
     neat_named_value v[] = {{"bias_weight", def->bias_weight},
                        {"weight_init", def->weight_init.a},
                        {"weight_init", def->weight_init.b},
@@ -252,7 +265,9 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
                        {"compat_threshold", def->compat_threshold},
                        {"weight_perturb_dist", def->weight_perturb_dist.a},
                        {"weight_perturb_dist", def->weight_perturb_dist.b},
-                       {"slope", def->slope}};
+                       {"slope", def->slope},
+                       {"bias_value", def->bias_value},
+                       {"compat_adjust", def->compat_adjust}};
     if (neat_check_probabilities(p, COUNT(p), err, err_size) ||
         neat_check_finite(v, COUNT(v), err, err_size))
         return -1;
@@ -288,6 +303,7 @@ neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t se
         neat_extensions_start(def, &pop->rng, pop->genomes[i]);
     }
     pop->champion = neatm_genome_create();
+    pop->compat_threshold = def->compat_threshold;
     speciate(pop);
     return pop;
 }
@@ -339,6 +355,7 @@ static void evaluate_job(void *ctx, int k)
     neatm_network *net =
         pop->def.recurrent ? neatm_network_compile_recurrent(pop->genomes[gi], pop->def.slope)
                            : neatm_network_compile(pop->genomes[gi], pop->def.slope);
+    net->bias = pop->def.bias_value;
     e->results[k] = e->fn(e->ctx, net, pop->genomes[gi], &trial);
     memcpy(e->values + (size_t)k * NEATM_TASK_VALUES, trial.values, sizeof trial.values);
     neatm_network_destroy(net);
@@ -544,7 +561,10 @@ static void breed_species(neatm_population *pop, int s, int *slot)
     const neatm_neat_def *def = &pop->def;
     species *sp = &pop->species[s];
     int made = 0;
-    if (sp->offspring > 0 && sp->n_members > def->elitism_min_size) {
+    /* NEAT's code keeps the champion of a species with more than 5 offspring; ours, of more
+     * than 5 members (docs/model.md 6.12). */
+    int size = def->elitism_by_offspring ? sp->offspring : sp->n_members;
+    if (sp->offspring > 0 && size > def->elitism_min_size) {
         neatm_genome_copy(pop->next[(*slot)++], pop->genomes[sp->members[0]]);
         made++;
     }
@@ -557,9 +577,30 @@ static void breed_species(neatm_population *pop, int s, int *slot)
     }
 }
 
+/* NEAT's code, commented out in Population::epoch and used by rtNEAT, SharpNEAT and MultiNEAT:
+ * the threshold steps towards the target number of species, never below 0.3 (6.9). */
+static void adjust_threshold(neatm_population *pop)
+{
+    const neatm_neat_def *def = &pop->def;
+    if (def->species_target <= 0 || pop->generation < 1)
+        return;
+    if (pop->n_species < def->species_target)
+        pop->compat_threshold -= def->compat_adjust;
+    else if (pop->n_species > def->species_target)
+        pop->compat_threshold += def->compat_adjust;
+    if (pop->compat_threshold < 0.3)
+        pop->compat_threshold = 0.3;
+}
+
 void neatm_population_reproduce(neatm_population *pop)
 {
+    adjust_threshold(pop);
     plan_offspring(pop);
+    /* NEAT's code speciates the children against each species' champion (docs/model.md 6.9):
+     * its members are sorted now, best first. */
+    for (int s = 0; pop->def.representative_champion && s < pop->n_species; s++)
+        neatm_genome_copy(pop->species[s].representative,
+                          pop->genomes[pop->species[s].members[0]]);
     innovations_new_generation(&pop->innovations);
     int slot = 0;
     for (int s = 0; s < pop->n_species; s++)
@@ -626,6 +667,53 @@ int neatm_population_best_index(const neatm_population *pop)
     return pop->best_index;
 }
 
+/* The fittest member of species s, ties to the lower index. */
+static int species_champion(const neatm_population *pop, const species *sp)
+{
+    int best = sp->members[0];
+    for (int m = 1; m < sp->n_members; m++) {
+        int i = sp->members[m];
+        double f = pop->genomes[i]->fitness, fb = pop->genomes[best]->fitness;
+        if (f > fb || (f == fb && i < best))
+            best = i;
+    }
+    return best;
+}
+
+/* NEAT's choice for the non-Markov pole test (experiments.cpp, pole2_epoch): species in order
+ * of their best fitness this generation; one whose best beat its best of earlier generations
+ * may be tried again; the champion of the first not yet tried (of the first, when all were)
+ * is tried, and its species marked. So each generation another species' champion is tried,
+ * not the same leading lineage again and again (docs/model.md 6.23). */
+int neatm_population_solution_candidate(neatm_population *pop)
+{
+    if (pop->def.solution_candidate == NEATM_CANDIDATE_BEST || pop->n_species == 0)
+        return pop->best_index;
+    int pick = -1, first = -1, pick_champ = 0, first_champ = 0;
+    for (int s = 0; s < pop->n_species; s++) {
+        species *sp = &pop->species[s];
+        int champ = species_champion(pop, sp);
+        double top = pop->genomes[champ]->fitness;
+        if (top > sp->best_fitness)
+            sp->checked = 0;
+        /* Ties in the order go to the lower species index. */
+        if (first < 0 || top > pop->genomes[first_champ]->fitness) {
+            first = s;
+            first_champ = champ;
+        }
+        if (!sp->checked && (pick < 0 || top > pop->genomes[pick_champ]->fitness)) {
+            pick = s;
+            pick_champ = champ;
+        }
+    }
+    if (pick < 0) {
+        pick = first;
+        pick_champ = first_champ;
+    }
+    pop->species[pick].checked = 1;
+    return pick_champ;
+}
+
 const neatm_genome *neatm_population_champion(const neatm_population *pop)
 {
     return pop->has_champion ? pop->champion : NULL;
@@ -635,17 +723,19 @@ const neatm_genome *neatm_population_champion(const neatm_population *pop)
  * a population read back continues bit for bit. */
 int neat_population_write(const neatm_population *pop, FILE *out)
 {
-    fprintf(out, "population 1\nseed %llu generation %d size %d\n",
+    fprintf(out, "population 2\nseed %llu generation %d size %d\n",
             (unsigned long long)pop->seed, pop->generation, pop->size);
     fprintf(out, "rng %016llx %016llx %016llx %016llx\n", (unsigned long long)pop->rng.s[0],
             (unsigned long long)pop->rng.s[1], (unsigned long long)pop->rng.s[2],
             (unsigned long long)pop->rng.s[3]);
     fprintf(out, "innovations %lld %d %d\n", (long long)pop->innovations.next_innov,
             pop->innovations.next_node, pop->innovations.next_ext_gene);
+    fprintf(out, "threshold %a\n", pop->compat_threshold);
     fprintf(out, "species %d %d\n", pop->n_species, pop->next_species_id);
     for (int s = 0; s < pop->n_species; s++) {
         const species *sp = &pop->species[s];
-        fprintf(out, "species-record %d %a %d\n", sp->id, sp->best_fitness, sp->last_improved);
+        fprintf(out, "species-record %d %a %d %d\n", sp->id, sp->best_fitness, sp->last_improved,
+                sp->checked);
         neatm_genome_write(sp->representative, out);
     }
     for (int i = 0; i < pop->size; i++) {
@@ -723,15 +813,21 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
     unsigned long long seed, r[4];
     long long next_innov;
     int generation, size, next_node, next_sensor, n_species, next_species_id, has_champion;
-    if (fscanf(in, " population 1 seed %llu generation %d size %d", &seed, &generation,
-               &size) != 3 ||
+    int version;
+    double threshold = def->compat_threshold;
+    /* Version 2 added the threshold (6.9) and each species' checked flag (6.23); version 1
+     * reads as the def's threshold and none checked. */
+    if (fscanf(in, " population %d seed %llu generation %d size %d", &version, &seed,
+               &generation, &size) != 4 || version < 1 || version > 2 ||
         fscanf(in, " rng %llx %llx %llx %llx", &r[0], &r[1], &r[2], &r[3]) != 4 ||
         fscanf(in, " innovations %lld %d %d", &next_innov, &next_node, &next_sensor) != 3 ||
+        (version >= 2 && fscanf(in, " threshold %la", &threshold) != 1) ||
         fscanf(in, " species %d %d ", &n_species, &next_species_id) != 2) {
         read_error(err, err_size, "population header is missing or malformed");
         return NULL;
     }
     if (size != def->population || generation < 0 || n_species < 1 || n_species > size ||
+        !(threshold >= 0.0 && threshold <= 1e9) ||
         next_innov < 0 || next_node < 0 || next_sensor < 0 || next_species_id < 0) {
         read_error(err, err_size, "population header does not fit the spec (size, counts)");
         return NULL;
@@ -750,6 +846,7 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
         free_species(&pop->species[s]);
     pop->n_species = 0;
     pop->generation = generation;
+    pop->compat_threshold = threshold;
     for (int k = 0; k < 4; k++)
         pop->rng.s[k] = (uint64_t)r[k];
     pop->innovations.next_innov = next_innov;
@@ -757,16 +854,18 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
     pop->innovations.next_ext_gene = next_sensor;
     pop->innovations.n = 0;
     for (int s = 0; s < n_species; s++) {
-        int id, last;
+        int id, last, checked = 0;
         double best;
-        if (fscanf(in, " species-record %d %la %d ", &id, &best, &last) != 3) {
+        if (fscanf(in, " species-record %d %la %d", &id, &best, &last) != 3 ||
+            (version >= 2 && fscanf(in, " %d", &checked) != 1) || fscanf(in, " ") != 0) {
             read_error(err, err_size, "species record is missing or malformed");
             goto bad;
         }
         /* Stagnation counts generation - last: both in range, so it cannot overflow. */
-        if (id < 0 || isnan(best) || last < 0 || last > generation) {
+        if (id < 0 || isnan(best) || last < 0 || last > generation || checked < 0 ||
+            checked > 1) {
             read_error(err, err_size, "species record does not fit the population (id, "
-                                      "fitness, or generation last improved)");
+                                      "fitness, generation last improved, or checked)");
             goto bad;
         }
         neatm_genome *rep = read_genome_part(def, in, "species representative", err, err_size);
@@ -777,6 +876,7 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
         sp->id = id;
         sp->best_fitness = best;
         sp->last_improved = last;
+        sp->checked = checked;
     }
     pop->next_species_id = next_species_id;
     for (int i = 0; i < size; i++) {

@@ -42,6 +42,7 @@ typedef struct species {
     int *members;              /* genome indices, sorted by fitness, best first */
     int n_members, cap_members;
     int offspring;
+    int checked;               /* its champion took the solution test (6.23) */
 } species;
 
 struct neatm_population {
@@ -58,6 +59,7 @@ struct neatm_population {
     neatm_genome *champion;
     int has_champion;
     int best_index;
+    double compat_threshold;   /* the def's, or where species_target has moved it (6.9) */
 };
 
 /* The start genome: bias id 0, inputs 1..n, outputs n+1..n+m. */

@@ -143,6 +143,7 @@ static neatm_network *compile(const neatm_genome *g, double slope, int recurrent
             net->output_slot[o++] = slot_of[i];
     net->value = neatm_xcalloc((size_t)net->n_slots, sizeof *net->value);
     net->slope = slope;
+    net->bias = 1.0;
     net->recurrent = recurrent;
     if (recurrent)
         net->next = neatm_xcalloc((size_t)(net->n_computed ? net->n_computed : 1),
@@ -189,7 +190,7 @@ int neatm_network_activate(neatm_network *net, const double *inputs, int n_input
     if (n_inputs != net->n_inputs || n_outputs != net->n_outputs)
         return -1;
     double *v = net->value;
-    v[0] = 1.0;
+    v[0] = net->bias;
     for (int i = 0; i < net->n_inputs; i++)
         v[1 + i] = inputs[i];
     int base = 1 + net->n_inputs;

@@ -82,6 +82,7 @@ static int passes_solution_test(const neatm_task *task, const neatm_neat_def *de
 {
     neatm_network *net = def->recurrent ? neatm_network_compile_recurrent(g, def->slope)
                                         : neatm_network_compile(g, def->slope);
+    net->bias = def->bias_value;
     int passed = task->solution_test(neatm_spec_params_const(spec), net, g);
     neatm_network_destroy(net);
     return passed;
@@ -252,6 +253,23 @@ static int is_key_line(const char *line, const char *const *keys)
     return 0;
 }
 
+/* Keys added after folders and checkpoints carried fingerprints (issue 25): at their
+ * defaults, which do what the code did before them, their lines are left out, so a run begun
+ * before they existed still resumes. */
+static const char *const later_keys[] = {
+    "  solution_candidate: best\n", "  crossover_average: 0\n",
+    "  weights_after_failed_structure: true\n", "  elitism_by_offspring: false\n",
+    "  representative_champion: false\n", "  bias_value: 1\n", "  split_old_below: 15\n",
+    "  species_target: 0\n", "  compat_adjust: 0.3\n", NULL};
+
+static int is_later_default(const char *line, size_t n)
+{
+    for (int k = 0; later_keys[k]; k++)
+        if (strlen(later_keys[k]) == n && strncmp(line, later_keys[k], n) == 0)
+            return 1;
+    return 0;
+}
+
 /* FNV-1a of the spec as neatm_spec_write puts it, without the (top-level) lines of the keys
  * that may change: what every checkpoint and run.txt carries, so that a folder's runs are
  * known to be of one experiment even without spec.resolved.yaml. */
@@ -270,7 +288,7 @@ uint64_t neatm_spec_fingerprint(const neatm_spec *spec)
     for (const char *line = text; *line;) {
         const char *end = strchr(line, '\n');
         size_t n = end ? (size_t)(end - line) + 1 : strlen(line);
-        if (!is_key_line(line, may_change))
+        if (!is_key_line(line, may_change) && !is_later_default(line, n))
             h = neatm_fnv1a(h, line, n);
         line += n;
     }
@@ -407,10 +425,14 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
             neatm_population_evaluate(pop, task->evaluate, (void *)neatm_spec_params_const(spec));
         int size = neatm_population_size(pop);
         for (int k = 0; k < roles; k++) {
-            const neatm_population *p = role_population(&st, pop, k);
+            neatm_population *p = role_population(&st, pop, k);
+            /* One genome a generation takes the solution test (docs/model.md 6.23). */
+            int candidate = task->solution_test && !rec->solved
+                                ? neatm_population_solution_candidate(p)
+                                : -1;
             for (int i = 0; i < size && !rec->solved; i++) {
                 const neatm_genome *g = neatm_population_genome(p, i);
-                if (task->solution_test ? i == neatm_population_best_index(p) &&
+                if (task->solution_test ? i == candidate &&
                                               passes_solution_test(task, &def, spec, g)
                                         : g->solved) {
                     rec->solved = 1;

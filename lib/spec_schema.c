@@ -18,6 +18,7 @@ static const char *const bias_names[] = {"evolvable", "fixed", NULL};
 static const char *const normalize_names[] = {"neat", "none", NULL};
 static const char *const variation_names[] = {"independent", "one_operator", NULL};
 static const char *const scope_names[] = {"child", "gene", NULL};
+static const char *const candidate_names[] = {"best", "species", NULL};
 
 #define AT(field) offsetof(neatm_spec, field)
 
@@ -176,6 +177,50 @@ static const spec_key schema[] = {
     {"neat.recurrent", SPEC_BOOL, AT(neat.recurrent), 0, 0, 0, 0, NULL,
      "links may form cycles (self-loops too), and a network keeps its state from one step to "
      "the next, reset between trials; false: feed-forward. Source: NEAT paper 5.2"},
+    {"neat.solution_candidate", SPEC_ENUM, AT(neat.solution_candidate), 0, 0, 0, 0,
+     candidate_names,
+     "which genome of a generation takes a task's solution test (pole_nonmarkov's): best: the "
+     "generation's best; species: the champion of the best species not tried since its best "
+     "last rose, so each generation another species' (docs/model.md 6.23). Source: best: ours; "
+     "species: NEAT's code (experiments.cpp, pole2_epoch)"},
+    {"neat.crossover_average", SPEC_DOUBLE, AT(neat.crossover_average), 0, 1, 0, 0, NULL,
+     "probability that a crossover gives each matching gene the mean of its parents' weights "
+     "instead of either parent's (docs/model.md 6.14). Source: NEAT's code "
+     "(mate_multipoint_avg_prob 0.4; 0: ours, as the paper describes crossover)"},
+    {"neat.weights_after_failed_structure", SPEC_BOOL, AT(neat.weights_after_failed_structure),
+     0, 0, 0, 0, NULL,
+     "true: a child whose add-node or add-link draw found nothing to add has its weights "
+     "mutated instead; false: it stays as it is, as in NEAT's code, where such a child is a "
+     "copy (docs/model.md 6.15). Source: true: ours; false: NEAT's code (Species::reproduce)"},
+    {"neat.elitism_by_offspring", SPEC_BOOL, AT(neat.elitism_by_offspring), 0, 0, 0, 0, NULL,
+     "false: a species of more than neat.elitism_min_size members keeps its champion; true: "
+     "one given more than that many offspring does, so a small species that breeds well keeps "
+     "it too (docs/model.md 6.12). Source: false: the NEAT paper's wording; true: NEAT's code "
+     "(Species::reproduce)"},
+    {"neat.representative_champion", SPEC_BOOL, AT(neat.representative_champion), 0, 0, 0, 0,
+     NULL,
+     "false: each species' representative, the genome the next generation is compared with, "
+     "is a random member; true: it is the species' champion of the generation that bred them "
+     "(a new species: its founder) (docs/model.md 6.9). Source: false: ours; true: NEAT's code "
+     "(Species::reproduce compares with the species' first, best, organism)"},
+    {"neat.bias_value", SPEC_DOUBLE, AT(neat.bias_value), -1e6, 1e6, 0, 0, NULL,
+     "the bias node's value, the input its links weigh (docs/model.md 6.5): with weights "
+     "drawn and perturbed on one scale, 0.5 halves the bias's steps against the other inputs'. "
+     "Source: 1: ours, and NEAT's for XOR; 0.5: NEAT's code for the pole tasks (experiments.cpp, "
+     "CartPole::evalNet)"},
+    {"neat.split_old_below", SPEC_INT, AT(neat.split_old_below), 0, MAX_THRESHOLD, 0, 0, NULL,
+     "add node in a genome of fewer links than this walks its links oldest first, taking each "
+     "with p 0.7; in larger ones (and with 0, in all) it splits a link drawn uniformly "
+     "(docs/model.md 6.16). Source: 15: NEAT's earlier code; 0: NEAT 1.2.1's "
+     "(Genome::mutate_add_node, the walk under if (false))"},
+    {"neat.species_target", SPEC_INT, AT(neat.species_target), 0, MAX_POPULATION, 0, 0, NULL,
+     "above 0: after each generation the compatibility threshold steps by neat.compat_adjust "
+     "towards this many species (down when fewer, up when more; never below 0.3); 0: it stays "
+     "neat.compat_threshold (docs/model.md 6.9). Source: NEAT's code (Population::epoch, "
+     "commented out there: target 4, step 0.3), as rtNEAT, SharpNEAT and MultiNEAT use it; 0: "
+     "the NEAT paper's experiments"},
+    {"neat.compat_adjust", SPEC_DOUBLE, AT(neat.compat_adjust), 0, 1e6, 0, 0, NULL,
+     "the threshold's step a generation under neat.species_target. Source: NEAT's code (0.3)"},
 };
 
 #define N_KEYS ((int)(sizeof schema / sizeof schema[0]))

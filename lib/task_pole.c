@@ -185,9 +185,10 @@ static int generalisation_score(neatm_network *net)
 }
 
 /* The solution test: 100,000 steps from the start state, then 200 of the 625 generalisation
- * starts. NEAT tries one champion a generation on it (from the best species not yet checked);
- * the runner tries each generation's best genome (solution_test). Any genome that balances
- * the 1000 steps would pass far sooner: docs/results/pole/README.md. */
+ * starts; it returns how many starts it held (0: failed), which analysis/pole_solutions.py
+ * reports. The runner tries one genome a generation on it, by neat.solution_candidate
+ * (docs/model.md 6.23; NEAT's: the champion of the best species not yet tried). Any genome
+ * that balances the 1000 steps would pass far sooner: docs/results/pole/README.md. */
 static int nonmarkov_solution_test(const void *params, neatm_network *net,
                                    const neatm_genome *g)
 {
@@ -198,7 +199,8 @@ static int nonmarkov_solution_test(const void *params, neatm_network *net,
     neatm_network_reset(net);
     if (pole_balance(net, 0, s, LONG_STEPS, NULL) < LONG_STEPS)
         return 0;
-    return generalisation_score(net) >= GENERALISATION_NEEDED;
+    int held = generalisation_score(net);
+    return held >= GENERALISATION_NEEDED ? held : 0;
 }
 
 double pole_damping_fitness(int steps, double jiggle)

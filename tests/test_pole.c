@@ -261,8 +261,9 @@ START_TEST(the_nonmarkov_solution_test_is_the_long_run_and_generalisation)
     neatm_eval e = task->evaluate(NULL, net, g, &trial);
     ck_assert(e.score == 1000 && !e.solved); /* the evaluation never decides */
     ck_assert_double_eq_tol(e.fitness, 0.10999, 1e-5);
-    /* Run after the evaluation: the test resets the network's memory itself. */
-    ck_assert(task->solution_test(NULL, net, g));
+    /* Run after the evaluation: the test resets the network's memory itself. It returns the
+     * starts held. */
+    ck_assert_int_eq(task->solution_test(NULL, net, g), 211);
     double s[POLE_STATE];
     int passed = 0;
     for (int k = 0; k < 625; k++) {

@@ -440,11 +440,11 @@ START_TEST(counters_that_would_overflow_are_refused)
                                       message),
                      NEATM_RUN_BAD_INPUT);
     ck_assert_msg(strstr(message, "evaluations") != NULL, "%s", message);
-    ck_assert_int_eq(resume_with_line("population 1", "innovations ",
+    ck_assert_int_eq(resume_with_line("population 2", "innovations ",
                                       "innovations 9223372036854775807 9 9", message),
                      NEATM_RUN_BAD_INPUT);
     ck_assert_msg(strstr(message, "innovation") != NULL, "%s", message);
-    ck_assert_int_eq(resume_with_line("population 1", "species-record ",
+    ck_assert_int_eq(resume_with_line("population 2", "species-record ",
                                       "species-record 0 0x1p+1000 -2147483648", message),
                      NEATM_RUN_BAD_INPUT);
     ck_assert_msg(strstr(message, "species") != NULL, "%s", message);
@@ -476,7 +476,7 @@ START_TEST(ids_at_the_end_of_their_range_do_not_overflow)
     snprintf(innov, sizeof innov, "innovations %lld 2147483646 %d", next_innov, next_sensor);
     snprintf(species, sizeof species, "species %d 2147483647", n_species);
     memset(edits, 0, sizeof edits);
-    edits[0][0] = edits[1][0] = "population 1";
+    edits[0][0] = edits[1][0] = "population 2";
     edits[0][1] = "innovations ";
     edits[0][2] = innov;
     edits[1][1] = "species ";

@@ -25,6 +25,12 @@ typedef enum neatm_variation {
     NEATM_VARIATION_ONE_OPERATOR = 1 /* exactly one operator, drawn by the rates (Encog's) */
 } neatm_variation;
 
+/* Which genome of a generation takes a task's solution test (docs/model.md 6.23). */
+typedef enum neatm_solution_candidate {
+    NEATM_CANDIDATE_BEST = 0,    /* the generation's best genome */
+    NEATM_CANDIDATE_SPECIES = 1  /* NEAT's: the champion of the best species not yet tried */
+} neatm_solution_candidate;
+
 /* What neat.weight_mutation is the probability of (docs/model.md 6.19). */
 typedef enum neatm_weight_scope {
     NEATM_WEIGHT_SCOPE_CHILD = 0, /* all of a child's weights at once, none after a structural
@@ -115,6 +121,20 @@ typedef struct neatm_neat_def {
     double slope;                /* sigmoid steepness */
     int recurrent;               /* links may form cycles; networks keep state (NEAT paper 5.2) */
     neatm_morph_def morph;       /* mode NONE unless a task has a body */
+    neatm_solution_candidate solution_candidate; /* who takes a task's solution test */
+    double crossover_average;    /* p a crossover averages matching weights (NEAT's code) */
+    int weights_after_failed_structure; /* 0: an add-node/link draw that adds nothing leaves
+                                  * the weights alone too (NEAT's code) */
+    int elitism_by_offspring;    /* 1: elitism_min_size counts a species' offspring, not its
+                                  * members (NEAT's code) */
+    int representative_champion; /* 1: a species' representative is its last champion, not a
+                                  * random member (NEAT's code) */
+    double bias_value;           /* the bias node's value (1; NEAT's code: 0.5) */
+    int split_old_below;         /* add-node walks the oldest links first in genomes of fewer
+                                  * links than this (15), else picks uniformly */
+    int species_target;          /* > 0: the threshold moves by compat_adjust a generation
+                                  * towards this many species (NEAT's code, commented out) */
+    double compat_adjust;
 } neatm_neat_def;
 
 NEATM_API neatm_neat_def neatm_default_neat_def(void);
@@ -185,16 +205,21 @@ NEATM_API int neatm_population_species_id(const neatm_population *pop, int s);
 NEATM_API const neatm_genome *neatm_population_genome(const neatm_population *pop, int index);
 /* Best genome of the current (evaluated) generation; ties go to the lower index. */
 NEATM_API int neatm_population_best_index(const neatm_population *pop);
+/* The genome of the evaluated generation that takes the task's solution test, by the def's
+ * solution_candidate (docs/model.md 6.23). Call it once a generation: under
+ * NEATM_CANDIDATE_SPECIES it marks the species it picks as tried. */
+NEATM_API int neatm_population_solution_candidate(neatm_population *pop);
 /* Best genome seen so far, over all evaluated generations. */
 NEATM_API const neatm_genome *neatm_population_champion(const neatm_population *pop);
 
-/* A population's whole state as text ("population 1": genomes, species, innovation counters,
+/* A population's whole state as text ("population 2": genomes, species, innovation counters,
  * random state, weights as C99 hex floats), taken after create or reproduce, before evaluate:
  * read back with the same def, it goes on bit for bit as this one would have. Returns 0, or
  * -1 on a write error. */
 NEATM_API int neatm_population_write(const neatm_population *pop, FILE *out);
-/* Reads what neatm_population_write wrote, checking it against def (its size, every genome
- * fitting def); NULL with the reason in err if it does not. */
+/* Reads what neatm_population_write wrote (or version 1, before issue 25), checking it
+ * against def (its size, every genome fitting def); NULL with the reason in err if it does
+ * not. */
 NEATM_API neatm_population *neatm_population_read(const neatm_neat_def *def, FILE *in,
                                                   char *err, size_t err_size);
 

@@ -21,6 +21,7 @@ typedef struct neatm_network {
     double slope;
     int recurrent;       /* compiled by neatm_network_compile_recurrent */
     double *next;        /* recurrent: the new values of a step, n_computed */
+    double bias;         /* the bias node's value: 1 from compile; a def's neat.bias_value */
 } neatm_network;
 
 /* Compile a genome's enabled connections. Sigmoid 1/(1+exp(-slope*x)) on hidden and output

@@ -81,11 +81,13 @@ typedef struct neatm_task {
     /* May be NULL: fields of its own in summary.json, each written as `  "key": value,\n`. */
     void (*summary_fields)(const void *params, const neatm_spec *spec, FILE *out);
 
-    /* May be NULL: the solution test, tried by the runner on each generation's best genome
-     * only (as NEAT tries one champion a generation on the double pole without velocities);
-     * when set, the evaluations' solved flags do not count, and a genome that passes is the
-     * run's solution. params is the task's parameter struct, net the genome's network,
-     * fresh. Returns non-zero if it passes. Called from the runner's thread only. */
+    /* May be NULL: the solution test, tried by the runner on one genome a generation (as NEAT
+     * tries one champion a generation on the double pole without velocities): the one
+     * neat.solution_candidate picks (docs/model.md 6.23); when set, the evaluations' solved
+     * flags do not count, and a genome that passes is the run's solution. params is the
+     * task's parameter struct, net the genome's network, fresh. Returns non-zero if it passes
+     * (a score if the task has one: pole_nonmarkov's starts held). Called from the runner's
+     * thread only. */
     int (*solution_test)(const void *params, neatm_network *net, const neatm_genome *g);
 
     /* May be NULL: re-evaluate a genome as the generation `generation` of the run with seed

@@ -65,6 +65,10 @@ class NeatDef(ctypes.Structure):
         ("rate_add_link", c_double), ("rate_remove_link", c_double),
         ("weight_proportion", c_double),
         ("slope", c_double), ("recurrent", c_int), ("morph", MorphDef),
+        ("solution_candidate", c_int), ("crossover_average", c_double),
+        ("weights_after_failed_structure", c_int), ("elitism_by_offspring", c_int),
+        ("representative_champion", c_int), ("bias_value", c_double),
+        ("split_old_below", c_int), ("species_target", c_int), ("compat_adjust", c_double),
     ]
 
 
@@ -176,7 +180,7 @@ class Network(ctypes.Structure):
         ("n_inputs", c_int), ("n_outputs", c_int), ("n_slots", c_int), ("n_computed", c_int),
         ("first_in", P(c_int)), ("in_slot", P(c_int)), ("in_weight", P(c_double)),
         ("output_slot", P(c_int)), ("value", P(c_double)), ("slope", c_double),
-        ("recurrent", c_int), ("next", P(c_double)),
+        ("recurrent", c_int), ("next", P(c_double)), ("bias", c_double),
     ]
 
 
