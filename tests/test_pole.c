@@ -322,9 +322,10 @@ START_TEST(a_short_markov_run_is_solved_and_stops)
 }
 END_TEST
 
-/* Run 8 of specs/pole_nonmarkov.spec (docs/results/pole/runs): its generation-4 best genome
- * passes the solution test, after 4,084 evaluations. The run stops there and that genome is
- * the run's champion, marked solved, though the evaluations never mark one. */
+/* Run 17 of specs/pole_nonmarkov.spec (docs/results/pole/runs): in generation 7 the genome
+ * NEAT's rule puts forward (neat.solution_candidate) passes the solution test, after 7,030
+ * evaluations, holding 203 of the 625 starts. The run stops there and that genome is the
+ * run's champion, marked solved, though the evaluations never mark one. */
 START_TEST(a_nonmarkov_solution_is_the_runs_champion)
 {
     char *dir = make_temp_dir();
@@ -332,25 +333,28 @@ START_TEST(a_nonmarkov_solution_is_the_runs_champion)
     neatm_spec spec;
     neatm_diag diag = {0};
     ck_assert_int_eq(neatm_spec_load(spec_path, NULL, 0, &spec, &diag), 0);
-    spec.runs = 9;
+    spec.runs = 18;
     spec.threads = 2;
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
     opt.only_method = "neat";
-    opt.only_run = 8;
+    opt.only_run = 17;
     ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
-    char *record_path = neatm_path_join(dir, "neat/run-08/run.txt");
+    char *record_path = neatm_path_join(dir, "neat/run-17/run.txt");
     char *record = read_text(record_path);
     ck_assert_ptr_nonnull(record);
-    ck_assert_ptr_nonnull(strstr(record, "\nsolved 1\nevaluations 4084\nsolve_generation 4\n"));
-    char *genome_path = neatm_path_join(dir, "neat/run-08/champion.genome");
+    ck_assert_ptr_nonnull(strstr(record, "\nsolved 1\nevaluations 7030\nsolve_generation 7\n"));
+    char *genome_path = neatm_path_join(dir, "neat/run-17/champion.genome");
     char err[256];
     neatm_genome *champion = neatm_genome_load(genome_path, err, sizeof err);
     ck_assert_msg(champion != NULL, "%s", err);
     ck_assert_int_eq(champion->solved, 1);
     neatm_network *net = neatm_network_compile_recurrent(champion, spec.neat.slope);
-    ck_assert(task_pole_nonmarkov()->solution_test(NULL, net, champion));
+    net->bias = spec.neat.bias_value; /* NEAT's 0.5 */
+    ck_assert_int_eq(task_pole_nonmarkov()->solution_test(NULL, net, champion), 203);
+    net->bias = 1.0; /* the same weights on our bias of 1: another network, no solution */
+    ck_assert_int_eq(task_pole_nonmarkov()->solution_test(NULL, net, champion), 0);
     neatm_network_destroy(net);
     neatm_genome_destroy(champion);
     free(genome_path);
