@@ -4,8 +4,11 @@ methods: [neat]
 runs: 50
 generations: 100
 seed: 1
-threads: 2
+threads: 1
 stop_when_solved: true
+stop_at_fitness: 0
+checkpoint_generations: 1
+checkpoint_seconds: 0
 neat:
   population: 1000
   initial_density: 1
@@ -22,54 +25,33 @@ neat:
   normalize_min_genes: 20
   stagnation: 15
   elitism_min_size: 5
-  survival_threshold: 0.2
+  survival_threshold: 0.4
   weight_mutation: 0.8
   weight_perturb: 0.9
-  weight_perturb_dist: uniform(-2.5, 2.5)
+  weight_perturb_dist: uniform(-1.8, 1.8)
   disable_inherit: 0.75
   mutation_only: 0.25
   mate_only: 0.2
   interspecies: 0.001
-  add_node: 0.03
+  add_node: 0.01
   add_link: 0.3
   remove_link: 0
+  weight_mutation_scope: child
+  variation: independent
+  rate_crossover: 0.5
+  rate_weights: 0.493
+  rate_add_node: 0.001
+  rate_add_link: 0.005
+  rate_remove_link: 0.001
+  weight_proportion: 0.02
   slope: 4.9
   recurrent: true
-epochs: 5
-sim:
-  robots: 20
-  small_blocks: 0
-  medium_blocks: 5
-  large_blocks: 10
-  steps: 10000
-  max_step: 0.0013
-  motion: differential
-  wheel_base: 0.003
-  robot_diameter: 0.004
-  grip_distance: 0.002
-  wait_for_help: -1
-  robots_in_zone: false
-  spatial_hash: true
-neatm:
-  initial_density: 0.5
-  position_mutation: 0.1
-  fov_range_mutation: 0.1
-  number_mutation: 0.1
-  position_dist: cauchy(0, 5)
-  fov_range_dist: cauchy(0, 5)
-  add_ir: 0.6
-  new_link_density: 0.1
-  ir_weight_sigma: 0.04
-  ultrasonic_weight_sigma: 0.2
-  start_ir: 1
-  start_ultrasonic: 1
-  max_sensors: 10
-  min_spacing: 0.1
-  fov_min: 0.01
-  fov_max: 3.141592653589793
-  range_min: 0.01
-  range_max: 1
-  c4: 0.4
-  c5: 0.1
-  c6: 0.25
-  c7: 0.25
+  solution_candidate: species
+  crossover_average: 0.4
+  weights_after_failed_structure: false
+  elitism_by_offspring: true
+  representative_champion: true
+  bias_value: 0.5
+  split_old_below: 15
+  species_target: 0
+  compat_adjust: 0.3
