@@ -10,7 +10,7 @@ stop_when_solved: true
 neat:
   population: 150           # NEAT paper 4.1
   initial_density: 1.0      # start fully connected, no hidden nodes (NEAT)
-  weight_init: uniform(-2, 2)     # our tuning on this benchmark (docs/xor.md)
+  weight_init: uniform(-1, 1)     # as NEAT's own code draws the start weights
   weight_min: -8            # NEAT's own code caps weights at +-8
   weight_max: 8
   bias: evolvable           # the bias is an ordinary input here
@@ -22,6 +22,17 @@ neat:
   stagnation: 15            # NEAT paper 4.1
   elitism_min_size: 5       # champion of each species over 5 members copied unchanged
   survival_threshold: 0.2   # NEAT's own code
+  # NEAT's code's reproduction (docs/model.md 6.9, 6.12, 6.14, 6.15): its test.ne averages 40%
+  # of crossovers; it keeps the champion of a species given over 5 offspring, compares children
+  # with each species' champion, and leaves a child whose add-link found nothing a copy.
+  crossover_average: 0.4
+  elitism_by_offspring: true
+  representative_champion: true
+  weights_after_failed_structure: false
+  # Ours: the threshold steps towards 10 species (NEAT's code has this, commented out). Over
+  # 300 runs (seeds 1-3) it takes the solutions from 2.62 to 2.29 hidden nodes on average
+  # (the NEAT paper: 2.35) for 4,492 evaluations (4,755); docs/results/pole/README.md, "XOR".
+  species_target: 10
   weight_mutation: 0.8      # NEAT paper 4.1
   weight_perturb: 0.9       # each weight perturbed with p 0.9, else replaced
   weight_perturb_dist: uniform(-6, 6)  # "uniformly perturbed" (NEAT 4.1); width our tuning

@@ -452,10 +452,9 @@ END_TEST
 
 START_TEST(new_keys_at_their_defaults_keep_old_fingerprints)
 {
-    /* specs/xor.spec's fingerprint before issue 25 added its keys: runs begun then resume. */
-    neatm_spec spec;
-    neatm_diag diag = {0};
-    ck_assert_int_eq(neatm_spec_load(SOURCE_ROOT "/specs/xor.spec", NULL, 0, &spec, &diag), 0);
+    /* The default spec's fingerprint before issue 25 added its keys (neatm 7c54f74, a spec of
+     * "task: xor"): runs begun then resume. */
+    neatm_spec spec = neatm_default_spec();
     ck_assert_uint_eq(neatm_spec_fingerprint(&spec), 0x24f4fa3e0ca393eeull);
     neatm_spec other = spec;
     other.neat.bias_value = 0.5;
@@ -466,7 +465,6 @@ START_TEST(new_keys_at_their_defaults_keep_old_fingerprints)
     other = spec;
     other.neat.species_target = 4;
     ck_assert_uint_ne(neatm_spec_fingerprint(&other), neatm_spec_fingerprint(&spec));
-    neatm_diag_free(&diag);
 }
 END_TEST
 
