@@ -29,9 +29,9 @@ neat:
   elitism_by_offspring: true
   representative_champion: true
   weights_after_failed_structure: false
-  # Ours: the threshold steps towards 10 species (NEAT's code has this, commented out). Over
-  # 300 runs (seeds 1-3) it takes the solutions from 2.62 to 2.29 hidden nodes on average
-  # (the NEAT paper: 2.35) for 4,492 evaluations (4,755); docs/results/pole/README.md, "XOR".
+  # Ours: the threshold steps towards 10 species (NEAT's code has this, commented out). With
+  # seed 1 it takes the solutions from 2.62 to 2.42 hidden nodes; over seeds 1-3 they have 2.29
+  # after 4,492 evaluations (the NEAT paper: 2.35 and 4,755); docs/results/pole/README.md, "XOR".
   species_target: 10
   weight_mutation: 0.8      # NEAT paper 4.1
   weight_perturb: 0.9       # each weight perturbed with p 0.9, else replaced
