@@ -1,4 +1,5 @@
 #include "helpers.h"
+#include "neat_internal.h"
 
 #include <ftw.h>
 #include <stdio.h>
@@ -106,4 +107,22 @@ neatm_spec tiny_gathering_spec(int population, int epochs, int steps)
     spec.neat.population = population;
     spec.neat.bias = NEATM_BIAS_FIXED;
     return spec;
+}
+
+neatm_neat_def small_def(void)
+{
+    neatm_neat_def def = neatm_default_neat_def();
+    def.n_inputs = 2;
+    def.n_outputs = 1;
+    return def;
+}
+
+char *population_text(const neatm_population *pop)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    ck_assert_int_eq(neat_population_write(pop, f), 0);
+    fclose(f);
+    return text;
 }

@@ -20,6 +20,10 @@ char *without_timing_columns(const char *csv);
 void write_text(const char *path, const char *text);
 /* A small gathering spec (both methods, 6 small and 2 medium blocks, short lifetimes). */
 neatm_spec tiny_gathering_spec(int population, int epochs, int steps);
+/* The default NEAT def with 2 inputs and 1 output. */
+neatm_neat_def small_def(void);
+/* The population's text (neat_population_write), newly allocated. */
+char *population_text(const neatm_population *pop);
 /* A genome: bias 0, inputs 1..n_in, outputs after; no connections. */
 neatm_genome *bare_genome(int n_in, int n_out);
 

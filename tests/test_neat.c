@@ -6,13 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static neatm_neat_def small_def(void)
-{
-    neatm_neat_def def = neatm_default_neat_def();
-    def.n_inputs = 2;
-    def.n_outputs = 1;
-    return def;
-}
 
 START_TEST(innovations_are_shared_within_a_generation)
 {
@@ -522,16 +515,6 @@ START_TEST(parents_come_from_the_top_of_their_species)
 }
 END_TEST
 
-/* The population's text, newly allocated. */
-static char *population_text(const neatm_population *pop)
-{
-    char *text = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&text, &len);
-    ck_assert_int_eq(neat_population_write(pop, f), 0);
-    fclose(f);
-    return text;
-}
 
 START_TEST(a_population_read_back_writes_the_same_text)
 {

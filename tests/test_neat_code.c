@@ -8,13 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static neatm_neat_def small_def(void)
-{
-    neatm_neat_def def = neatm_default_neat_def();
-    def.n_inputs = 2;
-    def.n_outputs = 1;
-    return def;
-}
 
 /* A def whose every start genome is a species of its own: weights differ, and c3 is huge. */
 static neatm_neat_def singleton_def(int population)
@@ -85,15 +78,6 @@ START_TEST(solution_candidates_go_through_the_species_best_first)
 }
 END_TEST
 
-static char *population_text(const neatm_population *pop)
-{
-    char *text = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&text, &len);
-    ck_assert_int_eq(neat_population_write(pop, f), 0);
-    fclose(f);
-    return text;
-}
 
 static neatm_population *read_population(const neatm_neat_def *def, const char *text)
 {
