@@ -57,6 +57,7 @@ neatm_neat_def neatm_default_neat_def(void)
     d.bias_value = 1.0;
     d.split_old_below = 15;
     d.compat_adjust = 0.3;
+    d.reevaluate_elites = 1;
     return d;
 }
 
@@ -255,7 +256,8 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
                        {"rate_add_link", def->rate_add_link},
                        {"rate_remove_link", def->rate_remove_link},
                        {"weight_proportion", def->weight_proportion},
-                       {"crossover_average", def->crossover_average}};
+                       {"crossover_average", def->crossover_average},
+                       {"elite_share", def->elite_share}};
     neat_named_value v[] = {{"bias_weight", def->bias_weight},
                        {"weight_init", def->weight_init.a},
                        {"weight_init", def->weight_init.b},
@@ -294,6 +296,8 @@ neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t se
     pop->genomes = neatm_xcalloc((size_t)pop->size, sizeof *pop->genomes);
     pop->next = neatm_xcalloc((size_t)pop->size, sizeof *pop->next);
     pop->species_of = neatm_xcalloc((size_t)pop->size, sizeof *pop->species_of);
+    pop->kept = neatm_xcalloc((size_t)pop->size, sizeof *pop->kept);
+    pop->kept_next = neatm_xcalloc((size_t)pop->size, sizeof *pop->kept_next);
     innovations_init(&pop->innovations, def->n_inputs + def->n_outputs + 1);
     pop->innovations.next_ext_gene = def->n_inputs; /* past the start genes' ids */
     for (int i = 0; i < pop->size; i++) {
@@ -322,17 +326,21 @@ void neatm_population_destroy(neatm_population *pop)
     free(pop->genomes);
     free(pop->next);
     free(pop->species_of);
+    free(pop->kept);
+    free(pop->kept_next);
     innovations_free(&pop->innovations);
     neatm_genome_destroy(pop->champion);
     free(pop);
 }
 
-/* One generation's evaluation: job k is trial k % trials of genome k / trials. */
+/* One generation's evaluation: job k is trial k % trials of genome index[k / trials], the
+ * genomes to evaluate in index order. */
 typedef struct evaluation {
     neatm_population *pop;
     neatm_evaluate_fn fn;
     void *ctx;
     int trials;
+    const int *index;
     neatm_eval *results;
     double *values;              /* NEATM_TASK_VALUES per job: the task's own measures */
 } evaluation;
@@ -343,7 +351,7 @@ static void evaluate_job(void *ctx, int k)
 {
     const evaluation *e = ctx;
     const neatm_population *pop = e->pop;
-    int gi = k / e->trials;
+    int gi = e->index[k / e->trials];
     neatm_trial trial;
     trial.run_seed = pop->seed;
     trial.generation = pop->generation;
@@ -364,23 +372,30 @@ static void evaluate_job(void *ctx, int k)
 void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void *ctx)
 {
     int trials = pop->def.trials > 0 ? pop->def.trials : 1;
-    int total = pop->size * trials;
-    neatm_eval *results = neatm_xmalloc((size_t)total * sizeof *results);
-    double *values = neatm_xmalloc((size_t)total * NEATM_TASK_VALUES * sizeof *values);
-    evaluation e = {pop, fn, ctx, trials, results, values};
+    /* Elites that keep their evaluation are not evaluated again (docs/model.md 6.12). */
+    int *index = neatm_xmalloc((size_t)pop->size * sizeof *index);
+    int n = 0;
+    for (int i = 0; i < pop->size; i++)
+        if (!pop->kept[i])
+            index[n++] = i;
+    int total = n * trials;
+    size_t slots = (size_t)(total ? total : 1);
+    neatm_eval *results = neatm_xmalloc(slots * sizeof *results);
+    double *values = neatm_xmalloc(slots * NEATM_TASK_VALUES * sizeof *values);
+    evaluation e = {pop, fn, ctx, trials, index, results, values};
     eval_jobs jobs = {total, evaluate_job, &e, 2,
                       {{results, sizeof *results}, {values, NEATM_TASK_VALUES * sizeof *values}}};
-    eval_backend_for(pop->def.threads)->run(&jobs, pop->def.threads);
+    if (total > 0)
+        eval_backend_for(pop->def.threads)->run(&jobs, pop->def.threads);
 
-    pop->best_index = 0;
-    for (int i = 0; i < pop->size; i++) {
-        neatm_genome *g = pop->genomes[i];
+    for (int k = 0; k < n; k++) {
+        neatm_genome *g = pop->genomes[index[k]];
         double fitness = 0.0, score = 0.0;
         int solved = 1;
         for (int t = 0; t < trials; t++) {
-            fitness += results[i * trials + t].fitness;
-            score += results[i * trials + t].score;
-            solved &= results[i * trials + t].solved != 0;
+            fitness += results[k * trials + t].fitness;
+            score += results[k * trials + t].score;
+            solved &= results[k * trials + t].solved != 0;
         }
         g->fitness = fitness / trials;
         g->score = score / trials;
@@ -388,12 +403,16 @@ void neatm_population_evaluate(neatm_population *pop, neatm_evaluate_fn fn, void
         for (int v = 0; v < NEATM_TASK_VALUES; v++) {
             double sum = 0.0;
             for (int t = 0; t < trials; t++)
-                sum += values[((size_t)i * trials + t) * NEATM_TASK_VALUES + v];
+                sum += values[((size_t)k * trials + t) * NEATM_TASK_VALUES + v];
             g->values[v] = sum / trials;
         }
-        if (g->fitness > pop->genomes[pop->best_index]->fitness)
-            pop->best_index = i;
     }
+    pop->evaluated = n;
+    pop->best_index = 0;
+    for (int i = 1; i < pop->size; i++)
+        if (pop->genomes[i]->fitness > pop->genomes[pop->best_index]->fitness)
+            pop->best_index = i;
+    free(index);
     free(results);
     free(values);
     const neatm_genome *best = pop->genomes[pop->best_index];
@@ -556,19 +575,39 @@ static void breed_one_operator(neatm_population *pop, int s, neatm_genome *child
         neat_apply_operator(def, &pop->innovations, &pop->rng, child, op);
 }
 
+/* How many of species s's best pass on unchanged (docs/model.md 6.12). NEAT's code keeps the
+ * champion of a species with more than 5 offspring; ours, of more than 5 members. Encog (the
+ * authors' code) keeps the best 30% of a species of more than 5 members, and the
+ * population's best in any case. */
+static int elites_of(const neatm_population *pop, int s)
+{
+    const neatm_neat_def *def = &pop->def;
+    const species *sp = &pop->species[s];
+    int elites;
+    if (def->elite_share > 0.0) {
+        elites = sp->n_members > def->elitism_min_size
+                     ? (int)(def->elite_share * sp->n_members)
+                     : 0;
+        if (elites < 1 && s == pop->species_of[pop->best_index])
+            elites = 1; /* the population's best, its species' first member */
+    } else {
+        int size = def->elitism_by_offspring ? sp->offspring : sp->n_members;
+        elites = size > def->elitism_min_size;
+    }
+    return elites < sp->offspring ? elites : sp->offspring;
+}
+
 static void breed_species(neatm_population *pop, int s, int *slot)
 {
     const neatm_neat_def *def = &pop->def;
     species *sp = &pop->species[s];
     int made = 0;
-    /* NEAT's code keeps the champion of a species with more than 5 offspring; ours, of more
-     * than 5 members (docs/model.md 6.12). */
-    int size = def->elitism_by_offspring ? sp->offspring : sp->n_members;
-    if (sp->offspring > 0 && size > def->elitism_min_size) {
-        neatm_genome_copy(pop->next[(*slot)++], pop->genomes[sp->members[0]]);
-        made++;
+    for (int elites = elites_of(pop, s); made < elites; made++) {
+        pop->kept_next[*slot] = !def->reevaluate_elites;
+        neatm_genome_copy(pop->next[(*slot)++], pop->genomes[sp->members[made]]);
     }
     for (; made < sp->offspring; made++) {
+        pop->kept_next[*slot] = 0;
         neatm_genome *child = pop->next[(*slot)++];
         if (def->variation == NEATM_VARIATION_ONE_OPERATOR)
             breed_one_operator(pop, s, child);
@@ -618,13 +657,23 @@ void neatm_population_reproduce(neatm_population *pop)
     neatm_genome **swap = pop->genomes;
     pop->genomes = pop->next;
     pop->next = swap;
+    uint8_t *kept_swap = pop->kept;
+    pop->kept = pop->kept_next;
+    pop->kept_next = kept_swap;
     for (int i = 0; i < pop->size; i++) {
+        if (pop->kept[i])
+            continue; /* an elite keeps its evaluation (neat.reevaluate_elites false) */
         pop->genomes[i]->fitness = 0.0;
         pop->genomes[i]->score = 0.0;
         pop->genomes[i]->solved = 0;
     }
     pop->generation++;
     speciate(pop);
+}
+
+int neatm_population_evaluated(const neatm_population *pop)
+{
+    return pop ? pop->evaluated : 0;
 }
 
 int neatm_population_size(const neatm_population *pop)
@@ -721,9 +770,20 @@ const neatm_genome *neatm_population_champion(const neatm_population *pop)
 
 /* The population's state as text. Doubles as C99 hex floats and the random state as hex, so
  * a population read back continues bit for bit. */
+/* Version 3 adds which genomes keep their evaluation (neat.reevaluate_elites false) and
+ * their task measures; a population with none is written as version 2, as before. */
+static int any_kept(const neatm_population *pop)
+{
+    for (int i = 0; i < pop->size; i++)
+        if (pop->kept[i])
+            return 1;
+    return 0;
+}
+
 int neat_population_write(const neatm_population *pop, FILE *out)
 {
-    fprintf(out, "population 2\nseed %llu generation %d size %d\n",
+    int version = any_kept(pop) ? 3 : 2;
+    fprintf(out, "population %d\nseed %llu generation %d size %d\n", version,
             (unsigned long long)pop->seed, pop->generation, pop->size);
     fprintf(out, "rng %016llx %016llx %016llx %016llx\n", (unsigned long long)pop->rng.s[0],
             (unsigned long long)pop->rng.s[1], (unsigned long long)pop->rng.s[2],
@@ -740,6 +800,13 @@ int neat_population_write(const neatm_population *pop, FILE *out)
     }
     for (int i = 0; i < pop->size; i++) {
         fprintf(out, "genome %d %d\n", i, pop->species_of[i]);
+        if (version >= 3) {
+            const double *v = pop->genomes[i]->values;
+            fprintf(out, "kept %d", pop->kept[i]);
+            for (int k = 0; pop->kept[i] && k < NEATM_TASK_VALUES; k++)
+                fprintf(out, " %a", v[k]);
+            fprintf(out, "\n");
+        }
         neatm_genome_write(pop->genomes[i], out);
     }
     fprintf(out, "champion %d\n", pop->has_champion);
@@ -818,7 +885,7 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
     /* Version 2 added the threshold (6.9) and each species' checked flag (6.23); version 1
      * reads as the def's threshold and none checked. */
     if (fscanf(in, " population %d seed %llu generation %d size %d", &version, &seed,
-               &generation, &size) != 4 || version < 1 || version > 2 ||
+               &generation, &size) != 4 || version < 1 || version > 3 ||
         fscanf(in, " rng %llx %llx %llx %llx", &r[0], &r[1], &r[2], &r[3]) != 4 ||
         fscanf(in, " innovations %lld %d %d", &next_innov, &next_node, &next_sensor) != 3 ||
         (version >= 2 && fscanf(in, " threshold %la", &threshold) != 1) ||
@@ -886,11 +953,28 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
             read_error(err, err_size, "genome record is missing, out of order or names no species");
             goto bad;
         }
+        int kept = 0;
+        double values[NEATM_TASK_VALUES] = {0};
+        if (version >= 3 && (fscanf(in, " kept %d", &kept) != 1 || kept < 0 || kept > 1)) {
+            read_error(err, err_size, "genome record's kept flag is missing or malformed");
+            goto bad;
+        }
+        for (int k = 0; kept && k < NEATM_TASK_VALUES; k++)
+            if (fscanf(in, " %la", &values[k]) != 1 || !isfinite(values[k])) {
+                read_error(err, err_size, "kept genome's task measures are missing or malformed");
+                goto bad;
+            }
+        if (version >= 3 && fscanf(in, " ") != 0) {
+            read_error(err, err_size, "population genome is missing");
+            goto bad;
+        }
         neatm_genome *g = read_genome_part(def, in, "population genome", err, err_size);
         if (!g)
             goto bad;
         neatm_genome_copy(pop->genomes[i], g);
         neatm_genome_destroy(g);
+        pop->kept[i] = (uint8_t)kept;
+        memcpy(pop->genomes[i]->values, values, sizeof values);
         pop->species_of[i] = sp;
         add_member(&pop->species[sp], i);
     }

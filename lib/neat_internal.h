@@ -59,6 +59,8 @@ struct neatm_population {
     neatm_genome *champion;
     int has_champion;
     int best_index;
+    uint8_t *kept, *kept_next; /* per genome: an elite that keeps its evaluation (6.12) */
+    int evaluated;             /* genomes the last evaluation evaluated */
     double compat_threshold;   /* the def's, or where species_target has moved it (6.9) */
 };
 

@@ -151,7 +151,13 @@ static int counts_fit(const neatm_neat_def *def, int rows, int roles, long long 
                       const run_record *rec)
 {
     int last = rows > 0 ? rows - 1 : 0;
-    return evaluations == (long long)rows * def->population * roles && rec->evaluations >= 0 &&
+    long long all = (long long)rows * def->population * roles;
+    /* Elites that keep their evaluation are not counted again; the first generation is
+     * evaluated whole. */
+    int counted = def->reevaluate_elites
+                      ? evaluations == all
+                      : evaluations <= all && evaluations >= (rows > 0 ? def->population : 0);
+    return counted && rec->evaluations >= 0 &&
            rec->evaluations <= evaluations && (rec->solved == 0 || rec->solved == 1) &&
            rec->solve_generation >= -1 && rec->solve_generation <= last &&
            rec->best_generation >= 0 && rec->best_generation <= last &&

@@ -260,7 +260,9 @@ static const char *const later_keys[] = {
     "  solution_candidate: best\n", "  crossover_average: 0\n",
     "  weights_after_failed_structure: true\n", "  elitism_by_offspring: false\n",
     "  representative_champion: false\n", "  bias_value: 1\n", "  split_old_below: 15\n",
-    "  species_target: 0\n", "  compat_adjust: 0.3\n", NULL};
+    "  species_target: 0\n", "  compat_adjust: 0.3\n",
+    /* issue 20's second reading of the authors' code */
+    "orders: per_generation\n", "  elite_share: 0\n", "  reevaluate_elites: true\n", NULL};
 
 static int is_later_default(const char *line, size_t n)
 {
@@ -446,7 +448,7 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
                     }
                 }
             }
-            evaluations += size;
+            evaluations += neatm_population_evaluated(p);
             for (int i = 0; i < size; i++) {
                 const neatm_genome *g = neatm_population_genome(p, i);
                 if (!st.has_champion || better_champion(g, st.champion)) {

@@ -221,6 +221,19 @@ static const spec_key schema[] = {
      "the NEAT paper's experiments"},
     {"neat.compat_adjust", SPEC_DOUBLE, AT(neat.compat_adjust), 0, 1e6, 0, 0, NULL,
      "the threshold's step a generation under neat.species_target. Source: NEAT's code (0.3)"},
+    {"neat.elite_share", SPEC_DOUBLE, AT(neat.elite_share), 0, 1, 0, 0, NULL,
+     "0: a species keeps its champion (neat.elitism_min_size, neat.elitism_by_offspring); above "
+     "0: a species of more than neat.elitism_min_size members passes on its best "
+     "floor(elite_share x members) unchanged, at most its offspring, and the population's best "
+     "always survives (docs/model.md 6.12). Source: 0: NEAT; 0.3: the authors' code (Encog "
+     "ml/ea/train/basic/BasicEA.java:198,565,573-585)"},
+    {"neat.reevaluate_elites", SPEC_BOOL, AT(neat.reevaluate_elites), 0, 0, 0, 0, NULL,
+     "true: every genome of a generation is evaluated, elites again; false: a genome passed on "
+     "unchanged keeps its evaluation, scores, solved flag and task measures, and is not "
+     "evaluated again (the generations.csv column evaluations counts only those evaluated; "
+     "docs/model.md 6.12). With layouts and orders per_run the two give the same results, "
+     "false faster. Source: true: NEAT; false: the authors' code (Encog "
+     "ml/ea/train/basic/EAWorker.java:155 scores children only)"},
 };
 
 #define N_KEYS ((int)(sizeof schema / sizeof schema[0]))
@@ -618,6 +631,19 @@ static void report_task_problem(void *ctx, const char *const *keys, const char *
     report_keys(tp->where, keys, tp->diag, "%s", message);
 }
 
+/* A team's member is scored with its collaborators, which change: its last evaluation is no
+ * evaluation of it now, so a team evaluates its elites again. */
+static void check_kept_elites(const neatm_spec *spec, const spec_where *where, neatm_diag *diag)
+{
+    static const char *const keys[] = {"neat.reevaluate_elites", "team.roles", NULL};
+    int roles = spec->task && spec->task->roles ? spec->task->roles(neatm_spec_params_const(spec))
+                                               : 1;
+    if (!spec->neat.reevaluate_elites && roles > 1)
+        report_keys(where, keys, diag,
+                    "neat.reevaluate_elites false needs a homogeneous team (team.roles 1): a "
+                    "role's elite is scored with collaborators that change");
+}
+
 /* One-operator variation draws a child's operator by the rates of its method's def (the
  * task may set its own for a method, as gathering does for neatm): some must be above 0. */
 static void check_operator_rates(const neatm_spec *spec, const spec_where *where,
@@ -660,6 +686,7 @@ void spec_schema_check(const neatm_spec *spec, const spec_where *where, neatm_di
                     "neat.weight_min (%g) must be below neat.weight_max (%g)",
                     spec->neat.weight_min, spec->neat.weight_max);
     check_operator_rates(spec, where, diag);
+    check_kept_elites(spec, where, diag);
     /* The task's rules between its keys (each key alone is in range by now). */
     if (spec->task->check) {
         task_problem tp = {where, diag};

@@ -54,8 +54,10 @@ gathering_seeds gathering_lifetime_seeds(const neatm_gathering_params *params,
     s.layout = params->layouts == NEATM_LAYOUTS_PER_RUN
                    ? neatm_seed_derive(run_seed, 0x72756E6C61796F75ull /* "runlayou" */, 0, 0)
                    : gathering_layout_seed(run_seed, generation, epoch);
-    s.order = neatm_seed_derive(run_seed, 0x6F72646572ull /* "order" */, (uint64_t)generation,
-                                (uint64_t)epoch);
+    /* per_run: generation 0's streams serve every generation. */
+    int order_generation = params->orders == NEATM_ORDERS_PER_RUN ? 0 : generation;
+    s.order = neatm_seed_derive(run_seed, 0x6F72646572ull /* "order" */,
+                                (uint64_t)order_generation, (uint64_t)epoch);
     return s;
 }
 
@@ -109,6 +111,7 @@ static const char *const sensing_names[] = {"snapshot", "sequential", NULL}; /* 
 static const char *const ir_response_names[] = {"inverse_square", "gamma", NULL};
 static const char *const grip_names[] = {"any", "ahead", NULL};              /* neatm_grip */
 static const char *const layouts_names[] = {"per_generation", "per_run", NULL}; /* neatm_layouts */
+static const char *const orders_names[] = {"per_generation", "per_run", NULL};  /* neatm_orders */
 static const char *const remove_sensor_names[] = {"operator", "unlinked", NULL};
 
 #define AT(field) offsetof(neatm_gathering_params, field)
@@ -127,6 +130,13 @@ static const neatm_param params[] = {
      "the run (lifetimes then differ in their move orders alone). Source: V (\"different "
      "starting positions\"); per_run: the authors' code (Simulation.java:69, "
      "ScoreCalculator.java:60-66)"},
+    {"orders", NEATM_PARAM_ENUM, AT(orders), 0, 0, 0, 0, orders_names,
+     "per_generation: the k-th lifetime of every genome of a generation shares its move order "
+     "stream, new ones each generation; per_run: the same stream for the k-th lifetime of "
+     "every generation, so that with layouts per_run a genome's evaluation depends on the "
+     "genome alone (an elite scores what it scored before: docs/model.md 8.4). Source: ours; "
+     "per_run: the authors' code (every genome's Simulation starts from the config's seed: "
+     "Simulation.java:49-50, ScoreCalculator.java:59-64)"},
     {"fixed_body.ir_at_180", NEATM_PARAM_BOOL, AT(fixed_body.ir_at_180), 0, 0, 0, 0, NULL,
      "NEAT's fixed body gets a third IR sensor at 180 degrees (7 inputs, a reading of IV-A's "
      "\"three infrared\"); false: IR at +-40 only, 6 inputs with the ground sensor. Source: the "
@@ -332,6 +342,7 @@ static void gathering_defaults(void *params_)
     neatm_gathering_params *p = params_;
     p->epochs = 5;
     p->layouts = NEATM_LAYOUTS_PER_GENERATION;
+    p->orders = NEATM_ORDERS_PER_GENERATION;
     /* The authors' fixed body (docs/model.md 3.8): Table I's FOVs, and its ranges in the
      * arena's unit as the code has them (0.2 m and 4 m of 40 m; Table I's IR 0.05 is 10x). */
     p->fixed_body.ir_at_180 = 0;

@@ -20,6 +20,15 @@ typedef enum neatm_layouts {
                                            * authors' code) */
 } neatm_layouts;
 
+/* Which move orders a run's lifetimes meet (docs/model.md 8.4). */
+typedef enum neatm_orders {
+    NEATM_ORDERS_PER_GENERATION = 0, /* the k-th lifetime of every genome of a generation
+                                      * shares an order stream; new ones every generation */
+    NEATM_ORDERS_PER_RUN = 1         /* the k-th lifetime of every genome of the run shares
+                                      * one: with layouts per_run, a genome's evaluation
+                                      * depends on it alone (the authors' code) */
+} neatm_orders;
+
 /* NEAT's fixed body (docs/model.md 3.8): the Khepera III-like layout and its scales. */
 typedef struct neatm_fixed_body {
     int ir_at_180;           /* a third IR sensor at the back (the 7-input reading of IV-A) */
@@ -38,6 +47,7 @@ typedef struct neatm_gathering_params {
      * of the neat.rate_* (and its weight_proportion): the authors' NEAT-M table. */
     double neatm_rate_crossover, neatm_rate_weights, neatm_rate_add_node, neatm_rate_add_link,
         neatm_rate_remove_link, neatm_weight_proportion;
+    int orders;              /* a neatm_orders */
 } neatm_gathering_params;
 
 /* The gathering parameters of a spec, or NULL if its task is another. */

@@ -135,6 +135,12 @@ typedef struct neatm_neat_def {
     int species_target;          /* > 0: the threshold moves by compat_adjust a generation
                                   * towards this many species (NEAT's code, commented out) */
     double compat_adjust;
+    double elite_share;          /* > 0: a species of more than elitism_min_size members passes
+                                  * on its best floor(elite_share x members), at most its
+                                  * offspring, and the population's best always survives (Encog,
+                                  * 0.3 in the authors' code); 0: its champion alone (6.12) */
+    int reevaluate_elites;       /* 0: a genome passed on unchanged keeps its evaluation and is
+                                  * not evaluated again (Encog; docs/model.md 6.12) */
 } neatm_neat_def;
 
 NEATM_API neatm_neat_def neatm_default_neat_def(void);
@@ -190,6 +196,9 @@ typedef void (*neatm_evaluate_into_fn)(void *ctx, neatm_network *net, const neat
  * streams and results. Returns 0, or -1 (evaluating nothing) for a NULL pop or fn. */
 NEATM_API int neatm_population_evaluate_into(neatm_population *pop, neatm_evaluate_into_fn fn,
                                              void *ctx);
+/* How many genomes the last evaluation evaluated: the population's size, less the elites
+ * that kept their evaluation (neat.reevaluate_elites false); 0 before the first. */
+NEATM_API int neatm_population_evaluated(const neatm_population *pop);
 /* Breed the next generation from the evaluated current one, and speciate it. */
 NEATM_API void neatm_population_reproduce(neatm_population *pop);
 

@@ -69,6 +69,7 @@ class NeatDef(ctypes.Structure):
         ("weights_after_failed_structure", c_int), ("elitism_by_offspring", c_int),
         ("representative_champion", c_int), ("bias_value", c_double),
         ("split_old_below", c_int), ("species_target", c_int), ("compat_adjust", c_double),
+        ("elite_share", c_double), ("reevaluate_elites", c_int),
     ]
 
 
@@ -119,7 +120,8 @@ class GatheringParams(ctypes.Structure):
                 ("neatm_initial_density", c_double), ("roles", c_int),
                 ("neatm_rate_crossover", c_double), ("neatm_rate_weights", c_double),
                 ("neatm_rate_add_node", c_double), ("neatm_rate_add_link", c_double),
-                ("neatm_rate_remove_link", c_double), ("neatm_weight_proportion", c_double)]
+                ("neatm_rate_remove_link", c_double), ("neatm_weight_proportion", c_double),
+                ("orders", c_int)]
 
 
 class Diag(ctypes.Structure):
