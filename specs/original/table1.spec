@@ -7,6 +7,9 @@
 include: ../table1.spec
 layouts: per_run              # sim/Simulation.java:69 (placement seeded with the config's seed
                               # every lifetime), exp/ScoreCalculator.java:60-66
+orders: per_run               # sim/Simulation.java:49-50, exp/ScoreCalculator.java:59-64:
+                              # every genome's Simulation starts from the config's seed, so
+                              # its move orders (schedule shuffles) repeat for every genome
 sim:
   sensing: snapshot           # sim/Simulation.java:84-94, sim/object/RobotObject.java:143-162
   max_step: 0.00125           # 0.5 m/s (sim/object/RobotObject.java:48-49) x 0.1 s
@@ -26,6 +29,10 @@ neat:
   bias: evolvable             # exp/NEATM/training/NEATMGenome.java:131-133,163-178
   initial_density: 0.5        # exp/Main.java:80,128: NEAT starts at density 0.5 too
   normalize: none             # exp/NEAT/training/species/NEATSpeciation.java:89-91
+  elite_share: 0.3            # Encog ml/ea/train/basic/BasicEA.java:198,573-585: the best
+                              # 30% of a species of more than 5 pass on unchanged
+  reevaluate_elites: false    # Encog ml/ea/train/basic/EAWorker.java:155: only children are
+                              # scored; with layouts and orders per_run this changes no result
 neatm:
   rate_crossover: 0.32        # NEAT-M's table, exp/NEATM/NEATMUtil.java:98-146
   rate_weights: 0.375
