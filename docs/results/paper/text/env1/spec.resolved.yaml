@@ -46,8 +46,20 @@ neat:
   weight_proportion: 0.02
   slope: 4.9
   recurrent: false
+  solution_candidate: best
+  crossover_average: 0
+  weights_after_failed_structure: true
+  elitism_by_offspring: false
+  representative_champion: false
+  bias_value: 1
+  split_old_below: 15
+  species_target: 0
+  compat_adjust: 0.3
+  elite_share: 0
+  reevaluate_elites: true
 epochs: 5
 layouts: per_generation
+orders: per_generation
 fixed_body:
   ir_at_180: false
   ir_fov: 0.2
