@@ -12,7 +12,7 @@ neatm_sources = files(
   'run_folder.c', 'run_progress.c',
   'foreign.c', # entry points for foreign callers (Python's ctypes), across the layers
   'sim_geom.c', 'sim_grid.c', 'sim_candidates.c', 'sim_kernels.c', 'sim_sensors.c',
-  'sim_world.c', 'sim_svg.c', 'sim_check.c', 'sim_types.c',
+  'sim_world.c', 'sim_place.c', 'sim_motion.c', 'sim_blocks.c', 'sim_svg.c', 'sim_check.c', 'sim_types.c',
 )
 
 # The sensing kernels' AVX2 build (sim_kernels_avx2.c) is compiled alone with -mavx2 and called

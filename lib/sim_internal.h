@@ -86,7 +86,7 @@ static inline int sim_words(int n)
 }
 
 /* Every robot and block as a sensing candidate, kept up to date wherever something moves
- * (sim_world.c place_robot, place_block): robot i at i, block k at n_robots + k, padded with
+ * (sim_place_robot, sim_place_block below): robot i at i, block k at n_robots + k, padded with
  * never-seen ones to a multiple of SIM_LANES (sim_kernels.h). A robot that scans every object
  * reads them as they are (its candidates' x, y, half and extent point here): its gather only
  * works out the bounds. */
@@ -211,5 +211,68 @@ static inline void sim_reserve_scratch(neatm_world *w)
 }
 /* Fills the world's scratch lists with what is near (x, y) within radius. */
 void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, int *n_blocks);
+
+/* The world's files (sim_world.c, sim_place.c, sim_motion.c, sim_blocks.c) use each other's: */
+/* sim_world.c: a world of these bodies with no robot or block yet (the def and bodies
+ * checked by sim_check_team: 0, or -1 with the first reason). */
+neatm_world *sim_world_alloc(const neatm_sim_def *def, const neatm_morphology *bodies,
+                             int n_bodies);
+int sim_check_team(const neatm_sim_def *def, const neatm_morphology *bodies, int n_bodies,
+                   char *err, size_t err_size);
+/* sim_motion.c: the step's robots, sensing and moving as def.sensing says (docs/model.md
+ * 2.1); and the sweeps the blocks' moves share. */
+void sim_robots_sequential(neatm_world *w, neatm_controller_fn controller, void *ctx);
+void sim_robots_snapshot(neatm_world *w, neatm_controller_fn controller, void *ctx);
+/* How far along (vx, vy), as a fraction of it, a shape reaching e from (x, y) in each axis
+ * direction can move inside the arena [0, w] x [0, h]; at most 1. */
+double sim_wall_limit(double x, double y, double vx, double vy, double e, double w, double h);
+/* How far along (vx, vy), as a fraction in [0, 1], robot i can move before touching a wall,
+ * a block or a robot of the query scratch. group: the block it moves with (its fellows and
+ * the block are not obstacles), or -1. */
+double sim_sweep_robot(const neatm_world *w, int i, double vx, double vy, int group,
+                       int n_robots, int n_blocks);
+/* The fraction of (vx, vy) actually travelled when the sweep allows t. */
+double sim_travel(double t, double vx, double vy);
+/* sim_blocks.c: robot i grips the nearest open block of the query scratch it may grip; the
+ * step's blocks pushed or waiting; robot i, its battery empty, lets go. */
+void sim_try_attach(neatm_world *w, int i, int n_blocks);
+void sim_blocks_step(neatm_world *w);
+void sim_run_dry(neatm_world *w, int i);
+
+/* Cells as large as a query when sensing uses the grid; twice a move's query when it serves
+ * moves alone, so that a query mostly visits four sparse cells, not nine. */
+static inline double sim_grid_cell(const neatm_world *w)
+{
+    return w->sense_all ? 2.0 * w->query_radius : w->query_radius;
+}
+
+/* Distance from (px, py) to the square of half side h at (cx, cy); 0 inside it. */
+static inline double sim_square_distance(double px, double py, double cx, double cy, double h)
+{
+    double dx = fabs(px - cx) - h, dy = fabs(py - cy) - h;
+    dx = dx > 0.0 ? dx : 0.0;
+    dy = dy > 0.0 ? dy : 0.0;
+    return sqrt(dx * dx + dy * dy);
+}
+
+/* Robot i has moved, or is new: filed again in the grid and in the sensing arrays. */
+static inline void sim_place_robot(neatm_world *w, int i)
+{
+    const sim_robot *r = &w->robots[i];
+    w->places.x[i] = r->x;
+    w->places.y[i] = r->y;
+    grid_place(&w->grid, &w->grid.robots, i, r->x, r->y, w->radius);
+}
+
+static inline void sim_place_block(neatm_world *w, int k)
+{
+    const sim_block *b = &w->blocks[k];
+    int j = w->n_robots + k;
+    w->places.x[j] = b->x;
+    w->places.y[j] = b->y;
+    w->places.half[j] = b->half;
+    w->places.extent[j] = 1.4142135623730951 * b->half; /* sim_candidates.h square_extent */
+    grid_place(&w->grid, &w->grid.blocks, k, b->x, b->y, b->half);
+}
 
 #endif

@@ -109,39 +109,39 @@ mutant W4 network.c 's/v\[net->output_slot\[o\]\] : 0.5;/v[net->output_slot[o]] 
     "unconnected-output fallback 0"
 equivalent W4 "every output of an acyclic genome gets a slot (no in-link: in-degree 0)"
 
-mutant S1 sim_world.c 's/ly = w->def.max_step \* (out\[1\] - 0.5)/ly = w->def.max_step * (0.5 - 0.5)/' \
+mutant S1 sim_motion.c 's/ly = w->def.max_step \* (out\[1\] - 0.5)/ly = w->def.max_step * (0.5 - 0.5)/' \
     "second motor output ignored"
-mutant S2 sim_world.c 's/lx = w->def.max_step \* (out\[0\] - 0.5), ly = w->def.max_step \* (out\[1\] - 0.5)/lx = w->def.max_step * (out[1] - 0.5), ly = w->def.max_step * (out[0] - 0.5)/' \
+mutant S2 sim_motion.c 's/lx = w->def.max_step \* (out\[0\] - 0.5), ly = w->def.max_step \* (out\[1\] - 0.5)/lx = w->def.max_step * (out[1] - 0.5), ly = w->def.max_step * (out[0] - 0.5)/' \
     "motor outputs swapped"
-mutant S3 sim_world.c 's/out\[k\] = isnan(out\[k\]) ? 0.5 : out\[k\] < 0.0 ? 0.0 : out\[k\] > 1.0 ? 1.0 : out\[k\];/out[k] = isnan(out[k]) ? 0.5 : out[k];/' \
+mutant S3 sim_motion.c 's/out\[k\] = isnan(out\[k\]) ? 0.5 : out\[k\] < 0.0 ? 0.0 : out\[k\] > 1.0 ? 1.0 : out\[k\];/out[k] = isnan(out[k]) ? 0.5 : out[k];/' \
     "motor outputs not clamped to [0, 1]"
-mutant S4 sim_world.c 's/^    me->hx = hx \/ len;.*$/    (void)len;/; s/^    me->hy = hy \/ len;$//' \
+mutant S4 sim_motion.c 's/^    me->hx = hx \/ len;.*$/    (void)len;/; s/^    me->hy = hy \/ len;$//' \
     "the heading does not turn (two wheel motors)"
-mutant S4b sim_world.c 's/double left = d \* (2.0 \* out\[0\] - 1.0), right = d \* (2.0 \* out\[1\] - 1.0);/double left = d * (2.0 * out[0] - 1.0), right = d * (2.0 * 0.5 - 1.0);/' \
+mutant S4b sim_motion.c 's/double left = d \* (2.0 \* out\[0\] - 1.0), right = d \* (2.0 \* out\[1\] - 1.0);/double left = d * (2.0 * out[0] - 1.0), right = d * (2.0 * 0.5 - 1.0);/' \
     "the right wheel ignored (two wheel motors)"
-mutant S4c sim_world.c 's/double left = d \* (2.0 \* out\[0\] - 1.0), right = d \* (2.0 \* out\[1\] - 1.0);/double left = d * (2.0 * out[1] - 1.0), right = d * (2.0 * out[0] - 1.0);/' \
+mutant S4c sim_motion.c 's/double left = d \* (2.0 \* out\[0\] - 1.0), right = d \* (2.0 \* out\[1\] - 1.0);/double left = d * (2.0 * out[1] - 1.0), right = d * (2.0 * out[0] - 1.0);/' \
     "wheels swapped (two wheel motors)"
-mutant S4e sim_world.c 's/if (s \* step >= 1e-6 \* step \&\& left < b->best_distance - 1e-9) {/if (s * step >= 1e-6 * step) {/' \
+mutant S4e sim_blocks.c 's/if (s \* step >= 1e-6 \* step \&\& left < b->best_distance - 1e-9) {/if (s * step >= 1e-6 * step) {/' \
     "a pushed block may come straight back the way it slid (livelock)"
-mutant S4f sim_world.c 's/    if (b->slide == 0) {$/    if (1) {/' \
+mutant S4f sim_blocks.c 's/    if (b->slide == 0) {$/    if (1) {/' \
     "the slide direction chosen afresh every step (livelock)"
-mutant S4d sim_world.c 's/double chord = half != 0.0 ? forward \* s \/ half : forward;/double chord = forward;/' \
+mutant S4d sim_motion.c 's/double chord = half != 0.0 ? forward \* s \/ half : forward;/double chord = forward;/' \
     "the arc's chord taken as long as the arc"
-mutant S5 sim_world.c 's/b->y - b->half >= d->zone_y0 \&\& b->y + b->half <= d->zone_y1;/b->y >= d->zone_y0 \&\& b->y <= d->zone_y1;/' \
+mutant S5 sim_blocks.c 's/b->y - b->half >= d->zone_y0 \&\& b->y + b->half <= d->zone_y1;/b->y >= d->zone_y0 \&\& b->y <= d->zone_y1;/' \
     "a block half inside the zone counts as gathered"
 mutant S6 sim_world.c 's/double bonus = f.all_gathered ? 20.0 \* (1.0 - (double)w->step \/ w->def.steps) : 0.0;/double bonus = 20.0 * (1.0 - (double)w->step \/ w->def.steps);/' \
     "time bonus without gathering everything"
-mutant S7 sim_world.c 's/if (++r->waited > w->def.wait_for_help)/if (++r->waited >= w->def.wait_for_help)/' \
+mutant S7 sim_blocks.c 's/if (++r->waited > w->def.wait_for_help)/if (++r->waited >= w->def.wait_for_help)/' \
     "robots give up a step early"
-mutant S8 sim_world.c 's/if (o->sticky_side >= 0 \&\& side_of(o, me->x, me->y) != o->sticky_side)/if (0)/' \
+mutant S8 sim_blocks.c 's/if (o->sticky_side >= 0 \&\& side_of(o, me->x, me->y) != o->sticky_side)/if (0)/' \
     "robots attach on any side"
-mutant S9 sim_world.c 's/o->n_attached >= block_needed(w, o)/o->n_attached > block_needed(w, o)/' \
+mutant S9 sim_blocks.c 's/o->n_attached >= block_needed(w, o)/o->n_attached > block_needed(w, o)/' \
     "one robot more than needed may attach"
-mutant S10 sim_world.c 's/vx, vy, o->x, o->y, 2 \* r);/vx, vy, o->x, o->y, r);/' \
+mutant S10 sim_motion.c 's/vx, vy, o->x, o->y, 2 \* r);/vx, vy, o->x, o->y, r);/' \
     "robots may overlap by a radius"
 mutant S11 sim_world.c 's/return w->step >= w->def.steps || (w->n_blocks > 0 \&\& w->n_gathered == w->n_blocks);/return w->step >= w->def.steps;/' \
     "a lifetime does not end when all is gathered"
-mutant S12 sim_world.c 's/if (def->robots_in_zone || !disc_meets_zone(def, x, y, r))/if (def->robots_in_zone || !disc_meets_zone(def, x, y, r) || 1)/' \
+mutant S12 sim_place.c 's/if (def->robots_in_zone || !disc_meets_zone(def, x, y, r))/if (def->robots_in_zone || !disc_meets_zone(def, x, y, r) || 1)/' \
     "robots placed in the zone"
 mutant S13 sim_world.c 's/ss->range = m->range\[in->type\];/ss->range = m->range[0];/' \
     "every sensor has the IR range"
