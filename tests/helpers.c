@@ -126,3 +126,14 @@ char *population_text(const neatm_population *pop)
     fclose(f);
     return text;
 }
+
+int same_genes(const neatm_genome *a, const neatm_genome *b)
+{
+    if (a->n_conns != b->n_conns || a->n_nodes != b->n_nodes)
+        return 0;
+    for (int i = 0; i < a->n_conns; i++)
+        if (a->innov[i] != b->innov[i] || a->weight[i] != b->weight[i] ||
+            a->enabled[i] != b->enabled[i])
+            return 0;
+    return 1;
+}

@@ -24,6 +24,8 @@ neatm_spec tiny_gathering_spec(int population, int epochs, int steps);
 neatm_neat_def small_def(void);
 /* The population's text (neat_population_write), newly allocated. */
 char *population_text(const neatm_population *pop);
+/* Do two genomes have the same nodes count and the same links (innovation, weight, enabled)? */
+int same_genes(const neatm_genome *a, const neatm_genome *b);
 /* A genome: bias 0, inputs 1..n_in, outputs after; no connections. */
 neatm_genome *bare_genome(int n_in, int n_out);
 

@@ -281,17 +281,6 @@ static neatm_eval eval_sum(void *ctx, neatm_network *net, const neatm_genome *g,
     return e;
 }
 
-static int same_genes(const neatm_genome *a, const neatm_genome *b)
-{
-    if (a->n_conns != b->n_conns || a->n_nodes != b->n_nodes)
-        return 0;
-    for (int i = 0; i < a->n_conns; i++)
-        if (a->innov[i] != b->innov[i] || a->weight[i] != b->weight[i] ||
-            a->enabled[i] != b->enabled[i])
-            return 0;
-    return 1;
-}
-
 START_TEST(population_size_is_exact_and_champions_survive)
 {
     neatm_neat_def def = small_def();
