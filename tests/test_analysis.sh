@@ -260,4 +260,61 @@ for k, folder in enumerate(['env1', 'roles2']):
 assert '2 roles' in open('$tmp/roles/table.md').readline()
 "
 
+# Two readings of the model (issue 20): profiles.py on the paper-text run and one of the
+# authors' code's profile at the same small scale.
+cat >"$tmp/orig1.spec" <<EOF2
+include: $src/specs/original/table2_env1.spec
+runs: 3
+generations: 3
+epochs: 2
+stop_at_fitness: 0
+sim:
+  steps: 150
+  max_step: 0.013
+neat:
+  population: 8
+EOF2
+check "a real run of the authors' code's profile" "$neatm" run "$tmp/orig1.spec" --out "$tmp/orig1" --quiet
+check "profiles.py runs" python3 "$src/analysis/profiles.py" "$tmp/env1" "$tmp/orig1" --out "$tmp/prof"
+cp "$tmp/out" "$tmp/profiles.out"
+for f in profiles.md profiles.png profiles.svg profiles.pdf; do
+    check "profiles.py wrote $f" test -s "$tmp/prof/$f"
+done
+check "profiles.md: each reading's runs and means are the runs', its tests are compare's" python3 -c "
+import json, sys
+sys.path.insert(0, '$src/analysis')
+import numpy as np
+import comparisons as st
+text = open('$tmp/prof/profiles.md').read()
+assert text == open('$tmp/profiles.out').read()
+names = {'neatm': 'NEAT-M', 'neat': 'NEAT'}
+for folder, reading in (('env1', \"the paper's words\"), ('orig1', \"the authors' code\")):
+    s = json.load(open('$tmp/' + folder + '/summary.json'))
+    for m in ('neatm', 'neat'):
+        rec = [r for r in s['records'] if r['method'] == m]
+        best = np.array([r['best_fitness'] for r in rec])
+        row = '| %s | %s | %d | %.3f | %.3f | %.3f |' % (reading, names[m], len(rec),
+            np.mean([r['final_mean_fitness'] for r in rec]), best.mean(), best.max())
+        assert row in text, (row, text)
+    a = [r['best_fitness'] for r in s['records'] if r['method'] == 'neatm']
+    b = [r['best_fitness'] for r in s['records'] if r['method'] == 'neat']
+    c = st.compare(a, b)
+    assert ('| %s | maximum |' % reading) in text
+    if c['ci'] is not None:
+        assert '%+.3f (%+.3f, %+.3f)' % (c['diff'], c['ci'][0], c['ci'][1]) in text
+assert '**The answer**' in text and \"Under the paper's words:\" in text and \"Under the authors' code:\" in text
+"
+check "the original profile's runs evaluated fewer genomes (kept elites)" python3 -c "
+import json
+s = json.load(open('$tmp/orig1/summary.json'))
+assert all(r['evaluations'] < 3 * 8 for r in s['records']), [r['evaluations'] for r in s['records']]
+t = json.load(open('$tmp/env1/summary.json'))
+assert all(r['evaluations'] == 3 * 8 for r in t['records'])
+"
+check "profiles.py refuses two environments, naming both mixes" exits_saying 2 \
+    "different block mixes" python3 "$src/analysis/profiles.py" "$tmp/env1" "$tmp/env3" --out "$tmp/prof-bad"
+check "one reading with one method: its tests say n too small" bash -c \
+    "python3 '$src/analysis/profiles.py' '$tmp/env1' '$tmp/neatm-only' --out '$tmp/prof-one' >/dev/null &&
+     grep -q 'cannot be judged yet (n too small' '$tmp/prof-one/profiles.md'"
+
 finish
