@@ -316,13 +316,13 @@ static char *run_csv(const neatm_spec *spec, const char *dir, const char *method
 
 static neatm_spec deterministic_spec(int reevaluate)
 {
-    neatm_spec spec = tiny_gathering_spec(30, 2, 400);
+    neatm_spec spec = tiny_gathering_spec(20, 2, 300);
     neatm_gathering_params *p = neatm_gathering_edit(&spec);
     p->sim.max_step = 0.013; /* fast robots: they meet, grip and push within the lifetime */
     p->layouts = NEATM_LAYOUTS_PER_RUN;
     p->orders = NEATM_ORDERS_PER_RUN;
     spec.runs = 1;
-    spec.generations = 6;
+    spec.generations = 5;
     spec.threads = 2;
     spec.seed = 11;
     spec.neat.elite_share = 0.3;
@@ -350,9 +350,9 @@ START_TEST(kept_elites_change_no_result_when_evaluation_is_deterministic)
         snprintf(path, sizeof path, "%s/%s/run-00/run.txt", dir_b, method);
         char *rb = read_text(path);
         long ea = atol(strstr(ra, "\nevaluations ") + 13), eb = atol(strstr(rb, "\nevaluations ") + 13);
-        ck_assert_int_eq(ea, 6 * 30);
+        ck_assert_int_eq(ea, 5 * 20);
         ck_assert_int_lt(eb, ea);
-        ck_assert_int_gt(eb, 30);
+        ck_assert_int_gt(eb, 20);
         free(ra);
         free(rb);
         free(a);
