@@ -768,10 +768,9 @@ const neatm_genome *neatm_population_champion(const neatm_population *pop)
     return pop->has_champion ? pop->champion : NULL;
 }
 
-/* The population's state as text. Doubles as C99 hex floats and the random state as hex, so
- * a population read back continues bit for bit. */
-/* Version 3 adds which genomes keep their evaluation (neat.reevaluate_elites false) and
- * their task measures; a population with none is written as version 2, as before. */
+/* Whether any genome keeps its evaluation (neat.reevaluate_elites false): version 3 of the
+ * text adds their flags and task measures; a population with none is written as version 2,
+ * as before. */
 static int any_kept(const neatm_population *pop)
 {
     for (int i = 0; i < pop->size; i++)
@@ -780,6 +779,8 @@ static int any_kept(const neatm_population *pop)
     return 0;
 }
 
+/* The population's state as text. Doubles as C99 hex floats and the random state as hex, so
+ * a population read back continues bit for bit. */
 int neat_population_write(const neatm_population *pop, FILE *out)
 {
     int version = any_kept(pop) ? 3 : 2;
