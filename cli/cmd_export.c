@@ -12,8 +12,10 @@ static const char usage_export[] =
     "(0, 1), the network flattened into straight-line code, the body's sensor layout as\n"
     "constants and comments. Compiled without fused multiply-add (gcc -std=c99 is so) it gives\n"
     "the library's outputs bit for bit. SPEC gives the network's neat.slope; it defaults to\n"
-    "the spec.resolved.yaml of the results folder the genome is in. The file is written under\n"
-    "a temporary name and renamed: a failure leaves nothing.\n";
+    "the spec.resolved.yaml of the results folder the genome is in. A spec of recurrent\n"
+    "networks (neat.recurrent) or another bias (neat.bias_value) is refused: the file is a\n"
+    "feed-forward network with a bias of 1. The file is written under a temporary name and\n"
+    "renamed: a failure leaves nothing.\n";
 
 typedef struct export_job {
     const neatm_genome *genome;
@@ -66,6 +68,15 @@ static int run_export(int argc, char **argv)
     free(folder_spec);
     if (bad_spec)
         return EXIT_USAGE;
+    /* The C file is the feed-forward network with a bias of 1: under another def it would
+     * not drive the robot as the run did. */
+    if (spec.neat.recurrent || spec.neat.bias_value != 1.0) {
+        fprintf(stderr, "neatm export: %s: the spec's networks are %s; export writes "
+                        "feed-forward controllers with a bias of 1 only\n", genome_path,
+                spec.neat.recurrent ? "recurrent (neat.recurrent)"
+                                    : "of another bias (neat.bias_value)");
+        return EXIT_USAGE;
+    }
     neatm_genome *g = load_genome_or_complain("export", genome_path);
     if (!g)
         return EXIT_USAGE;

@@ -352,10 +352,7 @@ static void evaluate_job(void *ctx, int k)
     trial.rng = neatm_rng_derive(pop->seed, (uint64_t)pop->generation, (uint64_t)gi,
                                  (uint64_t)trial.trial + 1);
     memset(trial.values, 0, sizeof trial.values);
-    neatm_network *net =
-        pop->def.recurrent ? neatm_network_compile_recurrent(pop->genomes[gi], pop->def.slope)
-                           : neatm_network_compile(pop->genomes[gi], pop->def.slope);
-    net->bias = pop->def.bias_value;
+    neatm_network *net = neatm_network_compile_for(&pop->def, pop->genomes[gi]);
     e->results[k] = e->fn(e->ctx, net, pop->genomes[gi], &trial);
     memcpy(e->values + (size_t)k * NEATM_TASK_VALUES, trial.values, sizeof trial.values);
     neatm_network_destroy(net);

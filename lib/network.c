@@ -166,6 +166,13 @@ neatm_network *neatm_network_compile_recurrent(const neatm_genome *g, double slo
     return compile(g, slope, 1);
 }
 
+neatm_network *neatm_network_compile_for(const neatm_neat_def *def, const neatm_genome *g)
+{
+    neatm_network *net = compile(g, def->slope, def->recurrent);
+    net->bias = def->bias_value;
+    return net;
+}
+
 void neatm_network_reset(neatm_network *net)
 {
     memset(net->value, 0, (size_t)net->n_slots * sizeof *net->value);

@@ -80,9 +80,7 @@ static void summarize_generation(const neatm_spec *spec, const run_columns *cols
 static int passes_solution_test(const neatm_task *task, const neatm_neat_def *def,
                                 const neatm_spec *spec, const neatm_genome *g)
 {
-    neatm_network *net = def->recurrent ? neatm_network_compile_recurrent(g, def->slope)
-                                        : neatm_network_compile(g, def->slope);
-    net->bias = def->bias_value;
+    neatm_network *net = neatm_network_compile_for(def, g);
     int passed = task->solution_test(neatm_spec_params_const(spec), net, g);
     neatm_network_destroy(net);
     return passed;
@@ -149,8 +147,7 @@ static void evaluate_roles(const neatm_spec *spec, const neatm_neat_def *def, ru
         ctx.n_roles = st->n_roles;
         ctx.members = (const neatm_genome *const *)st->collaborator;
         ctx.run_seed = seed;
-        ctx.slope = def->slope;
-        ctx.recurrent = def->recurrent;
+        ctx.def = def;
         neatm_population_evaluate(role_population(st, pop, k), spec->task->evaluate_team, &ctx);
     }
 }

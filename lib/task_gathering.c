@@ -473,9 +473,7 @@ static neatm_eval evaluate_gathering_team(void *ctx, neatm_network *net, const n
     for (int k = 0; k < c->n_roles; k++) {
         genomes[k] = k == c->role ? g : c->members[k];
         /* The collaborators' networks are this trial's own: trials run on several threads. */
-        nets[k] = k == c->role       ? net
-                  : c->recurrent ? neatm_network_compile_recurrent(genomes[k], c->slope)
-                                 : neatm_network_compile(genomes[k], c->slope);
+        nets[k] = k == c->role ? net : neatm_network_compile_for(c->def, genomes[k]);
         ok &= nets[k] != NULL;
     }
     neatm_eval e;

@@ -51,10 +51,10 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
 /* Its measure in neatm_trial.values: the team's mean share of battery left (docs/model.md 11). */
 #define GATHERING_ENERGY_LEFT 0
 
-/* The networks a replay drives its robots with, as the run compiled them: a team's
- * (as_team) recurrent under neat.recurrent, a lone genome's feed-forward, as neatm_replay and
- * neatm_replay_team do. The caller destroys them. */
+/* The networks a replay drives its robots with, as the run compiled them
+ * (neatm_network_compile_for of the spec's NEAT def: recurrent under neat.recurrent, a lone
+ * genome's as a team's). The caller destroys them. */
 void gathering_replay_networks(const neatm_spec *spec, const neatm_genome *const *team, int n,
-                               int as_team, neatm_network **nets);
+                               neatm_network **nets);
 
 #endif

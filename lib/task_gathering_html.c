@@ -441,7 +441,7 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
     int lifetimes = epochs < NEATM_MAX_REPLAY_EPOCHS ? epochs : NEATM_MAX_REPLAY_EPOCHS;
     int frames = frames_per_lifetime(lifetimes), rc = 0;
     neatm_network *nets[NEATM_MAX_BODIES];
-    gathering_replay_networks(spec, team, n, n > 1, nets);
+    gathering_replay_networks(spec, team, n, nets);
     gathering_team one;
     gathering_roles roles;
     one.net = nets[0];

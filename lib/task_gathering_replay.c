@@ -20,12 +20,10 @@ int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size)
 }
 
 void gathering_replay_networks(const neatm_spec *spec, const neatm_genome *const *team, int n,
-                               int as_team, neatm_network **nets)
+                               neatm_network **nets)
 {
     for (int k = 0; k < n; k++)
-        nets[k] = as_team && spec->neat.recurrent
-                      ? neatm_network_compile_recurrent(team[k], spec->neat.slope)
-                      : neatm_network_compile(team[k], spec->neat.slope);
+        nets[k] = neatm_network_compile_for(&spec->neat, team[k]);
 }
 
 /* A replay picture's title, as the HTML page's: "SOURCE, generation G, lifetime 1 of E,
@@ -45,7 +43,7 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
     if (!neatm_gathering_of(spec) || neatm_replay_check(g, err, sizeof err))
         return -1;
     neatm_network *net;
-    gathering_replay_networks(spec, &g, 1, 0, &net);
+    gathering_replay_networks(spec, &g, 1, &net);
     /* Every epoch counts, as in the run; only the first ones are kept in detail. */
     const neatm_gathering_params *params = neatm_gathering_of(spec);
     int epochs = params->epochs;
@@ -93,7 +91,7 @@ int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, i
         if (neatm_replay_check(team[k], why, sizeof why))
             return neatm_error(err, err_size, "role %d: %s", k, why);
     }
-    gathering_replay_networks(spec, team, n_roles, 1, nets);
+    gathering_replay_networks(spec, team, n_roles, nets);
     double sum = 0.0, score = 0.0, raw = 0.0;
     for (int e = 0; e < params->epochs; e++) {
         gathering_seeds seeds = gathering_lifetime_seeds(params, run_seed, generation, e);
@@ -135,7 +133,7 @@ static int replay_picture(const neatm_spec *spec, const neatm_genome *const *tea
         if (neatm_replay_check(team[k], err, sizeof err))
             return -1;
     neatm_network *nets[NEATM_MAX_BODIES];
-    gathering_replay_networks(spec, team, n, as_team, nets);
+    gathering_replay_networks(spec, team, n, nets);
     gathering_seeds seeds = gathering_lifetime_seeds(params, run_seed, generation, 0);
     neatm_world *end = NULL;
     if (as_team)

@@ -231,6 +231,57 @@ START_TEST(feed_forward_and_recurrent_differ_only_by_delay)
 }
 END_TEST
 
+/* neatm_network_compile_for reads the def: under neat.recurrent the output's self-loop makes
+ * it remember (a second step with the same input answers otherwise, as with
+ * neatm_network_compile_recurrent), without it the network is feed-forward and stateless;
+ * the def's slope and bias value are the network's either way. */
+START_TEST(compile_for_follows_the_defs_recurrent_slope_and_bias)
+{
+    neatm_genome *g = bare_genome(1, 1);
+    neatm_genome_add_conn(g, 0, 2, 2, 2.0, 1, 0); /* the output feeds itself: a cycle */
+    neatm_genome_add_conn(g, 1, 1, 2, 1.0, 1, 0);
+    neatm_genome_add_conn(g, 2, 0, 2, 0.5, 1, 0); /* from the bias */
+    neatm_neat_def def = neatm_default_neat_def();
+    def.slope = 2.0;
+    def.bias_value = 0.5;
+    def.recurrent = 1;
+    neatm_network *rec = neatm_network_compile_for(&def, g);
+    neatm_network *by_hand = neatm_network_compile_recurrent(g, 2.0);
+    by_hand->bias = 0.5;
+    ck_assert_int_eq(rec->recurrent, 1);
+    ck_assert(rec->slope == 2.0 && rec->bias == 0.5);
+    double x = 0.3, first, second, want;
+    neatm_network_activate(rec, &x, 1, &first, 1);
+    neatm_network_activate(rec, &x, 1, &second, 1);
+    ck_assert_double_gt(fabs(second - first), 0.1); /* the loop remembered the first step */
+    ck_assert(first == 1.0 / (1.0 + exp(-2.0 * (0.3 + 0.25)))); /* the output was 0 */
+    neatm_network_activate(by_hand, &x, 1, &want, 1);
+    neatm_network_activate(by_hand, &x, 1, &want, 1);
+    ck_assert(second == want);
+
+    /* Feed-forward: a path through a hidden node answers at once, and again the same. */
+    neatm_genome *a = bare_genome(1, 1);
+    neatm_genome_add_node(a, 3, NEATM_NODE_HIDDEN);
+    neatm_genome_add_conn(a, 0, 1, 3, 1.0, 1, 0);
+    neatm_genome_add_conn(a, 1, 3, 2, 1.0, 1, 0);
+    neatm_genome_add_conn(a, 2, 0, 2, 0.5, 1, 0);
+    def.recurrent = 0;
+    neatm_network *ff = neatm_network_compile_for(&def, a);
+    ck_assert_int_eq(ff->recurrent, 0);
+    ck_assert(ff->slope == 2.0 && ff->bias == 0.5);
+    double h = 1.0 / (1.0 + exp(-2.0 * 0.3));
+    neatm_network_activate(ff, &x, 1, &first, 1);
+    ck_assert_double_eq_tol(first, 1.0 / (1.0 + exp(-2.0 * (h + 0.25))), 1e-15);
+    neatm_network_activate(ff, &x, 1, &second, 1);
+    ck_assert(first == second); /* no state */
+    neatm_network_destroy(rec);
+    neatm_network_destroy(by_hand);
+    neatm_network_destroy(ff);
+    neatm_genome_destroy(a);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("network");
@@ -245,6 +296,7 @@ int main(void)
     tcase_add_test(tc, a_recurrent_loop_accumulates_as_computed_by_hand);
     tcase_add_test(tc, reset_forgets_the_past);
     tcase_add_test(tc, feed_forward_and_recurrent_differ_only_by_delay);
+    tcase_add_test(tc, compile_for_follows_the_defs_recurrent_slope_and_bias);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

@@ -141,6 +141,13 @@ NEATM_API neatm_neat_def neatm_default_neat_def(void);
 /* NEAT-M's operators and limits from the paper's Table I, mode NONE. */
 NEATM_API neatm_morph_def neatm_default_morph_def(void);
 
+/* The network a run of def evaluates g with: recurrent under def->recurrent, else
+ * feed-forward (neatm_network_compile), at def->slope, its bias node at def->bias_value.
+ * Whatever evaluates or replays a genome of a run compiles it here, so that a replay, a
+ * team's collaborators and a task's own code drive the network the run drove. */
+NEATM_API neatm_network *neatm_network_compile_for(const neatm_neat_def *def,
+                                                   const neatm_genome *g);
+
 /* What an evaluation reports for one trial of one genome. */
 typedef struct neatm_eval {
     double fitness;              /* non-negative, larger is better */

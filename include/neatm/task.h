@@ -115,8 +115,10 @@ typedef struct neatm_team_ctx {
     int role, n_roles;
     const neatm_genome *const *members;
     uint64_t run_seed;
-    double slope;                /* of the networks the collaborators are compiled to */
-    int recurrent;               /* neat.recurrent: they are compiled recurrent, as the run's */
+    /* The run's def: compile the collaborators with neatm_network_compile_for(def, ...), so
+     * that they are the networks the run's own members are (recurrent under neat.recurrent,
+     * at its slope and bias value). */
+    const neatm_neat_def *def;
 } neatm_team_ctx;
 
 /* Adds a task to the registry (the pointer is kept: the struct must outlive its use). Call it
