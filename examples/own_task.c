@@ -115,6 +115,7 @@ static double majority_replay(const void *params, const neatm_spec *spec,
 }
 
 static const neatm_task majority_task = {
+    NEATM_TASK_INIT, /* its size and version, checked when it is registered */
     .name = "majority",
     .help = "output 1 when most inputs are on",
     .params_size = sizeof(majority_params),

@@ -560,6 +560,7 @@ static double gathering_replay_team(const void *params_, const neatm_spec *spec,
 const neatm_task *task_gathering(void)
 {
     static const neatm_task task = {
+        NEATM_TASK_INIT,
         .name = "gathering",
         .help = "the paper's collective gathering task: a team of robots gathers blocks",
         .params_size = sizeof(neatm_gathering_params),

@@ -237,6 +237,7 @@ static neatm_eval evaluate_nonmarkov(void *ctx, neatm_network *net, const neatm_
 const neatm_task *task_pole_markov(void)
 {
     static const neatm_task task = {
+        NEATM_TASK_INIT,
         .name = "pole_markov",
         .help = "double pole balancing with velocities (NEAT paper 5): 6 inputs, one output",
         .n_inputs = 6,
@@ -249,6 +250,7 @@ const neatm_task *task_pole_markov(void)
 const neatm_task *task_pole_nonmarkov(void)
 {
     static const neatm_task task = {
+        NEATM_TASK_INIT,
         .name = "pole_nonmarkov",
         .help = "double pole balancing without velocities (NEAT paper 5), damping fitness: "
                 "3 inputs, one output; needs neat.recurrent",

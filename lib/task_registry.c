@@ -1,5 +1,6 @@
 /* The task registry: the built-in tasks of lib/tasks.h, then those a program registers. */
 #include "neatm/task.h"
+#include "neatm/version.h"
 #include "spec_schema.h"
 #include "tasks.h"
 #include "util.h"
@@ -76,9 +77,25 @@ static int check_params(const neatm_task *t, char *err, size_t err_size)
     return 0;
 }
 
+/* The size and version first: a struct of another layout cannot be read past its name. */
+static int check_layout(const neatm_task *t, char *err, size_t err_size)
+{
+    if (t->struct_size == sizeof(neatm_task) && t->version == NEATM_TASK_VERSION)
+        return 0;
+    return neatm_error(err, err_size, "task %.31s: its struct is %zu bytes, version %d, but "
+                       "this neatm (%s) takes %zu bytes, version %d: build it against this "
+                       "neatm's neatm/task.h, beginning it with NEATM_TASK_INIT",
+                       t->name ? t->name : "(unnamed)", t->struct_size, t->version,
+                       NEATM_VERSION, sizeof(neatm_task), NEATM_TASK_VERSION);
+}
+
 static int check_task(const neatm_task *t, char *err, size_t err_size)
 {
-    if (!t || !t->name || !t->name[0] || strlen(t->name) > 31)
+    if (!t)
+        return neatm_error(err, err_size, "no task to register");
+    if (check_layout(t, err, err_size))
+        return -1;
+    if (!t->name || !t->name[0] || strlen(t->name) > 31)
         return neatm_error(err, err_size, "a task needs a name of 1 to 31 characters");
     for (const char *c = t->name; *c; c++)
         if (!isalnum((unsigned char)*c) && *c != '_')

@@ -31,6 +31,7 @@ static neatm_eval evaluate_xor(void *ctx, neatm_network *net, const neatm_genome
 const neatm_task *task_xor(void)
 {
     static const neatm_task task = {
+        NEATM_TASK_INIT,
         .name = "xor",
         .help = "the NEAT paper's XOR benchmark: two inputs, one output",
         .n_inputs = 2,

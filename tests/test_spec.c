@@ -578,9 +578,25 @@ START_TEST(registering_a_task_checks_it)
     static const neatm_param core[] = {{"neat.c1", NEATM_PARAM_INT, 0, 1, 9, 0, 0, NULL, ""}};
     char err[200];
     static neatm_task t; /* the registry keeps the pointer: it must outlive the test */
-    t.name = "xor";
+    t.name = "own_for_spec_test";
     t.n_inputs = t.n_outputs = 1;
     t.evaluate = evaluate_nothing;
+    /* A struct of another neatm's task.h: refused by its size or version, saying both. */
+    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "task own_for_spec_test: its struct is 0 bytes, "
+                                      "version 0, but this neatm"));
+    ck_assert_ptr_nonnull(strstr(err, "version 1: build it against"));
+    t.struct_size = sizeof t;
+    t.version = NEATM_TASK_VERSION + 1;
+    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "version 2, but"));
+    t.struct_size = sizeof t - sizeof(void *);
+    t.version = NEATM_TASK_VERSION;
+    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
+    ck_assert_ptr_nonnull(strstr(err, "bytes, version 1, but"));
+    t.struct_size = sizeof t;
+    ck_assert_ptr_null(neatm_task_find("own_for_spec_test"));
+    t.name = "xor";
     ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
     ck_assert_ptr_nonnull(strstr(err, "registered already"));
     t.name = "bad name";

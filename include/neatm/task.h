@@ -50,8 +50,20 @@ typedef struct neatm_column {
 #define NEATM_MAX_TASK_COLUMNS 16
 #define NEATM_MAX_TASKS 32
 
+/* The version of the neatm_task struct this header declares: raised whenever a field is added
+ * or changes its meaning. A task built against another header (a plugin built for another
+ * neatm) is refused on registration, naming the size and version it has and those expected,
+ * rather than read field by field from the wrong places. */
+#define NEATM_TASK_VERSION 1
+/* How every task struct begins: {NEATM_TASK_INIT, .name = "...", ...}. */
+#define NEATM_TASK_INIT .struct_size = sizeof(neatm_task), .version = NEATM_TASK_VERSION
+
 typedef struct neatm_task {
+    /* The name stays the first field in every version, so that a refusal can name the task
+     * and a foreign caller can read it at the struct's address. */
     const char *name;            /* what `task:` says: letters, digits and '_' */
+    size_t struct_size;          /* sizeof(neatm_task) where it was built (NEATM_TASK_INIT) */
+    int version;                 /* NEATM_TASK_VERSION where it was built */
     const char *help;
 
     /* Its parameters: a struct of params_size bytes (at most NEATM_TASK_PARAMS_SIZE) inside
@@ -122,8 +134,9 @@ typedef struct neatm_team_ctx {
 } neatm_team_ctx;
 
 /* Adds a task to the registry (the pointer is kept: the struct must outlive its use). Call it
- * before loading specs, from one thread. Returns 0, or -1 with why in err: a name taken or
- * malformed, the table full, a parameter struct too large, no evaluate, too many columns. */
+ * before loading specs, from one thread. Returns 0, or -1 with why in err: a struct of another
+ * size or version (built against another neatm's task.h), a name taken or malformed, the
+ * table full, a parameter struct too large, no evaluate, too many columns. */
 NEATM_API int neatm_task_register(const neatm_task *task, char *err, size_t err_size);
 /* The registered task of that name, or NULL. */
 NEATM_API const neatm_task *neatm_task_find(const char *name);
