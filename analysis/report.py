@@ -180,9 +180,15 @@ def main(argv=None):
     try:
         experiments = results.load(args.results)
         rows = results.records(args.results)
-        table_md = figure2.table(experiments)
+        tasks = sorted({e.task for e in experiments})
+        if len(tasks) > 1:
+            raise results.ResultsError(f"folders of several tasks ({', '.join(tasks)}): "
+                                       "report each task's folders apart")
+        table_md = figure2.table(experiments) if tasks == ["gathering"] else None
     except results.ResultsError as e:
         fail(EXIT_BAD_RESULTS, str(e))
+    if table_md is None:
+        return write_task_report(experiments, rows, args.out)
     try:
         os.makedirs(args.out, exist_ok=True)
         figure2.plot(experiments, args.out)
@@ -198,6 +204,26 @@ def main(argv=None):
     sys.stdout.write(table_md)
     print(f"wrote {os.path.join(args.out, 'report.html')}, report.md, table.md, "
           "generations.csv, figure2 and curves (.png, .svg, .pdf)")
+
+
+def write_task_report(experiments, rows, out):
+    """The report of another task's folders (task_report.py): no Figure 2."""
+    import task_report
+    try:
+        table_md = task_report.write(experiments, out)
+        figure2.write_text(os.path.join(out, "table.md"), table_md)
+        results.write_csv(rows, os.path.join(out, "generations.csv"))
+        when = ("Written " + time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()) + " by neatm "
+                "report from the folders below, each with what made it.")
+        pieces = task_report.sections(experiments, table_md, when)
+        figure2.write_text(os.path.join(out, "report.md"), markdown(pieces))
+        figure2.write_text(os.path.join(out, "report.html"), html_page(pieces, out))
+    except OSError as e:
+        fail(EXIT_CANNOT_WRITE, f"cannot write the report to {out}: {e.filename or out}: "
+                                f"{e.strerror}")
+    sys.stdout.write(table_md)
+    print(f"wrote {os.path.join(out, 'report.html')}, report.md, table.md, generations.csv "
+          "and curves (.png, .svg, .pdf)")
 
 
 if __name__ == "__main__":

@@ -88,14 +88,18 @@ class Experiment:
                 self.summary = json.load(f)
         except (OSError, ValueError) as e:
             raise ResultsError(f"{path}: not a neatm results folder ({e})") from None
+        # A task other than gathering (xor, a plugin's) has no blocks: task_report.py's report.
+        self.task = self.summary.get("task", "gathering") if isinstance(self.summary, dict) else "?"
         try:
-            blocks = self.summary["blocks"]
-            self.blocks = (blocks["small"], blocks["medium"], blocks["large"])
+            self.blocks = None
+            if self.task == "gathering":
+                blocks = self.summary["blocks"]
+                self.blocks = (blocks["small"], blocks["medium"], blocks["large"])
             self.records = self.summary["records"]
             self.methods = list(self.summary["methods"])
         except (KeyError, TypeError) as e:
-            raise ResultsError(f"{path}: not a gathering experiment's summary (no {e})") from None
-        self.environment = ENVIRONMENTS.get(self.blocks)
+            raise ResultsError(f"{path}: not a {self.task} experiment's summary (no {e})") from None
+        self.environment = ENVIRONMENTS.get(self.blocks) if self.blocks else None
         self.spec = resolved_spec(folder)
         self._rows = {}
 
@@ -136,6 +140,8 @@ class Experiment:
         if self.environment:
             at_scale = not self.scale_differences()
             return f"env {self.environment}" + ("" if at_scale else "'s blocks")
+        if not self.blocks:
+            return f"{self.task} ({os.path.basename(os.path.normpath(self.folder))})"
         return "{} / {} / {}".format(*self.blocks)
 
     @property
@@ -182,7 +188,7 @@ def records(folders):
                 for row in exp.rows(m, r["run"]):
                     best_so_far = max(best_so_far, row["best_fitness"])
                     out.append({"folder": exp.folder, "environment": exp.environment or "",
-                                "blocks": "/".join(map(str, exp.blocks)), "method": m,
+                                "blocks": "/".join(map(str, exp.blocks or ())), "method": m,
                                 "run": r["run"], **row, "best_so_far_fitness": best_so_far})
     return out
 

@@ -11,7 +11,9 @@ static const char usage_replay[] =
     "usage: neatm replay GENOME [--spec SPEC] [--seed N] [--generation G] [--svg FILE]\n"
     "                    [--html FILE]\n"
     "\n"
-    "Re-evaluates a gathering genome over the spec's epochs and prints its fitness. SPEC\n"
+    "Re-evaluates a gathering genome over the spec's epochs and prints its fitness (a genome\n"
+    "of another task, a plugin's too, through its task's replay hook, without pictures; a\n"
+    "task without one is refused: nothing would check the recorded fitness). SPEC\n"
     "defaults to the spec.resolved.yaml of the results folder the genome is in. The\n"
     "layouts are those of generation G of the run with seed N; both default to what the\n"
     "run.txt beside the genome records (the generation the champion was found in), so the\n"
@@ -276,8 +278,11 @@ static int run_replay(int argc, char **argv)
     if (bad_spec)
         return EXIT_USAGE;
     if (!spec.task->replay) {
-        fprintf(stderr, "neatm replay: task %s (spec %s) has no replay\n", spec.task->name,
-                spec.name);
+        /* Exit 2, not 0: a replay exists to check the recorded fitness, and a script that
+         * takes 0 for "checked" must not be told so. */
+        fprintf(stderr, "neatm replay: %s: task %s has no replay hook, so there is nothing "
+                        "to re-evaluate its genomes with (a task gets one in "
+                        "neatm_task.replay)\n", genome_path, spec.task->name);
         return EXIT_USAGE;
     }
     if (!neatm_gathering_of(&spec))

@@ -1,6 +1,8 @@
 # `neatm report` finds the analysis scripts installed beside the binary, else in the source
 # tree (a binary in the build tree), else where meson install put them.
 datadir_neatm = get_option('datadir') / 'neatm'
+# dlopen, for tasks from shared objects (--plugin, NEATM_PLUGINS): in libc on glibc 2.34 on.
+dl_dep = dependency('dl')
 report_args = [
   '-DNEATM_DATADIR_FROM_PREFIX="@0@"'.format(datadir_neatm),
   '-DNEATM_SOURCE_DIR="@0@"'.format(meson.project_source_root()),
@@ -8,7 +10,7 @@ report_args = [
 ]
 neatm_exe = executable('neatm', 'neatm.c', 'cli_args.c', 'cmd_run.c', 'cmd_spec.c',
   'cmd_bench.c', 'cmd_inspect.c', 'cmd_replay.c', 'cmd_export.c', 'cmd_summarize.c', 'cmd_report.c', 'bench.c',
-  'progress.c', dependencies : [neatm_dep, omp_dep, m_dep],
+  'progress.c', 'plugins.c', dependencies : [neatm_dep, omp_dep, m_dep, dl_dep],
   c_args : report_args, install : true,
   # Installed, it finds libneatm beside itself (PREFIX/bin/../LIBDIR), so a prefix in a home
   # folder works without LD_LIBRARY_PATH or root, as HPC users install.

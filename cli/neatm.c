@@ -1,5 +1,6 @@
 /* The neatm command: the subcommands' table (each in cli/cmd_*.c, parsed by cli_parse). */
 #include "cli.h"
+#include "plugins.h"
 
 #include <signal.h>
 #include <stdio.h>
@@ -38,7 +39,8 @@ static const char usage_main[] =
     "  export     --c FILE  --spec SPEC\n"
     "  summarize  (none)\n"
     "  report     --out REPORT\n"
-    "  every one  --help\n"
+    "  every one  --help  --plugin FILE (tasks from a shared object: examples/own_task.c;\n"
+    "             NEATM_PLUGINS=FILE:FILE... loads them for every command)\n"
     "  neatm      --help  --version  (neatm help --man: the man page neatm(1))\n";
 
 static const cli_command *const commands[] = {&cmd_run,     &cmd_validate, &cmd_show,
@@ -90,6 +92,8 @@ static void write_man_page(void)
     puts(".SH ENVIRONMENT\n.TP\nNEATM_PYTHON\nthe Python `neatm report` runs (else the .venv "
          "scripts/setup.sh makes, else python3)\n.TP\nOMP_NUM_THREADS\nthe threads of "
          "`threads: 0` (every core by default); results are the same for any count\n.TP\n"
+         "NEATM_PLUGINS\nshared objects whose tasks every command loads, separated by ':', "
+         "as \\-\\-plugin FILE does (each defines neatm_plugin_init, include/neatm/task.h)\n.TP\n"
          "NEATM_NO_SKIP\nthe test scripts fail a suite that cannot run instead of skipping it");
     puts(".SH FILES\n.TP\nDIR/spec.resolved.yaml, DIR/summary.json\nthe spec a results "
          "folder was made with, and its summary\n.TP\nDIR/METHOD/run\\-NN/\ngenerations.csv, "
@@ -216,6 +220,14 @@ int main(int argc, char **argv)
         return EXIT_USAGE;
     }
     argv = split_equals(argc, argv, &argc);
+    /* Before any command reads a spec: a plugin's task is then as the built-in ones. */
+    int plugins = cli_load_plugins(&argc, argv);
+    if (plugins)
+        return plugins;
+    if (argc < 2) {
+        fputs(usage_main, stderr);
+        return EXIT_USAGE;
+    }
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
         fputs(usage_main, stdout);

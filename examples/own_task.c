@@ -1,21 +1,24 @@
-/* A task of your own, run with the whole harness through the public API alone: its spec
- * section (`majority.bits`, `majority.margin`), checkpoints and --resume, the results folder
- * and its summary, and replay. The task: output 1 when most of the `bits` inputs are on.
+/* A task of your own, defined outside the library through its public API alone: the
+ * majority task (output 1 when most of the `bits` inputs are on), with its spec section
+ * (`majority.bits`, `majority.margin`), its own columns of generations.csv, a field of
+ * summary.json and a replay. Built two ways (examples/meson.build):
  *
- *   own_task run SPEC OUT [--resume] [--crash-after N]
- *   own_task summarize OUT
- *   own_task replay OUT/neat/run-00/champion.genome
+ *   a plugin, own_task.so, that the neatm command loads, so that every command works on
+ *   the task's specs and results folders with the whole harness:
+ *     neatm run examples/own_task.spec --plugin build/examples/own_task.so
+ *     NEATM_PLUGINS=build/examples/own_task.so neatm summarize results/own_task
+ *   its entry point is neatm_plugin_init (include/neatm/task.h), at the end of this file;
  *
- * --crash-after N kills the process (SIGKILL) after generation N has been checkpointed, for
- * testing --resume. Build: cc own_task.c $(pkg-config --cflags --libs neatm). */
+ *   linked into a program of your own, own_task_program.c, which registers the task through
+ *   the same entry point and runs it through neatm_experiment_run.
+ *
+ * Build the plugin outside this tree:
+ *   cc -shared -fPIC own_task.c -o own_task.so $(pkg-config --cflags --libs neatm) */
 #include <neatm/neatm.h>
 
 #include <math.h>
-#include <signal.h>
 #include <stddef.h>
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 
 /* The task's parameters, the keys of its spec section and their limits. */
 typedef struct majority_params {
@@ -102,7 +105,8 @@ static double majority_replay(const void *params, const neatm_spec *spec,
     (void)run_seed;
     (void)generation;
     const majority_params *p = params;
-    neatm_network *net = neatm_network_compile(g, spec->neat.slope);
+    /* The network its run evaluated it with: recurrent under neat.recurrent. */
+    neatm_network *net = neatm_network_compile_for(&spec->neat, g);
     if (!net || net->n_inputs != p->bits || net->n_outputs != 1) {
         snprintf(err, err_size, "not a network of %d inputs and one output", p->bits);
         neatm_network_destroy(net);
@@ -133,112 +137,10 @@ static const neatm_task majority_task = {
     .replay = majority_replay,
 };
 
-typedef struct crash {
-    int after; /* generations, -1: never */
-} crash;
 
-static void progress(void *ctx, const neatm_progress *p)
+/* The plugin's entry point, which the neatm command calls once on loading it; a program that
+ * links this file calls it too (own_task_program.c). */
+NEATM_API int neatm_plugin_init(char *err, size_t err_size)
 {
-    const crash *c = ctx;
-    printf("%s/run-%02d generation %d best %.6g%s\n", p->method, p->run, p->generation,
-           p->best_fitness, p->solved ? " solved" : "");
-    fflush(stdout);
-    if (c->after >= 0 && p->generation + 1 >= c->after && !p->run_finished)
-        raise(SIGKILL); /* as a crash would: the checkpoint of this generation is on disk */
-}
-
-static int run(int argc, char **argv)
-{
-    const char *spec_path = argv[0], *out_dir = argv[1];
-    crash c = {-1};
-    int resume = 0;
-    for (int i = 2; i < argc; i++) {
-        if (!strcmp(argv[i], "--resume"))
-            resume = 1;
-        else if (!strcmp(argv[i], "--crash-after") && i + 1 < argc)
-            c.after = atoi(argv[++i]);
-        else
-            return fprintf(stderr, "own_task: unknown option '%s'\n", argv[i]), 2;
-    }
-    neatm_spec spec;
-    neatm_diag diag = {0};
-    if (neatm_spec_load(spec_path, NULL, 0, &spec, &diag)) {
-        neatm_diag_print(&diag, stderr);
-        neatm_diag_free(&diag);
-        return 2;
-    }
-    char message[1024] = "";
-    neatm_run_options opt;
-    memset(&opt, 0, sizeof opt);
-    opt.out_dir = out_dir;
-    opt.progress = progress;
-    opt.progress_ctx = &c;
-    opt.resume = resume;
-    opt.message = message;
-    opt.message_size = sizeof message;
-    int rc = neatm_experiment_run(&spec, &opt);
-    if (rc != NEATM_RUN_OK)
-        fprintf(stderr, "own_task: %s\n", message[0] ? message : "interrupted");
-    return rc;
-}
-
-static int summarize(const char *dir)
-{
-    neatm_spec spec;
-    neatm_diag diag = {0};
-    if (neatm_experiment_spec(dir, &spec, &diag)) {
-        neatm_diag_print(&diag, stderr);
-        neatm_diag_free(&diag);
-        return 2;
-    }
-    if (neatm_experiment_summarize(&spec, dir, neatm_spec_threads(&spec), stderr))
-        return perror("own_task: summary.json"), 1;
-    printf("%s/summary.json\n", dir);
-    return 0;
-}
-
-/* GENOME in DIR/METHOD/run-NN/: the spec from DIR/spec.resolved.yaml. */
-static int replay(const char *genome_path)
-{
-    char dir[4096];
-    snprintf(dir, sizeof dir, "%s/../../", genome_path);
-    if (strrchr(genome_path, '/'))
-        snprintf(dir, sizeof dir, "%.*s/../..", (int)(strrchr(genome_path, '/') - genome_path),
-                 genome_path);
-    neatm_spec spec;
-    neatm_diag diag = {0};
-    char err[256];
-    if (neatm_experiment_spec(dir, &spec, &diag)) {
-        neatm_diag_print(&diag, stderr);
-        neatm_diag_free(&diag);
-        return 2;
-    }
-    neatm_genome *g = neatm_genome_load(genome_path, err, sizeof err);
-    if (!g)
-        return fprintf(stderr, "own_task: %s: %s\n", genome_path, err), 2;
-    double fitness = spec.task->replay(neatm_spec_params_const(&spec), &spec, g, 0, 0, stdout,
-                                       err, sizeof err);
-    int same = fitness == g->fitness;
-    printf("recorded fitness %.17g: %s\n", g->fitness, same ? "the same" : "different");
-    neatm_genome_destroy(g);
-    return same ? 0 : 4;
-}
-
-int main(int argc, char **argv)
-{
-    char err[256];
-    if (neatm_task_register(&majority_task, err, sizeof err)) {
-        fprintf(stderr, "own_task: %s\n", err);
-        return 1;
-    }
-    if (argc >= 4 && !strcmp(argv[1], "run"))
-        return run(argc - 2, argv + 2);
-    if (argc == 3 && !strcmp(argv[1], "summarize"))
-        return summarize(argv[2]);
-    if (argc == 3 && !strcmp(argv[1], "replay"))
-        return replay(argv[2]);
-    fprintf(stderr, "usage: own_task run SPEC OUT [--resume] [--crash-after N]\n"
-                    "       own_task summarize OUT\n"
-                    "       own_task replay GENOME\n");
-    return 2;
+    return neatm_task_register(&majority_task, err, err_size);
 }

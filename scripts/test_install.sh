@@ -32,9 +32,15 @@ cc -std=c99 -Wall -Werror examples/xor_api.c $(pkg-config --cflags --libs neatm)
 export LD_LIBRARY_PATH=$(pkg-config --variable=libdir neatm)
 "$stage/xor_api" | grep -q "solved in generation"
 # A task of its own, against the installed headers and library alone.
-cc -std=c99 -Wall -Werror examples/own_task.c $(pkg-config --cflags --libs neatm) -lm \
-    -o "$stage/own_task"
+cc -std=c99 -Wall -Werror examples/own_task_program.c examples/own_task.c \
+    $(pkg-config --cflags --libs neatm) -lm -o "$stage/own_task"
 "$stage/own_task" run examples/own_task.spec "$stage/own" >/dev/null
+grep -q '"task": "majority"' "$stage/own/summary.json"
+# The same task as a plugin of the installed neatm.
+cc -std=c99 -Wall -Werror -shared -fPIC examples/own_task.c $(pkg-config --cflags --libs neatm) \
+    -lm -o "$stage/own_task.so"
+rm "$stage/own/summary.json"
+env -u LD_LIBRARY_PATH "$stage/prefix/bin/neatm" summarize "$stage/own" --plugin "$stage/own_task.so" >/dev/null
 grep -q '"task": "majority"' "$stage/own/summary.json"
 test -x "$stage/prefix/bin/neatm"
 test -f "$stage/prefix/include/neatm/neatm.h"

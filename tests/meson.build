@@ -42,6 +42,18 @@ test('own_task', find_program('test_own_task.sh'),
   args : [own_task_exe.full_path(), meson.project_source_root()],
   suite : 'unit', timeout : 300)
 
+# Tasks as plugins of the neatm command: examples/own_task.c's own_task.so, and two that are
+# refused (no entry point; a task of another neatm's task.h).
+plugin_without_entry = shared_module('plugin_without_entry', 'plugin_without_entry.c',
+  name_prefix : '')
+plugin_of_another_neatm = shared_module('plugin_of_another_neatm', 'plugin_of_another_neatm.c',
+  name_prefix : '', dependencies : neatm_dep)
+test('plugins', find_program('test_plugins.sh'),
+  args : [neatm_exe.full_path(), own_task_plugin.full_path(), plugin_without_entry.full_path(),
+          plugin_of_another_neatm.full_path(), meson.project_source_root()],
+  depends : [own_task_plugin, plugin_without_entry, plugin_of_another_neatm],
+  suite : 'unit', timeout : 300)
+
 test('exports', find_program('test_exports.sh'),
   args : [neatm_libs.get_shared_lib(), meson.project_source_root()],
   suite : 'unit', timeout : 60)

@@ -138,6 +138,17 @@ typedef struct neatm_team_ctx {
  * size or version (built against another neatm's task.h), a name taken or malformed, the
  * table full, a parameter struct too large, no evaluate, too many columns. */
 NEATM_API int neatm_task_register(const neatm_task *task, char *err, size_t err_size);
+/* A plugin: a shared object that the neatm command loads (`--plugin FILE` on any command,
+ * NEATM_PLUGINS=FILE:FILE... in the environment) before it reads a spec. It defines this
+ * entry point (the plugin's, not the library's: mark the definition NEATM_API to keep it
+ * visible under -fvisibility=hidden), which registers the plugin's tasks with
+ * neatm_task_register and returns 0, or -1 with why in err (a refused registration's message,
+ * passed on): the command then stops, naming the plugin. It is called once per plugin, from
+ * one thread; the plugin stays loaded. examples/own_task.c is one. */
+#define NEATM_PLUGIN_ENTRY "neatm_plugin_init"
+typedef int (*neatm_plugin_init_fn)(char *err, size_t err_size);
+int neatm_plugin_init(char *err, size_t err_size);
+
 /* The registered task of that name, or NULL. */
 NEATM_API const neatm_task *neatm_task_find(const char *name);
 /* The registered tasks, built-in first, for listings: index in [0, neatm_task_count()). */

@@ -8,7 +8,8 @@
 #   sbatch --array=0-$((METHODS * RUNS - 1)) neatm-array.sbatch SPEC DIR [--set KEY=VALUE]...
 #
 # scripts/slurm/submit.sh does that and the summary job in one command. NEATM names the
-# neatm to run (default: neatm on PATH); DIR must be on a filesystem every node shares.
+# neatm to run (default: neatm on PATH), NEATM_PLUGINS the plugins whose tasks it loads; DIR
+# must be on a filesystem every node shares.
 #SBATCH --job-name=neatm
 #SBATCH --cpus-per-task=1
 set -euo pipefail

@@ -8,7 +8,8 @@
 #
 # e.g. scripts/slurm/submit.sh specs/table2_env1.spec results/env1 -- --partition=long
 # NEATM names the neatm to run (default: neatm on PATH). DIR must be on a filesystem every node
-# shares.
+# shares. NEATM_PLUGINS (a task's plugins, FILE:FILE...) goes to every job with its paths made
+# absolute, as NEATM does (sbatch passes the environment on unless told --export=NONE).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 usage="usage: $0 SPEC DIR [--set KEY=VALUE]... [-- SBATCH_OPTION...]"
@@ -25,6 +26,16 @@ done
 [ $# -eq 0 ] || shift # the --
 neatm=$(command -v "${NEATM:-neatm}") || { echo "submit: no neatm on PATH (set NEATM)" >&2; exit 2; }
 export NEATM=$neatm
+if [ -n "${NEATM_PLUGINS:-}" ]; then
+    plugins=()
+    IFS=: read -ra listed <<<"$NEATM_PLUGINS"
+    for p in "${listed[@]}"; do
+        [ -z "$p" ] && continue
+        plugins+=("$(realpath -e "$p")") || { echo "submit: no plugin $p (NEATM_PLUGINS)" >&2; exit 2; }
+    done
+    NEATM_PLUGINS=$(IFS=:; echo "${plugins[*]}")
+    export NEATM_PLUGINS
+fi
 
 # The spec is checked here, not in every task; its methods and runs size the array.
 resolved=$("$neatm" show "$spec" "${sets[@]}")
