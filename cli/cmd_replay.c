@@ -295,7 +295,7 @@ static int run_replay(int argc, char **argv)
     if (!g)
         return EXIT_USAGE;
     char why[256];
-    if (neatm_replay_check(g, why, sizeof why)) {
+    if (neatm_replay_check(&spec, g, why, sizeof why)) {
         fprintf(stderr, "neatm replay: %s cannot drive a gathering team: %s\n", genome_path, why);
         neatm_genome_destroy(g);
         return EXIT_USAGE;

@@ -81,8 +81,12 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
                                       double *energy_left)
 {
     neatm_morphology bodies[NEATM_MAX_BODIES];
-    for (int k = 0; k < n_roles; k++)
+    for (int k = 0; k < n_roles; k++) {
         bodies[k] = gathering_morphology(genomes[k]);
+        /* Every lifetime starts without a past, as evaluation's fresh networks do: a replay
+         * drives one recurrent network through several lifetimes. */
+        neatm_network_reset(nets[k]);
+    }
     char err[200];
     neatm_fitness f;
     memset(&f, 0, sizeof f);
@@ -535,7 +539,7 @@ static double gathering_replay(const void *params_, const neatm_spec *spec,
 {
     (void)params_;
     neatm_replay_result r;
-    if (neatm_replay_check(g, err, err_size) ||
+    if (neatm_replay_check(spec, g, err, err_size) ||
         neatm_replay(spec, g, run_seed, generation, &r, NULL))
         return -1.0;
     fprintf(out, "fitness %.17g (raw %.6g of 120), task performance %.4g%%, over %d lifetimes\n",

@@ -407,7 +407,7 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
         return -1;
     neatm_morphology bodies[NEATM_MAX_BODIES];
     for (int k = 0; k < n; k++) {
-        if (neatm_replay_check(team[k], err, sizeof err))
+        if (neatm_replay_check(spec, team[k], err, sizeof err))
             return -1;
         bodies[k] = gathering_morphology(team[k]);
     }
@@ -447,13 +447,16 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
     one.net = nets[0];
     roles.nets = nets;
     roles.n_roles = n;
-    for (int k = 0; k < lifetimes && rc == 0; k++)
+    for (int k = 0; k < lifetimes && rc == 0; k++) {
+        for (int r = 0; r < n; r++)
+            neatm_network_reset(nets[r]); /* each lifetime without a past, as in evaluation */
         rc = write_lifetime(out, d, bodies, n, n == 1 ? gathering_controller
                                                       : gathering_roles_controller,
                             n == 1 ? (void *)&one : (void *)&roles,
                             gathering_lifetime_seeds(neatm_gathering_of(spec), run_seed,
                                                      generation, k),
                             frames, k == 0);
+    }
     for (int k = 0; k < n; k++)
         neatm_network_destroy(nets[k]);
     fprintf(out, "];\n");

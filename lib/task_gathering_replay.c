@@ -12,11 +12,15 @@ neatm_morphology neatm_genome_morphology(const neatm_genome *g)
     return gathering_morphology(g);
 }
 
-int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size)
+int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g, char *err,
+                       size_t err_size)
 {
     if (g->n_sensors == 0)
         return neatm_error(err, err_size, "it has no body: not a gathering genome");
-    return neatm_genome_check(g, 0, task_gathering()->n_outputs, err, err_size);
+    int outputs = task_gathering()->n_outputs;
+    if (spec && spec->neat.recurrent)
+        return neatm_genome_check_recurrent(g, 0, outputs, err, err_size);
+    return neatm_genome_check(g, 0, outputs, err, err_size);
 }
 
 void gathering_replay_networks(const neatm_spec *spec, const neatm_genome *const *team, int n,
@@ -40,7 +44,7 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
 {
     char err[200];
     memset(out, 0, sizeof *out);
-    if (!neatm_gathering_of(spec) || neatm_replay_check(g, err, sizeof err))
+    if (!neatm_gathering_of(spec) || neatm_replay_check(spec, g, err, sizeof err))
         return -1;
     neatm_network *net;
     gathering_replay_networks(spec, &g, 1, &net);
@@ -88,7 +92,7 @@ int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, i
     neatm_network *nets[NEATM_MAX_BODIES];
     for (int k = 0; k < n_roles; k++) {
         char why[200];
-        if (neatm_replay_check(team[k], why, sizeof why))
+        if (neatm_replay_check(spec, team[k], why, sizeof why))
             return neatm_error(err, err_size, "role %d: %s", k, why);
     }
     gathering_replay_networks(spec, team, n_roles, nets);
@@ -130,7 +134,7 @@ static int replay_picture(const neatm_spec *spec, const neatm_genome *const *tea
     if (!params || !out || n < 1 || n > NEATM_MAX_BODIES || (as_team && n != params->roles))
         return -1;
     for (int k = 0; k < n; k++)
-        if (neatm_replay_check(team[k], err, sizeof err))
+        if (neatm_replay_check(spec, team[k], err, sizeof err))
             return -1;
     neatm_network *nets[NEATM_MAX_BODIES];
     gathering_replay_networks(spec, team, n, nets);

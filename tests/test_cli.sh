@@ -184,6 +184,21 @@ check "replay gives the recorded fitness (NEAT-M)" replays_recorded "$tmp/g/neat
 check "replay gives the recorded fitness (NEAT)" replays_recorded "$tmp/g/neat/run-00/champion.genome"
 check "replay without --spec reads the results folder's own spec" bash -c \
     "'$neatm' replay '$tmp/g/neat/run-00/champion.genome' | grep -q '^recorded fitness .*: the same$'"
+# Under neat.recurrent (cycles, links out of outputs) and another bias value, replay drives a
+# genome, or a team, with the networks its run evaluated it with, each lifetime from a fresh
+# state (before: refused for a link out of an output, or a lone genome compiled feed-forward,
+# the bias 1, the state carried from one lifetime to the next).
+replays_its_folder() { # GENOME: the replay of its folder's spec gives the recorded fitness
+    "$neatm" replay "$1" | grep -q '^recorded fitness .*: the same$'
+}
+recurrent=(--set neat.recurrent=true --set neat.add_link=0.5 --quiet --threads 2)
+check "a recurrent gathering run, bias 0.5" "$neatm" run "$tmp/tiny.spec" --out "$tmp/rec" \
+    --runs 1 --seed 3 --set neat.bias_value=0.5 "${recurrent[@]}"
+check "a recurrent team's run" "$neatm" run "$tmp/tiny.spec" --out "$tmp/rec3" --set team.roles=3 \
+    "${recurrent[@]}"
+for g in rec/neat/run-00 rec/neatm/run-00 rec3/neat/run-00 rec3/neatm/run-01; do
+    check "replay of a recurrent champion ($g)" replays_its_folder "$tmp/$g/champion.genome"
+done
 check "replay with another run's seed says different and exits 4" exits_saying 4 \
     'does not give the recorded fitness' "$neatm" replay "$tmp/g/neat/run-00/champion.genome" \
     --spec "$tmp/tiny.spec" --seed 12345 --generation 0

@@ -64,9 +64,13 @@ typedef struct neatm_replay_result {
     neatm_fitness epoch[NEATM_MAX_REPLAY_EPOCHS]; /* the first min(epochs, 64) lifetimes */
 } neatm_replay_result;
 
-/* Whether a genome can drive a gathering team: a body, and a valid network of its sensors + 1
- * inputs and the two motor outputs (neatm_genome_check). Returns 0, or -1 with why in err. */
-NEATM_API int neatm_replay_check(const neatm_genome *g, char *err, size_t err_size);
+/* Whether a genome can drive the spec's gathering team: a body, and a valid network of its
+ * sensors + 1 inputs and the two motor outputs, its links as the spec's networks may have them
+ * (neatm_genome_check; neatm_genome_check_recurrent under neat.recurrent, whose genomes may
+ * have cycles and links out of outputs). spec may be NULL: feed-forward. Returns 0, or -1 with
+ * why in err. */
+NEATM_API int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g, char *err,
+                                 size_t err_size);
 /* Re-evaluate a gathering genome over the spec's epochs with the layouts generation
  * `generation` of the run with seed run_seed used. svg: if not NULL, the end of the first
  * lifetime is drawn there. Returns -1 if the spec or genome is not a gathering one (for the

@@ -841,7 +841,8 @@ class World:
         if spec.task != "gathering":
             raise NeatmError("a world needs a gathering spec; %r is %s" % (spec.name, spec.task))
         err, size = _err_buffer()
-        if lib.neatm_replay_check(genome._p, ctypes.cast(err, ctypes.c_void_p), size):
+        if lib.neatm_replay_check(ctypes.byref(spec._s), genome._p,
+                                  ctypes.cast(err, ctypes.c_void_p), size):
             raise NeatmError("the genome cannot drive a team: %s" % _text(err))
         if (seed is None) == (run_seed is None):
             raise ValueError("give either seed or run_seed (with generation and epoch)")
@@ -854,7 +855,9 @@ class World:
         self.seed = seed
         self._spec = spec
         self._genome = genome.copy()
-        self._net = self._genome.network(spec._s.neat.slope)
+        # The network evaluation drives it with: recurrent under neat.recurrent, the def's bias.
+        self._net = Network(lib.neatm_network_compile_for(ctypes.byref(spec._s.neat),
+                                                          self._genome._p))
         self._body = lib.neatm_genome_morphology(self._genome._p)
         self._w = lib.neatm_world_create(ctypes.byref(spec.gathering.sim),
                                          ctypes.byref(self._body),
@@ -972,7 +975,8 @@ def replay(spec, genome, run_seed, generation):
     if lib.neatm_replay(ctypes.byref(spec._s), genome._p, run_seed, generation,
                         ctypes.byref(out), None) != 0:
         err, size = _err_buffer()
-        lib.neatm_replay_check(genome._p, ctypes.cast(err, ctypes.c_void_p), size)
+        lib.neatm_replay_check(ctypes.byref(spec._s), genome._p,
+                               ctypes.cast(err, ctypes.c_void_p), size)
         raise NeatmError("cannot replay: %s" % (_text(err) or "not a gathering spec"))
     return {"epochs": out.epochs, "fitness": out.fitness, "raw": out.raw,
             "task_performance": out.task_performance,
@@ -986,7 +990,7 @@ def save_replay_html(spec, genome, path, run_seed, generation, source=None):
     (e.g. "NEAT-M, run 3")."""
     err, size = _err_buffer()
     if spec.task != "gathering" or lib.neatm_replay_check(
-            genome._p, ctypes.cast(err, ctypes.c_void_p), size):
+            ctypes.byref(spec._s), genome._p, ctypes.cast(err, ctypes.c_void_p), size):
         raise NeatmError("cannot replay: %s" % (_text(err) or "not a gathering spec"))
     _write_through_file(path, lambda fp: lib.neatm_replay_html(
         ctypes.byref(spec._s), genome._p, run_seed, generation,
