@@ -46,36 +46,6 @@ static int better_champion(const neatm_genome *g, const neatm_genome *than)
     return g->fitness > than->fitness;
 }
 
-static void summarize_generation(const neatm_spec *spec, const run_columns *cols,
-                                 const neatm_population *pop, generation_row *row)
-{
-    int n = neatm_population_size(pop);
-    double *fit = neatm_xmalloc((size_t)n * sizeof *fit);
-    double sum = 0.0, hidden = 0.0, conns = 0.0;
-    int solved = 0;
-    for (int i = 0; i < n; i++) {
-        const neatm_genome *g = neatm_population_genome(pop, i);
-        fit[i] = g->fitness;
-        sum += g->fitness;
-        hidden += neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
-        conns += neatm_genome_count_enabled(g);
-        solved += g->solved;
-    }
-    const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));
-    row->generation = neatm_population_generation(pop);
-    row->best_fitness = best->fitness;
-    row->best_score = best->score;
-    row->best_hidden = neatm_genome_count_nodes(best, NEATM_NODE_HIDDEN);
-    row->mean_fitness = sum / n;
-    row->median_fitness = median_of(fit, n);
-    row->species = neatm_population_species_count(pop);
-    row->mean_hidden = hidden / n;
-    row->mean_connections = conns / n;
-    row->solved = solved;
-    run_columns_fill(cols, spec->task, neatm_spec_params_const(spec), pop, row);
-    free(fit);
-}
-
 /* The task's solution test on a genome, through a fresh network of the run's kind. */
 static int passes_solution_test(const neatm_task *task, const neatm_neat_def *def,
                                 const neatm_spec *spec, const neatm_genome *g)
@@ -86,7 +56,9 @@ static int passes_solution_test(const neatm_task *task, const neatm_neat_def *de
     return passed;
 }
 
-/* Cooperative coevolution (docs/model.md 11): the population of role k. */
+/* A run is a team (docs/model.md 11) of one role or more, evolved by cooperative
+ * coevolution: one population a role, role 0's the run's own. A homogeneous run is the team
+ * of one, and every step below is the same for it. */
 static neatm_population *role_population(const run_state *st, neatm_population *pop, int k)
 {
     return k == 0 ? pop : st->role_pop[k];
@@ -104,23 +76,31 @@ static int roles_of(const neatm_spec *spec)
     return spec->task->roles ? spec->task->roles(neatm_spec_params_const(spec)) : 1;
 }
 
-/* Room for a team's genomes (the populations come from creation or a checkpoint). */
-static void team_state_init(run_state *st, int roles)
+/* A run's state before its populations (they come from creation or a checkpoint): the
+ * champion, and room for its team and the collaborators. */
+static void run_state_start(run_state *st, int roles)
 {
+    memset(st, 0, sizeof *st);
+    st->champion = neatm_genome_create();
     st->n_roles = roles;
-    for (int k = 0; roles > 1 && k < roles; k++) {
+    for (int k = 0; k < roles; k++) {
         st->team[k] = neatm_genome_create();
         st->collaborator[k] = neatm_genome_create();
     }
 }
 
-static void team_state_free(run_state *st)
+static void run_state_end(run_state *st)
 {
     for (int k = 0; k < NEATM_MAX_BODIES; k++) {
         neatm_genome_destroy(st->team[k]);
         neatm_genome_destroy(st->collaborator[k]);
         neatm_population_destroy(st->role_pop[k]);
     }
+    neatm_genome_destroy(st->champion);
+    free(st->rows);
+    free(st->generation_ms);
+    free(st->species);
+    free(st->species_generation);
 }
 
 /* The other roles' populations, each from its own seed; generation 0's collaborators are
@@ -136,7 +116,8 @@ static void create_roles(run_state *st, const neatm_neat_def *def, uint64_t seed
 }
 
 /* Each role's population, each member in a team with the other roles' collaborators: the
- * populations are evaluated one after another, each with its own (genome, trial) jobs. */
+ * populations are evaluated one after another, each with its own (genome, trial) jobs. A
+ * team of one has no collaborators: the task's own evaluate plays it, on its parameters. */
 static void evaluate_roles(const neatm_spec *spec, const neatm_neat_def *def, run_state *st,
                            neatm_population *pop, uint64_t seed)
 {
@@ -148,32 +129,36 @@ static void evaluate_roles(const neatm_spec *spec, const neatm_neat_def *def, ru
         ctx.members = (const neatm_genome *const *)st->collaborator;
         ctx.run_seed = seed;
         ctx.def = def;
-        neatm_population_evaluate(role_population(st, pop, k), spec->task->evaluate_team, &ctx);
+        neatm_population *p = role_population(st, pop, k);
+        if (st->n_roles == 1)
+            neatm_population_evaluate(p, spec->task->evaluate, (void *)ctx.params);
+        else
+            neatm_population_evaluate(p, spec->task->evaluate_team, &ctx);
     }
 }
 
 /* The next generation's collaborators: each role's best of this one. */
 static void choose_collaborators(run_state *st, neatm_population *pop)
 {
-    for (int k = 0; st->n_roles > 1 && k < st->n_roles; k++) {
+    for (int k = 0; k < st->n_roles; k++) {
         const neatm_population *p = role_population(st, pop, k);
         neatm_genome_copy(st->collaborator[k],
                           neatm_population_genome(p, neatm_population_best_index(p)));
     }
 }
 
-/* A team's generation row: the counts over every role's members, the best (and its body
+/* A generation's row: the counts over every role's members, the best (and its body
  * columns) of the best team, i.e. of the role whose best member scored highest (the lowest
- * such role on a tie), then each role's best fitness and sensors. */
-static void summarize_team_generation(const neatm_spec *spec, const run_columns *cols,
-                                      const run_state *st, neatm_population *pop,
-                                      generation_row *row)
+ * such role on a tie), then each role's best fitness and sensors when the columns list the
+ * roles (a team of one is the run's own row). */
+static void summarize_generation(const neatm_spec *spec, const run_columns *cols,
+                                 const run_state *st, neatm_population *pop,
+                                 generation_row *row)
 {
     int roles = st->n_roles, n = neatm_population_size(pop), best_role = 0;
     double *fit = neatm_xmalloc((size_t)(n * roles) * sizeof *fit);
     double sum = 0.0, hidden = 0.0, conns = 0.0, best_fitness = 0.0;
     int solved = 0, species = 0;
-    int base = cols->n - RUN_ROLE_COLUMNS * roles;
     for (int k = 0; k < roles; k++) {
         const neatm_population *p = role_population(st, pop, k);
         for (int i = 0; i < n; i++) {
@@ -190,8 +175,10 @@ static void summarize_team_generation(const neatm_spec *spec, const run_columns 
             best_fitness = b->fitness;
             best_role = k;
         }
-        row->extra[base + RUN_ROLE_COLUMNS * k] = b->fitness;
-        row->extra[base + RUN_ROLE_COLUMNS * k + 1] = b->n_sensors;
+        if (k < cols->n_listed_roles) {
+            row->extra[cols->first_role_column + RUN_ROLE_COLUMNS * k] = b->fitness;
+            row->extra[cols->first_role_column + RUN_ROLE_COLUMNS * k + 1] = b->n_sensors;
+        }
     }
     const neatm_population *bp = role_population(st, pop, best_role);
     const neatm_genome *best = neatm_population_genome(bp, neatm_population_best_index(bp));
@@ -303,6 +290,13 @@ static int write_failed(const neatm_run_options *opt, const char *path)
     return NEATM_RUN_IO_ERROR;
 }
 
+/* The champion's team, role 0 first: a team of one's is the champion itself (whose file is a
+ * lone genome's, as every homogeneous run's has been). */
+static neatm_genome *const *champion_team(const run_state *st)
+{
+    return st->n_roles > 1 ? st->team : &st->champion;
+}
+
 /* The record last: a run folder with run.txt is complete, and run.txt holds the checksums of
  * the files written before it. */
 static int save_run_files(const char *dir, const run_columns *cols, const run_state *st,
@@ -322,11 +316,8 @@ static int save_run_files(const char *dir, const run_columns *cols, const run_st
         failed = csv;
     else if (!st->species_unknown && write_species_csv(species, st))
         failed = species;
-    else if (st->has_champion && st->n_roles > 1 &&
-             save_champion_team(genome, st->team, st->n_roles, &rec->champion_checksum))
-        failed = genome;
-    else if (st->has_champion && st->n_roles <= 1 &&
-             save_champion_genome(genome, st->champion, &rec->champion_checksum))
+    else if (st->has_champion &&
+             save_champion_team(genome, champion_team(st), st->n_roles, &rec->champion_checksum))
         failed = genome;
     else if (write_run_record(record, rec, method))
         failed = record;
@@ -350,207 +341,296 @@ static uint64_t run_seed(const neatm_spec *spec, int method, int run)
     return neatm_experiment_run_seed(spec, spec->methods[method], run);
 }
 
+/* One (method, run) under way: what its steps share. */
+typedef struct run_job {
+    const neatm_spec *spec;
+    const neatm_run_options *opt;
+    int method, run;
+    int job;                     /* the runs finished before it, for progress */
+    double t_start;              /* the experiment's start, for progress */
+    const char *method_name;
+    neatm_neat_def def;
+    run_columns cols;
+    uint64_t seed;
+    char *dir, *checkpoint;
+    run_state st;
+    neatm_population *pop;       /* role 0's; the other roles' are in st.role_pop */
+    run_record *rec;
+    long long evaluations;
+    checkpoint_policy every;
+    double run_start;            /* neatm_now() at the run's generation 0 (a resume's too) */
+    double generation_end;       /* neatm_now() at the end of the last generation made */
+} run_job;
+
+static void run_job_start(run_job *j, const neatm_spec *spec, const neatm_run_options *opt,
+                          int method, int run, uint64_t fingerprint, run_record *rec)
+{
+    memset(j, 0, sizeof *j);
+    j->spec = spec;
+    j->opt = opt;
+    j->method = method;
+    j->run = run;
+    j->method_name = neatm_method_name(spec->methods[method]);
+    j->def = neatm_experiment_def(spec, spec->methods[method]);
+    j->seed = run_seed(spec, method, run);
+    j->dir = run_dir(opt->out_dir, spec, method, run);
+    j->checkpoint = neatm_path_join(j->dir, "checkpoint");
+    run_state_start(&j->st, roles_of(spec));
+    j->cols = run_columns_of(spec->task);
+    run_columns_add_roles(&j->cols, j->st.n_roles);
+    j->rec = rec;
+    memset(rec, 0, sizeof *rec);
+    rec->method = method;
+    rec->run = run;
+    rec->seed = j->seed;
+    rec->spec_fingerprint = fingerprint;
+    rec->solve_generation = -1;
+    rec->best_fitness = -1.0;
+}
+
+static void run_job_end(run_job *j)
+{
+    free(j->dir);
+    free(j->checkpoint);
+    run_state_end(&j->st);
+    neatm_population_destroy(j->pop);
+}
+
+/* The populations: from the checkpoint with --resume, else new. NEATM_RUN_BAD_INPUT (message
+ * set) if the checkpoint does not load. */
+static int resume_or_create(run_job *j)
+{
+    const neatm_run_options *opt = j->opt;
+    char err[600];
+    const char *failed = "cannot resume";
+    if (opt->resume && access(j->checkpoint, F_OK) == 0) {
+        checkpoint_load(j->checkpoint, &j->def, &j->cols, j->spec->generations, &j->st, j->rec,
+                        &j->evaluations, &j->pop, err, sizeof err);
+    } else if (!(j->pop = neatm_population_create(&j->def, j->seed))) {
+        failed = "bad NEAT definition"; /* a valid spec makes a valid def: a bug, said plainly */
+        neatm_neat_def_check(&j->def, err, sizeof err);
+    } else {
+        create_roles(&j->st, &j->def, j->seed, j->pop);
+        if (!opt->mirror) {
+            /* Started again from scratch: an older run.txt here no longer tells of this folder. */
+            char *record = neatm_path_join(j->dir, "run.txt");
+            remove(record);
+            free(record);
+        }
+    }
+    if (j->pop)
+        return NEATM_RUN_OK;
+    if (opt->message)
+        snprintf(opt->message, opt->message_size, "%s: %s", failed, err);
+    return NEATM_RUN_BAD_INPUT;
+}
+
+/* The solution test, or the evaluations' solved flags, on role k's evaluated population:
+ * the first genome that passes is the run's solution (one genome a generation takes the
+ * test, docs/model.md 6.23), and with a test it is the champion. */
+static void look_for_solution(run_job *j, neatm_population *p, int gen)
+{
+    const neatm_task *task = j->spec->task;
+    run_record *rec = j->rec;
+    int size = neatm_population_size(p);
+    int candidate = task->solution_test && !rec->solved ? neatm_population_solution_candidate(p)
+                                                        : -1;
+    for (int i = 0; i < size && !rec->solved; i++) {
+        const neatm_genome *g = neatm_population_genome(p, i);
+        if (task->solution_test ? i == candidate && passes_solution_test(task, &j->def, j->spec, g)
+                                : g->solved) {
+            rec->solved = 1;
+            rec->evaluations = j->evaluations + i + 1;
+            rec->solve_generation = gen;
+            rec->solution_hidden = neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
+            if (task->solution_test) { /* the solution is the run's champion */
+                neatm_genome_copy(j->st.champion, g);
+                j->st.champion->solved = 1;
+                j->st.has_champion = 1;
+            }
+        }
+    }
+}
+
+/* The champion so far against role k's members. A team's champion is the team that earned
+ * its member's credit; each of its genomes carries that team's fitness, which a replay
+ * checks (a team of one: the champion itself). */
+static void keep_champion(run_state *st, const neatm_population *p, int k)
+{
+    for (int i = 0; i < neatm_population_size(p); i++) {
+        const neatm_genome *g = neatm_population_genome(p, i);
+        if (st->has_champion && !better_champion(g, st->champion))
+            continue;
+        neatm_genome_copy(st->champion, g);
+        st->has_champion = 1;
+        for (int r = 0; r < st->n_roles; r++) {
+            neatm_genome_copy(st->team[r], r == k ? g : st->collaborator[r]);
+            st->team[r]->fitness = g->fitness;
+            st->team[r]->score = g->score;
+            st->team[r]->solved = g->solved;
+        }
+    }
+}
+
+/* The record's best so far, and whether gen is the run's last generation. */
+static int note_generation(run_job *j, const generation_row *row, int gen)
+{
+    const neatm_spec *spec = j->spec;
+    run_record *rec = j->rec;
+    if (row->best_fitness > rec->best_fitness) {
+        rec->best_fitness = row->best_fitness;
+        rec->best_generation = gen;
+        rec->best_score = row->best_score;
+    }
+    rec->final_mean_fitness = row->mean_fitness;
+    /* stop_at_fitness: the authors' runs stopped at a best score of 110 (Main.java:103). */
+    int reached = spec->stop_at_fitness > 0.0 && row->best_fitness >= spec->stop_at_fitness;
+    return gen + 1 == spec->generations || (rec->solved && spec->stop_when_solved) || reached;
+}
+
+/* One generation, from evaluation to the next one's breeding (none after the last): its row
+ * is st.rows[st.n_rows - 1], its species from *first_species on. Returns whether it was
+ * the last. */
+static int run_generation(run_job *j, int gen, int *first_species)
+{
+    run_state *st = &j->st;
+    double t0 = neatm_now();
+    evaluate_roles(j->spec, &j->def, st, j->pop, j->seed);
+    for (int k = 0; k < st->n_roles; k++) {
+        neatm_population *p = role_population(st, j->pop, k);
+        look_for_solution(j, p, gen);
+        j->evaluations += neatm_population_size(p);
+        keep_champion(st, p, k);
+    }
+    generation_row *row = run_state_reserve_row(st);
+    summarize_generation(j->spec, &j->cols, st, j->pop, row);
+    *first_species = st->n_species;
+    for (int k = 0; k < st->n_roles; k++)
+        run_state_add_species(st, role_population(st, j->pop, k), k, gen);
+    choose_collaborators(st, j->pop);
+    int last = note_generation(j, row, gen);
+    for (int k = 0; k < st->n_roles && !last; k++)
+        neatm_population_reproduce(role_population(st, j->pop, k));
+    double t1 = j->generation_end = neatm_now();
+    row->evaluations = j->evaluations;
+    row->generation_seconds = t1 - t0;
+    row->wall_seconds = t1 - j->run_start;
+    st->generation_ms[st->n_rows] = 1000.0 * (t1 - t0);
+    st->n_rows++;
+    j->rec->generations = st->n_rows;
+    return last;
+}
+
+static int save_checkpoint(run_job *j)
+{
+    if (checkpoint_save(j->checkpoint, j->method_name, &j->cols, &j->st, j->rec, j->evaluations,
+                        j->pop))
+        return write_failed(j->opt, j->checkpoint);
+    return NEATM_RUN_OK;
+}
+
+/* After a generation but the last, as often as the spec says: what a resume starts from (a
+ * mirror writes nothing). *saved: whether it was written. */
+static int checkpoint_if_due(run_job *j, int gen, int last, int *saved)
+{
+    *saved = !last && !j->opt->mirror && checkpoint_policy_due(&j->every, gen, j->generation_end);
+    if (!*saved)
+        return NEATM_RUN_OK;
+    int status = save_checkpoint(j);
+    if (status == NEATM_RUN_OK)
+        checkpoint_policy_written(&j->every, j->generation_end);
+    return status;
+}
+
+static void report_progress(const run_job *j, int gen, int last, int first_species)
+{
+    const neatm_run_options *opt = j->opt;
+    const run_state *st = &j->st;
+    const generation_row *row = &st->rows[st->n_rows - 1];
+    neatm_progress p;
+    p.method = j->method_name;
+    p.run = j->run;
+    p.runs = j->spec->runs;
+    p.job = j->job;
+    p.jobs = opt->only_method ? 1 : j->spec->runs * j->spec->n_methods;
+    p.generation = gen;
+    p.generations = j->spec->generations;
+    p.best_fitness = j->rec->best_fitness;
+    p.solved = j->rec->solved;
+    p.run_finished = last;
+    p.elapsed_seconds = neatm_now() - j->t_start;
+    run_progress_of_row(&p, row, &j->cols, j->spec->task->has_body);
+    run_progress_of_species(&p, row, st->species + first_species, st->n_species - first_species);
+    opt->progress(opt->progress_ctx, &p);
+}
+
+/* The generations from the first not yet made to the last, a stop or a failed write. */
+static int run_generations(run_job *j, int *interrupted)
+{
+    const neatm_run_options *opt = j->opt;
+    int status = !opt->mirror && neatm_mkdirs(j->dir) ? write_failed(opt, j->dir) : NEATM_RUN_OK;
+    /* Wall time goes on from where a resumed run stopped. */
+    j->run_start = neatm_now() - (j->st.n_rows ? j->st.rows[j->st.n_rows - 1].wall_seconds : 0.0);
+    j->every = checkpoint_policy_of(j->spec, neatm_now());
+    for (int gen = j->st.n_rows; gen < j->spec->generations && status == NEATM_RUN_OK; gen++) {
+        int first_species, saved;
+        int last = run_generation(j, gen, &first_species);
+        status = checkpoint_if_due(j, gen, last, &saved);
+        if (status != NEATM_RUN_OK)
+            break;
+        if (opt->progress)
+            report_progress(j, gen, last, first_species);
+        /* A stop (Ctrl-C, or asked for by the progress callback) takes effect here, after a
+         * finished generation and its checkpoint; a run at its last generation completes. */
+        *interrupted = !last && opt->stop && *opt->stop;
+        /* A stop always leaves the checkpoint of the generation just finished. */
+        if (*interrupted && !saved && !opt->mirror)
+            status = save_checkpoint(j);
+        if (last || *interrupted)
+            break;
+    }
+    return status;
+}
+
+/* The record's totals, then (a finished run, not a mirror) its files, run.txt last, and the
+ * checkpoint gone. */
+static int finish_run(run_job *j, int status, int interrupted)
+{
+    run_record *rec = j->rec;
+    if (!rec->solved)
+        rec->evaluations = j->evaluations;
+    /* A run that failed before its first generation (its folder could not be made) has no
+     * times, and no array of them. */
+    if (j->st.n_rows > 0) {
+        double *ms_copy = neatm_xmalloc((size_t)j->st.n_rows * sizeof *ms_copy);
+        memcpy(ms_copy, j->st.generation_ms, (size_t)j->st.n_rows * sizeof *ms_copy);
+        rec->ms_per_generation = median_of(ms_copy, j->st.n_rows);
+        free(ms_copy);
+    }
+    if (status != NEATM_RUN_OK || interrupted || j->opt->mirror)
+        return status;
+    status = save_run_files(j->dir, &j->cols, &j->st, rec, j->method_name, j->opt);
+    if (status == NEATM_RUN_OK)
+        remove(j->checkpoint); /* run.txt now says the run is complete */
+    return status;
+}
+
 /* One (method, run). Returns NEATM_RUN_OK, NEATM_RUN_INTERRUPTED with the record unset, or
  * the failure (message set): a checkpoint that does not load, the first write that fails. */
 static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int method, int run,
                    int job, double t_start, uint64_t fingerprint, run_record *rec)
 {
-    const neatm_task *task = spec->task;
-    int roles = roles_of(spec);
-    run_columns cols = run_columns_of(task);
-    run_columns_add_roles(&cols, roles);
-    const char *method_name = neatm_method_name(spec->methods[method]);
-    neatm_neat_def def = neatm_experiment_def(spec, spec->methods[method]);
-    uint64_t seed = run_seed(spec, method, run);
-    char *dir = run_dir(opt->out_dir, spec, method, run);
-    char *checkpoint = neatm_path_join(dir, "checkpoint");
-    neatm_population *pop = NULL;
-    run_state st;
-    memset(&st, 0, sizeof st);
-    st.champion = neatm_genome_create();
-    team_state_init(&st, roles);
-    memset(rec, 0, sizeof *rec);
-    rec->method = method;
-    rec->run = run;
-    rec->seed = seed;
-    rec->spec_fingerprint = fingerprint;
-    rec->solve_generation = -1;
-    rec->best_fitness = -1.0;
-
-    long long evaluations = 0;
-    char err[600];
-    const char *failed = "cannot resume";
-    if (opt->resume && access(checkpoint, F_OK) == 0) {
-        checkpoint_load(checkpoint, &def, &cols, spec->generations, &st, rec, &evaluations, &pop,
-                        err, sizeof err);
-    } else if (!(pop = neatm_population_create(&def, seed))) {
-        failed = "bad NEAT definition"; /* a valid spec makes a valid def: a bug, said plainly */
-        neatm_neat_def_check(&def, err, sizeof err);
-    } else {
-        if (roles > 1)
-            create_roles(&st, &def, seed, pop);
-        if (!opt->mirror) {
-            /* Started again from scratch: an older run.txt here no longer tells of this folder. */
-            char *record = neatm_path_join(dir, "run.txt");
-            remove(record);
-            free(record);
-        }
-    }
-    if (!pop) {
-        if (opt->message)
-            snprintf(opt->message, opt->message_size, "%s: %s", failed, err);
-        free(st.rows);
-        free(st.generation_ms);
-        free(st.species);
-        free(st.species_generation);
-        neatm_genome_destroy(st.champion);
-        team_state_free(&st);
-        free(dir);
-        free(checkpoint);
-        return NEATM_RUN_BAD_INPUT;
-    }
-    int status = !opt->mirror && neatm_mkdirs(dir) ? write_failed(opt, dir) : NEATM_RUN_OK;
-    /* Wall time goes on from where a resumed run stopped. */
-    double run_start = neatm_now() - (st.n_rows ? st.rows[st.n_rows - 1].wall_seconds : 0.0);
-    checkpoint_policy every = checkpoint_policy_of(spec, neatm_now());
+    run_job j;
+    run_job_start(&j, spec, opt, method, run, fingerprint, rec);
+    j.job = job;
+    j.t_start = t_start;
     int interrupted = 0;
-    for (int gen = st.n_rows; gen < spec->generations && status == NEATM_RUN_OK; gen++) {
-        double t0 = neatm_now();
-        if (roles > 1)
-            evaluate_roles(spec, &def, &st, pop, seed);
-        else
-            neatm_population_evaluate(pop, task->evaluate, (void *)neatm_spec_params_const(spec));
-        int size = neatm_population_size(pop);
-        for (int k = 0; k < roles; k++) {
-            neatm_population *p = role_population(&st, pop, k);
-            /* One genome a generation takes the solution test (docs/model.md 6.23). */
-            int candidate = task->solution_test && !rec->solved
-                                ? neatm_population_solution_candidate(p)
-                                : -1;
-            for (int i = 0; i < size && !rec->solved; i++) {
-                const neatm_genome *g = neatm_population_genome(p, i);
-                if (task->solution_test ? i == candidate &&
-                                              passes_solution_test(task, &def, spec, g)
-                                        : g->solved) {
-                    rec->solved = 1;
-                    rec->evaluations = evaluations + i + 1;
-                    rec->solve_generation = gen;
-                    rec->solution_hidden = neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
-                    if (task->solution_test) { /* the solution is the run's champion */
-                        neatm_genome_copy(st.champion, g);
-                        st.champion->solved = 1;
-                        st.has_champion = 1;
-                    }
-                }
-            }
-            evaluations += size;
-            for (int i = 0; i < size; i++) {
-                const neatm_genome *g = neatm_population_genome(p, i);
-                if (!st.has_champion || better_champion(g, st.champion)) {
-                    neatm_genome_copy(st.champion, g);
-                    st.has_champion = 1;
-                    /* A team's champion is the team that earned its member's credit; each
-                     * of its genomes carries that team's fitness, which a replay checks. */
-                    for (int j = 0; roles > 1 && j < roles; j++) {
-                        neatm_genome_copy(st.team[j], j == k ? g : st.collaborator[j]);
-                        st.team[j]->fitness = g->fitness;
-                        st.team[j]->score = g->score;
-                        st.team[j]->solved = g->solved;
-                    }
-                }
-            }
-        }
-        generation_row *row = run_state_reserve_row(&st);
-        if (roles > 1)
-            summarize_team_generation(spec, &cols, &st, pop, row);
-        else
-            summarize_generation(spec, &cols, pop, row);
-        int first_species = st.n_species;
-        for (int k = 0; k < roles; k++)
-            run_state_add_species(&st, role_population(&st, pop, k), k, gen);
-        choose_collaborators(&st, pop);
-        if (row->best_fitness > rec->best_fitness) {
-            rec->best_fitness = row->best_fitness;
-            rec->best_generation = gen;
-            rec->best_score = row->best_score;
-        }
-        rec->final_mean_fitness = row->mean_fitness;
-        /* stop_at_fitness: the authors' runs stopped at a best score of 110 (Main.java:103). */
-        int reached = spec->stop_at_fitness > 0.0 && row->best_fitness >= spec->stop_at_fitness;
-        int last = gen + 1 == spec->generations || (rec->solved && spec->stop_when_solved) ||
-                   reached;
-        for (int k = 0; k < roles && !last; k++)
-            neatm_population_reproduce(role_population(&st, pop, k));
-        double t1 = neatm_now();
-        row->evaluations = evaluations;
-        row->generation_seconds = t1 - t0;
-        row->wall_seconds = t1 - run_start;
-        st.generation_ms[st.n_rows] = 1000.0 * (t1 - t0);
-        st.n_rows++;
-        rec->generations = st.n_rows;
-        /* After a generation but the last, as often as the spec says: what a resume starts
-         * from (a mirror writes nothing). */
-        int saved = !last && !opt->mirror && checkpoint_policy_due(&every, gen, t1);
-        if (saved && checkpoint_save(checkpoint, method_name, &cols, &st, rec, evaluations, pop)) {
-            status = write_failed(opt, checkpoint);
-            break;
-        }
-        if (saved)
-            checkpoint_policy_written(&every, t1);
-
-        if (opt->progress) {
-            neatm_progress p;
-            p.method = neatm_method_name(spec->methods[method]);
-            p.run = run;
-            p.runs = spec->runs;
-            p.job = job;
-            p.jobs = opt->only_method ? 1 : spec->runs * spec->n_methods;
-            p.generation = gen;
-            p.generations = spec->generations;
-            p.best_fitness = rec->best_fitness;
-            p.solved = rec->solved;
-            p.run_finished = last;
-            p.elapsed_seconds = neatm_now() - t_start;
-            run_progress_of_row(&p, row, &cols, task->has_body);
-            run_progress_of_species(&p, row, st.species + first_species,
-                                    st.n_species - first_species);
-            opt->progress(opt->progress_ctx, &p);
-        }
-        /* A stop (Ctrl-C, or asked for by the progress callback) takes effect here, after a
-         * finished generation and its checkpoint; a run at its last generation completes. */
-        interrupted = !last && opt->stop && *opt->stop;
-        /* A stop always leaves the checkpoint of the generation just finished. */
-        if (interrupted && !saved && !opt->mirror &&
-            checkpoint_save(checkpoint, method_name, &cols, &st, rec, evaluations, pop))
-            status = write_failed(opt, checkpoint);
-        if (last || interrupted)
-            break;
+    int status = resume_or_create(&j);
+    if (status == NEATM_RUN_OK) {
+        status = run_generations(&j, &interrupted);
+        status = finish_run(&j, status, interrupted);
     }
-    if (!rec->solved)
-        rec->evaluations = evaluations;
-    /* A run that failed before its first generation (its folder could not be made) has no
-     * times, and no array of them. */
-    if (st.n_rows > 0) {
-        double *ms_copy = neatm_xmalloc((size_t)st.n_rows * sizeof *ms_copy);
-        memcpy(ms_copy, st.generation_ms, (size_t)st.n_rows * sizeof *ms_copy);
-        rec->ms_per_generation = median_of(ms_copy, st.n_rows);
-        free(ms_copy);
-    }
-
-    if (status == NEATM_RUN_OK && !interrupted && !opt->mirror) {
-        status = save_run_files(dir, &cols, &st, rec, method_name, opt);
-        if (status == NEATM_RUN_OK)
-            remove(checkpoint); /* run.txt now says the run is complete */
-    }
-    free(dir);
-    free(checkpoint);
-    free(st.rows);
-    free(st.generation_ms);
-    free(st.species);
-    free(st.species_generation);
-    neatm_genome_destroy(st.champion);
-    team_state_free(&st);
-    neatm_population_destroy(pop);
+    run_job_end(&j);
     return status == NEATM_RUN_OK && interrupted ? NEATM_RUN_INTERRUPTED : status;
 }
 
@@ -673,9 +753,7 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
 {
     neatm_neat_def def = neatm_experiment_def(spec, spec->methods[m]);
     run_state st;
-    memset(&st, 0, sizeof st);
-    st.champion = neatm_genome_create(); /* rows grow as the checkpoint is read */
-    team_state_init(&st, roles_of(spec));
+    run_state_start(&st, roles_of(spec)); /* rows grow as the checkpoint is read */
     run_record rec;
     memset(&rec, 0, sizeof rec);
     rec.run = r;
@@ -688,12 +766,7 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
     int rc = checkpoint_load(checkpoint, &def, &cols, spec->generations, &st, &rec, &evaluations,
                              &pop, err, err_size);
     neatm_population_destroy(pop);
-    neatm_genome_destroy(st.champion);
-    team_state_free(&st);
-    free(st.rows);
-    free(st.generation_ms);
-    free(st.species);
-    free(st.species_generation);
+    run_state_end(&st);
     return rc;
 }
 

@@ -82,7 +82,9 @@ run_columns run_columns_of(const neatm_task *task)
 
 void run_columns_add_roles(run_columns *cols, int n_roles)
 {
-    for (int k = 0; n_roles > 1 && k < n_roles; k++) {
+    cols->first_role_column = cols->n;
+    cols->n_listed_roles = n_roles > 1 ? n_roles : 0;
+    for (int k = 0; k < cols->n_listed_roles; k++) {
         snprintf(cols->column[cols->n].name, sizeof cols->column[cols->n].name,
                  "role%d_best_fitness", k);
         cols->column[cols->n++].integer = 0;
@@ -167,22 +169,6 @@ int write_species_csv(const char *path, const run_state *st)
     }
     uint64_t checksum;
     return write_with_checksum(path, text, len, &checksum);
-}
-
-int save_champion_genome(const char *path, const neatm_genome *g, uint64_t *checksum)
-{
-    char *text = NULL;
-    size_t len = 0;
-    FILE *out = open_memstream(&text, &len);
-    if (!out)
-        return -1;
-    int failed = neatm_genome_write(g, out) != 0;
-    failed |= fclose(out) != 0;
-    if (failed) {
-        free(text);
-        return -1;
-    }
-    return write_with_checksum(path, text, len, checksum);
 }
 
 int save_champion_team(const char *path, neatm_genome *const *team, int n, uint64_t *checksum)

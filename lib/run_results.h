@@ -21,6 +21,9 @@ typedef struct run_columns {
     int n;
     run_column column[RUN_MAX_EXTRA];
     int n_body;                  /* the first n_body are the body's */
+    /* A team of several roles lists each role's best fitness and sensors from
+     * first_role_column on; a team of one lists none (n_listed_roles 0): its row is its own. */
+    int first_role_column, n_listed_roles;
 } run_columns;
 
 /* The columns of a run of this task. */
@@ -82,10 +85,11 @@ typedef struct run_state {
     double *generation_ms;       /* one per row */
     neatm_genome *champion;     /* solved beats unsolved, then higher fitness */
     int has_champion;
-    /* A heterogeneous team (n_roles > 1; 0 or 1: one population, the fields below unused):
-     * the champion's team (champion is its member team[r] of the role that earned it), the
-     * collaborators the next generation is evaluated with, and the populations of roles 1 to
-     * n_roles - 1 (role 0's is the run's population). */
+    /* The run's team of n_roles roles (a homogeneous run: a team of one, whose team and
+     * collaborator are kept but never read): the champion's team (champion is its member
+     * team[r] of the role that earned it), the collaborators the next generation is evaluated
+     * with, and the populations of roles 1 to n_roles - 1 (role 0's is the run's population).
+     * A checkpoint and champion.genome hold a team only when there are several roles. */
     int n_roles;
     neatm_genome *team[NEATM_MAX_BODIES];
     neatm_genome *collaborator[NEATM_MAX_BODIES];
@@ -132,8 +136,8 @@ int write_generations_csv(const char *path, const run_columns *cols,
                           const generation_row *rows, int n, uint64_t *checksum);
 /* species.csv: generation,role,species,size,min_fitness,mean_fitness,max_fitness. */
 int write_species_csv(const char *path, const run_state *st);
-int save_champion_genome(const char *path, const neatm_genome *g, uint64_t *checksum);
-/* A team's champion: its n genomes in one file, role 0 first. */
+/* A team's champion: its n genomes in one file, role 0 first (a team of one: the lone
+ * genome's file). */
 int save_champion_team(const char *path, neatm_genome *const *team, int n, uint64_t *checksum);
 int write_summary_json(const char *path, const neatm_spec *spec, int threads,
                        const run_record *records, int n, const double *generation_ms,
