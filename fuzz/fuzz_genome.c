@@ -80,7 +80,7 @@ static void activates(const neatm_genome *g)
 
     /* The simulator gives a controller one value per cone sensor, then the ground sensor. */
     char why[256];
-    if (g->n_sensors > 0 && neatm_replay_check(g, why, sizeof why) == 0) {
+    if (g->n_sensors > 0 && neatm_replay_check(NULL, g, why, sizeof why) == 0) {
         if (n_in != g->n_sensors + 1)
             broken("a body of %d sensors drives %d inputs", g->n_sensors, n_in);
         gathering_team team;
