@@ -2,8 +2,10 @@
  * and parameter struct, its network's inputs and outputs, the evaluation of one trial, and
  * the columns and summary fields it adds to a run's results. The runner, results,
  * checkpoints and `neatm summarize` work for any registered task; a spec picks one by name
- * (`task: NAME`). The library registers xor and gathering; a program registers its own with
- * neatm_task_register() before it loads a spec (examples/own_task.c). */
+ * (`task: NAME`). The library registers xor, gathering and the pole tasks; a program
+ * registers its own with neatm_task_register() before it loads a spec, and a plugin (a
+ * shared object, neatm_plugin_init below) registers its own into the neatm command
+ * (examples/own_task.c is both). */
 #ifndef NEATM_TASK_API_H
 #define NEATM_TASK_API_H
 
