@@ -83,8 +83,12 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
                                       double *energy_left)
 {
     neatm_morphology bodies[NEATM_MAX_BODIES];
-    for (int k = 0; k < n_roles; k++)
+    for (int k = 0; k < n_roles; k++) {
         bodies[k] = gathering_morphology(genomes[k]);
+        /* Every lifetime starts without a past, as evaluation's fresh networks do: a replay
+         * drives one recurrent network through several lifetimes. */
+        neatm_network_reset(nets[k]);
+    }
     char err[200];
     neatm_fitness f;
     memset(&f, 0, sizeof f);
@@ -484,9 +488,7 @@ static neatm_eval evaluate_gathering_team(void *ctx, neatm_network *net, const n
     for (int k = 0; k < c->n_roles; k++) {
         genomes[k] = k == c->role ? g : c->members[k];
         /* The collaborators' networks are this trial's own: trials run on several threads. */
-        nets[k] = k == c->role       ? net
-                  : c->recurrent ? neatm_network_compile_recurrent(genomes[k], c->slope)
-                                 : neatm_network_compile(genomes[k], c->slope);
+        nets[k] = k == c->role ? net : neatm_network_compile_for(c->def, genomes[k]);
         ok &= nets[k] != NULL;
     }
     neatm_eval e;
@@ -548,7 +550,7 @@ static double gathering_replay(const void *params_, const neatm_spec *spec,
 {
     (void)params_;
     neatm_replay_result r;
-    if (neatm_replay_check(g, err, err_size) ||
+    if (neatm_replay_check(spec, g, err, err_size) ||
         neatm_replay(spec, g, run_seed, generation, &r, NULL))
         return -1.0;
     fprintf(out, "fitness %.17g (raw %.6g of 120), task performance %.4g%%, over %d lifetimes\n",
@@ -573,6 +575,7 @@ static double gathering_replay_team(const void *params_, const neatm_spec *spec,
 const neatm_task *task_gathering(void)
 {
     static const neatm_task task = {
+        NEATM_TASK_INIT,
         .name = "gathering",
         .help = "the paper's collective gathering task: a team of robots gathers blocks",
         .params_size = sizeof(neatm_gathering_params),

@@ -407,7 +407,7 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
         return -1;
     neatm_morphology bodies[NEATM_MAX_BODIES];
     for (int k = 0; k < n; k++) {
-        if (neatm_replay_check(team[k], err, sizeof err))
+        if (neatm_replay_check(spec, team[k], err, sizeof err))
             return -1;
         bodies[k] = gathering_morphology(team[k]);
     }
@@ -441,19 +441,22 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
     int lifetimes = epochs < NEATM_MAX_REPLAY_EPOCHS ? epochs : NEATM_MAX_REPLAY_EPOCHS;
     int frames = frames_per_lifetime(lifetimes), rc = 0;
     neatm_network *nets[NEATM_MAX_BODIES];
-    gathering_replay_networks(spec, team, n, n > 1, nets);
+    gathering_replay_networks(spec, team, n, nets);
     gathering_team one;
     gathering_roles roles;
     one.net = nets[0];
     roles.nets = nets;
     roles.n_roles = n;
-    for (int k = 0; k < lifetimes && rc == 0; k++)
+    for (int k = 0; k < lifetimes && rc == 0; k++) {
+        for (int r = 0; r < n; r++)
+            neatm_network_reset(nets[r]); /* each lifetime without a past, as in evaluation */
         rc = write_lifetime(out, d, bodies, n, n == 1 ? gathering_controller
                                                       : gathering_roles_controller,
                             n == 1 ? (void *)&one : (void *)&roles,
                             gathering_lifetime_seeds(neatm_gathering_of(spec), run_seed,
                                                      generation, k),
                             frames, k == 0);
+    }
     for (int k = 0; k < n; k++)
         neatm_network_destroy(nets[k]);
     fprintf(out, "];\n");

@@ -2,8 +2,10 @@
  * and parameter struct, its network's inputs and outputs, the evaluation of one trial, and
  * the columns and summary fields it adds to a run's results. The runner, results,
  * checkpoints and `neatm summarize` work for any registered task; a spec picks one by name
- * (`task: NAME`). The library registers xor and gathering; a program registers its own with
- * neatm_task_register() before it loads a spec (examples/own_task.c). */
+ * (`task: NAME`). The library registers xor, gathering and the pole tasks; a program
+ * registers its own with neatm_task_register() before it loads a spec, and a plugin (a
+ * shared object, neatm_plugin_init below) registers its own into the neatm command
+ * (examples/own_task.c is both). */
 #ifndef NEATM_TASK_API_H
 #define NEATM_TASK_API_H
 
@@ -50,8 +52,20 @@ typedef struct neatm_column {
 #define NEATM_MAX_TASK_COLUMNS 16
 #define NEATM_MAX_TASKS 32
 
+/* The version of the neatm_task struct this header declares: raised whenever a field is added
+ * or changes its meaning. A task built against another header (a plugin built for another
+ * neatm) is refused on registration, naming the size and version it has and those expected,
+ * rather than read field by field from the wrong places. */
+#define NEATM_TASK_VERSION 1
+/* How every task struct begins: {NEATM_TASK_INIT, .name = "...", ...}. */
+#define NEATM_TASK_INIT .struct_size = sizeof(neatm_task), .version = NEATM_TASK_VERSION
+
 typedef struct neatm_task {
+    /* The name stays the first field in every version, so that a refusal can name the task
+     * and a foreign caller can read it at the struct's address. */
     const char *name;            /* what `task:` says: letters, digits and '_' */
+    size_t struct_size;          /* sizeof(neatm_task) where it was built (NEATM_TASK_INIT) */
+    int version;                 /* NEATM_TASK_VERSION where it was built */
     const char *help;
 
     /* Its parameters: a struct of params_size bytes (at most NEATM_TASK_PARAMS_SIZE) inside
@@ -115,14 +129,28 @@ typedef struct neatm_team_ctx {
     int role, n_roles;
     const neatm_genome *const *members;
     uint64_t run_seed;
-    double slope;                /* of the networks the collaborators are compiled to */
-    int recurrent;               /* neat.recurrent: they are compiled recurrent, as the run's */
+    /* The run's def: compile the collaborators with neatm_network_compile_for(def, ...), so
+     * that they are the networks the run's own members are (recurrent under neat.recurrent,
+     * at its slope and bias value). */
+    const neatm_neat_def *def;
 } neatm_team_ctx;
 
 /* Adds a task to the registry (the pointer is kept: the struct must outlive its use). Call it
- * before loading specs, from one thread. Returns 0, or -1 with why in err: a name taken or
- * malformed, the table full, a parameter struct too large, no evaluate, too many columns. */
+ * before loading specs, from one thread. Returns 0, or -1 with why in err: a struct of another
+ * size or version (built against another neatm's task.h), a name taken or malformed, the
+ * table full, a parameter struct too large, no evaluate, too many columns. */
 NEATM_API int neatm_task_register(const neatm_task *task, char *err, size_t err_size);
+/* A plugin: a shared object that the neatm command loads (`--plugin FILE` on any command,
+ * NEATM_PLUGINS=FILE:FILE... in the environment) before it reads a spec. It defines this
+ * entry point (the plugin's, not the library's: mark the definition NEATM_API to keep it
+ * visible under -fvisibility=hidden), which registers the plugin's tasks with
+ * neatm_task_register and returns 0, or -1 with why in err (a refused registration's message,
+ * passed on): the command then stops, naming the plugin. It is called once per plugin, from
+ * one thread; the plugin stays loaded. examples/own_task.c is one. */
+#define NEATM_PLUGIN_ENTRY "neatm_plugin_init"
+typedef int (*neatm_plugin_init_fn)(char *err, size_t err_size);
+int neatm_plugin_init(char *err, size_t err_size);
+
 /* The registered task of that name, or NULL. */
 NEATM_API const neatm_task *neatm_task_find(const char *name);
 /* The registered tasks, built-in first, for listings: index in [0, neatm_task_count()). */
