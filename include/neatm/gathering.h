@@ -23,10 +23,13 @@ typedef enum neatm_layouts {
 /* NEAT's fixed body (docs/model.md 3.8): the Khepera III-like layout and its scales. */
 typedef struct neatm_fixed_body {
     int ir_at_180;           /* a third IR sensor at the back (the 7-input reading of IV-A) */
-    double fov[NEATM_SENSOR_TYPES], range[NEATM_SENSOR_TYPES];
+    double fov[NEATM_MAX_SENSOR_TYPES], range[NEATM_MAX_SENSOR_TYPES];
 } neatm_fixed_body;
 
-typedef struct neatm_gathering_params {
+/* It lives in a spec's task_params bytes (neatm_gathering_edit): may_alias, so that writes
+ * through it are not moved past a copy of the spec under strict aliasing (GCC 12 at -O3 did
+ * move `p->sim.steps = ...` past `return spec` once the struct grew). */
+typedef struct __attribute__((may_alias)) neatm_gathering_params {
     int epochs;              /* lifetimes per genome per generation; fitness is their mean */
     int layouts;             /* a neatm_layouts */
     neatm_fixed_body fixed_body;
