@@ -19,17 +19,35 @@ import numpy as np  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 from plotting import COLORS, ORDER, plt, save_figure  # noqa: E402
-from results import METHOD_NAMES, ResultsError, load  # noqa: E402
+from results import METHOD_NAMES, ResultsError, load, sensor_types  # noqa: E402
 
 CAPTION = ("Lines: median over runs; bands: interquartile range (25th to 75th percentile). "
            "Fitness normalised as in equation (2). Body panels: NEAT-M's best team so far (the "
            "team that set the run's best-so-far fitness, solid) and its population's mean "
            "sensor counts (dotted), a colour a sensor type; NEAT's fixed body dash-dotted. "
            "FOV in units of pi.")
-SENSOR_TYPES = ["ir", "ultrasonic"]
+# The sensor types come from the results' columns (results.sensor_types); these name and
+# colour them, a type not listed by its own name and the next spare colour.
 SENSOR_NAMES = {"ir": "IR", "ultrasonic": "ultrasonic"}
 # A colour a sensor type, none of them a method's colour: the body panels speak of types.
 SENSOR_COLORS = {"ir": "#d62728", "ultrasonic": "#2ca02c"}
+SPARE_COLORS = ["#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22"]
+
+
+def types_of(exp):
+    """The sensor types of an experiment's generations.csv, in their column order."""
+    for m in ORDER:
+        for r in exp.runs(m):
+            rows = exp.rows(m, r["run"])
+            if rows:
+                return sensor_types(rows[0])
+    return []
+
+
+def type_color(kind):
+    if kind not in SENSOR_COLORS:
+        SENSOR_COLORS[kind] = SPARE_COLORS[(len(SENSOR_COLORS) - 2) % len(SPARE_COLORS)]
+    return SENSOR_COLORS[kind]
 BEST, MEAN, FIXED = "-", ":", "-."
 PANELS = [  # title, y label (range's is set from the arena)
     ("fitness", "fitness (normalised)"),
@@ -82,8 +100,8 @@ def morphology(ax, exp, method, what, scale=1.0):
     """One body panel: per sensor type NEAT's fixed value, or NEAT-M's best team so far and,
     for the sensor counts, the population's mean (generations.csv records no mean range or
     FOV)."""
-    for kind in SENSOR_TYPES:
-        color = SENSOR_COLORS[kind]
+    for kind in types_of(exp):
+        color = type_color(kind)
         best = series(exp, method, f"best_{kind}_{what}") * scale
         if method == "neat":
             fixed_line(ax, best, color)
@@ -127,9 +145,11 @@ def legend_handles(experiments):
     present = [m for m in ORDER if any(e.runs(m) for e in experiments)]
     handles = [line([], [], color=COLORS[m], linewidth=6, alpha=0.5) for m in present]
     labels = [f"{METHOD_NAMES[m]} (fitness)" for m in present]
-    handles += [line([], [], color=SENSOR_COLORS[k], linewidth=6, alpha=0.5)
-                for k in SENSOR_TYPES]
-    labels += [f"{SENSOR_NAMES[k]} (body)" for k in SENSOR_TYPES]
+    kinds = []
+    for e in experiments:
+        kinds += [k for k in types_of(e) if k not in kinds]
+    handles += [line([], [], color=type_color(k), linewidth=6, alpha=0.5) for k in kinds]
+    labels += [f"{SENSOR_NAMES.get(k, k)} (body)" for k in kinds]
     handles += [line([], [], color="black", linestyle=BEST),
                 line([], [], color="black", linestyle=MEAN)]
     labels += ["best so far / best team so far", "population mean"]

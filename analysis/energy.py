@@ -20,13 +20,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
-from results import Experiment  # noqa: E402
+from results import Experiment, sensor_types  # noqa: E402
 
 CONDITIONS = [("off", "no battery", "#1f77b4"), ("on", "battery on", "#d62728")]
 
 
 def sensors(row):
-    return row["best_ir_sensors"] + row["best_ultrasonic_sensors"]
+    return sum(row[f"best_{t}_sensors"] for t in sensor_types(row))
 
 
 def mean_range(row):
@@ -34,8 +34,7 @@ def mean_range(row):
     n = sensors(row)
     if n == 0:
         return 0.0
-    return (row["best_ir_sensors"] * row["best_ir_range"] +
-            row["best_ultrasonic_sensors"] * row["best_ultrasonic_range"]) / n
+    return sum(row[f"best_{t}_sensors"] * row[f"best_{t}_range"] for t in sensor_types(row)) / n
 
 
 def battery(folder):
@@ -59,7 +58,7 @@ def priced(coefficients):
 
     def cost(row):
         total = 0.0
-        for t in ("ir", "ultrasonic"):
+        for t in sensor_types(row):
             total += row[f"best_{t}_sensors"] * (c["per_sensor"] + c["per_range"] *
                                                  row[f"best_{t}_range"] +
                                                  c["per_fov"] * row[f"best_{t}_fov"])

@@ -73,6 +73,13 @@ def number(text):
         return float(text)
 
 
+def sensor_types(columns):
+    """The sensor types a generations.csv has columns of (best_NAME_sensors), in its order: the
+    paper's ir and ultrasonic always, a later type (light, ...) when its run used it."""
+    return [c[len("best_"):-len("_sensors")] for c in columns
+            if c.startswith("best_") and c.endswith("_sensors")]
+
+
 class ResultsError(Exception):
     """A folder that is not a (complete) neatm results folder; the message names the file."""
 

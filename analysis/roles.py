@@ -24,6 +24,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
+from results import sensor_types  # noqa: E402
+
 COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"]
 MEASURES = [("best_fitness", "best team's fitness"),
             ("best_score", "best team's task performance (%)")]
@@ -59,7 +61,7 @@ def per_role_sensors(run):
     """The last generation's best sensors of each role, mean over roles."""
     keys = [k for k in run if k.startswith("role") and k.endswith("_best_sensors")]
     if not keys:
-        return run["best_ir_sensors"][-1] + run["best_ultrasonic_sensors"][-1]
+        return sum(run[f"best_{t}_sensors"][-1] for t in sensor_types(run))
     return float(np.mean([run[k][-1] for k in keys]))
 
 

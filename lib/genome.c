@@ -306,8 +306,9 @@ static int check_acyclic(const neatm_genome *g, char *err, size_t err_size)
 static int check_sensor(const neatm_genome *g, int s, int ground, char *err, size_t err_size)
 {
     const neatm_sensor_gene *sg = &g->sensors[s];
-    if (sg->type != 0 && sg->type != 1)
-        return neatm_error(err, err_size, "sensor %d is of an unknown type (%d)", s, sg->type);
+    if (!neatm_sensor_types(sg->type))
+        return neatm_error(err, err_size, "sensor %d is of an unknown type (%d; this build has "
+                                          "%d)", s, sg->type, neatm_sensor_type_count());
     if (sg->id < 0)
         return neatm_error(err, err_size, "sensor %d has a negative id", s);
     if (!(fabs(sg->bearing) <= M_PI + ANGLE_SLACK) ||
@@ -341,10 +342,17 @@ static int check_sensors(const neatm_genome *g, char *err, size_t err_size)
         return neatm_error(err, err_size, "a body of %d sensors needs %d inputs (the ground "
                                           "sensor, then one per sensor), not %d",
                            g->n_sensors, g->n_sensors + 1, inputs);
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
-        if (!(g->fov[t] > 0.0 && g->fov[t] <= M_PI + ANGLE_SLACK && g->range[t] > 0.0 &&
+    /* A type some sensor has, or whose FOV or range was drawn; a type the genome's run never
+     * used has neither (0, 0). */
+    int used[NEATM_MAX_SENSOR_TYPES] = {0};
+    for (int s = 0; s < g->n_sensors; s++)
+        used[g->sensors[s].type] = 1;
+    for (int t = 0; t < neatm_sensor_type_count(); t++)
+        if ((used[t] || g->fov[t] != 0.0 || g->range[t] != 0.0) &&
+            !(g->fov[t] > 0.0 && g->fov[t] <= M_PI + ANGLE_SLACK && g->range[t] > 0.0 &&
               g->range[t] <= 1.0))
-            return neatm_error(err, err_size, "FOV must lie in (0, pi] and range in (0, 1]");
+            return neatm_error(err, err_size, "%s FOV must lie in (0, pi] and range in (0, 1]",
+                               neatm_sensor_types(t)->label);
     return 0;
 }
 

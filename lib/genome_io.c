@@ -10,22 +10,43 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define GENOME_MAGIC "neatm-genome 1"
+/* "neatm-genome VERSION": 1, the body's numbers by position; 2, every body parameter named
+ * (docs/model.md 3.12). A genome is written in the oldest version that holds it, so that the
+ * files of the paper's two sensor types stay as they always were. */
+#define GENOME_MAGIC "neatm-genome"
+#define GENOME_NEWEST 2
 #define MAX_GENES 1000000
 
 static const char *kind_names[] = {"bias", "input", "hidden", "output"};
 
-static int write_body(const neatm_genome *g, FILE *out);
+static int write_body(const neatm_genome *g, int version, FILE *out);
 
-/* The genome, then a checksum line over everything before it. */
+static int oldest_version(const neatm_genome *g)
+{
+    int version = 1;
+    for (int k = 0; k < neat_n_extensions; k++) {
+        int v = neat_extensions[k]->oldest_version(g);
+        version = v > version ? v : version;
+    }
+    return version;
+}
+
 int neatm_genome_write(const neatm_genome *g, FILE *out)
 {
+    return neatm_genome_write_version(g, oldest_version(g), out);
+}
+
+/* The genome, then a checksum line over everything before it. */
+int neatm_genome_write_version(const neatm_genome *g, int version, FILE *out)
+{
+    if (!g || !out || version < oldest_version(g) || version > GENOME_NEWEST)
+        return -1;
     char *body = NULL;
     size_t len = 0;
     FILE *mem = open_memstream(&body, &len);
     if (!mem)
         return -1;
-    int failed = write_body(g, mem) != 0;
+    int failed = write_body(g, version, mem) != 0;
     failed |= fclose(mem) != 0;
     if (!failed) {
         fwrite(body, 1, len, out);
@@ -35,9 +56,9 @@ int neatm_genome_write(const neatm_genome *g, FILE *out)
     return failed || ferror(out) ? -1 : 0;
 }
 
-static int write_body(const neatm_genome *g, FILE *out)
+static int write_body(const neatm_genome *g, int version, FILE *out)
 {
-    fprintf(out, "%s\n", GENOME_MAGIC);
+    fprintf(out, "%s %d\n", GENOME_MAGIC, version);
     fprintf(out, "fitness %a\nscore %a\nsolved %d\n", g->fitness, g->score, g->solved);
     fprintf(out, "nodes %d\n", g->n_nodes);
     for (int i = 0; i < g->n_nodes; i++)
@@ -47,7 +68,8 @@ static int write_body(const neatm_genome *g, FILE *out)
         fprintf(out, "%lld %d %d %a %d %d\n", (long long)g->innov[i], g->src[i], g->dst[i],
                 g->weight[i], g->enabled[i], g->frozen[i]);
     for (int k = 0; k < neat_n_extensions; k++)
-        neat_extensions[k]->write(g, out); /* the genes of the extensions: NEAT-M's body */
+        neat_extensions[k]->write(g, version, out); /* the genes of the extensions: NEAT-M's
+                                                     * body */
     fprintf(out, "end\n");
     return ferror(out) ? -1 : 0;
 }
@@ -59,7 +81,13 @@ typedef struct genome_reader {
     char *err;
     size_t err_size;
     uint64_t hash;           /* FNV-1a of every line read so far, newlines included */
+    int version;             /* of the file's format */
 } reader;
+
+int genome_reader_version(const genome_reader *r)
+{
+    return r->version;
+}
 
 int genome_reader_fail(genome_reader *r, const char *fmt, ...)
 {
@@ -221,14 +249,21 @@ static int read_extensions(reader *r, neatm_genome *g)
 
 neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
 {
-    reader r = {in, 0, {0}, err, err_size, NEATM_FNV_OFFSET};
+    reader r = {in, 0, {0}, err, err_size, NEATM_FNV_OFFSET, 0};
     double solved;
     err[0] = '\0';
     neatm_genome *g = neatm_genome_create();
     if (next_line(&r))
         goto bad;
-    if (strcmp(r.buf, GENOME_MAGIC) != 0) {
-        genome_reader_fail(&r, "not a neatm genome (expected '%s')", GENOME_MAGIC);
+    if (strcmp(r.buf, GENOME_MAGIC " 1") == 0 || strcmp(r.buf, GENOME_MAGIC " 2") == 0) {
+        r.version = r.buf[strlen(GENOME_MAGIC) + 1] - '0';
+    } else if (strncmp(r.buf, GENOME_MAGIC " ", strlen(GENOME_MAGIC) + 1) == 0) {
+        genome_reader_fail(&r, "genome format '%s' is newer than this build reads (versions 1 "
+                               "to %d)", r.buf, GENOME_NEWEST);
+        goto bad;
+    } else {
+        genome_reader_fail(&r, "not a neatm genome (expected '%s 1' or '%s 2')", GENOME_MAGIC,
+                           GENOME_MAGIC);
         goto bad;
     }
     if (read_keyed_double(&r, "fitness", &g->fitness) ||

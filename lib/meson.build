@@ -4,7 +4,7 @@
 neatm_sources = files(
   'rng.c', 'util.c', 'genome.c', 'genome_io.c', 'network.c', 'mutation.c', 'neat.c',
   'neat_extensions.c', 'neat_eval_backends.c', 'neat_eval_serial.c', 'neat_eval_openmp.c',
-  'neat_eval_mpi.c', 'neat_inspect.c', 'neat_export.c', 'morph_genes.c',
+  'neat_eval_mpi.c', 'neat_inspect.c', 'neat_export.c', 'morph_genes.c', 'morph_io.c',
   'spec_defaults.c', 'spec_value.c', 'spec_schema.c', 'spec_load.c', 'spec_reference.c',
   'task_registry.c', 'task_xor.c', 'task_gathering.c', 'task_gathering_replay.c',
   'task_gathering_html.c', 'task_pole.c',
@@ -13,6 +13,8 @@ neatm_sources = files(
   'foreign.c', # entry points for foreign callers (Python's ctypes), across the layers
   'sim_geom.c', 'sim_grid.c', 'sim_candidates.c', 'sim_kernels.c', 'sim_sensors.c',
   'sim_world.c', 'sim_svg.c', 'sim_check.c', 'sim_types.c',
+  'body.c', 'sensor_types.c', # the body module: the sensor types' table, one file a type:
+  'sensor_ir.c', 'sensor_ultrasonic.c',
 )
 
 # The sensing kernels' AVX2 build (sim_kernels_avx2.c) is compiled alone with -mavx2 and called

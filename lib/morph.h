@@ -28,16 +28,32 @@ double morph_distance(const neatm_morph_def *m, const neatm_genome *a, const nea
 /* A bearing brought back into [-pi, pi]. */
 double morph_wrap_bearing(double b);
 
+/* The body's lines of a genome file (lib/morph_io.c), in format version 1 or 2, and the
+ * oldest version that holds g's body. */
+struct genome_reader;
+int morph_write(const neatm_genome *g, int version, FILE *out);
+int morph_read(struct genome_reader *r, neatm_genome *g);
+int morph_oldest_version(const neatm_genome *g);
+
+/* Is a sensor type in use by the def (drawn for, mutated, in the columns)? The paper's two
+ * always; a later type when the def starts bodies with it, may add it, or fixes it. */
+int morph_type_in_use(const neatm_morph_def *m, int type);
+/* The types in use, in table order, into types; returns how many. */
+int morph_types_in_use(const neatm_morph_def *m, int *types);
+
 /* NEAT-M's sensor genes as an extension of the NEAT core (neat_extension.h). */
 struct neat_extension;
 extern const struct neat_extension morph_extension;
 
 /* The body's columns in generations.csv and its values for an evaluated population: of each
- * sensor type the best genome's sensors, then the population's mean, then the best's FOV and
- * range. Column k's name and whether it is an integer: */
-#define MORPH_N_COLUMNS (4 * NEATM_SENSOR_TYPES)
-void morph_column(int k, char *name, size_t size, int *integer);
-void morph_generation_values(const neatm_population *pop, double *values);
+ * sensor type in use (morph_column_types; the paper's two always) the best genome's sensors,
+ * the population's mean, the best's FOV and range, 4 columns a type. Column k's name and
+ * whether it is an integer: */
+#define MORPH_MAX_COLUMNS (4 * NEATM_MAX_SENSOR_TYPES)
+int morph_column_types(const neatm_morph_def *m, int *types);
+void morph_column(const int *types, int k, char *name, size_t size, int *integer);
+void morph_generation_values(const neatm_population *pop, const int *types, int n_types,
+                             double *values);
 /* The champion's sensors in summary.json: `, "sensors": [...]`. */
 void morph_champion_json(const neatm_genome *g, FILE *out);
 

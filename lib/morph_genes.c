@@ -2,6 +2,7 @@
  * body, the three operators and the sensor terms of equation (1). */
 #include "morph.h"
 #include "neat_extension.h"
+#include "sensor_types.h"
 #include "util.h"
 
 #include <limits.h>
@@ -20,12 +21,14 @@ neatm_morph_def neatm_default_morph_def(void)
     m.number_mutation = 0.1;
     m.position_dist = neatm_dist_make(NEATM_DIST_CAUCHY, 0.0, 5.0);
     m.fov_range_dist = neatm_dist_make(NEATM_DIST_CAUCHY, 0.0, 5.0);
-    m.add_ir = 0.6;
     m.new_link_density = 0.1;
-    m.weight_sigma[0] = 0.04;
-    m.weight_sigma[1] = 0.2;
-    m.start_sensors[0] = 1;
-    m.start_sensors[1] = 1;
+    /* Each type's own defaults, from its row (lib/sensor_*.c). */
+    m.add_ir = sensor_rows[NEATM_SENSOR_IR]->add;
+    for (int t = 0; t < SENSOR_TYPE_COUNT; t++) {
+        m.weight_sigma[t] = sensor_rows[t]->weight_sigma;
+        m.start_sensors[t] = sensor_rows[t]->start;
+        m.add_type[t] = t < NEATM_PAPER_SENSOR_TYPES ? 0.0 : sensor_rows[t]->add;
+    }
     m.max_sensors = 10;
     m.min_spacing = 0.1;
     m.fov_min = 0.01;
@@ -43,6 +46,31 @@ neatm_morph_def neatm_default_morph_def(void)
     m.rate_fov_range = 0.05;
     m.rate_number = 0.05;
     return m;
+}
+
+int morph_type_in_use(const neatm_morph_def *m, int type)
+{
+    /* The paper's two always: every run so far drew for both, and must draw the same. */
+    if (type < NEATM_PAPER_SENSOR_TYPES)
+        return type >= 0;
+    if (type >= SENSOR_TYPE_COUNT)
+        return 0;
+    if (m->mode == NEATM_MORPH_FIXED) {
+        for (int s = 0; s < m->n_fixed; s++)
+            if (m->fixed[s].type == type)
+                return 1;
+        return 0;
+    }
+    return m->mode == NEATM_MORPH_EVOLVE && (m->start_sensors[type] > 0 || m->add_type[type] > 0);
+}
+
+int morph_types_in_use(const neatm_morph_def *m, int *types)
+{
+    int n = 0;
+    for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
+        if (morph_type_in_use(m, t))
+            types[n++] = t;
+    return n;
 }
 
 static double clamp(double v, double lo, double hi)
@@ -90,8 +118,11 @@ void morph_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
         memcpy(g->range, m->fixed_range, sizeof g->range);
         return;
     }
-    int id = 0;
-    for (int type = 0; type < NEATM_SENSOR_TYPES; type++) {
+    /* Sensors, then FOV and range, of the types in use only (a type the spec does not use
+     * draws nothing: adding one to the library changes no run). */
+    int id = 0, types[NEATM_MAX_SENSOR_TYPES], n_types = morph_types_in_use(m, types);
+    for (int k = 0; k < n_types; k++) {
+        int type = types[k];
         for (int k = 0; k < m->start_sensors[type]; k++) {
             neatm_sensor_gene *sg = &g->sensors[g->n_sensors++];
             sg->id = id;
@@ -102,7 +133,8 @@ void morph_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
             id++;
         }
     }
-    for (int type = 0; type < NEATM_SENSOR_TYPES; type++) {
+    for (int k = 0; k < n_types; k++) {
+        int type = types[k];
         g->fov[type] = random_in(rng, m->fov_min, m->fov_max);
         g->range[type] = random_in(rng, m->range_min, m->range_max);
     }
@@ -114,7 +146,10 @@ int morph_start_inputs(const neatm_morph_def *m)
         return 0;
     if (m->mode == NEATM_MORPH_FIXED)
         return 1 + m->n_fixed;
-    return 1 + m->start_sensors[0] + m->start_sensors[1];
+    int n = 1;
+    for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
+        n += m->start_sensors[t];
+    return n;
 }
 
 int morph_mutate_position(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g)
@@ -157,9 +192,11 @@ int morph_mutate_positions(const neatm_morph_def *m, neatm_rng *rng, neatm_genom
 
 int morph_mutate_fov_range(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g)
 {
-    /* One type at random; with the paper's two, a coin, as runs have always drawn it. */
-    int type = NEATM_SENSOR_TYPES == 2 ? neatm_rng_chance(rng, 0.5)
-                                       : (int)neatm_rng_below(rng, NEATM_SENSOR_TYPES);
+    /* One type in use at random; with the paper's two alone, a coin, as runs have always
+     * drawn it. */
+    int types[NEATM_MAX_SENSOR_TYPES], n_types = morph_types_in_use(m, types);
+    int type = types[n_types == 2 ? neatm_rng_chance(rng, 0.5)
+                                  : (int)neatm_rng_below(rng, (uint32_t)n_types)];
     double delta = neatm_dist_sample(&m->fov_range_dist, rng);
     if (neatm_rng_chance(rng, 0.5))
         g->fov[type] = clamp(g->fov[type] + delta, m->fov_min, m->fov_max);
@@ -203,6 +240,22 @@ static int random_target(neatm_rng *rng, const neatm_genome *g)
             return g->node_id[k];
 }
 
+/* IR with p add_ir, each later type in use with its p add_type, ultrasonic the rest: one
+ * uniform draw, compared as neatm_rng_chance(add_ir) compares it, so that with the paper's
+ * two alone the draw is the one runs have always made. */
+static int new_sensor_type(const neatm_morph_def *m, neatm_rng *rng)
+{
+    double u = neatm_rng_uniform(rng), below = m->add_ir;
+    if (u < below)
+        return NEATM_SENSOR_IR;
+    for (int t = NEATM_PAPER_SENSOR_TYPES; t < SENSOR_TYPE_COUNT; t++) {
+        below += morph_type_in_use(m, t) ? m->add_type[t] : 0.0;
+        if (u < below)
+            return t;
+    }
+    return NEATM_SENSOR_ULTRASONIC;
+}
+
 int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
                      neatm_genome *g)
 {
@@ -210,7 +263,7 @@ int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng 
     if (g->n_sensors >= m->max_sensors || g->n_sensors >= NEATM_MAX_SENSOR_GENES ||
         t->next_node == INT_MAX || t->next_ext_gene == INT_MAX) /* ids used up: see mutation.c */
         return 0;
-    int type = neatm_rng_chance(rng, m->add_ir) ? 0 : 1;
+    int type = new_sensor_type(m, rng);
     double bearing = free_bearing(m, rng, g);
     if (isnan(bearing))
         return 0;
@@ -343,38 +396,61 @@ double morph_distance(const neatm_morph_def *m, const neatm_genome *a, const nea
     return (m->c4 * sb + m->c5 * so + m->c6 * sr + m->c7 * sf) / matched;
 }
 
-/* The body's columns of generations.csv, for every task (zero without a body): of each type
- * the best genome's sensors, then the population's mean, then the best's FOV and range. */
-void morph_column(int k, char *name, size_t size, int *integer)
+/* The body's columns of generations.csv, for every task (zero without a body): of the paper's
+ * two types the best genome's sensors, then the population's mean, then the best's FOV and
+ * range, as every generations.csv so far has them; then of each later type in use its own
+ * four, in the same order. */
+int morph_column_types(const neatm_morph_def *m, int *types)
 {
-    enum { T = NEATM_SENSOR_TYPES };
-    static const char *const formats[] = {"best_%s_sensors", "mean_%s_sensors", "best_%s_fov",
-                                          "best_%s_range"};
-    int type = k < 2 * T ? k % T : (k - 2 * T) / 2;
-    int format = k < 2 * T ? k / T : 2 + (k - 2 * T) % 2;
-    snprintf(name, size, formats[format], neatm_sensor_types(type)->name);
+    return morph_types_in_use(m, types);
+}
+
+static const char *const column_formats[] = {"best_%s_sensors", "mean_%s_sensors",
+                                             "best_%s_fov", "best_%s_range"};
+
+/* Column k's type (an index into types) and format. */
+static void column_at(int k, int *type, int *format)
+{
+    enum { P = NEATM_PAPER_SENSOR_TYPES };
+    if (k < 4 * P) {
+        *type = k < 2 * P ? k % P : (k - 2 * P) / 2;
+        *format = k < 2 * P ? k / P : 2 + (k - 2 * P) % 2;
+    } else {
+        *type = P + (k - 4 * P) / 4;
+        *format = (k - 4 * P) % 4;
+    }
+}
+
+void morph_column(const int *types, int k, char *name, size_t size, int *integer)
+{
+    int type, format;
+    column_at(k, &type, &format);
+    snprintf(name, size, column_formats[format], sensor_rows[types[type]]->name);
     *integer = format == 0;
 }
 
-void morph_generation_values(const neatm_population *pop, double *values)
+void morph_generation_values(const neatm_population *pop, const int *types, int n_types,
+                             double *values)
 {
-    enum { T = NEATM_SENSOR_TYPES };
     int n = neatm_population_size(pop);
-    double sensors[T] = {0};
+    double sensors[NEATM_MAX_SENSOR_TYPES] = {0};
     for (int i = 0; i < n; i++) {
         const neatm_genome *g = neatm_population_genome(pop, i);
         for (int s = 0; s < g->n_sensors; s++)
             sensors[g->sensors[s].type] += 1.0;
     }
     const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));
-    for (int t = 0; t < T; t++) {
-        int in_best = 0;
+    for (int k = 0; k < 4 * n_types; k++) {
+        int type, format;
+        column_at(k, &type, &format);
+        int t = types[type], in_best = 0;
         for (int s = 0; s < best->n_sensors; s++)
             in_best += best->sensors[s].type == t;
-        values[t] = in_best;
-        values[T + t] = sensors[t] / n;
-        values[2 * T + 2 * t] = best->n_sensors ? best->fov[t] : 0.0;
-        values[2 * T + 2 * t + 1] = best->n_sensors ? best->range[t] : 0.0;
+        values[k] = format == 0   ? in_best
+                    : format == 1 ? sensors[t] / n
+                    : !best->n_sensors ? 0.0
+                    : format == 2 ? best->fov[t]
+                                  : best->range[t];
     }
 }
 
@@ -401,13 +477,14 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
             return neatm_error(err, err_size, "a fixed body needs 1 to %d sensors",
                                NEATM_MAX_SENSOR_GENES);
         for (int s = 0; s < m->n_fixed; s++)
-            if ((m->fixed[s].type != 0 && m->fixed[s].type != 1) ||
+            if (m->fixed[s].type < 0 || m->fixed[s].type >= SENSOR_TYPE_COUNT ||
                 !isfinite(m->fixed[s].bearing) || !isfinite(m->fixed[s].orientation))
                 return neatm_error(err, err_size, "fixed sensor %d: unknown type or angles "
                                                   "that are not finite", s);
-        for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
-            if (!(m->fixed_fov[t] > 0.0 && m->fixed_fov[t] <= M_PI + 1e-9) ||
-                !(m->fixed_range[t] > 0.0 && m->fixed_range[t] <= 1.0))
+        for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
+            if (morph_type_in_use(m, t) &&
+                (!(m->fixed_fov[t] > 0.0 && m->fixed_fov[t] <= M_PI + 1e-9) ||
+                 !(m->fixed_range[t] > 0.0 && m->fixed_range[t] <= 1.0)))
                 return neatm_error(err, err_size, "a fixed body's FOV must lie in (0, pi] and "
                                                   "its range in (0, 1]");
         return 0;
@@ -417,10 +494,18 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
     if (m->remove_sensor != NEATM_REMOVE_SENSOR_OPERATOR &&
         m->remove_sensor != NEATM_REMOVE_SENSOR_UNLINKED)
         return neatm_error(err, err_size, "unknown remove_sensor %d", (int)m->remove_sensor);
-    int start = m->start_sensors[0] + m->start_sensors[1];
-    if (m->max_sensors < 1 || m->max_sensors > NEATM_MAX_SENSOR_GENES ||
-        m->start_sensors[0] < 0 || m->start_sensors[1] < 0 || start < 1 ||
-        start > m->max_sensors)
+    int start = 0, negative = 0;
+    double add = m->add_ir;
+    for (int t = 0; t < SENSOR_TYPE_COUNT; t++) {
+        start += m->start_sensors[t];
+        negative |= m->start_sensors[t] < 0;
+        add += t >= NEATM_PAPER_SENSOR_TYPES && m->add_type[t] > 0 ? m->add_type[t] : 0.0;
+    }
+    if (!(add <= 1.0))
+        return neatm_error(err, err_size, "add_ir and the later types' add probabilities sum "
+                                          "to %g, above 1", add);
+    if (m->max_sensors < 1 || m->max_sensors > NEATM_MAX_SENSOR_GENES || negative ||
+        start < 1 || start > m->max_sensors)
         return neatm_error(err, err_size, "start sensors must be 1 to max_sensors, and "
                                           "max_sensors 1 to %d", NEATM_MAX_SENSOR_GENES);
     if (!(m->fov_min > 0.0 && m->fov_min <= m->fov_max && m->fov_max <= M_PI + 1e-9) ||
@@ -448,89 +533,6 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
         return -1;
     return 0;
 }
-
-/* The genome file's lines of the body: "sensors N FOV_IR FOV_US RANGE_IR RANGE_US", then one
- * line per sensor gene, its type by name. Written for every genome, a bodiless one too. */
-
-/* The names of the sensor types, "ir, ultrasonic", for messages. */
-static const char *type_list(char *list, size_t size)
-{
-    list[0] = '\0';
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
-        snprintf(list + strlen(list), size - strlen(list), "%s%s", t ? ", " : "",
-                 neatm_sensor_types(t)->name);
-    return list;
-}
-
-static int morph_write(const neatm_genome *g, FILE *out)
-{
-    fprintf(out, "sensors %d", g->n_sensors);
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
-        fprintf(out, " %a", g->fov[t]);
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
-        fprintf(out, " %a", g->range[t]);
-    fprintf(out, "\n");
-    for (int i = 0; i < g->n_sensors; i++)
-        fprintf(out, "%d %s %a %a %d\n", g->sensors[i].id, neatm_sensor_types(g->sensors[i].type)->name,
-                g->sensors[i].bearing, g->sensors[i].orientation, g->sensors[i].node);
-    return ferror(out) ? -1 : 0;
-}
-
-static int morph_read(genome_reader *r, neatm_genome *g)
-{
-    char *p, *end;
-    long long n;
-    const char *line = genome_reader_line(r);
-    if (!line)
-        return -1;
-    if (strncmp(line, "sensors ", 8) != 0)
-        return genome_reader_fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US'");
-    p = (char *)line + 8;
-    int ok = genome_parse_long(p, &end, 0, NEATM_MAX_SENSOR_GENES, &n) == 0;
-    for (int t = 0; t < NEATM_SENSOR_TYPES && ok; t++)
-        ok = genome_parse_double(end, &end, &g->fov[t]) == 0;
-    for (int t = 0; t < NEATM_SENSOR_TYPES && ok; t++)
-        ok = genome_parse_double(end, &end, &g->range[t]) == 0;
-    if (!ok || !genome_only_space(end))
-        return genome_reader_fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US' "
-                                     "(N at most %d)", NEATM_MAX_SENSOR_GENES);
-    for (long long i = 0; i < n; i++) {
-        neatm_sensor_gene *sg = &g->sensors[i];
-        long long id, node;
-        if (!(line = genome_reader_line(r)))
-            return -1;
-        if (genome_parse_long(line, &end, 0, INT32_MAX, &id) || *end != ' ')
-            return genome_reader_fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
-        p = end + 1;
-        sg->type = -1;
-        for (int t = 0; t < NEATM_SENSOR_TYPES && sg->type < 0; t++) {
-            const char *name = neatm_sensor_types(t)->name;
-            size_t len = strlen(name);
-            if (!strncmp(p, name, len) && p[len] == ' ') {
-                sg->type = t;
-                p += len;
-            }
-        }
-        char known[256];
-        if (sg->type < 0)
-            return genome_reader_fail(r, "unknown sensor type (known: %s)",
-                                      type_list(known, sizeof known));
-        if (genome_parse_double(p, &end, &sg->bearing) ||
-            genome_parse_double(end, &end, &sg->orientation) ||
-            genome_parse_long(end, &end, 0, INT32_MAX, &node) || !genome_only_space(end))
-            return genome_reader_fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
-        int k = neatm_genome_find_node(g, (int)node);
-        if (k < 0 || g->node_kind[k] != NEATM_NODE_INPUT)
-            return genome_reader_fail(r, "a sensor must drive an input node");
-        if (i > 0 && g->sensors[i - 1].node >= node)
-            return genome_reader_fail(r, "sensors must be listed by increasing node");
-        sg->id = (int)id;
-        sg->node = (int)node;
-        g->n_sensors = (int)i + 1;
-    }
-    return 0;
-}
-
 
 /* The hooks of NEAT-M's sensor genes (neat_extension.h). */
 static int morph_active(const neatm_neat_def *def)
@@ -588,4 +590,5 @@ const neat_extension morph_extension = {
     .below_counters = morph_below_counters,
     .write = morph_write,
     .read = morph_read,
+    .oldest_version = morph_oldest_version,
 };

@@ -14,6 +14,8 @@
 typedef struct genome_reader genome_reader;
 /* The next line without its newline, or NULL (the reader's message is set then). */
 const char *genome_reader_line(genome_reader *r);
+/* The version of the file's format ("neatm-genome VERSION"). */
+int genome_reader_version(const genome_reader *r);
 /* Sets the message, "line N: " and the rest, and returns -1. */
 int genome_reader_fail(genome_reader *r, const char *fmt, ...);
 /* Numbers of a line: 0 and *end past the number, or -1 (out of [lo, hi], not finite). */
@@ -48,9 +50,11 @@ typedef struct neat_extension {
     int (*fits)(const neatm_neat_def *def, const neatm_genome *g, char *err, size_t err_size);
     /* Are the genome's ids of its genes below the counters (a checkpoint's sanity)? */
     int (*below_counters)(const neatm_genome *g, const neatm_innovations *t);
-    /* Its lines of every genome file, between the connections and "end", and back. */
-    int (*write)(const neatm_genome *g, FILE *out);
+    /* Its lines of every genome file, between the connections and "end", in that file
+     * format's version, and back; and the oldest version that can hold the genome's genes. */
+    int (*write)(const neatm_genome *g, int version, FILE *out);
     int (*read)(genome_reader *r, neatm_genome *g);
+    int (*oldest_version)(const neatm_genome *g);
 } neat_extension;
 
 /* The table (lib/neat_extensions.c). */

@@ -11,6 +11,16 @@ static const char *type_name(int type)
     return neatm_sensor_types(type)->label;
 }
 
+/* The paper's two types always (as every description so far), a later one when the genome
+ * has it: a sensor, or a FOV and range drawn. */
+static int type_shown(const neatm_genome *g, int t)
+{
+    int has = t < NEATM_PAPER_SENSOR_TYPES || g->fov[t] != 0.0 || g->range[t] != 0.0;
+    for (int s = 0; s < g->n_sensors && !has; s++)
+        has = g->sensors[s].type == t;
+    return has;
+}
+
 /* Enabled links leaving node id: a sensor with none is read but changes nothing. */
 static int enabled_links_from(const neatm_genome *g, int id)
 {
@@ -31,12 +41,16 @@ int neatm_genome_describe(const neatm_genome *g, FILE *out)
             neatm_genome_count_enabled(g));
     if (g->n_sensors > 0) {
         fprintf(out, "body: ");
-        for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+        int shown[NEATM_MAX_SENSOR_TYPES], n_shown = 0;
+        for (int t = 0; t < neatm_sensor_type_count(); t++)
+            if (type_shown(g, t))
+                shown[n_shown++] = t;
+        for (int k = 0; k < n_shown; k++) {
             int n = 0;
             for (int s = 0; s < g->n_sensors; s++)
-                n += g->sensors[s].type == t;
-            fprintf(out, "%s%d %s", t == 0 ? "" : t + 1 < NEATM_SENSOR_TYPES ? ", " : " and ", n,
-                    type_name(t));
+                n += g->sensors[s].type == shown[k];
+            fprintf(out, "%s%d %s", k == 0 ? "" : k + 1 < n_shown ? ", " : " and ", n,
+                    type_name(shown[k]));
         }
         int unlinked = 0;
         for (int s = 0; s < g->n_sensors; s++)
@@ -46,8 +60,9 @@ int neatm_genome_describe(const neatm_genome *g, FILE *out)
             fprintf(out, "; %d of them with no enabled link: the network ignores %s", unlinked,
                     unlinked == 1 ? "it" : "them");
         fprintf(out, "\n");
-        for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
-            fprintf(out, "  %s: FOV %.4g rad (%.1f deg), range %.4g\n", type_name(t), g->fov[t],
+        for (int t = 0; t < neatm_sensor_type_count(); t++)
+            if (type_shown(g, t))
+                fprintf(out, "  %s: FOV %.4g rad (%.1f deg), range %.4g\n", type_name(t), g->fov[t],
                     g->fov[t] * 180 / M_PI, g->range[t]);
         for (int s = 0; s < g->n_sensors; s++) {
             const neatm_sensor_gene *sg = &g->sensors[s];
@@ -213,14 +228,14 @@ static double scale_bar_value(double px_per_unit)
     return 5 * v * px_per_unit <= 150 ? 5 * v : 2 * v * px_per_unit <= 150 ? 2 * v : v;
 }
 
-static int types_in_use(const neatm_morphology *m, int in_use[NEATM_SENSOR_TYPES])
+static int types_in_use(const neatm_morphology *m, int in_use[NEATM_MAX_SENSOR_TYPES])
 {
     int n = 0;
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+    for (int t = 0; t < neatm_sensor_type_count(); t++)
         in_use[t] = 0;
     for (int s = 0; s < m->n_sensors; s++)
         in_use[m->sensors[s].type] = 1;
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+    for (int t = 0; t < neatm_sensor_type_count(); t++)
         n += in_use[t];
     return n;
 }
@@ -233,18 +248,18 @@ static const char *type_color(int type)
 /* The caption on top: what is drawn, one line per sensor type in its colour, the scale. */
 typedef struct caption {
     int n;
-    char text[2 + NEATM_SENSOR_TYPES][160];
-    const char *color[2 + NEATM_SENSOR_TYPES];
+    char text[2 + NEATM_MAX_SENSOR_TYPES][160];
+    const char *color[2 + NEATM_MAX_SENSOR_TYPES];
 } caption;
 
-static caption body_caption(const neatm_morphology *m, const int in_use[NEATM_SENSOR_TYPES],
+static caption body_caption(const neatm_morphology *m, const int in_use[NEATM_MAX_SENSOR_TYPES],
                            double bar)
 {
     caption c = {0, {{0}}, {0}};
     snprintf(c.text[c.n], sizeof c.text[0], "%d sensor%s; heading up; body not to scale",
              m->n_sensors, m->n_sensors == 1 ? "" : "s");
     c.color[c.n++] = "#222";
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+    for (int t = 0; t < neatm_sensor_type_count(); t++)
         if (in_use[t]) {
             snprintf(c.text[c.n], sizeof c.text[0], "%s: FOV %.1f\u00b0 (%.3g rad), range %.3g",
                      type_name(t), m->fov[t] * 180 / M_PI, m->fov[t], m->range[t]);
@@ -305,10 +320,10 @@ int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
 {
     if (!m || !out || neatm_morphology_check(m, NULL, 0))
         return -1;
-    int in_use[NEATM_SENSOR_TYPES];
+    int in_use[NEATM_MAX_SENSOR_TYPES];
     types_in_use(m, in_use);
     double longest = 0;
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+    for (int t = 0; t < neatm_sensor_type_count(); t++)
         if (in_use[t])
             longest = fmax(longest, m->range[t]);
     double px_per_unit = longest > 0 ? LONGEST_CONE / longest : 1;

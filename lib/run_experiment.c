@@ -360,10 +360,10 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
 {
     const neatm_task *task = spec->task;
     int roles = roles_of(spec);
-    run_columns cols = run_columns_of(task);
-    run_columns_add_roles(&cols, roles);
     const char *method_name = neatm_method_name(spec->methods[method]);
     neatm_neat_def def = neatm_experiment_def(spec, spec->methods[method]);
+    run_columns cols = run_columns_of(task, &def);
+    run_columns_add_roles(&cols, roles);
     uint64_t seed = run_seed(spec, method, run);
     char *dir = run_dir(opt->out_dir, spec, method, run);
     char *checkpoint = neatm_path_join(dir, "checkpoint");
@@ -686,7 +686,7 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
     rec.spec_fingerprint = fingerprint;
     long long evaluations;
     neatm_population *pop = NULL;
-    run_columns cols = run_columns_of(spec->task);
+    run_columns cols = run_columns_of(spec->task, &def);
     run_columns_add_roles(&cols, st.n_roles);
     int rc = checkpoint_load(checkpoint, &def, &cols, spec->generations, &st, &rec, &evaluations,
                              &pop, err, err_size);

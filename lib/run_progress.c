@@ -3,15 +3,19 @@
 #include <math.h>
 #include <string.h>
 
-/* The body's columns start with the best genome's count of each sensor type
- * (best_ir_sensors, best_ultrasonic_sensors: lib/run_results.c). */
+/* The sum of the body's columns of the best genome's count of each sensor type
+ * (best_ir_sensors, best_ultrasonic_sensors, ...: lib/run_results.c). */
 static int best_sensors(const generation_row *row, const run_columns *cols, int has_body)
 {
-    if (!has_body || cols->n_body < NEATM_SENSOR_TYPES)
+    if (!has_body || cols->n_body == 0)
         return -1;
     double n = 0;
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
-        n += row->extra[t];
+    for (int k = 0; k < cols->n_body; k++) {
+        const char *name = cols->column[k].name;
+        size_t len = strlen(name);
+        if (!strncmp(name, "best_", 5) && len > 8 && !strcmp(name + len - 8, "_sensors"))
+            n += row->extra[k];
+    }
     return (int)n;
 }
 

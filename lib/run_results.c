@@ -66,12 +66,14 @@ void run_state_add_species(run_state *st, const neatm_population *pop, int role,
         rows[s].mean_fitness /= rows[s].size;
 }
 
-run_columns run_columns_of(const neatm_task *task)
+run_columns run_columns_of(const neatm_task *task, const neatm_neat_def *def)
 {
     run_columns c;
     memset(&c, 0, sizeof c);
-    for (int k = 0; k < MORPH_N_COLUMNS; k++, c.n++)
-        morph_column(k, c.column[c.n].name, sizeof c.column[c.n].name, &c.column[c.n].integer);
+    c.n_body_types = morph_column_types(&def->morph, c.body_types);
+    for (int k = 0; k < 4 * c.n_body_types; k++, c.n++)
+        morph_column(c.body_types, k, c.column[c.n].name, sizeof c.column[c.n].name,
+                     &c.column[c.n].integer);
     c.n_body = c.n;
     for (int i = 0; i < task->n_columns; i++, c.n++) {
         snprintf(c.column[c.n].name, sizeof c.column[c.n].name, "%s", task->columns[i].name);
@@ -95,7 +97,7 @@ void run_columns_add_roles(run_columns *cols, int n_roles)
 void run_columns_fill(const run_columns *cols, const neatm_task *task, const void *params,
                       const neatm_population *pop, generation_row *row)
 {
-    morph_generation_values(pop, row->extra);
+    morph_generation_values(pop, cols->body_types, cols->n_body_types, row->extra);
     if (task->n_columns > 0)
         task->generation_values(params, pop, row->extra + cols->n_body);
 }

@@ -12,7 +12,7 @@
  * genomes carry sensor genes, none without a body), then the task's own. */
 #define RUN_ROLE_COLUMNS 2   /* per role of a heterogeneous team: its best fitness and sensors */
 #define RUN_MAX_EXTRA \
-    (4 * NEATM_SENSOR_TYPES + NEATM_MAX_TASK_COLUMNS + RUN_ROLE_COLUMNS * NEATM_MAX_BODIES)
+    (4 * NEATM_MAX_SENSOR_TYPES + NEATM_MAX_TASK_COLUMNS + RUN_ROLE_COLUMNS * NEATM_MAX_BODIES)
 typedef struct run_column {
     char name[64];
     int integer;                 /* written without a fraction */
@@ -21,10 +21,11 @@ typedef struct run_columns {
     int n;
     run_column column[RUN_MAX_EXTRA];
     int n_body;                  /* the first n_body are the body's */
+    int body_types[NEATM_MAX_SENSOR_TYPES], n_body_types; /* the sensor types they are of */
 } run_columns;
 
-/* The columns of a run of this task. */
-run_columns run_columns_of(const neatm_task *task);
+/* The columns of a run of this task with this def (its body's types in use). */
+run_columns run_columns_of(const neatm_task *task, const neatm_neat_def *def);
 /* With a team of n_roles > 1 roles, the per-role columns after them: roleK_best_fitness and
  * roleK_best_sensors for each role K. */
 void run_columns_add_roles(run_columns *cols, int n_roles);

@@ -159,7 +159,7 @@ static int check_sensor(const neatm_sensor *s, int i, char *err, size_t err_size
     int type = (int)s->type;
     if (!neatm_sensor_types(type)) {
         char known[256] = "";
-        for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+        for (int t = 0; t < neatm_sensor_type_count(); t++) {
             size_t n = strlen(known);
             snprintf(known + n, sizeof known - n, "%s%d %s", t ? ", " : "", t,
                      neatm_sensor_types(t)->label);
@@ -181,15 +181,15 @@ int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size
     const limit count = {0, NEATM_MAX_SENSORS, 0, 0};
     if (check_value("n_sensors", m->n_sensors, &count, err, err_size))
         return -1;
-    int used[NEATM_SENSOR_TYPES] = {0};
+    int used[NEATM_MAX_SENSOR_TYPES] = {0};
     for (int s = 0; s < m->n_sensors; s++) {
         if (check_sensor(&m->sensors[s], s, err, err_size))
             return -1;
         used[m->sensors[s].type] = 1;
     }
     /* Only the types some sensor has: the others' FOV and range are never read. */
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
-        char name[16];
+    for (int t = 0; t < neatm_sensor_type_count(); t++) {
+        char name[32]; /* "range[" and any int */
         const limit fov_limit = {0, neatm_sensor_types(t)->fov_max, 1, 0};
         const limit range_limit = {0, neatm_sensor_types(t)->range_max, 1, 0};
         if (!used[t])

@@ -1,81 +1,22 @@
-/* Robot bodies and what their sensors read: per cone the nearest object (the candidates of
+/* What a body's sensors read: per cone the nearest object (the candidates of
  * sim_candidates.c, scanned near to far or through the filter of sim_kernels.h) and wall. */
 #include "sim_candidates.h"
 #include "sim_kernels.h"
 #include "sim_internal.h"
+#include "sensor_types.h"
 
 #include <math.h>
 #include <stdlib.h>
 
-neatm_morphology neatm_khepera_morphology(void)
-{
-    static const struct {
-        neatm_sensor_type type;
-        double bearing_deg;
-    } layout[6] = {
-        {NEATM_SENSOR_ULTRASONIC, 0},  {NEATM_SENSOR_ULTRASONIC, 90},
-        {NEATM_SENSOR_ULTRASONIC, -90}, {NEATM_SENSOR_IR, 40},
-        {NEATM_SENSOR_IR, -40},        {NEATM_SENSOR_IR, 180},
-    };
-    neatm_morphology m;
-    m.n_sensors = 6;
-    for (int i = 0; i < 6; i++) {
-        m.sensors[i].type = layout[i].type;
-        m.sensors[i].bearing = layout[i].bearing_deg * M_PI / 180.0;
-        m.sensors[i].orientation = 0.0;
-    }
-    m.fov[NEATM_SENSOR_IR] = 0.2;
-    m.range[NEATM_SENSOR_IR] = 0.05;
-    m.fov[NEATM_SENSOR_ULTRASONIC] = 1.22;
-    m.range[NEATM_SENSOR_ULTRASONIC] = 0.1;
-    return m;
-}
-
-double neatm_body_cost(const neatm_sim_def *def, const neatm_morphology *m)
-{
-    if (!def || !m)
-        return 0.0;
-    double cost = 0.0;
-    for (int s = 0; s < m->n_sensors && s < NEATM_MAX_SENSORS; s++) {
-        int t = m->sensors[s].type == NEATM_SENSOR_ULTRASONIC;
-        cost += def->energy_per_sensor + def->energy_per_range * m->range[t] +
-                def->energy_per_fov * m->fov[t];
-    }
-    return cost;
-}
-
-int neatm_morphology_inputs(const neatm_morphology *m)
-{
-    return m ? m->n_sensors + 1 : 0;
-}
-
-/* The authors' IR curve (docs/model.md 3.5): the Khepera's 0.2 m sensor read as
- * min(1, 6.64 f(x)), f the Gamma(shape 2.5, scale 2) density and x the distance in
- * millimetres scaled to that sensor's range: x = 200 d / range. */
-static double ir_gamma(double d, double range)
-{
-    /* f(x) = x^1.5 e^(-x/2) / (Gamma(2.5) 2^2.5), Gamma(2.5) = 0.75 sqrt(pi). */
-    const double norm = 0.75 * 1.7724538509055160273 * 5.6568542494923801952;
-    double x = 200.0 * d / range;
-    double v = 6.64 * x * sqrt(x) * exp(-0.5 * x) / norm;
-    return v < 1.0 ? v : 1.0;
-}
-
-/* Response curves (docs/model.md section 3, Sensors): ultrasonic linear, IR a bounded inverse
- * square or the authors' Gamma curve. */
-static double response(int type, int ir_response, double d, double range)
+/* What a cone reads with its nearest object at distance d (docs/model.md section 3, Sensors):
+ * its type's curve within the range, 0 past it. A type that sees no object reads 0 here; its
+ * own sense overwrites that (sense_by_pose). */
+static double response(int type, const neatm_sim_def *def, double d, double range)
 {
     if (d > range)
         return 0.0;
-    if (type == NEATM_SENSOR_ULTRASONIC)
-        return 1.0 - d / range;
-    if (ir_response == NEATM_IR_GAMMA)
-        return ir_gamma(d, range);
-    double d0 = 0.05 * range;
-    if (d <= d0)
-        return 1.0;
-    double q = d0 / d;
-    return q * q;
+    const neatm_sensor_type_info *row = sensor_rows[type];
+    return row->read ? row->read(def, d, range) : 0.0;
 }
 
 /* The exact distance from the apex to candidate j within the cone, or a value above the
@@ -207,7 +148,7 @@ static void sense_few(neatm_world *w, const sim_robot *me, const sim_body *body,
         /* Beyond the range every distance reads 0: nothing there needs to be looked at. */
         double limit = d < ss->range ? d : ss->range;
         d = scan_few(&w->seen, &c, w->radius, d, limit);
-        values[s] = response(ss->type, w->def.ir_response, d, ss->range);
+        values[s] = response(ss->type, &w->def, d, ss->range);
     }
 }
 
@@ -228,7 +169,25 @@ static void sense_many(neatm_world *w, const sim_robot *me, const sim_body *body
         double limit = d < ss->range ? d : ss->range;
         d = sorted && ss->wide ? scan_sorted(&w->seen, &c, w->radius, d, limit)
                                : scan_filtered(w, &c, d, limit);
-        values[s] = response(ss->type, w->def.ir_response, d, ss->range);
+        values[s] = response(ss->type, &w->def, d, ss->range);
+    }
+}
+
+/* The sensors whose type sees no object (the light sensor: lib/sensor_light.c) read what
+ * their own sense says of where they are; the scans above gave them 0. */
+static void sense_by_pose(const neatm_world *w, const sim_robot *me, const sim_body *body,
+                          double *values)
+{
+    for (int s = 0; s < body->morphology.n_sensors; s++) {
+        const sim_sensor *ss = &body->sensors[s];
+        const neatm_sensor_type_info *row = sensor_rows[ss->type];
+        if (!row->sense)
+            continue;
+        cone c;
+        sim_robot_cone_to(me, ss, w->radius, &c);
+        neatm_sensor_pose pose = {c.ax, c.ay, c.ux, c.uy,
+                                  0.5 * body->morphology.fov[ss->type], ss->range};
+        values[s] = row->sense(&w->def, &pose);
     }
 }
 
@@ -257,6 +216,7 @@ void sim_sense(neatm_world *w, int i, const grid_entry *near_robots, int n_near_
             sim_order(&w->seen, body->max_range, w->vector);
         sense_many(w, me, body, nearest, wall_gap, sorted, values);
     }
+    sense_by_pose(w, me, body, values);
     const neatm_sim_def *def = &w->def;
     int in_zone = me->x >= def->zone_x0 && me->x <= def->zone_x1 && me->y >= def->zone_y0 &&
                   me->y <= def->zone_y1;

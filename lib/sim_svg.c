@@ -36,7 +36,7 @@ typedef struct legend_row {
     const char *fill, *stroke;
     char text[200];
 } legend_row;
-#define MAX_LEGEND_ROWS (NEATM_BLOCK_TYPES + NEATM_SENSOR_TYPES * NEATM_MAX_BODIES + 8)
+#define MAX_LEGEND_ROWS (NEATM_BLOCK_TYPES + NEATM_MAX_SENSOR_TYPES * NEATM_MAX_BODIES + 8)
 
 static legend_row *add_row(legend_row *rows, int *n, const char *fill, const char *stroke)
 {
@@ -79,7 +79,7 @@ static int legend_rows(const neatm_world *w, double px, legend_row *rows)
                  "robot r has body r mod %d", w->n_bodies);
     snprintf(add_row(rows, &n, HOLDING_COLOUR, NULL)->text, sizeof rows->text,
              "robot attached to a block");
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++)
+    for (int t = 0; t < neatm_sensor_type_count(); t++)
         for (int b = 0; b < w->n_bodies; b++) {
             const neatm_morphology *m = &w->bodies[b].morphology;
             int count = 0;

@@ -3,6 +3,7 @@
 #include "task_gathering.h"
 #include "neatm/experiment.h"
 #include "neatm/sim.h"
+#include "sensor_types.h"
 #include "sim_check.h"
 #include "util.h"
 
@@ -117,6 +118,21 @@ static const char *const remove_sensor_names[] = {"operator", "unlinked", NULL};
 #define MAX_EPOCHS 100
 
 /* Its keys: epochs, the simulator (sim.*) and NEAT-M's operators (neatm.*). */
+/* A later sensor type's keys: its start count, its add probability and its links' sigma
+ * (defaults in its row, lib/sensor_NAME.c). */
+#define SENSOR_TYPE_KEYS(name)                                                                 \
+    {"neatm.start_" #name, NEATM_PARAM_INT, AT(neatm.start_sensors[SENSOR_INDEX_##name]), 0,    \
+     NEATM_MAX_SENSOR_GENES, 0, 0, NULL,                                                        \
+     #name " sensors of a start body; a spec uses the type when this or neatm.add_" #name      \
+     " is above 0. Source: its row (lib/sensor_" #name ".c)"},                                 \
+    {"neatm.add_" #name, NEATM_PARAM_DOUBLE, AT(neatm.add_type[SENSOR_INDEX_##name]), 0, 1, 0,  \
+     0, NULL,                                                                                   \
+     "probability that a new sensor is " #name " (ultrasonic has what neatm.add_ir and the "    \
+     "later types leave). Source: its row (lib/sensor_" #name ".c)"},                          \
+    {"neatm." #name "_weight_sigma", NEATM_PARAM_DOUBLE,                                       \
+     AT(neatm.weight_sigma[SENSOR_INDEX_##name]), 0, 1e6, 0, 0, NULL,                           \
+     "a new " #name " sensor's links ~ N(0, sigma). Source: its row (lib/sensor_" #name ".c)"},
+
 static const neatm_param params[] = {
     {"epochs", NEATM_PARAM_INT, AT(epochs), 1, MAX_EPOCHS, 0, 0, NULL,
      "team lifetimes per genome per generation; its fitness is their mean. Source: Table I "
@@ -268,6 +284,8 @@ static const neatm_param params[] = {
     {"neatm.start_ultrasonic", NEATM_PARAM_INT, AT(neatm.start_sensors[1]), 0, NEATM_MAX_SENSOR_GENES,
      0, 0, NULL,
      "ultrasonic sensors of a start body. Source: IV-C"},
+    /* The keys of each sensor type beyond the paper's two, from its line of the table. */
+    SENSOR_TYPES_BEYOND_PAPER(SENSOR_TYPE_KEYS)
     {"neatm.max_sensors", NEATM_PARAM_INT, AT(neatm.max_sensors), 1, NEATM_MAX_SENSOR_GENES, 0, 0, NULL,
      "most cone sensors a body may have. Source: Table I (maximum sensory input nodes 10)"},
     {"neatm.min_spacing", NEATM_PARAM_DOUBLE, AT(neatm.min_spacing), 0, M_PI, 0, 0, NULL,
@@ -367,6 +385,7 @@ static void gathering_check(const void *params_, neatm_spec_problem_fn problem, 
 {
     static const char *const sensor_keys[] = {"neatm.start_ir", "neatm.start_ultrasonic",
                                               "neatm.max_sensors", NULL};
+    static const char *const add_keys[] = {"neatm.add_ir", NULL};
     static const char *const limit_keys[] = {"neatm.fov_min", "neatm.fov_max",
                                              "neatm.range_min", "neatm.range_max", NULL};
     static const char *const sim_keys[] = {"sim.robot_diameter", "sim.robots", NULL};
@@ -378,11 +397,22 @@ static void gathering_check(const void *params_, neatm_spec_problem_fn problem, 
     if (p->roles > p->sim.robots)
         report(problem, ctx, role_keys, "team.roles (%d) must be 1 to sim.robots (%d)", p->roles,
                p->sim.robots);
-    if (n->start_sensors[0] + n->start_sensors[1] < 1 ||
-        n->start_sensors[0] + n->start_sensors[1] > n->max_sensors)
+    int start = 0;
+    double add = n->add_ir;
+    for (int t = 0; t < neatm_sensor_type_count(); t++) {
+        start += n->start_sensors[t];
+        add += t >= NEATM_PAPER_SENSOR_TYPES ? n->add_type[t] : 0.0;
+    }
+    if (start < 1 || start > n->max_sensors)
         report(problem, ctx, sensor_keys,
-               "neatm.start_ir + neatm.start_ultrasonic must be 1 to neatm.max_sensors (%d)",
+               "neatm.start_ir + neatm.start_ultrasonic%s must be 1 to neatm.max_sensors (%d)",
+               neatm_sensor_type_count() > NEATM_PAPER_SENSOR_TYPES ? " + the later types' starts"
+                                                                    : "",
                n->max_sensors);
+    if (add > 1.0)
+        report(problem, ctx, add_keys,
+               "neatm.add_ir and the later types' neatm.add_* sum to %g: at most 1 (ultrasonic "
+               "has what they leave)", add);
     if (n->fov_min > n->fov_max || n->range_min > n->range_max)
         report(problem, ctx, limit_keys, "neatm FOV and range limits: min must not exceed max");
     /* The rules between sim fields (each key alone is in range by now). */
@@ -404,7 +434,7 @@ void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body)
         m->fixed[s].bearing = body->sensors[s].bearing;
         m->fixed[s].orientation = body->sensors[s].orientation;
     }
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+    for (int t = 0; t < neatm_sensor_type_count(); t++) {
         m->fixed_fov[t] = body->fov[t];
         m->fixed_range[t] = body->range[t];
     }
@@ -416,7 +446,7 @@ neatm_morphology neatm_fixed_morphology(const neatm_fixed_body *body)
      * degrees, IR at +-40, all facing outward; IR at 180 too in the 7-input reading. */
     neatm_morphology m = neatm_khepera_morphology();
     m.n_sensors = body->ir_at_180 ? 6 : 5;
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+    for (int t = 0; t < neatm_sensor_type_count(); t++) {
         m.fov[t] = body->fov[t];
         m.range[t] = body->range[t];
     }

@@ -371,14 +371,14 @@ static void write_types(FILE *out, const neatm_sim_def *d, const neatm_morpholog
     write_list(out, "sizes", sizes, NEATM_BLOCK_TYPES, "%g");
     write_list(out, "counts", counts, NEATM_BLOCK_TYPES, "%.0f");
     write_list(out, "needed", needed, NEATM_BLOCK_TYPES, "%.0f");
-    write_list(out, "fov", body->fov, NEATM_SENSOR_TYPES, "%.5f");
-    write_list(out, "range", body->range, NEATM_SENSOR_TYPES, "%.5f");
+    write_list(out, "fov", body->fov, neatm_sensor_type_count(), "%.5f");
+    write_list(out, "range", body->range, neatm_sensor_type_count(), "%.5f");
     fprintf(out, "\n\"block_types\":[");
     for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
         fprintf(out, "%s{\"name\":\"%s\",\"colour\":\"%s\"}", t ? "," : "",
                 neatm_block_types(t)->name, neatm_block_types(t)->colour);
     fprintf(out, "],\"sensor_types\":[");
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+    for (int t = 0; t < neatm_sensor_type_count(); t++) {
         const neatm_sensor_type_info *i = neatm_sensor_types(t);
         fprintf(out, "%s{\"name\":\"%s\",\"label\":\"%s\",\"colour\":\"%s\",\"fill\":%g,"
                      "\"edge\":%g}",
@@ -429,8 +429,8 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
         fprintf(out, ",\n\"roles\":[");
         for (int k = 0; k < n; k++) {
             fprintf(out, "%s{", k ? "," : "");
-            write_list(out, "fov", bodies[k].fov, NEATM_SENSOR_TYPES, "%.5f");
-            write_list(out, "range", bodies[k].range, NEATM_SENSOR_TYPES, "%.5f");
+            write_list(out, "fov", bodies[k].fov, neatm_sensor_type_count(), "%.5f");
+            write_list(out, "range", bodies[k].range, neatm_sensor_type_count(), "%.5f");
             write_sensors(out, &bodies[k]);
             fputc('}', out);
         }

@@ -124,7 +124,9 @@ START_TEST(truncated_and_broken_files_are_refused_with_the_line)
         ck_assert_msg(strstr(err, "line") != NULL, "no line in '%s'", err);
         free(prefix);
     }
-    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 2\n"), "line 1"));
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 3\n"), "line 1"));
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 3\n"), "newer than this build"));
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 2\n"), "line 2"));
     ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 1\nfitness x\n"), "line 2"));
     ck_assert_ptr_nonnull(strstr(
         read_error("neatm-genome 1\nfitness 0\nscore 0\nsolved 0\nnodes 99999999999\n"),
@@ -321,7 +323,7 @@ END_TEST
  * read their names and limits from it. */
 START_TEST(sensor_types_come_from_one_table)
 {
-    for (int t = 0; t < NEATM_SENSOR_TYPES; t++) {
+    for (int t = 0; t < neatm_sensor_type_count(); t++) {
         const neatm_sensor_type_info *info = neatm_sensor_types(t);
         ck_assert_ptr_nonnull(info);
         ck_assert_int_eq(neatm_sensor_type_named(info->name), t);
@@ -335,7 +337,7 @@ START_TEST(sensor_types_come_from_one_table)
         m.fov[t] = nextafter(info->fov_max, INFINITY);
         ck_assert_int_ne(neatm_morphology_check(&m, NULL, 0), 0);
     }
-    ck_assert_ptr_null(neatm_sensor_types(NEATM_SENSOR_TYPES));
+    ck_assert_ptr_null(neatm_sensor_types(neatm_sensor_type_count()));
     ck_assert_ptr_null(neatm_sensor_types(-1));
     ck_assert_int_eq(neatm_sensor_type_named("sonar"), -1);
     for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
@@ -353,7 +355,8 @@ START_TEST(sensor_types_come_from_one_table)
     char *bad = malloc(strlen(text) + 8);
     sprintf(bad, "%.*s sonar%s", (int)(line - text), text, line + strlen(" ultrasonic"));
     char *err = read_error(bad);
-    ck_assert_msg(strstr(err, "unknown sensor type (known: ir, ultrasonic)") != NULL, "%s", err);
+    ck_assert_msg(strstr(err, "unknown sensor type 'sonar' (known: ir, ultrasonic") != NULL,
+                  "%s", err);
     free(bad);
     neatm_genome_destroy(g);
 }

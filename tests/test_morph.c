@@ -545,7 +545,7 @@ START_TEST(a_fov_or_range_mutation_changes_the_whole_type_by_one_draw)
         neatm_genome_copy(before, g);
         morph_mutate_fov_range(&def.morph, &rng, g);
         int changed = 0;
-        for (int ty = 0; ty < NEATM_SENSOR_TYPES; ty++)
+        for (int ty = 0; ty < neatm_sensor_type_count(); ty++)
             changed += (g->fov[ty] != before->fov[ty]) + (g->range[ty] != before->range[ty]);
         ck_assert_int_eq(changed, 1);
     }

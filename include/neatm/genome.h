@@ -4,7 +4,7 @@
 
 #include "neatm/export.h"
 
-#include "neatm/sim.h"
+#include "neatm/body.h"
 
 #include <stdint.h>
 #include <stdio.h>
@@ -49,7 +49,7 @@ typedef struct neatm_genome {
      * lowest input node is then the ground sensor; FOV and range belong to each type. */
     int n_sensors;
     neatm_sensor_gene sensors[NEATM_MAX_SENSOR_GENES];
-    double fov[NEATM_SENSOR_TYPES], range[NEATM_SENSOR_TYPES];
+    double fov[NEATM_MAX_SENSOR_TYPES], range[NEATM_MAX_SENSOR_TYPES];
 
     double fitness;          /* mean over the genome's trials, set by evaluation */
     double score;            /* task performance, set by evaluation */
@@ -97,8 +97,15 @@ NEATM_API int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outp
 NEATM_API int neatm_genome_check_recurrent(const neatm_genome *g, int n_inputs, int n_outputs,
                                            char *err, size_t err_size);
 
-/* Text format, "neatm-genome 1": exact round trip (weights as C99 hex floats). */
+/* Text format, exact round trip (weights as C99 hex floats), in the oldest version that holds
+ * the genome: "neatm-genome 1" while its sensors are of the paper's two types (its body line
+ * positional: `sensors N FOV_IR FOV_US RANGE_IR RANGE_US`), else "neatm-genome 2", whose body
+ * lines name every parameter (`sensor id=0 type=light bearing=... orientation=... node=2`;
+ * docs/model.md 3.12). */
 NEATM_API int neatm_genome_write(const neatm_genome *g, FILE *out);
+/* The same in a given version; -1 if that version cannot hold the genome (1 for a body with a
+ * later type) or is unknown. */
+NEATM_API int neatm_genome_write_version(const neatm_genome *g, int version, FILE *out);
 /* Reads a genome and checks it (neatm_genome_check_recurrent with any number of inputs and
  * outputs: a file may hold a recurrent network; whoever runs it checks it fits, as a population
  * does with neat.recurrent); on failure returns NULL and writes a message to err, naming the

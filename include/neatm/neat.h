@@ -60,9 +60,14 @@ typedef struct neatm_morph_def {
     neatm_dist position_dist;    /* perturbation of bearing / orientation (radians) */
     neatm_dist fov_range_dist;   /* perturbation of FOV (radians) / range (arena sides) */
     double add_ir;               /* a new sensor is IR with this p, else ultrasonic */
+    double add_type[NEATM_MAX_SENSOR_TYPES]; /* a type beyond the paper's two: p that a new
+                                  * sensor is of it (ultrasonic then has what IR and these
+                                  * leave; entries 0 and 1 unused) */
     double new_link_density;     /* new sensor -> each output and hidden node */
-    double weight_sigma[NEATM_SENSOR_TYPES]; /* new sensor links ~ N(0, sigma), per type */
-    int start_sensors[NEATM_SENSOR_TYPES];   /* NEAT-M start: how many of each type */
+    double weight_sigma[NEATM_MAX_SENSOR_TYPES]; /* new sensor links ~ N(0, sigma), per type */
+    int start_sensors[NEATM_MAX_SENSOR_TYPES];   /* NEAT-M start: how many of each type; a
+                                  * type beyond the paper's two is in use (drawn for, in the
+                                  * columns) when it starts or can be added */
     int max_sensors;
     double min_spacing;          /* radians of rim between a new sensor and the others */
     double fov_min, fov_max, range_min, range_max;
@@ -77,7 +82,7 @@ typedef struct neatm_morph_def {
         int type;
         double bearing, orientation;
     } fixed[NEATM_MAX_SENSOR_GENES];
-    double fixed_fov[NEATM_SENSOR_TYPES], fixed_range[NEATM_SENSOR_TYPES];
+    double fixed_fov[NEATM_MAX_SENSOR_TYPES], fixed_range[NEATM_MAX_SENSOR_TYPES];
 } neatm_morph_def;
 
 /* Everything NEAT needs to know; make one with neatm_default_neat_def(). */

@@ -14,32 +14,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#define NEATM_MAX_SENSORS 16
-
-/* Sensor types, indices into neatm_sensor_types(): every part that lists, names, draws or
- * checks them reads that table. */
-#define NEATM_SENSOR_TYPES 2
-typedef enum neatm_sensor_type {
-    NEATM_SENSOR_IR = 0,
-    NEATM_SENSOR_ULTRASONIC = 1
-} neatm_sensor_type;
-
-typedef struct neatm_sensor_type_info {
-    const char *name;            /* in files (genomes, summary.json, HTML) and spec keys: "ir" */
-    const char *label;           /* in words: "IR" */
-    const char *colour;          /* in pictures, and in their legends */
-    const char *colour_name;
-    const char *response;        /* what it reads (docs/model.md 3; lib/sim_sensors.c) */
-    double fov_max, range_max;   /* the simulator's limits: FOV in (0, fov_max], range in
-                                  * (0, range_max] */
-    double cone_fill, cone_edge; /* opacity of its cones in the replay page: short, narrow
-                                  * cones are drawn stronger, or they vanish */
-} neatm_sensor_type_info;
-
-/* The row of a type, or NULL for an index outside [0, NEATM_SENSOR_TYPES). */
-NEATM_API const neatm_sensor_type_info *neatm_sensor_types(int type);
-/* The type of that name, or -1. */
-NEATM_API int neatm_sensor_type_named(const char *name);
+#include "neatm/body.h"
 
 /* Block types, small to large, indices into neatm_block_types(). */
 #define NEATM_BLOCK_TYPES 3
@@ -49,31 +24,6 @@ typedef struct neatm_block_type_info {
     const char *colour_name;
 } neatm_block_type_info;
 NEATM_API const neatm_block_type_info *neatm_block_types(int type);
-
-typedef struct neatm_sensor {
-    neatm_sensor_type type;
-    double bearing;      /* position on the rim, radians from the heading, [-pi, pi]; finite */
-    double orientation;  /* facing, radians from the outward normal there, [-pi/2, pi/2]; finite */
-} neatm_sensor;
-
-/* A robot body: its cone sensors, with one FOV and one range per sensor type, plus the ground
- * sensor (always present, reported after the cone sensors). */
-typedef struct neatm_morphology {
-    int n_sensors;       /* [0, NEATM_MAX_SENSORS] */
-    neatm_sensor sensors[NEATM_MAX_SENSORS];
-    double fov[NEATM_SENSOR_TYPES];   /* per type, (0, pi] (pi + 1e-9 for pi written out); types in use only */
-    double range[NEATM_SENSOR_TYPES]; /* per type, (0, 1] of the environment size; types in use only */
-} neatm_morphology;
-
-/* The fixed Khepera III-like body (docs/model.md section 3, Sensors): ultrasonic at 0, +90,
- * -90 degrees, IR at +40, -40, 180 degrees, all facing outward; IR FOV 0.2 rad range 0.05,
- * ultrasonic 1.22 rad 0.1. */
-NEATM_API neatm_morphology neatm_khepera_morphology(void);
-/* Inputs a controller receives: one per cone sensor, then the ground sensor. 0 for NULL. */
-NEATM_API int neatm_morphology_inputs(const neatm_morphology *m);
-/* Is m a body the simulator accepts? 0 if so; else -1 and the reason, naming the field (e.g.
- * "fov[0] = 0 is out of range: must be in (0, 3.14159]"), in err. err may be NULL. */
-NEATM_API int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size);
 
 enum { NEATM_BLOCK_SMALL = 0, NEATM_BLOCK_MEDIUM = 1, NEATM_BLOCK_LARGE = 2 };
 
@@ -230,10 +180,6 @@ typedef struct neatm_fitness {
     int all_gathered;
 } neatm_fitness;
 
-/* What a body costs per step beyond the idle drain of 1, in the battery's units: the sum over
- * its cone sensors of energy_per_sensor + energy_per_range * range + energy_per_fov * FOV.
- * 0 for a NULL argument. */
-NEATM_API double neatm_body_cost(const neatm_sim_def *def, const neatm_morphology *m);
 /* The share of its battery robot has left, in [0, 1]; 1 without a battery, NaN for an index
  * outside [0, count) or a NULL world. */
 NEATM_API double neatm_world_robot_energy(const neatm_world *w, int robot);

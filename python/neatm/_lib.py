@@ -14,6 +14,7 @@ P = ctypes.POINTER
 
 MAX_SENSOR_GENES = 16
 MAX_SENSORS = 16
+MAX_SENSOR_TYPES = 8  # per-type arrays' room (NEATM_MAX_SENSOR_TYPES); the types: neatm_sensor_type_count
 MAX_METHODS = 2
 MAX_REPLAY_EPOCHS = 64
 TASK_VALUES = 4
@@ -34,8 +35,10 @@ class MorphDef(ctypes.Structure):
         ("position_mutation", c_double), ("fov_range_mutation", c_double),
         ("number_mutation", c_double),
         ("position_dist", Dist), ("fov_range_dist", Dist),
-        ("add_ir", c_double), ("new_link_density", c_double),
-        ("weight_sigma", c_double * 2), ("start_sensors", c_int * 2),
+        ("add_ir", c_double), ("add_type", c_double * MAX_SENSOR_TYPES),
+        ("new_link_density", c_double),
+        ("weight_sigma", c_double * MAX_SENSOR_TYPES),
+        ("start_sensors", c_int * MAX_SENSOR_TYPES),
         ("max_sensors", c_int), ("min_spacing", c_double),
         ("fov_min", c_double), ("fov_max", c_double),
         ("range_min", c_double), ("range_max", c_double),
@@ -43,7 +46,7 @@ class MorphDef(ctypes.Structure):
         ("remove_sensor", c_int), ("new_sensor_linked", c_int),
         ("rate_position", c_double), ("rate_fov_range", c_double), ("rate_number", c_double),
         ("n_fixed", c_int), ("fixed", FixedSensor * MAX_SENSOR_GENES),
-        ("fixed_fov", c_double * 2), ("fixed_range", c_double * 2),
+        ("fixed_fov", c_double * MAX_SENSOR_TYPES), ("fixed_range", c_double * MAX_SENSOR_TYPES),
     ]
 
 
@@ -109,8 +112,8 @@ class Spec(ctypes.Structure):
 
 
 class FixedBody(ctypes.Structure):
-    _fields_ = [("ir_at_180", c_int), ("fov", c_double * 2),
-                ("range", c_double * 2)]
+    _fields_ = [("ir_at_180", c_int), ("fov", c_double * MAX_SENSOR_TYPES),
+                ("range", c_double * MAX_SENSOR_TYPES)]
 
 
 class GatheringParams(ctypes.Structure):
@@ -169,7 +172,7 @@ class Genome(ctypes.Structure):
         ("dst", P(c_int)), ("weight", P(c_double)), ("enabled", P(c_uint8)),
         ("frozen", P(c_uint8)),
         ("n_sensors", c_int), ("sensors", SensorGene * MAX_SENSOR_GENES),
-        ("fov", c_double * 2), ("range", c_double * 2),
+        ("fov", c_double * MAX_SENSOR_TYPES), ("range", c_double * MAX_SENSOR_TYPES),
         ("fitness", c_double), ("score", c_double), ("solved", c_int),
         ("values", c_double * TASK_VALUES),
     ]
@@ -208,7 +211,7 @@ class Sensor(ctypes.Structure):
 
 class Morphology(ctypes.Structure):
     _fields_ = [("n_sensors", c_int), ("sensors", Sensor * MAX_SENSORS),
-                ("fov", c_double * 2), ("range", c_double * 2)]
+                ("fov", c_double * MAX_SENSOR_TYPES), ("range", c_double * MAX_SENSOR_TYPES)]
 
 
 class RobotState(ctypes.Structure):
@@ -251,7 +254,9 @@ PROTOTYPES = {
     "neatm_method_name": (_cp, [c_int]),
     "neatm_spec_task_name": (_cp, [P(Spec)]),
     "neatm_task_count": (c_int, []),
-    "neatm_task_at": (P(_cp), [c_int]),  # const neatm_task *: its first member is its name
+    "neatm_task_at": (P(_cp), [c_int]),
+    "neatm_sensor_type_count": (c_int, []),
+    "neatm_sensor_types": (P(_cp), [c_int]),  # const neatm_sensor_type_info *: name first  # const neatm_task *: its first member is its name
     "neatm_gathering_of": (P(GatheringParams), [P(Spec)]),
     "neatm_spec_threads": (c_int, [P(Spec)]),
     "neatm_experiment_run": (c_int, [P(Spec), P(RunOptions)]),

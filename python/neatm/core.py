@@ -33,7 +33,8 @@ LIBRARY = os.path.abspath(lib._name)
 TASKS = tuple(lib.neatm_task_at(i)[0].decode() for i in range(lib.neatm_task_count()))
 METHODS = {"neat": 0, "neatm": 1}
 NODE_KINDS = {0: "bias", 1: "input", 2: "hidden", 3: "output"}
-SENSOR_TYPES = {0: "ir", 1: "ultrasonic"}
+SENSOR_TYPES = {t: lib.neatm_sensor_types(t)[0].decode()
+                for t in range(lib.neatm_sensor_type_count())}
 RUN_STATUS = {1: "could not write results", 2: "bad input (checkpoint or results folder)",
               3: "the results folder is in use by another neatm", 130: "interrupted"}
 
