@@ -14,7 +14,7 @@ neatm_sources = files(
   'sim_geom.c', 'sim_grid.c', 'sim_candidates.c', 'sim_kernels.c', 'sim_sensors.c',
   'sim_world.c', 'sim_svg.c', 'sim_check.c', 'sim_types.c',
   'body.c', 'sensor_types.c', # the body module: the sensor types' table, one file a type:
-  'sensor_ir.c', 'sensor_ultrasonic.c',
+  'sensor_ir.c', 'sensor_ultrasonic.c', 'sensor_light.c',
 )
 
 # The sensing kernels' AVX2 build (sim_kernels_avx2.c) is compiled alone with -mavx2 and called

@@ -8,7 +8,7 @@
 
 /* X(NAME): a type whose file (lib/sensor_NAME.c) defines its row, sensor_NAME. Its index is
  * its place here, after the paper's IR and ultrasonic. */
-#define SENSOR_TYPES_BEYOND_PAPER(X)
+#define SENSOR_TYPES_BEYOND_PAPER(X) X(light)
 
 #define SENSOR_ROW_DECLARE(name) extern const neatm_sensor_type_info sensor_##name;
 extern const neatm_sensor_type_info sensor_ir;

@@ -4,7 +4,7 @@ if not check_dep.found()
 endif
 
 if check_dep.found()
-  unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment', 'sim', 'sim_api', 'morph', 'gathering', 'resume', 'motion', 'push', 'energy', 'team', 'foreign', 'eval_threads', 'pole', 'roles', 'original', 'export', 'kernels', 'neat_code', 'body']
+  unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment', 'sim', 'sim_api', 'morph', 'gathering', 'resume', 'motion', 'push', 'energy', 'team', 'foreign', 'eval_threads', 'pole', 'roles', 'original', 'export', 'kernels', 'neat_code', 'body', 'light']
   foreach name : unit_tests
     exe = executable('test_' + name, 'test_' + name + '.c', 'helpers.c',
       c_args : sim_args + ['-DSOURCE_ROOT="@0@"'.format(meson.project_source_root())],
@@ -65,6 +65,11 @@ test('docs', find_program('test_docs.sh'),
 test('run_folder', find_program('test_run_folder.sh'),
   args : [neatm_exe.full_path(), meson.project_source_root()],
   suite : 'unit', timeout : 120)
+
+# The light sensor (a sensor type added as one file) through the neatm command.
+test('light_cli', find_program('test_light_cli.sh'),
+  args : [neatm_exe.full_path(), meson.project_source_root()],
+  suite : 'unit', timeout : 300)
 
 test('progress', find_program('test_progress.sh'),
   args : [neatm_exe.full_path(), meson.project_source_root()],

@@ -176,7 +176,7 @@ static const char *break_invariant(neatm_genome *g, int how)
         neatm_genome_add_conn(g, 9, 5, 6, 1.0, 1, 0);
         neatm_genome_add_conn(g, 10, 6, 5, 1.0, 0, 0); /* disabled, still a loop */
         return "cycle";
-    case 14: g->sensors[0].type = 2; return "unknown type";
+    case 14: g->sensors[0].type = neatm_sensor_type_count(); return "unknown type";
     case 15: g->sensors[0].bearing = NAN; return "bearing";
     case 16: g->sensors[0].orientation = 2.0; return "orientation";
     case 17: g->sensors[0].node = 1; return "other than the ground";

@@ -128,7 +128,7 @@ typedef struct morph_attack {
 static const morph_attack morph_attacks[] = {
     {"n_sensors", N_SENSORS, 0, -1},
     {"n_sensors", N_SENSORS, 0, NEATM_MAX_SENSORS + 1},
-    {"sensors[4].type", TYPE, 4, 2},
+    {"sensors[4].type", TYPE, 4, NEATM_MAX_SENSOR_TYPES}, /* no type has that index */
     {"sensors[0].type", TYPE, 0, -1},
     {"sensors[1].bearing", BEARING, 1, NAN},
     {"sensors[2].bearing", BEARING, 2, INFINITY},
