@@ -57,7 +57,7 @@ int morph_type_in_use(const neatm_morph_def *m, int type)
         return 0;
     if (m->mode == NEATM_MORPH_FIXED) {
         for (int s = 0; s < m->n_fixed; s++)
-            if (m->fixed[s].type == type)
+            if ((int)m->fixed[s].type == type)
                 return 1;
         return 0;
     }
@@ -477,7 +477,7 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
             return neatm_error(err, err_size, "a fixed body needs 1 to %d sensors",
                                NEATM_MAX_SENSOR_GENES);
         for (int s = 0; s < m->n_fixed; s++)
-            if (m->fixed[s].type < 0 || m->fixed[s].type >= SENSOR_TYPE_COUNT ||
+            if ((int)m->fixed[s].type < 0 || (int)m->fixed[s].type >= SENSOR_TYPE_COUNT ||
                 !isfinite(m->fixed[s].bearing) || !isfinite(m->fixed[s].orientation))
                 return neatm_error(err, err_size, "fixed sensor %d: unknown type or angles "
                                                   "that are not finite", s);

@@ -17,8 +17,17 @@ static void write_body(const neatm_genome *g, FILE *out)
     fprintf(out, "/* The body: %d cone sensor%s, then the ground sensor (1 inside the gathering zone,\n"
                  " * else 0). Angles in radians from the heading, counter-clockwise; ranges in the\n"
                  " * arena's side (the unit square). What each reads (docs/model.md 3):\n"
-                 " * ultrasonic 1 - d / range, IR the spec's ir_response, 0 with nothing in range. */\n",
+                 " * ultrasonic 1 - d / range, IR the spec's ir_response, 0 with nothing in range.",
             m.n_sensors, m.n_sensors == 1 ? "" : "s");
+    /* A later type says what it reads from its row (lib/sensor_*.c). */
+    int listed[NEATM_MAX_SENSOR_TYPES] = {0};
+    for (int s = 0; s < m.n_sensors; s++) {
+        int t = (int)m.sensors[s].type;
+        if (t >= NEATM_PAPER_SENSOR_TYPES && !listed[t]++)
+            fprintf(out, "\n * %s: %s.", neatm_sensor_types(t)->name,
+                    neatm_sensor_types(t)->response);
+    }
+    fprintf(out, " */\n");
     fprintf(out, "#define NEATM_CONTROLLER_SENSORS %d\n", m.n_sensors);
     fprintf(out, "#define NEATM_CONTROLLER_READINGS %d /* the sensors, then the ground sensor */\n\n",
             m.n_sensors + 1);

@@ -201,6 +201,22 @@ START_TEST(a_neatm_run_with_light_sensors_has_their_columns_after_the_paper_s)
 }
 END_TEST
 
+START_TEST(an_exported_controller_says_what_its_light_sensor_reads)
+{
+    neatm_genome *g = light_genome();
+    char *text = NULL, err[300];
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    ck_assert_int_eq(neatm_export_c(g, 4.9, "test", f, err, sizeof err), 0);
+    fclose(f);
+    ck_assert_msg(strstr(text, "0 with nothing in range.\n * light: 1 - d / range, d to the "
+                               "nearest point of the gathering zone") != NULL, "%s", text);
+    ck_assert_ptr_nonnull(strstr(text, "{\"light\", -1, 0.25, 0.69999999999999996, "));
+    free(text);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(a_light_sensor_costs_its_own_fov_and_range)
 {
     neatm_sim_def def = neatm_default_sim_def();
@@ -228,6 +244,7 @@ int main(void)
     tcase_add_test(tc, a_genome_with_a_light_sensor_is_written_in_format_2_and_reads_back);
     tcase_add_test(tc, a_format_1_file_cannot_name_a_light_sensor);
     tcase_add_test(tc, a_light_sensor_costs_its_own_fov_and_range);
+    tcase_add_test(tc, an_exported_controller_says_what_its_light_sensor_reads);
     tcase_add_test(tc, a_spec_that_adds_light_sensors_gets_them);
     tcase_add_test(tc, a_neatm_run_with_light_sensors_has_their_columns_after_the_paper_s);
     suite_add_tcase(s, tc);

@@ -77,11 +77,8 @@ typedef struct neatm_morph_def {
     /* One-operator variation: the body's operators' rates (beside the network's, in the
      * NEAT def), normalised with them by their sum. */
     double rate_position, rate_fov_range, rate_number;
-    int n_fixed;                 /* FIXED mode: the body */
-    struct {
-        int type;
-        double bearing, orientation;
-    } fixed[NEATM_MAX_SENSOR_GENES];
+    int n_fixed;                 /* FIXED mode: the body, the simulator's sensors */
+    neatm_sensor fixed[NEATM_MAX_SENSOR_GENES];
     double fixed_fov[NEATM_MAX_SENSOR_TYPES], fixed_range[NEATM_MAX_SENSOR_TYPES];
 } neatm_morph_def;
 
