@@ -267,6 +267,39 @@ START_TEST(gathering_with_bodies_resumes_exactly)
 }
 END_TEST
 
+/* Bodies with a later sensor type (the light sensor): the checkpoint holds them in genome
+ * format 2, and the resumed run is the uninterrupted one. */
+START_TEST(gathering_with_light_sensors_resumes_exactly)
+{
+    char *root = make_temp_dir(), message[1024];
+    char *whole = path_in(root, "whole"), *split = path_in(root, "split");
+    neatm_spec spec = gathering_spec();
+    neatm_gathering_params *p = neatm_gathering_edit(&spec);
+    int light = neatm_sensor_type_named("light");
+    p->neatm.start_sensors[light] = 1;
+    p->neatm.add_ir = 0.4;
+    p->neatm.add_type[light] = 0.3;
+    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_RUN_OK);
+    stopper s = {0, 1, 1}; /* neatm run 1, after generation 1 */
+    ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    char *checkpoint = path_in(split, "neatm/run-01/checkpoint");
+    char *text = read_text(checkpoint);
+    ck_assert_ptr_nonnull(strstr(text, "neatm-genome 2\n"));
+    ck_assert_ptr_nonnull(strstr(text, "\ntype name=light fov="));
+    free(text);
+    free(checkpoint);
+    first_report f = {0, 0, 0};
+    ck_assert_int_eq(resume_watching(&spec, split, &f), NEATM_RUN_OK);
+    assert_same_run(whole, split, "neatm/run-00");
+    assert_same_run(whole, split, "neatm/run-01");
+    assert_same_run(whole, split, "neat/run-01");
+    free(whole);
+    free(split);
+    remove_tree(root);
+    free(root);
+}
+END_TEST
+
 /* Make a stopped run, hand its checkpoint to damage(), and return the resume's message. */
 static int resume_after(void (*damage)(const char *path), char *message)
 {
@@ -924,6 +957,7 @@ int main(void)
     tcase_add_test(tc, a_resumed_run_equals_an_uninterrupted_one);
     tcase_add_test(tc, stop_at_fitness_stops_at_the_first_generation_that_reaches_it_and_resumes);
     tcase_add_test(tc, gathering_with_bodies_resumes_exactly);
+    tcase_add_test(tc, gathering_with_light_sensors_resumes_exactly);
     tcase_add_test(tc, a_version_2_checkpoint_resumes_without_species_csv);
     tcase_add_test(tc, broken_checkpoints_are_refused_with_a_reason);
     tcase_add_test(tc, a_changed_spec_is_refused_naming_the_change);
