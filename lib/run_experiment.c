@@ -378,7 +378,7 @@ static void run_job_start(run_job *j, const neatm_spec *spec, const neatm_run_op
     j->dir = run_dir(opt->out_dir, spec, method, run);
     j->checkpoint = neatm_path_join(j->dir, "checkpoint");
     run_state_start(&j->st, roles_of(spec));
-    j->cols = run_columns_of(spec->task);
+    j->cols = run_columns_of(spec->task, &j->def);
     run_columns_add_roles(&j->cols, j->st.n_roles);
     j->rec = rec;
     memset(rec, 0, sizeof *rec);
@@ -763,7 +763,7 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
     rec.spec_fingerprint = fingerprint;
     long long evaluations;
     neatm_population *pop = NULL;
-    run_columns cols = run_columns_of(spec->task);
+    run_columns cols = run_columns_of(spec->task, &def);
     run_columns_add_roles(&cols, st.n_roles);
     int rc = checkpoint_load(checkpoint, &def, &cols, spec->generations, &st, &rec, &evaluations,
                              &pop, err, err_size);
