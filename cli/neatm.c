@@ -87,6 +87,7 @@ static void write_man_page(void)
          "3    run: the results folder is in use by another neatm; report: no Python, a\n"
          "     package or the analysis scripts missing\n"
          "4    replay: the fitness is not the one the run recorded\n"
+         "5    out of memory (the message names the size asked for)\n"
          "130  run: interrupted (Ctrl\\-C or SIGTERM) after a checkpoint; \\-\\-resume goes on\n"
          ".fi");
     puts(".SH ENVIRONMENT\n.TP\nNEATM_PYTHON\nthe Python `neatm report` runs (else the .venv "
@@ -210,8 +211,20 @@ static char **split_equals(int argc, char **argv, int *new_argc)
     return out;
 }
 
+/* The library never prints: on out of memory it calls this, which says so and ends. */
+static void out_of_memory(void *ctx, size_t size)
+{
+    (void)ctx;
+    if (size)
+        fprintf(stderr, "neatm: out of memory (asked for %zu bytes)\n", size);
+    else
+        fputs("neatm: out of memory\n", stderr);
+    exit(EXIT_OUT_OF_MEMORY);
+}
+
 int main(int argc, char **argv)
 {
+    neatm_set_out_of_memory(out_of_memory, NULL);
     /* Past `ulimit -f` a write then fails with EFBIG, reported with the file's name, instead
      * of the process dying silently. */
     signal(SIGXFSZ, SIG_IGN);

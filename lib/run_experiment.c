@@ -264,10 +264,8 @@ uint64_t neatm_spec_fingerprint(const neatm_spec *spec)
     char *text = NULL;
     size_t len = 0;
     FILE *mem = open_memstream(&text, &len);
-    if (!mem) {
-        perror("neatm: open_memstream");
-        abort();
-    }
+    if (!mem)
+        neatm_out_of_memory(0); /* open_memstream fails only for want of memory */
     neatm_spec_write(spec, mem);
     fclose(mem);
     uint64_t h = NEATM_FNV_OFFSET;

@@ -1,4 +1,5 @@
 #include "util.h"
+#include "neatm/memory.h"
 
 #include <ctype.h>
 #include <dirent.h>
@@ -13,10 +14,25 @@
 #include <time.h>
 #include <unistd.h>
 
+static neatm_out_of_memory_fn oom_hook;
+static void *oom_ctx;
+
+void neatm_set_out_of_memory(neatm_out_of_memory_fn fn, void *ctx)
+{
+    oom_hook = fn;
+    oom_ctx = ctx;
+}
+
+void neatm_out_of_memory(size_t size)
+{
+    if (oom_hook)
+        oom_hook(oom_ctx, size);
+    abort(); /* no hook, or it returned: nothing can go on without the memory */
+}
+
 static void out_of_memory(size_t size)
 {
-    fprintf(stderr, "neatm: out of memory (asked for %zu bytes)\n", size);
-    abort();
+    neatm_out_of_memory(size);
 }
 
 void *neatm_xmalloc(size_t size)

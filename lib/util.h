@@ -6,6 +6,8 @@
 #include <stdint.h>
 #include <stdio.h>
 
+/* Memory ran out: the caller's hook (neatm/memory.h), else abort. Never returns. */
+void neatm_out_of_memory(size_t size) __attribute__((noreturn));
 void *neatm_xmalloc(size_t size);
 void *neatm_xcalloc(size_t n, size_t size);
 void *neatm_xrealloc(void *p, size_t size);

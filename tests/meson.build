@@ -13,6 +13,12 @@ if check_dep.found()
     test(name, exe, suite : 'unit', env : ['CK_FORK=no'],
       workdir : meson.current_build_dir(), timeout : 120)
   endforeach
+  # Out of memory on purpose: under ASan, malloc must return NULL for a size beyond the
+  # machine instead of stopping the process (ignored by the release build).
+  memory = executable('test_memory', 'test_memory.c', 'helpers.c',
+    dependencies : [neatm_static_dep, check_dep])
+  test('memory', memory, suite : 'unit', timeout : 60,
+    env : ['CK_FORK=no', 'ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1'])
   golden = executable('test_golden', 'test_golden.c', 'helpers.c',
     dependencies : [neatm_static_dep, check_dep])
   test('golden', golden, args : [meson.project_source_root()], suite : 'unit',

@@ -4,6 +4,7 @@
 #define NEATM_H
 
 #include "neatm/version.h" /* NEATM_VERSION, from meson.build */
+#include "neatm/memory.h"
 #include "neatm/rng.h"
 #include "neatm/genome.h"
 #include "neatm/network.h"
