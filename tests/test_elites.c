@@ -5,7 +5,6 @@
 #include "neat_internal.h"
 #include "task_gathering.h"
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
