@@ -497,6 +497,15 @@ static void plan_offspring(neatm_population *pop)
             share[s] = -1.0; /* no offspring */
     }
     neat_allocate_offspring(share, n, pop->size, count);
+    /* Encog keeps the population's best whatever its species' share (docs/model.md 6.12): a
+     * species holding it but given no offspring takes one from the species given the most. */
+    if (pop->def.elite_share > 0.0 && count[best_species] == 0) {
+        int donor = 0;
+        for (int s = 1; s < n; s++)
+            donor = count[s] > count[donor] ? s : donor;
+        count[donor]--;
+        count[best_species] = 1;
+    }
     for (int s = 0; s < n; s++)
         pop->species[s].offspring = count[s];
     free(share);

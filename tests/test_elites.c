@@ -59,6 +59,14 @@ static void planned_offspring(const neatm_population *pop, int *count)
         share[s] = sum / n;
     }
     neat_allocate_offspring(share, pop->n_species, pop->size, count);
+    /* The population's best keeps a slot (lib/neat.c plan_offspring). */
+    int best = pop->species_of[neatm_population_best_index(pop)], donor = 0;
+    if (count[best] == 0) {
+        for (int s = 1; s < pop->n_species; s++)
+            donor = count[s] > count[donor] ? s : donor;
+        count[donor]--;
+        count[best] = 1;
+    }
 }
 
 START_TEST(each_large_species_passes_on_its_best_share_and_the_best_survives)
@@ -126,6 +134,76 @@ START_TEST(each_large_species_passes_on_its_best_share_and_the_best_survives)
     ck_assert_msg(saw_large, "no species passed on more than its champion");
     ck_assert_msg(saw_small_best, "the best was never in a small species: the rule went untried");
     neatm_population_destroy(pop);
+}
+END_TEST
+
+/* Fitness by species: one genome of the largest species 1, the rest of it 0, every other
+ * species' members 0.9: fitness sharing then gives the best's species no offspring. */
+typedef struct starved {
+    const neatm_population *pop;
+    int big, best;
+} starved;
+
+static neatm_eval eval_starving_the_best(void *ctx, neatm_network *net, const neatm_genome *g,
+                                         neatm_trial *trial)
+{
+    const starved *x = ctx;
+    (void)net;
+    (void)g;
+    int i = trial->genome_index;
+    double f = i == x->best ? 1.0 : x->pop->species_of[i] == x->big ? 0.0 : 0.9;
+    neatm_eval e = {f, f, 0};
+    return e;
+}
+
+/* Found by the fault attack: a species whose share gave it no offspring lost the population's
+ * best. Now it takes a slot (from the species given the most), as Encog keeps the best. */
+START_TEST(the_best_survives_a_species_given_no_offspring)
+{
+    int tried = 0;
+    for (unsigned seed = 1; seed < 400 && tried < 3; seed++) {
+        neatm_neat_def def = small_def();
+        def.n_inputs = 3;
+        def.population = 20;
+        def.threads = 1;
+        def.elite_share = 0.3;
+        def.reevaluate_elites = 0;
+        def.compat_threshold = 1.25;
+        def.initial_density = 0.5;
+        neatm_population *pop = neatm_population_create(&def, seed);
+        int big = 0;
+        for (int s = 1; s < pop->n_species; s++)
+            big = pop->species[s].n_members > pop->species[big].n_members ? s : big;
+        starved x = {pop, big, pop->species[big].members[0]};
+        neatm_population_evaluate(pop, eval_starving_the_best, &x);
+        /* Only the cases the rule is for: shares alone would give the best's species none. */
+        double share[64];
+        int count[64];
+        for (int s = 0; s < pop->n_species; s++) {
+            double sum = 0.0;
+            for (int m = 0; m < pop->species[s].n_members; m++)
+                sum += pop->genomes[pop->species[s].members[m]]->fitness;
+            share[s] = sum / pop->species[s].n_members;
+        }
+        neat_allocate_offspring(share, pop->n_species, pop->size, count);
+        if (pop->n_species < 3 || count[big] > 0) {
+            neatm_population_destroy(pop);
+            continue;
+        }
+        tried++;
+        neatm_genome *best = neatm_genome_create();
+        neatm_genome_copy(best, pop->genomes[x.best]);
+        neatm_population_reproduce(pop);
+        int found = 0;
+        for (int i = 0; i < pop->size && !found; i++)
+            found = pop->kept[i] && same_genes(best, pop->genomes[i]) &&
+                    pop->genomes[i]->fitness == 1.0;
+        ck_assert_msg(found, "seed %u: the best (of a species given no offspring) is lost", seed);
+        ck_assert_int_eq(neatm_population_size(pop), 20);
+        neatm_genome_destroy(best);
+        neatm_population_destroy(pop);
+    }
+    ck_assert_int_gt(tried, 0); /* some seed made the case */
 }
 END_TEST
 
@@ -448,6 +526,7 @@ int main(void)
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, each_large_species_passes_on_its_best_share_and_the_best_survives);
+    tcase_add_test(tc, the_best_survives_a_species_given_no_offspring);
     tcase_add_test(tc, kept_elites_are_not_evaluated_again);
     tcase_add_test(tc, reevaluated_elites_are_evaluated_and_nothing_is_kept);
     tcase_add_test(tc, a_checkpointed_population_keeps_its_kept_elites);
