@@ -1,5 +1,6 @@
 /* neatm bench: simulator and network throughput, printed as JSON. Uses only the public API. */
 #include "bench.h"
+#include "exit_status.h"
 
 #include <neatm/neatm.h>
 
@@ -254,14 +255,14 @@ int bench_main(int steps, int threads, double min_seconds, const char *only_case
     int n = make_cases(cases, steps);
     if (n < 0) {
         fprintf(stderr, "neatm bench: cannot draw NEAT-M's start bodies\n");
-        return 1;
+        return EXIT_INTERNAL;
     }
     int found = 0;
     for (int i = 0; i < n; i++)
         found |= !only_case || !strcmp(only_case, cases[i].name);
     if (!found) {
         fprintf(stderr, "neatm bench: no case named '%s'\n", only_case);
-        return 2;
+        return EXIT_USAGE;
     }
     if (threads <= 0)
         threads = omp_get_num_procs();
@@ -275,7 +276,7 @@ int bench_main(int steps, int threads, double min_seconds, const char *only_case
         double one = single_thread_rate(&cases[i], min_seconds, &lifetimes, &one_cpu, &simulated);
         double all = one < 0 ? -1 : all_threads_rate(&cases[i], threads, lifetimes);
         if (one < 0 || all < 0)
-            return 1;
+            return EXIT_INTERNAL; /* a case's world was refused: said above */
         fprintf(out, "  \"%s\": {\"robot_steps_per_second\": %.0f, "
                      "\"robot_steps_per_cpu_second\": %.0f, "
                      "\"simulated_robot_steps_per_second\": %.0f, "

@@ -3,13 +3,11 @@
 #ifndef NEATM_CLI_H
 #define NEATM_CLI_H
 
+#include "exit_status.h"
+
 #include <neatm/neatm.h>
 
 #include <stdio.h>
-
-#define EXIT_USAGE 2
-#define EXIT_REPLAY_DIFFERS 4 /* replay ran, but not to the recorded fitness */
-#define EXIT_OUT_OF_MEMORY 5  /* the library's out-of-memory hook (neatm/memory.h) */
 
 /* What an option does with its value. */
 typedef enum cli_kind {

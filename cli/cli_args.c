@@ -18,8 +18,8 @@ static void *grown(void *p, size_t bytes)
 {
     p = realloc(p, bytes);
     if (!p) {
-        perror("neatm");
-        exit(1);
+        fputs("neatm: out of memory\n", stderr);
+        exit(EXIT_OUT_OF_MEMORY);
     }
     return p;
 }

@@ -24,8 +24,6 @@ static const char usage_report[] =
     "exit status: 0 done, 1 could not write, 2 usage or not a results folder, 3 Python, a\n"
     "package or the scripts missing\n";
 
-#define EXIT_NO_PYTHON 3 /* report: no Python, package or analysis scripts */
-
 /* DIR/NAME if it is a file we can read (or run, for mode X_OK), in buf. */
 static int usable_file(char *buf, size_t size, const char *dir, const char *name, int mode)
 {
@@ -102,7 +100,7 @@ static int run_report(int argc, char **argv)
     char **args = malloc((size_t)(argc + 3) * sizeof *args);
     if (!args) {
         fprintf(stderr, "neatm report: out of memory\n");
-        return 1;
+        return EXIT_OUT_OF_MEMORY;
     }
     args[0] = (char *)python;
     args[1] = script;

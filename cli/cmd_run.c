@@ -199,7 +199,8 @@ static int run_run(int argc, char **argv)
      * kill the others, rank 0 among them, before it has printed. */
     if (rank == 0)
         report_run(rc, &display, &opt, message, quiet);
-    return mpi ? neatm_mpi_finish(rc) : rc; /* rank 0's status on every rank */
+    int status = cli_exit_of_run(rc);
+    return mpi ? neatm_mpi_finish(status) : status; /* rank 0's status on every rank */
 }
 
 static void report_run(int rc, progress_display *display, const neatm_run_options *opt,

@@ -29,7 +29,7 @@ static int run_summarize(int argc, char **argv)
     if (neatm_experiment_summarize(&spec, dir, neatm_spec_threads(&spec), stderr)) {
         fprintf(stderr, "neatm summarize: cannot write %s/summary.json: %s\n", dir,
                 strerror(errno));
-        return 1;
+        return EXIT_WRITE_FAILED;
     }
     printf("%s/summary.json\n", dir);
     return 0;

@@ -10,7 +10,7 @@ report_args = [
 ]
 neatm_exe = executable('neatm', 'neatm.c', 'cli_args.c', 'cmd_run.c', 'cmd_spec.c',
   'cmd_bench.c', 'cmd_inspect.c', 'cmd_replay.c', 'cmd_export.c', 'cmd_summarize.c', 'cmd_report.c', 'bench.c',
-  'progress.c', 'plugins.c', dependencies : [neatm_dep, omp_dep, m_dep, dl_dep],
+  'progress.c', 'plugins.c', 'exit_status.c', dependencies : [neatm_dep, omp_dep, m_dep, dl_dep],
   c_args : report_args, install : true,
   # Installed, it finds libneatm beside itself (PREFIX/bin/../LIBDIR), so a prefix in a home
   # folder works without LD_LIBRARY_PATH or root, as HPC users install.

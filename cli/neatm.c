@@ -80,16 +80,7 @@ static void write_man_page(void)
         write_troff_verbatim(commands[c]->usage);
         puts(".fi");
     }
-    puts(".SH EXIT STATUS\n.nf\n"
-         "0    done\n"
-         "1    a file could not be written (the message names it and the reason)\n"
-         "2    bad input: a spec, genome, checkpoint or results folder refused, or a usage error\n"
-         "3    run: the results folder is in use by another neatm; report: no Python, a\n"
-         "     package or the analysis scripts missing\n"
-         "4    replay: the fitness is not the one the run recorded\n"
-         "5    out of memory (the message names the size asked for)\n"
-         "130  run: interrupted (Ctrl\\-C or SIGTERM) after a checkpoint; \\-\\-resume goes on\n"
-         ".fi");
+    cli_write_exit_statuses(stdout);
     puts(".SH ENVIRONMENT\n.TP\nNEATM_PYTHON\nthe Python `neatm report` runs (else the .venv "
          "scripts/setup.sh makes, else python3)\n.TP\nOMP_NUM_THREADS\nthe threads of "
          "`threads: 0` (every core by default); results are the same for any count\n.TP\n"

@@ -709,4 +709,12 @@ check "inspect says which sensors have no enabled link" bash -c \
      grep -q '; 1 of them with no enabled link: the network ignores it\$' '$tmp/unlinked.txt' &&
      [ \$(grep -c '; unlinked\$' '$tmp/unlinked.txt') -eq 1 ] &&
      ! '$neatm' inspect '$src/docs/results/runs/env1/neat/run-00/champion.genome' | grep -q unlinked"
+
+# Exit statuses come from one table (cli/exit_status.c): the man page lists each one a command
+# returns, and the commands return them.
+check "the man page lists every exit status" bash -c \
+    "'$neatm' help --man | sed -n '/^.SH EXIT STATUS/,/^.fi/p' >'$tmp/statuses' &&
+     for s in 0 1 2 3 4 5 6 130; do grep -q \"^\$s  *[a-z]\" '$tmp/statuses' || { echo missing \$s; exit 1; }; done"
+check "bench of an unknown case is a usage error (2)" exits_saying 2 "no case named 'nope'" \
+    "$neatm" bench --case nope --seconds 0
 finish
