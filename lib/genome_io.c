@@ -247,6 +247,18 @@ static int read_extensions(reader *r, neatm_genome *g)
     return 0;
 }
 
+/* "neatm-genome N" for a whole number N above the newest this build reads. */
+static int newer_format(const char *line)
+{
+    size_t magic = strlen(GENOME_MAGIC) + 1;
+    if (strncmp(line, GENOME_MAGIC " ", magic) != 0 || !line[magic])
+        return 0;
+    for (const char *c = line + magic; *c; c++)
+        if (*c < '0' || *c > '9')
+            return 0;
+    return strlen(line + magic) > 2 || atoi(line + magic) > GENOME_NEWEST;
+}
+
 neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
 {
     reader r = {in, 0, {0}, err, err_size, NEATM_FNV_OFFSET, 0};
@@ -257,7 +269,12 @@ neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
         goto bad;
     if (strcmp(r.buf, GENOME_MAGIC " 1") == 0 || strcmp(r.buf, GENOME_MAGIC " 2") == 0) {
         r.version = r.buf[strlen(GENOME_MAGIC) + 1] - '0';
-    } else if (strncmp(r.buf, GENOME_MAGIC " ", strlen(GENOME_MAGIC) + 1) == 0) {
+    } else if (r.buf[0] && r.buf[strlen(r.buf) - 1] == '\r') {
+        /* A file from Windows (or a checkout that converted it): say so, not the CR. */
+        genome_reader_fail(&r, "CRLF line ends: neatm files end their lines with LF alone "
+                               "(convert it, e.g. with dos2unix)");
+        goto bad;
+    } else if (newer_format(r.buf)) {
         genome_reader_fail(&r, "genome format '%s' is newer than this build reads (versions 1 "
                                "to %d)", r.buf, GENOME_NEWEST);
         goto bad;

@@ -235,7 +235,7 @@ static int read_type_line(genome_reader *r, neatm_genome *g, int *seen)
                                                       : field_double(r, "range", v[2], &g->range[t]);
 }
 
-static int read_sensor_line(genome_reader *r, neatm_genome *g, int i)
+static int read_sensor_line(genome_reader *r, neatm_genome *g, int i, const int *seen)
 {
     static const char *const keys[] = {"id", "type", "bearing", "orientation", "node"};
     const char *v[5], *line = genome_reader_line(r);
@@ -245,7 +245,14 @@ static int read_sensor_line(genome_reader *r, neatm_genome *g, int i)
         field_long(r, "id", v[0], 0, INT32_MAX, &id) || (sg->type = field_type(r, v[1])) < 0 ||
         field_double(r, "bearing", v[2], &sg->bearing) ||
         field_double(r, "orientation", v[3], &sg->orientation) ||
-        field_long(r, "node", v[4], 0, INT32_MAX, &node) || check_gene(r, g, i, node))
+        field_long(r, "node", v[4], 0, INT32_MAX, &node))
+        return -1;
+    /* A type's FOV and range are its 'type' line's: without one the sensor has none. */
+    if (!seen[sg->type])
+        return genome_reader_fail(r, "sensor of type '%s', which has no 'type name=%s' line "
+                                     "(its FOV and range) above", sensor_rows[sg->type]->name,
+                                  sensor_rows[sg->type]->name);
+    if (check_gene(r, g, i, node))
         return -1;
     sg->id = (int)id;
     sg->node = (int)node;
@@ -267,7 +274,7 @@ static int read_v2(genome_reader *r, neatm_genome *g, const char *line)
         if (read_type_line(r, g, seen))
             return -1;
     for (long long i = 0; i < n; i++)
-        if (read_sensor_line(r, g, (int)i))
+        if (read_sensor_line(r, g, (int)i, seen))
             return -1;
     return 0;
 }

@@ -126,6 +126,14 @@ START_TEST(truncated_and_broken_files_are_refused_with_the_line)
     }
     ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 3\n"), "line 1"));
     ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 3\n"), "newer than this build"));
+    /* Found by the fault attack: these are no newer format, and a CR must not be echoed. */
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 1\r\nfitness 0\r\n"),
+                                 "line 1: CRLF line ends"));
+    ck_assert_ptr_null(strchr(read_error("neatm-genome 2\r\n"), '\r'));
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 2 \n"), "not a neatm genome"));
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome -1\n"), "not a neatm genome"));
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 0\n"), "not a neatm genome"));
+    ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 17\n"), "newer than this build"));
     ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 2\n"), "line 2"));
     ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 1\nfitness x\n"), "line 2"));
     ck_assert_ptr_nonnull(strstr(

@@ -130,6 +130,30 @@ START_TEST(a_genome_with_a_light_sensor_is_written_in_format_2_and_reads_back)
 }
 END_TEST
 
+/* Found by the fault attack: a sensor whose type has no 'type' line had no FOV or range, and
+ * the message said neither where nor why. */
+START_TEST(a_sensor_of_a_type_without_its_type_line_is_refused_at_its_line)
+{
+    neatm_genome *g = light_genome();
+    char *text = text_of(g, 0), err[300];
+    char *line = strstr(text, "type name=light");
+    ck_assert_ptr_nonnull(line);
+    char *end = strchr(line, '\n') + 1;
+    memmove(line, end, strlen(end) + 1);
+    char *types = strstr(text, " types=");
+    ck_assert_ptr_nonnull(types);
+    types[7]--; /* one type line fewer */
+    FILE *f = fmemopen(text, strlen(text), "r");
+    ck_assert_ptr_null(neatm_genome_read(f, err, sizeof err));
+    fclose(f);
+    ck_assert_msg(strstr(err, "sensor of type 'light', which has no 'type name=light' line") &&
+                      strstr(err, "line "),
+                  "%s", err);
+    free(text);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(a_format_1_file_cannot_name_a_light_sensor)
 {
     const char *text = "neatm-genome 1\nfitness 0\nscore 0\nsolved 0\nnodes 4\n0 bias\n1 input\n"
@@ -242,6 +266,7 @@ int main(void)
     tcase_add_test(tc, the_light_sensor_reads_the_zone_s_nearest_point_in_its_cone);
     tcase_add_test(tc, past_the_zone_s_nearest_point_it_reads_where_a_cone_edge_enters);
     tcase_add_test(tc, a_genome_with_a_light_sensor_is_written_in_format_2_and_reads_back);
+    tcase_add_test(tc, a_sensor_of_a_type_without_its_type_line_is_refused_at_its_line);
     tcase_add_test(tc, a_format_1_file_cannot_name_a_light_sensor);
     tcase_add_test(tc, a_light_sensor_costs_its_own_fov_and_range);
     tcase_add_test(tc, an_exported_controller_says_what_its_light_sensor_reads);
