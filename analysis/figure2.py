@@ -122,10 +122,23 @@ def champion_of(exp, method):
     return max(runs, key=lambda r: r["best_fitness"]) if runs else None
 
 
+SHORT_NAMES = {"ir": "IR", "ultrasonic": "US"}
+
+
+def sensor_counts(sensors):
+    """A champion's sensors by type, the paper's two always ("2 IR + 3 US"), any other type
+    the body has after them ("+ 1 light")."""
+    count = {}
+    for s in sensors:
+        count[s["type"]] = count.get(s["type"], 0) + 1
+    kinds = ["ir", "ultrasonic"] + sorted(k for k in count if k not in SHORT_NAMES)
+    return " + ".join(f"{count.get(k, 0)} {SHORT_NAMES.get(k, k)}" for k in kinds)
+
+
 def table(experiments):
     lines = ["| environment | method | runs | mean best task performance | max (ours) "
              "| max (paper) | generation of the best (ours / paper) | champion sensors "
-             "IR + US | champion hidden nodes |",
+             "| champion hidden nodes |",
              "|---|---|---|---|---|---|---|---|---|"]
     for exp in experiments:
         for m in methods_of(exp):
@@ -135,13 +148,12 @@ def table(experiments):
             # The paper's numbers only beside runs at its scale (the notes below say why not).
             paper = PAPER.get(exp.environment, {}).get(m) if not exp.scale_differences() else None
             sensors = best.get("champion", {}).get("sensors", []) if best else []
-            ir = sum(s["type"] == "ir" for s in sensors)
             hidden = best.get("champion", {}).get("hidden_nodes", "?") if best else "?"
             lines.append(
                 f"| {exp.label} | {METHOD_NAMES[m]} | {len(runs)} | {perf.mean():.1f}% "
                 f"| {perf.max():.1f}% | {str(paper[0]) + '%' if paper else '-'} "
                 f"| {best['best_generation'] if best else '?'} / "
-                f"{paper[1] if paper else '-'} | {ir} + {len(sensors) - ir} | {hidden} |")
+                f"{paper[1] if paper else '-'} | {sensor_counts(sensors)} | {hidden} |")
     for exp in experiments:
         differences = exp.scale_differences()
         if differences and exp.environment in PAPER:

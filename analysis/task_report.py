@@ -27,7 +27,8 @@ def fmt(value):
 
 def table(experiments):
     lines = ["| folder | method | runs | solved | mean best fitness | max best fitness "
-             "| mean final mean fitness | mean best task performance | mean generations |",
+             "| mean final mean fitness | mean best task performance "
+             "| mean generations to solve |",
              "|---|---|---|---|---|---|---|---|---|"]
     for exp in experiments:
         for m in exp.methods:
@@ -36,7 +37,7 @@ def table(experiments):
                          f"| {fmt(s.get('mean_best_fitness'))} | {fmt(s.get('max_best_fitness'))} "
                          f"| {fmt(s.get('mean_final_mean_fitness'))} "
                          f"| {fmt(s.get('mean_best_task_performance'))} "
-                         f"| {fmt(s.get('mean_generations'))} |")
+                         f"| {fmt(s.get('mean_generations')) if s.get('solved_runs') else 'none solved'} |")
     return "\n".join(lines) + "\n"
 
 
@@ -71,8 +72,12 @@ def curves(experiments):
 def describe(exp):
     counts = ", ".join(f"{len(exp.runs(m))} run(s) of {METHOD_NAMES.get(m, m)}"
                        for m in exp.methods)
-    return (f"`{exp.folder}`: task {exp.task}; {counts}; "
-            f"{exp.summary.get('generations', '?')} generations. Made by: {exp.provenance()}")
+    # The spec's generations are the summary's for gathering alone; every record has its own.
+    ran = sorted({r["generations"] for r in exp.summary.get("records", []) if "generations" in r})
+    generations = exp.summary.get("generations") or (
+        "?" if not ran else str(ran[0]) if len(ran) == 1 else f"{ran[0]} to {ran[-1]}")
+    return (f"`{exp.folder}`: task {exp.task}; {counts}; {generations} generations. Made by: "
+            f"{exp.provenance()}")
 
 
 def sections(experiments, table_md, time_line):

@@ -119,6 +119,13 @@ got = c.holm([0.01, 0.04, 0.03, None])
 assert [round(p, 12) if p is not None else None for p in got] == [0.03, 0.06, 0.06, None], got
 assert c.holm([0.5, 0.9]) == [1.0, 1.0]
 \""
+check "the champion's sensors are counted by type, a later type named (not taken for US)" bash -c \
+    "cd '$src/analysis' && python3 -c \"
+import figure2 as f
+s = [{'type': 'ir'}, {'type': 'light'}, {'type': 'ultrasonic'}, {'type': 'light'}]
+assert f.sensor_counts(s) == '1 IR + 1 US + 2 light', f.sensor_counts(s)
+assert f.sensor_counts([]) == '0 IR + 0 US'
+\""
 check "curves.py runs" python3 "$src/analysis/curves.py" "$tmp/env1" "$tmp/env3" --out "$tmp/fig"
 check "curves.py wrote the figure" test -s "$tmp/fig/curves.png"
 check "a folder that is not a results folder is refused" bash -c \

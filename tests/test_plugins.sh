@@ -40,6 +40,8 @@ for f in report.html report.md table.md generations.csv curves.png; do
     check "report wrote $f" test -s "$tmp/report/$f"
 done
 check "the report's table has the task's runs" grep -q "| neat | 2 |" "$tmp/report/table.md"
+check "the report says how many generations its runs have (no summary key for them)" \
+    grep -q "; 4 generations\\." "$tmp/report/report.md"
 check "help spec lists the plugin's keys" bash -c "'$neatm' help spec | grep -q '^  majority.bits = 3'"
 unset NEATM_PLUGINS
 
