@@ -273,6 +273,8 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
     if (neat_check_probabilities(p, COUNT(p), err, err_size) ||
         neat_check_finite(v, COUNT(v), err, err_size))
         return -1;
+    if (def->elite_share >= 1.0) /* every member passed on: the species would never change */
+        return neatm_error(err, err_size, "elite_share (%g) must be below 1", def->elite_share);
     if (def->weight_min > def->weight_max)
         return neatm_error(err, err_size, "weight_min (%g) must not exceed weight_max (%g)",
                            def->weight_min, def->weight_max);

@@ -221,9 +221,9 @@ static const spec_key schema[] = {
      "the NEAT paper's experiments"},
     {"neat.compat_adjust", SPEC_DOUBLE, AT(neat.compat_adjust), 0, 1e6, 0, 0, NULL,
      "the threshold's step a generation under neat.species_target. Source: NEAT's code (0.3)"},
-    {"neat.elite_share", SPEC_DOUBLE, AT(neat.elite_share), 0, 1, 0, 0, NULL,
+    {"neat.elite_share", SPEC_DOUBLE, AT(neat.elite_share), 0, 1, 0, 1, NULL,
      "0: a species keeps its champion (neat.elitism_min_size, neat.elitism_by_offspring); above "
-     "0: a species of more than neat.elitism_min_size members passes on its best "
+     "0 (below 1: a species passing on all its members would never change): a species of more than neat.elitism_min_size members passes on its best "
      "floor(elite_share x members) unchanged, at most its offspring, and the population's best "
      "always survives (docs/model.md 6.12). Source: 0: NEAT; 0.3: the authors' code (Encog "
      "ml/ea/train/basic/BasicEA.java:198,565,573-585)"},

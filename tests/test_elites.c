@@ -319,6 +319,11 @@ START_TEST(elite_share_out_of_range_is_refused)
     char err[256] = "";
     ck_assert_int_ne(neatm_neat_def_check(&def, err, sizeof err), 0);
     ck_assert_ptr_nonnull(strstr(err, "elite_share"));
+    def.elite_share = 1.0; /* every member kept: evolution would stop (the fault attack) */
+    ck_assert_int_ne(neatm_neat_def_check(&def, err, sizeof err), 0);
+    ck_assert_ptr_nonnull(strstr(err, "elite_share (1) must be below 1"));
+    def.elite_share = 0.99;
+    ck_assert_int_eq(neatm_neat_def_check(&def, err, sizeof err), 0);
 }
 END_TEST
 
