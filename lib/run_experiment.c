@@ -256,6 +256,30 @@ static int is_later_default(const char *line, size_t n)
     return 0;
 }
 
+/* A key of a sensor type beyond the paper's (neatm.start_NAME, neatm.add_NAME,
+ * neatm.NAME_weight_sigma) at its row's default: a spec that does not use the type keeps the
+ * fingerprint it had before the type existed. */
+static int is_later_type_default(const char *line)
+{
+    char key[64], want[64];
+    double value;
+    if (sscanf(line, "  %63[a-z_]: %lf", key, &value) != 2)
+        return 0;
+    for (int t = NEATM_PAPER_SENSOR_TYPES; t < neatm_sensor_type_count(); t++) {
+        const neatm_sensor_type_info *row = neatm_sensor_types(t);
+        snprintf(want, sizeof want, "start_%s", row->name);
+        if (strcmp(key, want) == 0)
+            return value == row->start;
+        snprintf(want, sizeof want, "add_%s", row->name);
+        if (strcmp(key, want) == 0)
+            return value == row->add;
+        snprintf(want, sizeof want, "%s_weight_sigma", row->name);
+        if (strcmp(key, want) == 0)
+            return value == row->weight_sigma;
+    }
+    return 0;
+}
+
 /* FNV-1a of the spec as neatm_spec_write puts it, without the (top-level) lines of the keys
  * that may change: what every checkpoint and run.txt carries, so that a folder's runs are
  * known to be of one experiment even without spec.resolved.yaml. */
@@ -272,7 +296,8 @@ uint64_t neatm_spec_fingerprint(const neatm_spec *spec)
     for (const char *line = text; *line;) {
         const char *end = strchr(line, '\n');
         size_t n = end ? (size_t)(end - line) + 1 : strlen(line);
-        if (!is_key_line(line, may_change) && !is_later_default(line, n))
+        if (!is_key_line(line, may_change) && !is_later_default(line, n) &&
+            !is_later_type_default(line))
             h = neatm_fnv1a(h, line, n);
         line += n;
     }

@@ -452,6 +452,30 @@ START_TEST(new_keys_at_their_defaults_keep_old_fingerprints)
 }
 END_TEST
 
+/* A gathering spec too: specs/table2_env1.spec's fingerprint in the run.txt of the study's
+ * first run (docs/results/paper/text/env1/neat/run-00, neatm 94bd209), before the keys of the
+ * authors' elitism and orders and of the light sensor existed. A key added at its default
+ * must leave it, or the study's runs no longer resume (as happened once, caught here). */
+START_TEST(a_gathering_spec_keeps_its_fingerprint_through_new_keys)
+{
+    neatm_spec spec;
+    neatm_diag diag = {0};
+    ck_assert_int_eq(neatm_spec_load(SOURCE_ROOT "/specs/table2_env1.spec", NULL, 0, &spec,
+                                     &diag), 0);
+    ck_assert_uint_eq(neatm_spec_fingerprint(&spec), 0x8eb347d74adfda04ull);
+    const char *changed[] = {"neatm.start_light=1", "neatm.add_light=0.05",
+                             "neatm.light_weight_sigma=0.3", "neat.elite_share=0.3",
+                             "neat.reevaluate_elites=false", "orders=per_run"};
+    for (size_t k = 0; k < sizeof changed / sizeof changed[0]; k++) {
+        neatm_spec other;
+        ck_assert_int_eq(neatm_spec_load(SOURCE_ROOT "/specs/table2_env1.spec", &changed[k], 1,
+                                         &other, &diag), 0);
+        ck_assert_msg(neatm_spec_fingerprint(&other) != neatm_spec_fingerprint(&spec),
+                      "%s leaves the fingerprint", changed[k]);
+    }
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("neat_code");
@@ -467,6 +491,7 @@ int main(void)
     tcase_add_test(tc, the_bias_node_has_the_defs_value);
     tcase_add_test(tc, add_node_walks_old_links_first_only_in_small_genomes);
     tcase_add_test(tc, new_keys_at_their_defaults_keep_old_fingerprints);
+    tcase_add_test(tc, a_gathering_spec_keeps_its_fingerprint_through_new_keys);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }
