@@ -110,6 +110,9 @@ neatm:
   ultrasonic_weight_sigma: 0.2
   start_ir: 1
   start_ultrasonic: 1
+  start_light: 0
+  add_light: 0
+  light_weight_sigma: 0.2
   max_sensors: 9
   min_spacing: 0
   fov_min: 0.1
