@@ -70,12 +70,44 @@ neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g
     return gathering_team_lifetime(sim, &g, &net, 1, seeds, keep, energy_left);
 }
 
+void gathering_roles_begin(gathering_roles *t, neatm_network *const *nets, int n_roles,
+                           int n_robots)
+{
+    t->nets = nets;
+    t->n_roles = n_roles;
+    t->states = NULL;
+    t->state_slots = 0;
+    int recurrent = 0;
+    for (int k = 0; k < n_roles; k++) {
+        recurrent |= nets[k]->recurrent;
+        if (nets[k]->n_slots > t->state_slots)
+            t->state_slots = nets[k]->n_slots;
+    }
+    if (recurrent && n_robots > 0)
+        t->states = neatm_xcalloc((size_t)n_robots * (size_t)t->state_slots, sizeof *t->states);
+}
+
+void gathering_roles_end(gathering_roles *t)
+{
+    free(t->states);
+    t->states = NULL;
+}
+
 void gathering_roles_controller(void *ctx, int robot, const double *sensors, int n, double *out)
 {
     gathering_roles *t = ctx;
     t->inputs[0] = sensors[n - 1];
     memcpy(t->inputs + 1, sensors, (size_t)(n - 1) * sizeof *sensors);
-    neatm_network_activate(t->nets[robot % t->n_roles], t->inputs, n, out, 2);
+    neatm_network *net = t->nets[robot % t->n_roles];
+    if (!t->states || !net->recurrent) {
+        neatm_network_activate(net, t->inputs, n, out, 2);
+        return;
+    }
+    /* The robot's own past in place of the network's, for this one step. */
+    double *shared = net->value;
+    net->value = t->states + (size_t)robot * (size_t)t->state_slots;
+    neatm_network_activate(net, t->inputs, n, out, 2);
+    net->value = shared;
 }
 
 neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_genome *const *genomes,
@@ -83,6 +115,10 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
                                       gathering_seeds seeds, neatm_world **keep,
                                       double *energy_left)
 {
+    neatm_fitness f;
+    memset(&f, 0, sizeof f);
+    if (n_roles < 1 || n_roles > NEATM_MAX_BODIES)
+        return f;
     neatm_morphology bodies[NEATM_MAX_BODIES];
     for (int k = 0; k < n_roles; k++) {
         bodies[k] = gathering_morphology(genomes[k]);
@@ -91,16 +127,14 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
         neatm_network_reset(nets[k]);
     }
     char err[200];
-    neatm_fitness f;
-    memset(&f, 0, sizeof f);
     neatm_world *w = neatm_world_create_team(sim, bodies, n_roles, seeds.layout, err, sizeof err);
     if (!w)
         return f;
     neatm_world_seed_order(w, seeds.order);
     gathering_roles t;
-    t.nets = nets;
-    t.n_roles = n_roles;
+    gathering_roles_begin(&t, nets, n_roles, neatm_world_robot_count(w));
     neatm_world_run(w, gathering_roles_controller, &t);
+    gathering_roles_end(&t);
     f = neatm_world_fitness(w);
     if (energy_left)
         *energy_left = neatm_world_mean_energy(w);

@@ -20,7 +20,16 @@ typedef struct gathering_roles {
     neatm_network *const *nets;
     int n_roles;
     double inputs[NEATM_MAX_SENSORS + 1];
+    /* Recurrent networks: each robot's own values (its past), state_slots a robot, so that
+     * robots of a role do not share one state (docs/model.md 10 item 11); NULL if none is. */
+    double *states;
+    int state_slots;
 } gathering_roles;
+/* Set up a team's controller for a world of n_robots: each robot of a recurrent role gets
+ * its own zeroed state; gathering_roles_end frees it. */
+void gathering_roles_begin(gathering_roles *t, neatm_network *const *nets, int n_roles,
+                           int n_robots);
+void gathering_roles_end(gathering_roles *t);
 void gathering_roles_controller(void *roles, int robot, const double *sensors, int n,
                                 double *out);
 

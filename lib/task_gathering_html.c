@@ -442,20 +442,17 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
     int frames = frames_per_lifetime(lifetimes), rc = 0;
     neatm_network *nets[NEATM_MAX_BODIES];
     gathering_replay_networks(spec, team, n, nets);
-    gathering_team one;
     gathering_roles roles;
-    one.net = nets[0];
-    roles.nets = nets;
-    roles.n_roles = n;
     for (int k = 0; k < lifetimes && rc == 0; k++) {
         for (int r = 0; r < n; r++)
             neatm_network_reset(nets[r]); /* each lifetime without a past, as in evaluation */
-        rc = write_lifetime(out, d, bodies, n, n == 1 ? gathering_controller
-                                                      : gathering_roles_controller,
-                            n == 1 ? (void *)&one : (void *)&roles,
+        /* As evaluation drives a team (a homogeneous one is a team of one role). */
+        gathering_roles_begin(&roles, nets, n, d->robots);
+        rc = write_lifetime(out, d, bodies, n, gathering_roles_controller, &roles,
                             gathering_lifetime_seeds(neatm_gathering_of(spec), run_seed,
                                                      generation, k),
                             frames, k == 0);
+        gathering_roles_end(&roles);
     }
     for (int k = 0; k < n; k++)
         neatm_network_destroy(nets[k]);

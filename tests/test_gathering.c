@@ -216,12 +216,62 @@ START_TEST(the_energy_columns_report_battery_left_and_body_cost)
 }
 END_TEST
 
+/* A recurrent controller of one input (the ground sensor) whose first output feeds back on
+ * itself: what it says depends on the robot's past. */
+static neatm_network *remembering_network(void)
+{
+    neatm_genome *g = bare_genome(1, 2);
+    ck_assert_int_ge(neatm_genome_add_conn(g, 0, 1, 2, 3.0, 1, 0), 0);
+    ck_assert_int_ge(neatm_genome_add_conn(g, 1, 2, 2, -2.0, 1, 0), 0); /* the loop */
+    ck_assert_int_ge(neatm_genome_add_conn(g, 2, 1, 3, 1.0, 1, 0), 0);
+    neatm_network *net = neatm_network_compile_recurrent(g, 4.9);
+    neatm_genome_destroy(g);
+    return net;
+}
+
+/* Found by helper-9: a team's robots shared their role's one recurrent state, so a robot's
+ * answer depended on the robot activated before it. Each keeps its own past now, as if each
+ * had its own network (docs/model.md 10 item 11). */
+START_TEST(each_robot_of_a_recurrent_team_keeps_its_own_past)
+{
+    neatm_network *shared = remembering_network();
+    neatm_network *own[2] = {remembering_network(), remembering_network()};
+    gathering_roles t;
+    gathering_roles_begin(&t, &shared, 1, 2);
+    ck_assert_ptr_nonnull(t.states);
+    for (int step = 0; step < 6; step++)
+        for (int robot = 0; robot < 2; robot++) {
+            double sensor = robot == 0 ? 1.0 : 0.0; /* one in the zone, one not */
+            double got[2], want[2];
+            gathering_roles_controller(&t, robot, &sensor, 1, got);
+            ck_assert_int_eq(neatm_network_activate(own[robot], &sensor, 1, want, 2), 0);
+            ck_assert_msg(got[0] == want[0] && got[1] == want[1],
+                          "step %d robot %d: %g, its own network %g", step, robot, got[0],
+                          want[0]);
+        }
+    gathering_roles_end(&t);
+    /* A feed-forward team needs no states: the same pass as before. */
+    neatm_genome *ff = bare_genome(1, 2);
+    neatm_genome_add_conn(ff, 0, 1, 2, 1.0, 1, 0);
+    neatm_network *net = neatm_network_compile(ff, 4.9);
+    gathering_roles_begin(&t, &net, 1, 20);
+    ck_assert_ptr_null(t.states);
+    gathering_roles_end(&t);
+    neatm_network_destroy(net);
+    neatm_genome_destroy(ff);
+    neatm_network_destroy(shared);
+    neatm_network_destroy(own[0]);
+    neatm_network_destroy(own[1]);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("gathering");
     TCase *tc = tcase_create("gathering");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, every_genome_meets_the_same_layouts_in_a_generation);
+    tcase_add_test(tc, each_robot_of_a_recurrent_team_keeps_its_own_past);
     tcase_add_test(tc, the_ground_sensor_is_network_input_1);
     tcase_add_test(tc, methods_get_their_bodies);
     tcase_add_test(tc, a_team_that_never_moves_scores_zero);
