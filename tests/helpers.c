@@ -137,3 +137,17 @@ int same_genes(const neatm_genome *a, const neatm_genome *b)
             return 0;
     return 1;
 }
+
+char *text_of(const neatm_genome *g, int version)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    int rc = version ? neatm_genome_write_version(g, version, f) : neatm_genome_write(g, f);
+    fclose(f);
+    if (rc) {
+        free(text);
+        return NULL;
+    }
+    return text;
+}

@@ -24,6 +24,9 @@ neatm_spec tiny_gathering_spec(int population, int epochs, int steps);
 neatm_neat_def small_def(void);
 /* The population's text (neat_population_write), newly allocated. */
 char *population_text(const neatm_population *pop);
+/* The genome's text in format version (0: the oldest that holds it), newly allocated; NULL
+ * if that format cannot hold it. */
+char *text_of(const neatm_genome *g, int version);
 /* Do two genomes have the same nodes count and the same links (innovation, weight, enabled)? */
 int same_genes(const neatm_genome *a, const neatm_genome *b);
 /* A genome: bias 0, inputs 1..n_in, outputs after; no connections. */

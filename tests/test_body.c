@@ -24,20 +24,6 @@ static neatm_genome *two_sensor_genome(void)
     return g;
 }
 
-static char *text_of(const neatm_genome *g, int version)
-{
-    char *text = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&text, &len);
-    int rc = version ? neatm_genome_write_version(g, version, f) : neatm_genome_write(g, f);
-    fclose(f);
-    if (rc) {
-        free(text);
-        return NULL;
-    }
-    return text;
-}
-
 static neatm_genome *read_text_genome(const char *text, char *err, size_t err_size)
 {
     FILE *f = fmemopen((void *)text, strlen(text), "r");

@@ -83,20 +83,6 @@ static neatm_genome *light_genome(void)
     return g;
 }
 
-static char *text_of(const neatm_genome *g, int version)
-{
-    char *text = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&text, &len);
-    int rc = version ? neatm_genome_write_version(g, version, f) : neatm_genome_write(g, f);
-    fclose(f);
-    if (rc) {
-        free(text);
-        return NULL;
-    }
-    return text;
-}
-
 START_TEST(a_genome_with_a_light_sensor_is_written_in_format_2_and_reads_back)
 {
     neatm_genome *g = light_genome();
