@@ -70,6 +70,10 @@ neatm_fitness gathering_lifetime(const neatm_sim_def *sim, const neatm_genome *g
     return gathering_team_lifetime(sim, &g, &net, 1, seeds, keep, energy_left);
 }
 
+/* A robot's memory: its inputs (at most the sensors and the ground sensor), then its two
+ * outputs. */
+#define MEMO_STRIDE (NEATM_MAX_SENSORS + 3)
+
 void gathering_roles_begin(gathering_roles *t, neatm_network *const *nets, int n_roles,
                            int n_robots)
 {
@@ -85,12 +89,21 @@ void gathering_roles_begin(gathering_roles *t, neatm_network *const *nets, int n
     }
     if (recurrent && n_robots > 0)
         t->states = neatm_xcalloc((size_t)n_robots * (size_t)t->state_slots, sizeof *t->states);
+    t->memo = NULL;
+    t->memo_inputs = NULL;
+    if (n_robots > 0) {
+        t->memo = neatm_xcalloc((size_t)n_robots * MEMO_STRIDE, sizeof *t->memo);
+        t->memo_inputs = neatm_xcalloc((size_t)n_robots, sizeof *t->memo_inputs);
+    }
 }
 
 void gathering_roles_end(gathering_roles *t)
 {
     free(t->states);
-    t->states = NULL;
+    free(t->memo);
+    free(t->memo_inputs);
+    t->states = t->memo = NULL;
+    t->memo_inputs = NULL;
 }
 
 void gathering_roles_controller(void *ctx, int robot, const double *sensors, int n, double *out)
@@ -100,7 +113,22 @@ void gathering_roles_controller(void *ctx, int robot, const double *sensors, int
     memcpy(t->inputs + 1, sensors, (size_t)(n - 1) * sizeof *sensors);
     neatm_network *net = t->nets[robot % t->n_roles];
     if (!t->states || !net->recurrent) {
+        /* A feed-forward network is a function of its inputs alone: a robot whose inputs
+         * are bit for bit those of its last step (held against a wall or a block that does
+         * not move, or again seeing nothing) gets the same answer without the network, which
+         * changes no result. In the paper's experiment a quarter to a half of the steps. */
+        double *memo = t->memo + (size_t)robot * MEMO_STRIDE;
+        size_t bytes = (size_t)n * sizeof *memo;
+        if (t->memo_inputs[robot] == n && memcmp(memo, t->inputs, bytes) == 0) {
+            out[0] = memo[n];
+            out[1] = memo[n + 1];
+            return;
+        }
         neatm_network_activate(net, t->inputs, n, out, 2);
+        memcpy(memo, t->inputs, bytes);
+        memo[n] = out[0];
+        memo[n + 1] = out[1];
+        t->memo_inputs[robot] = n;
         return;
     }
     /* The robot's own past in place of the network's, for this one step. */

@@ -24,9 +24,14 @@ typedef struct gathering_roles {
      * robots of a role do not share one state (docs/model.md 10 item 11); NULL if none is. */
     double *states;
     int state_slots;
+    /* Feed-forward roles: each robot's last inputs and the outputs they gave, MEMO_STRIDE
+     * doubles a robot, and how many inputs are kept there (0: none yet). */
+    double *memo;
+    int *memo_inputs;
 } gathering_roles;
 /* Set up a team's controller for a world of n_robots: each robot of a recurrent role gets
- * its own zeroed state; gathering_roles_end frees it. */
+ * its own zeroed state, each robot of a feed-forward role a memory of its last answer;
+ * gathering_roles_end frees them. */
 void gathering_roles_begin(gathering_roles *t, neatm_network *const *nets, int n_roles,
                            int n_robots);
 void gathering_roles_end(gathering_roles *t);
