@@ -26,7 +26,7 @@ from scipy import stats  # noqa: E402
 
 import comparisons as st  # noqa: E402
 from plotting import COLORS, ORDER, plt, save_figure  # noqa: E402
-from results import METHOD_NAMES, PAPER, ResultsError, load  # noqa: E402
+from results import METHOD_NAMES, PAPER, ResultsError, load, write_text  # noqa: E402,F401
 
 SIGNIFICANCE = st.SIGNIFICANCE
 MEASURES = [(0, "average", "Average team fitness"), (1, "maximum", "Maximum team fitness")]
@@ -189,14 +189,6 @@ def table(experiments):
                      f"| {raw(c['p_welch'], pw)} | {fmt(c['u'])} | {raw(c['p_mw'], pm)} "
                      f"| {c['higher']} | {st.verdict(c, worst) if worst is not None else c['why']} |")
     return "\n".join(lines) + "\n"
-
-
-def write_text(path, text):
-    """PATH holding TEXT, written under a temporary name and renamed."""
-    tmp = f"{path}.tmp.{os.getpid()}"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def main(argv=None):

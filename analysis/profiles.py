@@ -22,7 +22,7 @@ import numpy as np  # noqa: E402
 
 import comparisons as st  # noqa: E402
 from plotting import COLORS, ORDER, plt, save_figure  # noqa: E402
-from results import METHOD_NAMES, ResultsError, Experiment  # noqa: E402
+from results import METHOD_NAMES, ResultsError, Experiment, write_text  # noqa: E402
 
 READINGS = [("words", "the paper's words"), ("code", "the authors' code")]
 STYLES = {"words": "-", "code": "--"}
@@ -197,13 +197,6 @@ def figure(exps):
              "equation (2).", ha="center", fontsize=8)
     fig.tight_layout()
     return fig
-
-
-def write_text(path, text):
-    tmp = f"{path}.tmp.{os.getpid()}"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def report(exps):

@@ -4,6 +4,7 @@
     python3 analysis/report.py RESULTS... [--out DIR]
 
 Writes to DIR (default: report): figure2.png / .svg / .pdf (the paper's Figure 2),
+best_teams.md (each run's best team and cost, beside the paper's fittest teams),
 curves.png / .svg / .pdf (the learning curves), table.md (task performance, beside the paper's
 for a folder at the paper's scale, and the tests), generations.csv (every generation of every run, long format), report.md (all
 of it in Markdown, the figures linked) and report.html (the same in one self-contained page, the
@@ -42,6 +43,7 @@ def check_packages():
 # Before the modules that import them, so that a missing package gets a message, not a trace.
 check_packages()
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import best_teams  # noqa: E402
 import curves  # noqa: E402
 import figure2  # noqa: E402
 import results  # noqa: E402
@@ -75,7 +77,15 @@ TABLE_CAPTION = (
     "method).")
 
 
-def sections(experiments, table_md):
+BEST_CAPTION = (
+    "Each run's best team: its fitness, task performance and the generation it appeared in, "
+    "its champion's body and the run's CPU hours (its generations' seconds times the spec's "
+    "threads); beside a folder of the paper's environment at its scale, the paper's own "
+    "description of its fittest NEAT-M team (section VI); and each folder's cost in "
+    "core-hours. Also best_teams.md.")
+
+
+def sections(experiments, table_md, best_md):
     """The report as (kind, content) pieces, written out as Markdown and as HTML."""
     return [
         ("h1", "neatm report"),
@@ -89,6 +99,9 @@ def sections(experiments, table_md):
         ("h2", "Results beside the paper, and the tests"),
         ("p", TABLE_CAPTION),
         ("table", table_md),
+        ("h2", "Best teams and cost"),
+        ("p", BEST_CAPTION),
+        ("md", best_md),
         ("h2", "Learning curves"),
         ("img", ("curves.png", "Fitness, sensors, range and FOV over generations")),
         ("p", curves.CAPTION + " Also curves.svg and curves.pdf."),
@@ -115,7 +128,7 @@ def markdown(pieces):
             out.append("\n".join(f"- {item}" for item in content))
         elif kind == "img":
             out.append(f"![{content[1]}]({content[0]})")
-        elif kind == "table":
+        elif kind in ("table", "md"):
             out.append(content.strip())
     return "\n\n".join(out) + "\n"
 
@@ -136,6 +149,19 @@ def html_tables(table_md):
         rows += ["<tr>" + "".join(f"<td>{inline(c.strip())}</td>" for c in r) + "</tr>"
                  for r in body]
         out.append("<table>\n" + "\n".join(rows) + "\n</table>")
+    return "\n".join(out)
+
+
+def html_blocks(text):
+    """Markdown of headings (###), pipe tables and paragraphs, blank lines between, as HTML."""
+    out = []
+    for block in text.strip().split("\n\n"):
+        if block.startswith("### "):
+            out.append(f"<h3>{inline(block[4:])}</h3>")
+        elif block.startswith("|"):
+            out.append(html_tables(block))
+        else:
+            out.append(f"<p>{inline(block)}</p>")
     return "\n".join(out)
 
 
@@ -165,6 +191,8 @@ def html_page(pieces, out):
                         f'alt="{html.escape(content[1])}">')
         elif kind == "table":
             body.append(html_tables(content))
+        elif kind == "md":
+            body.append(html_blocks(content))
     return ("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             f"<title>neatm report</title>\n<style>\n{STYLE}\n</style>\n</head>\n<body>\n"
             + "\n".join(body) + "\n</body>\n</html>\n")
@@ -195,7 +223,9 @@ def main(argv=None):
         curves.plot(experiments, args.out)
         figure2.write_text(os.path.join(args.out, "table.md"), table_md)
         results.write_csv(rows, os.path.join(args.out, "generations.csv"))
-        pieces = sections(experiments, table_md)
+        best_md = best_teams.text_of(experiments)
+        figure2.write_text(os.path.join(args.out, "best_teams.md"), best_md)
+        pieces = sections(experiments, table_md, best_md)
         figure2.write_text(os.path.join(args.out, "report.md"), markdown(pieces))
         figure2.write_text(os.path.join(args.out, "report.html"), html_page(pieces, args.out))
     except OSError as e:

@@ -178,6 +178,14 @@ class Experiment:
         return rows
 
 
+def write_text(path, text):
+    """PATH holding TEXT, written under a temporary name and renamed: never half-written."""
+    tmp = f"{path}.tmp.{os.getpid()}"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
 def load(folders):
     """Experiments of the folders, in environment order."""
     experiments = [Experiment(f) for f in folders]

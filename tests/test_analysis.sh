@@ -142,7 +142,7 @@ check "a real run of one run a method" "$neatm" run "$tmp/single.spec" --out "$t
 # neatm report: every file, from two environments and the single run.
 check "neatm report runs" "$neatm" report "$tmp/env1" "$tmp/env3" "$tmp/single" --out "$tmp/report"
 for f in figure2.png figure2.svg figure2.pdf curves.png curves.svg curves.pdf table.md \
-    generations.csv report.md report.html; do
+    best_teams.md generations.csv report.md report.html; do
     check "neatm report wrote $f" test -s "$tmp/report/$f"
 done
 check "report.html is self-contained: every image inlined, nothing fetched" python3 -c "
@@ -178,6 +178,34 @@ assert 'nan' not in text.lower(), text
 rows = [l for l in text.splitlines() if l.rstrip().endswith('| n too small |')]
 assert len(rows) == 2, text   # the single run's average and maximum
 "
+check "best teams: each run's best, its generation, body and CPU hours, from its files" python3 -c "
+import csv, json
+text = open('$tmp/report/best_teams.md').read()
+assert text.strip() in open('$tmp/report/report.md').read()
+names = {'neatm': 'NEAT-M', 'neat': 'NEAT'}
+for d in ('env1', 'env3', 'single'):
+    s = json.load(open('$tmp/' + d + '/summary.json'))
+    threads = int(s['threads']) if int(s['threads']) > 0 else 1
+    block = text.split('\\x60$tmp/' + d + '\\x60')[1].split('### ')[0]
+    rows = [[c.strip() for c in l.split('|')[1:-1]] for l in block.splitlines() if l.startswith('| NEAT')]
+    total = 0.0
+    for r in s['records']:
+        g = list(csv.DictReader(open('$tmp/%s/%s/run-%02d/generations.csv' % (d, r['method'], r['run']))))
+        hours = sum(float(x['generation_seconds']) for x in g) * threads / 3600
+        total += hours
+        want = [names[r['method']], str(r['run']), '%.3f' % r['best_fitness'],
+                '%g%%' % r['best_task_performance'], str(r['best_generation'])]
+        row = [x for x in rows if x[:2] == want[:2]]
+        assert len(row) == 1 and row[0][:5] == want, (row, want)
+        assert row[0][6] == str(r['champion']['hidden_nodes']) and row[0][8] == '%.2f' % hours, row
+        n_ir = sum(x['type'] == 'ir' for x in r['champion']['sensors'])
+        assert (n_ir == 0) == ('IR (' not in row[0][5]) and ('%d IR (' % n_ir in row[0][5] or n_ir == 0), row
+    assert 'Cost: %.1f core-hours for its %d finished runs.' % (total, len(s['records'])) in block, block
+    assert 'fittest NEAT-M team' not in block   # not at the paper's scale
+"
+check "best teams at the paper's scale: the paper's fittest team beside ours" bash -c "
+    python3 '$src/analysis/best_teams.py' '$tmp/env1-scaled' --out '$tmp/bt-scaled' >/dev/null &&
+    grep -q '^The paper.s fittest NEAT-M team of environment 1: 3 IR and 3 ultrasonic .*; 65% at generation 135. Ours: run [0-9]' '$tmp/bt-scaled/best_teams.md'"
 check "the figures show what the issue asks" python3 "$src/tests/analysis_figures.py" "$src" \
     "$tmp/env1" "$tmp/env3" "$tmp/single" "$tmp/report"
 
