@@ -56,8 +56,8 @@ int morph_type_in_use(const neatm_morph_def *m, int type)
     if (type >= SENSOR_TYPE_COUNT)
         return 0;
     if (m->mode == NEATM_MORPH_FIXED) {
-        for (int s = 0; s < m->n_fixed; s++)
-            if ((int)m->fixed[s].type == type)
+        for (int s = 0; s < m->fixed.n_sensors; s++)
+            if ((int)m->fixed.sensors[s].type == type)
                 return 1;
         return 0;
     }
@@ -106,16 +106,16 @@ void morph_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
         return;
     /* Input node 1 is the ground sensor; the cone sensors drive inputs 2, 3, ... */
     if (m->mode == NEATM_MORPH_FIXED) {
-        for (int s = 0; s < m->n_fixed; s++) {
+        for (int s = 0; s < m->fixed.n_sensors; s++) {
             neatm_sensor_gene *sg = &g->sensors[g->n_sensors++];
             sg->id = s;
-            sg->type = m->fixed[s].type;
-            sg->bearing = m->fixed[s].bearing;
-            sg->orientation = m->fixed[s].orientation;
+            sg->type = m->fixed.sensors[s].type;
+            sg->bearing = m->fixed.sensors[s].bearing;
+            sg->orientation = m->fixed.sensors[s].orientation;
             sg->node = 2 + s;
         }
-        memcpy(g->fov, m->fixed_fov, sizeof g->fov);
-        memcpy(g->range, m->fixed_range, sizeof g->range);
+        memcpy(g->fov, m->fixed.fov, sizeof g->fov);
+        memcpy(g->range, m->fixed.range, sizeof g->range);
         return;
     }
     /* Sensors, then FOV and range, of the types in use only (a type the spec does not use
@@ -145,7 +145,7 @@ int morph_start_inputs(const neatm_morph_def *m)
     if (m->mode == NEATM_MORPH_NONE)
         return 0;
     if (m->mode == NEATM_MORPH_FIXED)
-        return 1 + m->n_fixed;
+        return 1 + m->fixed.n_sensors;
     int n = 1;
     for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
         n += m->start_sensors[t];
@@ -473,18 +473,20 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
     if (m->mode == NEATM_MORPH_NONE)
         return 0;
     if (m->mode == NEATM_MORPH_FIXED) {
-        if (m->n_fixed < 1 || m->n_fixed > NEATM_MAX_SENSOR_GENES)
+        if (m->fixed.n_sensors < 1 || m->fixed.n_sensors > NEATM_MAX_SENSORS)
             return neatm_error(err, err_size, "a fixed body needs 1 to %d sensors",
-                               NEATM_MAX_SENSOR_GENES);
-        for (int s = 0; s < m->n_fixed; s++)
-            if ((int)m->fixed[s].type < 0 || (int)m->fixed[s].type >= SENSOR_TYPE_COUNT ||
-                !isfinite(m->fixed[s].bearing) || !isfinite(m->fixed[s].orientation))
+                               NEATM_MAX_SENSORS);
+        for (int s = 0; s < m->fixed.n_sensors; s++)
+            if ((int)m->fixed.sensors[s].type < 0 ||
+                (int)m->fixed.sensors[s].type >= SENSOR_TYPE_COUNT ||
+                !isfinite(m->fixed.sensors[s].bearing) ||
+                !isfinite(m->fixed.sensors[s].orientation))
                 return neatm_error(err, err_size, "fixed sensor %d: unknown type or angles "
                                                   "that are not finite", s);
         for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
             if (morph_type_in_use(m, t) &&
-                (!(m->fixed_fov[t] > 0.0 && m->fixed_fov[t] <= M_PI + 1e-9) ||
-                 !(m->fixed_range[t] > 0.0 && m->fixed_range[t] <= 1.0)))
+                (!(m->fixed.fov[t] > 0.0 && m->fixed.fov[t] <= M_PI + 1e-9) ||
+                 !(m->fixed.range[t] > 0.0 && m->fixed.range[t] <= 1.0)))
                 return neatm_error(err, err_size, "a fixed body's FOV must lie in (0, pi] and "
                                                   "its range in (0, 1]");
         return 0;

@@ -477,16 +477,7 @@ static void gathering_check(const void *params_, neatm_spec_problem_fn problem, 
 void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body)
 {
     m->mode = NEATM_MORPH_FIXED;
-    m->n_fixed = body->n_sensors;
-    for (int s = 0; s < body->n_sensors; s++) {
-        m->fixed[s].type = body->sensors[s].type;
-        m->fixed[s].bearing = body->sensors[s].bearing;
-        m->fixed[s].orientation = body->sensors[s].orientation;
-    }
-    for (int t = 0; t < neatm_sensor_type_count(); t++) {
-        m->fixed_fov[t] = body->fov[t];
-        m->fixed_range[t] = body->range[t];
-    }
+    m->fixed = *body;
 }
 
 neatm_morphology neatm_fixed_morphology(const neatm_fixed_body *body)

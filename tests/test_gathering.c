@@ -144,8 +144,8 @@ START_TEST(methods_get_their_bodies)
     /* fixed_body.ir_at_180 gives the 7-input body of the earlier reading. */
     neatm_gathering_edit(&spec)->fixed_body.ir_at_180 = 1;
     neatm_neat_def seven = neatm_experiment_def(&spec, NEATM_METHOD_NEAT);
-    ck_assert_int_eq(seven.morph.n_fixed, 6);
-    ck_assert(seven.morph.fixed[5].bearing == M_PI && seven.morph.fixed[5].type == NEATM_SENSOR_IR);
+    ck_assert_int_eq(seven.morph.fixed.n_sensors, 6);
+    ck_assert(seven.morph.fixed.sensors[5].bearing == M_PI && seven.morph.fixed.sensors[5].type == NEATM_SENSOR_IR);
     neatm_population_destroy(p1);
     neatm_population_destroy(p2);
 }

@@ -1011,7 +1011,7 @@ static const char *break_def(neatm_neat_def *def, int how)
         def->morph.max_sensors = NEATM_MAX_SENSOR_GENES + 1;
         return "start sensors";
     case 12: def->morph.mode = NEATM_MORPH_EVOLVE; def->morph.add_ir = -0.1; return "add_ir";
-    case 13: def->morph.mode = NEATM_MORPH_FIXED; def->morph.n_fixed = 0; return "fixed body";
+    case 13: def->morph.mode = NEATM_MORPH_FIXED; def->morph.fixed.n_sensors = 0; return "fixed body";
     case 14: def->variation = (neatm_variation)7; return "variation";
     case 15: def->weight_mutation_scope = (neatm_weight_scope)2; return "weight_mutation_scope";
     case 16: def->rate_add_node = -0.5; return "rate_add_node";

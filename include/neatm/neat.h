@@ -5,6 +5,7 @@
 
 #include "neatm/export.h"
 
+#include "neatm/body.h"
 #include "neatm/genome.h"
 #include "neatm/network.h"
 #include "neatm/rng.h"
@@ -47,7 +48,7 @@ typedef enum neatm_remove_sensor {
 
 typedef enum neatm_morph_mode {
     NEATM_MORPH_NONE = 0,     /* no sensor genes (XOR, your own tasks) */
-    NEATM_MORPH_FIXED = 1,    /* sensor genes copied from `fixed`, never mutated (NEAT) */
+    NEATM_MORPH_FIXED = 1,    /* sensor genes copied from the body `fixed`, never mutated (NEAT) */
     NEATM_MORPH_EVOLVE = 2    /* sensor genes evolve (NEAT-M, paper section II) */
 } neatm_morph_mode;
 
@@ -77,9 +78,7 @@ typedef struct neatm_morph_def {
     /* One-operator variation: the body's operators' rates (beside the network's, in the
      * NEAT def), normalised with them by their sum. */
     double rate_position, rate_fov_range, rate_number;
-    int n_fixed;                 /* FIXED mode: the body, the simulator's sensors */
-    neatm_sensor fixed[NEATM_MAX_SENSOR_GENES];
-    double fixed_fov[NEATM_MAX_SENSOR_TYPES], fixed_range[NEATM_MAX_SENSOR_TYPES];
+    neatm_morphology fixed;      /* FIXED mode: the body, the simulator's own struct */
 } neatm_morph_def;
 
 /* Everything NEAT needs to know; make one with neatm_default_neat_def(). */

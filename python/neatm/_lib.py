@@ -25,8 +25,13 @@ class Dist(ctypes.Structure):
     _fields_ = [("kind", c_int), ("a", c_double), ("b", c_double)]
 
 
-class FixedSensor(ctypes.Structure):
+class Sensor(ctypes.Structure):
     _fields_ = [("type", c_int), ("bearing", c_double), ("orientation", c_double)]
+
+
+class Morphology(ctypes.Structure):
+    _fields_ = [("n_sensors", c_int), ("sensors", Sensor * MAX_SENSORS),
+                ("fov", c_double * MAX_SENSOR_TYPES), ("range", c_double * MAX_SENSOR_TYPES)]
 
 
 class MorphDef(ctypes.Structure):
@@ -45,8 +50,7 @@ class MorphDef(ctypes.Structure):
         ("c4", c_double), ("c5", c_double), ("c6", c_double), ("c7", c_double),
         ("remove_sensor", c_int), ("new_sensor_linked", c_int),
         ("rate_position", c_double), ("rate_fov_range", c_double), ("rate_number", c_double),
-        ("n_fixed", c_int), ("fixed", FixedSensor * MAX_SENSOR_GENES),
-        ("fixed_fov", c_double * MAX_SENSOR_TYPES), ("fixed_range", c_double * MAX_SENSOR_TYPES),
+        ("fixed", Morphology),
     ]
 
 
@@ -205,15 +209,6 @@ class Trial(ctypes.Structure):
 EVALUATE_INTO_FN = ctypes.CFUNCTYPE(None, ctypes.c_void_p, P(Network), P(Genome), P(Trial),
                                     P(Eval))
 CONTROLLER_FN = ctypes.CFUNCTYPE(None, ctypes.c_void_p, c_int, P(c_double), c_int, P(c_double))
-
-
-class Sensor(ctypes.Structure):
-    _fields_ = [("type", c_int), ("bearing", c_double), ("orientation", c_double)]
-
-
-class Morphology(ctypes.Structure):
-    _fields_ = [("n_sensors", c_int), ("sensors", Sensor * MAX_SENSORS),
-                ("fov", c_double * MAX_SENSOR_TYPES), ("range", c_double * MAX_SENSOR_TYPES)]
 
 
 class RobotState(ctypes.Structure):
