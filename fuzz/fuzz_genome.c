@@ -80,13 +80,13 @@ static void activates(const neatm_genome *g)
 
     /* The simulator gives a controller one value per cone sensor, then the ground sensor. */
     char why[256];
-    if (g->n_sensors > 0 && neatm_replay_check(NULL, g, why, sizeof why) == 0) {
-        if (n_in != g->n_sensors + 1)
-            broken("a body of %d sensors drives %d inputs", g->n_sensors, n_in);
+    if (g->body.n_sensors > 0 && neatm_replay_check(NULL, g, why, sizeof why) == 0) {
+        if (n_in != g->body.n_sensors + 1)
+            broken("a body of %d sensors drives %d inputs", g->body.n_sensors, n_in);
         gathering_team team;
         team.net = net;
-        double *sensors = exactly(g->n_sensors + 1, 0.3), *motors = exactly(2, 0.5);
-        gathering_controller(&team, 0, sensors, g->n_sensors + 1, motors);
+        double *sensors = exactly(g->body.n_sensors + 1, 0.3), *motors = exactly(2, 0.5);
+        gathering_controller(&team, 0, sensors, g->body.n_sensors + 1, motors);
         free(sensors);
         free(motors);
     }

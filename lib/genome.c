@@ -29,7 +29,7 @@ void neatm_genome_clear(neatm_genome *g)
 {
     g->n_nodes = 0;
     g->n_conns = 0;
-    g->n_sensors = 0;
+    g->body.n_sensors = 0;
     g->fitness = 0.0;
     g->score = 0.0;
     g->solved = 0;
@@ -85,10 +85,9 @@ void neatm_genome_copy(neatm_genome *dst, const neatm_genome *src)
         memcpy(dst->enabled, src->enabled, nc * sizeof *src->enabled);
         memcpy(dst->frozen, src->frozen, nc * sizeof *src->frozen);
     }
-    dst->n_sensors = src->n_sensors;
-    memcpy(dst->sensors, src->sensors, (size_t)src->n_sensors * sizeof *src->sensors);
-    memcpy(dst->fov, src->fov, sizeof dst->fov);
-    memcpy(dst->range, src->range, sizeof dst->range);
+    dst->body = src->body;
+    memcpy(dst->sensor_genes, src->sensor_genes,
+           (size_t)src->body.n_sensors * sizeof *src->sensor_genes);
     dst->fitness = src->fitness;
     memcpy(dst->values, src->values, sizeof dst->values);
     dst->score = src->score;
@@ -305,52 +304,53 @@ static int check_acyclic(const neatm_genome *g, char *err, size_t err_size)
 
 static int check_sensor(const neatm_genome *g, int s, int ground, char *err, size_t err_size)
 {
-    const neatm_sensor_gene *sg = &g->sensors[s];
-    if (!neatm_sensor_types(sg->type))
+    const neatm_sensor *sensor = &g->body.sensors[s];
+    const neatm_sensor_gene *sg = &g->sensor_genes[s];
+    if (!neatm_sensor_types((int)sensor->type))
         return neatm_error(err, err_size, "sensor %d is of an unknown type (%d; this build has "
-                                          "%d)", s, sg->type, neatm_sensor_type_count());
+                                          "%d)", s, (int)sensor->type, neatm_sensor_type_count());
     if (sg->id < 0)
         return neatm_error(err, err_size, "sensor %d has a negative id", s);
-    if (!(fabs(sg->bearing) <= M_PI + ANGLE_SLACK) ||
-        !(fabs(sg->orientation) <= M_PI / 2 + ANGLE_SLACK))
+    if (!(fabs(sensor->bearing) <= M_PI + ANGLE_SLACK) ||
+        !(fabs(sensor->orientation) <= M_PI / 2 + ANGLE_SLACK))
         return neatm_error(err, err_size, "sensor %d: bearing must lie in [-pi, pi] and "
                                           "orientation in [-pi/2, pi/2]", s);
     int k = neatm_genome_find_node(g, sg->node);
     if (k < 0 || g->node_kind[k] != NEATM_NODE_INPUT || k == ground)
         return neatm_error(err, err_size, "sensor %d must drive an input node other than the "
                                           "ground sensor's", s);
-    if (s > 0 && g->sensors[s - 1].node >= sg->node)
+    if (s > 0 && g->sensor_genes[s - 1].node >= sg->node)
         return neatm_error(err, err_size, "sensors must be listed by increasing node");
     return 0;
 }
 
 static int check_sensors(const neatm_genome *g, char *err, size_t err_size)
 {
-    if (g->n_sensors < 0 || g->n_sensors > NEATM_MAX_SENSOR_GENES)
-        return neatm_error(err, err_size, "%d sensors: at most %d", g->n_sensors,
+    if (g->body.n_sensors < 0 || g->body.n_sensors > NEATM_MAX_SENSOR_GENES)
+        return neatm_error(err, err_size, "%d sensors: at most %d", g->body.n_sensors,
                            NEATM_MAX_SENSOR_GENES);
-    if (g->n_sensors == 0)
+    if (g->body.n_sensors == 0)
         return 0;
     int ground = 0;
     while (g->node_kind[ground] != NEATM_NODE_INPUT && ground + 1 < g->n_nodes)
         ground++;
-    for (int s = 0; s < g->n_sensors; s++)
+    for (int s = 0; s < g->body.n_sensors; s++)
         if (check_sensor(g, s, ground, err, err_size))
             return -1;
     int inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
-    if (inputs != g->n_sensors + 1)
+    if (inputs != g->body.n_sensors + 1)
         return neatm_error(err, err_size, "a body of %d sensors needs %d inputs (the ground "
                                           "sensor, then one per sensor), not %d",
-                           g->n_sensors, g->n_sensors + 1, inputs);
+                           g->body.n_sensors, g->body.n_sensors + 1, inputs);
     /* A type some sensor has, or whose FOV or range was drawn; a type the genome's run never
      * used has neither (0, 0). */
     int used[NEATM_MAX_SENSOR_TYPES] = {0};
-    for (int s = 0; s < g->n_sensors; s++)
-        used[g->sensors[s].type] = 1;
+    for (int s = 0; s < g->body.n_sensors; s++)
+        used[g->body.sensors[s].type] = 1;
     for (int t = 0; t < neatm_sensor_type_count(); t++)
-        if ((used[t] || g->fov[t] != 0.0 || g->range[t] != 0.0) &&
-            !(g->fov[t] > 0.0 && g->fov[t] <= M_PI + ANGLE_SLACK && g->range[t] > 0.0 &&
-              g->range[t] <= 1.0))
+        if ((used[t] || g->body.fov[t] != 0.0 || g->body.range[t] != 0.0) &&
+            !(g->body.fov[t] > 0.0 && g->body.fov[t] <= M_PI + ANGLE_SLACK &&
+              g->body.range[t] > 0.0 && g->body.range[t] <= 1.0))
             return neatm_error(err, err_size, "%s FOV must lie in (0, pi] and range in (0, 1]",
                                neatm_sensor_types(t)->label);
     return 0;

@@ -101,21 +101,16 @@ static double rim_distance(double a, double b)
 void morph_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
 {
     const neatm_morph_def *m = &def->morph;
-    g->n_sensors = 0;
+    g->body.n_sensors = 0;
     if (m->mode == NEATM_MORPH_NONE)
         return;
     /* Input node 1 is the ground sensor; the cone sensors drive inputs 2, 3, ... */
     if (m->mode == NEATM_MORPH_FIXED) {
+        g->body = m->fixed;
         for (int s = 0; s < m->fixed.n_sensors; s++) {
-            neatm_sensor_gene *sg = &g->sensors[g->n_sensors++];
-            sg->id = s;
-            sg->type = m->fixed.sensors[s].type;
-            sg->bearing = m->fixed.sensors[s].bearing;
-            sg->orientation = m->fixed.sensors[s].orientation;
-            sg->node = 2 + s;
+            g->sensor_genes[s].id = s;
+            g->sensor_genes[s].node = 2 + s;
         }
-        memcpy(g->fov, m->fixed.fov, sizeof g->fov);
-        memcpy(g->range, m->fixed.range, sizeof g->range);
         return;
     }
     /* Sensors, then FOV and range, of the types in use only (a type the spec does not use
@@ -124,19 +119,20 @@ void morph_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g)
     for (int k = 0; k < n_types; k++) {
         int type = types[k];
         for (int k = 0; k < m->start_sensors[type]; k++) {
-            neatm_sensor_gene *sg = &g->sensors[g->n_sensors++];
+            neatm_sensor *sensor = &g->body.sensors[g->body.n_sensors];
+            neatm_sensor_gene *sg = &g->sensor_genes[g->body.n_sensors++];
             sg->id = id;
-            sg->type = type;
-            sg->bearing = random_in(rng, -M_PI, M_PI);
-            sg->orientation = random_in(rng, -M_PI / 2, M_PI / 2);
+            sensor->type = (neatm_sensor_type)type;
+            sensor->bearing = random_in(rng, -M_PI, M_PI);
+            sensor->orientation = random_in(rng, -M_PI / 2, M_PI / 2);
             sg->node = 2 + id;
             id++;
         }
     }
     for (int k = 0; k < n_types; k++) {
         int type = types[k];
-        g->fov[type] = random_in(rng, m->fov_min, m->fov_max);
-        g->range[type] = random_in(rng, m->range_min, m->range_max);
+        g->body.fov[type] = random_in(rng, m->fov_min, m->fov_max);
+        g->body.range[type] = random_in(rng, m->range_min, m->range_max);
     }
 }
 
@@ -154,14 +150,14 @@ int morph_start_inputs(const neatm_morph_def *m)
 
 int morph_mutate_position(const neatm_morph_def *m, neatm_rng *rng, neatm_genome *g)
 {
-    if (g->n_sensors == 0)
+    if (g->body.n_sensors == 0)
         return 0;
-    neatm_sensor_gene *sg = &g->sensors[neatm_rng_below(rng, (uint32_t)g->n_sensors)];
+    neatm_sensor *sensor = &g->body.sensors[neatm_rng_below(rng, (uint32_t)g->body.n_sensors)];
     double delta = neatm_dist_sample(&m->position_dist, rng);
     if (neatm_rng_chance(rng, 0.5))
-        sg->bearing = morph_wrap_bearing(sg->bearing + delta);
+        sensor->bearing = morph_wrap_bearing(sensor->bearing + delta);
     else
-        sg->orientation = clamp(sg->orientation + delta, -M_PI / 2, M_PI / 2);
+        sensor->orientation = clamp(sensor->orientation + delta, -M_PI / 2, M_PI / 2);
     return 1;
 }
 
@@ -171,21 +167,21 @@ int morph_mutate_positions(const neatm_morph_def *m, neatm_rng *rng, neatm_genom
      * bearings or all their orientations, each by its own draw. */
     int count = neatm_rng_chance(rng, 0.5) ? 2 : 1;
     int bearing = neatm_rng_chance(rng, 0.5);
-    if (count > g->n_sensors)
-        count = g->n_sensors;
+    if (count > g->body.n_sensors)
+        count = g->body.n_sensors;
     int first = -1;
     for (int k = 0; k < count; k++) {
         int s;
         do
-            s = (int)neatm_rng_below(rng, (uint32_t)g->n_sensors);
+            s = (int)neatm_rng_below(rng, (uint32_t)g->body.n_sensors);
         while (s == first);
         first = s;
-        neatm_sensor_gene *sg = &g->sensors[s];
+        neatm_sensor *sensor = &g->body.sensors[s];
         double delta = neatm_dist_sample(&m->position_dist, rng);
         if (bearing)
-            sg->bearing = morph_wrap_bearing(sg->bearing + delta);
+            sensor->bearing = morph_wrap_bearing(sensor->bearing + delta);
         else
-            sg->orientation = clamp(sg->orientation + delta, -M_PI / 2, M_PI / 2);
+            sensor->orientation = clamp(sensor->orientation + delta, -M_PI / 2, M_PI / 2);
     }
     return count > 0;
 }
@@ -199,9 +195,9 @@ int morph_mutate_fov_range(const neatm_morph_def *m, neatm_rng *rng, neatm_genom
                                   : (int)neatm_rng_below(rng, (uint32_t)n_types)];
     double delta = neatm_dist_sample(&m->fov_range_dist, rng);
     if (neatm_rng_chance(rng, 0.5))
-        g->fov[type] = clamp(g->fov[type] + delta, m->fov_min, m->fov_max);
+        g->body.fov[type] = clamp(g->body.fov[type] + delta, m->fov_min, m->fov_max);
     else
-        g->range[type] = clamp(g->range[type] + delta, m->range_min, m->range_max);
+        g->body.range[type] = clamp(g->body.range[type] + delta, m->range_min, m->range_max);
     return 1;
 }
 
@@ -211,8 +207,8 @@ static double free_bearing(const neatm_morph_def *m, neatm_rng *rng, const neatm
     for (int attempt = 0; attempt < 64; attempt++) {
         double b = random_in(rng, -M_PI, M_PI);
         int ok = 1;
-        for (int s = 0; s < g->n_sensors && ok; s++)
-            ok = rim_distance(b, g->sensors[s].bearing) >= m->min_spacing;
+        for (int s = 0; s < g->body.n_sensors && ok; s++)
+            ok = rim_distance(b, g->body.sensors[s].bearing) >= m->min_spacing;
         if (ok)
             return b;
     }
@@ -260,7 +256,7 @@ int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng 
                      neatm_genome *g)
 {
     const neatm_morph_def *m = &def->morph;
-    if (g->n_sensors >= m->max_sensors || g->n_sensors >= NEATM_MAX_SENSOR_GENES ||
+    if (g->body.n_sensors >= m->max_sensors || g->body.n_sensors >= NEATM_MAX_SENSOR_GENES ||
         t->next_node == INT_MAX || t->next_ext_gene == INT_MAX) /* ids used up: see mutation.c */
         return 0;
     int type = new_sensor_type(m, rng);
@@ -269,11 +265,13 @@ int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng 
         return 0;
     int node = t->next_node++;
     neatm_genome_add_node(g, node, NEATM_NODE_INPUT);
-    neatm_sensor_gene *sg = &g->sensors[g->n_sensors++]; /* the newest node: last in order */
+    /* The newest node: last in order. */
+    neatm_sensor *sensor = &g->body.sensors[g->body.n_sensors];
+    neatm_sensor_gene *sg = &g->sensor_genes[g->body.n_sensors++];
     sg->id = t->next_ext_gene++;
-    sg->type = type;
-    sg->bearing = bearing;
-    sg->orientation = random_in(rng, -M_PI / 2, M_PI / 2);
+    sensor->type = (neatm_sensor_type)type;
+    sensor->bearing = bearing;
+    sensor->orientation = random_in(rng, -M_PI / 2, M_PI / 2);
     sg->node = node;
     /* Sparse, small links, so that the new sense changes behaviour without breaking it. */
     int links = 0;
@@ -292,17 +290,18 @@ int morph_add_sensor(const neatm_neat_def *def, neatm_innovations *t, neatm_rng 
 
 static void remove_sensor_at(neatm_genome *g, int s)
 {
-    neatm_genome_remove_node(g, g->sensors[s].node);
-    memmove(&g->sensors[s], &g->sensors[s + 1],
-            (size_t)(g->n_sensors - s - 1) * sizeof g->sensors[0]);
-    g->n_sensors--;
+    neatm_genome_remove_node(g, g->sensor_genes[s].node);
+    size_t after = (size_t)(g->body.n_sensors - s - 1);
+    memmove(&g->body.sensors[s], &g->body.sensors[s + 1], after * sizeof g->body.sensors[0]);
+    memmove(&g->sensor_genes[s], &g->sensor_genes[s + 1], after * sizeof g->sensor_genes[0]);
+    g->body.n_sensors--;
 }
 
 int morph_remove_sensor(neatm_rng *rng, neatm_genome *g)
 {
-    if (g->n_sensors <= 1)
+    if (g->body.n_sensors <= 1)
         return 0; /* never fewer than one evolvable sensor */
-    remove_sensor_at(g, (int)neatm_rng_below(rng, (uint32_t)g->n_sensors));
+    remove_sensor_at(g, (int)neatm_rng_below(rng, (uint32_t)g->body.n_sensors));
     return 1;
 }
 
@@ -312,10 +311,10 @@ int morph_remove_sensor(neatm_rng *rng, neatm_genome *g)
 static void morph_node_unlinked(const neatm_neat_def *def, neatm_genome *g, int node)
 {
     if (def->morph.mode != NEATM_MORPH_EVOLVE ||
-        def->morph.remove_sensor != NEATM_REMOVE_SENSOR_UNLINKED || g->n_sensors <= 1)
+        def->morph.remove_sensor != NEATM_REMOVE_SENSOR_UNLINKED || g->body.n_sensors <= 1)
         return;
-    for (int s = 0; s < g->n_sensors; s++) {
-        if (g->sensors[s].node == node) {
+    for (int s = 0; s < g->body.n_sensors; s++) {
+        if (g->sensor_genes[s].node == node) {
             remove_sensor_at(g, s);
             return;
         }
@@ -379,15 +378,15 @@ double morph_distance(const neatm_morph_def *m, const neatm_genome *a, const nea
     double sb = 0, so = 0, sr = 0, sf = 0;
     int matched = 0;
     double range_span = m->range_max - m->range_min, fov_span = m->fov_max - m->fov_min;
-    for (int i = 0; i < a->n_sensors; i++) {
-        for (int j = 0; j < b->n_sensors; j++) {
-            if (a->sensors[i].id != b->sensors[j].id)
+    for (int i = 0; i < a->body.n_sensors; i++) {
+        for (int j = 0; j < b->body.n_sensors; j++) {
+            if (a->sensor_genes[i].id != b->sensor_genes[j].id)
                 continue;
-            int type = a->sensors[i].type;
-            sb += rim_distance(a->sensors[i].bearing, b->sensors[j].bearing) / M_PI;
-            so += fabs(a->sensors[i].orientation - b->sensors[j].orientation) / M_PI;
-            sr += range_span > 0 ? fabs(a->range[type] - b->range[type]) / range_span : 0.0;
-            sf += fov_span > 0 ? fabs(a->fov[type] - b->fov[type]) / fov_span : 0.0;
+            int type = a->body.sensors[i].type;
+            sb += rim_distance(a->body.sensors[i].bearing, b->body.sensors[j].bearing) / M_PI;
+            so += fabs(a->body.sensors[i].orientation - b->body.sensors[j].orientation) / M_PI;
+            sr += range_span > 0 ? fabs(a->body.range[type] - b->body.range[type]) / range_span : 0.0;
+            sf += fov_span > 0 ? fabs(a->body.fov[type] - b->body.fov[type]) / fov_span : 0.0;
             matched++;
         }
     }
@@ -436,33 +435,33 @@ void morph_generation_values(const neatm_population *pop, const int *types, int 
     double sensors[NEATM_MAX_SENSOR_TYPES] = {0};
     for (int i = 0; i < n; i++) {
         const neatm_genome *g = neatm_population_genome(pop, i);
-        for (int s = 0; s < g->n_sensors; s++)
-            sensors[g->sensors[s].type] += 1.0;
+        for (int s = 0; s < g->body.n_sensors; s++)
+            sensors[g->body.sensors[s].type] += 1.0;
     }
     const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));
     for (int k = 0; k < 4 * n_types; k++) {
         int type, format;
         column_at(k, &type, &format);
         int t = types[type], in_best = 0;
-        for (int s = 0; s < best->n_sensors; s++)
-            in_best += best->sensors[s].type == t;
+        for (int s = 0; s < best->body.n_sensors; s++)
+            in_best += (int)best->body.sensors[s].type == t;
         values[k] = format == 0   ? in_best
                     : format == 1 ? sensors[t] / n
-                    : !best->n_sensors ? 0.0
-                    : format == 2 ? best->fov[t]
-                                  : best->range[t];
+                    : !best->body.n_sensors ? 0.0
+                    : format == 2 ? best->body.fov[t]
+                                  : best->body.range[t];
     }
 }
 
 void morph_champion_json(const neatm_genome *g, FILE *out)
 {
     fprintf(out, ", \"sensors\": [");
-    for (int s = 0; s < g->n_sensors; s++) {
-        const neatm_sensor_gene *sg = &g->sensors[s];
+    for (int s = 0; s < g->body.n_sensors; s++) {
+        const neatm_sensor *sensor = &g->body.sensors[s];
         fprintf(out, "%s{\"type\": \"%s\", \"bearing\": %.6g, \"orientation\": %.6g, "
                      "\"fov\": %.6g, \"range\": %.6g}",
-                s ? ", " : "", neatm_sensor_types(sg->type)->name, sg->bearing, sg->orientation,
-                g->fov[sg->type], g->range[sg->type]);
+                s ? ", " : "", neatm_sensor_types((int)sensor->type)->name, sensor->bearing,
+                sensor->orientation, g->body.fov[sensor->type], g->body.range[sensor->type]);
     }
     fprintf(out, "]");
 }
@@ -562,7 +561,7 @@ static int morph_fits(const neatm_neat_def *def, const neatm_genome *g, char *er
                       size_t err_size)
 {
     int has_body = morph_active(def);
-    if (has_body == (g->n_sensors > 0))
+    if (has_body == (g->body.n_sensors > 0))
         return 0;
     snprintf(err, err_size, has_body ? "it has no body, the spec's genomes have one"
                                      : "it has a body, the spec's genomes have none");
@@ -571,8 +570,8 @@ static int morph_fits(const neatm_neat_def *def, const neatm_genome *g, char *er
 
 static int morph_below_counters(const neatm_genome *g, const neatm_innovations *t)
 {
-    for (int s = 0; s < g->n_sensors; s++)
-        if (g->sensors[s].id >= t->next_ext_gene)
+    for (int s = 0; s < g->body.n_sensors; s++)
+        if (g->sensor_genes[s].id >= t->next_ext_gene)
             return 0;
     return 1;
 }

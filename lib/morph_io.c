@@ -25,10 +25,10 @@ static const char *type_list(char *list, size_t size)
 /* Does the genome hold anything of type t: a sensor, or a FOV or range once drawn? */
 static int type_present(const neatm_genome *g, int t)
 {
-    for (int s = 0; s < g->n_sensors; s++)
-        if (g->sensors[s].type == t)
+    for (int s = 0; s < g->body.n_sensors; s++)
+        if ((int)g->body.sensors[s].type == t)
             return 1;
-    return g->fov[t] != 0.0 || g->range[t] != 0.0;
+    return g->body.fov[t] != 0.0 || g->body.range[t] != 0.0;
 }
 
 int morph_oldest_version(const neatm_genome *g)
@@ -41,15 +41,16 @@ int morph_oldest_version(const neatm_genome *g)
 
 static void write_v1(const neatm_genome *g, FILE *out)
 {
-    fprintf(out, "sensors %d", g->n_sensors);
+    fprintf(out, "sensors %d", g->body.n_sensors);
     for (int t = 0; t < NEATM_PAPER_SENSOR_TYPES; t++)
-        fprintf(out, " %a", g->fov[t]);
+        fprintf(out, " %a", g->body.fov[t]);
     for (int t = 0; t < NEATM_PAPER_SENSOR_TYPES; t++)
-        fprintf(out, " %a", g->range[t]);
+        fprintf(out, " %a", g->body.range[t]);
     fprintf(out, "\n");
-    for (int i = 0; i < g->n_sensors; i++)
-        fprintf(out, "%d %s %a %a %d\n", g->sensors[i].id, sensor_rows[g->sensors[i].type]->name,
-                g->sensors[i].bearing, g->sensors[i].orientation, g->sensors[i].node);
+    for (int i = 0; i < g->body.n_sensors; i++)
+        fprintf(out, "%d %s %a %a %d\n", g->sensor_genes[i].id,
+                sensor_rows[g->body.sensors[i].type]->name, g->body.sensors[i].bearing,
+                g->body.sensors[i].orientation, g->sensor_genes[i].node);
 }
 
 static void write_v2(const neatm_genome *g, FILE *out)
@@ -57,15 +58,16 @@ static void write_v2(const neatm_genome *g, FILE *out)
     int n_types = 0;
     for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
         n_types += type_present(g, t);
-    fprintf(out, "body sensors=%d types=%d\n", g->n_sensors, n_types);
+    fprintf(out, "body sensors=%d types=%d\n", g->body.n_sensors, n_types);
     for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
         if (type_present(g, t))
-            fprintf(out, "type name=%s fov=%a range=%a\n", sensor_rows[t]->name, g->fov[t],
-                    g->range[t]);
-    for (int i = 0; i < g->n_sensors; i++) {
-        const neatm_sensor_gene *sg = &g->sensors[i];
-        fprintf(out, "sensor id=%d type=%s bearing=%a orientation=%a node=%d\n", sg->id,
-                sensor_rows[sg->type]->name, sg->bearing, sg->orientation, sg->node);
+            fprintf(out, "type name=%s fov=%a range=%a\n", sensor_rows[t]->name, g->body.fov[t],
+                    g->body.range[t]);
+    for (int i = 0; i < g->body.n_sensors; i++) {
+        const neatm_sensor *sensor = &g->body.sensors[i];
+        fprintf(out, "sensor id=%d type=%s bearing=%a orientation=%a node=%d\n",
+                g->sensor_genes[i].id, sensor_rows[sensor->type]->name, sensor->bearing,
+                sensor->orientation, g->sensor_genes[i].node);
     }
 }
 
@@ -85,7 +87,7 @@ static int check_gene(genome_reader *r, const neatm_genome *g, int i, long long 
     if (k < 0 || g->node_kind[k] != NEATM_NODE_INPUT)
         return genome_reader_fail(r, "a sensor must drive an input node (node %lld is not one)",
                                   node);
-    if (i > 0 && g->sensors[i - 1].node >= node)
+    if (i > 0 && g->sensor_genes[i - 1].node >= node)
         return genome_reader_fail(r, "sensors must be listed by increasing node");
     return 0;
 }
@@ -108,14 +110,14 @@ static int read_v1(genome_reader *r, neatm_genome *g, const char *line)
     p = (char *)line + 8;
     int ok = genome_parse_long(p, &end, 0, NEATM_MAX_SENSOR_GENES, &n) == 0;
     for (int t = 0; t < NEATM_PAPER_SENSOR_TYPES && ok; t++)
-        ok = genome_parse_double(end, &end, &g->fov[t]) == 0;
+        ok = genome_parse_double(end, &end, &g->body.fov[t]) == 0;
     for (int t = 0; t < NEATM_PAPER_SENSOR_TYPES && ok; t++)
-        ok = genome_parse_double(end, &end, &g->range[t]) == 0;
+        ok = genome_parse_double(end, &end, &g->body.range[t]) == 0;
     if (!ok || !genome_only_space(end))
         return genome_reader_fail(r, "expected 'sensors N FOV_IR FOV_US RANGE_IR RANGE_US' "
                                      "(N at most %d)", NEATM_MAX_SENSOR_GENES);
     for (long long i = 0; i < n; i++) {
-        neatm_sensor_gene *sg = &g->sensors[i];
+        neatm_sensor *sensor = &g->body.sensors[i];
         long long id, node;
         if (!(line = genome_reader_line(r)))
             return -1;
@@ -123,26 +125,27 @@ static int read_v1(genome_reader *r, neatm_genome *g, const char *line)
             return genome_reader_fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
         p = end + 1;
         size_t len = strcspn(p, " ");
-        sg->type = type_at(p, len);
+        int type = type_at(p, len);
         /* Format 1 holds the paper's two types alone: it has no FOV for any other. */
         char known[256];
-        if (sg->type < 0)
+        if (type < 0)
             return genome_reader_fail(r, "unknown sensor type '%.*s' (known: %s)", (int)len, p,
                                       type_list(known, sizeof known));
-        if (sg->type >= NEATM_PAPER_SENSOR_TYPES)
+        if (type >= NEATM_PAPER_SENSOR_TYPES)
             return genome_reader_fail(r, "sensor type '%.*s' in a format 1 genome, which holds "
                                          "ir and ultrasonic alone (a later type needs format 2)",
                                       (int)len, p);
+        sensor->type = (neatm_sensor_type)type;
         p += len;
-        if (genome_parse_double(p, &end, &sg->bearing) ||
-            genome_parse_double(end, &end, &sg->orientation) ||
+        if (genome_parse_double(p, &end, &sensor->bearing) ||
+            genome_parse_double(end, &end, &sensor->orientation) ||
             genome_parse_long(end, &end, 0, INT32_MAX, &node) || !genome_only_space(end))
             return genome_reader_fail(r, "expected 'ID TYPE BEARING ORIENTATION NODE'");
         if (check_gene(r, g, (int)i, node))
             return -1;
-        sg->id = (int)id;
-        sg->node = (int)node;
-        g->n_sensors = (int)i + 1;
+        g->sensor_genes[i].id = (int)id;
+        g->sensor_genes[i].node = (int)node;
+        g->body.n_sensors = (int)i + 1;
     }
     return 0;
 }
@@ -231,8 +234,9 @@ static int read_type_line(genome_reader *r, neatm_genome *g, int *seen)
     if (seen[t])
         return genome_reader_fail(r, "type '%s' given twice", sensor_rows[t]->name);
     seen[t] = 1;
-    return field_double(r, "fov", v[1], &g->fov[t]) ? -1
-                                                      : field_double(r, "range", v[2], &g->range[t]);
+    return field_double(r, "fov", v[1], &g->body.fov[t])
+               ? -1
+               : field_double(r, "range", v[2], &g->body.range[t]);
 }
 
 static int read_sensor_line(genome_reader *r, neatm_genome *g, int i, const int *seen)
@@ -240,23 +244,25 @@ static int read_sensor_line(genome_reader *r, neatm_genome *g, int i, const int 
     static const char *const keys[] = {"id", "type", "bearing", "orientation", "node"};
     const char *v[5], *line = genome_reader_line(r);
     long long id, node;
-    neatm_sensor_gene *sg = &g->sensors[i];
+    int type;
+    neatm_sensor *sensor = &g->body.sensors[i];
     if (!line || fields(r, line, "sensor", keys, 5, v) ||
-        field_long(r, "id", v[0], 0, INT32_MAX, &id) || (sg->type = field_type(r, v[1])) < 0 ||
-        field_double(r, "bearing", v[2], &sg->bearing) ||
-        field_double(r, "orientation", v[3], &sg->orientation) ||
+        field_long(r, "id", v[0], 0, INT32_MAX, &id) || (type = field_type(r, v[1])) < 0 ||
+        field_double(r, "bearing", v[2], &sensor->bearing) ||
+        field_double(r, "orientation", v[3], &sensor->orientation) ||
         field_long(r, "node", v[4], 0, INT32_MAX, &node))
         return -1;
+    sensor->type = (neatm_sensor_type)type;
     /* A type's FOV and range are its 'type' line's: without one the sensor has none. */
-    if (!seen[sg->type])
+    if (!seen[type])
         return genome_reader_fail(r, "sensor of type '%s', which has no 'type name=%s' line "
-                                     "(its FOV and range) above", sensor_rows[sg->type]->name,
-                                  sensor_rows[sg->type]->name);
+                                     "(its FOV and range) above", sensor_rows[type]->name,
+                                  sensor_rows[type]->name);
     if (check_gene(r, g, i, node))
         return -1;
-    sg->id = (int)id;
-    sg->node = (int)node;
-    g->n_sensors = i + 1;
+    g->sensor_genes[i].id = (int)id;
+    g->sensor_genes[i].node = (int)node;
+    g->body.n_sensors = i + 1;
     return 0;
 }
 

@@ -52,7 +52,7 @@ int neatm_export_c(const neatm_genome *g, double slope, const char *source, FILE
 {
     if (!g || !out)
         return neatm_error(err, err_size, "no genome or no file to export to");
-    if (g->n_sensors == 0)
+    if (g->body.n_sensors == 0)
         return neatm_error(err, err_size, "it has no body: export is for gathering genomes");
     if (neatm_genome_check(g, 0, 2, err, err_size))
         return -1;

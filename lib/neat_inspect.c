@@ -15,9 +15,9 @@ static const char *type_name(int type)
  * has it: a sensor, or a FOV and range drawn. */
 static int type_shown(const neatm_genome *g, int t)
 {
-    int has = t < NEATM_PAPER_SENSOR_TYPES || g->fov[t] != 0.0 || g->range[t] != 0.0;
-    for (int s = 0; s < g->n_sensors && !has; s++)
-        has = g->sensors[s].type == t;
+    int has = t < NEATM_PAPER_SENSOR_TYPES || g->body.fov[t] != 0.0 || g->body.range[t] != 0.0;
+    for (int s = 0; s < g->body.n_sensors && !has; s++)
+        has = (int)g->body.sensors[s].type == t;
     return has;
 }
 
@@ -39,7 +39,7 @@ int neatm_genome_describe(const neatm_genome *g, FILE *out)
             inputs, neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN),
             neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT), g->n_conns,
             neatm_genome_count_enabled(g));
-    if (g->n_sensors > 0) {
+    if (g->body.n_sensors > 0) {
         fprintf(out, "body: ");
         int shown[NEATM_MAX_SENSOR_TYPES], n_shown = 0;
         for (int t = 0; t < neatm_sensor_type_count(); t++)
@@ -47,14 +47,14 @@ int neatm_genome_describe(const neatm_genome *g, FILE *out)
                 shown[n_shown++] = t;
         for (int k = 0; k < n_shown; k++) {
             int n = 0;
-            for (int s = 0; s < g->n_sensors; s++)
-                n += g->sensors[s].type == shown[k];
+            for (int s = 0; s < g->body.n_sensors; s++)
+                n += (int)g->body.sensors[s].type == shown[k];
             fprintf(out, "%s%d %s", k == 0 ? "" : k + 1 < n_shown ? ", " : " and ", n,
                     type_name(shown[k]));
         }
         int unlinked = 0;
-        for (int s = 0; s < g->n_sensors; s++)
-            unlinked += enabled_links_from(g, g->sensors[s].node) == 0;
+        for (int s = 0; s < g->body.n_sensors; s++)
+            unlinked += enabled_links_from(g, g->sensor_genes[s].node) == 0;
         fprintf(out, " sensors, plus the ground sensor (node 1)");
         if (unlinked)
             fprintf(out, "; %d of them with no enabled link: the network ignores %s", unlinked,
@@ -62,14 +62,15 @@ int neatm_genome_describe(const neatm_genome *g, FILE *out)
         fprintf(out, "\n");
         for (int t = 0; t < neatm_sensor_type_count(); t++)
             if (type_shown(g, t))
-                fprintf(out, "  %s: FOV %.4g rad (%.1f deg), range %.4g\n", type_name(t), g->fov[t],
-                    g->fov[t] * 180 / M_PI, g->range[t]);
-        for (int s = 0; s < g->n_sensors; s++) {
-            const neatm_sensor_gene *sg = &g->sensors[s];
+                fprintf(out, "  %s: FOV %.4g rad (%.1f deg), range %.4g\n", type_name(t),
+                        g->body.fov[t], g->body.fov[t] * 180 / M_PI, g->body.range[t]);
+        for (int s = 0; s < g->body.n_sensors; s++) {
+            const neatm_sensor *sensor = &g->body.sensors[s];
+            const neatm_sensor_gene *sg = &g->sensor_genes[s];
             fprintf(out, "  sensor %d (gene %d, node %d): %s at bearing %.4g rad (%.1f deg), "
                          "facing %.4g rad from the normal%s\n",
-                    s + 1, sg->id, sg->node, type_name(sg->type), sg->bearing,
-                    sg->bearing * 180 / M_PI, sg->orientation,
+                    s + 1, sg->id, sg->node, type_name((int)sensor->type), sensor->bearing,
+                    sensor->bearing * 180 / M_PI, sensor->orientation,
                     enabled_links_from(g, sg->node) ? "" : "; unlinked");
         }
     }
@@ -85,7 +86,7 @@ int neatm_genome_describe(const neatm_genome *g, FILE *out)
  * simulator's o1 and o2). */
 static const char *wheel_name(const neatm_genome *g, int k)
 {
-    if (g->n_sensors == 0 || neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT) != 2)
+    if (g->body.n_sensors == 0 || neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT) != 2)
         return NULL;
     for (int before = 0; before < k; before++)
         if (g->node_kind[before] == NEATM_NODE_OUTPUT)
@@ -102,12 +103,12 @@ static const char *node_label(const neatm_genome *g, int k, char *buf, size_t si
         break;
     case NEATM_NODE_INPUT:
         snprintf(buf, size, "in %d", id);
-        if (g->n_sensors > 0 && id == 1)
+        if (g->body.n_sensors > 0 && id == 1)
             snprintf(buf, size, "ground");
-        for (int s = 0; s < g->n_sensors; s++)
-            if (g->sensors[s].node == id)
-                snprintf(buf, size, "%s %.0f deg", type_name(g->sensors[s].type),
-                         g->sensors[s].bearing * 180 / M_PI);
+        for (int s = 0; s < g->body.n_sensors; s++)
+            if (g->sensor_genes[s].node == id)
+                snprintf(buf, size, "%s %.0f deg", type_name(g->body.sensors[s].type),
+                         g->body.sensors[s].bearing * 180 / M_PI);
         break;
     case NEATM_NODE_OUTPUT:
         if (wheel_name(g, k))

@@ -177,7 +177,7 @@ static void summarize_generation(const neatm_spec *spec, const run_columns *cols
         }
         if (k < cols->n_listed_roles) {
             row->extra[cols->first_role_column + RUN_ROLE_COLUMNS * k] = b->fitness;
-            row->extra[cols->first_role_column + RUN_ROLE_COLUMNS * k + 1] = b->n_sensors;
+            row->extra[cols->first_role_column + RUN_ROLE_COLUMNS * k + 1] = b->body.n_sensors;
         }
     }
     const neatm_population *bp = role_population(st, pop, best_role);

@@ -13,19 +13,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The body a genome's sensor genes describe (they are in input-node order). */
+/* The genome's body (its sensors in input-node order), with nothing past its sensors: a
+ * removed sensor's entry stays behind in the genome's array. */
 neatm_morphology gathering_morphology(const neatm_genome *g)
 {
-    neatm_morphology m;
-    memset(&m, 0, sizeof m);
-    m.n_sensors = g->n_sensors;
-    for (int s = 0; s < g->n_sensors; s++) {
-        m.sensors[s].type = (neatm_sensor_type)g->sensors[s].type;
-        m.sensors[s].bearing = g->sensors[s].bearing;
-        m.sensors[s].orientation = g->sensors[s].orientation;
-    }
-    memcpy(m.fov, g->fov, sizeof m.fov);
-    memcpy(m.range, g->range, sizeof m.range);
+    neatm_morphology m = g->body;
+    memset(m.sensors + m.n_sensors, 0,
+           (size_t)(NEATM_MAX_SENSORS - m.n_sensors) * sizeof m.sensors[0]);
     return m;
 }
 

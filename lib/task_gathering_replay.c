@@ -15,7 +15,7 @@ neatm_morphology neatm_genome_morphology(const neatm_genome *g)
 int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g, char *err,
                        size_t err_size)
 {
-    if (g->n_sensors == 0)
+    if (g->body.n_sensors == 0)
         return neatm_error(err, err_size, "it has no body: not a gathering genome");
     int outputs = task_gathering()->n_outputs;
     if (spec && spec->neat.recurrent)

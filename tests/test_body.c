@@ -14,13 +14,15 @@ static neatm_genome *two_sensor_genome(void)
     neatm_genome *g = bare_genome(3, 2);
     neatm_genome_add_conn(g, 0, 2, 4, 0.5, 1, 0);
     neatm_genome_add_conn(g, 1, 3, 5, -0.25, 1, 0);
-    g->n_sensors = 2;
-    g->sensors[0] = (neatm_sensor_gene){0, NEATM_SENSOR_IR, 0.1, -0.2, 2};
-    g->sensors[1] = (neatm_sensor_gene){3, NEATM_SENSOR_ULTRASONIC, -M_PI, M_PI / 2, 3};
-    g->fov[0] = 0.3;
-    g->fov[1] = M_PI;
-    g->range[0] = 1.0 / 3.0;
-    g->range[1] = 0.7;
+    g->body.n_sensors = 2;
+    g->body.sensors[0] = (neatm_sensor){NEATM_SENSOR_IR, 0.1, -0.2};
+    g->sensor_genes[0] = (neatm_sensor_gene){0, 2};
+    g->body.sensors[1] = (neatm_sensor){NEATM_SENSOR_ULTRASONIC, -M_PI, M_PI / 2};
+    g->sensor_genes[1] = (neatm_sensor_gene){3, 3};
+    g->body.fov[0] = 0.3;
+    g->body.fov[1] = M_PI;
+    g->body.range[0] = 1.0 / 3.0;
+    g->body.range[1] = 0.7;
     return g;
 }
 
@@ -34,16 +36,16 @@ static neatm_genome *read_text_genome(const char *text, char *err, size_t err_si
 
 static void assert_same_body(const neatm_genome *a, const neatm_genome *b)
 {
-    ck_assert_int_eq(a->n_sensors, b->n_sensors);
-    for (int s = 0; s < a->n_sensors; s++) {
-        ck_assert_int_eq(a->sensors[s].id, b->sensors[s].id);
-        ck_assert_int_eq(a->sensors[s].type, b->sensors[s].type);
-        ck_assert(a->sensors[s].bearing == b->sensors[s].bearing);
-        ck_assert(a->sensors[s].orientation == b->sensors[s].orientation);
-        ck_assert_int_eq(a->sensors[s].node, b->sensors[s].node);
+    ck_assert_int_eq(a->body.n_sensors, b->body.n_sensors);
+    for (int s = 0; s < a->body.n_sensors; s++) {
+        ck_assert_int_eq(a->sensor_genes[s].id, b->sensor_genes[s].id);
+        ck_assert_int_eq(a->body.sensors[s].type, b->body.sensors[s].type);
+        ck_assert(a->body.sensors[s].bearing == b->body.sensors[s].bearing);
+        ck_assert(a->body.sensors[s].orientation == b->body.sensors[s].orientation);
+        ck_assert_int_eq(a->sensor_genes[s].node, b->sensor_genes[s].node);
     }
     for (int t = 0; t < neatm_sensor_type_count(); t++)
-        ck_assert(a->fov[t] == b->fov[t] && a->range[t] == b->range[t]);
+        ck_assert(a->body.fov[t] == b->body.fov[t] && a->body.range[t] == b->body.range[t]);
 }
 
 START_TEST(the_paper_s_two_types_are_written_in_format_1_as_always)
@@ -101,7 +103,7 @@ START_TEST(a_bodiless_genome_has_an_empty_body_in_format_2)
     ck_assert_ptr_nonnull(strstr(text, "\nbody sensors=0 types=0\nend\n"));
     neatm_genome *back = read_text_genome(text, err, sizeof err);
     ck_assert_msg(back != NULL, "%s", err);
-    ck_assert_int_eq(back->n_sensors, 0);
+    ck_assert_int_eq(back->body.n_sensors, 0);
     free(text);
     neatm_genome_destroy(back);
     neatm_genome_destroy(g);
@@ -174,7 +176,7 @@ START_TEST(an_earlier_champion_file_still_loads)
              SOURCE_ROOT);
     neatm_genome *g = neatm_genome_load(path, err, sizeof err);
     ck_assert_msg(g != NULL, "%s", err);
-    ck_assert_int_gt(g->n_sensors, 0);
+    ck_assert_int_gt(g->body.n_sensors, 0);
     /* Written again, it is the same bytes: format 1 for the paper's types. */
     char *text = text_of(g, 0), *file = read_text(path);
     ck_assert_str_eq(text, file);
@@ -236,9 +238,9 @@ START_TEST(a_type_no_spec_uses_draws_nothing_at_generation_0)
     for (int k = 0; k < 8; k++)
         neatm_rng_uniform(&b);
     ck_assert_uint_eq(neatm_rng_next(&a), neatm_rng_next(&b));
-    ck_assert_int_eq(g->n_sensors, 2);
+    ck_assert_int_eq(g->body.n_sensors, 2);
     for (int t = NEATM_PAPER_SENSOR_TYPES; t < neatm_sensor_type_count(); t++) {
-        ck_assert(g->fov[t] == 0.0 && g->range[t] == 0.0);
+        ck_assert(g->body.fov[t] == 0.0 && g->body.range[t] == 0.0);
         ck_assert(!morph_type_in_use(&def.morph, t));
     }
     ck_assert(morph_type_in_use(&def.morph, NEATM_SENSOR_IR));

@@ -17,16 +17,16 @@ static neatm_genome *khepera_genome(void)
 {
     neatm_genome *g = bare_genome(7, 2);
     neatm_morphology k = neatm_khepera_morphology();
-    g->n_sensors = 6;
+    g->body.n_sensors = 6;
     for (int s = 0; s < 6; s++) {
-        g->sensors[s].id = s;
-        g->sensors[s].type = k.sensors[s].type;
-        g->sensors[s].bearing = k.sensors[s].bearing;
-        g->sensors[s].orientation = 0;
-        g->sensors[s].node = 2 + s;
+        g->sensor_genes[s].id = s;
+        g->body.sensors[s].type = k.sensors[s].type;
+        g->body.sensors[s].bearing = k.sensors[s].bearing;
+        g->body.sensors[s].orientation = 0;
+        g->sensor_genes[s].node = 2 + s;
     }
-    memcpy(g->fov, k.fov, sizeof g->fov);
-    memcpy(g->range, k.range, sizeof g->range);
+    memcpy(g->body.fov, k.fov, sizeof g->body.fov);
+    memcpy(g->body.range, k.range, sizeof g->body.range);
     return g;
 }
 
@@ -124,8 +124,8 @@ START_TEST(methods_get_their_bodies)
     ck_assert_double_eq(neatm.initial_density, neatm_gathering_of(&spec)->neatm_initial_density);
     neatm_population *p1 = neatm_population_create(&neat, 1), *p2 = neatm_population_create(&neatm, 1);
     const neatm_genome *g1 = neatm_population_genome(p1, 0), *g2 = neatm_population_genome(p2, 0);
-    ck_assert_int_eq(g1->n_sensors, 5); /* the authors' body (docs/model.md 3.8) */
-    ck_assert_int_eq(g2->n_sensors, 2);
+    ck_assert_int_eq(g1->body.n_sensors, 5); /* the authors' body (docs/model.md 3.8) */
+    ck_assert_int_eq(g2->body.n_sensors, 2);
     /* Fully connected NEAT: 6 inputs (ground + 5) to 2 outputs, plus the fixed bias links. */
     ck_assert_int_eq(g1->n_conns, 6 * 2 + 2);
     /* Ultrasonic at 0, +90, -90 degrees, IR at +40, -40, with the code's ranges. */

@@ -155,10 +155,11 @@ static neatm_genome *body_genome(void)
     neatm_genome_add_conn(g, 0, 0, 3, -1.0, 1, 1);
     neatm_genome_add_conn(g, 1, 2, 5, 0.5, 1, 0);
     neatm_genome_add_conn(g, 2, 5, 4, 0.25, 0, 0);
-    g->n_sensors = 1;
-    g->sensors[0] = (neatm_sensor_gene){0, 1, M_PI, -M_PI / 2, 2};
-    g->fov[0] = g->fov[1] = M_PI;
-    g->range[0] = g->range[1] = 1.0;
+    g->body.n_sensors = 1;
+    g->body.sensors[0] = (neatm_sensor){NEATM_SENSOR_ULTRASONIC, M_PI, -M_PI / 2};
+    g->sensor_genes[0] = (neatm_sensor_gene){0, 2};
+    g->body.fov[0] = g->body.fov[1] = M_PI;
+    g->body.range[0] = g->body.range[1] = 1.0;
     return g;
 }
 
@@ -184,14 +185,14 @@ static const char *break_invariant(neatm_genome *g, int how)
         neatm_genome_add_conn(g, 9, 5, 6, 1.0, 1, 0);
         neatm_genome_add_conn(g, 10, 6, 5, 1.0, 0, 0); /* disabled, still a loop */
         return "cycle";
-    case 14: g->sensors[0].type = neatm_sensor_type_count(); return "unknown type";
-    case 15: g->sensors[0].bearing = NAN; return "bearing";
-    case 16: g->sensors[0].orientation = 2.0; return "orientation";
-    case 17: g->sensors[0].node = 1; return "other than the ground";
-    case 18: g->sensors[0].node = 5; return "must drive an input";
-    case 19: g->fov[1] = 3.5; return "FOV";
-    case 20: g->range[0] = INFINITY; return "range";
-    case 21: g->n_sensors = NEATM_MAX_SENSOR_GENES + 1; return "at most";
+    case 14: g->body.sensors[0].type = neatm_sensor_type_count(); return "unknown type";
+    case 15: g->body.sensors[0].bearing = NAN; return "bearing";
+    case 16: g->body.sensors[0].orientation = 2.0; return "orientation";
+    case 17: g->sensor_genes[0].node = 1; return "other than the ground";
+    case 18: g->sensor_genes[0].node = 5; return "must drive an input";
+    case 19: g->body.fov[1] = 3.5; return "FOV";
+    case 20: g->body.range[0] = INFINITY; return "range";
+    case 21: g->body.n_sensors = NEATM_MAX_SENSOR_GENES + 1; return "at most";
     default: return NULL;
     }
 }

@@ -74,12 +74,13 @@ static neatm_genome *light_genome(void)
 {
     neatm_genome *g = bare_genome(2, 2);
     neatm_genome_add_conn(g, 0, 2, 3, 0.75, 1, 0);
-    g->n_sensors = 1;
-    g->sensors[0] = (neatm_sensor_gene){5, light(), -1.0, 0.25, 2};
-    g->fov[light()] = 0.7;
-    g->range[light()] = 0.9;
-    g->fov[0] = g->fov[1] = 0.5; /* drawn at generation 0, as for every NEAT-M genome */
-    g->range[0] = g->range[1] = 0.125;
+    g->body.n_sensors = 1;
+    g->body.sensors[0] = (neatm_sensor){(neatm_sensor_type)light(), -1.0, 0.25};
+    g->sensor_genes[0] = (neatm_sensor_gene){5, 2};
+    g->body.fov[light()] = 0.7;
+    g->body.range[light()] = 0.9;
+    g->body.fov[0] = g->body.fov[1] = 0.5; /* drawn at generation 0, as for every NEAT-M genome */
+    g->body.range[0] = g->body.range[1] = 0.125;
     return g;
 }
 
@@ -166,15 +167,15 @@ START_TEST(a_spec_that_adds_light_sensors_gets_them)
     neatm_genome *g = neatm_genome_create();
     neatm_genome_copy(g, neatm_population_genome(pop, 0));
     /* Generation 0 drew the light type's FOV and range, after the paper's two. */
-    ck_assert(g->fov[light()] > 0.0 && g->range[light()] > 0.0);
+    ck_assert(g->body.fov[light()] > 0.0 && g->body.range[light()] > 0.0);
     neatm_innovations t = {0};
     t.next_node = 1000;
     t.next_ext_gene = 1000;
     neatm_rng rng = neatm_rng_seeded(1);
-    int before = g->n_sensors;
+    int before = g->body.n_sensors;
     ck_assert_int_eq(morph_add_sensor(&def, &t, &rng, g), 1);
-    ck_assert_int_eq(g->n_sensors, before + 1);
-    ck_assert_int_eq(g->sensors[before].type, light());
+    ck_assert_int_eq(g->body.n_sensors, before + 1);
+    ck_assert_int_eq(g->body.sensors[before].type, light());
     neatm_genome_destroy(g);
     neatm_population_destroy(pop);
 }
@@ -201,7 +202,7 @@ START_TEST(a_neatm_run_with_light_sensors_has_their_columns_after_the_paper_s)
     char *genome_path = neatm_path_join(dir, "neatm/run-00/champion.genome"), err[300];
     neatm_genome *champion = neatm_genome_load(genome_path, err, sizeof err);
     ck_assert_msg(champion != NULL, "%s", err);
-    ck_assert(champion->fov[light()] > 0.0);
+    ck_assert(champion->body.fov[light()] > 0.0);
     neatm_genome_destroy(champion);
     free(genome_path);
     free(csv);

@@ -37,17 +37,17 @@ START_TEST(start_genome_has_one_ir_one_ultrasonic_and_the_ground)
     int links = 0, possible = 0;
     for (int k = 0; k < 400; k++) {
         neatm_genome *g = start(&def, &t, &rng);
-        ck_assert_int_eq(g->n_sensors, 2);
-        ck_assert_int_eq(g->sensors[0].type, 0);
-        ck_assert_int_eq(g->sensors[1].type, 1);
+        ck_assert_int_eq(g->body.n_sensors, 2);
+        ck_assert_int_eq(g->body.sensors[0].type, 0);
+        ck_assert_int_eq(g->body.sensors[1].type, 1);
         ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), 3); /* ground + 2 */
         for (int s = 0; s < 2; s++) {
-            ck_assert(fabs(g->sensors[s].bearing) <= M_PI);
-            ck_assert(fabs(g->sensors[s].orientation) <= M_PI / 2);
+            ck_assert(fabs(g->body.sensors[s].bearing) <= M_PI);
+            ck_assert(fabs(g->body.sensors[s].orientation) <= M_PI / 2);
         }
         for (int ty = 0; ty < 2; ty++) {
-            ck_assert(g->fov[ty] > 0 && g->fov[ty] <= M_PI);
-            ck_assert(g->range[ty] > 0 && g->range[ty] <= 1.0);
+            ck_assert(g->body.fov[ty] > 0 && g->body.fov[ty] <= M_PI);
+            ck_assert(g->body.range[ty] > 0 && g->body.range[ty] <= 1.0);
         }
         for (int c = 0; c < g->n_conns; c++)
             links += !g->frozen[c];
@@ -74,11 +74,11 @@ START_TEST(bearing_wraps_and_orientation_clamps)
     int at_limit = 0;
     for (int k = 0; k < 5000; k++) {
         morph_mutate_position(&def.morph, &rng, g);
-        for (int s = 0; s < g->n_sensors; s++) {
-            ck_assert(g->sensors[s].bearing >= -M_PI && g->sensors[s].bearing <= M_PI);
-            ck_assert(g->sensors[s].orientation >= -M_PI / 2 &&
-                      g->sensors[s].orientation <= M_PI / 2);
-            at_limit += fabs(g->sensors[s].orientation) == M_PI / 2;
+        for (int s = 0; s < g->body.n_sensors; s++) {
+            ck_assert(g->body.sensors[s].bearing >= -M_PI && g->body.sensors[s].bearing <= M_PI);
+            ck_assert(g->body.sensors[s].orientation >= -M_PI / 2 &&
+                      g->body.sensors[s].orientation <= M_PI / 2);
+            at_limit += fabs(g->body.sensors[s].orientation) == M_PI / 2;
         }
     }
     ck_assert_int_gt(at_limit, 0); /* Cauchy(0, 5) often overshoots: clamped, not wrapped */
@@ -94,14 +94,14 @@ START_TEST(fov_and_range_belong_to_the_type_and_stay_in_limits)
     innovations_init(&t, 10);
     neatm_rng rng = neatm_rng_seeded(5);
     neatm_genome *g = start(&def, &t, &rng);
-    double before[2][2] = {{g->fov[0], g->range[0]}, {g->fov[1], g->range[1]}};
+    double before[2][2] = {{g->body.fov[0], g->body.range[0]}, {g->body.fov[1], g->body.range[1]}};
     int changed[2] = {0, 0};
     for (int k = 0; k < 2000; k++) {
         morph_mutate_fov_range(&def.morph, &rng, g);
         for (int ty = 0; ty < 2; ty++) {
-            ck_assert(g->fov[ty] >= def.morph.fov_min && g->fov[ty] <= M_PI);
-            ck_assert(g->range[ty] >= def.morph.range_min && g->range[ty] <= 1.0);
-            changed[ty] |= g->fov[ty] != before[ty][0] || g->range[ty] != before[ty][1];
+            ck_assert(g->body.fov[ty] >= def.morph.fov_min && g->body.fov[ty] <= M_PI);
+            ck_assert(g->body.range[ty] >= def.morph.range_min && g->body.range[ty] <= 1.0);
+            changed[ty] |= g->body.fov[ty] != before[ty][0] || g->body.range[ty] != before[ty][1];
         }
     }
     ck_assert(changed[0] && changed[1]);
@@ -122,20 +122,20 @@ START_TEST(sensor_number_stays_between_one_and_the_maximum_with_spacing)
     neatm_genome *g = start(&def, &t, &rng);
     for (int k = 0; k < 100; k++)
         morph_add_sensor(&def, &t, &rng, g);
-    ck_assert_int_le(g->n_sensors, 7);
-    ck_assert_int_ge(g->n_sensors, 5);
-    ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), g->n_sensors + 1);
+    ck_assert_int_le(g->body.n_sensors, 7);
+    ck_assert_int_ge(g->body.n_sensors, 5);
+    ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), g->body.n_sensors + 1);
     /* Sensors added by the operator keep their distance from all others. */
-    for (int i = 2; i < g->n_sensors; i++) {
+    for (int i = 2; i < g->body.n_sensors; i++) {
         for (int j = 0; j < i; j++) {
-            double d = fabs(morph_wrap_bearing(g->sensors[i].bearing - g->sensors[j].bearing));
+            double d = fabs(morph_wrap_bearing(g->body.sensors[i].bearing - g->body.sensors[j].bearing));
             ck_assert_double_ge(d, 0.3 - 1e-12);
         }
-        ck_assert_int_gt(g->sensors[i].node, g->sensors[i - 1].node); /* node order */
+        ck_assert_int_gt(g->sensor_genes[i].node, g->sensor_genes[i - 1].node); /* node order */
     }
     for (int k = 0; k < 100; k++)
         morph_remove_sensor(&rng, g);
-    ck_assert_int_eq(g->n_sensors, 1); /* never fewer than one evolvable sensor */
+    ck_assert_int_eq(g->body.n_sensors, 1); /* never fewer than one evolvable sensor */
     ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), 2);
     /* No link is left from a removed sensor's node. */
     for (int c = 0; c < g->n_conns; c++)
@@ -161,13 +161,14 @@ START_TEST(new_sensor_links_are_sparse_and_small)
             neatm_genome_destroy(g);
             continue;
         }
-        const neatm_sensor_gene *sg = &g->sensors[g->n_sensors - 1];
-        added[sg->type]++;
+        int type = (int)g->body.sensors[g->body.n_sensors - 1].type;
+        int node = g->sensor_genes[g->body.n_sensors - 1].node;
+        added[type]++;
         for (int c = 0; c < g->n_conns; c++) {
-            if (g->src[c] != sg->node)
+            if (g->src[c] != node)
                 continue;
-            links[sg->type]++;
-            sq[sg->type] += g->weight[c] * g->weight[c];
+            links[type]++;
+            sq[type] += g->weight[c] * g->weight[c];
         }
         neatm_genome_destroy(g);
     }
@@ -198,7 +199,7 @@ START_TEST(new_sensor_links_keep_the_weight_bounds)
         neatm_genome *g = start(&def, &t, &rng);
         ck_assert(morph_add_sensor(&def, &t, &rng, g));
         for (int c = 0; c < g->n_conns; c++) {
-            if (g->src[c] != g->sensors[g->n_sensors - 1].node)
+            if (g->src[c] != g->sensor_genes[g->body.n_sensors - 1].node)
                 continue;
             ck_assert_double_le(fabs(g->weight[c]), 0.05);
             at_bound += fabs(g->weight[c]) == 0.05;
@@ -212,26 +213,26 @@ END_TEST
 
 static void set_sensor(neatm_genome *g, int s, int id, int type, double b, double o)
 {
-    g->sensors[s].id = id;
-    g->sensors[s].type = type;
-    g->sensors[s].bearing = b;
-    g->sensors[s].orientation = o;
-    g->sensors[s].node = 2 + s;
+    g->sensor_genes[s].id = id;
+    g->body.sensors[s].type = type;
+    g->body.sensors[s].bearing = b;
+    g->body.sensors[s].orientation = o;
+    g->sensor_genes[s].node = 2 + s;
 }
 
 START_TEST(equation_1_matches_hand_computation)
 {
     neatm_neat_def def = evolve_def();
     neatm_genome *a = bare_genome(3, 2), *b = bare_genome(3, 2);
-    a->n_sensors = b->n_sensors = 2;
+    a->body.n_sensors = b->body.n_sensors = 2;
     set_sensor(a, 0, 0, 0, 3.0, 0.5);
     set_sensor(b, 0, 0, 0, -3.0, -0.5);  /* across the +-pi seam: 2pi - 6 apart */
     set_sensor(a, 1, 1, 1, 0.0, 0.0);
     set_sensor(b, 1, 1, 1, 1.0, 0.0);
-    a->fov[0] = 1.0; b->fov[0] = 2.0;     /* IR */
-    a->fov[1] = 0.5; b->fov[1] = 0.5;     /* ultrasonic */
-    a->range[0] = 0.2; b->range[0] = 0.6;
-    a->range[1] = 0.1; b->range[1] = 0.3;
+    a->body.fov[0] = 1.0; b->body.fov[0] = 2.0;     /* IR */
+    a->body.fov[1] = 0.5; b->body.fov[1] = 0.5;     /* ultrasonic */
+    a->body.range[0] = 0.2; b->body.range[0] = 0.6;
+    a->body.range[1] = 0.1; b->body.range[1] = 0.3;
     /* No connection genes: delta_n = 0. Per matched pair, normalised to [0, 1]: */
     double B = ((2 * M_PI - 6.0) / M_PI + 1.0 / M_PI) / 2;
     double O = (1.0 / M_PI + 0.0) / 2;
@@ -241,8 +242,8 @@ START_TEST(equation_1_matches_hand_computation)
     double want = 0.4 * B + 0.1 * O + 0.25 * R + 0.25 * F;
     ck_assert_double_eq_tol(neatm_compatibility(&def, a, b), want, 1e-12);
     /* No sensor matched by id: those terms are 0, not a division by zero. */
-    b->sensors[0].id = 7;
-    b->sensors[1].id = 8;
+    b->sensor_genes[0].id = 7;
+    b->sensor_genes[1].id = 8;
     ck_assert_double_eq(neatm_compatibility(&def, a, b), 0.0);
     neatm_genome_destroy(a);
     neatm_genome_destroy(b);
@@ -257,7 +258,7 @@ static neatm_eval eval_bearing(void *ctx, neatm_network *net, const neatm_genome
     (void)trial;
     in[1] = 0.5;
     ck_assert_int_eq(neatm_network_activate(net, in, net->n_inputs, out, 2), 0);
-    double f = out[0] + (g->n_sensors ? 0.1 * cos(g->sensors[0].bearing) : 0.0);
+    double f = out[0] + (g->body.n_sensors ? 0.1 * cos(g->body.sensors[0].bearing) : 0.0);
     neatm_eval e = {f > 0 ? f : 0, 0, 0};
     return e;
 }
@@ -280,15 +281,15 @@ START_TEST(neat_never_changes_a_fixed_morphology)
     int hidden = 0;
     for (int i = 0; i < 30; i++) {
         const neatm_genome *g = neatm_population_genome(pop, i);
-        ck_assert_int_eq(g->n_sensors, 6);
+        ck_assert_int_eq(g->body.n_sensors, 6);
         for (int s = 0; s < 6; s++) {
-            ck_assert_int_eq(g->sensors[s].type, body.sensors[s].type);
-            ck_assert(g->sensors[s].bearing == body.sensors[s].bearing);
-            ck_assert(g->sensors[s].orientation == 0.0);
-            ck_assert_int_eq(g->sensors[s].node, 2 + s); /* input 1 is the ground sensor */
+            ck_assert_int_eq(g->body.sensors[s].type, body.sensors[s].type);
+            ck_assert(g->body.sensors[s].bearing == body.sensors[s].bearing);
+            ck_assert(g->body.sensors[s].orientation == 0.0);
+            ck_assert_int_eq(g->sensor_genes[s].node, 2 + s); /* input 1 is the ground sensor */
         }
-        ck_assert(g->fov[0] == 0.2 && g->fov[1] == 1.22);
-        ck_assert(g->range[0] == 0.05 && g->range[1] == 0.1);
+        ck_assert(g->body.fov[0] == 0.2 && g->body.fov[1] == 1.22);
+        ck_assert(g->body.range[0] == 0.05 && g->body.range[1] == 0.1);
         ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), 7);
         hidden += neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN);
     }
@@ -310,10 +311,12 @@ START_TEST(genome_file_keeps_the_body)
     ck_assert_int_eq(neatm_genome_save(g, path), 0);
     neatm_genome *back = neatm_genome_load(path, err, sizeof err);
     ck_assert_msg(back != NULL, "%s", err);
-    ck_assert_int_eq(back->n_sensors, g->n_sensors);
-    ck_assert(memcmp(back->sensors, g->sensors, (size_t)g->n_sensors * sizeof g->sensors[0]) == 0);
-    ck_assert(memcmp(back->fov, g->fov, sizeof g->fov) == 0);
-    ck_assert(memcmp(back->range, g->range, sizeof g->range) == 0);
+    ck_assert_int_eq(back->body.n_sensors, g->body.n_sensors);
+    size_t n = (size_t)g->body.n_sensors;
+    ck_assert(memcmp(back->body.sensors, g->body.sensors, n * sizeof g->body.sensors[0]) == 0);
+    ck_assert(memcmp(back->sensor_genes, g->sensor_genes, n * sizeof g->sensor_genes[0]) == 0);
+    ck_assert(memcmp(back->body.fov, g->body.fov, sizeof g->body.fov) == 0);
+    ck_assert(memcmp(back->body.range, g->body.range, sizeof g->body.range) == 0);
     neatm_genome_destroy(g);
     neatm_genome_destroy(back);
     innovations_free(&t);
@@ -344,8 +347,8 @@ static int still_has_link_of(const neatm_genome *g, const neatm_genome *before, 
 
 static int has_sensor(const neatm_genome *g, int id)
 {
-    for (int s = 0; s < g->n_sensors; s++)
-        if (g->sensors[s].id == id)
+    for (int s = 0; s < g->body.n_sensors; s++)
+        if (g->sensor_genes[s].id == id)
             return 1;
     return 0;
 }
@@ -376,22 +379,22 @@ START_TEST(remove_sensor_unlinked_removes_a_sensor_exactly_when_its_last_link_go
                 ck_assert(neat_mutate_remove_link(&def, &rng, g));
                 /* One link goes, and only it: a sensor goes only with no links left. */
                 ck_assert_int_eq(g->n_conns, before->n_conns - 1);
-                for (int s = 0; s < before->n_sensors; s++) {
-                    const neatm_sensor_gene *sg = &before->sensors[s];
+                for (int s = 0; s < before->body.n_sensors; s++) {
+                    const neatm_sensor_gene *sg = &before->sensor_genes[s];
                     int lost_last = links_of(before, sg->node) == 1 && !still_has_link_of(g, before, sg->node);
-                    int goes = mode && lost_last && before->n_sensors > 1;
+                    int goes = mode && lost_last && before->body.n_sensors > 1;
                     ck_assert_int_eq(has_sensor(g, sg->id), !goes);
                     removed += goes;
                     kept_unlinked += !has_sensor(g, sg->id) ? 0 : links_of(g, sg->node) == 0;
                 }
-                ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), g->n_sensors + 1);
+                ck_assert_int_eq(neatm_genome_count_nodes(g, NEATM_NODE_INPUT), g->body.n_sensors + 1);
             }
             neatm_genome_destroy(before);
-            int n = g->n_sensors;
+            int n = g->body.n_sensors;
             for (int i = 0; i < 20; i++)
                 morph_mutate(&def, &t, &rng, g);
             if (mode)
-                ck_assert_int_ge(g->n_sensors, n); /* no remove-sensor operator */
+                ck_assert_int_ge(g->body.n_sensors, n); /* no remove-sensor operator */
             neatm_genome_destroy(g);
         }
         if (mode)
@@ -417,7 +420,7 @@ START_TEST(a_new_sensor_linked_always_gets_a_link)
         for (int k = 0; k < 100; k++) {
             neatm_genome *g = start(&def, &t, &rng);
             ck_assert(morph_add_sensor(&def, &t, &rng, g));
-            int node = g->sensors[g->n_sensors - 1].node;
+            int node = g->sensor_genes[g->body.n_sensors - 1].node;
             ck_assert_int_eq(links_of(g, node), linked);
             neatm_genome_destroy(g);
         }
@@ -443,15 +446,15 @@ START_TEST(the_position_operator_moves_one_or_two_sensors_one_way)
         neatm_genome_copy(before, g);
         ck_assert(morph_mutate_positions(&def.morph, &rng, g));
         int bearings = 0, orientations = 0;
-        for (int s = 0; s < g->n_sensors; s++) {
-            bearings += g->sensors[s].bearing != before->sensors[s].bearing;
-            orientations += g->sensors[s].orientation != before->sensors[s].orientation;
+        for (int s = 0; s < g->body.n_sensors; s++) {
+            bearings += g->body.sensors[s].bearing != before->body.sensors[s].bearing;
+            orientations += g->body.sensors[s].orientation != before->body.sensors[s].orientation;
         }
         ck_assert_msg(!(bearings && orientations), "both angles moved");
         int moved = bearings + orientations;
         ck_assert_int_le(moved, 2);
         seen[moved][bearings > 0]++;
-        ck_assert(!memcmp(g->fov, before->fov, sizeof g->fov));
+        ck_assert(!memcmp(g->body.fov, before->body.fov, sizeof g->body.fov));
     }
     /* A clamped orientation may not move: a few 0s and 1s of a 2 are fine. */
     ck_assert_int_gt(seen[1][1], 50);
@@ -506,7 +509,7 @@ START_TEST(one_operator_body_operators_change_only_the_body_and_follow_the_rates
         if (op < NEAT_N_CORE_OPS + 2) {
             ck_assert(same_net);
         } else {
-            ck_assert_int_eq(child->n_sensors, parent->n_sensors + 1);
+            ck_assert_int_eq(child->body.n_sensors, parent->body.n_sensors + 1);
             for (int c = 0; c < parent->n_conns; c++) /* old genes unchanged, in place */
                 ck_assert_double_eq(child->weight[c], parent->weight[c]);
         }
@@ -540,13 +543,13 @@ START_TEST(a_fov_or_range_mutation_changes_the_whole_type_by_one_draw)
     neatm_rng rng = neatm_rng_seeded(15);
     neatm_genome *g = start(&def, &t, &rng), *before = neatm_genome_create();
     for (int k = 0; k < 100; k++) {
-        g->fov[0] = g->fov[1] = 1.0;
-        g->range[0] = g->range[1] = 0.5;
+        g->body.fov[0] = g->body.fov[1] = 1.0;
+        g->body.range[0] = g->body.range[1] = 0.5;
         neatm_genome_copy(before, g);
         morph_mutate_fov_range(&def.morph, &rng, g);
         int changed = 0;
         for (int ty = 0; ty < neatm_sensor_type_count(); ty++)
-            changed += (g->fov[ty] != before->fov[ty]) + (g->range[ty] != before->range[ty]);
+            changed += (g->body.fov[ty] != before->body.fov[ty]) + (g->body.range[ty] != before->body.range[ty]);
         ck_assert_int_eq(changed, 1);
     }
     neatm_genome_destroy(g);

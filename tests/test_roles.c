@@ -14,14 +14,14 @@
 static neatm_genome *body_genome(int n, double left, double right)
 {
     neatm_genome *g = bare_genome(n + 1, 2);
-    g->n_sensors = n;
+    g->body.n_sensors = n;
     for (int s = 0; s < n; s++) {
-        g->sensors[s].type = NEATM_SENSOR_IR;
-        g->sensors[s].bearing = -1.0 + s;
-        g->sensors[s].orientation = 0.0;
+        g->body.sensors[s].type = NEATM_SENSOR_IR;
+        g->body.sensors[s].bearing = -1.0 + s;
+        g->body.sensors[s].orientation = 0.0;
     }
-    g->fov[NEATM_SENSOR_IR] = 0.5;
-    g->range[NEATM_SENSOR_IR] = 0.1;
+    g->body.fov[NEATM_SENSOR_IR] = 0.5;
+    g->body.range[NEATM_SENSOR_IR] = 0.1;
     if (left != 0.0)
         neatm_genome_add_conn(g, 0, 0, n + 2, left, 1, 0);
     if (right != 0.0)

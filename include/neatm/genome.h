@@ -16,20 +16,20 @@ typedef enum neatm_node_kind {
     NEATM_NODE_OUTPUT = 3
 } neatm_node_kind;
 
-#define NEATM_MAX_SENSOR_GENES 16
+/* A genome has a sensor gene for each cone sensor of its body. */
+#define NEATM_MAX_SENSOR_GENES NEATM_MAX_SENSORS
 
-/* A NEAT-M sensor gene: an evolvable cone sensor and the input node it drives. Its type is a
- * neatm_sensor_type (neatm_sensor_types() has their names). */
+/* What only a genome knows of a cone sensor (NEAT-M): its historical marking and the input
+ * node it drives. What the simulator needs too (its type, bearing, orientation, and the
+ * type's FOV and range) is in the genome's body, at the same index. */
 typedef struct neatm_sensor_gene {
     int id;              /* historical marking: the same id means the same sensor */
-    int type;
-    double bearing;      /* [-pi, pi], wraps */
-    double orientation;  /* [-pi/2, pi/2], clamps */
     int node;            /* its input node */
 } neatm_sensor_gene;
 
-/* Node genes are kept sorted by id, connection genes by innovation number, sensor genes by
- * node id (so that network inputs, in node order, follow them). */
+/* Node genes are kept sorted by id, connection genes by innovation number, sensor genes (and
+ * the body's sensors with them) by node id (so that network inputs, in node order, follow
+ * them). */
 /* How many measures of its own a task may report per trial (neatm_trial.values). */
 #define NEATM_TASK_VALUES 4
 
@@ -45,11 +45,13 @@ typedef struct neatm_genome {
     uint8_t *enabled;
     uint8_t *frozen;         /* never mutated nor removed: the fixed bias links */
 
-    /* Morphology (NEAT-M and the fixed robots of NEAT); n_sensors 0 for other tasks. The
-     * lowest input node is then the ground sensor; FOV and range belong to each type. */
-    int n_sensors;
-    neatm_sensor_gene sensors[NEATM_MAX_SENSOR_GENES];
-    double fov[NEATM_MAX_SENSOR_TYPES], range[NEATM_MAX_SENSOR_TYPES];
+    /* Morphology (NEAT-M and the fixed robots of NEAT); body.n_sensors 0 for other tasks.
+     * The lowest input node is then the ground sensor. The body is the simulator's own struct
+     * (sensors' type, bearing in [-pi, pi] that wraps, orientation in [-pi/2, pi/2] that
+     * clamps; FOV and range per type), so a genome's body goes to a world as it is; each
+     * cone sensor's gene is beside it, at the same index. */
+    neatm_morphology body;
+    neatm_sensor_gene sensor_genes[NEATM_MAX_SENSOR_GENES];
 
     double fitness;          /* mean over the genome's trials, set by evaluation */
     double score;            /* task performance, set by evaluation */

@@ -166,8 +166,7 @@ class RunOptions(ctypes.Structure):
 
 
 class SensorGene(ctypes.Structure):
-    _fields_ = [("id", c_int), ("type", c_int), ("bearing", c_double),
-                ("orientation", c_double), ("node", c_int)]
+    _fields_ = [("id", c_int), ("node", c_int)]
 
 
 class Genome(ctypes.Structure):
@@ -177,8 +176,7 @@ class Genome(ctypes.Structure):
         ("n_conns", c_int), ("cap_conns", c_int), ("innov", P(c_int64)), ("src", P(c_int)),
         ("dst", P(c_int)), ("weight", P(c_double)), ("enabled", P(c_uint8)),
         ("frozen", P(c_uint8)),
-        ("n_sensors", c_int), ("sensors", SensorGene * MAX_SENSOR_GENES),
-        ("fov", c_double * MAX_SENSOR_TYPES), ("range", c_double * MAX_SENSOR_TYPES),
+        ("body", Morphology), ("sensor_genes", SensorGene * MAX_SENSOR_GENES),
         ("fitness", c_double), ("score", c_double), ("solved", c_int),
         ("values", c_double * TASK_VALUES),
     ]

@@ -398,10 +398,10 @@ class Genome:
     @property
     def sensors(self):
         """The body's cone sensors: dicts of type, bearing, orientation, fov, range."""
-        g = self._g
+        b = self._g.body
         return [{"type": SENSOR_TYPES[s.type], "bearing": s.bearing,
-                 "orientation": s.orientation, "fov": g.fov[s.type], "range": g.range[s.type]}
-                for s in g.sensors[:g.n_sensors]]
+                 "orientation": s.orientation, "fov": b.fov[s.type], "range": b.range[s.type]}
+                for s in b.sensors[:b.n_sensors]]
 
     def check(self, n_inputs=0, n_outputs=0):
         """NeatmError with the first problem if the genome breaks an invariant
@@ -444,7 +444,7 @@ class Genome:
     def __repr__(self):
         g = self._g
         return "Genome(%d nodes, %d connections, %d sensors, fitness %g)" % (
-            g.n_nodes, g.n_conns, g.n_sensors, g.fitness)
+            g.n_nodes, g.n_conns, g.body.n_sensors, g.fitness)
 
 
 def load_genome(path):
