@@ -100,7 +100,7 @@ static int run_inspect(int argc, char **argv)
         return rc;
     rc = 0;
     if (svg) {
-        if (g->body.n_sensors == 0) {
+        if (neatm_genome_morphology(g).n_sensors == 0) {
             fprintf(stderr, "neatm inspect: %s has no body to draw\n", path);
             rc = EXIT_USAGE;
         } else {

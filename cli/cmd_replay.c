@@ -131,9 +131,10 @@ static int replay_generic(const neatm_spec *spec, const char *genome_path, int p
                 spec->task->name, why);
         rc = EXIT_USAGE;
     } else {
-        printf("recorded fitness %.17g: %s\n", g->fitness,
-               g->fitness == fitness ? "the same" : "different");
-        if (g->fitness != fitness) {
+        double recorded = neatm_genome_fitness(g);
+        printf("recorded fitness %.17g: %s\n", recorded,
+               recorded == fitness ? "the same" : "different");
+        if (recorded != fitness) {
             fprintf(stderr, "neatm replay: the replay does not give the recorded fitness (a "
                             "different spec, seed or generation?)\n");
             rc = EXIT_REPLAY_DIFFERS;
@@ -228,9 +229,10 @@ static int replay_team(const neatm_spec *spec, const char *genome_path, const ch
         for (int k = 0; k < listed; k++)
             printf("  lifetime %d: %.4g%% gathered in %d steps\n", k + 1,
                    r->epoch[k].task_performance, r->epoch[k].steps);
-        printf("recorded fitness %.17g: %s\n", team[0]->fitness,
-               team[0]->fitness == r->fitness ? "the same" : "different");
-        if (team[0]->fitness != r->fitness) {
+        double recorded = neatm_genome_fitness(team[0]);
+        printf("recorded fitness %.17g: %s\n", recorded,
+               recorded == r->fitness ? "the same" : "different");
+        if (recorded != r->fitness) {
             fprintf(stderr, "neatm replay: the replay does not give the recorded fitness (a "
                             "different spec, seed or generation?)\n");
             rc = EXIT_REPLAY_DIFFERS;
@@ -327,9 +329,10 @@ static int run_replay(int argc, char **argv)
                    r->epoch[k].task_performance, r->epoch[k].steps);
         if (listed < r->epochs)
             printf("  (lifetimes %d to %d counted above, not listed)\n", listed + 1, r->epochs);
-        printf("recorded fitness %.17g: %s\n", g->fitness,
-               g->fitness == r->fitness ? "the same" : "different");
-        if (g->fitness != r->fitness) {
+        double recorded = neatm_genome_fitness(g);
+        printf("recorded fitness %.17g: %s\n", recorded,
+               recorded == r->fitness ? "the same" : "different");
+        if (recorded != r->fitness) {
             fprintf(stderr, "neatm replay: the replay does not give the recorded fitness (a "
                             "different spec, seed or generation?)\n");
             neatm_genome_destroy(g);

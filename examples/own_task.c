@@ -86,8 +86,8 @@ static void majority_generation_values(const void *params, const neatm_populatio
     const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));
     double sum = 0.0;
     for (int i = 0; i < n; i++)
-        sum += neatm_population_genome(pop, i)->score;
-    values[0] = floor(best->score * (1 << p->bits) / 100.0 + 0.5);
+        sum += neatm_genome_score(neatm_population_genome(pop, i));
+    values[0] = floor(neatm_genome_score(best) * (1 << p->bits) / 100.0 + 0.5);
     values[1] = sum / n;
 }
 
@@ -107,7 +107,8 @@ static double majority_replay(const void *params, const neatm_spec *spec,
     const majority_params *p = params;
     /* The network its run evaluated it with: recurrent under neat.recurrent. */
     neatm_network *net = neatm_network_compile_for(&spec->neat, g);
-    if (!net || net->n_inputs != p->bits || net->n_outputs != 1) {
+    if (!net || neatm_network_inputs(net) != p->bits ||
+        neatm_network_outputs(net) != 1) {
         snprintf(err, err_size, "not a network of %d inputs and one output", p->bits);
         neatm_network_destroy(net);
         return -1.0;

@@ -100,8 +100,9 @@ static int replay(const char *genome_path)
         return fprintf(stderr, "own_task: %s: %s\n", genome_path, err), 2;
     double fitness = spec.task->replay(neatm_spec_params_const(&spec), &spec, g, 0, 0, stdout,
                                        err, sizeof err);
-    int same = fitness == g->fitness;
-    printf("recorded fitness %.17g: %s\n", g->fitness, same ? "the same" : "different");
+    double recorded = neatm_genome_fitness(g);
+    int same = fitness == recorded;
+    printf("recorded fitness %.17g: %s\n", recorded, same ? "the same" : "different");
     neatm_genome_destroy(g);
     return same ? 0 : 4;
 }

@@ -38,9 +38,10 @@ int main(void)
     for (int gen = 0; gen < 200; gen++) {
         neatm_population_evaluate(pop, evaluate_xor, NULL);
         const neatm_genome *best = neatm_population_genome(pop, neatm_population_best_index(pop));
-        if (best->solved) {
+        if (neatm_genome_solved(best)) {
             printf("solved in generation %d: %d hidden nodes, fitness %.3f\n", gen,
-                   neatm_genome_count_nodes(best, NEATM_NODE_HIDDEN), best->fitness);
+                   neatm_genome_count_nodes(best, NEATM_NODE_HIDDEN),
+                   neatm_genome_fitness(best));
             break;
         }
         neatm_population_reproduce(pop);

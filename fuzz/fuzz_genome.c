@@ -63,9 +63,9 @@ static void activates(const neatm_genome *g)
     int n_in = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
     int n_out = neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT);
     neatm_network *net = neatm_network_compile(g, 4.9);
-    if (net->n_inputs != n_in || net->n_outputs != n_out)
-        broken("compiled to %d inputs and %d outputs, not %d and %d", net->n_inputs,
-               net->n_outputs, n_in, n_out);
+    if (neatm_network_inputs(net) != n_in || neatm_network_outputs(net) != n_out)
+        broken("compiled to %d inputs and %d outputs, not %d and %d", neatm_network_inputs(net),
+               neatm_network_outputs(net), n_in, n_out);
     double *in = exactly(n_in, 0.05), *out = exactly(n_out, -1.0);
     if (neatm_network_activate(net, in, n_in, out, n_out))
         broken("activation refused its own sizes");
@@ -80,13 +80,14 @@ static void activates(const neatm_genome *g)
 
     /* The simulator gives a controller one value per cone sensor, then the ground sensor. */
     char why[256];
-    if (g->body.n_sensors > 0 && neatm_replay_check(NULL, g, why, sizeof why) == 0) {
-        if (n_in != g->body.n_sensors + 1)
-            broken("a body of %d sensors drives %d inputs", g->body.n_sensors, n_in);
+    int n_sensors = neatm_genome_morphology(g).n_sensors;
+    if (n_sensors > 0 && neatm_replay_check(NULL, g, why, sizeof why) == 0) {
+        if (n_in != n_sensors + 1)
+            broken("a body of %d sensors drives %d inputs", n_sensors, n_in);
         gathering_team team;
         team.net = net;
-        double *sensors = exactly(g->body.n_sensors + 1, 0.3), *motors = exactly(2, 0.5);
-        gathering_controller(&team, 0, sensors, g->body.n_sensors + 1, motors);
+        double *sensors = exactly(n_sensors + 1, 0.3), *motors = exactly(2, 0.5);
+        gathering_controller(&team, 0, sensors, n_sensors + 1, motors);
         free(sensors);
         free(motors);
     }

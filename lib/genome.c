@@ -382,3 +382,90 @@ int neatm_genome_check_recurrent(const neatm_genome *g, int n_inputs, int n_outp
 {
     return check_genome(g, n_inputs, n_outputs, 1, err, err_size);
 }
+
+int neatm_genome_node_count(const neatm_genome *g)
+{
+    return g->n_nodes;
+}
+
+neatm_node_gene neatm_genome_node(const neatm_genome *g, int index)
+{
+    neatm_node_gene n = {-1, NEATM_NODE_BIAS};
+    if (index >= 0 && index < g->n_nodes) {
+        n.id = g->node_id[index];
+        n.kind = (neatm_node_kind)g->node_kind[index];
+    }
+    return n;
+}
+
+int neatm_genome_conn_count(const neatm_genome *g)
+{
+    return g->n_conns;
+}
+
+neatm_conn_gene neatm_genome_conn(const neatm_genome *g, int index)
+{
+    neatm_conn_gene c = {-1, -1, -1, 0.0, 0, 0};
+    if (index >= 0 && index < g->n_conns) {
+        c.innov = g->innov[index];
+        c.src = g->src[index];
+        c.dst = g->dst[index];
+        c.weight = g->weight[index];
+        c.enabled = g->enabled[index];
+        c.frozen = g->frozen[index];
+    }
+    return c;
+}
+
+/* With nothing past its sensors: a removed sensor's entry stays behind in the genome's
+ * array, and a body should not depend on what the genome once had. */
+neatm_morphology neatm_genome_morphology(const neatm_genome *g)
+{
+    neatm_morphology m = g->body;
+    memset(m.sensors + m.n_sensors, 0,
+           (size_t)(NEATM_MAX_SENSORS - m.n_sensors) * sizeof m.sensors[0]);
+    return m;
+}
+
+neatm_sensor_gene neatm_genome_sensor_gene(const neatm_genome *g, int index)
+{
+    neatm_sensor_gene none = {-1, -1};
+    return index >= 0 && index < g->body.n_sensors ? g->sensor_genes[index] : none;
+}
+
+int neatm_genome_set_body(neatm_genome *g, const neatm_morphology *body,
+                          const neatm_sensor_gene *genes)
+{
+    if (body->n_sensors < 0 || body->n_sensors > NEATM_MAX_SENSOR_GENES ||
+        (body->n_sensors > 0 && !genes))
+        return -1;
+    g->body = *body;
+    if (body->n_sensors > 0)
+        memcpy(g->sensor_genes, genes, (size_t)body->n_sensors * sizeof *g->sensor_genes);
+    return 0;
+}
+
+double neatm_genome_fitness(const neatm_genome *g)
+{
+    return g->fitness;
+}
+
+double neatm_genome_score(const neatm_genome *g)
+{
+    return g->score;
+}
+
+int neatm_genome_solved(const neatm_genome *g)
+{
+    return g->solved;
+}
+
+double neatm_genome_value(const neatm_genome *g, int k)
+{
+    return k >= 0 && k < NEATM_TASK_VALUES ? g->values[k] : 0.0;
+}
+
+void neatm_genome_set_solved(neatm_genome *g, int solved)
+{
+    g->solved = solved != 0;
+}

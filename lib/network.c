@@ -216,3 +216,13 @@ int neatm_network_activate(neatm_network *net, const double *inputs, int n_input
         outputs[o] = net->output_slot[o] >= 0 ? v[net->output_slot[o]] : 0.5;
     return 0;
 }
+
+int neatm_network_inputs(const neatm_network *net)
+{
+    return net->n_inputs;
+}
+
+int neatm_network_outputs(const neatm_network *net)
+{
+    return net->n_outputs;
+}

@@ -13,15 +13,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The genome's body (its sensors in input-node order), with nothing past its sensors: a
- * removed sensor's entry stays behind in the genome's array. */
-neatm_morphology gathering_morphology(const neatm_genome *g)
-{
-    neatm_morphology m = g->body;
-    memset(m.sensors + m.n_sensors, 0,
-           (size_t)(NEATM_MAX_SENSORS - m.n_sensors) * sizeof m.sensors[0]);
-    return m;
-}
 
 /* The simulator lists the cone sensors then the ground sensor; the network's inputs are in
  * node order, where the ground sensor (node 1) comes first. */
@@ -115,7 +106,7 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
         return f;
     neatm_morphology bodies[NEATM_MAX_BODIES];
     for (int k = 0; k < n_roles; k++) {
-        bodies[k] = gathering_morphology(genomes[k]);
+        bodies[k] = neatm_genome_morphology(genomes[k]);
         /* Every lifetime starts without a past, as evaluation's fresh networks do: a replay
          * drives one recurrent network through several lifetimes. */
         neatm_network_reset(nets[k]);
@@ -579,7 +570,7 @@ static void gathering_generation_values(const void *params_, const neatm_populat
         left += neatm_population_genome(pop, i)->values[GATHERING_ENERGY_LEFT];
     values[0] = n > 0 ? left / n : 1.0;
     neatm_morphology best =
-        gathering_morphology(neatm_population_genome(pop, neatm_population_best_index(pop)));
+        neatm_genome_morphology(neatm_population_genome(pop, neatm_population_best_index(pop)));
     values[1] = neatm_body_cost(&p->sim, &best);
 }
 

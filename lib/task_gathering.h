@@ -33,10 +33,9 @@ void gathering_roles_end(gathering_roles *t);
 void gathering_roles_controller(void *roles, int robot, const double *sensors, int n,
                                 double *out);
 
-/* Gathering helpers shared with replay: the body of a genome, the layout of an epoch, and one
- * lifetime (keep: if not NULL, receives the world at its end, for pictures; energy_left: if not
- * NULL, the team's mean share of battery left at the end). */
-neatm_morphology gathering_morphology(const neatm_genome *g);
+/* Gathering helpers shared with replay: the layout of an epoch, and one lifetime (keep: if
+ * not NULL, receives the world at its end, for pictures; energy_left: if not NULL, the team's
+ * mean share of battery left at the end). */
 uint64_t gathering_layout_seed(uint64_t run_seed, int generation, int epoch);
 /* A lifetime's two seeds: its layout's, and its snapshot steps' move order's. */
 typedef struct gathering_seeds {

@@ -409,7 +409,7 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
     for (int k = 0; k < n; k++) {
         if (neatm_replay_check(spec, team[k], err, sizeof err))
             return -1;
-        bodies[k] = gathering_morphology(team[k]);
+        bodies[k] = neatm_genome_morphology(team[k]);
     }
     const neatm_sim_def *d = &neatm_gathering_of(spec)->sim;
     fputs(page_head, out);

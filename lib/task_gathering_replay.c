@@ -7,11 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-neatm_morphology neatm_genome_morphology(const neatm_genome *g)
-{
-    return gathering_morphology(g);
-}
-
 int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g, char *err,
                        size_t err_size)
 {

@@ -13,6 +13,11 @@ if check_dep.found()
     test(name, exe, suite : 'unit', env : ['CK_FORK=no'],
       workdir : meson.current_build_dir(), timeout : 120)
   endforeach
+  # The genome as a caller sees it: the public headers alone (no lib/ on the include path)
+  # and the shared library, so a field a caller needs without an accessor fails to compile.
+  genome_api = executable('test_genome_api', 'test_genome_api.c',
+    dependencies : [neatm_dep, check_dep])
+  test('genome_api', genome_api, suite : 'unit', env : ['CK_FORK=no'], timeout : 60)
   # Out of memory on purpose: under ASan, malloc must return NULL for a size beyond the
   # machine instead of stopping the process (ignored by the release build).
   memory = executable('test_memory', 'test_memory.c', 'helpers.c',

@@ -129,7 +129,7 @@ START_TEST(methods_get_their_bodies)
     /* Fully connected NEAT: 6 inputs (ground + 5) to 2 outputs, plus the fixed bias links. */
     ck_assert_int_eq(g1->n_conns, 6 * 2 + 2);
     /* Ultrasonic at 0, +90, -90 degrees, IR at +40, -40, with the code's ranges. */
-    neatm_morphology body = gathering_morphology(g1);
+    neatm_morphology body = neatm_genome_morphology(g1);
     static const int type[5] = {NEATM_SENSOR_ULTRASONIC, NEATM_SENSOR_ULTRASONIC,
                                 NEATM_SENSOR_ULTRASONIC, NEATM_SENSOR_IR, NEATM_SENSOR_IR};
     static const double degrees[5] = {0, 90, -90, 40, -40};

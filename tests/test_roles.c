@@ -51,7 +51,7 @@ START_TEST(each_role_drives_its_robots_with_its_own_network_and_body)
     neatm_network *nets[2] = {neatm_network_compile(team[0], 4.9),
                               neatm_network_compile(team[1], 4.9)};
     const uint64_t seed = 11;
-    neatm_morphology bodies[2] = {gathering_morphology(team[0]), gathering_morphology(team[1])};
+    neatm_morphology bodies[2] = {neatm_genome_morphology(team[0]), neatm_genome_morphology(team[1])};
     char err[200];
     neatm_world *start = neatm_world_create_team(&d, bodies, 2, seed, err, sizeof err);
     ck_assert_ptr_nonnull(start);

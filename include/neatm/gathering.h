@@ -142,7 +142,5 @@ NEATM_API int neatm_replay_svg(const neatm_spec *spec, const neatm_genome *g, ui
 NEATM_API int neatm_replay_team_svg(const neatm_spec *spec, const neatm_genome *const *team,
                                     int n_roles, uint64_t run_seed, int generation,
                                     const char *source, FILE *out);
-/* The robot body a gathering genome describes. */
-NEATM_API neatm_morphology neatm_genome_morphology(const neatm_genome *g);
 
 #endif

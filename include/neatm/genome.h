@@ -1,4 +1,4 @@
-/* A NEAT genome: node genes and connection genes in flat arrays (structure of arrays). */
+/* A NEAT genome: node genes, connection genes and (NEAT-M) a body with its sensor genes. */
 #ifndef NEATM_GENOME_H
 #define NEATM_GENOME_H
 
@@ -27,12 +27,12 @@ typedef struct neatm_sensor_gene {
     int node;            /* its input node */
 } neatm_sensor_gene;
 
-/* Node genes are kept sorted by id, connection genes by innovation number, sensor genes (and
- * the body's sensors with them) by node id (so that network inputs, in node order, follow
- * them). */
 /* How many measures of its own a task may report per trial (neatm_trial.values). */
 #define NEATM_TASK_VALUES 4
 
+/* Node genes are kept sorted by id, connection genes by innovation number, sensor genes (and
+ * the body's sensors with them) by node id (so that network inputs, in node order, follow
+ * them). */
 typedef struct neatm_genome {
     int n_nodes, cap_nodes;
     int *node_id;
@@ -60,6 +60,20 @@ typedef struct neatm_genome {
                                        * the genome's trials, set by evaluation */
 } neatm_genome;
 
+/* A node gene and a connection gene, as the accessors give them. */
+typedef struct neatm_node_gene {
+    int id;
+    neatm_node_kind kind;
+} neatm_node_gene;
+
+typedef struct neatm_conn_gene {
+    int64_t innov;       /* innovation number */
+    int src, dst;        /* node ids */
+    double weight;
+    int enabled;
+    int frozen;          /* never mutated nor removed: the fixed bias links */
+} neatm_conn_gene;
+
 /* An empty genome (no genes). */
 NEATM_API neatm_genome *neatm_genome_create(void);
 NEATM_API void neatm_genome_destroy(neatm_genome *g);
@@ -82,6 +96,37 @@ NEATM_API int neatm_genome_find_node(const neatm_genome *g, int id);
 NEATM_API int neatm_genome_find_link(const neatm_genome *g, int src, int dst);
 NEATM_API int neatm_genome_count_nodes(const neatm_genome *g, neatm_node_kind kind);
 NEATM_API int neatm_genome_count_enabled(const neatm_genome *g);
+
+/* Node genes are kept sorted by id, connection genes by innovation number, sensor genes by
+ * node id (so that network inputs, in node order, follow them). Reading them, by index in
+ * [0, count): an index outside gives a gene of zeros with id, innov, src and dst -1. */
+NEATM_API int neatm_genome_node_count(const neatm_genome *g);
+NEATM_API neatm_node_gene neatm_genome_node(const neatm_genome *g, int index);
+NEATM_API int neatm_genome_conn_count(const neatm_genome *g);
+NEATM_API neatm_conn_gene neatm_genome_conn(const neatm_genome *g, int index);
+
+/* The body (NEAT-M and the fixed robots of NEAT; no sensors for other tasks): the
+ * simulator's own struct, so it goes to a world as it is. The lowest input node is then the
+ * ground sensor, and each cone sensor drives its own input node. */
+NEATM_API neatm_morphology neatm_genome_morphology(const neatm_genome *g);
+/* What only the genome knows of cone sensor index (in [0, body's n_sensors)): its id and
+ * input node; -1 and -1 outside. */
+NEATM_API neatm_sensor_gene neatm_genome_sensor_gene(const neatm_genome *g, int index);
+/* Give g a body of body->n_sensors cone sensors, genes[s] the gene of body->sensors[s]
+ * (genes may be NULL without sensors). 0, or -1 (and g unchanged) for a count outside
+ * [0, NEATM_MAX_SENSOR_GENES]; neatm_genome_check says whether the body fits the nodes. */
+NEATM_API int neatm_genome_set_body(neatm_genome *g, const neatm_morphology *body,
+                                    const neatm_sensor_gene *genes);
+
+/* What evaluation found: the mean fitness, task score and values over the genome's trials
+ * (value k in [0, NEATM_TASK_VALUES), else 0), and whether it solved the task. */
+NEATM_API double neatm_genome_fitness(const neatm_genome *g);
+NEATM_API double neatm_genome_score(const neatm_genome *g);
+NEATM_API int neatm_genome_solved(const neatm_genome *g);
+NEATM_API double neatm_genome_value(const neatm_genome *g, int k);
+/* Mark a genome solved or not after evaluation (a caller's own solution rule, as the Python
+ * runner's fitness_threshold): its champion file says so. */
+NEATM_API void neatm_genome_set_solved(neatm_genome *g, int solved);
 
 /* Every invariant the library relies on, so that a genome from outside (a file, a checkpoint,
  * a caller's code) can be compiled and run safely: node ids increasing and unique, kinds in

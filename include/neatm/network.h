@@ -38,9 +38,13 @@ NEATM_API neatm_network *neatm_network_compile_recurrent(const neatm_genome *g, 
 NEATM_API void neatm_network_reset(neatm_network *net);
 NEATM_API void neatm_network_destroy(neatm_network *net);
 /* One pass: n_inputs values in, n_outputs values out. Both counts are the caller's buffer
- * sizes and must be the network's (net->n_inputs, net->n_outputs); on a mismatch it returns
- * -1 and touches nothing, else 0. */
+ * sizes and must be the network's (neatm_network_inputs, neatm_network_outputs); on a
+ * mismatch it returns -1 and touches nothing, else 0. */
 NEATM_API int neatm_network_activate(neatm_network *net, const double *inputs, int n_inputs,
                            double *outputs, int n_outputs);
+
+/* Its input nodes (in node-id order; the bias is not an input) and output nodes. */
+NEATM_API int neatm_network_inputs(const neatm_network *net);
+NEATM_API int neatm_network_outputs(const neatm_network *net);
 
 #endif

@@ -1,6 +1,7 @@
-"""libneatm through ctypes: the structs of include/neatm/*.h, mirrored field for field, and the
-prototypes of the public functions this package calls. Nothing here reaches past the public
-headers; tests/test_layout.py checks every struct's size and every field's offset against
+"""libneatm through ctypes: the public structs of include/neatm/*.h, mirrored field for field,
+and the prototypes of the public functions this package calls. Nothing here reaches past the
+public headers: a genome and a network are opaque, read through their accessors;
+tests/test_layout.py checks every mirrored struct's size and every field's offset against
 the C compiler's.
 """
 import ctypes
@@ -8,11 +9,9 @@ import ctypes.util
 import os
 import subprocess
 
-c_double, c_int, c_uint8, c_int64, c_uint64 = (ctypes.c_double, ctypes.c_int, ctypes.c_uint8,
-                                               ctypes.c_int64, ctypes.c_uint64)
+c_double, c_int, c_int64, c_uint64 = ctypes.c_double, ctypes.c_int, ctypes.c_int64, ctypes.c_uint64
 P = ctypes.POINTER
 
-MAX_SENSOR_GENES = 16
 MAX_SENSORS = 16
 MAX_SENSOR_TYPES = 8  # per-type arrays' room (NEATM_MAX_SENSOR_TYPES); the types: neatm_sensor_type_count
 MAX_METHODS = 2
@@ -165,30 +164,21 @@ class RunOptions(ctypes.Structure):
     ]
 
 
-class SensorGene(ctypes.Structure):
-    _fields_ = [("id", c_int), ("node", c_int)]
-
-
 class Genome(ctypes.Structure):
-    _fields_ = [
-        ("n_nodes", c_int), ("cap_nodes", c_int), ("node_id", P(c_int)),
-        ("node_kind", P(c_uint8)),
-        ("n_conns", c_int), ("cap_conns", c_int), ("innov", P(c_int64)), ("src", P(c_int)),
-        ("dst", P(c_int)), ("weight", P(c_double)), ("enabled", P(c_uint8)),
-        ("frozen", P(c_uint8)),
-        ("body", Morphology), ("sensor_genes", SensorGene * MAX_SENSOR_GENES),
-        ("fitness", c_double), ("score", c_double), ("solved", c_int),
-        ("values", c_double * TASK_VALUES),
-    ]
+    """neatm_genome, opaque: only pointers to it, read through neatm_genome_* accessors."""
 
 
 class Network(ctypes.Structure):
-    _fields_ = [
-        ("n_inputs", c_int), ("n_outputs", c_int), ("n_slots", c_int), ("n_computed", c_int),
-        ("first_in", P(c_int)), ("in_slot", P(c_int)), ("in_weight", P(c_double)),
-        ("output_slot", P(c_int)), ("value", P(c_double)), ("slope", c_double),
-        ("recurrent", c_int), ("next", P(c_double)), ("bias", c_double),
-    ]
+    """neatm_network, opaque: only pointers to it."""
+
+
+class NodeGene(ctypes.Structure):
+    _fields_ = [("id", c_int), ("kind", c_int)]
+
+
+class ConnGene(ctypes.Structure):
+    _fields_ = [("innov", c_int64), ("src", c_int), ("dst", c_int), ("weight", c_double),
+                ("enabled", c_int), ("frozen", c_int)]
 
 
 class Eval(ctypes.Structure):
@@ -234,8 +224,9 @@ C_NAMES = {
     Dist: "neatm_dist", MorphDef: "neatm_morph_def", NeatDef: "neatm_neat_def",
     SimDef: "neatm_sim_def", Spec: "neatm_spec",
     GatheringParams: "neatm_gathering_params", Diag: "neatm_diag", Progress: "neatm_progress",
-    RunOptions: "neatm_run_options", SpeciesStats: "neatm_species_stats", SensorGene: "neatm_sensor_gene", Genome: "neatm_genome",
-    Network: "neatm_network", Eval: "neatm_eval", Rng: "neatm_rng", Trial: "neatm_trial",
+    RunOptions: "neatm_run_options", SpeciesStats: "neatm_species_stats",
+    NodeGene: "neatm_node_gene", ConnGene: "neatm_conn_gene",
+    Eval: "neatm_eval", Rng: "neatm_rng", Trial: "neatm_trial",
     Sensor: "neatm_sensor", Morphology: "neatm_morphology", RobotState: "neatm_robot_state",
     BlockState: "neatm_block_state", Fitness: "neatm_fitness", ReplayResult: "neatm_replay_result",
 }
@@ -265,7 +256,15 @@ PROTOTYPES = {
     "neatm_genome_destroy": (None, [P(Genome)]),
     "neatm_genome_check": (c_int, [P(Genome), c_int, c_int, _vp, _sz]),
     "neatm_genome_count_nodes": (c_int, [P(Genome), c_int]),
+    "neatm_genome_node_count": (c_int, [P(Genome)]),
+    "neatm_genome_node": (NodeGene, [P(Genome), c_int]),
+    "neatm_genome_conn_count": (c_int, [P(Genome)]),
+    "neatm_genome_conn": (ConnGene, [P(Genome), c_int]),
     "neatm_genome_morphology": (Morphology, [P(Genome)]),
+    "neatm_genome_fitness": (c_double, [P(Genome)]),
+    "neatm_genome_score": (c_double, [P(Genome)]),
+    "neatm_genome_solved": (c_int, [P(Genome)]),
+    "neatm_genome_set_solved": (None, [P(Genome), c_int]),
     "neatm_replay_check": (c_int, [P(Spec), P(Genome), _vp, _sz]),
     "neatm_replay": (c_int, [P(Spec), P(Genome), c_uint64, c_int, P(ReplayResult), _vp]),
     "neatm_replay_html": (c_int, [P(Spec), P(Genome), c_uint64, c_int, _cp, _vp]),
@@ -276,6 +275,8 @@ PROTOTYPES = {
     "neatm_network_compile": (P(Network), [P(Genome), c_double]),
     "neatm_network_compile_for": (P(Network), [P(NeatDef), P(Genome)]),
     "neatm_network_destroy": (None, [P(Network)]),
+    "neatm_network_inputs": (c_int, [P(Network)]),
+    "neatm_network_outputs": (c_int, [P(Network)]),
     "neatm_network_activate": (c_int, [P(Network), P(c_double), c_int, P(c_double), c_int]),
     "neatm_neat_def_check": (c_int, [P(NeatDef), _vp, _sz]),
     "neatm_population_create": (_vp, [P(NeatDef), c_uint64]),

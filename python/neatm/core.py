@@ -357,13 +357,9 @@ class Genome:
             lib.neatm_genome_destroy(self._ptr)
             self._ptr = None
 
-    @property
-    def _g(self):
-        return self._p.contents
-
-    fitness = property(lambda self: self._g.fitness)
-    score = property(lambda self: self._g.score)
-    solved = property(lambda self: bool(self._g.solved))
+    fitness = property(lambda self: lib.neatm_genome_fitness(self._p))
+    score = property(lambda self: lib.neatm_genome_score(self._p))
+    solved = property(lambda self: bool(lib.neatm_genome_solved(self._p)))
 
     def copy(self):
         """An owned copy (of a population's genome, say, to keep past reproduce())."""
@@ -374,21 +370,24 @@ class Genome:
     @property
     def nodes(self):
         """Node genes: a structured array of (id, kind), kind one of NODE_KINDS."""
-        g = self._g
-        out = np.zeros(g.n_nodes, dtype=[("id", np.int32), ("kind", np.uint8)])
-        for i in range(g.n_nodes):
-            out[i] = (g.node_id[i], g.node_kind[i])
+        p = self._p
+        out = np.zeros(lib.neatm_genome_node_count(p),
+                       dtype=[("id", np.int32), ("kind", np.uint8)])
+        for i in range(len(out)):
+            n = lib.neatm_genome_node(p, i)
+            out[i] = (n.id, n.kind)
         return out
 
     @property
     def connections(self):
         """Connection genes: a structured array of (innov, src, dst, weight, enabled)."""
-        g = self._g
-        out = np.zeros(g.n_conns, dtype=[("innov", np.int64), ("src", np.int32),
-                                         ("dst", np.int32), ("weight", np.float64),
-                                         ("enabled", np.bool_)])
-        for i in range(g.n_conns):
-            out[i] = (g.innov[i], g.src[i], g.dst[i], g.weight[i], bool(g.enabled[i]))
+        p = self._p
+        out = np.zeros(lib.neatm_genome_conn_count(p),
+                       dtype=[("innov", np.int64), ("src", np.int32), ("dst", np.int32),
+                              ("weight", np.float64), ("enabled", np.bool_)])
+        for i in range(len(out)):
+            c = lib.neatm_genome_conn(p, i)
+            out[i] = (c.innov, c.src, c.dst, c.weight, bool(c.enabled))
         return out
 
     @property
@@ -398,7 +397,7 @@ class Genome:
     @property
     def sensors(self):
         """The body's cone sensors: dicts of type, bearing, orientation, fov, range."""
-        b = self._g.body
+        b = lib.neatm_genome_morphology(self._p)
         return [{"type": SENSOR_TYPES[s.type], "bearing": s.bearing,
                  "orientation": s.orientation, "fov": b.fov[s.type], "range": b.range[s.type]}
                 for s in b.sensors[:b.n_sensors]]
@@ -442,9 +441,10 @@ class Genome:
         return Network(lib.neatm_network_compile(self._p, slope))
 
     def __repr__(self):
-        g = self._g
+        p = self._p
         return "Genome(%d nodes, %d connections, %d sensors, fitness %g)" % (
-            g.n_nodes, g.n_conns, g.body.n_sensors, g.fitness)
+            lib.neatm_genome_node_count(p), lib.neatm_genome_conn_count(p),
+            lib.neatm_genome_morphology(p).n_sensors, lib.neatm_genome_fitness(p))
 
 
 def load_genome(path):
@@ -464,8 +464,8 @@ class Network:
             raise NeatmError("no network")
         self._p = ptr
         self._owned = owned
-        n = ptr.contents
-        self.n_inputs, self.n_outputs = n.n_inputs, n.n_outputs
+        self.n_inputs = lib.neatm_network_inputs(ptr)
+        self.n_outputs = lib.neatm_network_outputs(ptr)
         self._in = (ctypes.c_double * max(1, self.n_inputs))()
         self._out = (ctypes.c_double * max(1, self.n_outputs))()
 
@@ -576,7 +576,7 @@ class Population:
         members = [[] for _ in range(n)]
         for i in range(self.size):
             members[lib.neatm_population_species_of(self._p, i)].append(
-                lib.neatm_population_genome(self._p, i).contents.fitness)
+                lib.neatm_genome_fitness(lib.neatm_population_genome(self._p, i)))
         out = []
         for s, fit in enumerate(members):
             total = 0.0
@@ -775,7 +775,7 @@ def evolve(spec, fitness, method=None, run=0, progress=None, fitness_threshold=N
         if fitness_threshold is not None:
             for g in genomes:
                 if g.fitness >= fitness_threshold:
-                    g._g.solved = 1
+                    lib.neatm_genome_set_solved(g._p, 1)
         if state["solved_at"] is None:
             first = next((i for i, g in enumerate(genomes) if g.solved), None)
             if first is not None:

@@ -29,6 +29,37 @@ def champion_of(out, method, run):
     return neatm.load_genome(folder / "champion.genome"), neatm.run_origin(folder / "run.txt")
 
 
+def test_a_genomes_accessors_read_every_gene_its_file_holds(results):
+    """Nodes, connections and body through the library's accessors, against the file's own
+    lines (format 1: nodes, conns, then the body's sensors line and one line a sensor)."""
+    _, out = results
+    for method in ("neat", "neatm"):
+        path = out / method / "run-00" / "champion.genome"
+        g = neatm.load_genome(path)
+        lines = path.read_text().split("\n")
+        at = lines.index(next(x for x in lines if x.startswith("nodes ")))
+        n = int(lines[at].split()[1])
+        kinds = {v: k for k, v in neatm.core.NODE_KINDS.items()}
+        assert [(int(i), kinds[k]) for i, k in (x.split() for x in lines[at + 1:at + 1 + n])] \
+            == [(int(i), int(k)) for i, k in g.nodes]
+        at += 1 + n
+        n = int(lines[at].split()[1])
+        conns = [x.split() for x in lines[at + 1:at + 1 + n]]
+        assert [(int(i), int(s), int(d), float.fromhex(w), bool(int(e)))
+                for i, s, d, w, e, _frozen in conns] == \
+            [(int(i), int(s), int(d), float(w), bool(e)) for i, s, d, w, e in g.connections]
+        at += 1 + n
+        body = lines[at].split()
+        assert body[0] == "sensors" and int(body[1]) == len(g.sensors) > 0
+        fov, rng = [float.fromhex(v) for v in body[2:4]], [float.fromhex(v) for v in body[4:6]]
+        types = {v: k for k, v in neatm.core.SENSOR_TYPES.items()}
+        for line, s in zip(lines[at + 1:], g.sensors):
+            _, kind, bearing, orientation, _ = line.split()
+            assert (kind, float.fromhex(bearing), float.fromhex(orientation)) == \
+                (s["type"], s["bearing"], s["orientation"])
+            assert (fov[types[kind]], rng[types[kind]]) == (s["fov"], s["range"])
+
+
 def test_a_genome_reads_as_the_summary_describes_it(results, tmp_path):
     spec, out = results
     records = json.load(open(out / "summary.json"))["records"]
