@@ -1,3 +1,4 @@
+#include "genome_internal.h"
 #include "neat_internal.h"
 #include "util.h"
 

@@ -2,6 +2,7 @@
  * network flattened into straight-line code, the body's sensor layout as constants. The code
  * computes what neatm_network_activate computes, in the same order of the same operations,
  * so it gives the library's outputs bit for bit (weights written as hexadecimal floats). */
+#include "genome_internal.h"
 #include "neatm/neatm.h"
 #include "util.h"
 

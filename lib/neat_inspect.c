@@ -1,4 +1,5 @@
 /* A genome in words, as Graphviz, and its body as a picture (paper Figure 1, left). */
+#include "genome_internal.h"
 #include "neatm/neatm.h"
 #include "neatm/genome.h"
 #include "neatm/sim.h"

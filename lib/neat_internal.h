@@ -2,6 +2,7 @@
 #ifndef NEATM_NEAT_INTERNAL_H
 #define NEATM_NEAT_INTERNAL_H
 
+#include "genome_internal.h"
 #include "neatm/neat.h"
 
 /* Innovation numbers are global to a run; identical structural mutations within one

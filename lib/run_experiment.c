@@ -1,4 +1,5 @@
 /* The experiment runner: spec -> (method, run) jobs -> populations -> files. */
+#include "genome_internal.h"
 #include "neatm/experiment.h"
 #include "neatm/neatm.h"
 #include "run_checkpoint_policy.h"

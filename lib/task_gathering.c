@@ -1,5 +1,6 @@
 /* The collective gathering task (paper sections III-V): a genome becomes one controller and
  * one body, copied to every robot of the team, and is scored over `epochs` lifetimes. */
+#include "genome_internal.h"
 #include "task_gathering.h"
 #include "neatm/experiment.h"
 #include "neatm/sim.h"

@@ -1,4 +1,5 @@
 /* Re-evaluating a genome exactly as a run did: the same layouts, so the same fitness. */
+#include "genome_internal.h"
 #include "neatm/neatm.h"
 #include "task_gathering.h"
 #include "util.h"

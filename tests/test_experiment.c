@@ -1,5 +1,6 @@
 /* End to end through the library: a run writes its files, and the thread count changes no
  * result. */
+#include "genome_internal.h"
 #include "helpers.h"
 #include "task_gathering.h"
 #include "util.h"

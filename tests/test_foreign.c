@@ -1,5 +1,6 @@
 /* The entry points for foreign-function callers (lib/foreign.c): each must do exactly what
  * the library does inside, so that a Python caller gets the run's results. */
+#include "genome_internal.h"
 #include "helpers.h"
 
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+#include "genome_internal.h"
 #include "helpers.h"
 
 #include <math.h>

@@ -2,6 +2,7 @@
  * start with a shuffled move order, one layout a run, the Gamma IR curve, gripping only a
  * block ahead, and the 6-input fixed body. Scenario tests in exact numbers, robots placed by
  * hand. */
+#include "genome_internal.h"
 #include "helpers.h"
 #include "task_gathering.h"
 

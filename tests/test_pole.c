@@ -1,5 +1,6 @@
 /* Double pole balancing (lib/task_pole.c): the physics against hand-computed values and a
  * reference implementation, the tasks' fitness, and a short evolution that solves it. */
+#include "genome_internal.h"
 #include "helpers.h"
 #include "task_pole.h"
 #include "tasks.h"

@@ -1,6 +1,7 @@
 /* Heterogeneous teams (team.roles, docs/model.md 11): robot i plays role i % K with that
  * role's network and body; the roles are evolved by cooperative coevolution, one population
  * each, the same for any thread count, resumable, and the champion is a team. */
+#include "genome_internal.h"
 #include "helpers.h"
 #include "task_gathering.h"
 

@@ -30,35 +30,9 @@ typedef struct neatm_sensor_gene {
 /* How many measures of its own a task may report per trial (neatm_trial.values). */
 #define NEATM_TASK_VALUES 4
 
-/* Node genes are kept sorted by id, connection genes by innovation number, sensor genes (and
- * the body's sensors with them) by node id (so that network inputs, in node order, follow
- * them). */
-typedef struct neatm_genome {
-    int n_nodes, cap_nodes;
-    int *node_id;
-    uint8_t *node_kind;      /* neatm_node_kind */
-
-    int n_conns, cap_conns;
-    int64_t *innov;
-    int *src, *dst;          /* node ids */
-    double *weight;
-    uint8_t *enabled;
-    uint8_t *frozen;         /* never mutated nor removed: the fixed bias links */
-
-    /* Morphology (NEAT-M and the fixed robots of NEAT); body.n_sensors 0 for other tasks.
-     * The lowest input node is then the ground sensor. The body is the simulator's own struct
-     * (sensors' type, bearing in [-pi, pi] that wraps, orientation in [-pi/2, pi/2] that
-     * clamps; FOV and range per type), so a genome's body goes to a world as it is; each
-     * cone sensor's gene is beside it, at the same index. */
-    neatm_morphology body;
-    neatm_sensor_gene sensor_genes[NEATM_MAX_SENSOR_GENES];
-
-    double fitness;          /* mean over the genome's trials, set by evaluation */
-    double score;            /* task performance, set by evaluation */
-    int solved;
-    double values[NEATM_TASK_VALUES]; /* the task's own measures (neatm_trial's), mean over
-                                       * the genome's trials, set by evaluation */
-} neatm_genome;
+/* Opaque, as its arrays are the library's to keep sorted and consistent: callers build a
+ * genome with the functions below and read it through the accessors after them. */
+typedef struct neatm_genome neatm_genome;
 
 /* A node gene and a connection gene, as the accessors give them. */
 typedef struct neatm_node_gene {

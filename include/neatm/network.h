@@ -8,21 +8,8 @@
 
 #include "neatm/genome.h"
 
-typedef struct neatm_network {
-    int n_inputs;        /* input nodes, in node-id order (the bias is not an input) */
-    int n_outputs;       /* output nodes, in node-id order */
-    int n_slots;         /* value slots: 0 bias, 1..n_inputs inputs, then computed nodes */
-    int n_computed;      /* hidden and output nodes, in evaluation order */
-    int *first_in;       /* n_computed + 1 offsets into in_slot / in_weight */
-    int *in_slot;
-    double *in_weight;
-    int *output_slot;    /* n_outputs */
-    double *value;       /* scratch, n_slots; a recurrent network's state between steps */
-    double slope;
-    int recurrent;       /* compiled by neatm_network_compile_recurrent */
-    double *next;        /* recurrent: the new values of a step, n_computed */
-    double bias;         /* the bias node's value: 1 from compile; a def's neat.bias_value */
-} neatm_network;
+/* Opaque: compiled by the library, read through neatm_network_inputs and _outputs. */
+typedef struct neatm_network neatm_network;
 
 /* Compile a genome's enabled connections. Sigmoid 1/(1+exp(-slope*x)) on hidden and output
  * nodes. The genome must be acyclic (mutation keeps it so). */
