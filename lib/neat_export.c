@@ -2,6 +2,7 @@
  * network flattened into straight-line code, the body's sensor layout as constants. The code
  * computes what neatm_network_activate computes, in the same order of the same operations,
  * so it gives the library's outputs bit for bit (weights written as hexadecimal floats). */
+#include "genome_internal.h"
 #include "neatm/neatm.h"
 #include "util.h"
 
@@ -52,7 +53,7 @@ int neatm_export_c(const neatm_genome *g, double slope, const char *source, FILE
 {
     if (!g || !out)
         return neatm_error(err, err_size, "no genome or no file to export to");
-    if (g->n_sensors == 0)
+    if (g->body.n_sensors == 0)
         return neatm_error(err, err_size, "it has no body: export is for gathering genomes");
     if (neatm_genome_check(g, 0, 2, err, err_size))
         return -1;

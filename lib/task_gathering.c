@@ -1,5 +1,6 @@
 /* The collective gathering task (paper sections III-V): a genome becomes one controller and
  * one body, copied to every robot of the team, and is scored over `epochs` lifetimes. */
+#include "genome_internal.h"
 #include "task_gathering.h"
 #include "neatm/experiment.h"
 #include "neatm/sim.h"
@@ -13,21 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The body a genome's sensor genes describe (they are in input-node order). */
-neatm_morphology gathering_morphology(const neatm_genome *g)
-{
-    neatm_morphology m;
-    memset(&m, 0, sizeof m);
-    m.n_sensors = g->n_sensors;
-    for (int s = 0; s < g->n_sensors; s++) {
-        m.sensors[s].type = (neatm_sensor_type)g->sensors[s].type;
-        m.sensors[s].bearing = g->sensors[s].bearing;
-        m.sensors[s].orientation = g->sensors[s].orientation;
-    }
-    memcpy(m.fov, g->fov, sizeof m.fov);
-    memcpy(m.range, g->range, sizeof m.range);
-    return m;
-}
 
 /* The simulator lists the cone sensors then the ground sensor; the network's inputs are in
  * node order, where the ground sensor (node 1) comes first. */
@@ -149,7 +135,7 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
         return f;
     neatm_morphology bodies[NEATM_MAX_BODIES];
     for (int k = 0; k < n_roles; k++) {
-        bodies[k] = gathering_morphology(genomes[k]);
+        bodies[k] = neatm_genome_morphology(genomes[k]);
         /* Every lifetime starts without a past, as evaluation's fresh networks do: a replay
          * drives one recurrent network through several lifetimes. */
         neatm_network_reset(nets[k]);
@@ -505,16 +491,7 @@ static void gathering_check(const void *params_, neatm_spec_problem_fn problem, 
 void neatm_morph_fix_body(neatm_morph_def *m, const neatm_morphology *body)
 {
     m->mode = NEATM_MORPH_FIXED;
-    m->n_fixed = body->n_sensors;
-    for (int s = 0; s < body->n_sensors; s++) {
-        m->fixed[s].type = body->sensors[s].type;
-        m->fixed[s].bearing = body->sensors[s].bearing;
-        m->fixed[s].orientation = body->sensors[s].orientation;
-    }
-    for (int t = 0; t < neatm_sensor_type_count(); t++) {
-        m->fixed_fov[t] = body->fov[t];
-        m->fixed_range[t] = body->range[t];
-    }
+    m->fixed = *body;
 }
 
 neatm_morphology neatm_fixed_morphology(const neatm_fixed_body *body)
@@ -622,7 +599,7 @@ static void gathering_generation_values(const void *params_, const neatm_populat
         left += neatm_population_genome(pop, i)->values[GATHERING_ENERGY_LEFT];
     values[0] = n > 0 ? left / n : 1.0;
     neatm_morphology best =
-        gathering_morphology(neatm_population_genome(pop, neatm_population_best_index(pop)));
+        neatm_genome_morphology(neatm_population_genome(pop, neatm_population_best_index(pop)));
     values[1] = neatm_body_cost(&p->sim, &best);
 }
 

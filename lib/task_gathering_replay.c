@@ -1,4 +1,5 @@
 /* Re-evaluating a genome exactly as a run did: the same layouts, so the same fitness. */
+#include "genome_internal.h"
 #include "neatm/neatm.h"
 #include "task_gathering.h"
 #include "util.h"
@@ -7,15 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-neatm_morphology neatm_genome_morphology(const neatm_genome *g)
-{
-    return gathering_morphology(g);
-}
-
 int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g, char *err,
                        size_t err_size)
 {
-    if (g->n_sensors == 0)
+    if (g->body.n_sensors == 0)
         return neatm_error(err, err_size, "it has no body: not a gathering genome");
     int outputs = task_gathering()->n_outputs;
     if (spec && spec->neat.recurrent)

@@ -1,6 +1,7 @@
 /* Heterogeneous teams (team.roles, docs/model.md 11): robot i plays role i % K with that
  * role's network and body; the roles are evolved by cooperative coevolution, one population
  * each, the same for any thread count, resumable, and the champion is a team. */
+#include "genome_internal.h"
 #include "helpers.h"
 #include "task_gathering.h"
 
@@ -14,14 +15,14 @@
 static neatm_genome *body_genome(int n, double left, double right)
 {
     neatm_genome *g = bare_genome(n + 1, 2);
-    g->n_sensors = n;
+    g->body.n_sensors = n;
     for (int s = 0; s < n; s++) {
-        g->sensors[s].type = NEATM_SENSOR_IR;
-        g->sensors[s].bearing = -1.0 + s;
-        g->sensors[s].orientation = 0.0;
+        g->body.sensors[s].type = NEATM_SENSOR_IR;
+        g->body.sensors[s].bearing = -1.0 + s;
+        g->body.sensors[s].orientation = 0.0;
     }
-    g->fov[NEATM_SENSOR_IR] = 0.5;
-    g->range[NEATM_SENSOR_IR] = 0.1;
+    g->body.fov[NEATM_SENSOR_IR] = 0.5;
+    g->body.range[NEATM_SENSOR_IR] = 0.1;
     if (left != 0.0)
         neatm_genome_add_conn(g, 0, 0, n + 2, left, 1, 0);
     if (right != 0.0)
@@ -51,7 +52,7 @@ START_TEST(each_role_drives_its_robots_with_its_own_network_and_body)
     neatm_network *nets[2] = {neatm_network_compile(team[0], 4.9),
                               neatm_network_compile(team[1], 4.9)};
     const uint64_t seed = 11;
-    neatm_morphology bodies[2] = {gathering_morphology(team[0]), gathering_morphology(team[1])};
+    neatm_morphology bodies[2] = {neatm_genome_morphology(team[0]), neatm_genome_morphology(team[1])};
     char err[200];
     neatm_world *start = neatm_world_create_team(&d, bodies, 2, seed, err, sizeof err);
     ck_assert_ptr_nonnull(start);
