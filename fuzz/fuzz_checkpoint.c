@@ -37,7 +37,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     rec.seed = 42;
     long long evaluations;
     neatm_population *pop = NULL;
-    run_columns cols = run_columns_of(neatm_task_find("xor"));
+    run_columns cols = run_columns_of(neatm_task_find("xor"), &def);
     if (checkpoint_load(path, &def, &cols, 50, &st, &rec, &evaluations, &pop, err,
                         sizeof err) == 0)
         neatm_population_destroy(pop);

@@ -24,6 +24,14 @@ if check_dep.found()
     dependencies : [neatm_static_dep, check_dep])
   test('memory', memory, suite : 'unit', timeout : 60,
     env : ['CK_FORK=no', 'ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1'])
+  # The fuzz harnesses built as plain programs, each run on its seed corpus (tests/fuzz_replay.c).
+  foreach harness : ['spec', 'expr', 'genome', 'checkpoint']
+    exe = executable('fuzz_replay_' + harness,
+      meson.project_source_root() / 'fuzz' / 'fuzz_' + harness + '.c', 'fuzz_replay.c',
+      dependencies : [neatm_static_dep])
+    test('fuzz_' + harness, exe, suite : 'unit', timeout : 120,
+      args : [meson.project_source_root() / 'fuzz' / 'corpus' / harness])
+  endforeach
   golden = executable('test_golden', 'test_golden.c', 'helpers.c',
     dependencies : [neatm_static_dep, check_dep])
   test('golden', golden, args : [meson.project_source_root()], suite : 'unit',
