@@ -4,6 +4,10 @@
 #include "neatm/neatm.h"
 #include "neat_internal.h"
 #include "task_gathering.h"
+#include "util.h"
+
+#include <stdlib.h>
+#include <string.h>
 
 typedef struct evaluate_into {
     neatm_evaluate_into_fn fn;
@@ -59,6 +63,45 @@ int neatm_replay_seeds(const neatm_spec *spec, uint64_t run_seed, int generation
     *layout = seeds.layout;
     *order = seeds.order;
     return 0;
+}
+
+struct neatm_gathering_driver {
+    neatm_network *nets[NEATM_MAX_BODIES];
+    int n_robots;
+    gathering_roles roles; /* evaluation's own controller state (task_gathering.h) */
+};
+
+neatm_gathering_driver *neatm_gathering_driver_create(neatm_network *const *nets, int n_roles,
+                                                      int n_robots)
+{
+    if (!nets || n_roles < 1 || n_roles > NEATM_MAX_BODIES || n_robots < 1)
+        return NULL;
+    for (int k = 0; k < n_roles; k++)
+        if (!nets[k])
+            return NULL;
+    neatm_gathering_driver *d = neatm_xcalloc(1, sizeof *d);
+    memcpy(d->nets, nets, (size_t)n_roles * sizeof *nets);
+    d->n_robots = n_robots;
+    gathering_roles_begin(&d->roles, d->nets, n_roles, n_robots);
+    return d;
+}
+
+void neatm_gathering_driver_destroy(neatm_gathering_driver *driver)
+{
+    if (!driver)
+        return;
+    gathering_roles_end(&driver->roles);
+    free(driver);
+}
+
+void neatm_gathering_driver_controller(void *driver, int robot, const double *sensors, int n,
+                                       double *outputs)
+{
+    neatm_gathering_driver *d = driver;
+    if (!d || !sensors || !outputs || robot < 0 || robot >= d->n_robots || n < 1 ||
+        n > NEATM_MAX_SENSORS + 1)
+        return; /* the robot keeps the neutral outputs the simulator set */
+    gathering_roles_controller(&d->roles, robot, sensors, n, outputs);
 }
 
 void neatm_gathering_controller(void *net, int robot, const double *sensors, int n,

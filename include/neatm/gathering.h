@@ -123,11 +123,27 @@ NEATM_API int neatm_export_c(const neatm_genome *g, double slope, const char *so
 /* The fixed body a spec gives NEAT's robots (its fixed_body.* keys). */
 NEATM_API neatm_morphology neatm_fixed_morphology(const neatm_fixed_body *body);
 /* A neatm_controller_fn driving every robot by one gathering network (ctx: the
- * neatm_network of a genome that passes neatm_replay_check), as evaluation does: the ground
- * sensor is the network's first input. A NULL argument, a sensor count outside [1, 17] or a
- * network that does not take n inputs and give 2 outputs leaves the outputs as they are. */
+ * neatm_network of a genome that passes neatm_replay_check): the ground sensor is the
+ * network's first input. A feed-forward network answers as in evaluation; a recurrent one
+ * keeps one state for all robots, where evaluation gives each robot its own: drive those with
+ * neatm_gathering_driver. A NULL argument, a sensor count outside [1, 17] or a network that
+ * does not take n inputs and give 2 outputs leaves the outputs as they are. */
 NEATM_API void neatm_gathering_controller(void *net, int robot, const double *sensors, int n,
                                           double *outputs);
+
+/* A team's controller as evaluation drives it, for one lifetime of a world of n_robots:
+ * robot i by nets[i % n_roles], each robot of a recurrent network with a state of its own,
+ * zero at the start (the networks' own state is not used). The networks must outlive it.
+ * NULL for a NULL network or n_roles outside [1, NEATM_MAX_BODIES] or n_robots below 1. */
+typedef struct neatm_gathering_driver neatm_gathering_driver;
+NEATM_API neatm_gathering_driver *neatm_gathering_driver_create(neatm_network *const *nets,
+                                                                int n_roles, int n_robots);
+NEATM_API void neatm_gathering_driver_destroy(neatm_gathering_driver *driver);
+/* Its neatm_controller_fn (ctx: the driver). A robot outside [0, n_robots) or a sensor count
+ * outside [1, 17] leaves the outputs as they are, as does a network that does not take n
+ * inputs and give 2 outputs. */
+NEATM_API void neatm_gathering_driver_controller(void *driver, int robot, const double *sensors,
+                                                 int n, double *outputs);
 /* The same page for a team of n_roles genomes (neatm_replay_team): each robot drawn with its
  * role's body, the legend saying each role's sensors. */
 NEATM_API int neatm_replay_team_html(const neatm_spec *spec, const neatm_genome *const *team,

@@ -302,6 +302,8 @@ PROTOTYPES = {
     "neatm_sim_def_check": (c_int, [P(SimDef), _vp, _sz]),
     "neatm_world_create": (_vp, [P(SimDef), P(Morphology), c_uint64, _vp, _sz]),
     "neatm_world_destroy": (None, [_vp]),
+    "neatm_gathering_driver_create": (_vp, [P(_vp), c_int, c_int]),
+    "neatm_gathering_driver_destroy": (None, [_vp]),
     "neatm_world_step": (None, [_vp, _vp, _vp]),
     "neatm_world_done": (c_int, [_vp]),
     "neatm_world_robot_count": (c_int, [_vp]),

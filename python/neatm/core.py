@@ -867,9 +867,18 @@ class World:
             raise NeatmError("cannot make the world: %s" % _text(err))
         lib.neatm_world_seed_order(self._w, order)  # a run's lifetime: its move order too
         self.n_inputs = lib.neatm_morphology_inputs(ctypes.byref(self._body))
-        self._controller = ctypes.cast(lib.neatm_gathering_controller, ctypes.c_void_p)
+        # Evaluation's controller: under neat.recurrent each robot keeps its own state.
+        nets = (ctypes.c_void_p * 1)(ctypes.cast(self._net._p, ctypes.c_void_p))
+        self._driver = lib.neatm_gathering_driver_create(nets, 1,
+                                                         lib.neatm_world_robot_count(self._w))
+        if not self._driver:
+            raise NeatmError("cannot drive the world's robots")
+        self._controller = ctypes.cast(lib.neatm_gathering_driver_controller, ctypes.c_void_p)
 
     def __del__(self):
+        if getattr(self, "_driver", None):
+            lib.neatm_gathering_driver_destroy(self._driver)
+            self._driver = None
         if getattr(self, "_w", None):
             lib.neatm_world_destroy(self._w)
             self._w = None
@@ -878,7 +887,7 @@ class World:
         """Step every robot and block steps times (fewer if the lifetime ends). controller, if
         given, replaces the genome's network: controller(robot, sensors) -> (left, right), each
         in (0, 1), sensors a numpy array (cone sensors, then the ground sensor)."""
-        ctx, fn, raised = self._net._p, self._controller, []
+        ctx, fn, raised = self._driver, self._controller, []
         if controller is not None:
             def drive(_ctx, robot, sensors, n, out):
                 try:

@@ -105,6 +105,31 @@ def test_a_world_lives_the_lifetimes_replay_re_evaluates(results):
     assert gathered, "no team gathered anything: the comparison says little"
 
 
+def test_a_recurrent_world_gives_each_robot_its_own_state(tmp_path, tiny_spec_text):
+    """Evaluation gives each robot of a recurrent network its own state (docs/model.md 10):
+    a World must too, or its lifetime is not the run's."""
+    (tmp_path / "rec.spec").write_text(tiny_spec_text + """  recurrent: true
+  add_node: 0.9
+  add_link: 0.9
+""")
+    spec = neatm.load_spec(tmp_path / "rec.spec")
+    neatm.run_experiment(spec, tmp_path / "out")
+    checked = 0
+    for method in spec.methods:
+        for run in range(spec.runs):
+            g, (seed, generation) = champion_of(tmp_path / "out", method, run)
+            if g.hidden_nodes == 0:
+                continue  # no state to keep apart: it cannot tell
+            want = neatm.replay(spec, g, seed, generation)
+            assert want["fitness"] == g.fitness
+            for epoch in range(spec.epochs):
+                w = neatm.World(spec, g, run_seed=seed, generation=generation, epoch=epoch)
+                w.run()
+                assert w.fitness == want["epoch"][epoch], (method, run, epoch)
+                checked += 1
+    assert checked, "no champion with a hidden node: the test says nothing"
+
+
 def test_robots_blocks_and_sensors_read_the_world(results):
     spec, out = results
     g, _ = champion_of(out, "neatm", 0)
