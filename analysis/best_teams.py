@@ -6,10 +6,11 @@
 RESULTS are folders of gathering experiments. Prints, and writes to DIR/best_teams.md, one
 table per folder: for each run its best team's fitness, task performance and the generation
 it appeared in, its champion's body (sensors by type with their FOV and range, hidden nodes,
-links) and the CPU hours of the run; under it, for a folder of one of the paper's
-environments, the paper's own description of its fittest team (section VI) and, for every
-folder, the total cost in core-hours. The data are summary.json's records and each run's
-generations.csv (its generation_seconds, times the threads of spec.resolved.yaml).
+links) and the run's core-hours (its wall-clock time times its threads); under it, for a
+folder of one of the paper's environments, the paper's own description of its fittest team
+(section VI) and, for every folder, the total cost in core-hours. The data are summary.json's
+records and each run's generations.csv (its generation_seconds, times the threads of
+spec.resolved.yaml).
 """
 
 import argparse
@@ -45,8 +46,9 @@ def body(champion):
 
 
 def run_hours(exp, method, run):
-    """CPU hours of one run: its generations' seconds (computing time: a resumed run's pause
-    is not in them) times the threads the folder's spec gives."""
+    """Core-hours of one run: its generations' wall-clock seconds (a resumed run's pause is
+    not in them) times the threads the folder's spec gives. On a core shared with other work
+    this is more than the CPU time the run used."""
     threads = exp.spec.get("threads", "1")
     try:
         threads = max(1, int(threads))
@@ -60,7 +62,7 @@ def table(exp):
     """The folder's table of best teams (Markdown), then the paper's and the cost."""
     lines = [f"### {exp.label}: `{exp.folder}`", "",
              "| method | run | best team's fitness | task performance | generation | "
-             "its sensors | hidden nodes | links | CPU hours |",
+             "its sensors | hidden nodes | links | core-hours |",
              "|---|---|---|---|---|---|---|---|---|"]
     total = 0.0
     for method in exp.methods:

@@ -79,8 +79,8 @@ TABLE_CAPTION = (
 
 BEST_CAPTION = (
     "Each run's best team: its fitness, task performance and the generation it appeared in, "
-    "its champion's body and the run's CPU hours (its generations' seconds times the spec's "
-    "threads); beside a folder of the paper's environment at its scale, the paper's own "
+    "its champion's body and the run's core-hours (its generations' wall-clock seconds times "
+    "the spec's threads: more than its CPU time on a shared core); beside a folder of the paper's environment at its scale, the paper's own "
     "description of its fittest NEAT-M team (section VI); and each folder's cost in "
     "core-hours. Also best_teams.md.")
 

@@ -178,7 +178,7 @@ assert 'nan' not in text.lower(), text
 rows = [l for l in text.splitlines() if l.rstrip().endswith('| n too small |')]
 assert len(rows) == 2, text   # the single run's average and maximum
 "
-check "best teams: each run's best, its generation, body and CPU hours, from its files" python3 -c "
+check "best teams: each run's best, its generation, body and core-hours, from its files" python3 -c "
 import csv, json
 text = open('$tmp/report/best_teams.md').read()
 assert text.strip() in open('$tmp/report/report.md').read()
