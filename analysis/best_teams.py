@@ -46,12 +46,18 @@ def body(champion):
 
 def run_hours(exp, method, run):
     """CPU hours of one run: its generations' seconds (computing time: a resumed run's pause
-    is not in them) times the threads the folder's spec gives."""
+    is not in them) times the threads the folder's spec gives (threads 0, every core: the
+    count summary.json says neatm resolved it to)."""
     threads = exp.spec.get("threads", "1")
     try:
-        threads = max(1, int(threads))
+        threads = int(threads)
     except ValueError:
         threads = 1
+    if threads < 1:
+        try:
+            threads = max(1, int(exp.summary.get("threads", 1)))
+        except (TypeError, ValueError):
+            threads = 1
     seconds = sum(r.get("generation_seconds", 0.0) or 0.0 for r in exp.rows(method, run))
     return seconds * threads / 3600.0
 

@@ -294,6 +294,35 @@ for k, folder in enumerate(['env1', 'roles2']):
     assert cells[k] == '%.4g (%.4g)' % (np.median(best), np.mean(best)), (cells, best)
 assert '2 roles' in open('$tmp/roles/table.md').readline()
 "
+# threads 0 (every core) in a spec.resolved.yaml: the cores the run had, as its summary.json
+# says (neatm_spec_threads), not one.
+cp -r "$tmp/env1" "$tmp/env1-threads0"
+sed -i 's/^threads: .*/threads: 0/' "$tmp/env1-threads0/spec.resolved.yaml"
+sed -i 's/^  "threads": .*/  "threads": 3,/' "$tmp/env1-threads0/summary.json"
+# Generations of 20 minutes each, so that the hours differ in the table's two decimals.
+for f in "$tmp"/env1-threads0/*/run-*/generations.csv; do
+    python3 -c "
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+k = rows[0].index('generation_seconds')
+for r in rows[1:]:
+    r[k] = '1200.000000'
+csv.writer(open(sys.argv[1], 'w', newline=''), lineterminator='\\n').writerows(rows)
+" "$f"
+done
+check "best teams: threads 0 counts the run's cores from summary.json" python3 -c "
+import csv, json, subprocess, sys
+subprocess.run([sys.executable, '$src/analysis/best_teams.py', '$tmp/env1-threads0', '--out',
+                '$tmp/bt-threads0'], check=True, stdout=subprocess.DEVNULL)
+text = open('$tmp/bt-threads0/best_teams.md').read()
+s = json.load(open('$tmp/env1-threads0/summary.json'))
+for r in s['records']:
+    g = csv.DictReader(open('$tmp/env1-threads0/%s/run-%02d/generations.csv' % (r['method'], r['run'])))
+    hours = sum(float(x['generation_seconds']) for x in g) * 3 / 3600
+    name = {'neatm': 'NEAT-M', 'neat': 'NEAT'}[r['method']]
+    row = [l for l in text.splitlines() if l.startswith('| %s | %d |' % (name, r['run']))][0]
+    assert row.split('|')[-2].strip() == '%.2f' % hours, (row, hours)
+"
 
 # Two readings of the model (issue 20): profiles.py on the paper-text run and one of the
 # authors' code's profile at the same small scale.
