@@ -6,7 +6,7 @@
 RESULTS are folders of gathering experiments. Prints, and writes to DIR/best_teams.md, one
 table per folder: for each run its best team's fitness, task performance and the generation
 it appeared in, its champion's body (sensors by type with their FOV and range, hidden nodes,
-links) and the CPU hours of the run; under it, for a folder of one of the paper's
+links; a team of several roles each role's) and the CPU hours of the run; under it, for a folder of one of the paper's
 environments, the paper's own description of its fittest team (section VI) and, for every
 folder, the total cost in core-hours. The data are summary.json's records and each run's
 generations.csv (its generation_seconds, times the threads of spec.resolved.yaml).
@@ -44,6 +44,18 @@ def body(champion):
                      for t, (n, fov, rng) in by_type.items())
 
 
+def team(record):
+    """A run's best team in words: (its sensors, hidden nodes, links); a team of several roles
+    (summary.json's "team") role by role, "role 0: ...; role 1: ..." and "0 / 1"."""
+    members = record.get("team") or [record.get("champion", {})]
+    if len(members) == 1:
+        m = members[0]
+        return body(m), str(m.get("hidden_nodes", "?")), str(m.get("connections", "?"))
+    return ("; ".join(f"role {k}: {body(m)}" for k, m in enumerate(members)),
+            " / ".join(str(m.get("hidden_nodes", "?")) for m in members),
+            " / ".join(str(m.get("connections", "?")) for m in members))
+
+
 def run_hours(exp, method, run):
     """CPU hours of one run: its generations' seconds (computing time: a resumed run's pause
     is not in them) times the threads the folder's spec gives (threads 0, every core: the
@@ -71,14 +83,13 @@ def table(exp):
     total = 0.0
     for method in exp.methods:
         for r in sorted(exp.runs(method), key=lambda r: r["run"]):
-            champion = r.get("champion", {})
+            sensors, hidden, links = team(r)
             hours = run_hours(exp, method, r["run"])
             total += hours
             lines.append(
                 f"| {METHOD_NAMES.get(method, method)} | {r['run']} | {r['best_fitness']:.3f} | "
-                f"{r['best_task_performance']:g}% | {r['best_generation']} | {body(champion)} | "
-                f"{champion.get('hidden_nodes', '?')} | {champion.get('connections', '?')} | "
-                f"{hours:.2f} |")
+                f"{r['best_task_performance']:g}% | {r['best_generation']} | {sensors} | "
+                f"{hidden} | {links} | {hours:.2f} |")
     lines.append("")
     env = exp.environment
     if env in PAPER and not exp.scale_differences():
@@ -88,8 +99,8 @@ def table(exp):
         line = (f"The paper's fittest NEAT-M team of environment {env}: {PAPER_BODIES[env]}; "
                 f"{paper_perf}% at generation {paper_gen}.")
         if best:
-            line += (f" Ours: run {best['run']}, {body(best.get('champion', {}))}, "
-                     f"{best.get('champion', {}).get('hidden_nodes', '?')} hidden nodes; "
+            sensors, hidden, _ = team(best)
+            line += (f" Ours: run {best['run']}, {sensors}, {hidden} hidden nodes; "
                      f"{best['best_task_performance']:g}% at generation {best['best_generation']}.")
         lines += [line, ""]
     n_runs = sum(len(exp.runs(m)) for m in exp.methods)

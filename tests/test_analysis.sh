@@ -294,6 +294,26 @@ for k, folder in enumerate(['env1', 'roles2']):
     assert cells[k] == '%.4g (%.4g)' % (np.median(best), np.mean(best)), (cells, best)
 assert '2 roles' in open('$tmp/roles/table.md').readline()
 "
+check "best teams of a team of 2 roles: each role's body, hidden nodes and links" python3 -c "
+import json, subprocess, sys
+subprocess.run([sys.executable, '$src/analysis/best_teams.py', '$tmp/roles2', '--out', '$tmp/bt-roles'],
+               check=True, stdout=subprocess.DEVNULL)
+text = open('$tmp/bt-roles/best_teams.md').read()
+s = json.load(open('$tmp/roles2/summary.json'))
+for r in s['records']:
+    name = {'neatm': 'NEAT-M', 'neat': 'NEAT'}[r['method']]
+    row = [[c.strip() for c in l.split('|')[1:-1]] for l in text.splitlines()
+           if l.startswith('| %s | %d |' % (name, r['run']))][0]
+    team = r['team']
+    assert len(team) == 2, r
+    roles = row[5].split('; ')
+    assert [x.split(': ')[0] for x in roles] == ['role 0', 'role 1'], row
+    for k, m in enumerate(team):
+        n_ir = sum(x['type'] == 'ir' for x in m['sensors'])
+        assert ('%d IR (' % n_ir in roles[k]) == (n_ir > 0), (k, row)
+    assert row[6] == ' / '.join(str(m['hidden_nodes']) for m in team), row
+    assert row[7] == ' / '.join(str(m['connections']) for m in team), row
+"
 # threads 0 (every core) in a spec.resolved.yaml: the cores the run had, as its summary.json
 # says (neatm_spec_threads), not one.
 cp -r "$tmp/env1" "$tmp/env1-threads0"
