@@ -437,9 +437,14 @@ neatm_sensor_gene neatm_genome_sensor_gene(const neatm_genome *g, int index)
 int neatm_genome_set_body(neatm_genome *g, const neatm_morphology *body,
                           const neatm_sensor_gene *genes)
 {
-    if (body->n_sensors < 0 || body->n_sensors > NEATM_MAX_SENSOR_GENES ||
+    if (!body || body->n_sensors < 0 || body->n_sensors > NEATM_MAX_SENSOR_GENES ||
         (body->n_sensors > 0 && !genes))
         return -1;
+    /* A type indexes the type table (its name in files, its FOV and range): one the library
+     * has not would be read past it. */
+    for (int s = 0; s < body->n_sensors; s++)
+        if (!neatm_sensor_types((int)body->sensors[s].type))
+            return -1;
     g->body = *body;
     if (body->n_sensors > 0)
         memcpy(g->sensor_genes, genes, (size_t)body->n_sensors * sizeof *g->sensor_genes);

@@ -140,6 +140,30 @@ START_TEST(test_a_body_beyond_the_sensor_genes_is_refused_and_changes_nothing)
 }
 END_TEST
 
+/* A sensor's type indexes the library's tables (names, FOV, range): a body with a type the
+ * library does not have is refused, or writing or describing the genome read past them. */
+START_TEST(test_a_body_with_an_unknown_sensor_type_is_refused_and_changes_nothing)
+{
+    neatm_genome *g = built_genome();
+    neatm_morphology body = neatm_genome_morphology(g);
+    const neatm_sensor_gene genes[2] = {neatm_genome_sensor_gene(g, 0),
+                                        neatm_genome_sensor_gene(g, 1)};
+    const int unknown[] = {neatm_sensor_type_count(), NEATM_MAX_SENSOR_TYPES, -1};
+    for (int k = 0; k < 3; k++) {
+        body.sensors[1].type = (neatm_sensor_type)unknown[k];
+        ck_assert_int_eq(neatm_genome_set_body(g, &body, genes), -1);
+        assert_built_genome(g);
+    }
+    ck_assert_int_eq(neatm_genome_set_body(g, NULL, NULL), -1);
+    assert_built_genome(g);
+    FILE *f = tmpfile();
+    ck_assert_ptr_nonnull(f);
+    ck_assert_int_eq(neatm_genome_write(g, f), 0);
+    fclose(f);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(test_the_network_of_a_genome_says_its_inputs_and_outputs)
 {
     neatm_genome *g = built_genome();
@@ -217,6 +241,7 @@ int main(void)
     tcase_add_test(tc, test_a_genome_read_from_its_file_has_the_same_genes_by_the_accessors);
     tcase_add_test(tc, test_an_index_outside_gives_a_gene_of_minus_ones);
     tcase_add_test(tc, test_a_body_beyond_the_sensor_genes_is_refused_and_changes_nothing);
+    tcase_add_test(tc, test_a_body_with_an_unknown_sensor_type_is_refused_and_changes_nothing);
     tcase_add_test(tc, test_the_network_of_a_genome_says_its_inputs_and_outputs);
     tcase_add_test(tc, test_what_evaluation_found_reads_through_the_accessors);
     tcase_add_test(tc, test_a_genome_marked_solved_says_so_in_its_file);

@@ -87,8 +87,9 @@ NEATM_API neatm_morphology neatm_genome_morphology(const neatm_genome *g);
  * input node; -1 and -1 outside. */
 NEATM_API neatm_sensor_gene neatm_genome_sensor_gene(const neatm_genome *g, int index);
 /* Give g a body of body->n_sensors cone sensors, genes[s] the gene of body->sensors[s]
- * (genes may be NULL without sensors). 0, or -1 (and g unchanged) for a count outside
- * [0, NEATM_MAX_SENSOR_GENES]; neatm_genome_check says whether the body fits the nodes. */
+ * (genes may be NULL without sensors). 0, or -1 (and g unchanged) for no body, a count
+ * outside [0, NEATM_MAX_SENSOR_GENES] or a sensor of a type the library does not have
+ * (neatm_sensor_types); neatm_genome_check says whether the body fits the nodes. */
 NEATM_API int neatm_genome_set_body(neatm_genome *g, const neatm_morphology *body,
                                     const neatm_sensor_gene *genes);
 
