@@ -221,8 +221,10 @@ def frame(folders):
 
 
 def write_csv(rows, path):
-    """The long table (from records()) as CSV, written under a temporary name and renamed."""
-    columns = list(rows[0]) if rows else KEY_COLUMNS
+    """The long table (from records()) as CSV, written under a temporary name and renamed.
+    Its columns are every row's, in order of first appearance (folders of a team of several
+    roles, or of a later sensor type, have columns the others have not: empty there)."""
+    columns = list(dict.fromkeys(k for row in rows for k in row)) if rows else KEY_COLUMNS
     tmp = f"{path}.tmp.{os.getpid()}"
     try:
         with open(tmp, "w", newline="") as f:

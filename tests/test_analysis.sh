@@ -314,6 +314,15 @@ for r in s['records']:
     assert row[6] == ' / '.join(str(m['hidden_nodes']) for m in team), row
     assert row[7] == ' / '.join(str(m['connections']) for m in team), row
 "
+check "neatm report on a homogeneous and a 2-role folder: one generations.csv, every column" python3 -c "
+import csv, subprocess
+subprocess.run(['$neatm', 'report', '$tmp/env1', '$tmp/roles2', '--out', '$tmp/report-mixed'], check=True,
+               stdout=subprocess.DEVNULL)
+rows = list(csv.DictReader(open('$tmp/report-mixed/generations.csv')))
+assert {r['folder'] for r in rows} == {'$tmp/env1', '$tmp/roles2'}, rows[:1]
+assert all(r['role1_best_fitness'] != '' for r in rows if r['folder'] == '$tmp/roles2'), rows[-1]
+assert all(r['role1_best_fitness'] == '' for r in rows if r['folder'] == '$tmp/env1'), rows[0]
+"
 # threads 0 (every core) in a spec.resolved.yaml: the cores the run had, as its summary.json
 # says (neatm_spec_threads), not one.
 cp -r "$tmp/env1" "$tmp/env1-threads0"
