@@ -6,11 +6,11 @@
 RESULTS are folders of gathering experiments. Prints, and writes to DIR/best_teams.md, one
 table per folder: for each run its best team's fitness, task performance and the generation
 it appeared in, its champion's body (sensors by type with their FOV and range, hidden nodes,
-links) and the run's core-hours (its wall-clock time times its threads); under it, for a
-folder of one of the paper's environments, the paper's own description of its fittest team
-(section VI) and, for every folder, the total cost in core-hours. The data are summary.json's
-records and each run's generations.csv (its generation_seconds, times the threads of
-spec.resolved.yaml).
+links; a team of several roles each role's) and the run's core-hours (its wall-clock time
+times its threads); under it, for a folder of one of the paper's environments, the paper's
+own description of its fittest team (section VI) and, for every folder, the total cost in
+core-hours. The data are summary.json's records and each run's generations.csv (its
+generation_seconds, times the threads of spec.resolved.yaml).
 """
 
 import argparse
@@ -45,15 +45,33 @@ def body(champion):
                      for t, (n, fov, rng) in by_type.items())
 
 
+def team(record):
+    """A run's best team in words: (its sensors, hidden nodes, links); a team of several roles
+    (summary.json's "team") role by role, "role 0: ...; role 1: ..." and "0 / 1"."""
+    members = record.get("team") or [record.get("champion", {})]
+    if len(members) == 1:
+        m = members[0]
+        return body(m), str(m.get("hidden_nodes", "?")), str(m.get("connections", "?"))
+    return ("; ".join(f"role {k}: {body(m)}" for k, m in enumerate(members)),
+            " / ".join(str(m.get("hidden_nodes", "?")) for m in members),
+            " / ".join(str(m.get("connections", "?")) for m in members))
+
+
 def run_hours(exp, method, run):
     """Core-hours of one run: its generations' wall-clock seconds (a resumed run's pause is
-    not in them) times the threads the folder's spec gives. On a core shared with other work
-    this is more than the CPU time the run used."""
+    not in them) times the threads the folder's spec gives (threads 0, every core: the count
+    summary.json says neatm resolved it to). On a core shared with other work this is more
+    than the CPU time the run used."""
     threads = exp.spec.get("threads", "1")
     try:
-        threads = max(1, int(threads))
+        threads = int(threads)
     except ValueError:
         threads = 1
+    if threads < 1:
+        try:
+            threads = max(1, int(exp.summary.get("threads", 1)))
+        except (TypeError, ValueError):
+            threads = 1
     seconds = sum(r.get("generation_seconds", 0.0) or 0.0 for r in exp.rows(method, run))
     return seconds * threads / 3600.0
 
@@ -67,14 +85,13 @@ def table(exp):
     total = 0.0
     for method in exp.methods:
         for r in sorted(exp.runs(method), key=lambda r: r["run"]):
-            champion = r.get("champion", {})
+            sensors, hidden, links = team(r)
             hours = run_hours(exp, method, r["run"])
             total += hours
             lines.append(
                 f"| {METHOD_NAMES.get(method, method)} | {r['run']} | {r['best_fitness']:.3f} | "
-                f"{r['best_task_performance']:g}% | {r['best_generation']} | {body(champion)} | "
-                f"{champion.get('hidden_nodes', '?')} | {champion.get('connections', '?')} | "
-                f"{hours:.2f} |")
+                f"{r['best_task_performance']:g}% | {r['best_generation']} | {sensors} | "
+                f"{hidden} | {links} | {hours:.2f} |")
     lines.append("")
     env = exp.environment
     if env in PAPER and not exp.scale_differences():
@@ -84,8 +101,8 @@ def table(exp):
         line = (f"The paper's fittest NEAT-M team of environment {env}: {PAPER_BODIES[env]}; "
                 f"{paper_perf}% at generation {paper_gen}.")
         if best:
-            line += (f" Ours: run {best['run']}, {body(best.get('champion', {}))}, "
-                     f"{best.get('champion', {}).get('hidden_nodes', '?')} hidden nodes; "
+            sensors, hidden, _ = team(best)
+            line += (f" Ours: run {best['run']}, {sensors}, {hidden} hidden nodes; "
                      f"{best['best_task_performance']:g}% at generation {best['best_generation']}.")
         lines += [line, ""]
     n_runs = sum(len(exp.runs(m)) for m in exp.methods)
