@@ -50,7 +50,8 @@ int neatm_genome_write_version(const neatm_genome *g, int version, FILE *out)
     failed |= fclose(mem) != 0;
     if (!failed) {
         fwrite(body, 1, len, out);
-        fprintf(out, "checksum %016llx\n", (unsigned long long)neatm_fnv1a(NEATM_FNV_OFFSET, body, len));
+        neatm_fprintf(out, "checksum %016llx\n", (unsigned long long)neatm_fnv1a(NEATM_FNV_OFFSET,
+                                                                                 body, len));
     }
     free(body);
     return failed || ferror(out) ? -1 : 0;
@@ -58,19 +59,19 @@ int neatm_genome_write_version(const neatm_genome *g, int version, FILE *out)
 
 static int write_body(const neatm_genome *g, int version, FILE *out)
 {
-    fprintf(out, "%s %d\n", GENOME_MAGIC, version);
-    fprintf(out, "fitness %a\nscore %a\nsolved %d\n", g->fitness, g->score, g->solved);
-    fprintf(out, "nodes %d\n", g->n_nodes);
+    neatm_fprintf(out, "%s %d\n", GENOME_MAGIC, version);
+    neatm_fprintf(out, "fitness %a\nscore %a\nsolved %d\n", g->fitness, g->score, g->solved);
+    neatm_fprintf(out, "nodes %d\n", g->n_nodes);
     for (int i = 0; i < g->n_nodes; i++)
-        fprintf(out, "%d %s\n", g->node_id[i], kind_names[g->node_kind[i]]);
-    fprintf(out, "conns %d\n", g->n_conns);
+        neatm_fprintf(out, "%d %s\n", g->node_id[i], kind_names[g->node_kind[i]]);
+    neatm_fprintf(out, "conns %d\n", g->n_conns);
     for (int i = 0; i < g->n_conns; i++)
-        fprintf(out, "%lld %d %d %a %d %d\n", (long long)g->innov[i], g->src[i], g->dst[i],
-                g->weight[i], g->enabled[i], g->frozen[i]);
+        neatm_fprintf(out, "%lld %d %d %a %d %d\n", (long long)g->innov[i], g->src[i], g->dst[i],
+                      g->weight[i], g->enabled[i], g->frozen[i]);
     for (int k = 0; k < neat_n_extensions; k++)
         neat_extensions[k]->write(g, version, out); /* the genes of the extensions: NEAT-M's
                                                      * body */
-    fprintf(out, "end\n");
+    neatm_fprintf(out, "end\n");
     return ferror(out) ? -1 : 0;
 }
 

@@ -456,15 +456,16 @@ void morph_generation_values(const neatm_population *pop, const int *types, int 
 
 void morph_champion_json(const neatm_genome *g, FILE *out)
 {
-    fprintf(out, ", \"sensors\": [");
+    neatm_fprintf(out, ", \"sensors\": [");
     for (int s = 0; s < g->n_sensors; s++) {
         const neatm_sensor_gene *sg = &g->sensors[s];
-        fprintf(out, "%s{\"type\": \"%s\", \"bearing\": %.6g, \"orientation\": %.6g, "
-                     "\"fov\": %.6g, \"range\": %.6g}",
-                s ? ", " : "", neatm_sensor_types(sg->type)->name, sg->bearing, sg->orientation,
-                g->fov[sg->type], g->range[sg->type]);
+        neatm_fprintf(out, "%s{\"type\": \"%s\", \"bearing\": %.6g, \"orientation\": %.6g, "
+                           "\"fov\": %.6g, \"range\": %.6g}",
+                      s ? ", " : "", neatm_sensor_types(sg->type)->name, sg->bearing,
+                      sg->orientation,
+                      g->fov[sg->type], g->range[sg->type]);
     }
-    fprintf(out, "]");
+    neatm_fprintf(out, "]");
 }
 
 /* The body part of a def: sensor counts within the genome's sensor genes, limits in range. */

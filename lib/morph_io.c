@@ -9,6 +9,7 @@
 #include "morph.h"
 #include "neat_extension.h"
 #include "sensor_types.h"
+#include "util.h"
 
 #include <string.h>
 
@@ -41,15 +42,16 @@ int morph_oldest_version(const neatm_genome *g)
 
 static void write_v1(const neatm_genome *g, FILE *out)
 {
-    fprintf(out, "sensors %d", g->n_sensors);
+    neatm_fprintf(out, "sensors %d", g->n_sensors);
     for (int t = 0; t < NEATM_PAPER_SENSOR_TYPES; t++)
-        fprintf(out, " %a", g->fov[t]);
+        neatm_fprintf(out, " %a", g->fov[t]);
     for (int t = 0; t < NEATM_PAPER_SENSOR_TYPES; t++)
-        fprintf(out, " %a", g->range[t]);
-    fprintf(out, "\n");
+        neatm_fprintf(out, " %a", g->range[t]);
+    neatm_fprintf(out, "\n");
     for (int i = 0; i < g->n_sensors; i++)
-        fprintf(out, "%d %s %a %a %d\n", g->sensors[i].id, sensor_rows[g->sensors[i].type]->name,
-                g->sensors[i].bearing, g->sensors[i].orientation, g->sensors[i].node);
+        neatm_fprintf(out, "%d %s %a %a %d\n", g->sensors[i].id,
+                      sensor_rows[g->sensors[i].type]->name,
+                      g->sensors[i].bearing, g->sensors[i].orientation, g->sensors[i].node);
 }
 
 static void write_v2(const neatm_genome *g, FILE *out)
@@ -57,15 +59,15 @@ static void write_v2(const neatm_genome *g, FILE *out)
     int n_types = 0;
     for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
         n_types += type_present(g, t);
-    fprintf(out, "body sensors=%d types=%d\n", g->n_sensors, n_types);
+    neatm_fprintf(out, "body sensors=%d types=%d\n", g->n_sensors, n_types);
     for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
         if (type_present(g, t))
-            fprintf(out, "type name=%s fov=%a range=%a\n", sensor_rows[t]->name, g->fov[t],
-                    g->range[t]);
+            neatm_fprintf(out, "type name=%s fov=%a range=%a\n", sensor_rows[t]->name, g->fov[t],
+                          g->range[t]);
     for (int i = 0; i < g->n_sensors; i++) {
         const neatm_sensor_gene *sg = &g->sensors[i];
-        fprintf(out, "sensor id=%d type=%s bearing=%a orientation=%a node=%d\n", sg->id,
-                sensor_rows[sg->type]->name, sg->bearing, sg->orientation, sg->node);
+        neatm_fprintf(out, "sensor id=%d type=%s bearing=%a orientation=%a node=%d\n", sg->id,
+                      sensor_rows[sg->type]->name, sg->bearing, sg->orientation, sg->node);
     }
 }
 

@@ -792,36 +792,37 @@ static int any_kept(const neatm_population *pop)
 int neat_population_write(const neatm_population *pop, FILE *out)
 {
     int version = any_kept(pop) ? 3 : 2;
-    fprintf(out, "population %d\nseed %llu generation %d size %d\n", version,
-            (unsigned long long)pop->seed, pop->generation, pop->size);
-    fprintf(out, "rng %016llx %016llx %016llx %016llx\n", (unsigned long long)pop->rng.s[0],
-            (unsigned long long)pop->rng.s[1], (unsigned long long)pop->rng.s[2],
-            (unsigned long long)pop->rng.s[3]);
-    fprintf(out, "innovations %lld %d %d\n", (long long)pop->innovations.next_innov,
-            pop->innovations.next_node, pop->innovations.next_ext_gene);
-    fprintf(out, "threshold %a\n", pop->compat_threshold);
-    fprintf(out, "species %d %d\n", pop->n_species, pop->next_species_id);
+    neatm_fprintf(out, "population %d\nseed %llu generation %d size %d\n", version,
+                  (unsigned long long)pop->seed, pop->generation, pop->size);
+    neatm_fprintf(out, "rng %016llx %016llx %016llx %016llx\n", (unsigned long long)pop->rng.s[0],
+                  (unsigned long long)pop->rng.s[1], (unsigned long long)pop->rng.s[2],
+                  (unsigned long long)pop->rng.s[3]);
+    neatm_fprintf(out, "innovations %lld %d %d\n", (long long)pop->innovations.next_innov,
+                  pop->innovations.next_node, pop->innovations.next_ext_gene);
+    neatm_fprintf(out, "threshold %a\n", pop->compat_threshold);
+    neatm_fprintf(out, "species %d %d\n", pop->n_species, pop->next_species_id);
     for (int s = 0; s < pop->n_species; s++) {
         const species *sp = &pop->species[s];
-        fprintf(out, "species-record %d %a %d %d\n", sp->id, sp->best_fitness, sp->last_improved,
-                sp->checked);
+        neatm_fprintf(out, "species-record %d %a %d %d\n", sp->id, sp->best_fitness,
+                      sp->last_improved,
+                      sp->checked);
         neatm_genome_write(sp->representative, out);
     }
     for (int i = 0; i < pop->size; i++) {
-        fprintf(out, "genome %d %d\n", i, pop->species_of[i]);
+        neatm_fprintf(out, "genome %d %d\n", i, pop->species_of[i]);
         if (version >= 3) {
             const double *v = pop->genomes[i]->values;
-            fprintf(out, "kept %d", pop->kept[i]);
+            neatm_fprintf(out, "kept %d", pop->kept[i]);
             for (int k = 0; pop->kept[i] && k < NEATM_TASK_VALUES; k++)
-                fprintf(out, " %a", v[k]);
-            fprintf(out, "\n");
+                neatm_fprintf(out, " %a", v[k]);
+            neatm_fprintf(out, "\n");
         }
         neatm_genome_write(pop->genomes[i], out);
     }
-    fprintf(out, "champion %d\n", pop->has_champion);
+    neatm_fprintf(out, "champion %d\n", pop->has_champion);
     if (pop->has_champion)
         neatm_genome_write(pop->champion, out);
-    fprintf(out, "end-population\n");
+    neatm_fprintf(out, "end-population\n");
     return ferror(out) ? -1 : 0;
 }
 

@@ -2,6 +2,7 @@
 #include "neatm/neatm.h"
 #include "neatm/genome.h"
 #include "neatm/sim.h"
+#include "util.h"
 
 #include <math.h>
 #include <string.h>
@@ -33,14 +34,14 @@ static int enabled_links_from(const neatm_genome *g, int id)
 int neatm_genome_describe(const neatm_genome *g, FILE *out)
 {
     int inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
-    fprintf(out, "fitness %.6g, task performance %.4g%s\n", g->fitness, g->score,
-            g->solved ? ", solved" : "");
-    fprintf(out, "network: %d inputs, %d hidden, %d outputs; %d connections (%d enabled)\n",
-            inputs, neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN),
-            neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT), g->n_conns,
-            neatm_genome_count_enabled(g));
+    neatm_fprintf(out, "fitness %.6g, task performance %.4g%s\n", g->fitness, g->score,
+                  g->solved ? ", solved" : "");
+    neatm_fprintf(out, "network: %d inputs, %d hidden, %d outputs; %d connections (%d enabled)\n",
+                  inputs, neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN),
+                  neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT), g->n_conns,
+                  neatm_genome_count_enabled(g));
     if (g->n_sensors > 0) {
-        fprintf(out, "body: ");
+        neatm_fprintf(out, "body: ");
         int shown[NEATM_MAX_SENSOR_TYPES], n_shown = 0;
         for (int t = 0; t < neatm_sensor_type_count(); t++)
             if (type_shown(g, t))
@@ -49,35 +50,38 @@ int neatm_genome_describe(const neatm_genome *g, FILE *out)
             int n = 0;
             for (int s = 0; s < g->n_sensors; s++)
                 n += g->sensors[s].type == shown[k];
-            fprintf(out, "%s%d %s", k == 0 ? "" : k + 1 < n_shown ? ", " : " and ", n,
-                    type_name(shown[k]));
+            neatm_fprintf(out, "%s%d %s", k == 0 ? "" : k + 1 < n_shown ? ", " : " and ", n,
+                          type_name(shown[k]));
         }
         int unlinked = 0;
         for (int s = 0; s < g->n_sensors; s++)
             unlinked += enabled_links_from(g, g->sensors[s].node) == 0;
-        fprintf(out, " sensors, plus the ground sensor (node 1)");
+        neatm_fprintf(out, " sensors, plus the ground sensor (node 1)");
         if (unlinked)
-            fprintf(out, "; %d of them with no enabled link: the network ignores %s", unlinked,
-                    unlinked == 1 ? "it" : "them");
-        fprintf(out, "\n");
+            neatm_fprintf(out, "; %d of them with no enabled link: the network ignores %s",
+                          unlinked,
+                          unlinked == 1 ? "it" : "them");
+        neatm_fprintf(out, "\n");
         for (int t = 0; t < neatm_sensor_type_count(); t++)
             if (type_shown(g, t))
-                fprintf(out, "  %s: FOV %.4g rad (%.1f deg), range %.4g\n", type_name(t), g->fov[t],
+                neatm_fprintf(out, "  %s: FOV %.4g rad (%.1f deg), range %.4g\n", type_name(t),
+                              g->fov[t],
                     g->fov[t] * 180 / M_PI, g->range[t]);
         for (int s = 0; s < g->n_sensors; s++) {
             const neatm_sensor_gene *sg = &g->sensors[s];
-            fprintf(out, "  sensor %d (gene %d, node %d): %s at bearing %.4g rad (%.1f deg), "
-                         "facing %.4g rad from the normal%s\n",
-                    s + 1, sg->id, sg->node, type_name(sg->type), sg->bearing,
-                    sg->bearing * 180 / M_PI, sg->orientation,
-                    enabled_links_from(g, sg->node) ? "" : "; unlinked");
+            neatm_fprintf(out, "  sensor %d (gene %d, node %d): %s at bearing %.4g rad (%.1f deg), "
+                               "facing %.4g rad from the normal%s\n",
+                          s + 1, sg->id, sg->node, type_name(sg->type), sg->bearing,
+                          sg->bearing * 180 / M_PI, sg->orientation,
+                          enabled_links_from(g, sg->node) ? "" : "; unlinked");
         }
     }
-    fprintf(out, "connections:\n");
+    neatm_fprintf(out, "connections:\n");
     for (int c = 0; c < g->n_conns; c++)
-        fprintf(out, "  %d -> %d  weight %+.4f%s%s (innovation %lld)\n", g->src[c], g->dst[c],
-                g->weight[c], g->enabled[c] ? "" : "  disabled", g->frozen[c] ? "  fixed" : "",
-                (long long)g->innov[c]);
+        neatm_fprintf(out, "  %d -> %d  weight %+.4f%s%s (innovation %lld)\n", g->src[c], g->dst[c],
+                      g->weight[c], g->enabled[c] ? "" : "  disabled",
+                      g->frozen[c] ? "  fixed" : "",
+                      (long long)g->innov[c]);
     return ferror(out) ? -1 : 0;
 }
 
@@ -124,14 +128,14 @@ static const char *node_label(const neatm_genome *g, int k, char *buf, size_t si
 /* Graphviz ranks are subgraphs: { rank=source; n0; n1; }. */
 static void write_rank(const neatm_genome *g, const char *rank, int bias_and_inputs, FILE *out)
 {
-    fprintf(out, "  { rank=%s;", rank);
+    neatm_fprintf(out, "  { rank=%s;", rank);
     for (int k = 0; k < g->n_nodes; k++) {
         int kind = g->node_kind[k];
         int in = kind == NEATM_NODE_BIAS || kind == NEATM_NODE_INPUT;
         if (bias_and_inputs ? in : kind == NEATM_NODE_OUTPUT)
-            fprintf(out, " n%d;", g->node_id[k]);
+            neatm_fprintf(out, " n%d;", g->node_id[k]);
     }
-    fprintf(out, " }\n");
+    neatm_fprintf(out, " }\n");
 }
 
 int neatm_genome_dot(const neatm_genome *g, FILE *out)
@@ -140,28 +144,28 @@ int neatm_genome_dot(const neatm_genome *g, FILE *out)
     double heaviest = 0;
     for (int c = 0; c < g->n_conns; c++)
         heaviest = fmax(heaviest, fabs(g->weight[c]));
-    fprintf(out, "digraph genome {\n  rankdir=LR;\n  fontname=\"sans-serif\";\n"
-                 "  label=\"blue: positive weight, red: negative, grey dashed: disabled; "
-                 "line width: |weight|\";\n  labelloc=b;\n"
-                 "  node [fontname=\"sans-serif\"];\n"
-                 "  edge [fontname=\"sans-serif\", fontsize=10];\n");
+    neatm_fprintf(out, "digraph genome {\n  rankdir=LR;\n  fontname=\"sans-serif\";\n"
+                       "  label=\"blue: positive weight, red: negative, grey dashed: disabled; "
+                       "line width: |weight|\";\n  labelloc=b;\n"
+                       "  node [fontname=\"sans-serif\"];\n"
+                       "  edge [fontname=\"sans-serif\", fontsize=10];\n");
     write_rank(g, "source", 1, out);
     write_rank(g, "sink", 0, out);
     for (int k = 0; k < g->n_nodes; k++)
-        fprintf(out, "  n%d [label=\"%s\", shape=%s];\n", g->node_id[k],
-                node_label(g, k, label, sizeof label),
-                g->node_kind[k] == NEATM_NODE_HIDDEN ? "circle" : "box");
+        neatm_fprintf(out, "  n%d [label=\"%s\", shape=%s];\n", g->node_id[k],
+                      node_label(g, k, label, sizeof label),
+                      g->node_kind[k] == NEATM_NODE_HIDDEN ? "circle" : "box");
     for (int c = 0; c < g->n_conns; c++) {
         const char *color = !g->enabled[c]      ? "#aaaaaa"
                             : g->weight[c] >= 0 ? "#1f77b4"
                                                 : "#d62728";
         double width = 0.5 + 2.5 * (heaviest > 0 ? fabs(g->weight[c]) / heaviest : 0);
-        fprintf(out, "  n%d -> n%d [label=\"%.2f\", color=\"%s\", fontcolor=\"%s\", "
-                     "penwidth=%.2f%s];\n",
-                g->src[c], g->dst[c], g->weight[c], color, color, width,
-                g->enabled[c] ? "" : ", style=dashed");
+        neatm_fprintf(out, "  n%d -> n%d [label=\"%.2f\", color=\"%s\", fontcolor=\"%s\", "
+                           "penwidth=%.2f%s];\n",
+                      g->src[c], g->dst[c], g->weight[c], color, color, width,
+                      g->enabled[c] ? "" : ", style=dashed");
     }
-    fprintf(out, "}\n");
+    neatm_fprintf(out, "}\n");
     return ferror(out) ? -1 : 0;
 }
 
@@ -338,17 +342,18 @@ int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
     double width = ceil(fmax(b.x1 - b.x0, fmax(text_width, bar * px_per_unit)) + 2 * MARGIN);
     double height = ceil(top + (b.y1 - b.y0) + MARGIN);
     double cx = MARGIN - b.x0, cy = top - b.y0; /* the body's centre on the page */
-    fprintf(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-                 "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"%g\">\n"
-                 "<rect width=\"%.0f\" height=\"%.0f\" fill=\"#fbfbf8\"/>\n",
-            width, height, width, height, FONT, width, height);
+    neatm_fprintf(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+                       "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"%g\">\n"
+                       "<rect width=\"%.0f\" height=\"%.0f\" fill=\"#fbfbf8\"/>\n",
+                  width, height, width, height, FONT, width, height);
     for (int i = 0; i < cap.n; i++)
-        fprintf(out, "<text x=\"%.0f\" y=\"%.0f\" fill=\"%s\">%s</text>\n", MARGIN,
-                MARGIN + (i + 1) * LINE - 4, cap.color[i], cap.text[i]);
+        neatm_fprintf(out, "<text x=\"%.0f\" y=\"%.0f\" fill=\"%s\">%s</text>\n", MARGIN,
+                      MARGIN + (i + 1) * LINE - 4, cap.color[i], cap.text[i]);
     if (bar > 0)
-        fprintf(out, "<line class=\"scale-bar\" x1=\"%.2f\" y1=\"%.1f\" x2=\"%.2f\" y2=\"%.1f\" "
-                     "stroke=\"#333\" stroke-width=\"3\"/>\n",
-                MARGIN, bar_y, MARGIN + bar * px_per_unit, bar_y);
+        neatm_fprintf(out,
+                      "<line class=\"scale-bar\" x1=\"%.2f\" y1=\"%.1f\" x2=\"%.2f\" y2=\"%.1f\" "
+                           "stroke=\"#333\" stroke-width=\"3\"/>\n",
+                      MARGIN, bar_y, MARGIN + bar * px_per_unit, bar_y);
     for (int s = 0; s < m->n_sensors; s++) {
         const neatm_sensor *ss = &m->sensors[s];
         double half = m->fov[ss->type] / 2, facing = ss->bearing + ss->orientation;
@@ -356,24 +361,26 @@ int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
         cone_apex(ss, &ax, &ay);
         ax += cx;
         ay += cy;
-        fprintf(out, "<path class=\"cone\" "
-                     "d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 %.2f %.2f Z\" "
-                     "fill=\"%s\" fill-opacity=\"0.25\" stroke=\"%s\"/>\n",
-                ax, ay, ax + len * page_x(facing - half), ay + len * page_y(facing - half), len,
-                len, ax + len * page_x(facing + half), ay + len * page_y(facing + half),
-                type_color(ss->type), type_color(ss->type));
+        neatm_fprintf(out, "<path class=\"cone\" "
+                           "d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 %.2f %.2f Z\" "
+                           "fill=\"%s\" fill-opacity=\"0.25\" stroke=\"%s\"/>\n",
+                      ax, ay, ax + len * page_x(facing - half), ay + len * page_y(facing - half),
+                      len,
+                      len, ax + len * page_x(facing + half), ay + len * page_y(facing + half),
+                      type_color(ss->type), type_color(ss->type));
     }
-    fprintf(out, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.0f\" fill=\"#ddd\" stroke=\"#333\"/>\n",
-            cx, cy, BODY_RADIUS);
-    fprintf(out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#333\" "
-                 "stroke-width=\"3\"/>\n", cx, cy, cx, cy - BODY_RADIUS);
+    neatm_fprintf(out,
+                  "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.0f\" fill=\"#ddd\" stroke=\"#333\"/>\n",
+                  cx, cy, BODY_RADIUS);
+    neatm_fprintf(out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#333\" "
+                       "stroke-width=\"3\"/>\n", cx, cy, cx, cy - BODY_RADIUS);
     /* The sensors' numbers (as `inspect` lists them) over the body, each near its sensor. */
     double label_x[NEATM_MAX_SENSORS], label_y[NEATM_MAX_SENSORS];
     place_labels(m, label_x, label_y);
     for (int s = 0; s < m->n_sensors; s++)
-        fprintf(out, "<text class=\"sensor-number\" x=\"%.1f\" y=\"%.1f\" font-size=\"11\" "
-                     "text-anchor=\"middle\" dominant-baseline=\"middle\">%d</text>\n",
-                cx + label_x[s], cy + label_y[s], s + 1);
-    fprintf(out, "</svg>\n");
+        neatm_fprintf(out, "<text class=\"sensor-number\" x=\"%.1f\" y=\"%.1f\" font-size=\"11\" "
+                           "text-anchor=\"middle\" dominant-baseline=\"middle\">%d</text>\n",
+                      cx + label_x[s], cy + label_y[s], s + 1);
+    neatm_fprintf(out, "</svg>\n");
     return ferror(out) ? -1 : 0;
 }

@@ -17,17 +17,18 @@
 
 static void write_row(FILE *out, const run_columns *cols, const generation_row *r)
 {
-    fprintf(out, "%d %a %a %a %a %d %d %a %a ", r->generation, r->best_fitness, r->mean_fitness,
-            r->median_fitness, r->best_score, r->species, r->best_hidden, r->mean_hidden,
-            r->mean_connections);
+    neatm_fprintf(out, "%d %a %a %a %a %d %d %a %a ", r->generation, r->best_fitness,
+                  r->mean_fitness,
+                  r->median_fitness, r->best_score, r->species, r->best_hidden, r->mean_hidden,
+                  r->mean_connections);
     for (int c = 0; c < cols->n; c++) {
         if (cols->column[c].integer)
-            fprintf(out, "%d ", (int)r->extra[c]);
+            neatm_fprintf(out, "%d ", (int)r->extra[c]);
         else
-            fprintf(out, "%a ", r->extra[c]);
+            neatm_fprintf(out, "%a ", r->extra[c]);
     }
-    fprintf(out, "%lld %d %a %a\n", r->evaluations, r->solved, r->generation_seconds,
-            r->wall_seconds);
+    neatm_fprintf(out, "%lld %d %a %a\n", r->evaluations, r->solved, r->generation_seconds,
+                  r->wall_seconds);
 }
 
 static int read_row(FILE *in, const run_columns *cols, generation_row *r)
@@ -54,7 +55,7 @@ static int read_row(FILE *in, const run_columns *cols, generation_row *r)
  * the collaborators and the champion's team. */
 static void write_roles(FILE *out, const run_state *st)
 {
-    fprintf(out, "roles %d\n", st->n_roles);
+    neatm_fprintf(out, "roles %d\n", st->n_roles);
     for (int k = 1; k < st->n_roles; k++)
         neat_population_write(st->role_pop[k], out);
     for (int k = 0; k < st->n_roles; k++)
@@ -115,22 +116,22 @@ int checkpoint_save(const char *path, const char *method, const run_columns *col
     FILE *mem = open_memstream(&body, &len);
     if (!mem)
         return -1;
-    fprintf(mem, "%s\nrun %s %d %llu\nspec %016llx\nevaluations %lld\n", CHECKPOINT_MAGIC,
-            method, rec->run, (unsigned long long)rec->seed,
-            (unsigned long long)rec->spec_fingerprint, evaluations);
-    fprintf(mem, "record %d %lld %d %d %a %d %a %a\n", rec->solved, rec->evaluations,
-            rec->solve_generation, rec->solution_hidden, rec->best_fitness,
-            rec->best_generation, rec->best_score, rec->final_mean_fitness);
-    fprintf(mem, "rows %d\n", st->n_rows);
+    neatm_fprintf(mem, "%s\nrun %s %d %llu\nspec %016llx\nevaluations %lld\n", CHECKPOINT_MAGIC,
+                  method, rec->run, (unsigned long long)rec->seed,
+                  (unsigned long long)rec->spec_fingerprint, evaluations);
+    neatm_fprintf(mem, "record %d %lld %d %d %a %d %a %a\n", rec->solved, rec->evaluations,
+                  rec->solve_generation, rec->solution_hidden, rec->best_fitness,
+                  rec->best_generation, rec->best_score, rec->final_mean_fitness);
+    neatm_fprintf(mem, "rows %d\n", st->n_rows);
     for (int i = 0; i < st->n_rows; i++)
         write_row(mem, cols, &st->rows[i]);
-    fprintf(mem, "species-rows %d\n", st->n_species);
+    neatm_fprintf(mem, "species-rows %d\n", st->n_species);
     for (int i = 0; i < st->n_species; i++) {
         const neatm_species_stats *sp = &st->species[i];
-        fprintf(mem, "%d %d %d %d %a %a %a\n", st->species_generation[i], sp->role, sp->id,
-                sp->size, sp->min_fitness, sp->mean_fitness, sp->max_fitness);
+        neatm_fprintf(mem, "%d %d %d %d %a %a %a\n", st->species_generation[i], sp->role, sp->id,
+                      sp->size, sp->min_fitness, sp->mean_fitness, sp->max_fitness);
     }
-    fprintf(mem, "run-champion %d\n", st->has_champion);
+    neatm_fprintf(mem, "run-champion %d\n", st->has_champion);
     if (st->has_champion)
         neatm_genome_write(st->champion, mem);
     neat_population_write(pop, mem);

@@ -667,10 +667,10 @@ static int write_resolved_spec(const char *path, const neatm_spec *spec, int thr
         return -1;
     neatm_spec resolved = *spec;
     resolved.threads = threads;
-    fprintf(af.fp, "# neatm %s: the resolved spec '", NEATM_VERSION);
+    neatm_fprintf(af.fp, "# neatm %s: the resolved spec '", NEATM_VERSION);
     for (const char *c = spec->name; *c; c++)
         fputc((unsigned char)*c < 0x20 ? '?' : *c, af.fp); /* one line, whatever the name */
-    fprintf(af.fp, "', every default filled in\n");
+    neatm_fprintf(af.fp, "', every default filled in\n");
     neatm_spec_write(&resolved, af.fp);
     return neatm_atomic_commit(&af);
 }
@@ -866,7 +866,7 @@ int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int thre
             /* Only complete, intact runs of this spec count. */
             int state = finished_run(spec, fingerprint, dir, m, r, &rec, err, sizeof err);
             if (state < 0 && warnings)
-                fprintf(warnings, "warning: left out of the summary: %s\n", err);
+                neatm_fprintf(warnings, "warning: left out of the summary: %s\n", err);
             if (state <= 0)
                 continue;
             rec.method = m;

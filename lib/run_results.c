@@ -126,24 +126,25 @@ int write_generations_csv(const char *path, const run_columns *cols,
     FILE *out = open_memstream(&text, &len);
     if (!out)
         return -1;
-    fprintf(out, "generation,best_fitness,mean_fitness,median_fitness,best_score,species,"
-                 "best_hidden_nodes,mean_hidden_nodes,mean_connections,");
+    neatm_fprintf(out, "generation,best_fitness,mean_fitness,median_fitness,best_score,species,"
+                       "best_hidden_nodes,mean_hidden_nodes,mean_connections,");
     for (int c = 0; c < cols->n; c++)
-        fprintf(out, "%s,", cols->column[c].name);
-    fprintf(out, "evaluations,solved,generation_seconds,wall_seconds\n");
+        neatm_fprintf(out, "%s,", cols->column[c].name);
+    neatm_fprintf(out, "evaluations,solved,generation_seconds,wall_seconds\n");
     for (int i = 0; i < n; i++) {
         const generation_row *r = &rows[i];
-        fprintf(out, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,", r->generation,
-                r->best_fitness, r->mean_fitness, r->median_fitness, r->best_score, r->species,
-                r->best_hidden, r->mean_hidden, r->mean_connections);
+        neatm_fprintf(out, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,", r->generation,
+                      r->best_fitness, r->mean_fitness, r->median_fitness, r->best_score,
+                      r->species,
+                      r->best_hidden, r->mean_hidden, r->mean_connections);
         for (int c = 0; c < cols->n; c++) {
             if (cols->column[c].integer)
-                fprintf(out, "%d,", (int)r->extra[c]);
+                neatm_fprintf(out, "%d,", (int)r->extra[c]);
             else
-                fprintf(out, "%.17g,", r->extra[c]);
+                neatm_fprintf(out, "%.17g,", r->extra[c]);
         }
-        fprintf(out, "%lld,%d,%.6f,%.6f\n", r->evaluations, r->solved, r->generation_seconds,
-                r->wall_seconds);
+        neatm_fprintf(out, "%lld,%d,%.6f,%.6f\n", r->evaluations, r->solved, r->generation_seconds,
+                      r->wall_seconds);
     }
     if (fclose(out) != 0) {
         free(text);
@@ -159,11 +160,12 @@ int write_species_csv(const char *path, const run_state *st)
     FILE *out = open_memstream(&text, &len);
     if (!out)
         return -1;
-    fprintf(out, "generation,role,species,size,min_fitness,mean_fitness,max_fitness\n");
+    neatm_fprintf(out, "generation,role,species,size,min_fitness,mean_fitness,max_fitness\n");
     for (int i = 0; i < st->n_species; i++) {
         const neatm_species_stats *s = &st->species[i];
-        fprintf(out, "%d,%d,%d,%d,%.17g,%.17g,%.17g\n", st->species_generation[i], s->role, s->id,
-                s->size, s->min_fitness, s->mean_fitness, s->max_fitness);
+        neatm_fprintf(out, "%d,%d,%d,%d,%.17g,%.17g,%.17g\n", st->species_generation[i], s->role,
+                      s->id,
+                      s->size, s->min_fitness, s->mean_fitness, s->max_fitness);
     }
     if (fclose(out) != 0) {
         free(text);
@@ -202,15 +204,17 @@ int write_run_record(const char *path, run_record *r, const char *method)
     char champion[24] = "none";
     if (r->has_champion)
         snprintf(champion, sizeof champion, "%016llx", (unsigned long long)r->champion_checksum);
-    fprintf(out, RUN_MAGIC "\nmethod %s\nrun %d\nseed %llu\nspec %016llx\ngenerations %d\n"
-                 "solved %d\nevaluations %lld\nsolve_generation %d\nsolution_hidden %d\n"
-                 "best_fitness %a\nbest_generation %d\nbest_score %a\n"
-                 "final_mean_fitness %a\nms_per_generation %a\n"
-                 "generations.csv %016llx\nchampion.genome %s\ncommit %s\nend\n",
-            method, r->run, (unsigned long long)r->seed, (unsigned long long)r->spec_fingerprint,
-            r->generations, r->solved, r->evaluations, r->solve_generation, r->solution_hidden,
-            r->best_fitness, r->best_generation, r->best_score, r->final_mean_fitness,
-            r->ms_per_generation, (unsigned long long)r->csv_checksum, champion, r->commit);
+    neatm_fprintf(out, RUN_MAGIC "\nmethod %s\nrun %d\nseed %llu\nspec %016llx\ngenerations %d\n"
+                       "solved %d\nevaluations %lld\nsolve_generation %d\nsolution_hidden %d\n"
+                       "best_fitness %a\nbest_generation %d\nbest_score %a\n"
+                       "final_mean_fitness %a\nms_per_generation %a\n"
+                       "generations.csv %016llx\nchampion.genome %s\ncommit %s\nend\n",
+                  method, r->run, (unsigned long long)r->seed,
+                  (unsigned long long)r->spec_fingerprint,
+                  r->generations, r->solved, r->evaluations, r->solve_generation,
+                  r->solution_hidden,
+                  r->best_fitness, r->best_generation, r->best_score, r->final_mean_fitness,
+                  r->ms_per_generation, (unsigned long long)r->csv_checksum, champion, r->commit);
     if (fclose(out) != 0) {
         free(body);
         return -1;
@@ -344,9 +348,9 @@ static void json_string(FILE *out, const char *s)
     for (; *s; s++) {
         unsigned char c = (unsigned char)*s;
         if (c == '"' || c == '\\')
-            fprintf(out, "\\%c", c);
+            neatm_fprintf(out, "\\%c", c);
         else if (c < 0x20)
-            fprintf(out, "\\u%04x", c);
+            neatm_fprintf(out, "\\u%04x", c);
         else
             fputc(c, out);
     }
@@ -356,9 +360,9 @@ static void json_string(FILE *out, const char *s)
 static void json_number(FILE *out, double v)
 {
     if (isfinite(v))
-        fprintf(out, "%.17g", v);
+        neatm_fprintf(out, "%.17g", v);
     else
-        fprintf(out, "null");
+        neatm_fprintf(out, "null");
 }
 
 /* Aggregates over the records of one method, or of all (method < 0). */
@@ -387,36 +391,36 @@ static void write_aggregates(FILE *out, const run_record *records, int n, int me
         sum_hidden += r->solution_hidden;
     }
     double s = solved ? (double)solved : NAN;
-    fprintf(out, "%s\"runs\": %d,\n%s\"solved_runs\": %d,\n", indent, runs, indent, solved);
-    fprintf(out, "%s\"mean_evaluations\": ", indent);
+    neatm_fprintf(out, "%s\"runs\": %d,\n%s\"solved_runs\": %d,\n", indent, runs, indent, solved);
+    neatm_fprintf(out, "%s\"mean_evaluations\": ", indent);
     json_number(out, sum_evals / s);
-    fprintf(out, ",\n%s\"median_evaluations\": ", indent);
+    neatm_fprintf(out, ",\n%s\"median_evaluations\": ", indent);
     json_number(out, median_of(evals, solved));
-    fprintf(out, ",\n%s\"mean_generations\": ", indent);
+    neatm_fprintf(out, ",\n%s\"mean_generations\": ", indent);
     json_number(out, sum_gens / s);
-    fprintf(out, ",\n%s\"mean_hidden_nodes\": ", indent);
+    neatm_fprintf(out, ",\n%s\"mean_hidden_nodes\": ", indent);
     json_number(out, sum_hidden / s);
-    fprintf(out, ",\n%s\"mean_best_fitness\": ", indent);
+    neatm_fprintf(out, ",\n%s\"mean_best_fitness\": ", indent);
     json_number(out, runs ? sum_best / runs : NAN);
-    fprintf(out, ",\n%s\"max_best_fitness\": ", indent);
+    neatm_fprintf(out, ",\n%s\"max_best_fitness\": ", indent);
     json_number(out, runs ? max_best : NAN);
-    fprintf(out, ",\n%s\"mean_final_mean_fitness\": ", indent);
+    neatm_fprintf(out, ",\n%s\"mean_final_mean_fitness\": ", indent);
     json_number(out, runs ? sum_final / runs : NAN);
-    fprintf(out, ",\n%s\"mean_best_task_performance\": ", indent);
+    neatm_fprintf(out, ",\n%s\"mean_best_task_performance\": ", indent);
     json_number(out, runs ? sum_score / runs : NAN);
-    fprintf(out, ",\n%s\"max_best_task_performance\": ", indent);
+    neatm_fprintf(out, ",\n%s\"max_best_task_performance\": ", indent);
     json_number(out, runs ? max_score : NAN);
-    fprintf(out, ",\n%s\"ms_per_generation\": ", indent);
+    neatm_fprintf(out, ",\n%s\"ms_per_generation\": ", indent);
     json_number(out, ms_per_generation);
     free(evals);
 }
 
 static void write_genome_words(FILE *out, const neatm_genome *g)
 {
-    fprintf(out, "{\"hidden_nodes\": %d, \"connections\": %d",
-            neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN), neatm_genome_count_enabled(g));
+    neatm_fprintf(out, "{\"hidden_nodes\": %d, \"connections\": %d",
+                  neatm_genome_count_nodes(g, NEATM_NODE_HIDDEN), neatm_genome_count_enabled(g));
     morph_champion_json(g, out);
-    fprintf(out, "}");
+    neatm_fprintf(out, "}");
 }
 
 /* The run's champion.genome, in words: network size and body; a team's (team.roles above 1)
@@ -433,13 +437,13 @@ static void write_champion(FILE *out, const char *run_root, const neatm_spec *sp
     free(path);
     if (n < 1)
         return;
-    fprintf(out, ", \"champion\": ");
+    neatm_fprintf(out, ", \"champion\": ");
     write_genome_words(out, team[0]);
     for (int k = 0; n > 1 && k < n; k++) {
-        fprintf(out, "%s", k ? ", " : ", \"team\": [");
+        neatm_fprintf(out, "%s", k ? ", " : ", \"team\": [");
         write_genome_words(out, team[k]);
     }
-    fprintf(out, "%s", n > 1 ? "]" : "");
+    neatm_fprintf(out, "%s", n > 1 ? "]" : "");
     for (int k = 0; k < n; k++)
         neatm_genome_destroy(team[k]);
 }
@@ -458,60 +462,60 @@ int write_summary_json(const char *path, const neatm_spec *spec, int threads,
     double median_ms = median_of(ms, n_generation_ms);
     free(ms);
 
-    fprintf(out, "{\n  \"spec\": ");
+    neatm_fprintf(out, "{\n  \"spec\": ");
     json_string(out, spec->name);
     /* commit: the neatm that wrote this summary; each record names the one that finished
      * its run. Every run of a folder is of the spec (the runner checks). */
-    fprintf(out, ",\n  \"task\": \"%s\",\n  \"version\": \"%s\",\n  \"commit\": ",
-            spec->task->name, NEATM_VERSION);
+    neatm_fprintf(out, ",\n  \"task\": \"%s\",\n  \"version\": \"%s\",\n  \"commit\": ",
+                  spec->task->name, NEATM_VERSION);
     json_string(out, NEATM_COMMIT);
-    fprintf(out, ",\n  \"spec_fingerprint\": \"%016llx\",\n",
-            (unsigned long long)neatm_spec_fingerprint(spec));
+    neatm_fprintf(out, ",\n  \"spec_fingerprint\": \"%016llx\",\n",
+                  (unsigned long long)neatm_spec_fingerprint(spec));
     /* Seeds also as strings: jq and JavaScript round numbers past 2^53. */
-    fprintf(out, "  \"seed\": %llu,\n  \"seed_string\": \"%llu\",\n  \"threads\": %d,\n",
-            (unsigned long long)spec->seed, (unsigned long long)spec->seed, threads);
-    fprintf(out, "  \"population\": %d,\n", spec->neat.population);
+    neatm_fprintf(out, "  \"seed\": %llu,\n  \"seed_string\": \"%llu\",\n  \"threads\": %d,\n",
+                  (unsigned long long)spec->seed, (unsigned long long)spec->seed, threads);
+    neatm_fprintf(out, "  \"population\": %d,\n", spec->neat.population);
     if (spec->task->summary_fields)
         spec->task->summary_fields(neatm_spec_params_const(spec), spec, out);
     write_aggregates(out, records, n, -1, median_ms, "  ");
-    fprintf(out, ",\n  \"methods\": {\n");
+    neatm_fprintf(out, ",\n  \"methods\": {\n");
     for (int m = 0; m < spec->n_methods; m++) {
         double *mine = neatm_xmalloc((size_t)(n ? n : 1) * sizeof *mine);
         int k = 0;
         for (int i = 0; i < n; i++)
             if (records[i].method == m)
                 mine[k++] = records[i].ms_per_generation;
-        fprintf(out, "    \"%s\": {\n", neatm_method_name(spec->methods[m]));
+        neatm_fprintf(out, "    \"%s\": {\n", neatm_method_name(spec->methods[m]));
         write_aggregates(out, records, n, m, median_of(mine, k), "      ");
-        fprintf(out, "\n    }%s\n", m + 1 < spec->n_methods ? "," : "");
+        neatm_fprintf(out, "\n    }%s\n", m + 1 < spec->n_methods ? "," : "");
         free(mine);
     }
-    fprintf(out, "  },\n  \"records\": [\n");
+    neatm_fprintf(out, "  },\n  \"records\": [\n");
     for (int i = 0; i < n; i++) {
         const run_record *r = &records[i];
-        fprintf(out, "    {\"method\": \"%s\", \"run\": %d, \"seed\": %llu, "
-                     "\"seed_string\": \"%llu\", \"generations\": %d, "
-                     "\"solved\": %s, \"evaluations\": %lld, \"solve_generation\": %d, "
-                     "\"solution_hidden_nodes\": %d, \"best_fitness\": ",
-                neatm_method_name(spec->methods[r->method]), r->run,
-                (unsigned long long)r->seed, (unsigned long long)r->seed, r->generations,
-                r->solved ? "true" : "false",
-                r->evaluations, r->solve_generation, r->solution_hidden);
+        neatm_fprintf(out, "    {\"method\": \"%s\", \"run\": %d, \"seed\": %llu, "
+                           "\"seed_string\": \"%llu\", \"generations\": %d, "
+                           "\"solved\": %s, \"evaluations\": %lld, \"solve_generation\": %d, "
+                           "\"solution_hidden_nodes\": %d, \"best_fitness\": ",
+                      neatm_method_name(spec->methods[r->method]), r->run,
+                      (unsigned long long)r->seed, (unsigned long long)r->seed, r->generations,
+                      r->solved ? "true" : "false",
+                      r->evaluations, r->solve_generation, r->solution_hidden);
         json_number(out, r->best_fitness);
-        fprintf(out, ", \"best_generation\": %d, \"best_task_performance\": ",
-                r->best_generation);
+        neatm_fprintf(out, ", \"best_generation\": %d, \"best_task_performance\": ",
+                      r->best_generation);
         json_number(out, r->best_score);
-        fprintf(out, ", \"final_mean_fitness\": ");
+        neatm_fprintf(out, ", \"final_mean_fitness\": ");
         json_number(out, r->final_mean_fitness);
-        fprintf(out, ", \"ms_per_generation\": ");
+        neatm_fprintf(out, ", \"ms_per_generation\": ");
         json_number(out, r->ms_per_generation);
         if (r->commit[0]) {
-            fprintf(out, ", \"commit\": ");
+            neatm_fprintf(out, ", \"commit\": ");
             json_string(out, r->commit);
         }
         write_champion(out, run_root, spec, r);
-        fprintf(out, "}%s\n", i + 1 < n ? "," : "");
+        neatm_fprintf(out, "}%s\n", i + 1 < n ? "," : "");
     }
-    fprintf(out, "  ]\n}\n");
+    neatm_fprintf(out, "  ]\n}\n");
     return neatm_atomic_commit(&af);
 }

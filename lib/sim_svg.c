@@ -1,6 +1,7 @@
 /* A picture of a world state, like the paper's Figure 1 (right): a title and the step's
  * state above the arena, a legend of every colour beside it. */
 #include "sim_internal.h"
+#include "util.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -104,12 +105,13 @@ static void draw_legend(FILE *out, const legend_row *rows, int n, double x, doub
 {
     for (int i = 0; i < n; i++, y += ROW) {
         if (rows[i].fill)
-            fprintf(out, "<rect class=\"swatch\" x=\"%.1f\" y=\"%.1f\" width=\"%g\" "
-                         "height=\"%g\" fill=\"%s\" stroke=\"%s\" stroke-width=\"%s\"/>\n",
-                    x, y, SWATCH, SWATCH, rows[i].fill, rows[i].stroke ? rows[i].stroke : "#888",
-                    rows[i].stroke ? "2" : "1");
-        fprintf(out, "<text class=\"legend\" x=\"%.1f\" y=\"%.1f\"%s>", x + SWATCH + 8,
-                y + SWATCH - 2, rows[i].fill ? "" : " fill=\"#555\"");
+            neatm_fprintf(out, "<rect class=\"swatch\" x=\"%.1f\" y=\"%.1f\" width=\"%g\" "
+                               "height=\"%g\" fill=\"%s\" stroke=\"%s\" stroke-width=\"%s\"/>\n",
+                          x, y, SWATCH, SWATCH, rows[i].fill,
+                          rows[i].stroke ? rows[i].stroke : "#888",
+                          rows[i].stroke ? "2" : "1");
+        neatm_fprintf(out, "<text class=\"legend\" x=\"%.1f\" y=\"%.1f\"%s>", x + SWATCH + 8,
+                      y + SWATCH - 2, rows[i].fill ? "" : " fill=\"#555\"");
         put_escaped(out, rows[i].text);
         fputs("</text>\n", out);
     }
@@ -136,11 +138,11 @@ static void cones(const neatm_world *w, FILE *out, double px, double top, double
             const sim_sensor *ss = &body->sensors[s];
             cone c = sim_robot_cone(rb, ss, w->radius);
             double R = ss->range * px, ax = c.ax * px, ay = top + H - c.ay * px;
-            fprintf(out, "<path class=\"cone\" d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 "
-                         "%.2f %.2f Z\" fill=\"none\" stroke=\"%s\" stroke-opacity=\"0.6\" "
-                         "stroke-width=\"0.8\"/>\n",
-                    ax, ay, ax + c.e1x * R, ay - c.e1y * R, R, R, ax + c.e2x * R,
-                    ay - c.e2y * R, neatm_sensor_types(ss->type)->colour);
+            neatm_fprintf(out, "<path class=\"cone\" d=\"M%.2f %.2f L%.2f %.2f A%.2f %.2f 0 0 0 "
+                               "%.2f %.2f Z\" fill=\"none\" stroke=\"%s\" stroke-opacity=\"0.6\" "
+                               "stroke-width=\"0.8\"/>\n",
+                          ax, ay, ax + c.e1x * R, ay - c.e1y * R, R, R, ax + c.e2x * R,
+                          ay - c.e2y * R, neatm_sensor_types(ss->type)->colour);
         }
     }
     fputs("</g>\n", out);
@@ -162,46 +164,48 @@ int neatm_world_svg_titled(const neatm_world *w, const char *title, FILE *out)
     /* SVG's y axis points down; the world's points up. */
 #define SX(x) ((x) * px)
 #define SY(y) (top + H - (y) * px)
-    fprintf(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-                 "viewBox=\"0 0 %.1f %.1f\" font-family=\"sans-serif\" font-size=\"13\">\n"
-                 "<defs><clipPath id=\"arena\"><rect x=\"0\" y=\"%.1f\" width=\"%.1f\" "
-                 "height=\"%.1f\"/></clipPath></defs>\n"
-                 "<rect width=\"%.1f\" height=\"%.1f\" fill=\"#fff\"/>\n",
-            total_w, total_h, total_w, total_h, top, W, H, total_w, total_h);
+    neatm_fprintf(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+                       "viewBox=\"0 0 %.1f %.1f\" font-family=\"sans-serif\" font-size=\"13\">\n"
+                       "<defs><clipPath id=\"arena\"><rect x=\"0\" y=\"%.1f\" width=\"%.1f\" "
+                       "height=\"%.1f\"/></clipPath></defs>\n"
+                       "<rect width=\"%.1f\" height=\"%.1f\" fill=\"#fff\"/>\n",
+                  total_w, total_h, total_w, total_h, top, W, H, total_w, total_h);
     if (title) {
         fputs("<text class=\"title\" x=\"0\" y=\"17\" font-size=\"16\" font-weight=\"bold\">",
               out);
         put_escaped(out, title);
         fputs("</text>\n", out);
     }
-    fprintf(out, "<text class=\"state\" x=\"0\" y=\"38\">step %d of %d, %d of %d blocks "
-                 "gathered</text>\n",
-            w->step, d->steps, w->n_gathered, w->n_blocks);
-    fprintf(out, "<rect class=\"arena\" x=\"0\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
-                 "fill=\"#fbfbf8\" stroke=\"#333\"/>\n", top, W, H);
-    fprintf(out, "<rect class=\"zone\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
-                 "fill=\"%s\"/>\n",
-            SX(d->zone_x0), SY(d->zone_y1), (d->zone_x1 - d->zone_x0) * px,
-            (d->zone_y1 - d->zone_y0) * px, ZONE_COLOUR);
+    neatm_fprintf(out, "<text class=\"state\" x=\"0\" y=\"38\">step %d of %d, %d of %d blocks "
+                       "gathered</text>\n",
+                  w->step, d->steps, w->n_gathered, w->n_blocks);
+    neatm_fprintf(out, "<rect class=\"arena\" x=\"0\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
+                       "fill=\"#fbfbf8\" stroke=\"#333\"/>\n", top, W, H);
+    neatm_fprintf(out, "<rect class=\"zone\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
+                       "fill=\"%s\"/>\n",
+                  SX(d->zone_x0), SY(d->zone_y1), (d->zone_x1 - d->zone_x0) * px,
+                  (d->zone_y1 - d->zone_y0) * px, ZONE_COLOUR);
     cones(w, out, px, top, H);
     for (int k = 0; k < w->n_blocks; k++) {
         const sim_block *b = &w->blocks[k];
-        fprintf(out, "<rect class=\"block\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
-                     "fill=\"%s\" stroke=\"%s\" stroke-width=\"%.1f\"/>\n",
-                SX(b->x - b->half), SY(b->y + b->half), 2 * b->half * px, 2 * b->half * px,
-                neatm_block_types(b->type)->colour, b->gathered ? GATHERED_COLOUR : "#444",
-                b->gathered ? 2.0 : 0.7);
+        neatm_fprintf(out,
+                      "<rect class=\"block\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
+                           "fill=\"%s\" stroke=\"%s\" stroke-width=\"%.1f\"/>\n",
+                      SX(b->x - b->half), SY(b->y + b->half), 2 * b->half * px, 2 * b->half * px,
+                      neatm_block_types(b->type)->colour, b->gathered ? GATHERED_COLOUR : "#444",
+                      b->gathered ? 2.0 : 0.7);
     }
     double drawn = robot_drawn_px(w, px);
     for (int i = 0; i < w->n_robots; i++) {
         const sim_robot *rb = &w->robots[i];
-        fprintf(out, "<circle class=\"robot\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\"/>\n",
-                SX(rb->x), SY(rb->y), drawn,
-                w->grips[i].block >= 0 ? HOLDING_COLOUR : ROBOT_COLOUR);
-        fprintf(out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#fff\" "
-                     "stroke-width=\"%.2f\"/>\n",
-                SX(rb->x), SY(rb->y), SX(rb->x) + rb->hx * drawn, SY(rb->y) - rb->hy * drawn,
-                drawn / 3);
+        neatm_fprintf(out,
+                      "<circle class=\"robot\" cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\"/>\n",
+                      SX(rb->x), SY(rb->y), drawn,
+                      w->grips[i].block >= 0 ? HOLDING_COLOUR : ROBOT_COLOUR);
+        neatm_fprintf(out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"#fff\" "
+                           "stroke-width=\"%.2f\"/>\n",
+                      SX(rb->x), SY(rb->y), SX(rb->x) + rb->hx * drawn, SY(rb->y) - rb->hy * drawn,
+                      drawn / 3);
     }
     draw_legend(out, rows, n_rows, W + LEGEND_X, top);
     free(rows);

@@ -2,6 +2,7 @@
  * `neatm help spec`, as Markdown for docs/spec.md, or as troff for the man page neatm-spec(5).
  * All three come from the tables the loader checks values against, so none can go stale. */
 #include "spec_schema.h"
+#include "util.h"
 
 #include <math.h>
 #include <string.h>
@@ -89,13 +90,13 @@ static void write_wrapped(FILE *out, const char *text, const char *indent)
     while (*text) {
         size_t word = strcspn(text, " ");
         if (col > 0 && col + 1 + word > width) {
-            fprintf(out, "\n%s", indent);
+            neatm_fprintf(out, "\n%s", indent);
             col = 0;
         } else if (col > 0) {
             fputc(' ', out);
             col++;
         }
-        fprintf(out, "%.*s", (int)word, text);
+        neatm_fprintf(out, "%.*s", (int)word, text);
         col += word;
         text += word;
         text += strspn(text, " ");
@@ -126,12 +127,12 @@ static void write_key(FILE *out, neatm_reference_format format, const spec_key *
     const char *help = key->help && key->help[0] ? key->help : "(no help given)";
     switch (format) {
     case NEATM_REFERENCE_MARKDOWN:
-        fprintf(out, "| `%s` | %s | `%s` | %s | %s |\n", key->path, k.type, k.value, k.limits,
-                help);
+        neatm_fprintf(out, "| `%s` | %s | `%s` | %s | %s |\n", key->path, k.type, k.value, k.limits,
+                      help);
         return;
     case NEATM_REFERENCE_MAN:
-        fprintf(out, ".TP\n.B %s\n", key->path);
-        fprintf(out, "%s, default ", k.type);
+        neatm_fprintf(out, ".TP\n.B %s\n", key->path);
+        neatm_fprintf(out, "%s, default ", k.type);
         write_troff(out, k.value);
         fputs("; ", out);
         write_troff(out, k.limits);
@@ -141,7 +142,7 @@ static void write_key(FILE *out, neatm_reference_format format, const spec_key *
         return;
     case NEATM_REFERENCE_TEXT:
     default:
-        fprintf(out, "  %s = %s   (%s: %s)\n", key->path, k.value, k.type, k.limits);
+        neatm_fprintf(out, "  %s = %s   (%s: %s)\n", key->path, k.value, k.type, k.limits);
         write_wrapped(out, help, "      ");
         return;
     }
@@ -152,7 +153,7 @@ static void write_section(FILE *out, neatm_reference_format format, const char *
 {
     switch (format) {
     case NEATM_REFERENCE_MARKDOWN:
-        fprintf(out, "\n## %s\n\n%s\n\n", title, about);
+        neatm_fprintf(out, "\n## %s\n\n%s\n\n", title, about);
         return;
     case NEATM_REFERENCE_MAN:
         fputs(".SH ", out);
@@ -163,7 +164,7 @@ static void write_section(FILE *out, neatm_reference_format format, const char *
         return;
     case NEATM_REFERENCE_TEXT:
     default:
-        fprintf(out, "\n%s\n", title);
+        neatm_fprintf(out, "\n%s\n", title);
         write_wrapped(out, about, "  ");
         return;
     }
@@ -221,7 +222,7 @@ static void write_language(FILE *out, neatm_reference_format format)
             write_troff(out, language[k]);
             fputs("\n", out);
         } else if (format == NEATM_REFERENCE_MARKDOWN) {
-            fprintf(out, "%s\n\n", language[k]);
+            neatm_fprintf(out, "%s\n\n", language[k]);
         } else {
             fputs("\n", out);
             write_wrapped(out, language[k], "  ");
@@ -232,12 +233,12 @@ static void write_language(FILE *out, neatm_reference_format format)
         write_troff(out, example);
         fputs(".fi\n", out);
     } else if (format == NEATM_REFERENCE_MARKDOWN) {
-        fprintf(out, "An example:\n\n```yaml\n%s```\n", example);
+        neatm_fprintf(out, "An example:\n\n```yaml\n%s```\n", example);
     } else {
         fputs("\n  An example:\n\n", out);
         for (const char *line = example; *line;) {
             const char *end = strchr(line, '\n');
-            fprintf(out, "    %.*s\n", (int)(end - line), line);
+            neatm_fprintf(out, "    %.*s\n", (int)(end - line), line);
             line = end + 1;
         }
     }

@@ -771,13 +771,13 @@ void neatm_spec_write(const neatm_spec *spec, FILE *out)
         size_t section_len = dot ? (size_t)(dot - path) : 0;
         if (section_len != open_len || strncmp(path, open, section_len) != 0) {
             if (section_len > 0)
-                fprintf(out, "%.*s:\n", (int)section_len, path);
+                neatm_fprintf(out, "%.*s:\n", (int)section_len, path);
             open = path;
             open_len = section_len;
         }
         char value[256];
         format_value(key, spec, value, sizeof value);
-        fprintf(out, "%s%s: %s\n", section_len ? "  " : "", dot ? dot + 1 : path, value);
+        neatm_fprintf(out, "%s%s: %s\n", section_len ? "  " : "", dot ? dot + 1 : path, value);
     }
 }
 

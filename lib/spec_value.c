@@ -323,8 +323,9 @@ void neatm_diag_free(neatm_diag *diag)
 void neatm_diag_print(const neatm_diag *diag, FILE *out)
 {
     for (int i = 0; i < diag->count; i++)
-        fprintf(out, "%s\n", diag->messages[i]);
+        neatm_fprintf(out, "%s\n", diag->messages[i]);
     if (diag->omitted)
-        fprintf(out, "... and %d more error%s (only the first %d are listed)\n", diag->omitted,
-                diag->omitted == 1 ? "" : "s", diag->count);
+        neatm_fprintf(out, "... and %d more error%s (only the first %d are listed)\n",
+                      diag->omitted,
+                      diag->omitted == 1 ? "" : "s", diag->count);
 }

@@ -601,11 +601,12 @@ static void gathering_generation_values(const void *params_, const neatm_populat
 static void gathering_summary(const void *params_, const neatm_spec *spec, FILE *out)
 {
     const neatm_gathering_params *p = params_;
-    fprintf(out, "  \"blocks\": {");
+    neatm_fprintf(out, "  \"blocks\": {");
     for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
-        fprintf(out, "%s\"%s\": %d", t ? ", " : "", neatm_block_types(t)->name, p->sim.blocks[t]);
-    fprintf(out, "},\n  \"generations\": %d,\n  \"epochs\": %d,\n  \"steps\": %d,\n",
-            spec->generations, p->epochs, p->sim.steps);
+        neatm_fprintf(out, "%s\"%s\": %d", t ? ", " : "", neatm_block_types(t)->name,
+                      p->sim.blocks[t]);
+    neatm_fprintf(out, "},\n  \"generations\": %d,\n  \"epochs\": %d,\n  \"steps\": %d,\n",
+                  spec->generations, p->epochs, p->sim.steps);
 }
 
 static double gathering_replay(const void *params_, const neatm_spec *spec,
@@ -617,8 +618,9 @@ static double gathering_replay(const void *params_, const neatm_spec *spec,
     if (neatm_replay_check(spec, g, err, err_size) ||
         neatm_replay(spec, g, run_seed, generation, &r, NULL))
         return -1.0;
-    fprintf(out, "fitness %.17g (raw %.6g of 120), task performance %.4g%%, over %d lifetimes\n",
-            r.fitness, r.raw, r.task_performance, r.epochs);
+    neatm_fprintf(out,
+                  "fitness %.17g (raw %.6g of 120), task performance %.4g%%, over %d lifetimes\n",
+                  r.fitness, r.raw, r.task_performance, r.epochs);
     return r.fitness;
 }
 
@@ -631,8 +633,9 @@ static double gathering_replay_team(const void *params_, const neatm_spec *spec,
     if (neatm_replay_team(spec, team, n_roles, run_seed, generation, &r, NULL, err, err_size))
         return -1.0;
     (void)params_;
-    fprintf(out, "team of %d roles: fitness %.17g (raw %.6g of 120), task performance %.4g%%, "
-            "over %d lifetimes\n", n_roles, r.fitness, r.raw, r.task_performance, r.epochs);
+    neatm_fprintf(out,
+                  "team of %d roles: fitness %.17g (raw %.6g of 120), task performance %.4g%%, "
+                  "over %d lifetimes\n", n_roles, r.fitness, r.raw, r.task_performance, r.epochs);
     return r.fitness;
 }
 

@@ -21,18 +21,18 @@
 static void write_frame(FILE *out, const neatm_world *w, int first)
 {
     neatm_fitness f = neatm_world_fitness(w);
-    fprintf(out, "%s{\"s\":%d,\"f\":%.5f,\"tp\":%.3f,\"r\":[", first ? "" : ",\n",
-            neatm_world_steps(w), f.normalized, f.task_performance);
+    neatm_fprintf(out, "%s{\"s\":%d,\"f\":%.5f,\"tp\":%.3f,\"r\":[", first ? "" : ",\n",
+                  neatm_world_steps(w), f.normalized, f.task_performance);
     for (int i = 0; i < neatm_world_robot_count(w); i++) {
         neatm_robot_state r = neatm_world_robot(w, i);
-        fprintf(out, "%s%.4f,%.4f,%.3f,%d", i ? "," : "", r.x, r.y, r.heading, r.block >= 0);
+        neatm_fprintf(out, "%s%.4f,%.4f,%.3f,%d", i ? "," : "", r.x, r.y, r.heading, r.block >= 0);
     }
-    fprintf(out, "],\"b\":[");
+    neatm_fprintf(out, "],\"b\":[");
     for (int k = 0; k < neatm_world_block_count(w); k++) {
         neatm_block_state b = neatm_world_block(w, k);
-        fprintf(out, "%s%.4f,%.4f,%d", k ? "," : "", b.x, b.y, b.gathered ? -1 : b.attached);
+        neatm_fprintf(out, "%s%.4f,%.4f,%d", k ? "," : "", b.x, b.y, b.gathered ? -1 : b.attached);
     }
-    fprintf(out, "]}");
+    neatm_fprintf(out, "]}");
 }
 
 /* A JSON string that is also safe inside a <script> element (no "</script>"). */
@@ -41,9 +41,9 @@ static void write_js_string(FILE *out, const char *s)
     fputc('"', out);
     for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
         if (*p == '"' || *p == '\\')
-            fprintf(out, "\\%c", *p);
+            neatm_fprintf(out, "\\%c", *p);
         else if (*p < 0x20 || *p == '<' || *p == '>' || *p == '&')
-            fprintf(out, "\\u%04x", *p);
+            neatm_fprintf(out, "\\u%04x", *p);
         else
             fputc(*p, out);
     }
@@ -62,10 +62,10 @@ static int write_lifetime(FILE *out, const neatm_sim_def *d, const neatm_morphol
         return -1;
     neatm_world_seed_order(w, seeds.order);
     int stride = (d->steps + frames - 1) / frames;
-    fprintf(out, "%s{\"stride\":%d,\"blocks\":[", first ? "" : ",\n", stride);
+    neatm_fprintf(out, "%s{\"stride\":%d,\"blocks\":[", first ? "" : ",\n", stride);
     for (int k = 0; k < neatm_world_block_count(w); k++)
-        fprintf(out, "%s%d", k ? "," : "", neatm_world_block(w, k).type);
-    fprintf(out, "],\"frames\":[\n");
+        neatm_fprintf(out, "%s%d", k ? "," : "", neatm_world_block(w, k).type);
+    neatm_fprintf(out, "],\"frames\":[\n");
     write_frame(out, w, 1);
     while (!neatm_world_done(w)) {
         neatm_world_step(w, controller, team);
@@ -73,7 +73,7 @@ static int write_lifetime(FILE *out, const neatm_sim_def *d, const neatm_morphol
             write_frame(out, w, 0);
     }
     /* In the replay's own words (its "%.4g%% gathered"), so the two can be compared. */
-    fprintf(out, "],\"gathered\":\"%.4g\"}", neatm_world_fitness(w).task_performance);
+    neatm_fprintf(out, "],\"gathered\":\"%.4g\"}", neatm_world_fitness(w).task_performance);
     neatm_world_destroy(w);
     return 0;
 }
@@ -352,10 +352,10 @@ static int frames_per_lifetime(int lifetimes)
  * its type) with the body's FOV and range per type. */
 static void write_list(FILE *out, const char *key, const double *v, int n, const char *format)
 {
-    fprintf(out, "\"%s\":[", key);
+    neatm_fprintf(out, "\"%s\":[", key);
     for (int t = 0; t < n; t++) {
         fputs(t ? "," : "", out);
-        fprintf(out, format, v[t]);
+        neatm_fprintf(out, format, v[t]);
     }
     fputs("],", out);
 }
@@ -373,28 +373,29 @@ static void write_types(FILE *out, const neatm_sim_def *d, const neatm_morpholog
     write_list(out, "needed", needed, NEATM_BLOCK_TYPES, "%.0f");
     write_list(out, "fov", body->fov, neatm_sensor_type_count(), "%.5f");
     write_list(out, "range", body->range, neatm_sensor_type_count(), "%.5f");
-    fprintf(out, "\n\"block_types\":[");
+    neatm_fprintf(out, "\n\"block_types\":[");
     for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
-        fprintf(out, "%s{\"name\":\"%s\",\"colour\":\"%s\"}", t ? "," : "",
-                neatm_block_types(t)->name, neatm_block_types(t)->colour);
-    fprintf(out, "],\"sensor_types\":[");
+        neatm_fprintf(out, "%s{\"name\":\"%s\",\"colour\":\"%s\"}", t ? "," : "",
+                      neatm_block_types(t)->name, neatm_block_types(t)->colour);
+    neatm_fprintf(out, "],\"sensor_types\":[");
     for (int t = 0; t < neatm_sensor_type_count(); t++) {
         const neatm_sensor_type_info *i = neatm_sensor_types(t);
-        fprintf(out, "%s{\"name\":\"%s\",\"label\":\"%s\",\"colour\":\"%s\",\"fill\":%g,"
-                     "\"edge\":%g}",
-                t ? "," : "", i->name, i->label, i->colour, i->cone_fill, i->cone_edge);
+        neatm_fprintf(out, "%s{\"name\":\"%s\",\"label\":\"%s\",\"colour\":\"%s\",\"fill\":%g,"
+                           "\"edge\":%g}",
+                      t ? "," : "", i->name, i->label, i->colour, i->cone_fill, i->cone_edge);
     }
     fputs("]", out);
 }
 
 static void write_sensors(FILE *out, const neatm_morphology *body)
 {
-    fprintf(out, "\"sensors\":[");
+    neatm_fprintf(out, "\"sensors\":[");
     for (int s = 0; s < body->n_sensors; s++)
-        fprintf(out, "%s{\"type\":\"%s\",\"bearing\":%.5f,\"orientation\":%.5f}", s ? "," : "",
-                neatm_sensor_types(body->sensors[s].type)->name, body->sensors[s].bearing,
-                body->sensors[s].orientation);
-    fprintf(out, "]");
+        neatm_fprintf(out, "%s{\"type\":\"%s\",\"bearing\":%.5f,\"orientation\":%.5f}",
+                      s ? "," : "",
+                      neatm_sensor_types(body->sensors[s].type)->name, body->sensors[s].bearing,
+                      body->sensors[s].orientation);
+    neatm_fprintf(out, "]");
 }
 
 /* The page of a team of n genomes: one is the homogeneous team; more are roles, robot i of
@@ -413,22 +414,23 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
     }
     const neatm_sim_def *d = &neatm_gathering_of(spec)->sim;
     fputs(page_head, out);
-    fprintf(out, "const WORLD = {\"source\":");
+    neatm_fprintf(out, "const WORLD = {\"source\":");
     write_js_string(out, source ? source : "a genome");
     /* The seed as a string: JavaScript numbers hold 53 bits. */
-    fprintf(out, ",\"generation\":%d,\"seed\":\"%llu\",\"epochs\":%d,\n", generation,
-            (unsigned long long)run_seed, neatm_gathering_of(spec)->epochs);
-    fprintf(out, "\"width\":%g,\"height\":%g,\"zone\":[%g,%g,%g,%g],\"radius\":%g,\"steps\":%d,"
-                 "\"robots\":%d,\n",
-            d->width, d->height, d->zone_x0, d->zone_y0, d->zone_x1, d->zone_y1,
-            d->robot_diameter / 2, d->steps, d->robots);
+    neatm_fprintf(out, ",\"generation\":%d,\"seed\":\"%llu\",\"epochs\":%d,\n", generation,
+                  (unsigned long long)run_seed, neatm_gathering_of(spec)->epochs);
+    neatm_fprintf(out,
+                  "\"width\":%g,\"height\":%g,\"zone\":[%g,%g,%g,%g],\"radius\":%g,\"steps\":%d,"
+                       "\"robots\":%d,\n",
+                  d->width, d->height, d->zone_x0, d->zone_y0, d->zone_x1, d->zone_y1,
+                  d->robot_diameter / 2, d->steps, d->robots);
     write_types(out, d, &bodies[0]);
     fputc(',', out);
     write_sensors(out, &bodies[0]);
     if (n > 1) {
-        fprintf(out, ",\n\"roles\":[");
+        neatm_fprintf(out, ",\n\"roles\":[");
         for (int k = 0; k < n; k++) {
-            fprintf(out, "%s{", k ? "," : "");
+            neatm_fprintf(out, "%s{", k ? "," : "");
             write_list(out, "fov", bodies[k].fov, neatm_sensor_type_count(), "%.5f");
             write_list(out, "range", bodies[k].range, neatm_sensor_type_count(), "%.5f");
             write_sensors(out, &bodies[k]);
@@ -436,7 +438,7 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
         }
         fputc(']', out);
     }
-    fprintf(out, "};\nconst LIFETIMES = [\n");
+    neatm_fprintf(out, "};\nconst LIFETIMES = [\n");
     int epochs = neatm_gathering_of(spec)->epochs;
     int lifetimes = epochs < NEATM_MAX_REPLAY_EPOCHS ? epochs : NEATM_MAX_REPLAY_EPOCHS;
     int frames = frames_per_lifetime(lifetimes), rc = 0;
@@ -456,7 +458,7 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
     }
     for (int k = 0; k < n; k++)
         neatm_network_destroy(nets[k]);
-    fprintf(out, "];\n");
+    neatm_fprintf(out, "];\n");
     for (const char *const *piece = page_script; *piece; piece++)
         fputs(*piece, out);
     return rc || ferror(out) ? -1 : 0;

@@ -27,7 +27,10 @@ void neatm_out_of_memory(size_t size)
 {
     if (oom_hook)
         oom_hook(oom_ctx, size);
-    abort(); /* no hook, or it returned: nothing can go on without the memory */
+    /* No hook, or it returned: nothing can go on without the memory, and the library neither
+     * prints nor calls abort() or exit() (neatm/memory.h). The trap ends the process with
+     * SIGILL, as a failed assertion would, without pulling either into the library. */
+    __builtin_trap();
 }
 
 static void out_of_memory(size_t size)
@@ -328,8 +331,8 @@ int neatm_write_checksummed(const char *path, const char *body, size_t len)
     if (neatm_atomic_open(&af, path))
         return -1;
     fwrite(body, 1, len, af.fp);
-    fprintf(af.fp, "checksum %016llx\n",
-            (unsigned long long)neatm_fnv1a(NEATM_FNV_OFFSET, body, len));
+    neatm_fprintf(af.fp, "checksum %016llx\n",
+                  (unsigned long long)neatm_fnv1a(NEATM_FNV_OFFSET, body, len));
     return neatm_atomic_commit(&af);
 }
 
@@ -488,6 +491,15 @@ int neatm_error(char *err, size_t err_size, const char *fmt, ...)
         va_end(ap);
     }
     return -1;
+}
+
+int neatm_fprintf(FILE *out, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vfprintf(out, fmt, ap);
+    va_end(ap);
+    return n;
 }
 
 double neatm_now(void)

@@ -6,7 +6,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
-/* Memory ran out: the caller's hook (neatm/memory.h), else abort. Never returns. */
+/* Memory ran out: the caller's hook (neatm/memory.h), else a trap. Never returns. */
 void neatm_out_of_memory(size_t size) __attribute__((noreturn));
 void *neatm_xmalloc(size_t size);
 void *neatm_xcalloc(size_t n, size_t size);
@@ -74,6 +74,11 @@ uint64_t neatm_fnv1a(uint64_t h, const void *p, size_t n);
 /* printf into err (when err is not NULL and err_size not 0); returns -1, for
  * `return neatm_error(err, size, "...", ...);` in checks that explain a refusal. */
 int neatm_error(char *err, size_t err_size, const char *fmt, ...);
+
+/* Every formatted write of the library (genome files, SVG, JSON, spec text) goes through this
+ * one vfprintf, to the stream its caller gave: the library writes nowhere else, and
+ * `nm -u libneatm.so` shows no printf family but vfprintf (tests/test_exports.sh). */
+int neatm_fprintf(FILE *out, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* Monotonic wall clock in seconds. */
 double neatm_now(void);

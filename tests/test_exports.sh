@@ -20,9 +20,10 @@ check "the headers declare NEATM_API functions" test -s "$tmp/declared"
 check "no internal symbol is exported" bash -c "comm -23 '$tmp/exported' '$tmp/declared' | tee /dev/stderr | grep -q . && exit 1 || exit 0"
 check "every public function is exported" bash -c "comm -13 '$tmp/exported' '$tmp/declared' | tee /dev/stderr | grep -q . && exit 1 || exit 0"
 # The library never prints to the terminal nor ends the process itself (issue 23): out of
-# memory goes to the caller's hook (neatm/memory.h; abort only if there is none). What is
-# left: fprintf writes the files a caller names, and two MPI paths still print to stderr.
+# memory goes to the caller's hook (neatm/memory.h; a trap if there is none). The files a
+# caller names are written through one vfprintf (lib/util.c, neatm_fprintf), fputs and
+# fwrite. What is left: two MPI paths still print to stderr.
 nm -D -u "$so" | awk '{print $2}' | sed 's/@.*//' | sort -u >"$tmp/imported"
-check "the library calls no printf, puts, perror, exit, nor writes to stdout" bash -c \
-    "grep -xE 'printf|puts|putchar|perror|exit|_exit|stdout|vprintf' '$tmp/imported' | tee /dev/stderr | grep -q . && exit 1 || exit 0"
+check "the library calls no printf, puts, perror, abort, exit, nor writes to stdout" bash -c \
+    "grep -xE 'printf|puts|putchar|perror|abort|exit|_exit|stdout|vprintf|__printf_chk' '$tmp/imported' | tee /dev/stderr | grep -q . && exit 1 || exit 0"
 finish
