@@ -167,13 +167,12 @@ typedef struct work {
 /* One whole lifetime; returns its work, all -1 if the world could not be made. */
 static work lifetime(const bench_case *c, int k)
 {
-    char err[200];
+    neatm_status status = {0};
     work done = {-1.0, -1.0};
     const neatm_morphology *body = &c->bodies[k % c->n_bodies];
-    neatm_world *w = neatm_world_create(&c->def, body, FIRST_LAYOUT + (uint64_t)k, err,
-                                        sizeof err);
+    neatm_world *w = neatm_world_create(&c->def, body, FIRST_LAYOUT + (uint64_t)k, &status);
     if (!w) {
-        fprintf(stderr, "neatm bench: %s: %s\n", c->name, err);
+        fprintf(stderr, "neatm bench: %s: %s\n", c->name, status.message);
         return done;
     }
     /* One random network for every case and lifetime, so that cases differ only in their

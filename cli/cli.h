@@ -57,6 +57,11 @@ void cli_free(cli_args *a);
 /* "neatm COMMAND: <fmt with arg> (see 'neatm COMMAND --help')" on stderr; EXIT_USAGE. */
 int usage_error(const char *command, const char *fmt, const char *arg);
 
+/* "neatm COMMAND: " and the status as neatm_status_print puts it ("FILE:LINE: message"), on
+ * stderr: how every command says why the library refused. Returns the status's exit status
+ * (cli_exit_of_status). */
+int cli_complain(const char *command, const neatm_status *status);
+
 /* The spec at path with the overrides, or -1 having printed the errors. */
 int load_spec(const char *path, const cli_args *a, neatm_spec *spec);
 neatm_genome *load_genome_or_complain(const char *command, const char *path);

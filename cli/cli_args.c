@@ -14,6 +14,13 @@ int usage_error(const char *command, const char *fmt, const char *arg)
     return EXIT_USAGE;
 }
 
+int cli_complain(const char *command, const neatm_status *status)
+{
+    fprintf(stderr, "neatm %s: ", command);
+    neatm_status_print(status, stderr);
+    return cli_exit_of_status(status->code);
+}
+
 static void *grown(void *p, size_t bytes)
 {
     p = realloc(p, bytes);
@@ -170,10 +177,10 @@ int load_spec(const char *path, const cli_args *a, neatm_spec *spec)
 
 neatm_genome *load_genome_or_complain(const char *command, const char *path)
 {
-    char err[512];
-    neatm_genome *g = neatm_genome_load(path, err, sizeof err);
+    neatm_status status = {0};
+    neatm_genome *g = neatm_genome_load(path, &status);
     if (!g)
-        fprintf(stderr, "neatm %s: %s: %s\n", command, path, err);
+        cli_complain(command, &status); /* the status names the file */
     return g;
 }
 

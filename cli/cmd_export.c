@@ -26,9 +26,9 @@ typedef struct export_job {
 static int draw_export(FILE *out, void *ctx)
 {
     const export_job *job = ctx;
-    char err[300];
-    if (neatm_export_c(job->genome, job->slope, job->source, out, err, sizeof err)) {
-        fprintf(stderr, "neatm export: %s: %s\n", job->source, err);
+    neatm_status status = {0};
+    if (neatm_export_c(job->genome, job->slope, job->source, out, &status)) {
+        fprintf(stderr, "neatm export: %s: %s\n", job->source, status.message);
         return -1;
     }
     return 0;

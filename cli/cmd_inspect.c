@@ -22,10 +22,10 @@ static int draw_body(FILE *out, void *ctx)
 /* A team's file (one genome or several) into team: how many, or -1 having said why. */
 static int load_team_or_complain(const char *path, neatm_genome **team)
 {
-    char err[512];
-    int n = neatm_team_load(path, team, NEATM_MAX_BODIES, err, sizeof err);
+    neatm_status status = {0};
+    int n = neatm_team_load(path, team, NEATM_MAX_BODIES, &status);
     if (n < 0)
-        fprintf(stderr, "neatm inspect: %s: %s\n", path, err);
+        cli_complain("inspect", &status); /* the status names the file */
     return n;
 }
 

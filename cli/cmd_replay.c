@@ -39,11 +39,13 @@ static int recorded_origin(const char *genome_path, uint64_t *seed, int *generat
         slash[1] = '\0';
     else
         dir[0] = '\0';
-    char path[4200], err[512];
+    char path[4200], why[NEATM_STATUS_FILE_SIZE + NEATM_STATUS_MESSAGE_SIZE + 32];
     snprintf(path, sizeof path, "%srun.txt", dir);
-    if (neatm_run_origin(path, seed, generation, err, sizeof err) >= 0)
+    neatm_status status = {0};
+    if (neatm_run_origin(path, seed, generation, &status) >= 0)
         return 0;
-    fprintf(stderr, "neatm replay: %s (or give --seed and --generation)\n", err);
+    fprintf(stderr, "neatm replay: %s (or give --seed and --generation)\n",
+            neatm_status_format(&status, why, sizeof why));
     return -1;
 }
 
@@ -122,13 +124,13 @@ static int replay_generic(const neatm_spec *spec, const char *genome_path, int p
         run_seed = (uint64_t)*seed;
     if (generation)
         gen = (int)*generation;
-    char why[256];
+    neatm_status why = {0};
     double fitness = spec->task->replay(neatm_spec_params_const(spec), spec, g, run_seed, gen,
-                                        stdout, why, sizeof why);
+                                        stdout, &why);
     int rc = 0;
     if (fitness < 0) {
         fprintf(stderr, "neatm replay: %s cannot do task %s: %s\n", genome_path,
-                spec->task->name, why);
+                spec->task->name, why.message);
         rc = EXIT_USAGE;
     } else {
         printf("recorded fitness %.17g: %s\n", g->fitness,
@@ -158,7 +160,7 @@ typedef struct team_replay_job {
     uint64_t seed;
     int generation;
     neatm_replay_result result;
-    char why[256];
+    neatm_status why;
     int rc;
 } team_replay_job;
 
@@ -166,7 +168,7 @@ static int draw_team_replay(FILE *out, void *ctx)
 {
     team_replay_job *job = ctx;
     job->rc = neatm_replay_team(job->spec, job->team, job->n, job->seed, job->generation,
-                                &job->result, NULL, job->why, sizeof job->why);
+                                &job->result, NULL, &job->why);
     if (job->rc || !out)
         return job->rc;
     return neatm_replay_team_svg(job->spec, job->team, job->n, job->seed, job->generation,
@@ -187,10 +189,10 @@ static int replay_team(const neatm_spec *spec, const char *genome_path, const ch
                        const unsigned long long *generation)
 {
     neatm_genome *team[NEATM_MAX_BODIES];
-    char err[512];
-    int n = neatm_team_load(genome_path, team, NEATM_MAX_BODIES, err, sizeof err);
+    neatm_status status = {0};
+    int n = neatm_team_load(genome_path, team, NEATM_MAX_BODIES, &status);
     if (n < 0) {
-        fprintf(stderr, "neatm replay: %s: %s\n", genome_path, err);
+        cli_complain("replay", &status); /* the status names the file */
         return EXIT_USAGE;
     }
     team_replay_job job;
@@ -214,7 +216,7 @@ static int replay_team(const neatm_spec *spec, const char *genome_path, const ch
         rc = write_file_atomically(html, draw_team_html, &job);
     if (job.rc) {
         fprintf(stderr, "neatm replay: %s cannot drive this spec's team: %s\n", genome_path,
-                job.why);
+                job.why.message);
         destroy_team(team, n);
         return EXIT_USAGE;
     }
@@ -294,9 +296,10 @@ static int run_replay(int argc, char **argv)
     neatm_genome *g = load_genome_or_complain("replay", genome_path);
     if (!g)
         return EXIT_USAGE;
-    char why[256];
-    if (neatm_replay_check(&spec, g, why, sizeof why)) {
-        fprintf(stderr, "neatm replay: %s cannot drive a gathering team: %s\n", genome_path, why);
+    neatm_status why = {0};
+    if (neatm_replay_check(&spec, g, &why)) {
+        fprintf(stderr, "neatm replay: %s cannot drive a gathering team: %s\n", genome_path,
+                why.message);
         neatm_genome_destroy(g);
         return EXIT_USAGE;
     }

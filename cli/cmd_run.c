@@ -113,16 +113,25 @@ static int fewest_jobs(const neatm_spec *spec)
     return fewest;
 }
 
+/* The library prints nothing: why every rank is about to end comes here. */
+static void say_why_mpi_aborts(void *ctx, const neatm_status *why)
+{
+    (void)ctx;
+    fprintf(stderr, "neatm: ");
+    neatm_status_print(why, stderr);
+}
+
 /* --mpi: MPI started, and the options of this rank (rank 0 writes and reports, the others
  * mirror it quietly). Returns 0, or the exit status having said why (on rank 0 only). */
 static int start_mpi(int argc, char **argv, const neatm_spec *spec, neatm_run_options *opt,
                      int *rank)
 {
     neatm_mpi_info mpi;
-    char err[512];
-    if (neatm_mpi_start(argc, argv, &stop_requested, &mpi, err, sizeof err)) {
+    neatm_status status = {0};
+    neatm_mpi_set_abort(say_why_mpi_aborts, NULL);
+    if (neatm_mpi_start(argc, argv, &stop_requested, &mpi, &status)) {
         if (mpi.rank == 0)
-            fprintf(stderr, "neatm run: --mpi: %s\n", err);
+            cli_complain("run: --mpi", &status);
         return neatm_mpi_finish(EXIT_USAGE); /* after rank 0 has said why */
     }
     *rank = mpi.rank;
@@ -141,7 +150,7 @@ static int start_mpi(int argc, char **argv, const neatm_spec *spec, neatm_run_op
 }
 
 static void report_run(int rc, progress_display *display, const neatm_run_options *opt,
-                       const char *message, int quiet);
+                       const neatm_status *status, int quiet);
 
 static int run_run(int argc, char **argv)
 {
@@ -186,11 +195,10 @@ static int run_run(int argc, char **argv)
             return EXIT_USAGE;
         opt.only_method = only_method;
     }
-    char message[2048] = "";
+    neatm_status status = {0};
     opt.resume = resume;
     opt.force = force;
-    opt.message = message;
-    opt.message_size = sizeof message;
+    opt.status = &status;
     if (mpi && (rc = start_mpi(argc, argv, &spec, &opt, &rank)) != 0)
         return rc;
     install_signals();
@@ -198,21 +206,21 @@ static int run_run(int argc, char **argv)
     /* Rank 0 says how it went before MPI ends: once a rank exits with a failure, mpirun may
      * kill the others, rank 0 among them, before it has printed. */
     if (rank == 0)
-        report_run(rc, &display, &opt, message, quiet);
-    int status = cli_exit_of_run(rc);
-    return mpi ? neatm_mpi_finish(status) : status; /* rank 0's status on every rank */
+        report_run(rc, &display, &opt, &status, quiet);
+    int exit_status = cli_exit_of_status(rc);
+    return mpi ? neatm_mpi_finish(exit_status) : exit_status; /* rank 0's on every rank */
 }
 
 static void report_run(int rc, progress_display *display, const neatm_run_options *opt,
-                       const char *message, int quiet)
+                       const neatm_status *status, int quiet)
 {
     progress_finish(display);
-    if (rc == NEATM_RUN_INTERRUPTED)
+    if (rc == NEATM_STATUS_INTERRUPTED)
         fprintf(stderr, "neatm run: interrupted; checkpoints are in %s: the same command "
                         "with --resume goes on from there\n", opt->out_dir);
-    else if (rc != NEATM_RUN_OK && message[0])
-        fprintf(stderr, "neatm run: %s\n", message);
-    else if (rc != NEATM_RUN_OK)
+    else if (rc != NEATM_STATUS_OK && status->message[0])
+        cli_complain("run", status);
+    else if (rc != NEATM_STATUS_OK)
         fprintf(stderr, "neatm run: could not write results to %s\n", opt->out_dir);
     else if (!quiet)
         fprintf(stderr, "results in %s\n", opt->out_dir);

@@ -22,23 +22,26 @@ static const struct {
                        "on"},
 };
 
-/* The run's statuses and the exit statuses they are. */
+/* The library's status codes (neatm/status.h) and the exit statuses they are. */
 static const struct {
-    int run_status, exit_status;
-} of_run[] = {
-    {NEATM_RUN_OK, EXIT_DONE},
-    {NEATM_RUN_IO_ERROR, EXIT_WRITE_FAILED},
-    {NEATM_RUN_BAD_INPUT, EXIT_USAGE},
-    {NEATM_RUN_BUSY, EXIT_BUSY},
-    {NEATM_RUN_INTERRUPTED, EXIT_INTERRUPTED},
+    int code, exit_status;
+} of_code[] = {
+    {NEATM_STATUS_OK, EXIT_DONE},
+    {NEATM_STATUS_IO, EXIT_WRITE_FAILED},
+    {NEATM_STATUS_INVALID, EXIT_USAGE},
+    {NEATM_STATUS_BUSY, EXIT_BUSY},
+    {NEATM_STATUS_UNSUPPORTED, EXIT_USAGE},
+    {NEATM_STATUS_OUT_OF_MEMORY, EXIT_OUT_OF_MEMORY},
+    {NEATM_STATUS_INTERNAL, EXIT_INTERNAL},
+    {NEATM_STATUS_INTERRUPTED, EXIT_INTERRUPTED},
 };
 
-int cli_exit_of_run(int run_status)
+int cli_exit_of_status(int code)
 {
-    for (size_t k = 0; k < sizeof of_run / sizeof of_run[0]; k++)
-        if (of_run[k].run_status == run_status)
-            return of_run[k].exit_status;
-    return EXIT_USAGE; /* a status this neatm does not know: a refusal, not a success */
+    for (size_t k = 0; k < sizeof of_code / sizeof of_code[0]; k++)
+        if (of_code[k].code == code)
+            return of_code[k].exit_status;
+    return EXIT_USAGE; /* a code this neatm does not know: a refusal, not a success */
 }
 
 /* One meaning, troff-escaped (a '-' would be typeset as a hyphen of another kind), wrapped at

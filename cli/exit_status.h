@@ -17,8 +17,9 @@ enum {
     EXIT_INTERRUPTED = 130   /* run: Ctrl-C or SIGTERM, after a checkpoint */
 };
 
-/* The exit status of a neatm_experiment_run status (NEATM_RUN_*). */
-int cli_exit_of_run(int run_status);
+/* The exit status of a library status code (neatm_status_code): what neatm_experiment_run
+ * returns, and the code of any neatm_status the library filled. */
+int cli_exit_of_status(int code);
 /* The table, as the man page's EXIT STATUS section (troff). */
 void cli_write_exit_statuses(FILE *out);
 

@@ -49,15 +49,16 @@ static int load_plugin(const char *path)
     void *entry = dlsym(handle, NEATM_PLUGIN_ENTRY);
     memcpy(&init, &entry, sizeof init);
     if (!entry) {
-        fprintf(stderr, "neatm: plugin %s has no entry point %s: a plugin defines int %s(char "
-                        "*err, size_t err_size), which registers its tasks "
+        fprintf(stderr, "neatm: plugin %s has no entry point %s: a plugin defines int "
+                        "%s(neatm_status *status), which registers its tasks "
                         "(examples/own_task.c)\n", path, NEATM_PLUGIN_ENTRY, NEATM_PLUGIN_ENTRY);
         return -1;
     }
-    char err[1024] = "";
-    if (init(err, sizeof err)) {
+    neatm_status status = {0};
+    if (init(&status)) {
         fprintf(stderr, "neatm: plugin %s refused to load: %s\n", path,
-                err[0] ? err : "its " NEATM_PLUGIN_ENTRY " failed and said nothing");
+                status.message[0] ? status.message
+                                  : "its " NEATM_PLUGIN_ENTRY " failed and said nothing");
         return -1;
     }
     opened[n_opened++] = handle;

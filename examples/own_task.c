@@ -100,7 +100,7 @@ static void majority_summary(const void *params, const neatm_spec *spec, FILE *o
 
 static double majority_replay(const void *params, const neatm_spec *spec,
                               const neatm_genome *g, uint64_t run_seed, int generation,
-                              FILE *out, char *err, size_t err_size)
+                              FILE *out, neatm_status *status)
 {
     (void)run_seed;
     (void)generation;
@@ -108,7 +108,8 @@ static double majority_replay(const void *params, const neatm_spec *spec,
     /* The network its run evaluated it with: recurrent under neat.recurrent. */
     neatm_network *net = neatm_network_compile_for(&spec->neat, g);
     if (!net || net->n_inputs != p->bits || net->n_outputs != 1) {
-        snprintf(err, err_size, "not a network of %d inputs and one output", p->bits);
+        neatm_status_set(status, NEATM_STATUS_INVALID, "not a network of %d inputs and one output",
+                         p->bits);
         neatm_network_destroy(net);
         return -1.0;
     }
@@ -140,7 +141,7 @@ static const neatm_task majority_task = {
 
 /* The plugin's entry point, which the neatm command calls once on loading it; a program that
  * links this file calls it too (own_task_program.c). */
-NEATM_API int neatm_plugin_init(char *err, size_t err_size)
+NEATM_API int neatm_plugin_init(neatm_status *status)
 {
-    return neatm_task_register(&majority_task, err, err_size);
+    return neatm_task_register(&majority_task, status);
 }

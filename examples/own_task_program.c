@@ -49,18 +49,17 @@ static int run(int argc, char **argv)
         neatm_diag_free(&diag);
         return 2;
     }
-    char message[1024] = "";
+    neatm_status status = {0};
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = out_dir;
     opt.progress = progress;
     opt.progress_ctx = &c;
     opt.resume = resume;
-    opt.message = message;
-    opt.message_size = sizeof message;
+    opt.status = &status;
     int rc = neatm_experiment_run(&spec, &opt);
-    if (rc != NEATM_RUN_OK)
-        fprintf(stderr, "own_task: %s\n", message[0] ? message : "interrupted");
+    if (rc != NEATM_STATUS_OK)
+        fprintf(stderr, "own_task: %s\n", status.message);
     return rc;
 }
 
@@ -89,17 +88,20 @@ static int replay(const char *genome_path)
                  genome_path);
     neatm_spec spec;
     neatm_diag diag = {0};
-    char err[256];
+    neatm_status status = {0};
     if (neatm_experiment_spec(dir, &spec, &diag)) {
         neatm_diag_print(&diag, stderr);
         neatm_diag_free(&diag);
         return 2;
     }
-    neatm_genome *g = neatm_genome_load(genome_path, err, sizeof err);
-    if (!g)
-        return fprintf(stderr, "own_task: %s: %s\n", genome_path, err), 2;
+    neatm_genome *g = neatm_genome_load(genome_path, &status);
+    if (!g) {
+        fprintf(stderr, "own_task: ");
+        neatm_status_print(&status, stderr); /* it names the file */
+        return 2;
+    }
     double fitness = spec.task->replay(neatm_spec_params_const(&spec), &spec, g, 0, 0, stdout,
-                                       err, sizeof err);
+                                       &status);
     int same = fitness == g->fitness;
     printf("recorded fitness %.17g: %s\n", g->fitness, same ? "the same" : "different");
     neatm_genome_destroy(g);
@@ -108,9 +110,9 @@ static int replay(const char *genome_path)
 
 int main(int argc, char **argv)
 {
-    char err[256];
-    if (neatm_plugin_init(err, sizeof err)) {
-        fprintf(stderr, "own_task: %s\n", err);
+    neatm_status status = {0};
+    if (neatm_plugin_init(&status)) {
+        fprintf(stderr, "own_task: %s\n", status.message);
         return 1;
     }
     if (argc >= 4 && !strcmp(argv[1], "run"))

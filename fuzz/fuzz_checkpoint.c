@@ -15,7 +15,8 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    char path[64], err[600];
+    char path[64];
+    neatm_status err = {0};
     snprintf(path, sizeof path, "/tmp/neatm-fuzz-%ld.checkpoint", (long)getpid());
     FILE *f = fopen(path, "wb");
     if (!f)
@@ -38,8 +39,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     long long evaluations;
     neatm_population *pop = NULL;
     run_columns cols = run_columns_of(neatm_task_find("xor"));
-    if (checkpoint_load(path, &def, &cols, 50, &st, &rec, &evaluations, &pop, err,
-                        sizeof err) == 0)
+    if (checkpoint_load(path, &def, &cols, 50, &st, &rec, &evaluations, &pop, &err) == 0)
         neatm_population_destroy(pop);
     free(st.rows);
     free(st.generation_ms);

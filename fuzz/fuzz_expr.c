@@ -45,9 +45,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     text[size] = '\0';
     double v;
     neatm_dist dist;
-    char err[256];
-    spec_parse_number(text, &v, err, sizeof err);
-    spec_parse_dist(text, &dist, err, sizeof err);
+    neatm_status err = {0};
+    spec_parse_number(text, &v, &err);
+    spec_parse_dist(text, &dist, &err);
 
     /* A number, an integer and a distribution key: each reads the value its own way. */
     char *set[] = {joined("neat.slope", text), joined("runs", text),

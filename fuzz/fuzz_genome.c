@@ -33,14 +33,14 @@ static char *written(const neatm_genome *g, size_t *len)
 
 static void round_trips(const neatm_genome *g)
 {
-    char err[256];
+    neatm_status err = {0};
     size_t len, len2;
     char *text = written(g, &len);
     FILE *in = fmemopen(text, len, "r");
-    neatm_genome *back = neatm_genome_read(in, err, sizeof err);
+    neatm_genome *back = neatm_genome_read(in, &err);
     fclose(in);
     if (!back)
-        broken("written, it does not read back: %s", err);
+        broken("written, it does not read back: %s", err.message);
     char *again = written(back, &len2);
     if (len != len2 || memcmp(text, again, len) != 0)
         broken("written and read back, it writes other bytes");
@@ -79,8 +79,7 @@ static void activates(const neatm_genome *g)
     free(out);
 
     /* The simulator gives a controller one value per cone sensor, then the ground sensor. */
-    char why[256];
-    if (g->n_sensors > 0 && neatm_replay_check(NULL, g, why, sizeof why) == 0) {
+    if (g->n_sensors > 0 && neatm_replay_check(NULL, g, NULL) == 0) {
         if (n_in != g->n_sensors + 1)
             broken("a body of %d sensors drives %d inputs", g->n_sensors, n_in);
         gathering_team team;
@@ -102,13 +101,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         free(text);
         return 0;
     }
-    char err[256];
-    neatm_genome *g = neatm_genome_read(in, err, sizeof err);
+    neatm_status err = {0};
+    neatm_genome *g = neatm_genome_read(in, &err);
     fclose(in);
     free(text);
     if (g) {
-        if (neatm_genome_check(g, 0, 0, err, sizeof err))
-            broken("%s", err);
+        if (neatm_genome_check(g, 0, 0, &err))
+            broken("%s", err.message);
         round_trips(g);
         activates(g);
         neatm_genome_destroy(g);

@@ -4,6 +4,7 @@
 #include "neatm/neatm.h"
 #include "neat_internal.h"
 #include "task_gathering.h"
+#include "util.h"
 
 typedef struct evaluate_into {
     neatm_evaluate_into_fn fn;
@@ -33,15 +34,14 @@ int neatm_population_write(const neatm_population *pop, FILE *out)
     return pop && out ? neat_population_write(pop, out) : -1;
 }
 
-neatm_population *neatm_population_read(const neatm_neat_def *def, FILE *in, char *err,
-                                        size_t err_size)
+neatm_population *neatm_population_read(const neatm_neat_def *def, FILE *in,
+                                        neatm_status *status)
 {
     if (!def || !in) {
-        if (err && err_size)
-            snprintf(err, err_size, "no def or no file");
+        neatm_error(status, "no def or no file");
         return NULL;
     }
-    return neat_population_read(def, in, err, err_size);
+    return neat_population_read(def, in, status);
 }
 
 uint64_t neatm_replay_layout_seed(uint64_t run_seed, int generation, int epoch)

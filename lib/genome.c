@@ -206,22 +206,22 @@ int neatm_genome_count_enabled(const neatm_genome *g)
 
 /* Whole-genome invariants (see the header). Each part names the first problem it finds. */
 
-static int check_nodes(const neatm_genome *g, char *err, size_t err_size)
+static int check_nodes(const neatm_genome *g, neatm_status *status)
 {
     if (g->n_nodes < 1 || g->node_kind[0] != NEATM_NODE_BIAS)
-        return neatm_error(err, err_size, "the first node must be the bias");
+        return neatm_error(status, "the first node must be the bias");
     for (int i = 0; i < g->n_nodes; i++) {
         if (g->node_kind[i] > NEATM_NODE_OUTPUT)
-            return neatm_error(err, err_size, "node %d is of an unknown kind (%d)", g->node_id[i],
+            return neatm_error(status, "node %d is of an unknown kind (%d)", g->node_id[i],
                                g->node_kind[i]);
         if (i > 0 && g->node_kind[i] == NEATM_NODE_BIAS)
-            return neatm_error(err, err_size, "node %d is a second bias", g->node_id[i]);
+            return neatm_error(status, "node %d is a second bias", g->node_id[i]);
         if (g->node_id[i] < 0 || (i > 0 && g->node_id[i] <= g->node_id[i - 1]))
-            return neatm_error(err, err_size, "node ids must be non-negative, increasing and "
+            return neatm_error(status, "node ids must be non-negative, increasing and "
                                               "unique (node %d at place %d)", g->node_id[i], i);
     }
     if (neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT) < 1)
-        return neatm_error(err, err_size, "the genome has no output node");
+        return neatm_error(status, "the genome has no output node");
     return 0;
 }
 
@@ -232,7 +232,7 @@ static int compare_int64(const void *a, const void *b)
 }
 
 /* Two genes for the same link (src, dst): sorted keys side by side, O(links log links). */
-static int check_no_twin_links(const neatm_genome *g, char *err, size_t err_size)
+static int check_no_twin_links(const neatm_genome *g, neatm_status *status)
 {
     int64_t *key = neatm_xmalloc((size_t)(g->n_conns ? g->n_conns : 1) * sizeof *key);
     for (int c = 0; c < g->n_conns; c++)
@@ -245,40 +245,40 @@ static int check_no_twin_links(const neatm_genome *g, char *err, size_t err_size
     int64_t k = twin >= 0 ? key[twin] : 0;
     free(key);
     if (twin >= 0)
-        return neatm_error(err, err_size, "two connection genes link node %d to node %d",
+        return neatm_error(status, "two connection genes link node %d to node %d",
                            (int)(k >> 32), (int)(k & 0xFFFFFFFF));
     return 0;
 }
 
 /* Node ids are valid here (check_nodes passed), so find_node's binary search is too. */
-static int check_links(const neatm_genome *g, int recurrent, char *err, size_t err_size)
+static int check_links(const neatm_genome *g, int recurrent, neatm_status *status)
 {
     for (int c = 0; c < g->n_conns; c++) {
         long long innov = (long long)g->innov[c];
         if (g->innov[c] < 0 || (c > 0 && g->innov[c] <= g->innov[c - 1]))
-            return neatm_error(err, err_size, "innovation numbers must be non-negative, "
+            return neatm_error(status, "innovation numbers must be non-negative, "
                                               "increasing and unique (%lld)", innov);
         int s = neatm_genome_find_node(g, g->src[c]), d = neatm_genome_find_node(g, g->dst[c]);
         if (s < 0 || d < 0)
-            return neatm_error(err, err_size, "connection %lld names a node that does not exist",
+            return neatm_error(status, "connection %lld names a node that does not exist",
                                innov);
         if (g->node_kind[d] != NEATM_NODE_HIDDEN && g->node_kind[d] != NEATM_NODE_OUTPUT)
-            return neatm_error(err, err_size, "connection %lld goes into the bias or an input",
+            return neatm_error(status, "connection %lld goes into the bias or an input",
                                innov);
         if (g->node_kind[s] == NEATM_NODE_OUTPUT && !recurrent)
-            return neatm_error(err, err_size, "connection %lld comes out of an output", innov);
+            return neatm_error(status, "connection %lld comes out of an output", innov);
         if (!isfinite(g->weight[c]))
-            return neatm_error(err, err_size, "connection %lld has a weight that is not finite",
+            return neatm_error(status, "connection %lld has a weight that is not finite",
                                innov);
         if (g->enabled[c] > 1 || g->frozen[c] > 1)
-            return neatm_error(err, err_size, "connection %lld has flags other than 0 or 1",
+            return neatm_error(status, "connection %lld has flags other than 0 or 1",
                                innov);
     }
-    return check_no_twin_links(g, err, err_size);
+    return check_no_twin_links(g, status);
 }
 
 /* Over every link, enabled or not, as mutation checks before adding one. */
-static int check_acyclic(const neatm_genome *g, char *err, size_t err_size)
+static int check_acyclic(const neatm_genome *g, neatm_status *status)
 {
     size_t links = (size_t)(g->n_conns ? g->n_conns : 1);
     int *src_index = neatm_xmalloc(links * sizeof *src_index);
@@ -296,38 +296,38 @@ static int check_acyclic(const neatm_genome *g, char *err, size_t err_size)
     free(order);
     free(live);
     if (ordered < g->n_nodes)
-        return neatm_error(err, err_size, "the connections form a cycle");
+        return neatm_error(status, "the connections form a cycle");
     return 0;
 }
 
 /* A tolerance for angles written as the limit itself (pi, pi/2) after a round trip. */
 #define ANGLE_SLACK 1e-9
 
-static int check_sensor(const neatm_genome *g, int s, int ground, char *err, size_t err_size)
+static int check_sensor(const neatm_genome *g, int s, int ground, neatm_status *status)
 {
     const neatm_sensor_gene *sg = &g->sensors[s];
     if (!neatm_sensor_types(sg->type))
-        return neatm_error(err, err_size, "sensor %d is of an unknown type (%d; this build has "
+        return neatm_error(status, "sensor %d is of an unknown type (%d; this build has "
                                           "%d)", s, sg->type, neatm_sensor_type_count());
     if (sg->id < 0)
-        return neatm_error(err, err_size, "sensor %d has a negative id", s);
+        return neatm_error(status, "sensor %d has a negative id", s);
     if (!(fabs(sg->bearing) <= M_PI + ANGLE_SLACK) ||
         !(fabs(sg->orientation) <= M_PI / 2 + ANGLE_SLACK))
-        return neatm_error(err, err_size, "sensor %d: bearing must lie in [-pi, pi] and "
+        return neatm_error(status, "sensor %d: bearing must lie in [-pi, pi] and "
                                           "orientation in [-pi/2, pi/2]", s);
     int k = neatm_genome_find_node(g, sg->node);
     if (k < 0 || g->node_kind[k] != NEATM_NODE_INPUT || k == ground)
-        return neatm_error(err, err_size, "sensor %d must drive an input node other than the "
+        return neatm_error(status, "sensor %d must drive an input node other than the "
                                           "ground sensor's", s);
     if (s > 0 && g->sensors[s - 1].node >= sg->node)
-        return neatm_error(err, err_size, "sensors must be listed by increasing node");
+        return neatm_error(status, "sensors must be listed by increasing node");
     return 0;
 }
 
-static int check_sensors(const neatm_genome *g, char *err, size_t err_size)
+static int check_sensors(const neatm_genome *g, neatm_status *status)
 {
     if (g->n_sensors < 0 || g->n_sensors > NEATM_MAX_SENSOR_GENES)
-        return neatm_error(err, err_size, "%d sensors: at most %d", g->n_sensors,
+        return neatm_error(status, "%d sensors: at most %d", g->n_sensors,
                            NEATM_MAX_SENSOR_GENES);
     if (g->n_sensors == 0)
         return 0;
@@ -335,11 +335,11 @@ static int check_sensors(const neatm_genome *g, char *err, size_t err_size)
     while (g->node_kind[ground] != NEATM_NODE_INPUT && ground + 1 < g->n_nodes)
         ground++;
     for (int s = 0; s < g->n_sensors; s++)
-        if (check_sensor(g, s, ground, err, err_size))
+        if (check_sensor(g, s, ground, status))
             return -1;
     int inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
     if (inputs != g->n_sensors + 1)
-        return neatm_error(err, err_size, "a body of %d sensors needs %d inputs (the ground "
+        return neatm_error(status, "a body of %d sensors needs %d inputs (the ground "
                                           "sensor, then one per sensor), not %d",
                            g->n_sensors, g->n_sensors + 1, inputs);
     /* A type some sensor has, or whose FOV or range was drawn; a type the genome's run never
@@ -351,34 +351,33 @@ static int check_sensors(const neatm_genome *g, char *err, size_t err_size)
         if ((used[t] || g->fov[t] != 0.0 || g->range[t] != 0.0) &&
             !(g->fov[t] > 0.0 && g->fov[t] <= M_PI + ANGLE_SLACK && g->range[t] > 0.0 &&
               g->range[t] <= 1.0))
-            return neatm_error(err, err_size, "%s FOV must lie in (0, pi] and range in (0, 1]",
+            return neatm_error(status, "%s FOV must lie in (0, pi] and range in (0, 1]",
                                neatm_sensor_types(t)->label);
     return 0;
 }
 
 static int check_genome(const neatm_genome *g, int n_inputs, int n_outputs, int recurrent,
-                        char *err, size_t err_size)
+                        neatm_status *status)
 {
-    if (check_nodes(g, err, err_size) || check_links(g, recurrent, err, err_size) ||
-        (!recurrent && check_acyclic(g, err, err_size)) || check_sensors(g, err, err_size))
+    if (check_nodes(g, status) || check_links(g, recurrent, status) ||
+        (!recurrent && check_acyclic(g, status)) || check_sensors(g, status))
         return -1;
     int inputs = neatm_genome_count_nodes(g, NEATM_NODE_INPUT);
     int outputs = neatm_genome_count_nodes(g, NEATM_NODE_OUTPUT);
     if (n_inputs > 0 && inputs != n_inputs)
-        return neatm_error(err, err_size, "%d inputs where the task has %d", inputs, n_inputs);
+        return neatm_error(status, "%d inputs where the task has %d", inputs, n_inputs);
     if (n_outputs > 0 && outputs != n_outputs)
-        return neatm_error(err, err_size, "%d outputs where the task has %d", outputs, n_outputs);
+        return neatm_error(status, "%d outputs where the task has %d", outputs, n_outputs);
     return 0;
 }
 
-int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
-                       size_t err_size)
+int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, neatm_status *status)
 {
-    return check_genome(g, n_inputs, n_outputs, 0, err, err_size);
+    return check_genome(g, n_inputs, n_outputs, 0, status);
 }
 
-int neatm_genome_check_recurrent(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
-                                 size_t err_size)
+int neatm_genome_check_recurrent(const neatm_genome *g, int n_inputs, int n_outputs,
+                                 neatm_status *status)
 {
-    return check_genome(g, n_inputs, n_outputs, 1, err, err_size);
+    return check_genome(g, n_inputs, n_outputs, 1, status);
 }

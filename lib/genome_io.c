@@ -79,8 +79,8 @@ typedef struct genome_reader {
     FILE *in;
     int line;
     char buf[512];
-    char *err;
-    size_t err_size;
+    neatm_status *status;
+    int failed;              /* a refusal is in status (which may be NULL) */
     uint64_t hash;           /* FNV-1a of every line read so far, newlines included */
     int version;             /* of the file's format */
 } reader;
@@ -93,11 +93,11 @@ int genome_reader_version(const genome_reader *r)
 int genome_reader_fail(genome_reader *r, const char *fmt, ...)
 {
     va_list ap;
-    int n = snprintf(r->err, r->err_size, "line %d: ", r->line);
     va_start(ap, fmt);
-    if (n >= 0 && (size_t)n < r->err_size)
-        vsnprintf(r->err + n, r->err_size - (size_t)n, fmt, ap);
+    neatm_status_vset(r->status, NEATM_STATUS_INVALID, fmt, ap);
     va_end(ap);
+    neatm_status_locate(r->status, NULL, r->line, 0);
+    r->failed = 1;
     return -1;
 }
 
@@ -147,7 +147,7 @@ static int read_keyed_double(reader *r, const char *key, double *out)
     size_t k = strlen(key);
     char *end;
     if (next_line(r) || strncmp(r->buf, key, k) || r->buf[k] != ' ')
-        return r->err[0] ? -1 : genome_reader_fail(r, "expected '%s <number>'", key);
+        return r->failed ? -1 : genome_reader_fail(r, "expected '%s <number>'", key);
     if (parse_double(r->buf + k + 1, &end, out) || !only_space(end))
         return genome_reader_fail(r, "bad number after '%s'", key);
     return 0;
@@ -158,7 +158,7 @@ static int read_keyed_count(reader *r, const char *key, long long hi, long long 
     size_t k = strlen(key);
     char *end;
     if (next_line(r) || strncmp(r->buf, key, k) || r->buf[k] != ' ')
-        return r->err[0] ? -1 : genome_reader_fail(r, "expected '%s <count>'", key);
+        return r->failed ? -1 : genome_reader_fail(r, "expected '%s <count>'", key);
     if (parse_long(r->buf + k + 1, &end, 0, hi, out) || !only_space(end))
         return genome_reader_fail(r, "bad count after '%s' (0 to %lld)", key, hi);
     return 0;
@@ -260,11 +260,10 @@ static int newer_format(const char *line)
     return strlen(line + magic) > 2 || atoi(line + magic) > GENOME_NEWEST;
 }
 
-neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
+neatm_genome *neatm_genome_read(FILE *in, neatm_status *status)
 {
-    reader r = {in, 0, {0}, err, err_size, NEATM_FNV_OFFSET, 0};
+    reader r = {in, 0, {0}, status, 0, NEATM_FNV_OFFSET, 0};
     double solved;
-    err[0] = '\0';
     neatm_genome *g = neatm_genome_create();
     if (next_line(&r))
         goto bad;
@@ -310,9 +309,8 @@ neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size)
         goto bad;
     }
     /* Well-formed line by line is not enough: the whole must hold together. */
-    char why[200];
-    if (neatm_genome_check_recurrent(g, 0, 0, why, sizeof why)) {
-        snprintf(err, err_size, "not a valid genome: %s", why);
+    if (neatm_genome_check_recurrent(g, 0, 0, status)) {
+        neatm_status_prefix(status, "not a valid genome: ");
         goto bad;
     }
     return g;
@@ -333,42 +331,48 @@ int neatm_genome_save(const neatm_genome *g, const char *path)
     return neatm_atomic_commit(&af);
 }
 
-neatm_genome *neatm_genome_load(const char *path, char *err, size_t err_size)
+neatm_genome *neatm_genome_load(const char *path, neatm_status *status)
 {
-    FILE *in = neatm_fopen_regular(path, err, err_size);
-    if (!in)
+    FILE *in = neatm_fopen_regular(path, status);
+    if (!in) {
+        neatm_status_in_file(status, path);
         return NULL;
-    neatm_genome *g = neatm_genome_read(in, err, err_size);
+    }
+    neatm_genome *g = neatm_genome_read(in, status);
     fclose(in);
+    if (!g)
+        neatm_status_in_file(status, path);
     return g;
 }
 
-int neatm_team_load(const char *path, neatm_genome **team, int max, char *err,
-                    size_t err_size)
+int neatm_team_load(const char *path, neatm_genome **team, int max, neatm_status *status)
 {
-    FILE *in = neatm_fopen_regular(path, err, err_size);
-    if (!in)
+    FILE *in = neatm_fopen_regular(path, status);
+    if (!in) {
+        neatm_status_in_file(status, path);
         return -1;
+    }
     int n = 0, c, failed = 0;
     while (!failed && (c = fgetc(in)) != EOF) {
         if (c == ' ' || c == '\t' || c == '\n' || c == '\r')
             continue;
         ungetc(c, in);
-        char inner[400];
         if (n == max) {
-            failed = neatm_error(err, err_size, "more than %d genomes", max);
-        } else if (!(team[n] = neatm_genome_read(in, inner, sizeof inner))) {
+            failed = neatm_error(status, "more than %d genomes", max);
+        } else if (!(team[n] = neatm_genome_read(in, status))) {
             /* The first as neatm_genome_load says it: a lone genome is a team of one. */
-            failed = n ? neatm_error(err, err_size, "genome %d of the team: %s", n + 1, inner)
-                       : neatm_error(err, err_size, "%s", inner);
+            if (n)
+                neatm_status_prefix(status, "genome %d of the team: ", n + 1);
+            failed = -1;
         } else {
             n++;
         }
     }
     fclose(in);
     if (!failed && n == 0)
-        failed = neatm_error(err, err_size, "no genome in it");
+        failed = neatm_error(status, "no genome in it");
     if (failed) {
+        neatm_status_in_file(status, path);
         while (n > 0)
             neatm_genome_destroy(team[--n]);
         return -1;

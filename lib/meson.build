@@ -2,7 +2,7 @@
 # extensions), morph_* (NEAT-M's sensor genes), spec_* (experiment specs), task_* (the task
 # registry and the tasks), run_* (the runner and its files), sim_* (the gathering simulator).
 neatm_sources = files(
-  'rng.c', 'util.c', 'genome.c', 'genome_io.c', 'network.c', 'mutation.c', 'neat.c',
+  'rng.c', 'util.c', 'status.c', 'genome.c', 'genome_io.c', 'network.c', 'mutation.c', 'neat.c',
   'neat_extensions.c', 'neat_eval_backends.c', 'neat_eval_serial.c', 'neat_eval_openmp.c',
   'neat_eval_mpi.c', 'neat_inspect.c', 'neat_export.c', 'morph_genes.c', 'morph_io.c',
   'spec_defaults.c', 'spec_value.c', 'spec_schema.c', 'spec_load.c', 'spec_reference.c',

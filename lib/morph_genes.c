@@ -469,32 +469,32 @@ void morph_champion_json(const neatm_genome *g, FILE *out)
 }
 
 /* The body part of a def: sensor counts within the genome's sensor genes, limits in range. */
-static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
+static int check_morph_def(const neatm_morph_def *m, neatm_status *status)
 {
     if (m->mode == NEATM_MORPH_NONE)
         return 0;
     if (m->mode == NEATM_MORPH_FIXED) {
         if (m->n_fixed < 1 || m->n_fixed > NEATM_MAX_SENSOR_GENES)
-            return neatm_error(err, err_size, "a fixed body needs 1 to %d sensors",
+            return neatm_error(status, "a fixed body needs 1 to %d sensors",
                                NEATM_MAX_SENSOR_GENES);
         for (int s = 0; s < m->n_fixed; s++)
             if ((int)m->fixed[s].type < 0 || (int)m->fixed[s].type >= SENSOR_TYPE_COUNT ||
                 !isfinite(m->fixed[s].bearing) || !isfinite(m->fixed[s].orientation))
-                return neatm_error(err, err_size, "fixed sensor %d: unknown type or angles "
+                return neatm_error(status, "fixed sensor %d: unknown type or angles "
                                                   "that are not finite", s);
         for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
             if (morph_type_in_use(m, t) &&
                 (!(m->fixed_fov[t] > 0.0 && m->fixed_fov[t] <= M_PI + 1e-9) ||
                  !(m->fixed_range[t] > 0.0 && m->fixed_range[t] <= 1.0)))
-                return neatm_error(err, err_size, "a fixed body's FOV must lie in (0, pi] and "
+                return neatm_error(status, "a fixed body's FOV must lie in (0, pi] and "
                                                   "its range in (0, 1]");
         return 0;
     }
     if (m->mode != NEATM_MORPH_EVOLVE)
-        return neatm_error(err, err_size, "unknown morphology mode %d", (int)m->mode);
+        return neatm_error(status, "unknown morphology mode %d", (int)m->mode);
     if (m->remove_sensor != NEATM_REMOVE_SENSOR_OPERATOR &&
         m->remove_sensor != NEATM_REMOVE_SENSOR_UNLINKED)
-        return neatm_error(err, err_size, "unknown remove_sensor %d", (int)m->remove_sensor);
+        return neatm_error(status, "unknown remove_sensor %d", (int)m->remove_sensor);
     int start = 0, negative = 0;
     double add = m->add_ir;
     for (int t = 0; t < SENSOR_TYPE_COUNT; t++) {
@@ -503,15 +503,15 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
         add += t >= NEATM_PAPER_SENSOR_TYPES && m->add_type[t] > 0 ? m->add_type[t] : 0.0;
     }
     if (!(add <= 1.0))
-        return neatm_error(err, err_size, "add_ir and the later types' add probabilities sum "
+        return neatm_error(status, "add_ir and the later types' add probabilities sum "
                                           "to %g, above 1", add);
     if (m->max_sensors < 1 || m->max_sensors > NEATM_MAX_SENSOR_GENES || negative ||
         start < 1 || start > m->max_sensors)
-        return neatm_error(err, err_size, "start sensors must be 1 to max_sensors, and "
+        return neatm_error(status, "start sensors must be 1 to max_sensors, and "
                                           "max_sensors 1 to %d", NEATM_MAX_SENSOR_GENES);
     if (!(m->fov_min > 0.0 && m->fov_min <= m->fov_max && m->fov_max <= M_PI + 1e-9) ||
         !(m->range_min > 0.0 && m->range_min <= m->range_max && m->range_max <= 1.0))
-        return neatm_error(err, err_size, "FOV limits must lie in (0, pi] and range limits in "
+        return neatm_error(status, "FOV limits must lie in (0, pi] and range limits in "
                                           "(0, 1], min not above max");
     neat_named_value p[] = {{"position_mutation", m->position_mutation},
                        {"fov_range_mutation", m->fov_range_mutation},
@@ -529,8 +529,8 @@ static int check_morph_def(const neatm_morph_def *m, char *err, size_t err_size)
                        {"ultrasonic_weight_sigma", m->weight_sigma[1]},
                        {"min_spacing", m->min_spacing},
                        {"c4", m->c4}, {"c5", m->c5}, {"c6", m->c6}, {"c7", m->c7}};
-    if (neat_check_probabilities(p, NEAT_COUNT(p), err, err_size) ||
-        neat_check_finite(v, NEAT_COUNT(v), err, err_size))
+    if (neat_check_probabilities(p, NEAT_COUNT(p), status) ||
+        neat_check_finite(v, NEAT_COUNT(v), status))
         return -1;
     return 0;
 }
@@ -541,9 +541,9 @@ static int morph_active(const neatm_neat_def *def)
     return def->morph.mode != NEATM_MORPH_NONE;
 }
 
-static int morph_check_def(const neatm_neat_def *def, char *err, size_t err_size)
+static int morph_check_def(const neatm_neat_def *def, neatm_status *status)
 {
-    return check_morph_def(&def->morph, err, err_size);
+    return check_morph_def(&def->morph, status);
 }
 
 static int morph_inputs(const neatm_neat_def *def)
@@ -557,13 +557,12 @@ static double morph_extension_distance(const neatm_neat_def *def, const neatm_ge
     return morph_distance(&def->morph, a, b);
 }
 
-static int morph_fits(const neatm_neat_def *def, const neatm_genome *g, char *err,
-                      size_t err_size)
+static int morph_fits(const neatm_neat_def *def, const neatm_genome *g, neatm_status *status)
 {
     int has_body = morph_active(def);
     if (has_body == (g->n_sensors > 0))
         return 0;
-    snprintf(err, err_size, has_body ? "it has no body, the spec's genomes have one"
+    neatm_error(status, has_body ? "it has no body, the spec's genomes have one"
                                      : "it has a body, the spec's genomes have none");
     return -1;
 }

@@ -171,27 +171,27 @@ static void speciate(neatm_population *pop)
 #define MAX_THREADS 4096
 #define MAX_NETWORK_ENDS 1000000
 
-int neat_check_probabilities(const neat_named_value *p, int n, char *err, size_t err_size)
+int neat_check_probabilities(const neat_named_value *p, int n, neatm_status *status)
 {
     for (int i = 0; i < n; i++)
         if (!(p[i].value >= 0.0 && p[i].value <= 1.0))
-            return neatm_error(err, err_size, "%s (%g) must be a probability in [0, 1]",
+            return neatm_error(status, "%s (%g) must be a probability in [0, 1]",
                                p[i].name, p[i].value);
     return 0;
 }
 
-int neat_check_finite(const neat_named_value *v, int n, char *err, size_t err_size)
+int neat_check_finite(const neat_named_value *v, int n, neatm_status *status)
 {
     for (int i = 0; i < n; i++)
         if (!isfinite(v[i].value))
-            return neatm_error(err, err_size, "%s must be a finite number", v[i].name);
+            return neatm_error(status, "%s must be a finite number", v[i].name);
     return 0;
 }
 
 #define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
 /* One-operator variation draws by the rates: some must be above 0. */
-static int check_operator_rates(const neatm_neat_def *def, char *err, size_t err_size)
+static int check_operator_rates(const neatm_neat_def *def, neatm_status *status)
 {
     if (def->variation != NEATM_VARIATION_ONE_OPERATOR)
         return 0;
@@ -200,44 +200,44 @@ static int check_operator_rates(const neatm_neat_def *def, char *err, size_t err
     for (int k = 0; k < n; k++)
         sum += rates[k];
     if (!(sum > 0.0))
-        return neatm_error(err, err_size, "variation one_operator needs an operator rate above "
+        return neatm_error(status, "variation one_operator needs an operator rate above "
                                           "0 (rate_crossover, rate_weights, ...): all are 0");
     return 0;
 }
 
-int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
+int neatm_neat_def_check(const neatm_neat_def *def, neatm_status *status)
 {
     if (def->population < 1 || def->population > MAX_POPULATION)
-        return neatm_error(err, err_size, "population (%d) must be 1 to %d", def->population,
+        return neatm_error(status, "population (%d) must be 1 to %d", def->population,
                            MAX_POPULATION);
     if (def->threads < 0 || def->threads > MAX_THREADS)
-        return neatm_error(err, err_size, "threads (%d) must be 0 (every core) to %d",
+        return neatm_error(status, "threads (%d) must be 0 (every core) to %d",
                            def->threads, MAX_THREADS);
     if (def->trials < 0 || def->trials > MAX_TRIALS)
-        return neatm_error(err, err_size, "trials (%d) must be 0 (one) to %d", def->trials,
+        return neatm_error(status, "trials (%d) must be 0 (one) to %d", def->trials,
                            MAX_TRIALS);
     if ((long long)def->population * (def->trials ? def->trials : 1) > INT_MAX)
-        return neatm_error(err, err_size, "population x trials must fit in an int");
+        return neatm_error(status, "population x trials must fit in an int");
     /* With an extension that decides the inputs (a body), any count of them. */
     if ((neat_extensions_inputs(def) == 0 &&
          (def->n_inputs < 1 || def->n_inputs > MAX_NETWORK_ENDS)) ||
         def->n_outputs < 1 || def->n_outputs > MAX_NETWORK_ENDS)
-        return neatm_error(err, err_size, "inputs (%d) and outputs (%d) must be 1 to %d",
+        return neatm_error(status, "inputs (%d) and outputs (%d) must be 1 to %d",
                            def->n_inputs, def->n_outputs, MAX_NETWORK_ENDS);
     if (def->bias != NEATM_BIAS_EVOLVABLE && def->bias != NEATM_BIAS_FIXED)
-        return neatm_error(err, err_size, "unknown bias mode %d", (int)def->bias);
+        return neatm_error(status, "unknown bias mode %d", (int)def->bias);
     if (def->normalize != NEATM_NORMALIZE_NEAT && def->normalize != NEATM_NORMALIZE_NONE)
-        return neatm_error(err, err_size, "unknown normalize mode %d", (int)def->normalize);
+        return neatm_error(status, "unknown normalize mode %d", (int)def->normalize);
     if (def->variation != NEATM_VARIATION_INDEPENDENT &&
         def->variation != NEATM_VARIATION_ONE_OPERATOR)
-        return neatm_error(err, err_size, "unknown variation %d", (int)def->variation);
+        return neatm_error(status, "unknown variation %d", (int)def->variation);
     if (def->solution_candidate != NEATM_CANDIDATE_BEST &&
         def->solution_candidate != NEATM_CANDIDATE_SPECIES)
-        return neatm_error(err, err_size, "unknown solution_candidate %d",
+        return neatm_error(status, "unknown solution_candidate %d",
                            (int)def->solution_candidate);
     if (def->weight_mutation_scope != NEATM_WEIGHT_SCOPE_CHILD &&
         def->weight_mutation_scope != NEATM_WEIGHT_SCOPE_GENE)
-        return neatm_error(err, err_size, "unknown weight_mutation_scope %d",
+        return neatm_error(status, "unknown weight_mutation_scope %d",
                            (int)def->weight_mutation_scope);
     neat_named_value p[] = {{"initial_density", def->initial_density},
                        {"survival_threshold", def->survival_threshold},
@@ -270,22 +270,22 @@ int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size)
                        {"slope", def->slope},
                        {"bias_value", def->bias_value},
                        {"compat_adjust", def->compat_adjust}};
-    if (neat_check_probabilities(p, COUNT(p), err, err_size) ||
-        neat_check_finite(v, COUNT(v), err, err_size))
+    if (neat_check_probabilities(p, COUNT(p), status) ||
+        neat_check_finite(v, COUNT(v), status))
         return -1;
     if (def->elite_share >= 1.0) /* every member passed on: the species would never change */
-        return neatm_error(err, err_size, "elite_share (%g) must be below 1", def->elite_share);
+        return neatm_error(status, "elite_share (%g) must be below 1", def->elite_share);
     if (def->weight_min > def->weight_max)
-        return neatm_error(err, err_size, "weight_min (%g) must not exceed weight_max (%g)",
+        return neatm_error(status, "weight_min (%g) must not exceed weight_max (%g)",
                            def->weight_min, def->weight_max);
-    if (neat_extensions_check_def(def, err, err_size))
+    if (neat_extensions_check_def(def, status))
         return -1;
-    return check_operator_rates(def, err, err_size);
+    return check_operator_rates(def, status);
 }
 
 neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed)
 {
-    if (neatm_neat_def_check(def, NULL, 0))
+    if (neatm_neat_def_check(def, NULL))
         return NULL;
     neatm_population *pop = neatm_xcalloc(1, sizeof *pop);
     pop->def = *def;
@@ -826,36 +826,35 @@ int neat_population_write(const neatm_population *pop, FILE *out)
     return ferror(out) ? -1 : 0;
 }
 
-static int read_error(char *err, size_t size, const char *what)
+static int read_error(neatm_status *status, const char *what)
 {
-    snprintf(err, size, "%s", what);
-    return -1;
+    return neatm_error(status, "%s", what);
 }
 
-int neat_genome_fits(const neatm_neat_def *def, const neatm_genome *g, char *err,
-                     size_t err_size)
+int neat_genome_fits(const neatm_neat_def *def, const neatm_genome *g, neatm_status *status)
 {
-    if (neat_extensions_fit(def, g, err, err_size))
+    if (neat_extensions_fit(def, g, status))
         return -1;
     int decided = neat_extensions_inputs(def) > 0; /* then any count of inputs */
     int inputs = decided ? 0 : def->n_inputs;
     if (def->recurrent)
-        return neatm_genome_check_recurrent(g, inputs, def->n_outputs, err, err_size);
-    return neatm_genome_check(g, inputs, def->n_outputs, err, err_size);
+        return neatm_genome_check_recurrent(g, inputs, def->n_outputs, status);
+    return neatm_genome_check(g, inputs, def->n_outputs, status);
 }
 
 /* Reads one genome, prefixing its error with what it was. */
 static neatm_genome *read_genome_part(const neatm_neat_def *def, FILE *in, const char *what,
-                                      char *err, size_t size)
+                                      neatm_status *status)
 {
-    char inner[256];
-    neatm_genome *g = neatm_genome_read(in, inner, sizeof inner);
-    if (g && neat_genome_fits(def, g, inner, sizeof inner)) {
+    neatm_genome *g = neatm_genome_read(in, status);
+    if (g && neat_genome_fits(def, g, status)) {
         neatm_genome_destroy(g);
         g = NULL;
     }
-    if (!g)
-        snprintf(err, size, "%s: %s", what, inner);
+    if (!g) {
+        neatm_status_fold_place(status); /* the genome's lines count from its own start */
+        neatm_status_prefix(status, "%s: ", what);
+    }
     return g;
 }
 
@@ -884,8 +883,7 @@ static int counters_above_ids(const neatm_population *pop)
     return ok;
 }
 
-neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char *err,
-                                       size_t err_size)
+neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, neatm_status *status)
 {
     unsigned long long seed, r[4];
     long long next_innov;
@@ -900,23 +898,23 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
         fscanf(in, " innovations %lld %d %d", &next_innov, &next_node, &next_sensor) != 3 ||
         (version >= 2 && fscanf(in, " threshold %la", &threshold) != 1) ||
         fscanf(in, " species %d %d ", &n_species, &next_species_id) != 2) {
-        read_error(err, err_size, "population header is missing or malformed");
+        read_error(status, "population header is missing or malformed");
         return NULL;
     }
     if (size != def->population || generation < 0 || n_species < 1 || n_species > size ||
         !(threshold >= 0.0 && threshold <= 1e9) ||
         next_innov < 0 || next_node < 0 || next_sensor < 0 || next_species_id < 0) {
-        read_error(err, err_size, "population header does not fit the spec (size, counts)");
+        read_error(status, "population header does not fit the spec (size, counts)");
         return NULL;
     }
     if (next_innov > MAX_READ_INNOVATION) {
-        read_error(err, err_size, "innovation counter beyond what any run reaches");
+        read_error(status, "innovation counter beyond what any run reaches");
         return NULL;
     }
     /* Build the shell the usual way (it allocates everything), then overwrite its state. */
     neatm_population *pop = neatm_population_create(def, seed);
     if (!pop) {
-        neatm_neat_def_check(def, err, err_size);
+        neatm_neat_def_check(def, status);
         return NULL;
     }
     for (int s = 0; s < pop->n_species; s++)
@@ -935,17 +933,17 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
         double best;
         if (fscanf(in, " species-record %d %la %d", &id, &best, &last) != 3 ||
             (version >= 2 && fscanf(in, " %d", &checked) != 1) || fscanf(in, " ") != 0) {
-            read_error(err, err_size, "species record is missing or malformed");
+            read_error(status, "species record is missing or malformed");
             goto bad;
         }
         /* Stagnation counts generation - last: both in range, so it cannot overflow. */
         if (id < 0 || isnan(best) || last < 0 || last > generation || checked < 0 ||
             checked > 1) {
-            read_error(err, err_size, "species record does not fit the population (id, "
+            read_error(status, "species record does not fit the population (id, "
                                       "fitness, generation last improved, or checked)");
             goto bad;
         }
-        neatm_genome *rep = read_genome_part(def, in, "species representative", err, err_size);
+        neatm_genome *rep = read_genome_part(def, in, "species representative", status);
         if (!rep)
             goto bad;
         species *sp = add_species(pop, rep);
@@ -960,25 +958,25 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
         int index, sp;
         if (fscanf(in, " genome %d %d ", &index, &sp) != 2 || index != i || sp < 0 ||
             sp >= n_species) {
-            read_error(err, err_size, "genome record is missing, out of order or names no species");
+            read_error(status, "genome record is missing, out of order or names no species");
             goto bad;
         }
         int kept = 0;
         double values[NEATM_TASK_VALUES] = {0};
         if (version >= 3 && (fscanf(in, " kept %d", &kept) != 1 || kept < 0 || kept > 1)) {
-            read_error(err, err_size, "genome record's kept flag is missing or malformed");
+            read_error(status, "genome record's kept flag is missing or malformed");
             goto bad;
         }
         for (int k = 0; kept && k < NEATM_TASK_VALUES; k++)
             if (fscanf(in, " %la", &values[k]) != 1 || !isfinite(values[k])) {
-                read_error(err, err_size, "kept genome's task measures are missing or malformed");
+                read_error(status, "kept genome's task measures are missing or malformed");
                 goto bad;
             }
         if (version >= 3 && fscanf(in, " ") != 0) {
-            read_error(err, err_size, "population genome is missing");
+            read_error(status, "population genome is missing");
             goto bad;
         }
-        neatm_genome *g = read_genome_part(def, in, "population genome", err, err_size);
+        neatm_genome *g = read_genome_part(def, in, "population genome", status);
         if (!g)
             goto bad;
         neatm_genome_copy(pop->genomes[i], g);
@@ -990,17 +988,17 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
     }
     for (int s = 0; s < n_species; s++) {
         if (pop->species[s].n_members == 0) {
-            read_error(err, err_size, "a species has no members");
+            read_error(status, "a species has no members");
             goto bad;
         }
     }
     if (fscanf(in, " champion %d ", &has_champion) != 1 || (has_champion != 0 && has_champion != 1)) {
-        read_error(err, err_size, "champion record is missing or malformed");
+        read_error(status, "champion record is missing or malformed");
         goto bad;
     }
     pop->has_champion = has_champion;
     if (has_champion) {
-        neatm_genome *c = read_genome_part(def, in, "champion", err, err_size);
+        neatm_genome *c = read_genome_part(def, in, "champion", status);
         if (!c)
             goto bad;
         neatm_genome_copy(pop->champion, c);
@@ -1008,11 +1006,11 @@ neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char
     }
     char tail[32];
     if (fscanf(in, " %31s", tail) != 1 || strcmp(tail, "end-population") != 0) {
-        read_error(err, err_size, "population does not end where it should");
+        read_error(status, "population does not end where it should");
         goto bad;
     }
     if (!counters_above_ids(pop)) {
-        read_error(err, err_size, "innovation counters below the numbers its genomes use");
+        read_error(status, "innovation counters below the numbers its genomes use");
         goto bad;
     }
     return pop;

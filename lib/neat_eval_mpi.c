@@ -131,6 +131,26 @@ static void zero_results(const eval_jobs *jobs)
     mpi.agreed_stop = 1;
 }
 
+static neatm_mpi_abort_fn abort_hook;
+static void *abort_ctx;
+
+void neatm_mpi_set_abort(neatm_mpi_abort_fn fn, void *ctx)
+{
+    abort_hook = fn;
+    abort_ctx = ctx;
+}
+
+/* The run cannot go on on any rank: the caller's hook hears why (the library prints nothing),
+ * then MPI_Abort ends every rank, since the others would wait for this one forever. */
+static void abort_every_rank(const char *why)
+{
+    neatm_status status;
+    neatm_status_set(&status, NEATM_STATUS_INTERNAL, "%s", why);
+    if (abort_hook)
+        abort_hook(abort_ctx, &status);
+    MPI_Abort(MPI_COMM_WORLD, 1);
+}
+
 static void run(const eval_jobs *jobs, int threads)
 {
     if (mpi.rank0_ended) {
@@ -139,9 +159,8 @@ static void run(const eval_jobs *jobs, int threads)
     }
     if (jobs->n_jobs > 0 && jobs->n_slots == 0) {
         /* A caller that did not say where its results are: the other ranks' would be lost. */
-        fprintf(stderr, "neatm: a generation's jobs name no result slots: they cannot be "
-                        "spread over MPI ranks\n");
-        MPI_Abort(MPI_COMM_WORLD, 1);
+        abort_every_rank("a generation's jobs name no result slots: they cannot be spread "
+                         "over MPI ranks");
     }
     eval_jobs share = {share_of(jobs->n_jobs, mpi.rank), run_share_job, (void *)jobs, 0, {{0}}};
     eval_backend_after(&eval_mpi, threads)->run(&share, threads);
@@ -151,8 +170,8 @@ static void run(const eval_jobs *jobs, int threads)
         /* A rank saw other files than rank 0 (a checkpoint changed under it): its results
          * would not be rank 0's, and rank 0 would wait for it forever. */
         if (mpi.rank == 0)
-            fprintf(stderr, "neatm: an MPI rank ended before rank 0 (did the results folder "
-                            "change under the run?); stopping every rank\n");
+            abort_every_rank("an MPI rank ended before rank 0 (did the results folder change "
+                             "under the run?); stopping every rank");
         MPI_Abort(MPI_COMM_WORLD, 1);
     }
     if (word[WORD_STOP])
@@ -188,13 +207,13 @@ static int launched(void)
 }
 
 int neatm_mpi_start(int argc, char **argv, volatile sig_atomic_t *stop, neatm_mpi_info *info,
-                    char *err, size_t err_size)
+                    neatm_status *status)
 {
     memset(info, 0, sizeof *info);
     if (mpi.active)
-        return neatm_error(err, err_size, "MPI is already started");
+        return neatm_error(status, "MPI is already started");
     if (!launched())
-        return neatm_error(err, err_size, "not started by mpirun: run it as `mpirun -np N "
+        return neatm_error(status, "not started by mpirun: run it as `mpirun -np N "
                            "neatm run SPEC --mpi` (N processes)");
     int provided;
     MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &provided);
@@ -208,7 +227,7 @@ int neatm_mpi_start(int argc, char **argv, volatile sig_atomic_t *stop, neatm_mp
         /* MPI stays up until neatm_mpi_finish: rank 0 must say why before any rank exits, or
          * mpirun, seeing a rank end badly, kills rank 0 before it has. */
         mpi.failed_start = 1;
-        return neatm_error(err, err_size, "the %d MPI ranks were not started with the same "
+        return neatm_error(status, "the %d MPI ranks were not started with the same "
                            "arguments (one command line for all)", info->size);
     }
     mpi.active = 1;
@@ -243,6 +262,11 @@ int neatm_mpi_finish(int status)
 }
 
 #else /* built without MPI: --mpi is refused, saying so */
+void neatm_mpi_set_abort(neatm_mpi_abort_fn fn, void *ctx)
+{
+    (void)fn;
+    (void)ctx;
+}
 
 static int accepts(int threads)
 {
@@ -257,14 +281,15 @@ static void run(const eval_jobs *jobs, int threads)
 }
 
 int neatm_mpi_start(int argc, char **argv, volatile sig_atomic_t *stop, neatm_mpi_info *info,
-                    char *err, size_t err_size)
+                    neatm_status *status)
 {
     (void)argc;
     (void)argv;
     (void)stop;
     memset(info, 0, sizeof *info);
-    return neatm_error(err, err_size, "this neatm was built without MPI (install an MPI, e.g. "
-                       "Debian's libopenmpi-dev, and build again: meson setup -Dmpi=enabled)");
+    return neatm_status_set(status, NEATM_STATUS_UNSUPPORTED, "this neatm was built without "
+                            "MPI (install an MPI, e.g. Debian's libopenmpi-dev, and build "
+                            "again: meson setup -Dmpi=enabled)");
 }
 
 int neatm_mpi_finish(int status)

@@ -50,13 +50,13 @@ static void write_body(const neatm_genome *g, FILE *out)
 }
 
 int neatm_export_c(const neatm_genome *g, double slope, const char *source, FILE *out,
-                   char *err, size_t err_size)
+                   neatm_status *status)
 {
     if (!g || !out)
-        return neatm_error(err, err_size, "no genome or no file to export to");
+        return neatm_error(status, "no genome or no file to export to");
     if (g->n_sensors == 0)
-        return neatm_error(err, err_size, "it has no body: export is for gathering genomes");
-    if (neatm_genome_check(g, 0, 2, err, err_size))
+        return neatm_error(status, "it has no body: export is for gathering genomes");
+    if (neatm_genome_check(g, 0, 2, status))
         return -1;
     neatm_network *net = neatm_network_compile(g, slope);
     neatm_fprintf(out, "/* A neatm controller (neatm %s)%s%s.\n"
@@ -98,5 +98,5 @@ int neatm_export_c(const neatm_genome *g, double slope, const char *source, FILE
     }
     neatm_fprintf(out, "}\n");
     neatm_network_destroy(net);
-    return ferror(out) ? neatm_error(err, err_size, "a write error") : 0;
+    return ferror(out) ? neatm_error(status, "a write error") : 0;
 }

@@ -27,8 +27,8 @@ typedef struct neat_extension {
     const char *name;
     /* Whether the def uses it. */
     int (*active)(const neatm_neat_def *def);
-    /* Its part of neatm_neat_def_check: 0, or -1 with why in err. */
-    int (*check_def)(const neatm_neat_def *def, char *err, size_t err_size);
+    /* Its part of neatm_neat_def_check: 0, or -1 with why in status. */
+    int (*check_def)(const neatm_neat_def *def, neatm_status *status);
     /* The input nodes of a start genome when it decides them (a body's sensors), else 0. */
     int (*inputs)(const neatm_neat_def *def);
     /* Its genes of a start genome, whose nodes exist; may draw from rng. */
@@ -47,7 +47,7 @@ typedef struct neat_extension {
     double (*distance)(const neatm_neat_def *def, const neatm_genome *a,
                        const neatm_genome *b);
     /* Does a genome read from outside carry its genes as the def wants? 0, or -1 and why. */
-    int (*fits)(const neatm_neat_def *def, const neatm_genome *g, char *err, size_t err_size);
+    int (*fits)(const neatm_neat_def *def, const neatm_genome *g, neatm_status *status);
     /* Are the genome's ids of its genes below the counters (a checkpoint's sanity)? */
     int (*below_counters)(const neatm_genome *g, const neatm_innovations *t);
     /* Its lines of every genome file, between the connections and "end", in that file
@@ -62,7 +62,7 @@ extern const neat_extension *const neat_extensions[];
 extern const int neat_n_extensions;
 
 /* The hooks of every extension, as the core calls them. */
-int neat_extensions_check_def(const neatm_neat_def *def, char *err, size_t err_size);
+int neat_extensions_check_def(const neatm_neat_def *def, neatm_status *status);
 int neat_extensions_inputs(const neatm_neat_def *def);
 void neat_extensions_start(const neatm_neat_def *def, neatm_rng *rng, neatm_genome *g);
 int neat_extensions_mutate(const neatm_neat_def *def, neatm_innovations *t, neatm_rng *rng,
@@ -73,8 +73,7 @@ int neat_extensions_apply_operator(const neatm_neat_def *def, neatm_innovations 
 void neat_extensions_node_unlinked(const neatm_neat_def *def, neatm_genome *g, int node);
 double neat_extensions_distance(const neatm_neat_def *def, const neatm_genome *a,
                                 const neatm_genome *b);
-int neat_extensions_fit(const neatm_neat_def *def, const neatm_genome *g, char *err,
-                        size_t err_size);
+int neat_extensions_fit(const neatm_neat_def *def, const neatm_genome *g, neatm_status *status);
 int neat_extensions_below_counters(const neatm_genome *g, const neatm_innovations *t);
 
 #endif

@@ -8,10 +8,10 @@ const neat_extension *const neat_extensions[] = {
 };
 const int neat_n_extensions = (int)(sizeof neat_extensions / sizeof neat_extensions[0]);
 
-int neat_extensions_check_def(const neatm_neat_def *def, char *err, size_t err_size)
+int neat_extensions_check_def(const neatm_neat_def *def, neatm_status *status)
 {
     for (int k = 0; k < neat_n_extensions; k++)
-        if (neat_extensions[k]->check_def(def, err, err_size))
+        if (neat_extensions[k]->check_def(def, status))
             return -1;
     return 0;
 }
@@ -84,11 +84,10 @@ double neat_extensions_distance(const neatm_neat_def *def, const neatm_genome *a
     return d;
 }
 
-int neat_extensions_fit(const neatm_neat_def *def, const neatm_genome *g, char *err,
-                        size_t err_size)
+int neat_extensions_fit(const neatm_neat_def *def, const neatm_genome *g, neatm_status *status)
 {
     for (int k = 0; k < neat_n_extensions; k++)
-        if (neat_extensions[k]->fits(def, g, err, err_size))
+        if (neat_extensions[k]->fits(def, g, status))
             return -1;
     return 0;
 }

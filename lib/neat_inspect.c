@@ -322,7 +322,7 @@ static void place_labels(const neatm_morphology *m, double *x, double *y)
 
 int neatm_morphology_svg(const neatm_morphology *m, FILE *out)
 {
-    if (!m || !out || neatm_morphology_check(m, NULL, 0))
+    if (!m || !out || neatm_morphology_check(m, NULL))
         return -1;
     int in_use[NEATM_MAX_SENSOR_TYPES];
     types_in_use(m, in_use);

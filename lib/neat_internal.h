@@ -118,24 +118,22 @@ int neat_topological_order(const neatm_genome *g, const uint8_t *live, const int
 
 /* Whether a genome read from outside fits a population of this def: valid
  * (neatm_genome_check), with the def's outputs, and its inputs, or a body if the def has one.
- * Returns 0, or -1 with why in err. */
-int neat_genome_fits(const neatm_neat_def *def, const neatm_genome *g, char *err,
-                     size_t err_size);
+ * Returns 0, or -1 with why in status. */
+int neat_genome_fits(const neatm_neat_def *def, const neatm_genome *g, neatm_status *status);
 
 /* A population's whole state as text (after reproduction, before evaluation), and back:
  * reading it gives a population that goes on exactly as the written one would have. */
 int neat_population_write(const neatm_population *pop, FILE *out);
-neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, char *err,
-                                       size_t err_size);
+neatm_population *neat_population_read(const neatm_neat_def *def, FILE *in, neatm_status *status);
 
 /* Checks of a def's values, for the core and its extensions: each a probability, each
- * finite. 0, or -1 with the first that is not in err. */
+ * finite. 0, or -1 with the first that is not in status. */
 typedef struct neat_named_value {
     const char *name;
     double value;
 } neat_named_value;
-int neat_check_probabilities(const neat_named_value *p, int n, char *err, size_t err_size);
-int neat_check_finite(const neat_named_value *v, int n, char *err, size_t err_size);
+int neat_check_probabilities(const neat_named_value *p, int n, neatm_status *status);
+int neat_check_finite(const neat_named_value *v, int n, neatm_status *status);
 #define NEAT_COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
 /* How many offspring each species gets: in proportion to share[i], summing to exactly total; a

@@ -66,44 +66,51 @@ static void write_roles(FILE *out, const run_state *st)
 
 /* A genome of this run's shape, read into into; -1 with why in err. */
 static int read_fitting_genome(FILE *in, const neatm_neat_def *def, neatm_genome *into,
-                               char *err, size_t err_size)
+                               neatm_status *status)
 {
     if (fscanf(in, " ") < 0) /* the genome reader starts at its first line */
-        return neatm_error(err, err_size, "missing");
-    neatm_genome *g = neatm_genome_read(in, err, err_size);
-    if (g && neat_genome_fits(def, g, err, err_size)) {
+        return neatm_error(status, "missing");
+    neatm_genome *g = neatm_genome_read(in, status);
+    if (g && neat_genome_fits(def, g, status)) {
         neatm_genome_destroy(g);
         g = NULL;
     }
-    if (!g)
+    if (!g) {
+        neatm_status_fold_place(status); /* the genome's lines count from its own start */
         return -1;
+    }
     neatm_genome_copy(into, g);
     neatm_genome_destroy(g);
     return 0;
 }
 
 /* What write_roles wrote, into st (its team and collaborator genomes allocated already). */
-static int read_roles(FILE *in, const neatm_neat_def *def, int rows, run_state *st, char *err,
-                      size_t err_size)
+static int read_roles(FILE *in, const neatm_neat_def *def, int rows, run_state *st,
+                      neatm_status *status)
 {
     int n = 0;
     if (fscanf(in, " roles %d", &n) != 1 || n != st->n_roles)
-        return neatm_error(err, err_size, "not a team of %d roles", st->n_roles);
-    char inner[400];
+        return neatm_error(status, "not a team of %d roles", st->n_roles);
     for (int k = 1; k < n; k++) {
-        st->role_pop[k] = neat_population_read(def, in, inner, sizeof inner);
-        if (!st->role_pop[k])
-            return neatm_error(err, err_size, "role %d: %s", k, inner);
+        st->role_pop[k] = neat_population_read(def, in, status);
+        if (!st->role_pop[k]) {
+            neatm_status_prefix(status, "role %d: ", k);
+            return -1;
+        }
         if (st->role_pop[k]->generation != rows)
-            return neatm_error(err, err_size, "role %d: its population is not at the "
+            return neatm_error(status, "role %d: its population is not at the "
                                "generation after its rows", k);
     }
     for (int k = 0; k < n; k++)
-        if (read_fitting_genome(in, def, st->collaborator[k], inner, sizeof inner))
-            return neatm_error(err, err_size, "collaborator of role %d: %s", k, inner);
+        if (read_fitting_genome(in, def, st->collaborator[k], status)) {
+            neatm_status_prefix(status, "collaborator of role %d: ", k);
+            return -1;
+        }
     for (int k = 0; st->has_champion && k < n; k++)
-        if (read_fitting_genome(in, def, st->team[k], inner, sizeof inner))
-            return neatm_error(err, err_size, "champion team, role %d: %s", k, inner);
+        if (read_fitting_genome(in, def, st->team[k], status)) {
+            neatm_status_prefix(status, "champion team, role %d: ", k);
+            return -1;
+        }
     return 0;
 }
 
@@ -167,21 +174,19 @@ static int counts_fit(const neatm_neat_def *def, int rows, int roles, long long 
 
 int checkpoint_load(const char *path, const neatm_neat_def *def, const run_columns *cols,
                     int capacity, run_state *st, run_record *rec, long long *evaluations,
-                    neatm_population **pop, char *err, size_t err_size)
+                    neatm_population **pop, neatm_status *status)
 {
     size_t len;
-    char old_err[8];
     int version = 3;
     char *data = neatm_read_checksummed(path, CHECKPOINT_MAGIC, "checkpoint",
-                                        MAX_CHECKPOINT_BYTES, &len, err, err_size);
+                                        MAX_CHECKPOINT_BYTES, &len, status);
     if (!data && (data = neatm_read_checksummed(path, CHECKPOINT_MAGIC_2, "checkpoint",
-                                                MAX_CHECKPOINT_BYTES, &len, old_err,
-                                                sizeof old_err)))
+                                                MAX_CHECKPOINT_BYTES, &len, NULL)))
         version = 2;
     if (!data)
         return -1;
     FILE *in = fmemopen(data, len, "r");
-    char method[64], inner[400];
+    char method[64];
     unsigned long long seed, fingerprint;
     int rows = -1, has_champion = -1, run, species_rows = 0;
     int ok = fscanf(in, "%*[^\n] run %63s %d %llu spec %16llx evaluations %lld", method, &run,
@@ -191,29 +196,27 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, const run_colum
                     &rec->best_generation, &rec->best_score, &rec->final_mean_fitness) == 8 &&
              fscanf(in, " rows %d", &rows) == 1 && rows >= 0 && rows <= capacity;
     if (!ok) {
-        snprintf(err, err_size, "%s: malformed header (or more generations than the spec has)",
-                 path);
+        neatm_error(status, "malformed header (or more generations than the spec has)");
         goto bad;
     }
     if (seed != rec->seed || run != rec->run) {
-        snprintf(err, err_size, "%s: belongs to another run (seed or run number differ)", path);
+        neatm_error(status, "belongs to another run (seed or run number differ)");
         goto bad;
     }
     if (fingerprint != rec->spec_fingerprint) {
-        snprintf(err, err_size, "%s: made by another spec (fingerprint %016llx, this spec's is "
-                 "%016llx)", path, fingerprint, (unsigned long long)rec->spec_fingerprint);
+        neatm_error(status, "made by another spec (fingerprint %016llx, this spec's is "
+                    "%016llx)", fingerprint, (unsigned long long)rec->spec_fingerprint);
         goto bad;
     }
     int roles = st->n_roles > 1 ? st->n_roles : 1;
     if (!counts_fit(def, rows, roles, *evaluations, rec)) {
-        snprintf(err, err_size, "%s: its evaluations or record do not fit its %d generations",
-                 path, rows);
+        neatm_error(status, "its evaluations or record do not fit its %d generations", rows);
         goto bad;
     }
     for (st->n_rows = 0; st->n_rows < rows; st->n_rows++) {
         generation_row *row = run_state_reserve_row(st);
         if (read_row(in, cols, row)) {
-            snprintf(err, err_size, "%s: generation row %d is malformed", path, st->n_rows);
+            neatm_error(status, "generation row %d is malformed", st->n_rows);
             goto bad;
         }
         st->generation_ms[st->n_rows] = 1000.0 * row->generation_seconds;
@@ -222,7 +225,7 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, const run_colum
     st->species_unknown = version == 2;
     if (version >= 3 && (fscanf(in, " species-rows %d", &species_rows) != 1 || species_rows < 0 ||
                          species_rows > (long long)rows * def->population * roles)) {
-        snprintf(err, err_size, "%s: malformed species rows", path);
+        neatm_error(status, "malformed species rows");
         goto bad;
     }
     for (int i = 0; i < species_rows; i++) {
@@ -232,44 +235,41 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, const run_colum
         if (fscanf(in, " %d %d %d %d %la %la %la", &gen, &role, &id, &size, &lo, &mean, &hi) != 7 ||
             gen < prev || gen >= rows || role < 0 || role >= roles || id < 0 || size < 1 ||
             size > def->population) {
-            snprintf(err, err_size, "%s: species row %d is malformed", path, i);
+            neatm_error(status, "species row %d is malformed", i);
             goto bad;
         }
         run_state_add_species_row(st, gen, (neatm_species_stats){role, id, size, lo, mean, hi});
     }
     if (fscanf(in, " run-champion %d ", &has_champion) != 1 || has_champion < 0 ||
         has_champion > 1) {
-        snprintf(err, err_size, "%s: malformed run champion", path);
+        neatm_error(status, "malformed run champion");
         goto bad;
     }
     st->has_champion = has_champion;
     if (has_champion) {
-        neatm_genome *c = neatm_genome_read(in, inner, sizeof inner);
-        if (c && neat_genome_fits(def, c, inner, sizeof inner)) {
+        neatm_genome *c = neatm_genome_read(in, status);
+        if (c && neat_genome_fits(def, c, status)) {
             neatm_genome_destroy(c);
             c = NULL;
         }
         if (!c) {
-            snprintf(err, err_size, "%s: run champion: %s", path, inner);
+            neatm_status_fold_place(status); /* the genome's lines count from its own start */
+            neatm_status_prefix(status, "run champion: ");
             goto bad;
         }
         neatm_genome_copy(st->champion, c);
         neatm_genome_destroy(c);
     }
-    *pop = neat_population_read(def, in, inner, sizeof inner);
-    if (!*pop) {
-        snprintf(err, err_size, "%s: %s", path, inner);
+    *pop = neat_population_read(def, in, status);
+    if (!*pop)
         goto bad;
-    }
     if ((*pop)->generation != rows) {
-        snprintf(err, err_size, "%s: its population is not at the generation after its rows",
-                 path);
+        neatm_error(status, "its population is not at the generation after its rows");
         neatm_population_destroy(*pop);
         *pop = NULL;
         goto bad;
     }
-    if (st->n_roles > 1 && read_roles(in, def, rows, st, inner, sizeof inner)) {
-        snprintf(err, err_size, "%s: %s", path, inner);
+    if (st->n_roles > 1 && read_roles(in, def, rows, st, status)) {
         neatm_population_destroy(*pop);
         *pop = NULL;
         goto bad;
@@ -278,6 +278,7 @@ int checkpoint_load(const char *path, const neatm_neat_def *def, const run_colum
     free(data);
     return 0;
 bad:
+    neatm_status_in_file(status, path);
     fclose(in);
     free(data);
     return -1;

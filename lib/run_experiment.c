@@ -217,8 +217,7 @@ static int claim_results_folder(const neatm_run_options *opt)
 {
     char *only = opt->only_method ? run_dir_named(opt->out_dir, opt->only_method, opt->only_run)
                                   : NULL;
-    int status = run_folder_claim(opt->out_dir, only, opt->force, opt->message,
-                                  opt->message_size);
+    int status = run_folder_claim(opt->out_dir, only, opt->force, opt->status);
     free(only);
     return status;
 }
@@ -309,10 +308,8 @@ uint64_t neatm_spec_fingerprint(const neatm_spec *spec)
 static int write_failed(const neatm_run_options *opt, const char *path)
 {
     int reason = errno ? errno : EIO;
-    if (opt->message)
-        snprintf(opt->message, opt->message_size, "cannot write %s: %s", path,
-                 strerror(reason));
-    return NEATM_RUN_IO_ERROR;
+    neatm_status_set(opt->status, NEATM_STATUS_IO, "cannot write %s: %s", path, strerror(reason));
+    return NEATM_STATUS_IO;
 }
 
 /* The champion's team, role 0 first: a team of one's is the champion itself (whose file is a
@@ -346,7 +343,7 @@ static int save_run_files(const char *dir, const run_columns *cols, const run_st
         failed = genome;
     else if (write_run_record(record, rec, method))
         failed = record;
-    int rc = failed ? write_failed(opt, failed) : NEATM_RUN_OK;
+    int rc = failed ? write_failed(opt, failed) : NEATM_STATUS_OK;
     free(csv);
     free(species);
     free(genome);
@@ -421,19 +418,21 @@ static void run_job_end(run_job *j)
     neatm_population_destroy(j->pop);
 }
 
-/* The populations: from the checkpoint with --resume, else new. NEATM_RUN_BAD_INPUT (message
+/* The populations: from the checkpoint with --resume, else new. NEATM_STATUS_INVALID (message
  * set) if the checkpoint does not load. */
 static int resume_or_create(run_job *j)
 {
     const neatm_run_options *opt = j->opt;
-    char err[600];
+    neatm_status why = {0};
     const char *failed = "cannot resume";
+    int code = NEATM_STATUS_INVALID;
     if (opt->resume && access(j->checkpoint, F_OK) == 0) {
         checkpoint_load(j->checkpoint, &j->def, &j->cols, j->spec->generations, &j->st, j->rec,
-                        &j->evaluations, &j->pop, err, sizeof err);
+                        &j->evaluations, &j->pop, &why);
     } else if (!(j->pop = neatm_population_create(&j->def, j->seed))) {
         failed = "bad NEAT definition"; /* a valid spec makes a valid def: a bug, said plainly */
-        neatm_neat_def_check(&j->def, err, sizeof err);
+        code = NEATM_STATUS_INTERNAL;
+        neatm_neat_def_check(&j->def, &why);
     } else {
         create_roles(&j->st, &j->def, j->seed, j->pop);
         if (!opt->mirror) {
@@ -444,10 +443,10 @@ static int resume_or_create(run_job *j)
         }
     }
     if (j->pop)
-        return NEATM_RUN_OK;
-    if (opt->message)
-        snprintf(opt->message, opt->message_size, "%s: %s", failed, err);
-    return NEATM_RUN_BAD_INPUT;
+        return NEATM_STATUS_OK;
+    neatm_status_fold_place(&why);
+    neatm_status_set(opt->status, code, "%s: %s", failed, why.message);
+    return code;
 }
 
 /* The solution test, or the evaluations' solved flags, on role k's evaluated population:
@@ -551,7 +550,7 @@ static int save_checkpoint(run_job *j)
     if (checkpoint_save(j->checkpoint, j->method_name, &j->cols, &j->st, j->rec, j->evaluations,
                         j->pop))
         return write_failed(j->opt, j->checkpoint);
-    return NEATM_RUN_OK;
+    return NEATM_STATUS_OK;
 }
 
 /* After a generation but the last, as often as the spec says: what a resume starts from (a
@@ -560,9 +559,9 @@ static int checkpoint_if_due(run_job *j, int gen, int last, int *saved)
 {
     *saved = !last && !j->opt->mirror && checkpoint_policy_due(&j->every, gen, j->generation_end);
     if (!*saved)
-        return NEATM_RUN_OK;
+        return NEATM_STATUS_OK;
     int status = save_checkpoint(j);
-    if (status == NEATM_RUN_OK)
+    if (status == NEATM_STATUS_OK)
         checkpoint_policy_written(&j->every, j->generation_end);
     return status;
 }
@@ -593,15 +592,15 @@ static void report_progress(const run_job *j, int gen, int last, int first_speci
 static int run_generations(run_job *j, int *interrupted)
 {
     const neatm_run_options *opt = j->opt;
-    int status = !opt->mirror && neatm_mkdirs(j->dir) ? write_failed(opt, j->dir) : NEATM_RUN_OK;
+    int status = !opt->mirror && neatm_mkdirs(j->dir) ? write_failed(opt, j->dir) : NEATM_STATUS_OK;
     /* Wall time goes on from where a resumed run stopped. */
     j->run_start = neatm_now() - (j->st.n_rows ? j->st.rows[j->st.n_rows - 1].wall_seconds : 0.0);
     j->every = checkpoint_policy_of(j->spec, neatm_now());
-    for (int gen = j->st.n_rows; gen < j->spec->generations && status == NEATM_RUN_OK; gen++) {
+    for (int gen = j->st.n_rows; gen < j->spec->generations && status == NEATM_STATUS_OK; gen++) {
         int first_species, saved;
         int last = run_generation(j, gen, &first_species);
         status = checkpoint_if_due(j, gen, last, &saved);
-        if (status != NEATM_RUN_OK)
+        if (status != NEATM_STATUS_OK)
             break;
         if (opt->progress)
             report_progress(j, gen, last, first_species);
@@ -632,15 +631,15 @@ static int finish_run(run_job *j, int status, int interrupted)
         rec->ms_per_generation = median_of(ms_copy, j->st.n_rows);
         free(ms_copy);
     }
-    if (status != NEATM_RUN_OK || interrupted || j->opt->mirror)
+    if (status != NEATM_STATUS_OK || interrupted || j->opt->mirror)
         return status;
     status = save_run_files(j->dir, &j->cols, &j->st, rec, j->method_name, j->opt);
-    if (status == NEATM_RUN_OK)
+    if (status == NEATM_STATUS_OK)
         remove(j->checkpoint); /* run.txt now says the run is complete */
     return status;
 }
 
-/* One (method, run). Returns NEATM_RUN_OK, NEATM_RUN_INTERRUPTED with the record unset, or
+/* One (method, run). Returns NEATM_STATUS_OK, NEATM_STATUS_INTERRUPTED with the record unset, or
  * the failure (message set): a checkpoint that does not load, the first write that fails. */
 static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int method, int run,
                    int job, double t_start, uint64_t fingerprint, run_record *rec)
@@ -651,12 +650,12 @@ static int run_one(const neatm_spec *spec, const neatm_run_options *opt, int met
     j.t_start = t_start;
     int interrupted = 0;
     int status = resume_or_create(&j);
-    if (status == NEATM_RUN_OK) {
+    if (status == NEATM_STATUS_OK) {
         status = run_generations(&j, &interrupted);
         status = finish_run(&j, status, interrupted);
     }
     run_job_end(&j);
-    return status == NEATM_RUN_OK && interrupted ? NEATM_RUN_INTERRUPTED : status;
+    return status == NEATM_STATUS_OK && interrupted ? NEATM_STATUS_INTERRUPTED : status;
 }
 
 /* The first line of spec.resolved.yaml names the spec it was resolved from. */
@@ -679,8 +678,8 @@ int neatm_experiment_spec(const char *dir, neatm_spec *spec, neatm_diag *diag)
 {
     char *path = neatm_path_join(dir, "spec.resolved.yaml");
     int rc = neatm_spec_load(path, NULL, 0, spec, diag);
-    char err[256], line[512];
-    FILE *in = rc == 0 ? neatm_fopen_regular(path, err, sizeof err) : NULL;
+    char line[512];
+    FILE *in = rc == 0 ? neatm_fopen_regular(path, NULL) : NULL;
     if (in && fgets(line, sizeof line, in)) {
         char *open = strchr(line, '\''), *close = strrchr(line, '\'');
         if (strncmp(line, "# neatm ", 8) == 0 && open && close > open)
@@ -695,27 +694,27 @@ int neatm_experiment_spec(const char *dir, neatm_spec *spec, neatm_diag *diag)
 /* Does rec (read from path, in the folder of (m, r)) belong to this spec's run (m, r)? */
 static int check_identity(const neatm_spec *spec, uint64_t fingerprint, int m, int r,
                           const run_record *rec, const char *method, const char *path,
-                          char *err, size_t err_size)
+                          neatm_status *status)
 {
     if (rec->spec_fingerprint != fingerprint) {
-        snprintf(err, err_size, "%s: made by another spec (fingerprint %016llx, this spec's is "
-                 "%016llx)", path, (unsigned long long)rec->spec_fingerprint,
-                 (unsigned long long)fingerprint);
+        neatm_error(status, "made by another spec (fingerprint %016llx, this spec's is %016llx)",
+                    (unsigned long long)rec->spec_fingerprint, (unsigned long long)fingerprint);
+        neatm_status_in_file(status, path);
         return -1;
     }
     if (strcmp(method, neatm_method_name(spec->methods[m])) != 0 || rec->run != r ||
         rec->seed != run_seed(spec, m, r)) {
-        snprintf(err, err_size, "%s: belongs to another run (method, run number or seed "
-                 "differ)", path);
+        neatm_error(status, "belongs to another run (method, run number or seed differ)");
+        neatm_status_in_file(status, path);
         return -1;
     }
     return 0;
 }
 
 /* Is (m, r) finished in out_dir: a run.txt of this spec for that run, with its files intact?
- * Returns 1 (and the record), 0 if there is no run.txt, -1 with the reason in err. */
+ * Returns 1 (and the record), 0 if there is no run.txt, -1 with the reason in status. */
 static int finished_run(const neatm_spec *spec, uint64_t fingerprint, const char *out_dir,
-                        int m, int r, run_record *rec, char *err, size_t err_size)
+                        int m, int r, run_record *rec, neatm_status *status)
 {
     char *dir = run_dir(out_dir, spec, m, r);
     char *record = neatm_path_join(dir, "run.txt");
@@ -723,10 +722,9 @@ static int finished_run(const neatm_spec *spec, uint64_t fingerprint, const char
     int state = 0;
     if (lstat(record, &st) == 0 || errno != ENOENT) {
         char method[64];
-        state = read_run_record(record, rec, method, sizeof method, err, err_size) == 0 &&
-                        check_identity(spec, fingerprint, m, r, rec, method, record, err,
-                                       err_size) == 0 &&
-                        verify_run_files(dir, rec, err, err_size) == 0
+        state = read_run_record(record, rec, method, sizeof method, status) == 0 &&
+                        check_identity(spec, fingerprint, m, r, rec, method, record, status) == 0 &&
+                        verify_run_files(dir, rec, status) == 0
                     ? 1
                     : -1;
     }
@@ -742,21 +740,22 @@ static int check_resumable(const neatm_spec *spec, const neatm_run_options *opt)
     char *path = neatm_path_join(opt->out_dir, "spec.resolved.yaml");
     neatm_spec old;
     neatm_diag diag = {0};
-    int rc = NEATM_RUN_OK;
+    int rc = NEATM_STATUS_OK;
     if (access(path, F_OK) == 0) {
         if (neatm_experiment_spec(opt->out_dir, &old, &diag)) {
-            if (opt->message)
-                snprintf(opt->message, opt->message_size, "cannot resume: %s does not load (%s)",
-                         path, diag.count ? diag.messages[0] : "?");
-            rc = NEATM_RUN_BAD_INPUT;
+            char first[NEATM_STATUS_FILE_SIZE + NEATM_STATUS_MESSAGE_SIZE + 32] = "?";
+            if (diag.count)
+                neatm_status_format(&diag.records[0], first, sizeof first);
+            rc = NEATM_STATUS_INVALID;
+            neatm_status_set(opt->status, rc, "cannot resume: %s does not load (%s)", path,
+                             first);
         } else {
             char changed[1024];
             if (neatm_spec_diff(&old, spec, may_change, changed, sizeof changed) > 0) {
-                if (opt->message)
-                    snprintf(opt->message, opt->message_size,
-                             "cannot resume: the spec changed since the run started (%s); only "
-                             "runs, generations and threads may change", changed);
-                rc = NEATM_RUN_BAD_INPUT;
+                rc = NEATM_STATUS_INVALID;
+                neatm_status_set(opt->status, rc,
+                                 "cannot resume: the spec changed since the run started (%s); "
+                                 "only runs, generations and threads may change", changed);
             }
         }
         neatm_diag_free(&diag);
@@ -774,7 +773,7 @@ static int in_scope(const neatm_spec *spec, const neatm_run_options *opt, int m,
 
 /* Does the checkpoint of (m, r) load, and is it this spec's? -1 with the reason if not. */
 static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m, int r,
-                            const char *checkpoint, char *err, size_t err_size)
+                            const char *checkpoint, neatm_status *status)
 {
     neatm_neat_def def = neatm_experiment_def(spec, spec->methods[m]);
     run_state st;
@@ -789,7 +788,7 @@ static int checkpoint_loads(const neatm_spec *spec, uint64_t fingerprint, int m,
     run_columns cols = run_columns_of(spec->task, &def);
     run_columns_add_roles(&cols, st.n_roles);
     int rc = checkpoint_load(checkpoint, &def, &cols, spec->generations, &st, &rec, &evaluations,
-                             &pop, err, err_size);
+                             &pop, status);
     neatm_population_destroy(pop);
     run_state_end(&st);
     return rc;
@@ -814,35 +813,34 @@ static int check_run_folders(const neatm_spec *spec, const neatm_run_options *op
                              uint64_t fingerprint)
 {
     neatm_remove_dead_temporaries(opt->out_dir);
-    int status = NEATM_RUN_OK;
-    for (int m = 0; m < spec->n_methods && status == NEATM_RUN_OK; m++) {
-        for (int r = 0; r < spec->runs && status == NEATM_RUN_OK; r++) {
+    int status = NEATM_STATUS_OK;
+    for (int m = 0; m < spec->n_methods && status == NEATM_STATUS_OK; m++) {
+        for (int r = 0; r < spec->runs && status == NEATM_STATUS_OK; r++) {
             if (!in_scope(spec, opt, m, r))
                 continue;
             char *dir = run_dir(opt->out_dir, spec, m, r);
             char *checkpoint = neatm_path_join(dir, "checkpoint");
-            char err[800];
+            neatm_status why = {0};
             run_record rec;
             struct stat st;
             neatm_remove_dead_temporaries(dir);
-            int state = finished_run(spec, fingerprint, opt->out_dir, m, r, &rec, err,
-                                     sizeof err);
+            int state = finished_run(spec, fingerprint, opt->out_dir, m, r, &rec, &why);
             if (state == 0 && (lstat(checkpoint, &st) == 0 || errno != ENOENT))
-                state = checkpoint_loads(spec, fingerprint, m, r, checkpoint, err, sizeof err);
+                state = checkpoint_loads(spec, fingerprint, m, r, checkpoint, &why);
             if (state == 1 && finished_at_another_limit(spec, &rec)) {
-                if (opt->message)
-                    snprintf(opt->message, opt->message_size,
-                             "cannot resume with generations %d: %s finished at %d generations, "
-                             "and a finished run cannot go on (resume with --generations %d, "
-                             "or start the longer runs in another --out)",
-                             spec->generations, dir, rec.generations, rec.generations);
-                status = NEATM_RUN_BAD_INPUT;
+                status = NEATM_STATUS_INVALID;
+                neatm_status_set(opt->status, status,
+                                 "cannot resume with generations %d: %s finished at %d "
+                                 "generations, and a finished run cannot go on (resume with "
+                                 "--generations %d, or start the longer runs in another --out)",
+                                 spec->generations, dir, rec.generations, rec.generations);
             }
             if (state < 0) {
-                if (opt->message)
-                    snprintf(opt->message, opt->message_size, "cannot resume: %s (move %s away "
-                             "to run it again)", err, dir);
-                status = NEATM_RUN_BAD_INPUT;
+                status = NEATM_STATUS_INVALID;
+                neatm_status_fold_place(&why);
+                neatm_status_set(opt->status, status,
+                                 "cannot resume: %s (move %s away to run it again)", why.message,
+                                 dir);
             }
             free(dir);
             free(checkpoint);
@@ -860,13 +858,15 @@ int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int thre
     double *all_ms = NULL;
     for (int m = 0; m < spec->n_methods; m++) {
         for (int r = 0; r < spec->runs; r++) {
-            char err[800];
+            neatm_status why = {0};
             run_record rec;
             memset(&rec, 0, sizeof rec);
             /* Only complete, intact runs of this spec count. */
-            int state = finished_run(spec, fingerprint, dir, m, r, &rec, err, sizeof err);
-            if (state < 0 && warnings)
-                neatm_fprintf(warnings, "warning: left out of the summary: %s\n", err);
+            int state = finished_run(spec, fingerprint, dir, m, r, &rec, &why);
+            if (state < 0 && warnings) {
+                neatm_fprintf(warnings, "warning: left out of the summary: ");
+                neatm_status_print(&why, warnings);
+            }
             if (state <= 0)
                 continue;
             rec.method = m;
@@ -895,15 +895,15 @@ int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int thre
     return rc;
 }
 
-int neatm_run_origin(const char *run_txt, uint64_t *seed, int *best_generation, char *err,
-                     size_t err_size)
+int neatm_run_origin(const char *run_txt, uint64_t *seed, int *best_generation,
+                     neatm_status *status)
 {
     struct stat st;
     if (lstat(run_txt, &st) != 0 && errno == ENOENT)
         return 1;
     run_record rec;
     char method[64];
-    if (read_run_record(run_txt, &rec, method, sizeof method, err, err_size))
+    if (read_run_record(run_txt, &rec, method, sizeof method, status))
         return -1;
     *seed = rec.seed;
     *best_generation = rec.best_generation;
@@ -916,13 +916,13 @@ typedef struct results_lock {
 
 static int refuse_busy(const neatm_run_options *opt, const char *what, const char *holder)
 {
-    if (opt->message && holder[0])
-        snprintf(opt->message, opt->message_size, "cannot run: %s is in use by another neatm "
-                 "(%s); wait for it to end or use another --out", what, holder);
-    else if (opt->message)
-        snprintf(opt->message, opt->message_size, "cannot run: %s is in use by neatm --only "
-                 "runs; a run of the whole spec needs it alone", what);
-    return NEATM_RUN_BUSY;
+    if (holder[0])
+        neatm_status_set(opt->status, NEATM_STATUS_BUSY, "cannot run: %s is in use by another "
+                         "neatm (%s); wait for it to end or use another --out", what, holder);
+    else
+        neatm_status_set(opt->status, NEATM_STATUS_BUSY, "cannot run: %s is in use by neatm "
+                         "--only runs; a run of the whole spec needs it alone", what);
+    return NEATM_STATUS_BUSY;
 }
 
 /* Two processes writing one results folder would mix their files. A run of the whole spec
@@ -936,9 +936,9 @@ static int lock_results(const neatm_run_options *opt, results_lock *lock)
     lock->folder = neatm_lock_file(path, !opt->only_method, holder, sizeof holder);
     int status = lock->folder == -1   ? refuse_busy(opt, opt->out_dir, holder)
                  : lock->folder == -2 ? write_failed(opt, path)
-                                      : NEATM_RUN_OK;
+                                      : NEATM_STATUS_OK;
     free(path);
-    if (status != NEATM_RUN_OK || !opt->only_method)
+    if (status != NEATM_STATUS_OK || !opt->only_method)
         return status;
     char *dir = run_dir_named(opt->out_dir, opt->only_method, opt->only_run);
     path = neatm_path_join(dir, LOCK_NAME);
@@ -948,7 +948,7 @@ static int lock_results(const neatm_run_options *opt, results_lock *lock)
         lock->run = neatm_lock_file(path, 1, holder, sizeof holder);
         status = lock->run == -1   ? refuse_busy(opt, dir, holder)
                  : lock->run == -2 ? write_failed(opt, path)
-                                   : NEATM_RUN_OK;
+                                   : NEATM_STATUS_OK;
     }
     free(dir);
     free(path);
@@ -964,16 +964,15 @@ static void unlock_results(results_lock *lock)
 /* Every (method, run) in scope, in order. A stop request is honoured between runs too. */
 static int run_jobs(const neatm_spec *spec, const neatm_run_options *opt, uint64_t fingerprint)
 {
-    int done = 0, status = NEATM_RUN_OK;
+    int done = 0, status = NEATM_STATUS_OK;
     double t_start = neatm_now();
-    for (int m = 0; m < spec->n_methods && status == NEATM_RUN_OK; m++) {
-        for (int r = 0; r < spec->runs && status == NEATM_RUN_OK; r++) {
+    for (int m = 0; m < spec->n_methods && status == NEATM_STATUS_OK; m++) {
+        for (int r = 0; r < spec->runs && status == NEATM_STATUS_OK; r++) {
             if (!in_scope(spec, opt, m, r))
                 continue;
             run_record rec;
-            char err[800];
             if (opt->resume &&
-                finished_run(spec, fingerprint, opt->out_dir, m, r, &rec, err, sizeof err) == 1) {
+                finished_run(spec, fingerprint, opt->out_dir, m, r, &rec, NULL) == 1) {
                 /* A kill between run.txt and the checkpoint's removal leaves both. */
                 char *dir = run_dir(opt->out_dir, spec, m, r);
                 char *checkpoint = neatm_path_join(dir, "checkpoint");
@@ -985,11 +984,11 @@ static int run_jobs(const neatm_spec *spec, const neatm_run_options *opt, uint64
                 continue;
             }
             if (opt->stop && *opt->stop) {
-                status = NEATM_RUN_INTERRUPTED;
+                status = NEATM_STATUS_INTERRUPTED;
                 break;
             }
             status = run_one(spec, opt, m, r, done, t_start, fingerprint, &rec);
-            if (status == NEATM_RUN_OK)
+            if (status == NEATM_STATUS_OK)
                 done++;
         }
     }
@@ -999,8 +998,6 @@ static int run_jobs(const neatm_spec *spec, const neatm_run_options *opt, uint64
 int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
 {
     int threads = neatm_spec_threads(spec);
-    if (opt->message && opt->message_size)
-        opt->message[0] = '\0';
     uint64_t fingerprint = neatm_spec_fingerprint(spec);
     if (opt->mirror) /* the same runs as the writer (which checks the folder), nothing written */
         return run_jobs(spec, opt, fingerprint);
@@ -1008,25 +1005,28 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
         return write_failed(opt, opt->out_dir);
     results_lock lock;
     int status = lock_results(opt, &lock);
-    if (status == NEATM_RUN_OK && !opt->resume)
+    if (status == NEATM_STATUS_OK && !opt->resume)
         status = claim_results_folder(opt);
-    if (status == NEATM_RUN_OK && opt->resume)
+    if (status == NEATM_STATUS_OK && opt->resume)
         status = check_resumable(spec, opt);
-    if (status == NEATM_RUN_OK && opt->resume)
+    if (status == NEATM_STATUS_OK && opt->resume)
         status = check_run_folders(spec, opt, fingerprint);
     char *resolved = neatm_path_join(opt->out_dir, "spec.resolved.yaml");
-    if (status == NEATM_RUN_OK && write_resolved_spec(resolved, spec, threads))
+    if (status == NEATM_STATUS_OK && write_resolved_spec(resolved, spec, threads))
         status = write_failed(opt, resolved);
     free(resolved);
-    if (status == NEATM_RUN_OK)
+    if (status == NEATM_STATUS_OK)
         status = run_jobs(spec, opt, fingerprint);
     /* An --only run leaves summary.json to `neatm summarize`: parallel jobs never race on it. */
-    if ((status == NEATM_RUN_OK || status == NEATM_RUN_INTERRUPTED) && !opt->only_method) {
+    if ((status == NEATM_STATUS_OK || status == NEATM_STATUS_INTERRUPTED) && !opt->only_method) {
         char *summary = neatm_path_join(opt->out_dir, "summary.json");
         if (neatm_experiment_summarize(spec, opt->out_dir, threads, NULL))
             status = write_failed(opt, summary);
         free(summary);
     }
     unlock_results(&lock);
+    if (status == NEATM_STATUS_INTERRUPTED)
+        neatm_status_set(opt->status, status, "interrupted: the finished runs and the "
+                         "checkpoints are written; --resume goes on");
     return status;
 }

@@ -35,8 +35,7 @@ typedef struct claim {
     int force, status;
     int found;             /* result files seen */
     char first[512];       /* the first of them, for the message */
-    char *message;
-    size_t message_size;
+    neatm_status *why;
 } claim;
 
 /* Found (and with force, removed) a result file. */
@@ -44,11 +43,10 @@ static void result_file(claim *c, const char *path)
 {
     if (!c->found++)
         snprintf(c->first, sizeof c->first, "%s", path);
-    if (c->force && remove(path) != 0 && errno != ENOENT && c->status == NEATM_RUN_OK) {
-        if (c->message)
-            snprintf(c->message, c->message_size, "cannot remove %s (for --force): %s", path,
-                     strerror(errno));
-        c->status = NEATM_RUN_IO_ERROR;
+    if (c->force && remove(path) != 0 && errno != ENOENT && c->status == NEATM_STATUS_OK) {
+        c->status = NEATM_STATUS_IO;
+        neatm_status_set(c->why, c->status, "cannot remove %s (for --force): %s", path,
+                         strerror(errno));
     }
 }
 
@@ -104,25 +102,24 @@ static void claim_method_folders(claim *c, const char *out_dir)
     closedir(d);
 }
 
-int run_folder_claim(const char *out_dir, const char *only_run_dir, int force, char *message,
-                     size_t message_size)
+int run_folder_claim(const char *out_dir, const char *only_run_dir, int force,
+                     neatm_status *status)
 {
     claim c;
     memset(&c, 0, sizeof c);
     c.force = force;
-    c.status = NEATM_RUN_OK;
-    c.message = message;
-    c.message_size = message_size;
+    c.status = NEATM_STATUS_OK;
+    c.why = status;
     if (only_run_dir) {
         claim_files(&c, only_run_dir, run_files); /* its lock is this run's */
     } else {
         claim_files(&c, out_dir, folder_files);
         claim_method_folders(&c, out_dir);
     }
-    if (c.found && !force && message)
-        snprintf(message, message_size, "%s already holds results (%s%s): --resume goes on "
-                 "from them, --force deletes them and starts over, or use another --out",
-                 only_run_dir ? only_run_dir : out_dir, c.first,
-                 c.found > 1 ? " and more" : "");
-    return c.found && !force ? NEATM_RUN_BAD_INPUT : c.status;
+    if (c.found && !force)
+        neatm_error(status, "%s already holds results (%s%s): --resume goes on "
+                    "from them, --force deletes them and starts over, or use another --out",
+                    only_run_dir ? only_run_dir : out_dir, c.first,
+                    c.found > 1 ? " and more" : "");
+    return c.found && !force ? NEATM_STATUS_INVALID : c.status;
 }

@@ -3,15 +3,15 @@
 #ifndef NEATM_RUN_FOLDER_H
 #define NEATM_RUN_FOLDER_H
 
-#include <stddef.h>
+#include "neatm/status.h"
 
 /* Before a run that does not resume writes anything into out_dir (locked by then): if the
- * results it would write over are there, refuse (NEATM_RUN_BAD_INPUT, why in message), or
- * with force remove them (NEATM_RUN_IO_ERROR if one cannot be). The results are those of the
+ * results it would write over are there, refuse (NEATM_STATUS_INVALID, why in status), or
+ * with force remove them (NEATM_STATUS_IO if one cannot be). The results are those of the
  * whole folder (summary.json, every DIR/METHOD/run-NN, also of runs beyond the spec's count),
  * or with only_run_dir (an --only run, sharing the folder with the others) that run folder's
  * alone. Files that are not neatm's are left where they are. */
-int run_folder_claim(const char *out_dir, const char *only_run_dir, int force, char *message,
-                     size_t message_size);
+int run_folder_claim(const char *out_dir, const char *only_run_dir, int force,
+                     neatm_status *status);
 
 #endif

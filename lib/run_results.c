@@ -227,11 +227,11 @@ int write_run_record(const char *path, run_record *r, const char *method)
 }
 
 int read_run_record(const char *path, run_record *r, char *method, size_t method_size,
-                    char *err, size_t err_size)
+                    neatm_status *status)
 {
     size_t len;
     char *body = neatm_read_checksummed(path, RUN_MAGIC, "run record", MAX_RUN_FILE_BYTES, &len,
-                                        err, err_size);
+                                        status);
     if (!body)
         return -1;
     char name[64] = "", champion[24] = "";
@@ -265,8 +265,8 @@ int read_run_record(const char *path, run_record *r, char *method, size_t method
     int champion_ok = !strcmp(champion, "none") || (strlen(champion) == 16 && !*hex_end);
     free(body);
     if (ok != 16 || end < 0 || !champion_ok) {
-        snprintf(err, err_size, "%s: not a complete neatm run record (field %d)", path,
-                 ok < 16 ? ok + 1 : 16);
+        neatm_error(status, "not a complete neatm run record (field %d)", ok < 16 ? ok + 1 : 16);
+        neatm_status_in_file(status, path);
         return -1;
     }
     r->seed = seed;
@@ -280,40 +280,35 @@ int read_run_record(const char *path, run_record *r, char *method, size_t method
 
 /* leaf in dir must exist (or not, if !expected) with this checksum. */
 static int verify_file(const char *dir, const char *leaf, int expected, uint64_t checksum,
-                       char *err, size_t err_size)
+                       neatm_status *status)
 {
-    char *path = neatm_path_join(dir, leaf), reason[256];
+    char *path = neatm_path_join(dir, leaf);
     size_t len;
-    char *data = expected ? neatm_read_regular(path, MAX_RUN_FILE_BYTES, &len, reason,
-                                               sizeof reason)
-                          : NULL;
+    char *data = expected ? neatm_read_regular(path, MAX_RUN_FILE_BYTES, &len, status) : NULL;
     int rc = 0;
     if (expected && !data) {
-        snprintf(err, err_size, "%s: %s", path, reason);
         rc = -1;
     } else if (data && neatm_fnv1a(NEATM_FNV_OFFSET, data, len) != checksum) {
-        snprintf(err, err_size, "%s: corrupted (its checksum is not the one run.txt records)",
-                 path);
-        rc = -1;
+        rc = neatm_error(status, "corrupted (its checksum is not the one run.txt records)");
     }
+    if (rc)
+        neatm_status_in_file(status, path);
     free(data);
     free(path);
     return rc;
 }
 
-int verify_run_files(const char *dir, const run_record *rec, char *err, size_t err_size)
+int verify_run_files(const char *dir, const run_record *rec, neatm_status *status)
 {
-    if (verify_file(dir, "generations.csv", 1, rec->csv_checksum, err, err_size))
+    if (verify_file(dir, "generations.csv", 1, rec->csv_checksum, status))
         return -1;
-    return verify_file(dir, "champion.genome", rec->has_champion, rec->champion_checksum, err,
-                       err_size);
+    return verify_file(dir, "champion.genome", rec->has_champion, rec->champion_checksum, status);
 }
 
 int read_generation_ms(const char *path, double **ms)
 {
-    char err[256];
     *ms = NULL;
-    FILE *in = neatm_fopen_regular(path, err, sizeof err);
+    FILE *in = neatm_fopen_regular(path, NULL);
     if (!in)
         return -1;
     char line[4096];
@@ -428,12 +423,12 @@ static void write_genome_words(FILE *out, const neatm_genome *g)
 static void write_champion(FILE *out, const char *run_root, const neatm_spec *spec,
                            const run_record *r)
 {
-    char leaf[96], err[256];
+    char leaf[96];
     snprintf(leaf, sizeof leaf, "%s/run-%02d/champion.genome",
              neatm_method_name(spec->methods[r->method]), r->run);
     char *path = neatm_path_join(run_root, leaf);
     neatm_genome *team[NEATM_MAX_BODIES];
-    int n = neatm_team_load(path, team, NEATM_MAX_BODIES, err, sizeof err);
+    int n = neatm_team_load(path, team, NEATM_MAX_BODIES, NULL);
     free(path);
     if (n < 1)
         return;

@@ -113,22 +113,22 @@ int checkpoint_save(const char *path, const char *method, const run_columns *col
                     const run_state *st, const run_record *rec, long long evaluations,
                     const neatm_population *pop);
 /* Fills st (its rows, at most `capacity` of them), rec, evaluations and *pop. On failure
- * returns -1 with a reason (naming the problem) in err. */
+ * returns -1 with a reason (naming the problem) in status. */
 int checkpoint_load(const char *path, const neatm_neat_def *def, const run_columns *cols,
                     int capacity, run_state *st, run_record *rec, long long *evaluations,
-                    neatm_population **pop, char *err, size_t err_size);
+                    neatm_population **pop, neatm_status *status);
 
 /* DIR/METHOD/run-NN/run.txt: one run's record, so that a summary can be rebuilt from the run
  * folders alone (runs spread over machines with --only, or `neatm summarize`). It carries
  * the spec's fingerprint, the checksums of generations.csv and champion.genome, and its own. */
 /* Writes run.txt, stamping rec->commit with this build's commit (it finished the run). */
 int write_run_record(const char *path, run_record *rec, const char *method);
-/* Read and verify one (its checksum; not yet the files it names). On failure -1 with
- * "PATH: reason" in err. */
+/* Read and verify one (its checksum; not yet the files it names). On failure -1 with the
+ * reason in status, its file the path. */
 int read_run_record(const char *path, run_record *rec, char *method, size_t method_size,
-                    char *err, size_t err_size);
+                    neatm_status *status);
 /* The files of the run folder dir are those rec names: -1 with "PATH: reason" if not. */
-int verify_run_files(const char *dir, const run_record *rec, char *err, size_t err_size);
+int verify_run_files(const char *dir, const run_record *rec, neatm_status *status);
 /* The generation_seconds column of a generations.csv, in ms; returns the count or -1. */
 int read_generation_ms(const char *path, double **ms);
 

@@ -22,13 +22,13 @@ static int within(double x, const limit *l)
 }
 
 /* Writes the reason when there is room for one; always -1. */
-static int check_value(const char *name, double x, const limit *l, char *err, size_t err_size)
+static int check_value(const char *name, double x, const limit *l, neatm_status *status)
 {
     if (within(x, l))
         return 0;
     if (isinf(l->min) && isinf(l->max))
-        return neatm_error(err, err_size, "%s = %g is not a finite number", name, x);
-    return neatm_error(err, err_size, "%s = %g is out of range: must be in %s%g, %g%s", name, x,
+        return neatm_error(status, "%s = %g is not a finite number", name, x);
+    return neatm_error(status, "%s = %g is out of range: must be in %s%g, %g%s", name, x,
                   l->min_open ? "(" : "[", l->min, l->max, l->max_open ? ")" : "]");
 }
 
@@ -82,50 +82,48 @@ static const def_field def_fields[] = {
 
 #define N_DEF_FIELDS ((int)(sizeof def_fields / sizeof def_fields[0]))
 
-static int check_fields(const neatm_sim_def *def, char *err, size_t err_size)
+static int check_fields(const neatm_sim_def *def, neatm_status *status)
 {
     for (int i = 0; i < N_DEF_FIELDS; i++) {
         const def_field *f = &def_fields[i];
         const char *slot = (const char *)def + f->offset;
         double x = f->is_int ? *(const int *)slot : *(const double *)slot;
-        if (check_value(f->name, x, &f->bounds, err, err_size))
+        if (check_value(f->name, x, &f->bounds, status))
             return -1;
     }
     return 0;
 }
 
 static int check_zone_axis(const char *lo_name, double lo, const char *hi_name, double hi,
-                           const char *side_name, double side, char *err, size_t err_size)
+                           const char *side_name, double side, neatm_status *status)
 {
     if (0.0 <= lo && lo < hi && hi <= side)
         return 0;
-    return neatm_error(err, err_size,
+    return neatm_error(status,
                        "%s = %g, %s = %g: the zone must have 0 <= %s < %s <= %s (%g)",
                        lo_name, lo, hi_name, hi, lo_name, hi_name, side_name, side);
 }
 
 /* The rules between fields, once each field is within its limits. */
-static int check_layout(const neatm_sim_def *d, char *err, size_t err_size)
+static int check_layout(const neatm_sim_def *d, neatm_status *status)
 {
-    if (check_zone_axis("zone_x0", d->zone_x0, "zone_x1", d->zone_x1, "width", d->width, err,
-                        err_size) ||
-        check_zone_axis("zone_y0", d->zone_y0, "zone_y1", d->zone_y1, "height", d->height, err,
-                        err_size))
+    if (check_zone_axis("zone_x0", d->zone_x0, "zone_x1", d->zone_x1, "width", d->width, status) ||
+        check_zone_axis("zone_y0", d->zone_y0, "zone_y1", d->zone_y1, "height", d->height, status))
         return -1;
     /* Robots placed inside the zone must fit in it (docs/model.md 1.10). */
     if (d->robots_in_zone && d->robots > 0 &&
         (d->robot_diameter > d->zone_x1 - d->zone_x0 || d->robot_diameter > d->zone_y1 - d->zone_y0))
-        return neatm_error(err, err_size,
+        return neatm_error(status,
                            "robots_in_zone: the zone (%g x %g) is narrower than a robot "
                            "(robot_diameter = %g)",
                            d->zone_x1 - d->zone_x0, d->zone_y1 - d->zone_y0, d->robot_diameter);
     double shorter = d->width < d->height ? d->width : d->height;
     if (d->robot_diameter > shorter)
-        return neatm_error(err, err_size, "robot_diameter = %g does not fit the arena (%g x %g)",
+        return neatm_error(status, "robot_diameter = %g does not fit the arena (%g x %g)",
                       d->robot_diameter, d->width, d->height);
     for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
         if (d->block_size[t] > shorter)
-            return neatm_error(err, err_size,
+            return neatm_error(status,
                                "block_size[%d] = %g does not fit the arena (%g x %g)", t,
                                d->block_size[t], d->width, d->height);
     /* Grid cells are at least a robot across, and a cell index must fit 32 bits (the layout's
@@ -133,19 +131,19 @@ static int check_layout(const neatm_sim_def *d, char *err, size_t err_size)
     int wide = d->width >= d->height;
     double longer = wide ? d->width : d->height;
     if (longer > 1e6 * d->robot_diameter)
-        return neatm_error(err, err_size, "%s = %g spans more than 1e6 robot diameters "
+        return neatm_error(status, "%s = %g spans more than 1e6 robot diameters "
                                      "(robot_diameter = %g)",
                       wide ? "width" : "height", longer, d->robot_diameter);
     return 0;
 }
 
-int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size)
+int neatm_sim_def_check(const neatm_sim_def *def, neatm_status *status)
 {
     if (!def)
-        return neatm_error(err, err_size, "the sim def is NULL");
-    if (check_fields(def, err, err_size))
+        return neatm_error(status, "the sim def is NULL");
+    if (check_fields(def, status))
         return -1;
-    return check_layout(def, err, err_size);
+    return check_layout(def, status);
 }
 
 /* The limits sim.h documents, as the genome reader holds them (lib/genome.c): a front
@@ -153,7 +151,7 @@ int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size)
 static const limit bearing_limit = {SIM_LIMIT_BEARING};
 static const limit orientation_limit = {SIM_LIMIT_ORIENTATION};
 
-static int check_sensor(const neatm_sensor *s, int i, char *err, size_t err_size)
+static int check_sensor(const neatm_sensor *s, int i, neatm_status *status)
 {
     char name[64];
     int type = (int)s->type;
@@ -164,26 +162,26 @@ static int check_sensor(const neatm_sensor *s, int i, char *err, size_t err_size
             snprintf(known + n, sizeof known - n, "%s%d %s", t ? ", " : "", t,
                      neatm_sensor_types(t)->label);
         }
-        return neatm_error(err, err_size, "sensors[%d].type = %d is not a sensor type (%s)", i,
+        return neatm_error(status, "sensors[%d].type = %d is not a sensor type (%s)", i,
                            type, known);
     }
     snprintf(name, sizeof name, "sensors[%d].bearing", i);
-    if (check_value(name, s->bearing, &bearing_limit, err, err_size))
+    if (check_value(name, s->bearing, &bearing_limit, status))
         return -1;
     snprintf(name, sizeof name, "sensors[%d].orientation", i);
-    return check_value(name, s->orientation, &orientation_limit, err, err_size);
+    return check_value(name, s->orientation, &orientation_limit, status);
 }
 
-int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size)
+int neatm_morphology_check(const neatm_morphology *m, neatm_status *status)
 {
     if (!m)
-        return neatm_error(err, err_size, "the morphology is NULL");
+        return neatm_error(status, "the morphology is NULL");
     const limit count = {0, NEATM_MAX_SENSORS, 0, 0};
-    if (check_value("n_sensors", m->n_sensors, &count, err, err_size))
+    if (check_value("n_sensors", m->n_sensors, &count, status))
         return -1;
     int used[NEATM_MAX_SENSOR_TYPES] = {0};
     for (int s = 0; s < m->n_sensors; s++) {
-        if (check_sensor(&m->sensors[s], s, err, err_size))
+        if (check_sensor(&m->sensors[s], s, status))
             return -1;
         used[m->sensors[s].type] = 1;
     }
@@ -195,21 +193,20 @@ int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size
         if (!used[t])
             continue;
         snprintf(name, sizeof name, "fov[%d]", t);
-        if (check_value(name, m->fov[t], &fov_limit, err, err_size))
+        if (check_value(name, m->fov[t], &fov_limit, status))
             return -1;
         snprintf(name, sizeof name, "range[%d]", t);
-        if (check_value(name, m->range[t], &range_limit, err, err_size))
+        if (check_value(name, m->range[t], &range_limit, status))
             return -1;
     }
     return 0;
 }
 
-int sim_check_defs(const neatm_sim_def *def, const neatm_morphology *m, char *err,
-                   size_t err_size)
+int sim_check_defs(const neatm_sim_def *def, const neatm_morphology *m, neatm_status *status)
 {
-    if (neatm_sim_def_check(def, err, err_size))
+    if (neatm_sim_def_check(def, status))
         return -1;
-    return neatm_morphology_check(m, err, err_size);
+    return neatm_morphology_check(m, status);
 }
 
 int sim_pose_ok(double x, double y, double heading)

@@ -37,8 +37,7 @@
 #define SIM_LIMIT_ORIENTATION -M_PI / 2 - 1e-9, M_PI / 2 + 1e-9, 0, 0
 
 /* Both neatm_sim_def_check and neatm_morphology_check: 0, or -1 with the first reason. */
-int sim_check_defs(const neatm_sim_def *def, const neatm_morphology *m, char *err,
-                   size_t err_size);
+int sim_check_defs(const neatm_sim_def *def, const neatm_morphology *m, neatm_status *status);
 /* May a robot be placed at this pose, a block of this type at (x, y)? */
 int sim_pose_ok(double x, double y, double heading);
 int sim_block_ok(int type, double x, double y);

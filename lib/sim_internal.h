@@ -218,7 +218,7 @@ void sim_near(neatm_world *w, double x, double y, double radius, int *n_robots, 
 neatm_world *sim_world_alloc(const neatm_sim_def *def, const neatm_morphology *bodies,
                              int n_bodies);
 int sim_check_team(const neatm_sim_def *def, const neatm_morphology *bodies, int n_bodies,
-                   char *err, size_t err_size);
+                   neatm_status *status);
 /* sim_motion.c: the step's robots, sensing and moving as def.sensing says (docs/model.md
  * 2.1); and the sweeps the blocks' moves share. */
 void sim_robots_sequential(neatm_world *w, neatm_controller_fn controller, void *ctx);

@@ -223,9 +223,9 @@ static void spatial_order(neatm_world *w)
 }
 
 neatm_world *neatm_world_create_team(const neatm_sim_def *def, const neatm_morphology *bodies,
-                                     int n_bodies, uint64_t seed, char *err, size_t err_size)
+                                     int n_bodies, uint64_t seed, neatm_status *status)
 {
-    if (sim_check_team(def, bodies, n_bodies, err, err_size))
+    if (sim_check_team(def, bodies, n_bodies, status))
         return NULL;
     enum { ATTEMPTS = 100000 };
     neatm_world *w = sim_world_alloc(def, bodies, n_bodies);
@@ -241,7 +241,7 @@ neatm_world *neatm_world_create_team(const neatm_sim_def *def, const neatm_morph
                     placed = neatm_world_add_block(w, t, x, y);
             }
             if (placed < 0) {
-                neatm_error(err, err_size, "cannot place block %d of type %d: the arena is full",
+                neatm_error(status, "cannot place block %d of type %d: the arena is full",
                             k + 1, t);
                 neatm_world_destroy(w);
                 return NULL;
@@ -263,7 +263,7 @@ neatm_world *neatm_world_create_team(const neatm_sim_def *def, const neatm_morph
                 placed = neatm_world_add_robot(w, x, y, heading);
         }
         if (placed < 0) {
-            neatm_error(err, err_size, "cannot place robot %d: no free room %s the zone", i + 1,
+            neatm_error(status, "cannot place robot %d: no free room %s the zone", i + 1,
                         def->robots_in_zone ? "inside" : "outside");
             neatm_world_destroy(w);
             return NULL;
@@ -275,7 +275,7 @@ neatm_world *neatm_world_create_team(const neatm_sim_def *def, const neatm_morph
 }
 
 neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
-                                uint64_t seed, char *err, size_t err_size)
+                                uint64_t seed, neatm_status *status)
 {
-    return neatm_world_create_team(def, m, 1, seed, err, err_size);
+    return neatm_world_create_team(def, m, 1, seed, status);
 }

@@ -129,15 +129,15 @@ neatm_world *sim_world_alloc(const neatm_sim_def *def, const neatm_morphology *b
 
 /* Checks the def and every body; 0, or -1 with the first reason. */
 int sim_check_team(const neatm_sim_def *def, const neatm_morphology *bodies, int n_bodies,
-                      char *err, size_t err_size)
+                      neatm_status *status)
 {
     if (n_bodies < 1 || n_bodies > NEATM_MAX_BODIES)
-        return neatm_error(err, err_size, "a team needs 1 to %d bodies (got %d)",
+        return neatm_error(status, "a team needs 1 to %d bodies (got %d)",
                            NEATM_MAX_BODIES, n_bodies);
     if (!bodies) /* the def's own problems first, then "the morphology is NULL" */
-        return sim_check_defs(def, NULL, err, err_size);
+        return sim_check_defs(def, NULL, status);
     for (int k = 0; k < n_bodies; k++)
-        if (sim_check_defs(def, &bodies[k], err, err_size))
+        if (sim_check_defs(def, &bodies[k], status))
             return -1;
     return 0;
 }
@@ -145,7 +145,7 @@ int sim_check_team(const neatm_sim_def *def, const neatm_morphology *bodies, int
 neatm_world *neatm_world_create_empty_team(const neatm_sim_def *def,
                                            const neatm_morphology *bodies, int n_bodies)
 {
-    if (sim_check_team(def, bodies, n_bodies, NULL, 0))
+    if (sim_check_team(def, bodies, n_bodies, NULL))
         return NULL;
     return sim_world_alloc(def, bodies, n_bodies);
 }

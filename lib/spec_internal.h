@@ -7,10 +7,10 @@
 #include <stddef.h>
 
 /* A whole string as a number: decimal, `pi`, `40deg`, with + - * / and parentheses.
- * Returns 0 on success, else -1 with a reason in err. */
-int spec_parse_number(const char *text, double *out, char *err, size_t err_size);
+ * Returns 0 on success, else -1 with a reason in status. */
+int spec_parse_number(const char *text, double *out, neatm_status *status);
 /* `gaussian(m, s)`, `cauchy(x0, g)`, `uniform(a, b)`. */
-int spec_parse_dist(const char *text, neatm_dist *out, char *err, size_t err_size);
+int spec_parse_dist(const char *text, neatm_dist *out, neatm_status *status);
 /* Shortest "%.Ng" that reads back as the same double. */
 void spec_format_double(double v, char *buf, size_t size);
 void spec_format_dist(const neatm_dist *d, char *buf, size_t size);

@@ -416,11 +416,14 @@ static void report_at_include(loader *ld, const char *from_file, int from_line, 
                               const char *path, const char *msg, const char *written)
 {
     ld->include_failed = 1;
+    int before = ld->diag->count;
     if (from_file)
         diag_add(ld->diag, from_file, from_line, from_col, "cannot include '%s': %s", written,
                  msg);
     else
         diag_add(ld->diag, path, 1, 1, "cannot open spec: %s", msg);
+    if (ld->diag->count > before) /* kept, not only counted: a file that cannot be read */
+        ld->diag->records[before].code = NEATM_STATUS_IO;
 }
 
 /* written: the path as the include line spells it, for messages. */

@@ -487,14 +487,15 @@ static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *s
 {
     char *slot = key_slot(key, spec);
     const char *s = v->items[0];
-    char err[256], shown[SPEC_EXCERPT_SIZE];
+    neatm_status err;
+    char shown[SPEC_EXCERPT_SIZE];
     spec_excerpt(s, shown);
     double x;
     switch ((int)key->type) {
     case SPEC_INT:
-        if (spec_parse_number(s, &x, err, sizeof err)) {
+        if (spec_parse_number(s, &x, &err)) {
             diag_add(diag, v->file, v->line, v->col, "%s expects an integer, got '%s' (%s)",
-                     key->path, shown, err);
+                     key->path, shown, err.message);
             return;
         }
         if (x != floor(x)) {
@@ -518,9 +519,9 @@ static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *s
         return;
     }
     case SPEC_DOUBLE:
-        if (spec_parse_number(s, &x, err, sizeof err)) {
+        if (spec_parse_number(s, &x, &err)) {
             diag_add(diag, v->file, v->line, v->col, "%s expects a number, got '%s' (%s)",
-                     key->path, shown, err);
+                     key->path, shown, err.message);
             return;
         }
         if (check_range(key, v, x, diag) == 0)
@@ -544,8 +545,9 @@ static void apply_scalar(const spec_key *key, const spec_value *v, neatm_spec *s
         return;
     }
     case SPEC_DIST:
-        if (spec_parse_dist(s, (neatm_dist *)slot, err, sizeof err))
-            diag_add(diag, v->file, v->line, v->col, "%s: %s, got '%s'", key->path, err, shown);
+        if (spec_parse_dist(s, (neatm_dist *)slot, &err))
+            diag_add(diag, v->file, v->line, v->col, "%s: %s, got '%s'", key->path, err.message,
+                     shown);
         return;
     case SPEC_TASK:
         /* Its parameters start at their defaults: the loader applies the task first. */

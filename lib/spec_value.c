@@ -15,8 +15,7 @@
 
 typedef struct parser {
     const char *p;
-    char *err;
-    size_t err_size;
+    neatm_status *status;
     int failed;
     int depth;                   /* signs and parentheses open around the current factor */
 } parser;
@@ -30,7 +29,7 @@ static void skip_space(parser *ps)
 static double fail(parser *ps, const char *msg)
 {
     if (!ps->failed)
-        snprintf(ps->err, ps->err_size, "%s", msg);
+        neatm_error(ps->status, "%s", msg);
     ps->failed = 1;
     return 0.0;
 }
@@ -125,9 +124,9 @@ static double parse_sum(parser *ps)
     return v;
 }
 
-int spec_parse_number(const char *text, double *out, char *err, size_t err_size)
+int spec_parse_number(const char *text, double *out, neatm_status *status)
 {
-    parser ps = {text, err, err_size, 0, 0};
+    parser ps = {text, status, 0, 0};
     double v = parse_sum(&ps);
     skip_space(&ps);
     if (!ps.failed && *ps.p != '\0')
@@ -149,14 +148,14 @@ static const struct {
     {"uniform", NEATM_DIST_UNIFORM},
 };
 
-int spec_parse_dist(const char *text, neatm_dist *out, char *err, size_t err_size)
+int spec_parse_dist(const char *text, neatm_dist *out, neatm_status *status)
 {
     const char *open = strchr(text, '(');
     size_t len = strlen(text);
     while (len && isspace((unsigned char)text[len - 1]))
         len--;
     if (!open || len == 0 || text[len - 1] != ')') {
-        snprintf(err, err_size, "expected a distribution: gaussian(mean, sigma), "
+        neatm_error(status, "expected a distribution: gaussian(mean, sigma), "
                                 "cauchy(x0, gamma) or uniform(a, b)");
         return -1;
     }
@@ -168,8 +167,8 @@ int spec_parse_dist(const char *text, neatm_dist *out, char *err, size_t err_siz
         if (strlen(dist_names[i].name) == name_len && !strncmp(text, dist_names[i].name, name_len))
             kind = (int)dist_names[i].kind;
     if (kind < 0) {
-        snprintf(err, err_size, "unknown distribution '%.*s' (gaussian, cauchy or uniform)",
-                 (int)name_len, text);
+        neatm_error(status, "unknown distribution '%.*s' (gaussian, cauchy or uniform)",
+                    (int)name_len, text);
         return -1;
     }
     /* The two arguments: split at the comma outside any parentheses. */
@@ -182,14 +181,14 @@ int spec_parse_dist(const char *text, neatm_dist *out, char *err, size_t err_siz
             depth--;
         else if (*c == ',' && depth == 0) {
             if (comma) {
-                snprintf(err, err_size, "a distribution takes exactly two arguments");
+                neatm_error(status, "a distribution takes exactly two arguments");
                 return -1;
             }
             comma = c;
         }
     }
     if (!comma) {
-        snprintf(err, err_size, "a distribution takes exactly two arguments");
+        neatm_error(status, "a distribution takes exactly two arguments");
         return -1;
     }
     char *first = neatm_xmalloc((size_t)(comma - args) + 1);
@@ -199,17 +198,15 @@ int spec_parse_dist(const char *text, neatm_dist *out, char *err, size_t err_siz
     memcpy(second, comma + 1, (size_t)(args_end - comma - 1));
     second[args_end - comma - 1] = '\0';
     double a, b;
-    char sub[160];
     int rc = 0;
-    if (spec_parse_number(first, &a, sub, sizeof sub) ||
-        spec_parse_number(second, &b, sub, sizeof sub)) {
-        snprintf(err, err_size, "bad distribution argument: %s", sub);
+    if (spec_parse_number(first, &a, status) || spec_parse_number(second, &b, status)) {
+        neatm_status_prefix(status, "bad distribution argument: ");
         rc = -1;
     } else if (kind != NEATM_DIST_UNIFORM && b <= 0.0) {
-        snprintf(err, err_size, "the second argument (the spread) must be positive");
+        neatm_error(status, "the second argument (the spread) must be positive");
         rc = -1;
     } else if (kind == NEATM_DIST_UNIFORM && a > b) {
-        snprintf(err, err_size, "uniform(a, b) needs a <= b");
+        neatm_error(status, "uniform(a, b) needs a <= b");
         rc = -1;
     } else {
         *out = neatm_dist_make((neatm_dist_kind)kind, a, b);
@@ -299,23 +296,20 @@ void diag_add(neatm_diag *diag, const char *file, int line, int col, const char 
         diag->omitted++; /* counted, not kept: a million bad keys cost no million messages */
         return;
     }
-    char msg[1024];
+    diag->records = neatm_xrealloc(diag->records,
+                                   (size_t)(diag->count + 1) * sizeof *diag->records);
+    neatm_status *s = &diag->records[diag->count++];
     va_list ap;
-    int n = snprintf(msg, sizeof msg, "%s:%d:%d: ", file, line, col);
     va_start(ap, fmt);
-    if (n >= 0 && (size_t)n < sizeof msg)
-        vsnprintf(msg + n, sizeof msg - (size_t)n, fmt, ap);
+    neatm_status_vset(s, NEATM_STATUS_INVALID, fmt, ap);
     va_end(ap);
-    diag->messages = neatm_xrealloc(diag->messages, (size_t)(diag->count + 1) * sizeof(char *));
-    diag->messages[diag->count++] = neatm_xstrdup(msg);
+    neatm_status_locate(s, file, line, col);
 }
 
 void neatm_diag_free(neatm_diag *diag)
 {
-    for (int i = 0; i < diag->count; i++)
-        free(diag->messages[i]);
-    free(diag->messages);
-    diag->messages = NULL;
+    free(diag->records);
+    diag->records = NULL;
     diag->count = 0;
     diag->omitted = 0;
 }
@@ -323,7 +317,7 @@ void neatm_diag_free(neatm_diag *diag)
 void neatm_diag_print(const neatm_diag *diag, FILE *out)
 {
     for (int i = 0; i < diag->count; i++)
-        neatm_fprintf(out, "%s\n", diag->messages[i]);
+        neatm_status_print(&diag->records[i], out);
     if (diag->omitted)
         neatm_fprintf(out, "... and %d more error%s (only the first %d are listed)\n",
                       diag->omitted,

@@ -126,8 +126,7 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
          * drives one recurrent network through several lifetimes. */
         neatm_network_reset(nets[k]);
     }
-    char err[200];
-    neatm_world *w = neatm_world_create_team(sim, bodies, n_roles, seeds.layout, err, sizeof err);
+    neatm_world *w = neatm_world_create_team(sim, bodies, n_roles, seeds.layout, NULL);
     if (!w)
         return f;
     neatm_world_seed_order(w, seeds.order);
@@ -465,8 +464,9 @@ static void gathering_check(const void *params_, neatm_spec_problem_fn problem, 
     if (n->fov_min > n->fov_max || n->range_min > n->range_max)
         report(problem, ctx, limit_keys, "neatm FOV and range limits: min must not exceed max");
     /* The rules between sim fields (each key alone is in range by now). */
-    char reason[256];
-    if (neatm_sim_def_check(&p->sim, reason, sizeof reason)) {
+    neatm_status why;
+    if (neatm_sim_def_check(&p->sim, &why)) {
+        const char *reason = why.message;
         /* Point at the arena's keys when the reason is about the zone or the arena. */
         int arena = !strncmp(reason, "zone_", 5) || !strncmp(reason, "width", 5) ||
                     !strncmp(reason, "height", 6);
@@ -611,11 +611,11 @@ static void gathering_summary(const void *params_, const neatm_spec *spec, FILE 
 
 static double gathering_replay(const void *params_, const neatm_spec *spec,
                                const neatm_genome *g, uint64_t run_seed, int generation,
-                               FILE *out, char *err, size_t err_size)
+                               FILE *out, neatm_status *status)
 {
     (void)params_;
     neatm_replay_result r;
-    if (neatm_replay_check(spec, g, err, err_size) ||
+    if (neatm_replay_check(spec, g, status) ||
         neatm_replay(spec, g, run_seed, generation, &r, NULL))
         return -1.0;
     neatm_fprintf(out,
@@ -626,11 +626,11 @@ static double gathering_replay(const void *params_, const neatm_spec *spec,
 
 static double gathering_replay_team(const void *params_, const neatm_spec *spec,
                                     const neatm_genome *const *team, int n_roles,
-                                    uint64_t run_seed, int generation, FILE *out, char *err,
-                                    size_t err_size)
+                                    uint64_t run_seed, int generation, FILE *out,
+                                    neatm_status *status)
 {
     neatm_replay_result r;
-    if (neatm_replay_team(spec, team, n_roles, run_seed, generation, &r, NULL, err, err_size))
+    if (neatm_replay_team(spec, team, n_roles, run_seed, generation, &r, NULL, status))
         return -1.0;
     (void)params_;
     neatm_fprintf(out,

@@ -56,8 +56,7 @@ static int write_lifetime(FILE *out, const neatm_sim_def *d, const neatm_morphol
                           int n_bodies, neatm_controller_fn controller, void *team,
                           gathering_seeds seeds, int frames, int first)
 {
-    char err[200];
-    neatm_world *w = neatm_world_create_team(d, bodies, n_bodies, seeds.layout, err, sizeof err);
+    neatm_world *w = neatm_world_create_team(d, bodies, n_bodies, seeds.layout, NULL);
     if (!w)
         return -1;
     neatm_world_seed_order(w, seeds.order);
@@ -403,12 +402,11 @@ static void write_sensors(FILE *out, const neatm_morphology *body)
 static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, int n,
                        uint64_t run_seed, int generation, const char *source, FILE *out)
 {
-    char err[200];
     if (!neatm_gathering_of(spec) || n < 1 || n > NEATM_MAX_BODIES)
         return -1;
     neatm_morphology bodies[NEATM_MAX_BODIES];
     for (int k = 0; k < n; k++) {
-        if (neatm_replay_check(spec, team[k], err, sizeof err))
+        if (neatm_replay_check(spec, team[k], NULL))
             return -1;
         bodies[k] = gathering_morphology(team[k]);
     }

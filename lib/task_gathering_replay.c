@@ -12,15 +12,14 @@ neatm_morphology neatm_genome_morphology(const neatm_genome *g)
     return gathering_morphology(g);
 }
 
-int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g, char *err,
-                       size_t err_size)
+int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g, neatm_status *status)
 {
     if (g->n_sensors == 0)
-        return neatm_error(err, err_size, "it has no body: not a gathering genome");
+        return neatm_error(status, "it has no body: not a gathering genome");
     int outputs = task_gathering()->n_outputs;
     if (spec && spec->neat.recurrent)
-        return neatm_genome_check_recurrent(g, 0, outputs, err, err_size);
-    return neatm_genome_check(g, 0, outputs, err, err_size);
+        return neatm_genome_check_recurrent(g, 0, outputs, status);
+    return neatm_genome_check(g, 0, outputs, status);
 }
 
 void gathering_replay_networks(const neatm_spec *spec, const neatm_genome *const *team, int n,
@@ -42,9 +41,8 @@ static void replay_title(char *out, size_t size, const char *source, int generat
 int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                  int generation, neatm_replay_result *out, FILE *svg)
 {
-    char err[200];
     memset(out, 0, sizeof *out);
-    if (!neatm_gathering_of(spec) || neatm_replay_check(spec, g, err, sizeof err))
+    if (!neatm_gathering_of(spec) || neatm_replay_check(spec, g, NULL))
         return -1;
     neatm_network *net;
     gathering_replay_networks(spec, &g, 1, &net);
@@ -80,20 +78,21 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
 
 int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, int n_roles,
                       uint64_t run_seed, int generation, neatm_replay_result *out, FILE *svg,
-                      char *err, size_t err_size)
+                      neatm_status *status)
 {
     memset(out, 0, sizeof *out);
     const neatm_gathering_params *params = neatm_gathering_of(spec);
     if (!params)
-        return neatm_error(err, err_size, "the spec's task is not gathering");
+        return neatm_error(status, "the spec's task is not gathering");
     if (n_roles != params->roles)
-        return neatm_error(err, err_size, "a team of %d genomes, but the spec's team.roles is %d",
+        return neatm_error(status, "a team of %d genomes, but the spec's team.roles is %d",
                            n_roles, params->roles);
     neatm_network *nets[NEATM_MAX_BODIES];
     for (int k = 0; k < n_roles; k++) {
-        char why[200];
-        if (neatm_replay_check(spec, team[k], why, sizeof why))
-            return neatm_error(err, err_size, "role %d: %s", k, why);
+        if (neatm_replay_check(spec, team[k], status)) {
+            neatm_status_prefix(status, "role %d: ", k);
+            return -1;
+        }
     }
     gathering_replay_networks(spec, team, n_roles, nets);
     double sum = 0.0, score = 0.0, raw = 0.0;
@@ -129,12 +128,11 @@ static int replay_picture(const neatm_spec *spec, const neatm_genome *const *tea
                           int as_team, uint64_t run_seed, int generation, const char *source,
                           FILE *out)
 {
-    char err[200];
     const neatm_gathering_params *params = neatm_gathering_of(spec);
     if (!params || !out || n < 1 || n > NEATM_MAX_BODIES || (as_team && n != params->roles))
         return -1;
     for (int k = 0; k < n; k++)
-        if (neatm_replay_check(spec, team[k], err, sizeof err))
+        if (neatm_replay_check(spec, team[k], NULL))
             return -1;
     neatm_network *nets[NEATM_MAX_BODIES];
     gathering_replay_networks(spec, team, n, nets);

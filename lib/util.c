@@ -251,16 +251,16 @@ void neatm_remove_dead_temporaries(const char *dir)
 }
 
 /* O_NONBLOCK: opening a FIFO must not wait for a writer; then only a regular file is kept. */
-static int open_regular(const char *path, char *err, size_t err_size)
+static int open_regular(const char *path, neatm_status *status)
 {
     int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
     if (fd < 0) {
-        snprintf(err, err_size, "cannot open: %s", strerror(errno));
+        neatm_status_set(status, NEATM_STATUS_IO, "cannot open: %s", strerror(errno));
         return -1;
     }
     struct stat st;
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-        snprintf(err, err_size, "not a regular file");
+        neatm_status_set(status, NEATM_STATUS_IO, "not a regular file");
         close(fd);
         errno = EINVAL;
         return -1;
@@ -271,23 +271,22 @@ static int open_regular(const char *path, char *err, size_t err_size)
     return fd;
 }
 
-FILE *neatm_fopen_regular(const char *path, char *err, size_t err_size)
+FILE *neatm_fopen_regular(const char *path, neatm_status *status)
 {
-    int fd = open_regular(path, err, err_size);
+    int fd = open_regular(path, status);
     if (fd < 0)
         return NULL;
     FILE *in = fdopen(fd, "r");
     if (!in) {
-        snprintf(err, err_size, "cannot open: %s", strerror(errno));
+        neatm_status_set(status, NEATM_STATUS_IO, "cannot open: %s", strerror(errno));
         close(fd);
     }
     return in;
 }
 
-char *neatm_read_regular(const char *path, size_t max_bytes, size_t *len, char *err,
-                         size_t err_size)
+char *neatm_read_regular(const char *path, size_t max_bytes, size_t *len, neatm_status *status)
 {
-    int fd = open_regular(path, err, err_size);
+    int fd = open_regular(path, status);
     if (fd < 0)
         return NULL;
     size_t cap = 4096, n = 0;
@@ -303,7 +302,7 @@ char *neatm_read_regular(const char *path, size_t max_bytes, size_t *len, char *
         if (got < 0 && errno == EINTR)
             continue;
         if (got < 0) {
-            snprintf(err, err_size, "cannot read: %s", strerror(errno));
+            neatm_status_set(status, NEATM_STATUS_IO, "cannot read: %s", strerror(errno));
             close(fd);
             free(data);
             return NULL;
@@ -314,7 +313,7 @@ char *neatm_read_regular(const char *path, size_t max_bytes, size_t *len, char *
     }
     close(fd);
     if (n > max_bytes) {
-        snprintf(err, err_size, "larger than %zu bytes", max_bytes);
+        neatm_error(status, "larger than %zu bytes", max_bytes);
         free(data);
         return NULL;
     }
@@ -337,22 +336,20 @@ int neatm_write_checksummed(const char *path, const char *body, size_t len)
 }
 
 char *neatm_read_checksummed(const char *path, const char *magic, const char *what,
-                             size_t max_bytes, size_t *body_len, char *err, size_t err_size)
+                             size_t max_bytes, size_t *body_len, neatm_status *status)
 {
-    char reason[256];
     size_t got;
-    char *data = neatm_read_regular(path, max_bytes, &got, reason, sizeof reason);
+    char *data = neatm_read_regular(path, max_bytes, &got, status);
     if (!data) {
-        snprintf(err, err_size, "%s: %s", path, reason);
+        neatm_status_in_file(status, path);
         return NULL;
     }
     size_t magic_len = strlen(magic);
     if (got == 0) {
-        snprintf(err, err_size, "%s: empty (not a neatm %s)", path, what);
+        neatm_error(status, "empty (not a neatm %s)", what);
     } else if (got <= magic_len || strncmp(data, magic, magic_len) != 0 ||
                data[magic_len] != '\n') {
-        snprintf(err, err_size, "%s: not a neatm %s of this version (expected '%s')", path, what,
-                 magic);
+        neatm_error(status, "not a neatm %s of this version (expected '%s')", what, magic);
     } else {
         /* The checksum is the last line; everything before it is what it covers. */
         char *line = got >= CHECKSUM_LINE_BYTES ? data + got - CHECKSUM_LINE_BYTES : NULL;
@@ -360,15 +357,16 @@ char *neatm_read_checksummed(const char *path, const char *magic, const char *wh
         char tail;
         if (!line || (line > data && line[-1] != '\n') ||
             sscanf(line, "checksum %16llx%c", &want, &tail) != 2 || tail != '\n') {
-            snprintf(err, err_size, "%s: truncated (no checksum at the end)", path);
+            neatm_error(status, "truncated (no checksum at the end)");
         } else if (neatm_fnv1a(NEATM_FNV_OFFSET, data, (size_t)(line - data)) != want) {
-            snprintf(err, err_size, "%s: corrupted (checksum mismatch)", path);
+            neatm_error(status, "corrupted (checksum mismatch)");
         } else {
             *body_len = (size_t)(line - data);
             *line = '\0';
             return data;
         }
     }
+    neatm_status_in_file(status, path);
     free(data);
     return NULL;
 }
@@ -480,17 +478,6 @@ uint64_t neatm_fnv1a(uint64_t h, const void *p, size_t n)
         h *= 0x100000001B3ull;
     }
     return h;
-}
-
-int neatm_error(char *err, size_t err_size, const char *fmt, ...)
-{
-    if (err && err_size) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err, err_size, fmt, ap);
-        va_end(ap);
-    }
-    return -1;
 }
 
 int neatm_fprintf(FILE *out, const char *fmt, ...)

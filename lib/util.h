@@ -2,6 +2,9 @@
 #ifndef NEATM_UTIL_H
 #define NEATM_UTIL_H
 
+#include "neatm/status.h"
+
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -36,20 +39,19 @@ int neatm_atomic_write(const char *path, const void *data, size_t len);
 void neatm_remove_dead_temporaries(const char *dir);
 
 /* Readers open regular files only: a FIFO or a device would block or never end. fopen with
- * the reason (without the path) in err on failure. */
-FILE *neatm_fopen_regular(const char *path, char *err, size_t err_size);
+ * the reason in status on failure (NEATM_STATUS_IO; no file: the caller names it). */
+FILE *neatm_fopen_regular(const char *path, neatm_status *status);
 /* The whole regular file, NUL-terminated, refused above max_bytes; NULL with the reason. */
-char *neatm_read_regular(const char *path, size_t max_bytes, size_t *len, char *err,
-                         size_t err_size);
+char *neatm_read_regular(const char *path, size_t max_bytes, size_t *len, neatm_status *status);
 
 /* Files that end in a line "checksum HEX", the FNV-1a of everything before it (checkpoints,
  * run records): body then that line, atomically. */
 int neatm_write_checksummed(const char *path, const char *body, size_t len);
 /* Read one back, checked: a regular file of at most max_bytes, its first line magic, its
- * checksum. Returns the body (NUL-terminated after body_len bytes) or NULL with "PATH: reason"
- * in err; `what` names the kind of file in messages. */
+ * checksum. Returns the body (NUL-terminated after body_len bytes) or NULL with the reason in
+ * status, its file the path; `what` names the kind of file in messages. */
 char *neatm_read_checksummed(const char *path, const char *magic, const char *what,
-                             size_t max_bytes, size_t *body_len, char *err, size_t err_size);
+                             size_t max_bytes, size_t *body_len, neatm_status *status);
 
 /* An advisory lock (flock) on the file at path, created if missing: shared or exclusive,
  * never waiting for it. An exclusive holder writes its pid and host into the file. Returns
@@ -71,9 +73,20 @@ int neatm_mkdirs(const char *path);
 #define NEATM_FNV_OFFSET 0xCBF29CE484222325ull
 uint64_t neatm_fnv1a(uint64_t h, const void *p, size_t n);
 
-/* printf into err (when err is not NULL and err_size not 0); returns -1, for
- * `return neatm_error(err, size, "...", ...);` in checks that explain a refusal. */
-int neatm_error(char *err, size_t err_size, const char *fmt, ...);
+/* neatm_status_set(status, NEATM_STATUS_INVALID, ...): returns -1, for
+ * `return neatm_error(status, "...", ...);` in checks that explain a refusal. */
+int neatm_error(neatm_status *status, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+int neatm_status_vset(neatm_status *status, int code, const char *fmt, va_list ap);
+/* Put the printf-formatted text before status's message, keeping its code and place: the
+ * caller's context ("genome 2 of the team: ") around a callee's refusal. */
+void neatm_status_prefix(neatm_status *status, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Put status's place into its message ("line 3: ..."), leaving no place: for a part read
+ * from inside a larger file, whose line numbers count from the part's start. */
+void neatm_status_fold_place(neatm_status *status);
+/* Say status is about the file at path, keeping the line and column it has. */
+void neatm_status_in_file(neatm_status *status, const char *path);
 
 /* Every formatted write of the library (genome files, SVG, JSON, spec text) goes through this
  * one vfprintf, to the stream its caller gave: the library writes nowhere else, and

@@ -151,3 +151,9 @@ char *text_of(const neatm_genome *g, int version)
     }
     return text;
 }
+
+const char *status_text(const neatm_status *status)
+{
+    static char text[NEATM_STATUS_FILE_SIZE + NEATM_STATUS_MESSAGE_SIZE + 32];
+    return neatm_status_format(status, text, sizeof text);
+}

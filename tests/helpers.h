@@ -31,5 +31,8 @@ char *text_of(const neatm_genome *g, int version);
 int same_genes(const neatm_genome *a, const neatm_genome *b);
 /* A genome: bias 0, inputs 1..n_in, outputs after; no connections. */
 neatm_genome *bare_genome(int n_in, int n_out);
+/* The status as neatm_status_format puts it ("FILE:LINE: message"), in a buffer of the
+ * helpers' own: valid until the next call. */
+const char *status_text(const neatm_status *status);
 
 #endif

@@ -4,7 +4,7 @@ if not check_dep.found()
 endif
 
 if check_dep.found()
-  unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment', 'sim', 'sim_api', 'morph', 'gathering', 'resume', 'motion', 'push', 'energy', 'team', 'foreign', 'eval_threads', 'pole', 'roles', 'original', 'export', 'kernels', 'neat_code', 'elites', 'body', 'light']
+  unit_tests = ['rng', 'genome', 'network', 'neat', 'spec', 'experiment', 'sim', 'sim_api', 'morph', 'gathering', 'resume', 'motion', 'push', 'energy', 'team', 'foreign', 'eval_threads', 'pole', 'roles', 'original', 'export', 'kernels', 'neat_code', 'elites', 'body', 'light', 'status']
   foreach name : unit_tests
     exe = executable('test_' + name, 'test_' + name + '.c', 'helpers.c',
       c_args : sim_args + ['-DSOURCE_ROOT="@0@"'.format(meson.project_source_root())],

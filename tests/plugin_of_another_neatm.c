@@ -19,7 +19,7 @@ static const neatm_task old_task = {
     .evaluate = evaluate_nothing,
 };
 
-NEATM_API int neatm_plugin_init(char *err, size_t err_size)
+NEATM_API int neatm_plugin_init(neatm_status *status)
 {
-    return neatm_task_register(&old_task, err, err_size);
+    return neatm_task_register(&old_task, status);
 }

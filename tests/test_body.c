@@ -24,10 +24,10 @@ static neatm_genome *two_sensor_genome(void)
     return g;
 }
 
-static neatm_genome *read_text_genome(const char *text, char *err, size_t err_size)
+static neatm_genome *read_text_genome(const char *text, neatm_status *status)
 {
     FILE *f = fmemopen((void *)text, strlen(text), "r");
-    neatm_genome *g = neatm_genome_read(f, err, err_size);
+    neatm_genome *g = neatm_genome_read(f, status);
     fclose(f);
     return g;
 }
@@ -62,7 +62,8 @@ END_TEST
 START_TEST(format_2_names_every_body_parameter_and_round_trips_exactly)
 {
     neatm_genome *g = two_sensor_genome();
-    char *text = text_of(g, 2), err[256];
+    char *text = text_of(g, 2);
+    neatm_status err = {0};
     ck_assert_ptr_nonnull(text);
     ck_assert_ptr_nonnull(strstr(text, "neatm-genome 2\n"));
     ck_assert_ptr_nonnull(strstr(text, "\nbody sensors=2 types=2\n"
@@ -75,15 +76,15 @@ START_TEST(format_2_names_every_body_parameter_and_round_trips_exactly)
                                        "sensor id=3 type=ultrasonic bearing=-0x1.921fb54442d18p+1 "
                                        "orientation=0x1.921fb54442d18p+0 node=3\n"
                                        "end\n"));
-    neatm_genome *back = read_text_genome(text, err, sizeof err);
-    ck_assert_msg(back != NULL, "%s", err);
+    neatm_genome *back = read_text_genome(text, &err);
+    ck_assert_msg(back != NULL, "%s", status_text(&err));
     assert_same_body(g, back);
     char *again = text_of(back, 2);
     ck_assert_str_eq(text, again);
     /* The same genome in format 1 reads back the same. */
     char *v1 = text_of(g, 1);
-    neatm_genome *back1 = read_text_genome(v1, err, sizeof err);
-    ck_assert_msg(back1 != NULL, "%s", err);
+    neatm_genome *back1 = read_text_genome(v1, &err);
+    ck_assert_msg(back1 != NULL, "%s", status_text(&err));
     assert_same_body(back, back1);
     free(v1);
     free(again);
@@ -97,10 +98,11 @@ END_TEST
 START_TEST(a_bodiless_genome_has_an_empty_body_in_format_2)
 {
     neatm_genome *g = bare_genome(2, 1);
-    char *text = text_of(g, 2), err[256];
+    char *text = text_of(g, 2);
+    neatm_status err = {0};
     ck_assert_ptr_nonnull(strstr(text, "\nbody sensors=0 types=0\nend\n"));
-    neatm_genome *back = read_text_genome(text, err, sizeof err);
-    ck_assert_msg(back != NULL, "%s", err);
+    neatm_genome *back = read_text_genome(text, &err);
+    ck_assert_msg(back != NULL, "%s", status_text(&err));
     ck_assert_int_eq(back->n_sensors, 0);
     free(text);
     neatm_genome_destroy(back);
@@ -126,12 +128,12 @@ static char *with_line(const char *from, const char *to)
 /* What reading that text says; it must fail. */
 static const char *refusal(const char *from, const char *to)
 {
-    static char err[300];
+    static neatm_status err;
     char *text = with_line(from, to);
-    neatm_genome *g = read_text_genome(text, err, sizeof err);
+    neatm_genome *g = read_text_genome(text, &err);
     ck_assert_msg(g == NULL, "read: %s", text);
     free(text);
-    return err;
+    return status_text(&err);
 }
 
 START_TEST(a_malformed_format_2_body_line_is_refused_naming_line_and_problem)
@@ -158,9 +160,10 @@ START_TEST(a_malformed_format_2_body_line_is_refused_naming_line_and_problem)
     neatm_genome *g = two_sensor_genome();
     char *text = text_of(g, 2);
     *(strstr(text, "\ntype name=ir") + 1) = '\0';
-    char err[300];
-    ck_assert_ptr_null(read_text_genome(text, err, sizeof err));
-    ck_assert_msg(strstr(err, "line 16: unexpected end of file") != NULL, "%s", err);
+    neatm_status err = {0};
+    ck_assert_ptr_null(read_text_genome(text, &err));
+    ck_assert_msg(strstr(status_text(&err), "line 16: unexpected end of file") != NULL, "%s",
+                  status_text(&err));
     free(text);
     neatm_genome_destroy(g);
 }
@@ -169,11 +172,12 @@ END_TEST
 START_TEST(an_earlier_champion_file_still_loads)
 {
     /* A NEAT-M champion of the energy study, written before format 2 (docs/results). */
-    char path[4096], err[300];
+    char path[4096];
+    neatm_status err = {0};
     snprintf(path, sizeof path, "%s/docs/results/energy/off/neatm/run-01/champion.genome",
              SOURCE_ROOT);
-    neatm_genome *g = neatm_genome_load(path, err, sizeof err);
-    ck_assert_msg(g != NULL, "%s", err);
+    neatm_genome *g = neatm_genome_load(path, &err);
+    ck_assert_msg(g != NULL, "%s", status_text(&err));
     ck_assert_int_gt(g->n_sensors, 0);
     /* Written again, it is the same bytes: format 1 for the paper's types. */
     char *text = text_of(g, 0), *file = read_text(path);

@@ -373,7 +373,7 @@ check "inspect refuses it too" exits_with 2 "$neatm" inspect "$tmp/more_inputs.g
 check "replay refuses a genome with more outputs than the two motors" exits_saying 2 \
     '3 outputs where the task has 2' "$neatm" replay "$tmp/more_outputs.genome" --spec "$tmp/tiny.spec"
 printf 'neatm-genome 1\nfitness 0x0p+0\n' >"$tmp/broken.genome"
-check "a truncated genome is refused with its line" exits_saying 2 'broken.genome: line 3' \
+check "a truncated genome is refused with its line" exits_saying 2 'broken.genome:3: ' \
     "$neatm" inspect "$tmp/broken.genome"
 
 # The same runs one by one with --only into another folder, then summarize: the same results.

@@ -276,10 +276,10 @@ START_TEST(a_checkpointed_population_keeps_its_kept_elites)
     char *text = population_text(pop);
     ck_assert_ptr_nonnull(strstr(text, "population 3\n"));
     FILE *in = fmemopen(text, strlen(text), "r");
-    char err[256] = "";
-    neatm_population *back = neatm_population_read(&def, in, err, sizeof err);
+    neatm_status err = {0};
+    neatm_population *back = neatm_population_read(&def, in, &err);
     fclose(in);
-    ck_assert_msg(back != NULL, "%s", err);
+    ck_assert_msg(back != NULL, "%s", status_text(&err));
     char *again = population_text(back);
     ck_assert_str_eq(again, text);
     for (int i = 0; i < 60; i++) {
@@ -299,9 +299,9 @@ START_TEST(a_checkpointed_population_keeps_its_kept_elites)
     ck_assert_ptr_nonnull(flag);
     flag[6] = '7';
     in = fmemopen(bad, strlen(bad), "r");
-    ck_assert_ptr_null(neatm_population_read(&def, in, err, sizeof err));
+    ck_assert_ptr_null(neatm_population_read(&def, in, &err));
     fclose(in);
-    ck_assert_ptr_nonnull(strstr(err, "kept"));
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "kept"));
     free(bad);
     free(after_a);
     free(after_b);
@@ -316,14 +316,14 @@ START_TEST(elite_share_out_of_range_is_refused)
 {
     neatm_neat_def def = share_def(1);
     def.elite_share = 1.5;
-    char err[256] = "";
-    ck_assert_int_ne(neatm_neat_def_check(&def, err, sizeof err), 0);
-    ck_assert_ptr_nonnull(strstr(err, "elite_share"));
+    neatm_status err = {0};
+    ck_assert_int_ne(neatm_neat_def_check(&def, &err), 0);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "elite_share"));
     def.elite_share = 1.0; /* every member kept: evolution would stop (the fault attack) */
-    ck_assert_int_ne(neatm_neat_def_check(&def, err, sizeof err), 0);
-    ck_assert_ptr_nonnull(strstr(err, "elite_share (1) must be below 1"));
+    ck_assert_int_ne(neatm_neat_def_check(&def, &err), 0);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "elite_share (1) must be below 1"));
     def.elite_share = 0.99;
-    ck_assert_int_eq(neatm_neat_def_check(&def, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_neat_def_check(&def, &err), 0);
 }
 END_TEST
 
@@ -487,10 +487,9 @@ START_TEST(a_run_with_kept_elites_resumes_bit_for_bit)
     memset(&opt, 0, sizeof opt);
     opt.out_dir = resumed_dir;
     opt.resume = 1;
-    char message[1024] = "";
-    opt.message = message;
-    opt.message_size = sizeof message;
-    ck_assert_msg(neatm_experiment_run(&spec, &opt) == 0, "%s", message);
+    neatm_status status = {0};
+    opt.status = &status;
+    ck_assert_msg(neatm_experiment_run(&spec, &opt) == 0, "%s", status.message);
     snprintf(path, sizeof path, "%s/neatm/run-00/generations.csv", resumed_dir);
     char *csv = read_text(path), *a = without_timing_columns(csv);
     char *resumed = drop_column(a, "evaluations");
@@ -515,7 +514,8 @@ START_TEST(kept_elites_need_a_homogeneous_team)
     ck_assert_int_ne(neatm_spec_load(SOURCE_ROOT "/specs/quick.spec", overrides, 2, &spec, &diag), 0);
     int found = 0;
     for (int k = 0; k < diag.count; k++)
-        found |= strstr(diag.messages[k], "neat.reevaluate_elites false needs a homogeneous") != NULL;
+        found |= strstr(status_text(&diag.records[k]),
+                        "neat.reevaluate_elites false needs a homogeneous") != NULL;
     ck_assert(found);
     neatm_diag_free(&diag);
     /* Each alone is fine. */

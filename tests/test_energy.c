@@ -152,19 +152,19 @@ END_TEST
 
 START_TEST(bad_energy_settings_are_refused)
 {
-    char err[256];
+    neatm_status err = {0};
     neatm_sim_def d = battery_def(-1, 0, 0, 0);
-    ck_assert_int_ne(neatm_sim_def_check(&d, err, sizeof err), 0);
-    ck_assert_ptr_nonnull(strstr(err, "energy_capacity"));
+    ck_assert_int_ne(neatm_sim_def_check(&d, &err), 0);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "energy_capacity"));
     d = battery_def(100, NAN, 0, 0);
-    ck_assert_int_ne(neatm_sim_def_check(&d, err, sizeof err), 0);
-    ck_assert_ptr_nonnull(strstr(err, "energy_per_sensor"));
+    ck_assert_int_ne(neatm_sim_def_check(&d, &err), 0);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "energy_per_sensor"));
     d = battery_def(100, 0, -0.5, 0);
-    ck_assert_int_ne(neatm_sim_def_check(&d, err, sizeof err), 0);
-    ck_assert_ptr_nonnull(strstr(err, "energy_per_range"));
+    ck_assert_int_ne(neatm_sim_def_check(&d, &err), 0);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "energy_per_range"));
     d = battery_def(100, 0, 0, 2e6);
-    ck_assert_int_ne(neatm_sim_def_check(&d, err, sizeof err), 0);
-    ck_assert_ptr_nonnull(strstr(err, "energy_per_fov"));
+    ck_assert_int_ne(neatm_sim_def_check(&d, &err), 0);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "energy_per_fov"));
     ck_assert(isnan(neatm_world_robot_energy(NULL, 0)));
     ck_assert(isnan(neatm_world_mean_energy(NULL)));
 }

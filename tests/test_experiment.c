@@ -79,7 +79,7 @@ static char *run_xor(int threads, const char *dir)
     memset(&opt, 0, sizeof opt);
     char *out = path_in(dir, threads == 1 ? "t1" : "t2");
     opt.out_dir = out;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     return out;
 }
 
@@ -132,7 +132,7 @@ START_TEST(summary_counts_evaluations_up_to_the_first_solution)
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     char *summary_path = path_in(dir, "summary.json");
     char *summary = read_text(summary_path);
     ck_assert_ptr_nonnull(strstr(summary, "\"solved_runs\": 3"));
@@ -198,14 +198,15 @@ START_TEST(a_run_reports_what_its_population_did)
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     char *summary_path = path_in(dir, "summary.json");
     char *summary = read_text(summary_path);
     replayed r = replay_xor_run(&spec, first_record_seed(summary));
     ck_assert_int_eq(r.solve_generation, -1);
-    char *genome_path = path_in(dir, "neat/run-00/champion.genome"), err[256];
-    neatm_genome *champion = neatm_genome_load(genome_path, err, sizeof err);
-    ck_assert_msg(champion != NULL, "%s", err);
+    char *genome_path = path_in(dir, "neat/run-00/champion.genome");
+    neatm_status err = {0};
+    neatm_genome *champion = neatm_genome_load(genome_path, &err);
+    ck_assert_msg(champion != NULL, "%s", status_text(&err));
     ck_assert_double_eq(champion->fitness, r.best);
     char *csv_path = path_in(dir, "neat/run-00/generations.csv");
     char *csv = read_text(csv_path);
@@ -271,7 +272,7 @@ START_TEST(a_run_records_each_generations_species)
     opt.out_dir = dir;
     opt.progress = keep_species;
     opt.progress_ctx = &seen;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     char *summary_path = path_in(dir, "summary.json");
     char *summary = read_text(summary_path);
     neatm_neat_def def = neatm_experiment_def(&spec, NEATM_METHOD_NEAT);
@@ -340,7 +341,7 @@ START_TEST(a_stop_request_keeps_only_finished_runs)
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
     opt.stop = &stop_now;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_INTERRUPTED);
     char *summary_path = path_in(dir, "summary.json");
     char *summary = read_text(summary_path);
     ck_assert_ptr_nonnull(summary);
@@ -376,7 +377,7 @@ START_TEST(a_stop_in_a_runs_last_generation_ends_the_experiment_after_that_run)
     opt.stop = &stop;
     opt.progress = stop_at_once;
     opt.progress_ctx = (void *)&stop;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_INTERRUPTED);
     char *finished = path_in(dir, "neat/run-00/run.txt"), *next = path_in(dir, "neat/run-01");
     ck_assert_msg(access(finished, F_OK) == 0, "the run in its last generation did not finish");
     ck_assert_msg(access(next, F_OK) != 0, "the next run started after the stop");
@@ -399,11 +400,11 @@ START_TEST(a_run_records_the_commit_that_finished_it)
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     char *record = path_in(dir, "neat/run-00/run.txt"), *summary = path_in(dir, "summary.json");
     size_t len;
     char *body = neatm_read_checksummed(record, "neatm-run 2", "run record", 1 << 20, &len,
-                                        NULL, 0);
+                                        NULL);
     ck_assert_ptr_nonnull(body);
     char *line = strstr(body, "\ncommit ");
     ck_assert_ptr_nonnull(line);
@@ -419,7 +420,7 @@ START_TEST(a_run_records_the_commit_that_finished_it)
     ck_assert_ptr_null(strstr(body, "commit"));
     ck_assert_int_eq(neatm_write_checksummed(record, body, strlen(body)), 0);
     opt.resume = 1;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     text = read_text(summary);
     ck_assert_ptr_nonnull(strstr(text, "\"runs\": 1"));
     ck_assert_ptr_null(strstr(strstr(text, "\"records\""), "\"commit\""));
@@ -455,10 +456,11 @@ static void intrude(void *ctx, const neatm_progress *p)
     opt.out_dir = in->dir;
     opt.only_method = in->only_method;
     opt.only_run = in->only_run;
-    opt.message = in->message;
-    opt.message_size = sizeof in->message;
+    neatm_status status = {0};
+    opt.status = &status;
     opt.force = 1; /* over the results of the test's earlier calls, if it gets the folder */
     in->status = neatm_experiment_run(&in->spec, &opt);
+    snprintf(in->message, sizeof in->message, "%s", status_text(&status));
 }
 
 /* Run (holder_only, 0), or the whole spec, into dir; start the intruder during it. */
@@ -493,8 +495,8 @@ START_TEST(a_folder_in_use_is_refused)
     memset(&in, 0, sizeof in);
     /* Two runs of the whole spec: the second is refused, naming the folder and its holder,
      * and writes nothing (spec.resolved.yaml stays the first's, seed 1). */
-    ck_assert_int_eq(run_with_intruder(dir, NULL, &in), NEATM_RUN_OK);
-    ck_assert_int_eq(in.status, NEATM_RUN_BUSY);
+    ck_assert_int_eq(run_with_intruder(dir, NULL, &in), NEATM_STATUS_OK);
+    ck_assert_int_eq(in.status, NEATM_STATUS_BUSY);
     ck_assert_ptr_nonnull(strstr(in.message, dir));
     ck_assert_ptr_nonnull(strstr(in.message, holder));
     char *resolved = path_in(dir, "spec.resolved.yaml"), *text = read_text(resolved);
@@ -503,27 +505,27 @@ START_TEST(a_folder_in_use_is_refused)
     /* --only against a whole-spec run: refused. */
     in.only_method = "neat";
     in.only_run = 1;
-    ck_assert_int_eq(run_with_intruder(dir, NULL, &in), NEATM_RUN_OK);
-    ck_assert_int_eq(in.status, NEATM_RUN_BUSY);
+    ck_assert_int_eq(run_with_intruder(dir, NULL, &in), NEATM_STATUS_OK);
+    ck_assert_int_eq(in.status, NEATM_STATUS_BUSY);
     /* --only beside --only: another run goes in parallel, the same run is refused. */
     in.spec.seed = 1;
-    ck_assert_int_eq(run_with_intruder(dir, "neat", &in), NEATM_RUN_OK);
-    ck_assert_int_eq(in.status, NEATM_RUN_OK);
+    ck_assert_int_eq(run_with_intruder(dir, "neat", &in), NEATM_STATUS_OK);
+    ck_assert_int_eq(in.status, NEATM_STATUS_OK);
     in.only_run = 0;
-    ck_assert_int_eq(run_with_intruder(dir, "neat", &in), NEATM_RUN_OK);
-    ck_assert_int_eq(in.status, NEATM_RUN_BUSY);
+    ck_assert_int_eq(run_with_intruder(dir, "neat", &in), NEATM_STATUS_OK);
+    ck_assert_int_eq(in.status, NEATM_STATUS_BUSY);
     ck_assert_ptr_nonnull(strstr(in.message, "neat/run-00"));
     ck_assert_ptr_nonnull(strstr(in.message, holder));
     /* A whole-spec run beside --only runs: refused. */
     in.only_method = NULL;
-    ck_assert_int_eq(run_with_intruder(dir, "neat", &in), NEATM_RUN_OK);
-    ck_assert_int_eq(in.status, NEATM_RUN_BUSY);
+    ck_assert_int_eq(run_with_intruder(dir, "neat", &in), NEATM_STATUS_OK);
+    ck_assert_int_eq(in.status, NEATM_STATUS_BUSY);
     ck_assert_ptr_nonnull(strstr(in.message, "--only"));
     /* Once the holder is gone the folder is free again. */
-    ck_assert_int_eq(run_with_intruder(dir, NULL, &in), NEATM_RUN_OK);
+    ck_assert_int_eq(run_with_intruder(dir, NULL, &in), NEATM_STATUS_OK);
     in.tried = 0;
     intrude(&in, NULL);
-    ck_assert_int_eq(in.status, NEATM_RUN_OK);
+    ck_assert_int_eq(in.status, NEATM_STATUS_OK);
     free(resolved);
     remove_tree(dir);
     free(dir);
@@ -553,14 +555,14 @@ START_TEST(a_huge_generation_cap_costs_only_the_generations_made)
     opt.stop = &stop;
     opt.progress = stop_after_first_generation;
     opt.progress_ctx = (void *)&stop;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_INTERRUPTED);
     char *resolved = path_in(dir, "spec.resolved.yaml");
     remove(resolved);
     free(resolved);
     stop = 0;
     opt.progress = NULL;
     opt.resume = 1;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     char *summary_path = path_in(dir, "summary.json");
     char *summary = read_text(summary_path);
     ck_assert_ptr_nonnull(strstr(summary, "\"solved_runs\": 1"));
@@ -610,7 +612,7 @@ START_TEST(threads_are_the_populations_own)
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
 #ifdef _OPENMP
     ck_assert_int_eq(omp_get_max_threads(), before);
 #endif

@@ -51,9 +51,9 @@ static void check_genome(const char *relative)
 {
     char path[4096];
     snprintf(path, sizeof path, "%s/%s", SOURCE_ROOT, relative);
-    char err[300];
-    neatm_genome *g = neatm_genome_load(path, err, sizeof err);
-    ck_assert_msg(g != NULL, "%s: %s", path, err);
+    neatm_status err = {0};
+    neatm_genome *g = neatm_genome_load(path, &err);
+    ck_assert_msg(g != NULL, "%s: %s", path, status_text(&err));
     char *dir = make_temp_dir();
     char c_file[4200], main_file[4200], exe[4200], in_file[4200], out_file[4200], cmd[20000];
     snprintf(c_file, sizeof c_file, "%s/controller.c", dir);
@@ -63,7 +63,7 @@ static void check_genome(const char *relative)
     snprintf(out_file, sizeof out_file, "%s/outputs.txt", dir);
     FILE *out = fopen(c_file, "w");
     ck_assert_ptr_nonnull(out);
-    ck_assert_int_eq(neatm_export_c(g, 4.9, relative, out, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_export_c(g, 4.9, relative, out, &err), 0);
     fclose(out);
     write_text(main_file, driver);
     snprintf(cmd, sizeof cmd, "cc -std=c99 -Wall -Wextra -Werror -pedantic %s %s -lm -o %s",
@@ -76,8 +76,8 @@ static void check_genome(const char *relative)
     neatm_sim_def def = neatm_default_sim_def();
     def.max_step = 0.013; /* robots that move: readings that change */
     neatm_morphology body = neatm_genome_morphology(g);
-    neatm_world *w = neatm_world_create(&def, &body, 17, err, sizeof err);
-    ck_assert_msg(w != NULL, "%s", err);
+    neatm_world *w = neatm_world_create(&def, &body, 17, &err);
+    ck_assert_msg(w != NULL, "%s", status_text(&err));
     while (r->n < RECORDED && !neatm_world_done(w))
         neatm_world_step(w, record, r);
     FILE *in = fopen(in_file, "w");
@@ -132,11 +132,11 @@ END_TEST
 START_TEST(a_genome_without_a_body_is_refused)
 {
     neatm_genome *g = bare_genome(2, 1); /* XOR's shape */
-    char err[200];
+    neatm_status err = {0};
     FILE *out = tmpfile();
-    ck_assert_int_eq(neatm_export_c(g, 4.9, NULL, out, err, sizeof err), -1);
-    ck_assert_msg(strstr(err, "no body") != NULL, "%s", err);
-    ck_assert_int_eq(neatm_export_c(NULL, 4.9, NULL, out, err, sizeof err), -1);
+    ck_assert_int_eq(neatm_export_c(g, 4.9, NULL, out, &err), -1);
+    ck_assert_msg(strstr(status_text(&err), "no body") != NULL, "%s", status_text(&err));
+    ck_assert_int_eq(neatm_export_c(NULL, 4.9, NULL, out, &err), -1);
     fclose(out);
     neatm_genome_destroy(g);
 }

@@ -20,10 +20,10 @@ check "the headers declare NEATM_API functions" test -s "$tmp/declared"
 check "no internal symbol is exported" bash -c "comm -23 '$tmp/exported' '$tmp/declared' | tee /dev/stderr | grep -q . && exit 1 || exit 0"
 check "every public function is exported" bash -c "comm -13 '$tmp/exported' '$tmp/declared' | tee /dev/stderr | grep -q . && exit 1 || exit 0"
 # The library never prints to the terminal nor ends the process itself (issue 23): out of
-# memory goes to the caller's hook (neatm/memory.h; a trap if there is none). The files a
-# caller names are written through one vfprintf (lib/util.c, neatm_fprintf), fputs and
-# fwrite. What is left: two MPI paths still print to stderr.
+# memory goes to the caller's hook (neatm/memory.h; a trap if there is none), every refusal
+# to the caller's neatm_status, MPI's last words to its abort hook. The files a caller names
+# are written through one vfprintf (lib/util.c, neatm_fprintf), fputs and fwrite.
 nm -D -u "$so" | awk '{print $2}' | sed 's/@.*//' | sort -u >"$tmp/imported"
-check "the library calls no printf, puts, perror, abort, exit, nor writes to stdout" bash -c \
-    "grep -xE 'printf|puts|putchar|perror|abort|exit|_exit|stdout|vprintf|__printf_chk' '$tmp/imported' | tee /dev/stderr | grep -q . && exit 1 || exit 0"
+check "the library calls no printf, fprintf, puts, perror, abort, exit, nor names stdout or stderr" bash -c \
+    "grep -xE 'printf|fprintf|puts|putchar|perror|abort|exit|_exit|stdout|stderr|vprintf|__printf_chk|__fprintf_chk' '$tmp/imported' | tee /dev/stderr | grep -q . && exit 1 || exit 0"
 finish

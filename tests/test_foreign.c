@@ -102,7 +102,7 @@ START_TEST(layout_seed_and_controller_give_the_replayed_lifetime)
             uint64_t layout, order;
             ck_assert_int_eq(neatm_replay_seeds(&spec, 99, 3, epoch, &layout, &order), 0);
             ck_assert_uint_eq(layout, neatm_replay_layout_seed(99, 3, epoch));
-            neatm_world *w = neatm_world_create(&params->sim, &body, layout, NULL, 0);
+            neatm_world *w = neatm_world_create(&params->sim, &body, layout, NULL);
             ck_assert_ptr_nonnull(w);
             neatm_world_seed_order(w, order);
             neatm_network *net = neatm_network_compile(g, spec.neat.slope);
@@ -156,7 +156,7 @@ START_TEST(run_seed_is_the_one_run_txt_records)
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     for (int m = 0; m < spec.n_methods; m++) {
         for (int r = 0; r < spec.runs; r++) {
             char path[4200];
@@ -164,8 +164,8 @@ START_TEST(run_seed_is_the_one_run_txt_records)
                      neatm_method_name(spec.methods[m]), r);
             uint64_t seed = 0;
             int best = 0;
-            char err[200];
-            ck_assert_int_eq(neatm_run_origin(path, &seed, &best, err, sizeof err), 0);
+            neatm_status err = {0};
+            ck_assert_int_eq(neatm_run_origin(path, &seed, &best, &err), 0);
             ck_assert(seed == neatm_experiment_run_seed(&spec, spec.methods[m], r));
         }
     }

@@ -77,11 +77,12 @@ START_TEST(text_round_trip_is_exact)
 {
     neatm_genome *g = sample_genome();
     char *dir = make_temp_dir();
-    char path[512], text1[4096], text2[4096], err[256];
+    char path[512], text1[4096], text2[4096];
+    neatm_status err = {0};
     snprintf(path, sizeof path, "%s/g.genome", dir);
     ck_assert_int_eq(neatm_genome_save(g, path), 0);
-    neatm_genome *back = neatm_genome_load(path, err, sizeof err);
-    ck_assert_msg(back != NULL, "%s", err);
+    neatm_genome *back = neatm_genome_load(path, &err);
+    ck_assert_msg(back != NULL, "%s", status_text(&err));
     assert_same_genome(g, back);
     /* And writing the copy gives the same bytes. */
     FILE *f1 = fmemopen(text1, sizeof text1, "w"), *f2 = fmemopen(text2, sizeof text2, "w");
@@ -97,14 +98,14 @@ START_TEST(text_round_trip_is_exact)
 }
 END_TEST
 
-static char *read_error(const char *text)
+static const char *read_error(const char *text)
 {
-    static char err[256];
+    static neatm_status err;
     FILE *f = fmemopen((void *)text, strlen(text), "r");
-    neatm_genome *g = neatm_genome_read(f, err, sizeof err);
+    neatm_genome *g = neatm_genome_read(f, &err);
     fclose(f);
     ck_assert_ptr_null(g);
-    return err;
+    return status_text(&err);
 }
 
 START_TEST(truncated_and_broken_files_are_refused_with_the_line)
@@ -120,8 +121,8 @@ START_TEST(truncated_and_broken_files_are_refused_with_the_line)
         if (cut && text[cut - 1] != '\n')
             continue;
         char *prefix = strndup(text, cut);
-        char *err = read_error(prefix);
-        ck_assert_msg(strstr(err, "line") != NULL, "no line in '%s'", err);
+        const char *why = read_error(prefix);
+        ck_assert_msg(strstr(why, "line") != NULL, "no line in '%s'", why);
         free(prefix);
     }
     ck_assert_ptr_nonnull(strstr(read_error("neatm-genome 3\n"), "line 1"));
@@ -198,14 +199,14 @@ static const char *break_invariant(neatm_genome *g, int how)
 
 START_TEST(the_check_names_each_broken_invariant)
 {
-    char err[200];
+    neatm_status err = {0};
     neatm_genome *g = body_genome();
-    ck_assert_msg(neatm_genome_check(g, 0, 0, err, sizeof err) == 0, "%s", err);
-    ck_assert_int_eq(neatm_genome_check(g, 2, 2, err, sizeof err), 0);
-    ck_assert_int_eq(neatm_genome_check(g, 0, 3, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "2 outputs where the task has 3"));
-    ck_assert_int_eq(neatm_genome_check(g, 3, 0, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "2 inputs where the task has 3"));
+    ck_assert_msg(neatm_genome_check(g, 0, 0, &err) == 0, "%s", status_text(&err));
+    ck_assert_int_eq(neatm_genome_check(g, 2, 2, &err), 0);
+    ck_assert_int_eq(neatm_genome_check(g, 0, 3, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "2 outputs where the task has 3"));
+    ck_assert_int_eq(neatm_genome_check(g, 3, 0, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "2 inputs where the task has 3"));
     neatm_genome_destroy(g);
     for (int how = 0;; how++) {
         g = body_genome();
@@ -214,9 +215,10 @@ START_TEST(the_check_names_each_broken_invariant)
             neatm_genome_destroy(g);
             break;
         }
-        err[0] = '\0';
-        ck_assert_msg(neatm_genome_check(g, 0, 0, err, sizeof err) == -1, "case %d passed", how);
-        ck_assert_msg(strstr(err, says) != NULL, "case %d: '%s' does not say '%s'", how, err,
+        err = (neatm_status){0};
+        ck_assert_msg(neatm_genome_check(g, 0, 0, &err) == -1, "case %d passed", how);
+        ck_assert_msg(strstr(status_text(&err), says) != NULL, "case %d: '%s' does not say '%s'",
+                      how, status_text(&err),
                       says);
         neatm_genome_destroy(g);
     }
@@ -241,18 +243,18 @@ START_TEST(a_well_formed_checksummed_but_invalid_genome_is_refused)
     for (int id = 10; id < 50; id++)
         neatm_genome_add_node(g, id, NEATM_NODE_INPUT);
     char *text = written(g);
-    char *err = read_error(text);
-    ck_assert_msg(strstr(err, "not a valid genome") && strstr(err, "needs 2 inputs"), "%s", err);
+    const char *why = read_error(text);
+    ck_assert_msg(strstr(why, "not a valid genome") && strstr(why, "needs 2 inputs"), "%s", why);
     free(text);
     neatm_genome_destroy(g);
     /* A valid one still reads. */
     g = body_genome();
     text = written(g);
     FILE *f = fmemopen(text, strlen(text), "r");
-    char why[256];
-    neatm_genome *back = neatm_genome_read(f, why, sizeof why);
+    neatm_status status = {0};
+    neatm_genome *back = neatm_genome_read(f, &status);
     fclose(f);
-    ck_assert_msg(back != NULL, "%s", why);
+    ck_assert_msg(back != NULL, "%s", status_text(&status));
     neatm_genome_destroy(back);
     free(text);
     neatm_genome_destroy(g);
@@ -278,30 +280,30 @@ END_TEST
 START_TEST(cycles_pass_only_the_recurrent_check)
 {
     /* input 1 -> hidden 3 -> output 2, then a loop on 3 and a link back out of the output. */
-    char err[200];
+    neatm_status err = {0};
     neatm_genome *g = bare_genome(1, 1);
     neatm_genome_add_node(g, 3, NEATM_NODE_HIDDEN);
     neatm_genome_add_conn(g, 0, 1, 3, 1.0, 1, 0);
     neatm_genome_add_conn(g, 1, 3, 2, 1.0, 1, 0);
-    ck_assert_int_eq(neatm_genome_check(g, 1, 1, err, sizeof err), 0);
-    ck_assert_int_eq(neatm_genome_check_recurrent(g, 1, 1, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_genome_check(g, 1, 1, &err), 0);
+    ck_assert_int_eq(neatm_genome_check_recurrent(g, 1, 1, &err), 0);
     neatm_genome_add_conn(g, 2, 3, 3, 0.5, 1, 0);
-    ck_assert_int_eq(neatm_genome_check(g, 1, 1, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "cycle"));
-    ck_assert_msg(neatm_genome_check_recurrent(g, 1, 1, err, sizeof err) == 0, "%s", err);
+    ck_assert_int_eq(neatm_genome_check(g, 1, 1, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "cycle"));
+    ck_assert_msg(neatm_genome_check_recurrent(g, 1, 1, &err) == 0, "%s", status_text(&err));
     neatm_genome_add_conn(g, 3, 2, 3, -1.0, 0, 0); /* disabled still counts, as in mutation */
-    ck_assert_int_eq(neatm_genome_check_recurrent(g, 1, 1, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_genome_check_recurrent(g, 1, 1, &err), 0);
     neatm_genome_remove_conn(g, 2);
-    ck_assert_int_eq(neatm_genome_check(g, 1, 1, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "out of an output"));
+    ck_assert_int_eq(neatm_genome_check(g, 1, 1, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "out of an output"));
     /* The rest is checked as before: here, the inputs the task has. */
-    ck_assert_int_eq(neatm_genome_check_recurrent(g, 2, 1, err, sizeof err), -1);
+    ck_assert_int_eq(neatm_genome_check_recurrent(g, 2, 1, &err), -1);
     /* A file may hold it: it reads back (whoever runs it checks it fits). */
     char *text = written(g);
     FILE *f = fmemopen(text, strlen(text), "r");
-    neatm_genome *back = neatm_genome_read(f, err, sizeof err);
+    neatm_genome *back = neatm_genome_read(f, &err);
     fclose(f);
-    ck_assert_msg(back != NULL, "%s", err);
+    ck_assert_msg(back != NULL, "%s", status_text(&err));
     ck_assert_int_eq(back->n_conns, 3);
     neatm_genome_destroy(back);
     free(text);
@@ -341,9 +343,9 @@ START_TEST(sensor_types_come_from_one_table)
             m.sensors[s].type = (neatm_sensor_type)t;
         m.fov[t] = info->fov_max;
         m.range[t] = info->range_max;
-        ck_assert_int_eq(neatm_morphology_check(&m, NULL, 0), 0);
+        ck_assert_int_eq(neatm_morphology_check(&m, NULL), 0);
         m.fov[t] = nextafter(info->fov_max, INFINITY);
-        ck_assert_int_ne(neatm_morphology_check(&m, NULL, 0), 0);
+        ck_assert_int_ne(neatm_morphology_check(&m, NULL), 0);
     }
     ck_assert_ptr_null(neatm_sensor_types(neatm_sensor_type_count()));
     ck_assert_ptr_null(neatm_sensor_types(-1));
@@ -362,9 +364,9 @@ START_TEST(sensor_types_come_from_one_table)
     ck_assert_ptr_nonnull(line);
     char *bad = malloc(strlen(text) + 8);
     sprintf(bad, "%.*s sonar%s", (int)(line - text), text, line + strlen(" ultrasonic"));
-    char *err = read_error(bad);
-    ck_assert_msg(strstr(err, "unknown sensor type 'sonar' (known: ir, ultrasonic") != NULL,
-                  "%s", err);
+    const char *why = read_error(bad);
+    ck_assert_msg(strstr(why, "unknown sensor type 'sonar' (known: ir, ultrasonic") != NULL,
+                  "%s", why);
     free(bad);
     neatm_genome_destroy(g);
 }

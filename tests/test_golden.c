@@ -31,7 +31,7 @@ static void run_case(const char *name, int threads, const char *const *files, in
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     for (int i = 0; i < n_files; i++) {
         char *path = neatm_path_join(dir, files[i]);
         char *text = read_text(path);

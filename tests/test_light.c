@@ -86,7 +86,8 @@ static neatm_genome *light_genome(void)
 START_TEST(a_genome_with_a_light_sensor_is_written_in_format_2_and_reads_back)
 {
     neatm_genome *g = light_genome();
-    char *text = text_of(g, 0), err[300];
+    char *text = text_of(g, 0);
+    neatm_status err = {0};
     ck_assert_ptr_nonnull(strstr(text, "neatm-genome 2\n"));
     ck_assert_ptr_nonnull(strstr(text, "\ntype name=light fov=0x1.6666666666666p-1 "
                                        "range=0x1.ccccccccccccdp-1\n"));
@@ -94,9 +95,9 @@ START_TEST(a_genome_with_a_light_sensor_is_written_in_format_2_and_reads_back)
                                        "orientation=0x1p-2 node=2\n"));
     ck_assert_ptr_null(text_of(g, 1)); /* format 1 cannot hold it */
     FILE *f = fmemopen(text, strlen(text), "r");
-    neatm_genome *back = neatm_genome_read(f, err, sizeof err);
+    neatm_genome *back = neatm_genome_read(f, &err);
     fclose(f);
-    ck_assert_msg(back != NULL, "%s", err);
+    ck_assert_msg(back != NULL, "%s", status_text(&err));
     char *again = text_of(back, 0);
     ck_assert_str_eq(text, again);
     /* Described in words with its type. */
@@ -121,7 +122,8 @@ END_TEST
 START_TEST(a_sensor_of_a_type_without_its_type_line_is_refused_at_its_line)
 {
     neatm_genome *g = light_genome();
-    char *text = text_of(g, 0), err[300];
+    char *text = text_of(g, 0);
+    neatm_status err = {0};
     char *line = strstr(text, "type name=light");
     ck_assert_ptr_nonnull(line);
     char *end = strchr(line, '\n') + 1;
@@ -130,11 +132,12 @@ START_TEST(a_sensor_of_a_type_without_its_type_line_is_refused_at_its_line)
     ck_assert_ptr_nonnull(types);
     types[7]--; /* one type line fewer */
     FILE *f = fmemopen(text, strlen(text), "r");
-    ck_assert_ptr_null(neatm_genome_read(f, err, sizeof err));
+    ck_assert_ptr_null(neatm_genome_read(f, &err));
     fclose(f);
-    ck_assert_msg(strstr(err, "sensor of type 'light', which has no 'type name=light' line") &&
-                      strstr(err, "line "),
-                  "%s", err);
+    ck_assert_msg(strstr(status_text(&err),
+                         "sensor of type 'light', which has no 'type name=light' line") &&
+                      strstr(status_text(&err), "line "),
+                  "%s", status_text(&err));
     free(text);
     neatm_genome_destroy(g);
 }
@@ -145,12 +148,13 @@ START_TEST(a_format_1_file_cannot_name_a_light_sensor)
     const char *text = "neatm-genome 1\nfitness 0\nscore 0\nsolved 0\nnodes 4\n0 bias\n1 input\n"
                        "2 input\n3 output\nconns 0\nsensors 1 0.5 0.5 0.5 0.5\n"
                        "0 light 0 0 2\nend\n";
-    char err[300];
+    neatm_status err = {0};
     FILE *f = fmemopen((void *)text, strlen(text), "r");
-    ck_assert_ptr_null(neatm_genome_read(f, err, sizeof err));
+    ck_assert_ptr_null(neatm_genome_read(f, &err));
     fclose(f);
-    ck_assert_msg(strstr(err, "line 12: sensor type 'light' in a format 1 genome") != NULL, "%s",
-                  err);
+    ck_assert_msg(strstr(status_text(&err),
+                         "line 12: sensor type 'light' in a format 1 genome") != NULL, "%s",
+                  status_text(&err));
 }
 END_TEST
 
@@ -190,7 +194,7 @@ START_TEST(a_neatm_run_with_light_sensors_has_their_columns_after_the_paper_s)
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     char *csv_path = neatm_path_join(dir, "neatm/run-00/generations.csv");
     char *csv = read_text(csv_path);
     ck_assert_msg(strstr(csv, ",best_ir_sensors,best_ultrasonic_sensors,mean_ir_sensors,"
@@ -198,9 +202,10 @@ START_TEST(a_neatm_run_with_light_sensors_has_their_columns_after_the_paper_s)
                               "best_ultrasonic_fov,best_ultrasonic_range,best_light_sensors,"
                               "mean_light_sensors,best_light_fov,best_light_range,") != NULL,
                   "%s", csv);
-    char *genome_path = neatm_path_join(dir, "neatm/run-00/champion.genome"), err[300];
-    neatm_genome *champion = neatm_genome_load(genome_path, err, sizeof err);
-    ck_assert_msg(champion != NULL, "%s", err);
+    char *genome_path = neatm_path_join(dir, "neatm/run-00/champion.genome");
+    neatm_status err = {0};
+    neatm_genome *champion = neatm_genome_load(genome_path, &err);
+    ck_assert_msg(champion != NULL, "%s", status_text(&err));
     ck_assert(champion->fov[light()] > 0.0);
     neatm_genome_destroy(champion);
     free(genome_path);
@@ -214,10 +219,11 @@ END_TEST
 START_TEST(an_exported_controller_says_what_its_light_sensor_reads)
 {
     neatm_genome *g = light_genome();
-    char *text = NULL, err[300];
+    char *text = NULL;
+    neatm_status err = {0};
     size_t len = 0;
     FILE *f = open_memstream(&text, &len);
-    ck_assert_int_eq(neatm_export_c(g, 4.9, "test", f, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_export_c(g, 4.9, "test", f, &err), 0);
     fclose(f);
     ck_assert_msg(strstr(text, "0 with nothing in range.\n * light: 1 - d / range, d to the "
                                "nearest point of the gathering zone") != NULL, "%s", text);

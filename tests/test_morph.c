@@ -305,11 +305,12 @@ START_TEST(genome_file_keeps_the_body)
     neatm_rng rng = neatm_rng_seeded(8);
     neatm_genome *g = start(&def, &t, &rng);
     morph_add_sensor(&def, &t, &rng, g);
-    char *dir = make_temp_dir(), path[512], err[256];
+    char *dir = make_temp_dir(), path[512];
+    neatm_status err = {0};
     snprintf(path, sizeof path, "%s/m.genome", dir);
     ck_assert_int_eq(neatm_genome_save(g, path), 0);
-    neatm_genome *back = neatm_genome_load(path, err, sizeof err);
-    ck_assert_msg(back != NULL, "%s", err);
+    neatm_genome *back = neatm_genome_load(path, &err);
+    ck_assert_msg(back != NULL, "%s", status_text(&err));
     ck_assert_int_eq(back->n_sensors, g->n_sensors);
     ck_assert(memcmp(back->sensors, g->sensors, (size_t)g->n_sensors * sizeof g->sensors[0]) == 0);
     ck_assert(memcmp(back->fov, g->fov, sizeof g->fov) == 0);

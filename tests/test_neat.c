@@ -516,11 +516,12 @@ START_TEST(a_population_read_back_writes_the_same_text)
         neatm_population_evaluate(pop, eval_sum, NULL);
         neatm_population_reproduce(pop);
     }
-    char *text = population_text(pop), err[256];
+    char *text = population_text(pop);
+    neatm_status err = {0};
     FILE *in = fmemopen(text, strlen(text), "r");
-    neatm_population *back = neat_population_read(&def, in, err, sizeof err);
+    neatm_population *back = neat_population_read(&def, in, &err);
     fclose(in);
-    ck_assert_msg(back != NULL, "%s", err);
+    ck_assert_msg(back != NULL, "%s", status_text(&err));
     int improved_late = 0;
     for (int s = 0; s < pop->n_species; s++)
         improved_late += pop->species[s].last_improved > 0;
@@ -580,10 +581,10 @@ START_TEST(recurrent_add_link_makes_loops_and_cycles)
     ck_assert_int_gt(loops, 0);
     ck_assert_int_gt(from_outputs, 0);
     ck_assert_int_gt(cycles, 0);
-    char err[200];
-    ck_assert_msg(neat_genome_fits(&def, g, err, sizeof err) == 0, "%s", err);
+    neatm_status err = {0};
+    ck_assert_msg(neat_genome_fits(&def, g, &err) == 0, "%s", status_text(&err));
     def.recurrent = 0;
-    ck_assert_int_eq(neat_genome_fits(&def, g, err, sizeof err), -1);
+    ck_assert_int_eq(neat_genome_fits(&def, g, &err), -1);
     neatm_genome_destroy(g);
     innovations_free(&t);
 }
@@ -610,15 +611,16 @@ START_TEST(a_recurrent_population_evolves_and_checkpoints)
             loops += g->src[c] == g->dst[c];
     }
     ck_assert_int_gt(loops, 0);
-    char *text = NULL, err[300];
+    char *text = NULL;
+    neatm_status err = {0};
     size_t len = 0;
     FILE *f = open_memstream(&text, &len);
     ck_assert_int_eq(neat_population_write(pop, f), 0);
     fclose(f);
     f = fmemopen(text, len, "r");
-    neatm_population *back = neat_population_read(&def, f, err, sizeof err);
+    neatm_population *back = neat_population_read(&def, f, &err);
     fclose(f);
-    ck_assert_msg(back != NULL, "%s", err);
+    ck_assert_msg(back != NULL, "%s", status_text(&err));
     neatm_population_destroy(back);
     free(text);
     neatm_population_destroy(pop);
@@ -924,13 +926,14 @@ START_TEST(one_operator_rates_at_zero_never_happen)
     neatm_population_destroy(pop);
     neatm_genome_destroy(first);
 
-    char err[200];
+    neatm_status err = {0};
     def.rate_weights = 0.0;
     ck_assert_ptr_null(neatm_population_create(&def, 4));
-    ck_assert_int_eq(neatm_neat_def_check(&def, err, sizeof err), -1);
-    ck_assert_msg(strstr(err, "one_operator") && strstr(err, "rate"), "%s", err);
+    ck_assert_int_eq(neatm_neat_def_check(&def, &err), -1);
+    ck_assert_msg(strstr(status_text(&err), "one_operator") && strstr(status_text(&err), "rate"),
+                  "%s", status_text(&err));
     def.variation = NEATM_VARIATION_INDEPENDENT; /* the rates matter only to one_operator */
-    ck_assert_int_eq(neatm_neat_def_check(&def, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_neat_def_check(&def, &err), 0);
 }
 END_TEST
 
@@ -1027,18 +1030,19 @@ static const char *break_def(neatm_neat_def *def, int how)
 
 START_TEST(a_bad_def_makes_no_population_and_says_why)
 {
-    char err[200];
+    neatm_status err = {0};
     neatm_neat_def def = small_def();
-    ck_assert_msg(neatm_neat_def_check(&def, err, sizeof err) == 0, "%s", err);
+    ck_assert_msg(neatm_neat_def_check(&def, &err) == 0, "%s", status_text(&err));
     for (int how = 0;; how++) {
         def = small_def();
         const char *says = break_def(&def, how);
         if (!says)
             break;
         ck_assert_msg(neatm_population_create(&def, 1) == NULL, "case %d made one", how);
-        err[0] = '\0';
-        ck_assert_int_eq(neatm_neat_def_check(&def, err, sizeof err), -1);
-        ck_assert_msg(strstr(err, says) != NULL, "case %d: '%s' does not say '%s'", how, err,
+        err = (neatm_status){0};
+        ck_assert_int_eq(neatm_neat_def_check(&def, &err), -1);
+        ck_assert_msg(strstr(status_text(&err), says) != NULL, "case %d: '%s' does not say '%s'",
+                      how, status_text(&err),
                       says);
     }
     /* A population of one is still a population. */

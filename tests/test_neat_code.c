@@ -81,11 +81,11 @@ END_TEST
 
 static neatm_population *read_population(const neatm_neat_def *def, const char *text)
 {
-    char err[256];
+    neatm_status err = {0};
     FILE *in = fmemopen((void *)text, strlen(text), "r");
-    neatm_population *pop = neat_population_read(def, in, err, sizeof err);
+    neatm_population *pop = neat_population_read(def, in, &err);
     fclose(in);
-    ck_assert_msg(pop != NULL, "%s", err);
+    ck_assert_msg(pop != NULL, "%s", status_text(&err));
     return pop;
 }
 

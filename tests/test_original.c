@@ -200,7 +200,7 @@ START_TEST(a_per_run_lifetime_differs_from_its_twin_only_by_its_order)
     for (int k = 0; k < 3; k++) {
         gathering_seeds s = gathering_lifetime_seeds(p, 9, k, k);
         neatm_morphology body = gathering_morphology(genome);
-        neatm_world *w = neatm_world_create(&p->sim, &body, s.layout, NULL, 0);
+        neatm_world *w = neatm_world_create(&p->sim, &body, s.layout, NULL);
         ck_assert_ptr_nonnull(w);
         if (k == 0)
             start_hash = neatm_world_hash(w);

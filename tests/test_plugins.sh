@@ -61,7 +61,7 @@ check "a shared object without the entry point" \
     exits_saying 2 "plugin $no_entry has no entry point neatm_plugin_init" \
     "$neatm" run "$spec" --out "$tmp/refused" --plugin "$no_entry"
 check "a task of another neatm's task.h" exits_saying 2 \
-    "plugin $other_neatm refused to load: task old_task: its struct is [0-9]* bytes, version 0, but this neatm .* takes [0-9]* bytes, version 1" \
+    "plugin $other_neatm refused to load: task old_task: its struct is [0-9]* bytes, version 1, but this neatm .* takes [0-9]* bytes, version 2" \
     "$neatm" run "$spec" --out "$tmp/refused" --plugin "$other_neatm"
 check "a bad plugin in NEATM_PLUGINS is named with the variable" exits_saying 2 "from NEATM_PLUGINS=$plugin:$no_entry" \
     env NEATM_PLUGINS="$plugin:$no_entry" "$neatm" run "$spec" --out "$tmp/refused"

@@ -299,7 +299,7 @@ START_TEST(a_short_markov_run_is_solved_and_stops)
     neatm_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     char *path = neatm_path_join(dir, "summary.json");
     char *summary = read_text(path);
     ck_assert_ptr_nonnull(summary);
@@ -340,15 +340,15 @@ START_TEST(a_nonmarkov_solution_is_the_runs_champion)
     opt.out_dir = dir;
     opt.only_method = "neat";
     opt.only_run = 17;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     char *record_path = neatm_path_join(dir, "neat/run-17/run.txt");
     char *record = read_text(record_path);
     ck_assert_ptr_nonnull(record);
     ck_assert_ptr_nonnull(strstr(record, "\nsolved 1\nevaluations 7030\nsolve_generation 7\n"));
     char *genome_path = neatm_path_join(dir, "neat/run-17/champion.genome");
-    char err[256];
-    neatm_genome *champion = neatm_genome_load(genome_path, err, sizeof err);
-    ck_assert_msg(champion != NULL, "%s", err);
+    neatm_status err = {0};
+    neatm_genome *champion = neatm_genome_load(genome_path, &err);
+    ck_assert_msg(champion != NULL, "%s", status_text(&err));
     ck_assert_int_eq(champion->solved, 1);
     neatm_network *net = neatm_network_compile_recurrent(champion, spec.neat.slope);
     net->bias = spec.neat.bias_value; /* NEAT's 0.5 */

@@ -75,14 +75,16 @@ static int run(const neatm_spec *spec, const char *dir, stopper *s, int resume, 
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
     opt.resume = resume;
-    opt.message = message;
-    opt.message_size = 1024;
+    neatm_status status = {0};
+    opt.status = &status;
     if (s) {
         opt.stop = &s->flag;
         opt.progress = stop_at;
         opt.progress_ctx = s;
     }
-    return neatm_experiment_run(spec, &opt);
+    int rc = neatm_experiment_run(spec, &opt);
+    snprintf(message, 1024, "%s", status_text(&status));
+    return rc;
 }
 
 static char *path_in(const char *dir, const char *leaf)
@@ -162,7 +164,7 @@ START_TEST(a_resumed_run_equals_an_uninterrupted_one)
     char *root = make_temp_dir(), message[1024];
     char *whole = path_in(root, "whole");
     neatm_spec spec = xor_spec();
-    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_STATUS_OK);
     /* Stop in the first run at its start, middle and one before its end, and in the second. */
     int points[][2] = {{0, 0}, {0, 5}, {0, 10}, {1, 3}};
     for (int k = 0; k < 4; k++) {
@@ -170,14 +172,14 @@ START_TEST(a_resumed_run_equals_an_uninterrupted_one)
         snprintf(leaf, sizeof leaf, "split%d", k);
         char *split = path_in(root, leaf);
         stopper s = {0, points[k][0], points[k][1]};
-        ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_RUN_INTERRUPTED);
+        ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_STATUS_INTERRUPTED);
         char ck[128];
         snprintf(ck, sizeof ck, "neat/run-%02d/checkpoint", points[k][0]);
         char *checkpoint = path_in(split, ck);
         ck_assert_msg(access(checkpoint, F_OK) == 0, "no checkpoint after a stop");
         free(checkpoint);
         first_report f = {0, 0, 0};
-        ck_assert_int_eq(resume_watching(&spec, split, &f), NEATM_RUN_OK);
+        ck_assert_int_eq(resume_watching(&spec, split, &f), NEATM_STATUS_OK);
         /* It went on from the checkpoint (not from scratch): its first generation is the one
          * after the stop, in the stopped run; finished runs were skipped. */
         ck_assert_int_eq(f.job, points[k][0]);
@@ -219,7 +221,7 @@ START_TEST(stop_at_fitness_stops_at_the_first_generation_that_reaches_it_and_res
     char *whole = path_in(root, "whole"), *stopped = path_in(root, "stopped");
     neatm_spec spec = xor_spec();
     spec.runs = 1;
-    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_STATUS_OK);
     double best[12];
     ck_assert_int_eq(best_fitness_column(whole, "neat/run-00", best, 12), 12);
     spec.stop_at_fitness = best[7];
@@ -227,7 +229,7 @@ START_TEST(stop_at_fitness_stops_at_the_first_generation_that_reaches_it_and_res
     while (best[g] < spec.stop_at_fitness)
         g++;
     ck_assert_int_ge(g, 2); /* XOR's best climbs: there is a generation to resume from */
-    ck_assert_int_eq(run(&spec, stopped, NULL, 0, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, stopped, NULL, 0, message), NEATM_STATUS_OK);
     double got[12];
     ck_assert_int_eq(best_fitness_column(stopped, "neat/run-00", got, 12), g + 1);
     for (int i = 0; i <= g; i++)
@@ -235,8 +237,8 @@ START_TEST(stop_at_fitness_stops_at_the_first_generation_that_reaches_it_and_res
 
     char *split = path_in(root, "split");
     stopper s = {0, 0, g - 1};
-    ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_RUN_INTERRUPTED);
-    ck_assert_int_eq(run(&spec, split, NULL, 1, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_STATUS_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, split, NULL, 1, message), NEATM_STATUS_OK);
     assert_same_run(stopped, split, "neat/run-00");
     free(split);
     free(whole);
@@ -251,11 +253,11 @@ START_TEST(gathering_with_bodies_resumes_exactly)
     char *root = make_temp_dir(), message[1024];
     char *whole = path_in(root, "whole"), *split = path_in(root, "split");
     neatm_spec spec = gathering_spec();
-    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_STATUS_OK);
     stopper s = {0, 1, 1}; /* neatm run 1, after generation 1 */
-    ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_STATUS_INTERRUPTED);
     first_report f = {0, 0, 0};
-    ck_assert_int_eq(resume_watching(&spec, split, &f), NEATM_RUN_OK);
+    ck_assert_int_eq(resume_watching(&spec, split, &f), NEATM_STATUS_OK);
     ck_assert_int_eq(f.generation, 2);
     assert_same_run(whole, split, "neatm/run-00");
     assert_same_run(whole, split, "neatm/run-01");
@@ -279,9 +281,9 @@ START_TEST(gathering_with_light_sensors_resumes_exactly)
     p->neatm.start_sensors[light] = 1;
     p->neatm.add_ir = 0.4;
     p->neatm.add_type[light] = 0.3;
-    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, whole, NULL, 0, message), NEATM_STATUS_OK);
     stopper s = {0, 1, 1}; /* neatm run 1, after generation 1 */
-    ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, split, &s, 0, message), NEATM_STATUS_INTERRUPTED);
     char *checkpoint = path_in(split, "neatm/run-01/checkpoint");
     char *text = read_text(checkpoint);
     ck_assert_ptr_nonnull(strstr(text, "neatm-genome 2\n"));
@@ -289,7 +291,7 @@ START_TEST(gathering_with_light_sensors_resumes_exactly)
     free(text);
     free(checkpoint);
     first_report f = {0, 0, 0};
-    ck_assert_int_eq(resume_watching(&spec, split, &f), NEATM_RUN_OK);
+    ck_assert_int_eq(resume_watching(&spec, split, &f), NEATM_STATUS_OK);
     assert_same_run(whole, split, "neatm/run-00");
     assert_same_run(whole, split, "neatm/run-01");
     assert_same_run(whole, split, "neat/run-01");
@@ -306,7 +308,7 @@ static int resume_after(void (*damage)(const char *path), char *message)
     char *root = make_temp_dir();
     neatm_spec spec = xor_spec();
     stopper s = {0, 0, 4};
-    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_STATUS_INTERRUPTED);
     char *checkpoint = path_in(root, "neat/run-00/checkpoint");
     damage(checkpoint);
     int rc = run(&spec, root, NULL, 1, message);
@@ -423,10 +425,10 @@ START_TEST(a_version_2_checkpoint_resumes_without_species_csv)
     char *root = make_temp_dir(), message[1024];
     neatm_spec spec = xor_spec();
     stopper s = {0, 0, 4};
-    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_STATUS_INTERRUPTED);
     char *checkpoint = path_in(root, "neat/run-00/checkpoint");
     as_version_2(checkpoint);
-    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_STATUS_OK);
     char *csv = path_in(root, "neat/run-00/generations.csv");
     char *species = path_in(root, "neat/run-00/species.csv");
     char *other = path_in(root, "neat/run-01/species.csv");
@@ -461,7 +463,7 @@ static void add_an_input(const char *path)
 START_TEST(a_checkpoint_genome_that_does_not_fit_the_task_is_refused)
 {
     char message[1024];
-    ck_assert_int_eq(resume_after(add_an_input, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_int_eq(resume_after(add_an_input, message), NEATM_STATUS_INVALID);
     ck_assert_msg(strstr(message, "3 inputs where the task has 2") != NULL, "%s", message);
 }
 END_TEST
@@ -471,19 +473,19 @@ START_TEST(counters_that_would_overflow_are_refused)
     char message[1024];
     ck_assert_int_eq(resume_with_line("run ", "evaluations ", "evaluations 9223372036854775807",
                                       message),
-                     NEATM_RUN_BAD_INPUT);
+                     NEATM_STATUS_INVALID);
     ck_assert_msg(strstr(message, "evaluations") != NULL, "%s", message);
     ck_assert_int_eq(resume_with_line("population 2", "innovations ",
                                       "innovations 9223372036854775807 9 9", message),
-                     NEATM_RUN_BAD_INPUT);
+                     NEATM_STATUS_INVALID);
     ck_assert_msg(strstr(message, "innovation") != NULL, "%s", message);
     ck_assert_int_eq(resume_with_line("population 2", "species-record ",
                                       "species-record 0 0x1p+1000 -2147483648", message),
-                     NEATM_RUN_BAD_INPUT);
+                     NEATM_STATUS_INVALID);
     ck_assert_msg(strstr(message, "species") != NULL, "%s", message);
     ck_assert_int_eq(resume_with_line("run ", "record ",
                                       "record 1 1 2147483647 0 0x1p+0 0 0x0p+0 0x0p+0", message),
-                     NEATM_RUN_BAD_INPUT);
+                     NEATM_STATUS_INVALID);
     ck_assert_msg(strstr(message, "record") != NULL, "%s", message);
 }
 END_TEST
@@ -496,7 +498,7 @@ START_TEST(ids_at_the_end_of_their_range_do_not_overflow)
     neatm_spec spec = xor_spec();
     spec.neat.add_node = 0.5; /* plenty of new nodes after the resume */
     stopper s = {0, 0, 4};
-    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_STATUS_INTERRUPTED);
     char *checkpoint = path_in(root, "neat/run-00/checkpoint");
     char *text = read_text(checkpoint), innov[64], species[64];
     long long next_innov;
@@ -515,10 +517,11 @@ START_TEST(ids_at_the_end_of_their_range_do_not_overflow)
     edits[1][1] = "species ";
     edits[1][2] = species;
     edit_and_reseal(checkpoint);
-    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_RUN_OK);
-    char *champion = path_in(root, "neat/run-00/champion.genome"), err[256];
-    neatm_genome *g = neatm_genome_load(champion, err, sizeof err);
-    ck_assert_msg(g != NULL, "%s", err);
+    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_STATUS_OK);
+    char *champion = path_in(root, "neat/run-00/champion.genome");
+    neatm_status err = {0};
+    neatm_genome *g = neatm_genome_load(champion, &err);
+    ck_assert_msg(g != NULL, "%s", status_text(&err));
     neatm_genome_destroy(g);
     free(champion);
     free(checkpoint);
@@ -530,13 +533,13 @@ END_TEST
 START_TEST(broken_checkpoints_are_refused_with_a_reason)
 {
     char message[1024];
-    ck_assert_int_eq(resume_after(flip_a_byte, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_int_eq(resume_after(flip_a_byte, message), NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "checksum"));
-    ck_assert_int_eq(resume_after(truncate_it, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_int_eq(resume_after(truncate_it, message), NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "truncated"));
-    ck_assert_int_eq(resume_after(other_version, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_int_eq(resume_after(other_version, message), NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "not a neatm checkpoint of this version"));
-    ck_assert_int_eq(resume_after(empty_it, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_int_eq(resume_after(empty_it, message), NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "empty (not a neatm checkpoint)"));
 }
 END_TEST
@@ -546,17 +549,17 @@ START_TEST(a_changed_spec_is_refused_naming_the_change)
     char *root = make_temp_dir(), message[1024];
     neatm_spec spec = xor_spec();
     stopper s = {0, 0, 2};
-    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_STATUS_INTERRUPTED);
     neatm_spec changed = spec;
     changed.neat.c1 = 2.0;
-    ck_assert_int_eq(run(&changed, root, NULL, 1, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_int_eq(run(&changed, root, NULL, 1, message), NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "neat.c1: 1 -> 2"));
     /* More generations, more runs, other threads: allowed. */
     neatm_spec longer = spec;
     longer.generations = 14;
     longer.runs = 3;
     longer.threads = 1;
-    ck_assert_int_eq(run(&longer, root, NULL, 1, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&longer, root, NULL, 1, message), NEATM_STATUS_OK);
     char *csv = path_in(root, "neat/run-02/generations.csv");
     char *text = read_text(csv);
     ck_assert_ptr_nonnull(text);
@@ -591,14 +594,14 @@ START_TEST(another_experiments_runs_are_refused)
 {
     char *root = make_temp_dir(), message[1024];
     neatm_spec a = xor_spec();
-    ck_assert_int_eq(run(&a, root, NULL, 0, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&a, root, NULL, 0, message), NEATM_STATUS_OK);
     /* B, another population, into the same folder: a fresh start is refused (A's results
      * are there), and a resume too: A's spec is not B's. */
     neatm_spec b = a;
     b.neat.population = 50;
-    ck_assert_int_eq(run(&b, root, NULL, 0, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_int_eq(run(&b, root, NULL, 0, message), NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "already holds results"));
-    ck_assert_int_eq(run(&b, root, NULL, 1, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_int_eq(run(&b, root, NULL, 1, message), NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "the spec changed since the run started"));
     /* The summary leaves them out, saying why. */
     char *warnings = summarize_warnings(&b, root);
@@ -614,18 +617,18 @@ START_TEST(another_experiments_runs_are_refused)
     /* Without spec.resolved.yaml a changed spec is still refused, by the fingerprints. */
     root = make_temp_dir();
     stopper again = {0, 0, 2};
-    ck_assert_int_eq(run(&a, root, &again, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&a, root, &again, 0, message), NEATM_STATUS_INTERRUPTED);
     char *resolved = path_in(root, "spec.resolved.yaml");
     ck_assert_int_eq(remove(resolved), 0);
     neatm_spec changed = a;
     changed.neat.c1 = 2.0;
-    ck_assert_int_eq(run(&changed, root, NULL, 1, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_int_eq(run(&changed, root, NULL, 1, message), NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "run-00/checkpoint: made by another spec"));
     /* while what may change still may. */
     neatm_spec longer = a;
     longer.generations = 13;
     longer.threads = 1;
-    ck_assert_int_eq(run(&longer, root, NULL, 1, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&longer, root, NULL, 1, message), NEATM_STATUS_OK);
     free(resolved);
     remove_tree(root);
     free(root);
@@ -648,7 +651,7 @@ static int resume_finished_after(void (*damage)(const char *path), const char *l
 {
     char *root = make_temp_dir();
     neatm_spec spec = xor_spec();
-    ck_assert_int_eq(run(&spec, root, NULL, 0, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, root, NULL, 0, message), NEATM_STATUS_OK);
     char *path = path_in(root, leaf);
     damage(path);
     int rc = run(&spec, root, NULL, 1, message);
@@ -664,19 +667,19 @@ START_TEST(corrupted_finished_runs_are_refused)
     char message[1024], *warnings;
     ck_assert_int_eq(resume_finished_after(change_a_hex_digit, "neat/run-00/run.txt", message,
                                            &warnings),
-                     NEATM_RUN_BAD_INPUT);
+                     NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "run-00/run.txt: corrupted (checksum mismatch)"));
     ck_assert_ptr_nonnull(strstr(warnings, "run-00/run.txt: corrupted (checksum mismatch)"));
     free(warnings);
     ck_assert_int_eq(resume_finished_after(flip_a_byte, "neat/run-00/champion.genome", message,
                                            &warnings),
-                     NEATM_RUN_BAD_INPUT);
+                     NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "run-00/champion.genome: corrupted"));
     ck_assert_ptr_nonnull(strstr(warnings, "run-00/champion.genome: corrupted"));
     free(warnings);
     ck_assert_int_eq(resume_finished_after(flip_a_byte, "neat/run-01/generations.csv", message,
                                            &warnings),
-                     NEATM_RUN_BAD_INPUT);
+                     NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "run-01/generations.csv: corrupted"));
     ck_assert_ptr_nonnull(strstr(warnings, "run-01/generations.csv: corrupted"));
     free(warnings);
@@ -689,14 +692,14 @@ START_TEST(a_finished_runs_leftover_checkpoint_is_removed)
     neatm_spec spec = xor_spec();
     spec.runs = 1;
     stopper s = {0, 0, 4};
-    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_STATUS_INTERRUPTED);
     char *checkpoint = path_in(root, "neat/run-00/checkpoint");
     char *saved = read_text(checkpoint);
-    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_STATUS_OK);
     char *record = path_in(root, "neat/run-00/run.txt"), *finished = read_text(record);
     /* As a kill between run.txt's rename and the checkpoint's removal leaves it. */
     write_text(checkpoint, saved);
-    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_STATUS_OK);
     ck_assert_msg(access(checkpoint, F_OK) != 0, "the leftover checkpoint stays");
     char *after = read_text(record);
     ck_assert_str_eq(after, finished);
@@ -740,10 +743,10 @@ START_TEST(a_mirror_resumes_as_the_writer_does_and_writes_nothing)
     char *root = make_temp_dir(), message[1024];
     neatm_spec spec = xor_spec();
     stopper in_first = {0, 0, 4}, in_second = {0, 1, 3};
-    ck_assert_int_eq(run(&spec, root, &in_first, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, root, &in_first, 0, message), NEATM_STATUS_INTERRUPTED);
     char *checkpoint = path_in(root, "neat/run-00/checkpoint");
     char *saved = read_text(checkpoint);
-    ck_assert_int_eq(run(&spec, root, &in_second, 1, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, root, &in_second, 1, message), NEATM_STATUS_INTERRUPTED);
     write_text(checkpoint, saved); /* a finished run's leftover: a writer would remove it */
     char *before = folder_state(root);
 
@@ -755,10 +758,10 @@ START_TEST(a_mirror_resumes_as_the_writer_does_and_writes_nothing)
     first_report mirrored = {0, 0, 0}, written = {0, 0, 0};
     opt.progress = note_first;
     opt.progress_ctx = &mirrored;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     char *after = folder_state(root);
     ck_assert_str_eq(after, before);
-    ck_assert_int_eq(resume_watching(&spec, root, &written), NEATM_RUN_OK);
+    ck_assert_int_eq(resume_watching(&spec, root, &written), NEATM_STATUS_OK);
     ck_assert_int_eq(mirrored.job, 1);
     ck_assert_int_eq(mirrored.generation, written.generation);
     ck_assert_int_eq(written.generation, 4);
@@ -767,7 +770,7 @@ START_TEST(a_mirror_resumes_as_the_writer_does_and_writes_nothing)
     char *fresh = path_in(root, "fresh");
     opt.out_dir = fresh;
     opt.resume = 0;
-    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_RUN_OK);
+    ck_assert_int_eq(neatm_experiment_run(&spec, &opt), NEATM_STATUS_OK);
     ck_assert_msg(access(fresh, F_OK) != 0, "a mirror made %s", fresh);
     free(fresh);
     free(after);
@@ -790,21 +793,23 @@ START_TEST(fifos_are_refused_not_waited_on)
     alarm(60); /* watchdog: a reader blocked on a FIFO never returns */
     char message[1024], *warnings;
     ck_assert_int_eq(resume_finished_after(make_fifo, "neat/run-00/run.txt", message, &warnings),
-                     NEATM_RUN_BAD_INPUT);
+                     NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "run-00/run.txt: not a regular file"));
     free(warnings);
-    ck_assert_int_eq(resume_after(make_fifo, message), NEATM_RUN_BAD_INPUT);
+    ck_assert_int_eq(resume_after(make_fifo, message), NEATM_STATUS_INVALID);
     ck_assert_ptr_nonnull(strstr(message, "run-00/checkpoint: not a regular file"));
-    char *root = make_temp_dir(), *fifo = path_in(root, "g.genome"), err[256];
+    char *root = make_temp_dir(), *fifo = path_in(root, "g.genome");
+    neatm_status err = {0};
     make_fifo(fifo);
-    ck_assert_ptr_null(neatm_genome_load(fifo, err, sizeof err));
-    ck_assert_str_eq(err, "not a regular file");
+    ck_assert_ptr_null(neatm_genome_load(fifo, &err));
+    ck_assert_str_eq(err.message, "not a regular file");
+    ck_assert_str_eq(err.file, fifo); /* the status names the file apart */
     uint64_t seed;
     int generation;
     char *record = path_in(root, "run.txt");
     make_fifo(record);
-    ck_assert_int_eq(neatm_run_origin(record, &seed, &generation, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "not a regular file"));
+    ck_assert_int_eq(neatm_run_origin(record, &seed, &generation, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "not a regular file"));
     free(record);
     free(fifo);
     remove_tree(root);
@@ -825,7 +830,7 @@ START_TEST(a_resume_removes_only_dead_temporaries_of_this_host)
     char *root = make_temp_dir(), message[1024], host[64] = "";
     neatm_spec spec = xor_spec();
     stopper s = {0, 0, 2};
-    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_RUN_INTERRUPTED);
+    ck_assert_int_eq(run(&spec, root, &s, 0, message), NEATM_STATUS_INTERRUPTED);
     ck_assert_int_eq(gethostname(host, sizeof host - 1), 0);
     pid_t child = fork(); /* a PID surely dead: that of a child that exited and was reaped */
     if (child == 0)
@@ -844,7 +849,7 @@ START_TEST(a_resume_removes_only_dead_temporaries_of_this_host)
     touch(root, elsewhere);
     for (int i = 0; i < 3; i++)
         touch(root, users[i]);
-    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(&spec, root, NULL, 1, message), NEATM_STATUS_OK);
     ck_assert_msg(!exists(root, dead), "a dead process's temporary stays");
     ck_assert_msg(exists(root, live), "a live process's temporary is removed");
     ck_assert_msg(exists(root, elsewhere), "another host's temporary is removed");
@@ -900,14 +905,14 @@ static void interrupted_resumes_from(const neatm_spec *spec, int stop, int resum
     char *whole = path_in(root, "whole"), *cut = path_in(root, "cut");
     if (stop) {
         stopper s = {0, 0, 7};
-        ck_assert_int_eq(run(spec, cut, &s, 0, message), NEATM_RUN_INTERRUPTED);
+        ck_assert_int_eq(run(spec, cut, &s, 0, message), NEATM_STATUS_INTERRUPTED);
     } else {
         run_killed_at(spec, cut, 7);
     }
     first_report f = {0, 0, 0};
-    ck_assert_int_eq(resume_watching(spec, cut, &f), NEATM_RUN_OK);
+    ck_assert_int_eq(resume_watching(spec, cut, &f), NEATM_STATUS_OK);
     ck_assert_int_eq(f.generation, resume_from);
-    ck_assert_int_eq(run(spec, whole, NULL, 0, message), NEATM_RUN_OK);
+    ck_assert_int_eq(run(spec, whole, NULL, 0, message), NEATM_STATUS_OK);
     assert_same_run(whole, cut, "neat/run-00");
     remove_tree(root);
     free(root);

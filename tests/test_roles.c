@@ -52,8 +52,8 @@ START_TEST(each_role_drives_its_robots_with_its_own_network_and_body)
                               neatm_network_compile(team[1], 4.9)};
     const uint64_t seed = 11;
     neatm_morphology bodies[2] = {gathering_morphology(team[0]), gathering_morphology(team[1])};
-    char err[200];
-    neatm_world *start = neatm_world_create_team(&d, bodies, 2, seed, err, sizeof err);
+    neatm_status err = {0};
+    neatm_world *start = neatm_world_create_team(&d, bodies, 2, seed, &err);
     ck_assert_ptr_nonnull(start);
     neatm_world *end = NULL;
     gathering_team_lifetime(&d, (const neatm_genome *const *)team, nets, 2, (gathering_seeds){seed, seed},
@@ -149,34 +149,34 @@ START_TEST(the_champion_is_a_team_that_replays_to_its_fitness)
 {
     char *root = make_temp_dir();
     neatm_spec spec = roles_spec(3, 2);
-    ck_assert_int_eq(run_into(&spec, root, NULL, NULL, NULL, 0), NEATM_RUN_OK);
+    ck_assert_int_eq(run_into(&spec, root, NULL, NULL, NULL, 0), NEATM_STATUS_OK);
     char *path = file_in(root, "neatm/run-00/champion.genome");
     neatm_genome *team[NEATM_MAX_BODIES];
-    char err[300];
-    ck_assert_int_eq(neatm_team_load(path, team, NEATM_MAX_BODIES, err, sizeof err), 3);
+    neatm_status err = {0};
+    ck_assert_int_eq(neatm_team_load(path, team, NEATM_MAX_BODIES, &err), 3);
     char *record = file_in(root, "neatm/run-00/run.txt");
     uint64_t seed;
     int generation;
-    ck_assert_int_eq(neatm_run_origin(record, &seed, &generation, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_run_origin(record, &seed, &generation, &err), 0);
     neatm_replay_result r;
     ck_assert_int_eq(neatm_replay_team(&spec, (const neatm_genome *const *)team, 3, seed,
-                                       generation, &r, NULL, err, sizeof err),
+                                       generation, &r, NULL, &err),
                      0);
     for (int k = 0; k < 3; k++)
         ck_assert(team[k]->fitness == r.fitness);
     ck_assert(r.fitness > 0.0);
     /* A team of another size is refused, saying why. */
     ck_assert_int_eq(neatm_replay_team(&spec, (const neatm_genome *const *)team, 2, seed,
-                                       generation, &r, NULL, err, sizeof err),
+                                       generation, &r, NULL, &err),
                      -1);
-    ck_assert_ptr_nonnull(strstr(err, "team.roles is 3"));
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "team.roles is 3"));
     /* The team's picture is the replay's first lifetime, drawn under the source's name;
      * a team of another size gets none. */
     char *drawn = NULL, *titled = NULL;
     size_t len = 0;
     FILE *f = open_memstream(&drawn, &len);
     ck_assert_int_eq(neatm_replay_team(&spec, (const neatm_genome *const *)team, 3, seed,
-                                       generation, &r, f, err, sizeof err),
+                                       generation, &r, f, &err),
                      0);
     fclose(f);
     f = open_memstream(&titled, &len);
@@ -229,7 +229,7 @@ START_TEST(same_results_for_any_thread_count)
         snprintf(leaf, sizeof leaf, "t%d", threads[t]);
         dirs[t] = file_in(root, leaf);
         neatm_spec spec = roles_spec(2, threads[t]);
-        ck_assert_int_eq(run_into(&spec, dirs[t], NULL, NULL, NULL, 0), NEATM_RUN_OK);
+        ck_assert_int_eq(run_into(&spec, dirs[t], NULL, NULL, NULL, 0), NEATM_STATUS_OK);
     }
     assert_same_results(dirs[0], dirs[1]);
     assert_same_results(dirs[0], dirs[2]);
@@ -259,13 +259,13 @@ START_TEST(a_resumed_team_run_equals_an_uninterrupted_one)
     char *root = make_temp_dir();
     char *whole = file_in(root, "whole"), *split = file_in(root, "split");
     neatm_spec spec = roles_spec(2, 2);
-    ck_assert_int_eq(run_into(&spec, whole, NULL, NULL, NULL, 0), NEATM_RUN_OK);
+    ck_assert_int_eq(run_into(&spec, whole, NULL, NULL, NULL, 0), NEATM_STATUS_OK);
     stop_after s = {0, 1};
     ck_assert_int_eq(run_into(&spec, split, &s.flag, stop_at_generation, &s, 0),
-                     NEATM_RUN_INTERRUPTED);
+                     NEATM_STATUS_INTERRUPTED);
     char *checkpoint = file_in(split, "neatm/run-00/checkpoint");
     ck_assert_int_eq(access(checkpoint, F_OK), 0);
-    ck_assert_int_eq(run_into(&spec, split, NULL, NULL, NULL, 1), NEATM_RUN_OK);
+    ck_assert_int_eq(run_into(&spec, split, NULL, NULL, NULL, 1), NEATM_STATUS_OK);
     assert_same_results(whole, split);
     free(checkpoint);
     free(whole);
@@ -282,20 +282,20 @@ START_TEST(one_role_is_the_homogeneous_team)
     char *root = make_temp_dir();
     char *one = file_in(root, "one"), *two = file_in(root, "two");
     neatm_spec spec = roles_spec(1, 2);
-    ck_assert_int_eq(run_into(&spec, one, NULL, NULL, NULL, 0), NEATM_RUN_OK);
+    ck_assert_int_eq(run_into(&spec, one, NULL, NULL, NULL, 0), NEATM_STATUS_OK);
     char *csv_path = file_in(one, "neatm/run-00/generations.csv");
     char *csv = read_text(csv_path);
     ck_assert_ptr_null(strstr(csv, "role0"));
     free(csv);
     free(csv_path);
     spec = roles_spec(2, 2);
-    ck_assert_int_eq(run_into(&spec, two, NULL, NULL, NULL, 0), NEATM_RUN_OK);
+    ck_assert_int_eq(run_into(&spec, two, NULL, NULL, NULL, 0), NEATM_STATUS_OK);
     char *path = file_in(two, "neatm/run-00/champion.genome");
     neatm_genome *team[NEATM_MAX_BODIES];
-    char err[300];
-    ck_assert_int_eq(neatm_team_load(path, team, NEATM_MAX_BODIES, err, sizeof err), 2);
-    ck_assert_int_eq(neatm_team_load(path, team + 2, 1, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "more than 1 genomes"));
+    neatm_status err = {0};
+    ck_assert_int_eq(neatm_team_load(path, team, NEATM_MAX_BODIES, &err), 2);
+    ck_assert_int_eq(neatm_team_load(path, team + 2, 1, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "more than 1 genomes"));
     for (int k = 0; k < 2; k++)
         neatm_genome_destroy(team[k]);
     free(path);
@@ -323,7 +323,8 @@ START_TEST(team_roles_limits)
         neatm_diag diag = {0};
         ck_assert_int_ne(neatm_spec_load(path, NULL, 0, &spec, &diag), 0);
         ck_assert_int_ge(diag.count, 1);
-        ck_assert_msg(strstr(diag.messages[0], bad[k][1]), "%s", diag.messages[0]);
+        ck_assert_msg(strstr(status_text(&diag.records[0]), bad[k][1]), "%s",
+                      status_text(&diag.records[0]));
         neatm_diag_free(&diag);
     }
     const char *good[] = {"task: gathering\nsim:\n  robots: 4\nteam:\n  roles: 4\n",

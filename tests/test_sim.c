@@ -376,12 +376,12 @@ START_TEST(a_swarm_is_the_same_with_the_hash_on_or_off)
     neatm_morphology bodies[2] = {neatm_khepera_morphology(), neatm_khepera_morphology()};
     bodies[1].range[NEATM_SENSOR_IR] = 0.6;
     bodies[1].fov[NEATM_SENSOR_IR] = 2.0;
-    char err[128];
+    neatm_status err = {0};
     for (int b = 0; b < 2; b++) {
         d.spatial_hash = 1;
-        neatm_world *on = neatm_world_create(&d, &bodies[b], 8, err, sizeof err);
+        neatm_world *on = neatm_world_create(&d, &bodies[b], 8, &err);
         d.spatial_hash = 0;
-        neatm_world *off = neatm_world_create(&d, &bodies[b], 8, err, sizeof err);
+        neatm_world *off = neatm_world_create(&d, &bodies[b], 8, &err);
         ck_assert_ptr_nonnull(on);
         ck_assert_ptr_nonnull(off);
         ck_assert_uint_eq(neatm_world_hash(on), neatm_world_hash(off));
@@ -401,10 +401,10 @@ START_TEST(random_layouts_are_valid_and_reproducible)
 {
     neatm_sim_def d = neatm_default_sim_def();
     neatm_morphology m = neatm_khepera_morphology();
-    char err[128];
+    neatm_status err = {0};
     for (int inside = 0; inside < 2; inside++) {
         d.robots_in_zone = inside;
-        neatm_world *w = neatm_world_create(&d, &m, 5, err, sizeof err);
+        neatm_world *w = neatm_world_create(&d, &m, 5, &err);
         ck_assert_ptr_nonnull(w);
         ck_assert_int_eq(neatm_world_robot_count(w), 20);
         ck_assert_int_eq(neatm_world_block_count(w), 15);
@@ -424,9 +424,9 @@ START_TEST(random_layouts_are_valid_and_reproducible)
         }
         neatm_world_destroy(w);
     }
-    neatm_world *a = neatm_world_create(&d, &m, 9, err, sizeof err);
-    neatm_world *b = neatm_world_create(&d, &m, 9, err, sizeof err);
-    neatm_world *c = neatm_world_create(&d, &m, 10, err, sizeof err);
+    neatm_world *a = neatm_world_create(&d, &m, 9, &err);
+    neatm_world *b = neatm_world_create(&d, &m, 9, &err);
+    neatm_world *c = neatm_world_create(&d, &m, 10, &err);
     ck_assert_uint_eq(neatm_world_hash(a), neatm_world_hash(b));
     ck_assert_uint_ne(neatm_world_hash(a), neatm_world_hash(c));
     neatm_world_destroy(a);
@@ -438,8 +438,8 @@ START_TEST(random_layouts_are_valid_and_reproducible)
     d.zone_x0 = 0.05;
     d.zone_x1 = 0.25;
     d.zone_y1 = 0.05;
-    ck_assert_ptr_null(neatm_world_create(&d, &m, 1, err, sizeof err));
-    ck_assert_ptr_nonnull(strstr(err, "cannot place robot"));
+    ck_assert_ptr_null(neatm_world_create(&d, &m, 1, &err));
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "cannot place robot"));
 }
 END_TEST
 
@@ -448,12 +448,12 @@ START_TEST(same_trajectory_with_the_hash_on_or_off)
     neatm_sim_def d = neatm_default_sim_def();
     d.blocks[0] = 10; /* small ones too, so that blocks move */
     neatm_morphology m = neatm_khepera_morphology();
-    char err[128];
+    neatm_status err = {0};
     d.spatial_hash = 1;
-    neatm_world *on = neatm_world_create(&d, &m, 21, err, sizeof err);
-    neatm_world *again = neatm_world_create(&d, &m, 21, err, sizeof err);
+    neatm_world *on = neatm_world_create(&d, &m, 21, &err);
+    neatm_world *again = neatm_world_create(&d, &m, 21, &err);
     d.spatial_hash = 0;
-    neatm_world *off = neatm_world_create(&d, &m, 21, err, sizeof err);
+    neatm_world *off = neatm_world_create(&d, &m, 21, &err);
     int moved_blocks = 0;
     for (int s = 0; s < 3000; s++) {
         neatm_world_step(on, reactive, NULL);
@@ -540,9 +540,10 @@ START_TEST(svg_draws_every_object)
 {
     neatm_sim_def d = neatm_default_sim_def();
     neatm_morphology m = neatm_khepera_morphology();
-    char err[128], *text = NULL;
+    neatm_status err = {0};
+    char *text = NULL;
     size_t len = 0;
-    neatm_world *w = neatm_world_create(&d, &m, 3, err, sizeof err);
+    neatm_world *w = neatm_world_create(&d, &m, 3, &err);
     FILE *f = open_memstream(&text, &len);
     ck_assert_int_eq(neatm_world_svg(w, f), 0);
     fclose(f);

@@ -74,21 +74,21 @@ static neatm_sim_def attacked_def(const def_attack *a)
 }
 
 /* The check refused, and its reason names field. */
-static void expect_refused(int status, const char *err, const char *field)
+static void expect_refused(int status, const char *why, const char *field)
 {
     ck_assert_msg(status == -1, "%s: accepted", field);
-    ck_assert_msg(strstr(err, field) != NULL, "%s: the reason '%s' does not name it", field, err);
+    ck_assert_msg(strstr(why, field) != NULL, "%s: the reason '%s' does not name it", field, why);
 }
 
 START_TEST(the_defaults_pass_every_check)
 {
     neatm_sim_def d = neatm_default_sim_def();
     neatm_morphology m = neatm_khepera_morphology();
-    char err[256] = "";
-    ck_assert_int_eq(neatm_sim_def_check(&d, err, sizeof err), 0);
-    ck_assert_int_eq(neatm_morphology_check(&m, err, sizeof err), 0);
-    ck_assert_int_eq(neatm_sim_def_check(&d, NULL, 0), 0);
-    neatm_world *w = neatm_world_create(&d, &m, 1, err, sizeof err);
+    neatm_status err = {0};
+    ck_assert_int_eq(neatm_sim_def_check(&d, &err), 0);
+    ck_assert_int_eq(neatm_morphology_check(&m, &err), 0);
+    ck_assert_int_eq(neatm_sim_def_check(&d, NULL), 0);
+    neatm_world *w = neatm_world_create(&d, &m, 1, &err);
     ck_assert_ptr_nonnull(w);
     neatm_world_destroy(w);
     w = neatm_world_create_empty(&d, &m);
@@ -102,15 +102,15 @@ START_TEST(a_bad_sim_def_is_refused_naming_the_field)
     const def_attack *a = &def_attacks[_i];
     neatm_sim_def d = attacked_def(a);
     neatm_morphology m = neatm_khepera_morphology();
-    char err[256] = "";
-    expect_refused(neatm_sim_def_check(&d, err, sizeof err), err, a->field);
-    err[0] = '\0';
-    neatm_world *w = neatm_world_create(&d, &m, 1, err, sizeof err);
+    neatm_status err = {0};
+    expect_refused(neatm_sim_def_check(&d, &err), err.message, a->field);
+    err = (neatm_status){0};
+    neatm_world *w = neatm_world_create(&d, &m, 1, &err);
     neatm_world_destroy(w);
-    expect_refused(w ? 0 : -1, err, a->field);
+    expect_refused(w ? 0 : -1, err.message, a->field);
     w = neatm_world_create_empty(&d, &m);
     ck_assert_msg(w == NULL, "%s: create_empty accepted", a->field);
-    ck_assert_int_eq(neatm_sim_def_check(&d, NULL, 0), -1); /* no room for a reason: fine */
+    ck_assert_int_eq(neatm_sim_def_check(&d, NULL), -1); /* no room for a reason: fine */
 }
 END_TEST
 
@@ -179,12 +179,12 @@ START_TEST(a_bad_morphology_is_refused_naming_the_field)
     const morph_attack *a = &morph_attacks[_i];
     neatm_morphology m = attacked_body(a);
     neatm_sim_def d = neatm_default_sim_def();
-    char err[256] = "";
-    expect_refused(neatm_morphology_check(&m, err, sizeof err), err, a->field);
-    err[0] = '\0';
-    neatm_world *w = neatm_world_create(&d, &m, 1, err, sizeof err);
+    neatm_status err = {0};
+    expect_refused(neatm_morphology_check(&m, &err), err.message, a->field);
+    err = (neatm_status){0};
+    neatm_world *w = neatm_world_create(&d, &m, 1, &err);
     neatm_world_destroy(w);
-    expect_refused(w ? 0 : -1, err, a->field);
+    expect_refused(w ? 0 : -1, err.message, a->field);
     w = neatm_world_create_empty(&d, &m);
     ck_assert_msg(w == NULL, "%s: create_empty accepted", a->field);
     FILE *devnull = fopen("/dev/null", "w");
@@ -199,10 +199,10 @@ START_TEST(fov_and_range_of_an_unused_type_are_not_read)
     m.n_sensors = 3; /* the ultrasonic ones only */
     m.fov[NEATM_SENSOR_IR] = 0.0;
     m.range[NEATM_SENSOR_IR] = 0.0;
-    ck_assert_int_eq(neatm_morphology_check(&m, NULL, 0), 0);
+    ck_assert_int_eq(neatm_morphology_check(&m, NULL), 0);
     m.n_sensors = 0;
     m.fov[NEATM_SENSOR_ULTRASONIC] = NAN;
-    ck_assert_int_eq(neatm_morphology_check(&m, NULL, 0), 0);
+    ck_assert_int_eq(neatm_morphology_check(&m, NULL), 0);
 }
 END_TEST
 
@@ -320,39 +320,41 @@ START_TEST(the_angle_limits_take_their_ends)
     m.sensors[1].bearing = -3.14159265359;
     m.sensors[2].orientation = 1.5707963268;
     m.sensors[3].orientation = -1.5707963268;
-    ck_assert_int_eq(neatm_morphology_check(&m, NULL, 0), 0);
+    ck_assert_int_eq(neatm_morphology_check(&m, NULL), 0);
 }
 END_TEST
 
 START_TEST(robots_in_zone_need_a_zone_they_fit)
 {
-    char err[256];
+    neatm_status err = {0};
     neatm_sim_def d = neatm_default_sim_def();
     d.robots_in_zone = 1;
-    ck_assert_int_eq(neatm_sim_def_check(&d, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_sim_def_check(&d, &err), 0);
     d.zone_y1 = 0.003; /* thinner than the robot's 0.004 */
-    ck_assert_int_eq(neatm_sim_def_check(&d, err, sizeof err), -1);
-    ck_assert_msg(strstr(err, "robots_in_zone") && strstr(err, "narrower than a robot"), "%s", err);
+    ck_assert_int_eq(neatm_sim_def_check(&d, &err), -1);
+    ck_assert_msg(strstr(err.message, "robots_in_zone") &&
+                      strstr(err.message, "narrower than a robot"),
+                  "%s", err.message);
     d.robots = 0; /* no robots to place: nothing to refuse */
-    ck_assert_int_eq(neatm_sim_def_check(&d, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_sim_def_check(&d, &err), 0);
     d.robots = 20;
     d.robots_in_zone = 0; /* outside the zone, any zone will do */
-    ck_assert_int_eq(neatm_sim_def_check(&d, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_sim_def_check(&d, &err), 0);
 }
 END_TEST
 
 START_TEST(a_failed_placement_with_no_room_for_a_reason_says_nothing)
 {
-    /* err NULL with a size: the layout fails (far too many large blocks) and nothing is
+    /* A NULL status: the layout fails (far too many large blocks) and nothing is
      * written through the NULL pointer. */
     neatm_sim_def d = neatm_default_sim_def();
     d.blocks[NEATM_BLOCK_LARGE] = 5000;
     neatm_morphology m = neatm_khepera_morphology();
-    ck_assert_ptr_null(neatm_world_create(&d, &m, 1, NULL, 200));
+    ck_assert_ptr_null(neatm_world_create(&d, &m, 1, NULL));
     d.blocks[NEATM_BLOCK_LARGE] = 0;
     d.robots = 10000;
     d.robot_diameter = 0.01; /* 79% of the arena: more than random placement can pack */
-    ck_assert_ptr_null(neatm_world_create(&d, &m, 1, NULL, 200));
+    ck_assert_ptr_null(neatm_world_create(&d, &m, 1, NULL));
 }
 END_TEST
 
@@ -360,16 +362,16 @@ START_TEST(null_defs_are_refused)
 {
     neatm_sim_def d = neatm_default_sim_def();
     neatm_morphology m = neatm_khepera_morphology();
-    char err[256] = "";
-    expect_refused(neatm_sim_def_check(NULL, err, sizeof err), err, "def");
-    expect_refused(neatm_morphology_check(NULL, err, sizeof err), err, "morphology");
-    err[0] = '\0';
-    ck_assert_ptr_null(neatm_world_create(NULL, &m, 1, err, sizeof err));
-    ck_assert_ptr_nonnull(strstr(err, "def"));
-    err[0] = '\0';
-    ck_assert_ptr_null(neatm_world_create(&d, NULL, 1, err, sizeof err));
-    ck_assert_ptr_nonnull(strstr(err, "morphology"));
-    ck_assert_ptr_null(neatm_world_create(NULL, &m, 1, NULL, 0)); /* no room for a reason */
+    neatm_status err = {0};
+    expect_refused(neatm_sim_def_check(NULL, &err), err.message, "def");
+    expect_refused(neatm_morphology_check(NULL, &err), err.message, "morphology");
+    err = (neatm_status){0};
+    ck_assert_ptr_null(neatm_world_create(NULL, &m, 1, &err));
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "def"));
+    err = (neatm_status){0};
+    ck_assert_ptr_null(neatm_world_create(&d, NULL, 1, &err));
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "morphology"));
+    ck_assert_ptr_null(neatm_world_create(NULL, &m, 1, NULL)); /* no room for a reason */
     ck_assert_ptr_null(neatm_world_create_empty(NULL, &m));
     ck_assert_ptr_null(neatm_world_create_empty(&d, NULL));
 }
@@ -530,7 +532,7 @@ static int sim_takes(const spec_key *key, double v)
         *(int *)slot = (int)v;
     else
         *(double *)slot = v;
-    return neatm_sim_def_check(&neatm_gathering_of(&spec)->sim, NULL, 0) == 0;
+    return neatm_sim_def_check(&neatm_gathering_of(&spec)->sim, NULL) == 0;
 }
 
 /* Does the simulator take v as every sensor's FOV (or range)? */
@@ -539,7 +541,7 @@ static int body_takes(const spec_key *key, double v)
     neatm_morphology m = neatm_khepera_morphology();
     double *slot = strstr(key->path, "fov") ? m.fov : m.range;
     slot[0] = slot[1] = v;
-    return neatm_morphology_check(&m, NULL, 0) == 0;
+    return neatm_morphology_check(&m, NULL) == 0;
 }
 
 /* At and beyond each bound, the simulator answers as the spec schema does. */
@@ -579,7 +581,8 @@ START_TEST(the_spec_loader_runs_the_sim_def_check)
     neatm_diag diag = {0};
     ck_assert_int_eq(neatm_spec_load(path, overrides, 1, &spec, &diag), -1);
     ck_assert_int_eq(diag.count, 1);
-    ck_assert_msg(strstr(diag.messages[0], "robot_diameter"), "got '%s'", diag.messages[0]);
+    ck_assert_msg(strstr(status_text(&diag.records[0]), "robot_diameter"), "got '%s'",
+                  status_text(&diag.records[0]));
     neatm_diag_free(&diag);
     ck_assert_int_eq(neatm_spec_load(path, NULL, 0, &spec, &diag), 0);
     remove_tree(dir);

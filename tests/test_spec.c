@@ -45,7 +45,7 @@ static void expect_error(const char *text, int line, int col, const char *words)
     ck_assert_msg(d.count == 1, "expected one error, got %d for:\n%s", d.count, text);
     char prefix[64];
     snprintf(prefix, sizeof prefix, "t.spec:%d:%d: ", line, col);
-    const char *msg = d.messages[0];
+    const char *msg = status_text(&d.records[0]);
     const char *at = strstr(msg, "t.spec:");
     ck_assert_msg(at && strncmp(at, prefix, strlen(prefix)) == 0, "got '%s', want '%s...'", msg,
                   prefix);
@@ -55,44 +55,45 @@ static void expect_error(const char *text, int line, int col, const char *words)
 
 START_TEST(numbers_take_pi_degrees_and_arithmetic)
 {
-    char err[128];
+    neatm_status err = {0};
     double v;
-    ck_assert_int_eq(spec_parse_number("pi/2", &v, err, sizeof err), 0);
+    ck_assert_int_eq(spec_parse_number("pi/2", &v, &err), 0);
     ck_assert_double_eq_tol(v, M_PI / 2, 1e-15);
-    ck_assert_int_eq(spec_parse_number("-pi", &v, err, sizeof err), 0);
+    ck_assert_int_eq(spec_parse_number("-pi", &v, &err), 0);
     ck_assert_double_eq_tol(v, -M_PI, 1e-15);
-    ck_assert_int_eq(spec_parse_number("40deg", &v, err, sizeof err), 0);
+    ck_assert_int_eq(spec_parse_number("40deg", &v, &err), 0);
     ck_assert_double_eq_tol(v, 40 * M_PI / 180, 1e-15);
-    ck_assert_int_eq(spec_parse_number("2 * (1 + 0.5) - 1e-1", &v, err, sizeof err), 0);
+    ck_assert_int_eq(spec_parse_number("2 * (1 + 0.5) - 1e-1", &v, &err), 0);
     ck_assert_double_eq_tol(v, 2.9, 1e-15);
-    ck_assert_int_eq(spec_parse_number("-90deg", &v, err, sizeof err), 0);
+    ck_assert_int_eq(spec_parse_number("-90deg", &v, &err), 0);
     ck_assert_double_eq_tol(v, -M_PI / 2, 1e-15);
-    ck_assert_int_ne(spec_parse_number("pie", &v, err, sizeof err), 0);
-    ck_assert_int_ne(spec_parse_number("1/0", &v, err, sizeof err), 0);
-    ck_assert_int_ne(spec_parse_number("0x10", &v, err, sizeof err), 0);
-    ck_assert_int_ne(spec_parse_number("nan", &v, err, sizeof err), 0);
-    ck_assert_int_ne(spec_parse_number("(1", &v, err, sizeof err), 0);
-    ck_assert_int_ne(spec_parse_number("", &v, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_number("pie", &v, &err), 0);
+    ck_assert_int_ne(spec_parse_number("1/0", &v, &err), 0);
+    ck_assert_int_ne(spec_parse_number("0x10", &v, &err), 0);
+    ck_assert_int_ne(spec_parse_number("nan", &v, &err), 0);
+    ck_assert_int_ne(spec_parse_number("(1", &v, &err), 0);
+    ck_assert_int_ne(spec_parse_number("", &v, &err), 0);
 }
 END_TEST
 
 START_TEST(distributions_parse_and_format_back)
 {
-    char err[128], text[64];
+    neatm_status err = {0};
+    char text[64];
     neatm_dist d;
-    ck_assert_int_eq(spec_parse_dist("cauchy(0, 5)", &d, err, sizeof err), 0);
+    ck_assert_int_eq(spec_parse_dist("cauchy(0, 5)", &d, &err), 0);
     ck_assert_int_eq(d.kind, NEATM_DIST_CAUCHY);
     ck_assert_double_eq(d.b, 5);
-    ck_assert_int_eq(spec_parse_dist("gaussian(0, pi/4)", &d, err, sizeof err), 0);
+    ck_assert_int_eq(spec_parse_dist("gaussian(0, pi/4)", &d, &err), 0);
     ck_assert_double_eq_tol(d.b, M_PI / 4, 1e-15);
-    ck_assert_int_eq(spec_parse_dist("uniform(-1, 1)", &d, err, sizeof err), 0);
+    ck_assert_int_eq(spec_parse_dist("uniform(-1, 1)", &d, &err), 0);
     spec_format_dist(&d, text, sizeof text);
     ck_assert_str_eq(text, "uniform(-1, 1)");
-    ck_assert_int_ne(spec_parse_dist("gaussian(0, -1)", &d, err, sizeof err), 0);
-    ck_assert_int_ne(spec_parse_dist("uniform(2, 1)", &d, err, sizeof err), 0);
-    ck_assert_int_ne(spec_parse_dist("poisson(1, 2)", &d, err, sizeof err), 0);
-    ck_assert_int_ne(spec_parse_dist("gaussian(1)", &d, err, sizeof err), 0);
-    ck_assert_int_ne(spec_parse_dist("gaussian(1, 2, 3)", &d, err, sizeof err), 0);
+    ck_assert_int_ne(spec_parse_dist("gaussian(0, -1)", &d, &err), 0);
+    ck_assert_int_ne(spec_parse_dist("uniform(2, 1)", &d, &err), 0);
+    ck_assert_int_ne(spec_parse_dist("poisson(1, 2)", &d, &err), 0);
+    ck_assert_int_ne(spec_parse_dist("gaussian(1)", &d, &err), 0);
+    ck_assert_int_ne(spec_parse_dist("gaussian(1, 2, 3)", &d, &err), 0);
 }
 END_TEST
 
@@ -219,8 +220,8 @@ START_TEST(missing_and_cyclic_includes_are_errors)
     char *a = spec_file("a.spec", "include: t.spec\n");
     neatm_diag d = load("include: a.spec\n", NULL);
     ck_assert_int_eq(d.count, 1);
-    ck_assert_ptr_nonnull(strstr(d.messages[0], "include cycle"));
-    ck_assert_ptr_nonnull(strstr(d.messages[0], "a.spec:1:10:"));
+    ck_assert_ptr_nonnull(strstr(status_text(&d.records[0]), "include cycle"));
+    ck_assert_ptr_nonnull(strstr(status_text(&d.records[0]), "a.spec:1:10:"));
     neatm_diag_free(&d);
     free(a);
 }
@@ -240,9 +241,9 @@ START_TEST(overrides_apply_last_and_are_checked)
     ck_assert_int_eq(d.count, 3);
     int suggestion = 0, located = 0, shape = 0;
     for (int i = 0; i < d.count; i++) {
-        suggestion |= strstr(d.messages[i], "did you mean 'neat.population'") != NULL;
-        located |= strstr(d.messages[i], "--set:1:6: runs expects an integer") != NULL;
-        shape |= strstr(d.messages[i], "expected KEY=VALUE, got 'noequals'") != NULL;
+        suggestion |= strstr(status_text(&d.records[i]), "did you mean 'neat.population'") != NULL;
+        located |= strstr(status_text(&d.records[i]), "--set:1:6: runs expects an integer") != NULL;
+        shape |= strstr(status_text(&d.records[i]), "expected KEY=VALUE, got 'noequals'") != NULL;
     }
     ck_assert(suggestion && located && shape);
     neatm_diag_free(&d);
@@ -294,36 +295,36 @@ static char *repeated(const char *head, const char *text, int n, const char *tai
 static const char *message_with(const neatm_diag *d, const char *words)
 {
     for (int i = 0; i < d->count; i++)
-        if (strstr(d->messages[i], words))
-            return d->messages[i];
+        if (strstr(status_text(&d->records[i]), words))
+            return status_text(&d->records[i]);
     return NULL;
 }
 
 START_TEST(deep_expressions_are_refused_not_a_stack_overflow)
 {
-    char err[128];
+    neatm_status err = {0};
     double v;
     /* 64 levels of signs or parentheses are fine, the 65th is refused. */
     char *signs = repeated("", "-", 64, "1");
-    ck_assert_int_eq(spec_parse_number(signs, &v, err, sizeof err), 0);
+    ck_assert_int_eq(spec_parse_number(signs, &v, &err), 0);
     ck_assert_double_eq(v, 1.0);
     free(signs);
     char *open = repeated("", "(", 64, "2"), *both = repeated(open, ")", 64, "");
-    ck_assert_int_eq(spec_parse_number(both, &v, err, sizeof err), 0);
+    ck_assert_int_eq(spec_parse_number(both, &v, &err), 0);
     ck_assert_double_eq(v, 2.0);
     free(open);
     free(both);
     char *deeper = repeated("", "(-", 33, "1");
-    ck_assert_int_ne(spec_parse_number(deeper, &v, err, sizeof err), 0);
-    ck_assert_ptr_nonnull(strstr(err, "nested deeper than 64 levels"));
+    ck_assert_int_ne(spec_parse_number(deeper, &v, &err), 0);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "nested deeper than 64 levels"));
     free(deeper);
     /* A million of either once overflowed the stack. */
     const char *starts[] = {"-", "(", "+"};
     for (int i = 0; i < 3; i++) {
         char *deep = repeated("", starts[i], 1000000, "1");
-        ck_assert_int_ne(spec_parse_number(deep, &v, err, sizeof err), 0);
-        ck_assert_ptr_nonnull(strstr(err, "nested deeper than 64 levels"));
-        ck_assert_int_ne(spec_parse_dist(deep, &(neatm_dist){0}, err, sizeof err), 0);
+        ck_assert_int_ne(spec_parse_number(deep, &v, &err), 0);
+        ck_assert_ptr_nonnull(strstr(status_text(&err), "nested deeper than 64 levels"));
+        ck_assert_int_ne(spec_parse_dist(deep, &(neatm_dist){0}, &err), 0);
         free(deep);
     }
     /* Through --set, as the command line gives it: one message, at the value. */
@@ -334,10 +335,12 @@ START_TEST(deep_expressions_are_refused_not_a_stack_overflow)
     neatm_diag d = {0};
     ck_assert_int_eq(neatm_spec_load(path, overrides, 1, &s, &d), -1);
     ck_assert_int_eq(d.count, 1);
-    ck_assert_msg(strncmp(d.messages[0], "--set:1:9: neat.c1 expects a number", 35) == 0 &&
-                      strstr(d.messages[0], "(expression nested deeper than 64 levels") &&
-                      strlen(d.messages[0]) < 200,
-                  "got '%.300s'", d.messages[0]);
+    ck_assert_msg(strncmp(status_text(&d.records[0]), "--set:1:9: neat.c1 expects a number",
+                          35) == 0 &&
+                      strstr(status_text(&d.records[0]),
+                             "(expression nested deeper than 64 levels") &&
+                      strlen(status_text(&d.records[0])) < 200,
+                  "got '%.300s'", status_text(&d.records[0]));
     neatm_diag_free(&d);
     free(set);
     free(path);
@@ -362,8 +365,9 @@ START_TEST(deep_yaml_is_refused_at_its_place)
     neatm_diag d = {0};
     ck_assert_int_eq(neatm_spec_load(path, overrides, 1, &s, &d), -1);
     ck_assert_int_eq(d.count, 1);
-    ck_assert_msg(strstr(d.messages[0], "--set:1:70: runs: YAML nested deeper than 64"),
-                  "got '%s'", d.messages[0]);
+    ck_assert_msg(strstr(status_text(&d.records[0]),
+                         "--set:1:70: runs: YAML nested deeper than 64"),
+                  "got '%s'", status_text(&d.records[0]));
     neatm_diag_free(&d);
     free(set);
     free(path);
@@ -385,7 +389,7 @@ START_TEST(many_unknown_keys_cost_n_log_n_and_few_messages)
     /* The first NEATM_DIAG_MAX_MESSAGES are kept, every other one counted. */
     ck_assert_int_eq(d.count, NEATM_DIAG_MAX_MESSAGES);
     ck_assert_int_eq(d.count + d.omitted, N);
-    ck_assert_ptr_nonnull(strstr(d.messages[0], "t.spec:1:1: unknown key 'k0'"));
+    ck_assert_ptr_nonnull(strstr(status_text(&d.records[0]), "t.spec:1:1: unknown key 'k0'"));
     neatm_diag_free(&d);
     free(text);
     /* 200,000 took minutes; the test's timeout is the watchdog. */
@@ -447,9 +451,10 @@ START_TEST(includes_cannot_multiply_the_files_read)
     free(spec_file("f4.spec", "runs: 2\n"));
     neatm_diag d = load("include: f0.spec\n", NULL);
     ck_assert_int_eq(d.count, 1);
-    ck_assert_msg(strstr(d.messages[0], "cannot include 'f4.spec': a spec may read at most 1000"),
-                  "got '%s'", d.messages[0]);
-    ck_assert_ptr_nonnull(strstr(d.messages[0], "f3.spec:1:10:"));
+    ck_assert_msg(strstr(status_text(&d.records[0]),
+                         "cannot include 'f4.spec': a spec may read at most 1000"),
+                  "got '%s'", status_text(&d.records[0]));
+    ck_assert_ptr_nonnull(strstr(status_text(&d.records[0]), "f3.spec:1:10:"));
     neatm_diag_free(&d);
 }
 END_TEST
@@ -508,8 +513,8 @@ START_TEST(the_variation_keys_land_in_the_defs_and_bad_values_are_refused)
     ck_assert_double_eq(neatm.morph.rate_number, 0.07);
     ck_assert_int_eq(neatm.morph.remove_sensor, NEATM_REMOVE_SENSOR_UNLINKED);
     ck_assert_int_eq(neatm.morph.new_sensor_linked, 1);
-    ck_assert_int_eq(neatm_neat_def_check(&neatm, NULL, 0), 0);
-    ck_assert_int_eq(neatm_neat_def_check(&neat, NULL, 0), 0);
+    ck_assert_int_eq(neatm_neat_def_check(&neatm, NULL), 0);
+    ck_assert_int_eq(neatm_neat_def_check(&neat, NULL), 0);
     /* The defaults: today's scheme. */
     neatm_spec dflt = neatm_default_spec();
     ck_assert_int_eq(dflt.neat.variation, NEATM_VARIATION_INDEPENDENT);
@@ -576,45 +581,46 @@ START_TEST(registering_a_task_checks_it)
     static const neatm_param outside[] = {
         {"own.depth", NEATM_PARAM_DOUBLE, 2, 1, 9, 0, 0, NULL, ""}};
     static const neatm_param core[] = {{"neat.c1", NEATM_PARAM_INT, 0, 1, 9, 0, 0, NULL, ""}};
-    char err[200];
+    neatm_status err = {0};
     static neatm_task t; /* the registry keeps the pointer: it must outlive the test */
     t.name = "own_for_spec_test";
     t.n_inputs = t.n_outputs = 1;
     t.evaluate = evaluate_nothing;
     /* A struct of another neatm's task.h: refused by its size or version, saying both. */
-    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "task own_for_spec_test: its struct is 0 bytes, "
+    ck_assert_int_eq(neatm_task_register(&t, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err),
+                                 "task own_for_spec_test: its struct is 0 bytes, "
                                       "version 0, but this neatm"));
-    ck_assert_ptr_nonnull(strstr(err, "version 1: build it against"));
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "version 2: build it against"));
     t.struct_size = sizeof t;
     t.version = NEATM_TASK_VERSION + 1;
-    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "version 2, but"));
+    ck_assert_int_eq(neatm_task_register(&t, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "version 3, but"));
     t.struct_size = sizeof t - sizeof(void *);
     t.version = NEATM_TASK_VERSION;
-    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "bytes, version 1, but"));
+    ck_assert_int_eq(neatm_task_register(&t, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "bytes, version 2, but"));
     t.struct_size = sizeof t;
     ck_assert_ptr_null(neatm_task_find("own_for_spec_test"));
     t.name = "xor";
-    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "registered already"));
+    ck_assert_int_eq(neatm_task_register(&t, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "registered already"));
     t.name = "bad name";
-    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
+    ck_assert_int_eq(neatm_task_register(&t, &err), -1);
     t.name = "own_for_spec_test";
     t.params_size = sizeof(own_params);
     t.params = outside;
     t.n_params = 1;
-    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "outside"));
+    ck_assert_int_eq(neatm_task_register(&t, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "outside"));
     t.params = core;
-    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
-    ck_assert_ptr_nonnull(strstr(err, "spec's own"));
+    ck_assert_int_eq(neatm_task_register(&t, &err), -1);
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "spec's own"));
     t.params = own_keys;
     t.evaluate = NULL;
-    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), -1);
+    ck_assert_int_eq(neatm_task_register(&t, &err), -1);
     t.evaluate = evaluate_nothing;
-    ck_assert_int_eq(neatm_task_register(&t, err, sizeof err), 0);
+    ck_assert_int_eq(neatm_task_register(&t, &err), 0);
     ck_assert_ptr_eq(neatm_task_find("own_for_spec_test"), &t);
     /* Its keys load, with its limits; and show writes them back. */
     neatm_spec s;
@@ -654,7 +660,7 @@ START_TEST(a_huge_value_is_quoted_short)
     char *text = repeated("runs: ", "x", 5000, "\n");
     expect_error(text, 1, 7, "...' (expected a number)");
     neatm_diag d = load(text, NULL);
-    ck_assert_int_lt((int)strlen(d.messages[0]), 200);
+    ck_assert_int_lt((int)strlen(status_text(&d.records[0])), 200);
     neatm_diag_free(&d);
     free(text);
 }

@@ -35,8 +35,8 @@ START_TEST(each_role_has_its_own_body)
     neatm_sim_def d = neatm_default_sim_def();
     d.robots = 6;
     neatm_morphology bodies[2] = {neatm_khepera_morphology(), three_ir()};
-    char err[200];
-    neatm_world *w = neatm_world_create_team(&d, bodies, 2, 5, err, sizeof err);
+    neatm_status err = {0};
+    neatm_world *w = neatm_world_create_team(&d, bodies, 2, 5, &err);
     ck_assert_ptr_nonnull(w);
     ck_assert_int_eq(neatm_world_body_count(w), 2);
     for (int i = 0; i < 6; i++)
@@ -49,7 +49,7 @@ START_TEST(each_role_has_its_own_body)
     /* What a robot senses is its own body's reading. */
     double values[8];
     neatm_world_sense(w, 1, values);
-    neatm_world *alone = neatm_world_create(&d, &bodies[1], 5, err, sizeof err);
+    neatm_world *alone = neatm_world_create(&d, &bodies[1], 5, &err);
     neatm_world_step(alone, record, &s);
     double same[8];
     neatm_world_sense(alone, 1, same);
@@ -64,9 +64,9 @@ START_TEST(one_body_is_the_homogeneous_team)
 {
     neatm_sim_def d = neatm_default_sim_def();
     neatm_morphology m = neatm_khepera_morphology();
-    char err[200];
-    neatm_world *a = neatm_world_create(&d, &m, 9, err, sizeof err);
-    neatm_world *b = neatm_world_create_team(&d, &m, 1, 9, err, sizeof err);
+    neatm_status err = {0};
+    neatm_world *a = neatm_world_create(&d, &m, 9, &err);
+    neatm_world *b = neatm_world_create_team(&d, &m, 1, 9, &err);
     seen_inputs s;
     for (int k = 0; k < 200; k++) {
         neatm_world_step(a, record, &s);
@@ -84,16 +84,16 @@ START_TEST(a_team_of_bad_bodies_is_refused)
     neatm_morphology bodies[NEATM_MAX_BODIES + 1];
     for (int k = 0; k <= NEATM_MAX_BODIES; k++)
         bodies[k] = neatm_khepera_morphology();
-    char err[200];
-    ck_assert_ptr_null(neatm_world_create_team(&d, bodies, 0, 1, err, sizeof err));
-    ck_assert_ptr_nonnull(strstr(err, "1 to 64 bodies"));
+    neatm_status err = {0};
+    ck_assert_ptr_null(neatm_world_create_team(&d, bodies, 0, 1, &err));
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "1 to 64 bodies"));
     ck_assert_ptr_null(
-        neatm_world_create_team(&d, bodies, NEATM_MAX_BODIES + 1, 1, err, sizeof err));
+        neatm_world_create_team(&d, bodies, NEATM_MAX_BODIES + 1, 1, &err));
     bodies[1].range[0] = 2.0;
-    ck_assert_ptr_null(neatm_world_create_team(&d, bodies, 2, 1, err, sizeof err));
-    ck_assert_ptr_nonnull(strstr(err, "range[0]"));
-    ck_assert_ptr_null(neatm_world_create_team(&d, NULL, 2, 1, err, sizeof err));
-    ck_assert_ptr_nonnull(strstr(err, "morphology is NULL"));
+    ck_assert_ptr_null(neatm_world_create_team(&d, bodies, 2, 1, &err));
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "range[0]"));
+    ck_assert_ptr_null(neatm_world_create_team(&d, NULL, 2, 1, &err));
+    ck_assert_ptr_nonnull(strstr(status_text(&err), "morphology is NULL"));
     ck_assert_ptr_null(neatm_world_create_empty_team(&d, bodies, 2));
 }
 END_TEST

@@ -7,6 +7,7 @@
 #define NEATM_BODY_H
 
 #include "neatm/export.h"
+#include "neatm/status.h"
 
 #include <stddef.h>
 
@@ -87,8 +88,8 @@ NEATM_API neatm_morphology neatm_khepera_morphology(void);
 /* Inputs a controller receives: one per cone sensor, then the ground sensor. 0 for NULL. */
 NEATM_API int neatm_morphology_inputs(const neatm_morphology *m);
 /* Is m a body the simulator accepts? 0 if so; else -1 and the reason, naming the field (e.g.
- * "fov[0] = 0 is out of range: must be in (0, 3.14159]"), in err. err may be NULL. */
-NEATM_API int neatm_morphology_check(const neatm_morphology *m, char *err, size_t err_size);
+ * "fov[0] = 0 is out of range: must be in (0, 3.14159]"), in status (which may be NULL). */
+NEATM_API int neatm_morphology_check(const neatm_morphology *m, neatm_status *status);
 /* What a body costs per step beyond the idle drain of 1, in the battery's units: the sum over
  * its cone sensors of energy_per_sensor + energy_per_range * range + energy_per_fov * FOV,
  * each at its own type's FOV and range. 0 for a NULL argument. */

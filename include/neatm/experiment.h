@@ -4,6 +4,7 @@
 #define NEATM_EXPERIMENT_H
 
 #include "neatm/export.h"
+#include "neatm/status.h"
 
 #include "neatm/gathering.h"
 #include "neatm/spec.h"
@@ -52,23 +53,14 @@ typedef struct neatm_run_options {
     const char *only_method;             /* if set, run only (only_method, only_run) */
     int only_run;
     int resume;                          /* go on from checkpoints; skip finished runs */
-    char *message;                       /* receives a reason when a run is refused */
-    size_t message_size;
+    neatm_status *status;                /* receives why a run is refused; may be NULL */
     /* Without resume, a folder (with only_method: a run folder) that already holds results
-     * is refused (NEATM_RUN_BAD_INPUT); with force they are deleted first. */
+     * is refused (NEATM_STATUS_INVALID); with force they are deleted first. */
     int force;
     /* Another process writes these results (MPI: every rank but 0 runs the same experiment
      * alongside): read what a resume needs, write nothing, take no lock. */
     int mirror;
 } neatm_run_options;
-
-enum {
-    NEATM_RUN_OK = 0,
-    NEATM_RUN_IO_ERROR = 1,              /* a write failed: the message names file and reason */
-    NEATM_RUN_BAD_INPUT = 2,             /* a checkpoint or results folder cannot be resumed */
-    NEATM_RUN_BUSY = 3,                  /* another neatm process is writing the folder */
-    NEATM_RUN_INTERRUPTED = 130
-};
 
 /* Run the experiment and write DIR/spec.resolved.yaml, DIR/summary.json (not with
  * only_method: `neatm summarize` writes it then) and, per run,
@@ -76,7 +68,9 @@ enum {
  * name. The folder is locked (DIR/.neatm-lock; with only_method, shared, and the run
  * folder's alone). Every checkpoint and run.txt carries the spec's fingerprint and a resume
  * refuses a foreign or corrupted one. Interrupted (also between runs), it writes what the
- * finished runs produced and returns NEATM_RUN_INTERRUPTED. */
+ * finished runs produced and returns NEATM_STATUS_INTERRUPTED. Returns a neatm_status_code:
+ * NEATM_STATUS_OK, or why it stopped, in options->status too (IO: a write failed; INVALID:
+ * a checkpoint or results folder cannot be resumed; BUSY: another neatm writes the folder). */
 NEATM_API int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *options);
 
 /* Rebuild DIR/summary.json from the finished run folders under DIR: those whose run.txt and
@@ -91,9 +85,10 @@ NEATM_API int neatm_experiment_summarize(const neatm_spec *spec, const char *dir
 NEATM_API int neatm_experiment_spec(const char *dir, neatm_spec *spec, neatm_diag *diag);
 
 /* The run seed and best generation a run.txt records, its checksum verified. Returns 0, 1 if
- * there is no such file, or -1 with the reason in err. */
-NEATM_API int neatm_run_origin(const char *run_txt, uint64_t *seed, int *best_generation, char *err,
-                     size_t err_size);
+ * there is no such file, or -1 with the reason in status
+ * (the file named in its place). */
+NEATM_API int neatm_run_origin(const char *run_txt, uint64_t *seed, int *best_generation,
+                               neatm_status *status);
 
 /* The NEAT definition a spec gives one method: the task's inputs, outputs and whatever its
  * configure hook adds (for gathering: the epochs and the body, evolved for neatm, the fixed

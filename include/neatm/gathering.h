@@ -4,6 +4,7 @@
 #define NEATM_GATHERING_H
 
 #include "neatm/export.h"
+#include "neatm/status.h"
 
 #include "neatm/neat.h"
 #include "neatm/sim.h"
@@ -81,9 +82,9 @@ typedef struct neatm_replay_result {
  * sensors + 1 inputs and the two motor outputs, its links as the spec's networks may have them
  * (neatm_genome_check; neatm_genome_check_recurrent under neat.recurrent, whose genomes may
  * have cycles and links out of outputs). spec may be NULL: feed-forward. Returns 0, or -1 with
- * why in err. */
-NEATM_API int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g, char *err,
-                                 size_t err_size);
+ * why in status. */
+NEATM_API int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g,
+                                 neatm_status *status);
 /* Re-evaluate a gathering genome over the spec's epochs with the layouts generation
  * `generation` of the run with seed run_seed used. svg: if not NULL, the end of the first
  * lifetime is drawn there. Returns -1 if the spec or genome is not a gathering one (for the
@@ -91,11 +92,10 @@ NEATM_API int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g, 
 NEATM_API int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
                  int generation, neatm_replay_result *out, FILE *svg);
 /* The same for a team of n_roles genomes (role k's is team[k]; spec's team.roles must be
- * n_roles): robot i is driven by team[i % n_roles]. Returns 0, or -1 with why in err. */
+ * n_roles): robot i is driven by team[i % n_roles]. Returns 0, or -1 with why in status. */
 NEATM_API int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team,
                                 int n_roles, uint64_t run_seed, int generation,
-                                neatm_replay_result *out, FILE *svg, char *err,
-                                size_t err_size);
+                                neatm_replay_result *out, FILE *svg, neatm_status *status);
 /* Those lifetimes (the first NEATM_MAX_REPLAY_EPOCHS) as one self-contained HTML page that
  * animates them, one at a time by choice. source names the genome in the page's title (e.g.
  * "NEAT-M, run 3"); NULL for none. */
@@ -117,9 +117,9 @@ NEATM_API int neatm_replay_seeds(const neatm_spec *spec, uint64_t run_seed, int 
  * code with its weights as hexadecimal floats, the body as constants and comments. Compiled
  * without fused multiply-add it gives neatm_network_activate's outputs bit for bit. slope is
  * the spec's neat.slope; source (may be NULL) is named in the file's first comment. Returns 0,
- * or -1 with the reason in err (no body, a network that does not fit it, a write error). */
+ * or -1 with the reason in status (no body, a network that does not fit it, a write error). */
 NEATM_API int neatm_export_c(const neatm_genome *g, double slope, const char *source, FILE *out,
-                             char *err, size_t err_size);
+                             neatm_status *status);
 /* The fixed body a spec gives NEAT's robots (its fixed_body.* keys). */
 NEATM_API neatm_morphology neatm_fixed_morphology(const neatm_fixed_body *body);
 /* A neatm_controller_fn driving every robot by one gathering network (ctx: the

@@ -3,6 +3,7 @@
 #define NEATM_GENOME_H
 
 #include "neatm/export.h"
+#include "neatm/status.h"
 
 #include "neatm/body.h"
 
@@ -89,13 +90,13 @@ NEATM_API int neatm_genome_count_enabled(const neatm_genome *g);
  * limits, each driving its own input node other than the ground sensor (the lowest input),
  * sensors + 1 inputs in all, FOV in (0, pi] and range in (0, 1]. n_inputs and n_outputs are
  * what the caller's task needs, or 0 when any will do. Returns 0, or -1 with the first
- * problem in err (err may be NULL). */
-NEATM_API int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs, char *err,
-                       size_t err_size);
+ * problem in status (which may be NULL). */
+NEATM_API int neatm_genome_check(const neatm_genome *g, int n_inputs, int n_outputs,
+                                 neatm_status *status);
 /* The same for the genome of a recurrent network (neat.recurrent): its connections may form
  * cycles, loops included, and may come out of outputs. */
 NEATM_API int neatm_genome_check_recurrent(const neatm_genome *g, int n_inputs, int n_outputs,
-                                           char *err, size_t err_size);
+                                           neatm_status *status);
 
 /* Text format, exact round trip (weights as C99 hex floats), in the oldest version that holds
  * the genome: "neatm-genome 1" while its sensors are of the paper's two types (its body line
@@ -108,18 +109,18 @@ NEATM_API int neatm_genome_write(const neatm_genome *g, FILE *out);
 NEATM_API int neatm_genome_write_version(const neatm_genome *g, int version, FILE *out);
 /* Reads a genome and checks it (neatm_genome_check_recurrent with any number of inputs and
  * outputs: a file may hold a recurrent network; whoever runs it checks it fits, as a population
- * does with neat.recurrent); on failure returns NULL and writes a message to err, naming the
- * line where there is one. */
-NEATM_API neatm_genome *neatm_genome_read(FILE *in, char *err, size_t err_size);
+ * does with neat.recurrent); on failure returns NULL with why in status,
+ * its line set where there is one (NEATM_STATUS_INVALID). */
+NEATM_API neatm_genome *neatm_genome_read(FILE *in, neatm_status *status);
 NEATM_API int neatm_genome_save(const neatm_genome *g, const char *path);
 /* The genome in words (network size, body, connections), and as a Graphviz digraph. */
 NEATM_API int neatm_genome_describe(const neatm_genome *g, FILE *out);
 NEATM_API int neatm_genome_dot(const neatm_genome *g, FILE *out);
-NEATM_API neatm_genome *neatm_genome_load(const char *path, char *err, size_t err_size);
+NEATM_API neatm_genome *neatm_genome_load(const char *path, neatm_status *status);
 /* A team's file (a heterogeneous team's champion.genome: its roles' genomes one after
  * another, role 0 first; a homogeneous champion is a team of one): up to max genomes into
- * team. Returns how many, or -1 with why in err (nothing left allocated). */
-NEATM_API int neatm_team_load(const char *path, neatm_genome **team, int max, char *err,
-                              size_t err_size);
+ * team. Returns how many, or -1 with why in status, its file the path (nothing left
+ * allocated). */
+NEATM_API int neatm_team_load(const char *path, neatm_genome **team, int max, neatm_status *status);
 
 #endif

@@ -7,6 +7,7 @@
 #define NEATM_MPI_H
 
 #include "neatm/export.h"
+#include "neatm/status.h"
 
 #include <signal.h>
 #include <stddef.h>
@@ -21,10 +22,16 @@ typedef struct neatm_mpi_info {
 /* Start MPI for this process, started by mpirun (or another MPI launcher) with the same
  * arguments on every rank (argv, compared across ranks); stop is this rank's own stop flag
  * (its signal handler's). From here on, populations evaluate through the ranks. Returns 0,
- * or -1 with the reason in err: this build has no MPI, not started by a launcher, the ranks'
- * arguments differ (MPI is finished again then). */
+ * or -1 with the reason in status: this build has no MPI (NEATM_STATUS_UNSUPPORTED), not
+ * started by a launcher, the ranks' arguments differ (MPI is finished again then). */
 NEATM_API int neatm_mpi_start(int argc, char **argv, volatile sig_atomic_t *stop,
-                              neatm_mpi_info *info, char *err, size_t err_size);
+                              neatm_mpi_info *info, neatm_status *status);
+
+/* Called on a rank, with why, when the run cannot go on on any rank (a rank ended before rank
+ * 0, jobs without result slots), just before MPI_Abort ends every rank: the library prints
+ * nothing itself, so this is where a caller says why. NULL: no hook. */
+typedef void (*neatm_mpi_abort_fn)(void *ctx, const neatm_status *why);
+NEATM_API void neatm_mpi_set_abort(neatm_mpi_abort_fn fn, void *ctx);
 
 /* Every rank, at its end, with its own exit status: returns rank 0's (the one to exit with;
  * a rank still evaluating when rank 0 ends learns it at its next exchange and stops) and

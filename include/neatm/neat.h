@@ -4,6 +4,7 @@
 #define NEATM_NEAT_H
 
 #include "neatm/export.h"
+#include "neatm/status.h"
 
 #include "neatm/genome.h"
 #include "neatm/network.h"
@@ -187,8 +188,8 @@ typedef struct neatm_population neatm_population;
 /* Whether a def can make a population: population 1 to 10^6, inputs (without a body) and
  * outputs at least 1, probabilities in [0, 1], every number finite, weight_min <= weight_max,
  * enums known, and a body within the sensor limits. Returns 0, or -1 with the first problem
- * in err (err may be NULL). */
-NEATM_API int neatm_neat_def_check(const neatm_neat_def *def, char *err, size_t err_size);
+ * in status (which may be NULL). */
+NEATM_API int neatm_neat_def_check(const neatm_neat_def *def, neatm_status *status);
 /* A start population (generation 0), speciated. The def is copied. NULL if the def fails
  * neatm_neat_def_check (which says why). */
 NEATM_API neatm_population *neatm_population_create(const neatm_neat_def *def, uint64_t seed);
@@ -236,10 +237,10 @@ NEATM_API const neatm_genome *neatm_population_champion(const neatm_population *
  * -1 on a write error. */
 NEATM_API int neatm_population_write(const neatm_population *pop, FILE *out);
 /* Reads what neatm_population_write wrote (or version 1, before issue 25), checking it
- * against def (its size, every genome fitting def); NULL with the reason in err if it does
+ * against def (its size, every genome fitting def); NULL with the reason in status if it does
  * not. */
 NEATM_API neatm_population *neatm_population_read(const neatm_neat_def *def, FILE *in,
-                                                  char *err, size_t err_size);
+                                                  neatm_status *status);
 
 /* The compatibility distance: delta_n, plus the sensor terms of equation (1) when the def has
  * a morphology. */

@@ -5,6 +5,7 @@
 
 #include "neatm/version.h" /* NEATM_VERSION, from meson.build */
 #include "neatm/memory.h"
+#include "neatm/status.h"
 #include "neatm/rng.h"
 #include "neatm/genome.h"
 #include "neatm/network.h"

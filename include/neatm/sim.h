@@ -10,6 +10,7 @@
 #define NEATM_SIM_H
 
 #include "neatm/export.h"
+#include "neatm/status.h"
 
 #include <stdint.h>
 #include <stdio.h>
@@ -109,9 +110,9 @@ typedef struct neatm_sim_def {
  * blocks (0 small, 5 medium, 10 large), 10000 steps. */
 NEATM_API neatm_sim_def neatm_default_sim_def(void);
 /* Is def a world the simulator can run? 0 if so; else -1 and the reason, naming the field (e.g.
- * "robot_diameter = -1 is out of range: must be in (0, 0.1]"), in err. err may be NULL. The
+ * "robot_diameter = -1 is out of range: must be in (0, 0.1]"), in status (which may be NULL). The
  * spec loader runs it, so a spec that loads always makes a valid def. */
-NEATM_API int neatm_sim_def_check(const neatm_sim_def *def, char *err, size_t err_size);
+NEATM_API int neatm_sim_def_check(const neatm_sim_def *def, neatm_status *status);
 
 typedef struct neatm_world neatm_world;
 
@@ -123,16 +124,17 @@ typedef void (*neatm_controller_fn)(void *ctx, int robot, const double *sensors,
 
 /* A world with robots and blocks placed at random from seed, non-overlapping, blocks outside
  * the zone and robots outside it (or inside, per def). NULL if def or m is NULL or fails its
- * check, or if they cannot be placed; then err says why (err may be NULL if err_size is 0).
+ * check, or if they cannot be placed; then status says why (status
+ * may be NULL).
  * def and morphology are copied. */
 NEATM_API neatm_world *neatm_world_create(const neatm_sim_def *def, const neatm_morphology *m,
-                                uint64_t seed, char *err, size_t err_size);
+                                uint64_t seed, neatm_status *status);
 /* A team of several bodies: robot i has bodies[i % n_bodies] (heterogeneous teams; a single
  * body is neatm_world_create). n_bodies in [1, NEATM_MAX_BODIES]; every body is checked. */
 #define NEATM_MAX_BODIES 64
 NEATM_API neatm_world *neatm_world_create_team(const neatm_sim_def *def,
                                                const neatm_morphology *bodies, int n_bodies,
-                                               uint64_t seed, char *err, size_t err_size);
+                                               uint64_t seed, neatm_status *status);
 NEATM_API neatm_world *neatm_world_create_empty_team(const neatm_sim_def *def,
                                                      const neatm_morphology *bodies,
                                                      int n_bodies);

@@ -47,16 +47,18 @@ typedef struct neatm_spec {
     } task_params;
 } neatm_spec;
 
-/* Messages collected while loading, each "FILE:LINE:COL: message": the first
- * NEATM_DIAG_MAX_MESSAGES errors are kept, the others only counted. */
+/* Every error found while loading, one neatm_status each (neatm/status.h) with its file,
+ * line and column, shown "FILE:LINE:COL: message": the first NEATM_DIAG_MAX_MESSAGES are
+ * kept, the others only counted. Start from {0}; neatm_diag_free frees it. */
 #define NEATM_DIAG_MAX_MESSAGES 50
 typedef struct neatm_diag {
-    int count;               /* messages kept */
-    char **messages;
+    int count;               /* records kept */
+    neatm_status *records;
     int omitted;             /* errors found beyond those kept */
 } neatm_diag;
 
 NEATM_API void neatm_diag_free(neatm_diag *diag);
+/* Each record as neatm_status_print shows it, then a line counting the omitted ones. */
 NEATM_API void neatm_diag_print(const neatm_diag *diag, FILE *out);
 
 NEATM_API neatm_spec neatm_default_spec(void);

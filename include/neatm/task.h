@@ -10,6 +10,7 @@
 #define NEATM_TASK_API_H
 
 #include "neatm/export.h"
+#include "neatm/status.h"
 #include "neatm/neat.h"
 #include "neatm/spec.h"
 
@@ -55,8 +56,9 @@ typedef struct neatm_column {
 /* The version of the neatm_task struct this header declares: raised whenever a field is added
  * or changes its meaning. A task built against another header (a plugin built for another
  * neatm) is refused on registration, naming the size and version it has and those expected,
- * rather than read field by field from the wrong places. */
-#define NEATM_TASK_VERSION 1
+ * rather than read field by field from the wrong places. Version 2: replay and inspect say
+ * why through a neatm_status (neatm/status.h), not an err buffer and its size. */
+#define NEATM_TASK_VERSION 2
 /* How every task struct begins: {NEATM_TASK_INIT, .name = "...", ...}. */
 #define NEATM_TASK_INIT .struct_size = sizeof(neatm_task), .version = NEATM_TASK_VERSION
 
@@ -106,9 +108,9 @@ typedef struct neatm_task {
 
     /* May be NULL: re-evaluate a genome as the generation `generation` of the run with seed
      * run_seed did, writing what it did to out. Returns its fitness, or a negative number
-     * with why in err if the genome cannot do the task. */
+     * with why in status if the genome cannot do the task. */
     double (*replay)(const void *params, const neatm_spec *spec, const neatm_genome *g,
-                     uint64_t run_seed, int generation, FILE *out, char *err, size_t err_size);
+                     uint64_t run_seed, int generation, FILE *out, neatm_status *status);
 
     /* Heterogeneous teams (may be NULL: one role). roles: how many roles the spec's team has;
      * with more than one the runner evolves one population per role by cooperative
@@ -118,7 +120,7 @@ typedef struct neatm_task {
     neatm_evaluate_fn evaluate_team;
     double (*replay_team)(const void *params, const neatm_spec *spec,
                           const neatm_genome *const *team, int n_roles, uint64_t run_seed,
-                          int generation, FILE *out, char *err, size_t err_size);
+                          int generation, FILE *out, neatm_status *status);
 } neatm_task;
 
 /* What evaluate_team reads: the member being evaluated plays role `role`; every other role k
@@ -136,20 +138,20 @@ typedef struct neatm_team_ctx {
 } neatm_team_ctx;
 
 /* Adds a task to the registry (the pointer is kept: the struct must outlive its use). Call it
- * before loading specs, from one thread. Returns 0, or -1 with why in err: a struct of another
+ * before loading specs, from one thread. Returns 0, or -1 with why in status: a struct of another
  * size or version (built against another neatm's task.h), a name taken or malformed, the
  * table full, a parameter struct too large, no evaluate, too many columns. */
-NEATM_API int neatm_task_register(const neatm_task *task, char *err, size_t err_size);
+NEATM_API int neatm_task_register(const neatm_task *task, neatm_status *status);
 /* A plugin: a shared object that the neatm command loads (`--plugin FILE` on any command,
  * NEATM_PLUGINS=FILE:FILE... in the environment) before it reads a spec. It defines this
  * entry point (the plugin's, not the library's: mark the definition NEATM_API to keep it
  * visible under -fvisibility=hidden), which registers the plugin's tasks with
- * neatm_task_register and returns 0, or -1 with why in err (a refused registration's message,
+ * neatm_task_register and returns 0, or -1 with why in status (a refused registration's message,
  * passed on): the command then stops, naming the plugin. It is called once per plugin, from
  * one thread; the plugin stays loaded. examples/own_task.c is one. */
 #define NEATM_PLUGIN_ENTRY "neatm_plugin_init"
-typedef int (*neatm_plugin_init_fn)(char *err, size_t err_size);
-int neatm_plugin_init(char *err, size_t err_size);
+typedef int (*neatm_plugin_init_fn)(neatm_status *status);
+int neatm_plugin_init(neatm_status *status);
 
 /* The registered task of that name, or NULL. */
 NEATM_API const neatm_task *neatm_task_find(const char *name);

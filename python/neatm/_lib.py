@@ -127,8 +127,17 @@ class GatheringParams(ctypes.Structure):
                 ("orders", c_int)]
 
 
+STATUS_MESSAGE_SIZE = 1024  # NEATM_STATUS_MESSAGE_SIZE
+STATUS_FILE_SIZE = 512      # NEATM_STATUS_FILE_SIZE
+
+
+class Status(ctypes.Structure):
+    _fields_ = [("code", c_int), ("message", ctypes.c_char * STATUS_MESSAGE_SIZE),
+                ("file", ctypes.c_char * STATUS_FILE_SIZE), ("line", c_int), ("column", c_int)]
+
+
 class Diag(ctypes.Structure):
-    _fields_ = [("count", c_int), ("messages", P(ctypes.c_char_p)), ("omitted", c_int)]
+    _fields_ = [("count", c_int), ("records", P(Status)), ("omitted", c_int)]
 
 
 class SpeciesStats(ctypes.Structure):
@@ -157,7 +166,7 @@ class RunOptions(ctypes.Structure):
         ("out_dir", ctypes.c_char_p), ("progress", PROGRESS_FN), ("progress_ctx", ctypes.c_void_p),
         ("stop", P(c_int)),  # volatile sig_atomic_t *: an int on every platform glibc has
         ("only_method", ctypes.c_char_p), ("only_run", c_int), ("resume", c_int),
-        ("message", ctypes.c_void_p), ("message_size", ctypes.c_size_t), ("force", c_int),
+        ("status", P(Status)), ("force", c_int),
     ]
 
 
@@ -240,7 +249,7 @@ class ReplayResult(ctypes.Structure):
 C_NAMES = {
     Dist: "neatm_dist", MorphDef: "neatm_morph_def", NeatDef: "neatm_neat_def",
     SimDef: "neatm_sim_def", Spec: "neatm_spec",
-    GatheringParams: "neatm_gathering_params", Diag: "neatm_diag", Progress: "neatm_progress",
+    GatheringParams: "neatm_gathering_params", Status: "neatm_status", Diag: "neatm_diag", Progress: "neatm_progress",
     RunOptions: "neatm_run_options", SpeciesStats: "neatm_species_stats", SensorGene: "neatm_sensor_gene", Genome: "neatm_genome",
     Network: "neatm_network", Eval: "neatm_eval", Rng: "neatm_rng", Trial: "neatm_trial",
     Sensor: "neatm_sensor", Morphology: "neatm_morphology", RobotState: "neatm_robot_state",
@@ -253,6 +262,7 @@ PROTOTYPES = {
     "neatm_default_spec": (Spec, []),
     "neatm_spec_load": (c_int, [_cp, P(_cp), c_int, P(Spec), P(Diag)]),
     "neatm_diag_free": (None, [P(Diag)]),
+    "neatm_status_format": (_cp, [P(Status), _vp, _sz]),
     "neatm_method_name": (_cp, [c_int]),
     "neatm_spec_task_name": (_cp, [P(Spec)]),
     "neatm_task_count": (c_int, []),
@@ -265,26 +275,26 @@ PROTOTYPES = {
     "neatm_experiment_summarize": (c_int, [P(Spec), _cp, c_int, _vp]),
     "neatm_experiment_def": (NeatDef, [P(Spec), c_int]),
     "neatm_experiment_run_seed": (c_uint64, [P(Spec), c_int, c_int]),
-    "neatm_genome_load": (P(Genome), [_cp, _vp, _sz]),
+    "neatm_genome_load": (P(Genome), [_cp, P(Status)]),
     "neatm_genome_save": (c_int, [P(Genome), _cp]),
     "neatm_genome_create": (P(Genome), []),
     "neatm_genome_copy": (None, [P(Genome), P(Genome)]),
     "neatm_genome_destroy": (None, [P(Genome)]),
-    "neatm_genome_check": (c_int, [P(Genome), c_int, c_int, _vp, _sz]),
+    "neatm_genome_check": (c_int, [P(Genome), c_int, c_int, P(Status)]),
     "neatm_genome_count_nodes": (c_int, [P(Genome), c_int]),
     "neatm_genome_morphology": (Morphology, [P(Genome)]),
-    "neatm_replay_check": (c_int, [P(Spec), P(Genome), _vp, _sz]),
+    "neatm_replay_check": (c_int, [P(Spec), P(Genome), P(Status)]),
     "neatm_replay": (c_int, [P(Spec), P(Genome), c_uint64, c_int, P(ReplayResult), _vp]),
     "neatm_replay_html": (c_int, [P(Spec), P(Genome), c_uint64, c_int, _cp, _vp]),
     "neatm_replay_layout_seed": (c_uint64, [c_uint64, c_int, c_int]),
     "neatm_replay_seeds": (c_int, [P(Spec), c_uint64, c_int, c_int, P(c_uint64), P(c_uint64)]),
     "neatm_world_seed_order": (None, [_vp, c_uint64]),
-    "neatm_run_origin": (c_int, [_cp, P(c_uint64), P(c_int), _vp, _sz]),
+    "neatm_run_origin": (c_int, [_cp, P(c_uint64), P(c_int), P(Status)]),
     "neatm_network_compile": (P(Network), [P(Genome), c_double]),
     "neatm_network_compile_for": (P(Network), [P(NeatDef), P(Genome)]),
     "neatm_network_destroy": (None, [P(Network)]),
     "neatm_network_activate": (c_int, [P(Network), P(c_double), c_int, P(c_double), c_int]),
-    "neatm_neat_def_check": (c_int, [P(NeatDef), _vp, _sz]),
+    "neatm_neat_def_check": (c_int, [P(NeatDef), P(Status)]),
     "neatm_population_create": (_vp, [P(NeatDef), c_uint64]),
     "neatm_population_destroy": (None, [_vp]),
     "neatm_population_evaluate_into": (c_int, [_vp, EVALUATE_INTO_FN, _vp]),
@@ -295,18 +305,18 @@ PROTOTYPES = {
     "neatm_population_species_of": (c_int, [_vp, c_int]),
     "neatm_population_species_id": (c_int, [_vp, c_int]),
     "neatm_population_write": (c_int, [_vp, _vp]),
-    "neatm_population_read": (_vp, [P(NeatDef), _vp, _vp, _sz]),
+    "neatm_population_read": (_vp, [P(NeatDef), _vp, P(Status)]),
     "neatm_spec_fingerprint": (c_uint64, [P(Spec)]),
     "neatm_genome_write": (c_int, [P(Genome), _vp]),
-    "neatm_genome_read": (P(Genome), [_vp, _vp, _sz]),
+    "neatm_genome_read": (P(Genome), [_vp, P(Status)]),
     "neatm_genome_dot": (c_int, [P(Genome), _vp]),
     "neatm_population_genome": (P(Genome), [_vp, c_int]),
     "neatm_population_best_index": (c_int, [_vp]),
     "neatm_population_champion": (P(Genome), [_vp]),
-    "neatm_morphology_check": (c_int, [P(Morphology), _vp, _sz]),
+    "neatm_morphology_check": (c_int, [P(Morphology), P(Status)]),
     "neatm_morphology_inputs": (c_int, [P(Morphology)]),
-    "neatm_sim_def_check": (c_int, [P(SimDef), _vp, _sz]),
-    "neatm_world_create": (_vp, [P(SimDef), P(Morphology), c_uint64, _vp, _sz]),
+    "neatm_sim_def_check": (c_int, [P(SimDef), P(Status)]),
+    "neatm_world_create": (_vp, [P(SimDef), P(Morphology), c_uint64, P(Status)]),
     "neatm_world_destroy": (None, [_vp]),
     "neatm_world_step": (None, [_vp, _vp, _vp]),
     "neatm_world_done": (c_int, [_vp]),

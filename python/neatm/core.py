@@ -36,7 +36,8 @@ NODE_KINDS = {0: "bias", 1: "input", 2: "hidden", 3: "output"}
 SENSOR_TYPES = {t: lib.neatm_sensor_types(t)[0].decode()
                 for t in range(lib.neatm_sensor_type_count())}
 RUN_STATUS = {1: "could not write results", 2: "bad input (checkpoint or results folder)",
-              3: "the results folder is in use by another neatm", 130: "interrupted"}
+              3: "the results folder is in use by another neatm", 6: "internal error",
+              130: "interrupted"}
 
 
 class NeatmError(Exception):
@@ -54,7 +55,7 @@ class SpecError(NeatmError):
 
 
 class RunError(NeatmError):
-    """neatm_experiment_run did not finish: status is its NEATM_RUN_* code."""
+    """neatm_experiment_run did not finish: status is its code (NEATM_STATUS_*)."""
 
     def __init__(self, status, message):
         self.status = status
@@ -62,12 +63,11 @@ class RunError(NeatmError):
                                                      ": " + message if message else ""))
 
 
-def _err_buffer(size=1024):
-    return ctypes.create_string_buffer(size), size
-
-
-def _text(buf):
-    return buf.value.decode("utf-8", "replace")
+def _status_text(status):
+    """A neatm_status as the library formats it: 'FILE:LINE:COL: message', what is known."""
+    size = _lib.STATUS_FILE_SIZE + _lib.STATUS_MESSAGE_SIZE + 32
+    buf = ctypes.create_string_buffer(size)
+    return lib.neatm_status_format(ctypes.byref(status), buf, size).decode("utf-8", "replace")
 
 
 def _path(p):
@@ -176,7 +176,7 @@ def _load(path, overrides):
     spec, diag = _lib.Spec(), _lib.Diag()
     rc = lib.neatm_spec_load(_path(path), arr, len(overrides), ctypes.byref(spec),
                              ctypes.byref(diag))
-    messages = [diag.messages[i].decode("utf-8", "replace") for i in range(diag.count)]
+    messages = [_status_text(diag.records[i]) for i in range(diag.count)]
     if diag.omitted:
         messages.append("... and %d more error(s)" % diag.omitted)
     lib.neatm_diag_free(ctypes.byref(diag))
@@ -290,7 +290,7 @@ def run_experiment(spec, out_dir, progress=None, only=None, resume=False, force=
             raised.append(e)
             stop.value = 1
 
-    message, size = _err_buffer(2048)
+    why = _lib.Status()
     opt = _lib.RunOptions()
     opt.out_dir = _path(out_dir)
     callback = _lib.PROGRESS_FN(report)
@@ -303,14 +303,13 @@ def run_experiment(spec, out_dir, progress=None, only=None, resume=False, force=
         opt.only_run = run
     opt.resume = 1 if resume else 0
     opt.force = 1 if force else 0
-    opt.message = ctypes.cast(message, ctypes.c_void_p)
-    opt.message_size = size
+    opt.status = ctypes.pointer(why)
     with _ctrl_c_recorded(raised, stop):
         status = lib.neatm_experiment_run(ctypes.byref(spec._s), ctypes.byref(opt))
     if raised:
         raise raised[0]
     if status != 0:
-        raise RunError(status, _text(message))
+        raise RunError(status, _status_text(why) if status != 130 else "")
 
 
 def summarize(spec, out_dir):
@@ -324,11 +323,11 @@ def summarize(spec, out_dir):
 def run_origin(run_txt):
     """(run seed, best generation) that a run folder's run.txt records, its checksum checked."""
     seed, best = ctypes.c_uint64(), ctypes.c_int()
-    err, size = _err_buffer()
+    err = _lib.Status()
     rc = lib.neatm_run_origin(_path(run_txt), ctypes.byref(seed), ctypes.byref(best),
-                              ctypes.cast(err, ctypes.c_void_p), size)
+                              ctypes.byref(err))
     if rc != 0:
-        raise NeatmError("%s: %s" % (run_txt, _text(err) if rc < 0 else "no such file"))
+        raise NeatmError(_status_text(err) if rc < 0 else "%s: no such file" % run_txt)
     return seed.value, best.value
 
 
@@ -406,10 +405,10 @@ class Genome:
     def check(self, n_inputs=0, n_outputs=0):
         """NeatmError with the first problem if the genome breaks an invariant
         (neatm_genome_check; 0 inputs or outputs: any number)."""
-        err, size = _err_buffer()
+        err = _lib.Status()
         if lib.neatm_genome_check(self._p, n_inputs, n_outputs,
-                                  ctypes.cast(err, ctypes.c_void_p), size):
-            raise NeatmError(_text(err))
+                                  ctypes.byref(err)):
+            raise NeatmError(_status_text(err))
 
     def save(self, path):
         """Write the genome ('neatm-genome 1', exact) through a temporary name."""
@@ -449,10 +448,10 @@ class Genome:
 
 def load_genome(path):
     """The genome in a .genome file, checked; NeatmError naming the line if it is broken."""
-    err, size = _err_buffer()
-    ptr = lib.neatm_genome_load(_path(path), ctypes.cast(err, ctypes.c_void_p), size)
+    err = _lib.Status()
+    ptr = lib.neatm_genome_load(_path(path), ctypes.byref(err))
     if not ptr:
-        raise NeatmError("%s: %s" % (os.fspath(path), _text(err)))
+        raise NeatmError(_status_text(err))  # it names the file
     return Genome(ptr)
 
 
@@ -510,10 +509,9 @@ class Population:
     """A NEAT population (neatm_population) of a NeatDef (Spec.neat_def), seeded."""
 
     def __init__(self, neat_def, seed):
-        err, size = _err_buffer()
-        if lib.neatm_neat_def_check(ctypes.byref(neat_def), ctypes.cast(err, ctypes.c_void_p),
-                                    size):
-            raise NeatmError("bad NEAT definition: %s" % _text(err))
+        err = _lib.Status()
+        if lib.neatm_neat_def_check(ctypes.byref(neat_def), ctypes.byref(err)):
+            raise NeatmError("bad NEAT definition: %s" % _status_text(err))
         self._adopt(lib.neatm_population_create(ctypes.byref(neat_def), seed), neat_def)
 
     def _adopt(self, ptr, neat_def):
@@ -532,11 +530,11 @@ class Population:
 
     @classmethod
     def _read(cls, neat_def, data, name):
-        err, size = _err_buffer()
+        err = _lib.Status()
         ptr = _c_reader(data, lambda fp: lib.neatm_population_read(
-            ctypes.byref(neat_def), fp, ctypes.cast(err, ctypes.c_void_p), size))
+            ctypes.byref(neat_def), fp, ctypes.byref(err)))
         if not ptr:
-            raise NeatmError("%s: %s" % (name, _text(err)))
+            raise NeatmError("%s: %s" % (name, _status_text(err)))
         pop = cls.__new__(cls)
         pop._adopt(ptr, neat_def)
         return pop
@@ -693,19 +691,19 @@ def _load_checkpoint(path, spec, method, run, neat_def):
     if state["generation"] > spec.generations:
         raise NeatmError("%s: already at generation %d, beyond the spec's %d"
                          % (path, state["generation"], spec.generations))
-    err, size = _err_buffer()
+    err = _lib.Status()
 
     def read(fp):
         champion = None
         if state["champion"]:
-            g = lib.neatm_genome_read(fp, ctypes.cast(err, ctypes.c_void_p), size)
+            g = lib.neatm_genome_read(fp, ctypes.byref(err))
             if not g:
-                raise NeatmError("%s: run champion: %s" % (path, _text(err)))
+                raise NeatmError("%s: run champion: %s" % (path, _status_text(err)))
             champion = Genome(g)
         p = lib.neatm_population_read(ctypes.byref(neat_def), fp,
-                                      ctypes.cast(err, ctypes.c_void_p), size)
+                                      ctypes.byref(err))
         if not p:
-            raise NeatmError("%s: %s" % (path, _text(err)))
+            raise NeatmError("%s: %s" % (path, _status_text(err)))
         pop = Population.__new__(Population)
         pop._adopt(p, neat_def)
         return champion, pop
@@ -841,10 +839,10 @@ class World:
     def __init__(self, spec, genome, seed=None, run_seed=None, generation=0, epoch=0):
         if spec.task != "gathering":
             raise NeatmError("a world needs a gathering spec; %r is %s" % (spec.name, spec.task))
-        err, size = _err_buffer()
+        err = _lib.Status()
         if lib.neatm_replay_check(ctypes.byref(spec._s), genome._p,
-                                  ctypes.cast(err, ctypes.c_void_p), size):
-            raise NeatmError("the genome cannot drive a team: %s" % _text(err))
+                                  ctypes.byref(err)):
+            raise NeatmError("the genome cannot drive a team: %s" % _status_text(err))
         if (seed is None) == (run_seed is None):
             raise ValueError("give either seed or run_seed (with generation and epoch)")
         order = seed
@@ -862,9 +860,9 @@ class World:
         self._body = lib.neatm_genome_morphology(self._genome._p)
         self._w = lib.neatm_world_create(ctypes.byref(spec.gathering.sim),
                                          ctypes.byref(self._body),
-                                         seed, ctypes.cast(err, ctypes.c_void_p), size)
+                                         seed, ctypes.byref(err))
         if not self._w:
-            raise NeatmError("cannot make the world: %s" % _text(err))
+            raise NeatmError("cannot make the world: %s" % _status_text(err))
         lib.neatm_world_seed_order(self._w, order)  # a run's lifetime: its move order too
         self.n_inputs = lib.neatm_morphology_inputs(ctypes.byref(self._body))
         self._controller = ctypes.cast(lib.neatm_gathering_controller, ctypes.c_void_p)
@@ -975,10 +973,10 @@ def replay(spec, genome, run_seed, generation):
     out = _lib.ReplayResult()
     if lib.neatm_replay(ctypes.byref(spec._s), genome._p, run_seed, generation,
                         ctypes.byref(out), None) != 0:
-        err, size = _err_buffer()
+        err = _lib.Status()
         lib.neatm_replay_check(ctypes.byref(spec._s), genome._p,
-                               ctypes.cast(err, ctypes.c_void_p), size)
-        raise NeatmError("cannot replay: %s" % (_text(err) or "not a gathering spec"))
+                               ctypes.byref(err))
+        raise NeatmError("cannot replay: %s" % (_status_text(err) or "not a gathering spec"))
     return {"epochs": out.epochs, "fitness": out.fitness, "raw": out.raw,
             "task_performance": out.task_performance,
             "epoch": [_fitness_dict(out.epoch[i])
@@ -989,10 +987,10 @@ def save_replay_html(spec, genome, path, run_seed, generation, source=None):
     """The lifetimes of replay() (the first 64) as one self-contained HTML page that animates
     them, one at a time by choice; source, if given, names the genome in the page's title
     (e.g. "NEAT-M, run 3")."""
-    err, size = _err_buffer()
+    err = _lib.Status()
     if spec.task != "gathering" or lib.neatm_replay_check(
-            ctypes.byref(spec._s), genome._p, ctypes.cast(err, ctypes.c_void_p), size):
-        raise NeatmError("cannot replay: %s" % (_text(err) or "not a gathering spec"))
+            ctypes.byref(spec._s), genome._p, ctypes.byref(err)):
+        raise NeatmError("cannot replay: %s" % (_status_text(err) or "not a gathering spec"))
     _write_through_file(path, lambda fp: lib.neatm_replay_html(
         ctypes.byref(spec._s), genome._p, run_seed, generation,
         None if source is None else str(source).encode(), fp))

@@ -52,7 +52,7 @@ def test_a_genome_reads_as_the_summary_describes_it(results, tmp_path):
 
 def test_a_broken_genome_is_refused_naming_the_line(tmp_path):
     (tmp_path / "broken.genome").write_text("neatm-genome 1\nfitness 0x0p+0\n")
-    with pytest.raises(neatm.NeatmError, match="broken.genome: line 3"):
+    with pytest.raises(neatm.NeatmError, match="broken.genome:3: "):
         neatm.load_genome(tmp_path / "broken.genome")
     with pytest.raises(neatm.NeatmError, match="none.genome"):
         neatm.load_genome(tmp_path / "none.genome")
