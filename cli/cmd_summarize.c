@@ -1,9 +1,6 @@
 /* neatm summarize: a results folder's summary.json rebuilt from its run folders. */
 #include "cli.h"
 
-#include <errno.h>
-#include <string.h>
-
 static const char usage_summarize[] =
     "usage: neatm summarize DIR\n"
     "\n"
@@ -26,11 +23,9 @@ static int run_summarize(int argc, char **argv)
         neatm_diag_free(&diag);
         return EXIT_USAGE;
     }
-    if (neatm_experiment_summarize(&spec, dir, neatm_spec_threads(&spec), stderr)) {
-        fprintf(stderr, "neatm summarize: cannot write %s/summary.json: %s\n", dir,
-                strerror(errno));
-        return EXIT_WRITE_FAILED;
-    }
+    neatm_status status = {0};
+    if (neatm_experiment_summarize(&spec, dir, neatm_spec_threads(&spec), stderr, &status))
+        return cli_complain("summarize", &status); /* EXIT_WRITE_FAILED */
     printf("%s/summary.json\n", dir);
     return 0;
 }

@@ -72,8 +72,9 @@ static int summarize(const char *dir)
         neatm_diag_free(&diag);
         return 2;
     }
-    if (neatm_experiment_summarize(&spec, dir, neatm_spec_threads(&spec), stderr))
-        return perror("own_task: summary.json"), 1;
+    neatm_status status = {0};
+    if (neatm_experiment_summarize(&spec, dir, neatm_spec_threads(&spec), stderr, &status))
+        return fprintf(stderr, "own_task: %s\n", status.message), 1;
     printf("%s/summary.json\n", dir);
     return 0;
 }

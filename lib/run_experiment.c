@@ -850,7 +850,7 @@ static int check_run_folders(const neatm_spec *spec, const neatm_run_options *op
 }
 
 int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads,
-                               FILE *warnings)
+                               FILE *warnings, neatm_status *status)
 {
     uint64_t fingerprint = neatm_spec_fingerprint(spec);
     int jobs = spec->runs * spec->n_methods, n = 0, n_ms = 0;
@@ -888,6 +888,9 @@ int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int thre
     char *path = neatm_path_join(dir, "summary.json");
     int rc = write_summary_json(path, spec, threads, records, n, all_ms, n_ms, dir);
     int e = errno;
+    if (rc)
+        neatm_status_set(status, NEATM_STATUS_IO, "cannot write %s: %s", path,
+                         strerror(e ? e : EIO));
     free(path);
     free(records);
     free(all_ms);
@@ -1020,7 +1023,7 @@ int neatm_experiment_run(const neatm_spec *spec, const neatm_run_options *opt)
     /* An --only run leaves summary.json to `neatm summarize`: parallel jobs never race on it. */
     if ((status == NEATM_STATUS_OK || status == NEATM_STATUS_INTERRUPTED) && !opt->only_method) {
         char *summary = neatm_path_join(opt->out_dir, "summary.json");
-        if (neatm_experiment_summarize(spec, opt->out_dir, threads, NULL))
+        if (neatm_experiment_summarize(spec, opt->out_dir, threads, NULL, NULL))
             status = write_failed(opt, summary);
         free(summary);
     }

@@ -585,7 +585,7 @@ static char *summarize_warnings(const neatm_spec *spec, const char *dir)
     char *text = NULL;
     size_t len = 0;
     FILE *out = open_memstream(&text, &len);
-    ck_assert_int_eq(neatm_experiment_summarize(spec, dir, 1, out), 0);
+    ck_assert_int_eq(neatm_experiment_summarize(spec, dir, 1, out, NULL), 0);
     fclose(out);
     return text;
 }

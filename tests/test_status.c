@@ -78,6 +78,17 @@ START_TEST(a_missing_file_is_an_io_error_naming_it)
 }
 END_TEST
 
+START_TEST(a_summary_that_cannot_be_written_is_an_io_error)
+{
+    neatm_spec spec = neatm_default_spec();
+    neatm_status status = {0};
+    ck_assert_int_eq(neatm_experiment_summarize(&spec, "/nonexistent/dir", 1, NULL, &status), -1);
+    ck_assert_int_eq(status.code, NEATM_STATUS_IO);
+    ck_assert_str_eq(status.message,
+                     "cannot write /nonexistent/dir/summary.json: No such file or directory");
+}
+END_TEST
+
 START_TEST(spec_errors_carry_their_line_and_column)
 {
     char *dir = make_temp_dir();
@@ -188,6 +199,7 @@ int main(void)
     tcase_add_test(tc, a_bad_genome_file_is_invalid_at_its_file_and_line);
     tcase_add_test(tc, a_stream_without_a_name_says_the_line_alone);
     tcase_add_test(tc, a_missing_file_is_an_io_error_naming_it);
+    tcase_add_test(tc, a_summary_that_cannot_be_written_is_an_io_error);
     tcase_add_test(tc, spec_errors_carry_their_line_and_column);
     tcase_add_test(tc, a_null_status_is_accepted_everywhere);
     tcase_add_test(tc, success_leaves_the_status_as_it_was);

@@ -76,9 +76,10 @@ NEATM_API int neatm_experiment_run(const neatm_spec *spec, const neatm_run_optio
 /* Rebuild DIR/summary.json from the finished run folders under DIR: those whose run.txt and
  * files verify and carry this spec's fingerprint. A run folder left out for another reason
  * than being unfinished (another spec's, corrupted) gets a line in warnings, if not NULL.
- * Returns 0, or -1 with errno if summary.json cannot be written. */
+ * Returns 0, or -1 if summary.json cannot be written, with why in status (NEATM_STATUS_IO)
+ * and errno. */
 NEATM_API int neatm_experiment_summarize(const neatm_spec *spec, const char *dir, int threads,
-                               FILE *warnings);
+                                         FILE *warnings, neatm_status *status);
 
 /* DIR/spec.resolved.yaml, the spec a results folder was made with, under the name of the spec
  * it was resolved from. Returns 0, or -1 with the errors in diag. */

@@ -272,7 +272,7 @@ PROTOTYPES = {
     "neatm_gathering_of": (P(GatheringParams), [P(Spec)]),
     "neatm_spec_threads": (c_int, [P(Spec)]),
     "neatm_experiment_run": (c_int, [P(Spec), P(RunOptions)]),
-    "neatm_experiment_summarize": (c_int, [P(Spec), _cp, c_int, _vp]),
+    "neatm_experiment_summarize": (c_int, [P(Spec), _cp, c_int, _vp, P(Status)]),
     "neatm_experiment_def": (NeatDef, [P(Spec), c_int]),
     "neatm_experiment_run_seed": (c_uint64, [P(Spec), c_int, c_int]),
     "neatm_genome_load": (P(Genome), [_cp, P(Status)]),

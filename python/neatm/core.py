@@ -314,10 +314,10 @@ def run_experiment(spec, out_dir, progress=None, only=None, resume=False, force=
 
 def summarize(spec, out_dir):
     """Rebuild out_dir/summary.json from its finished run folders (`neatm summarize`)."""
+    err = _lib.Status()
     if lib.neatm_experiment_summarize(ctypes.byref(spec._s), _path(out_dir), spec.threads,
-                                      None) != 0:
-        raise NeatmError("cannot write %s/summary.json: %s"
-                         % (out_dir, os.strerror(ctypes.get_errno()) or "error"))
+                                      None, ctypes.byref(err)) != 0:
+        raise NeatmError(_status_text(err))
 
 
 def run_origin(run_txt):
