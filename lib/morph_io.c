@@ -9,6 +9,7 @@
 #include "morph.h"
 #include "neat_extension.h"
 #include "sensor_types.h"
+#include "util.h"
 
 #include <string.h>
 
@@ -41,14 +42,14 @@ int morph_oldest_version(const neatm_genome *g)
 
 static void write_v1(const neatm_genome *g, FILE *out)
 {
-    fprintf(out, "sensors %d", g->body.n_sensors);
+    neatm_fprintf(out, "sensors %d", g->body.n_sensors);
     for (int t = 0; t < NEATM_PAPER_SENSOR_TYPES; t++)
-        fprintf(out, " %a", g->body.fov[t]);
+        neatm_fprintf(out, " %a", g->body.fov[t]);
     for (int t = 0; t < NEATM_PAPER_SENSOR_TYPES; t++)
-        fprintf(out, " %a", g->body.range[t]);
-    fprintf(out, "\n");
+        neatm_fprintf(out, " %a", g->body.range[t]);
+    neatm_fprintf(out, "\n");
     for (int i = 0; i < g->body.n_sensors; i++)
-        fprintf(out, "%d %s %a %a %d\n", g->sensor_genes[i].id,
+        neatm_fprintf(out, "%d %s %a %a %d\n", g->sensor_genes[i].id,
                 sensor_rows[g->body.sensors[i].type]->name, g->body.sensors[i].bearing,
                 g->body.sensors[i].orientation, g->sensor_genes[i].node);
 }
@@ -58,14 +59,14 @@ static void write_v2(const neatm_genome *g, FILE *out)
     int n_types = 0;
     for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
         n_types += type_present(g, t);
-    fprintf(out, "body sensors=%d types=%d\n", g->body.n_sensors, n_types);
+    neatm_fprintf(out, "body sensors=%d types=%d\n", g->body.n_sensors, n_types);
     for (int t = 0; t < SENSOR_TYPE_COUNT; t++)
         if (type_present(g, t))
-            fprintf(out, "type name=%s fov=%a range=%a\n", sensor_rows[t]->name, g->body.fov[t],
+            neatm_fprintf(out, "type name=%s fov=%a range=%a\n", sensor_rows[t]->name, g->body.fov[t],
                     g->body.range[t]);
     for (int i = 0; i < g->body.n_sensors; i++) {
         const neatm_sensor *sensor = &g->body.sensors[i];
-        fprintf(out, "sensor id=%d type=%s bearing=%a orientation=%a node=%d\n",
+        neatm_fprintf(out, "sensor id=%d type=%s bearing=%a orientation=%a node=%d\n",
                 g->sensor_genes[i].id, sensor_rows[sensor->type]->name, sensor->bearing,
                 sensor->orientation, g->sensor_genes[i].node);
     }

@@ -140,8 +140,7 @@ neatm_fitness gathering_team_lifetime(const neatm_sim_def *sim, const neatm_geno
          * drives one recurrent network through several lifetimes. */
         neatm_network_reset(nets[k]);
     }
-    char err[200];
-    neatm_world *w = neatm_world_create_team(sim, bodies, n_roles, seeds.layout, err, sizeof err);
+    neatm_world *w = neatm_world_create_team(sim, bodies, n_roles, seeds.layout, NULL);
     if (!w)
         return f;
     neatm_world_seed_order(w, seeds.order);
@@ -479,8 +478,9 @@ static void gathering_check(const void *params_, neatm_spec_problem_fn problem, 
     if (n->fov_min > n->fov_max || n->range_min > n->range_max)
         report(problem, ctx, limit_keys, "neatm FOV and range limits: min must not exceed max");
     /* The rules between sim fields (each key alone is in range by now). */
-    char reason[256];
-    if (neatm_sim_def_check(&p->sim, reason, sizeof reason)) {
+    neatm_status why;
+    if (neatm_sim_def_check(&p->sim, &why)) {
+        const char *reason = why.message;
         /* Point at the arena's keys when the reason is about the zone or the arena. */
         int arena = !strncmp(reason, "zone_", 5) || !strncmp(reason, "width", 5) ||
                     !strncmp(reason, "height", 6);
@@ -606,38 +606,41 @@ static void gathering_generation_values(const void *params_, const neatm_populat
 static void gathering_summary(const void *params_, const neatm_spec *spec, FILE *out)
 {
     const neatm_gathering_params *p = params_;
-    fprintf(out, "  \"blocks\": {");
+    neatm_fprintf(out, "  \"blocks\": {");
     for (int t = 0; t < NEATM_BLOCK_TYPES; t++)
-        fprintf(out, "%s\"%s\": %d", t ? ", " : "", neatm_block_types(t)->name, p->sim.blocks[t]);
-    fprintf(out, "},\n  \"generations\": %d,\n  \"epochs\": %d,\n  \"steps\": %d,\n",
-            spec->generations, p->epochs, p->sim.steps);
+        neatm_fprintf(out, "%s\"%s\": %d", t ? ", " : "", neatm_block_types(t)->name,
+                      p->sim.blocks[t]);
+    neatm_fprintf(out, "},\n  \"generations\": %d,\n  \"epochs\": %d,\n  \"steps\": %d,\n",
+                  spec->generations, p->epochs, p->sim.steps);
 }
 
 static double gathering_replay(const void *params_, const neatm_spec *spec,
                                const neatm_genome *g, uint64_t run_seed, int generation,
-                               FILE *out, char *err, size_t err_size)
+                               FILE *out, neatm_status *status)
 {
     (void)params_;
     neatm_replay_result r;
-    if (neatm_replay_check(spec, g, err, err_size) ||
+    if (neatm_replay_check(spec, g, status) ||
         neatm_replay(spec, g, run_seed, generation, &r, NULL))
         return -1.0;
-    fprintf(out, "fitness %.17g (raw %.6g of 120), task performance %.4g%%, over %d lifetimes\n",
-            r.fitness, r.raw, r.task_performance, r.epochs);
+    neatm_fprintf(out,
+                  "fitness %.17g (raw %.6g of 120), task performance %.4g%%, over %d lifetimes\n",
+                  r.fitness, r.raw, r.task_performance, r.epochs);
     return r.fitness;
 }
 
 static double gathering_replay_team(const void *params_, const neatm_spec *spec,
                                     const neatm_genome *const *team, int n_roles,
-                                    uint64_t run_seed, int generation, FILE *out, char *err,
-                                    size_t err_size)
+                                    uint64_t run_seed, int generation, FILE *out,
+                                    neatm_status *status)
 {
     neatm_replay_result r;
-    if (neatm_replay_team(spec, team, n_roles, run_seed, generation, &r, NULL, err, err_size))
+    if (neatm_replay_team(spec, team, n_roles, run_seed, generation, &r, NULL, status))
         return -1.0;
     (void)params_;
-    fprintf(out, "team of %d roles: fitness %.17g (raw %.6g of 120), task performance %.4g%%, "
-            "over %d lifetimes\n", n_roles, r.fitness, r.raw, r.task_performance, r.epochs);
+    neatm_fprintf(out,
+                  "team of %d roles: fitness %.17g (raw %.6g of 120), task performance %.4g%%, "
+                  "over %d lifetimes\n", n_roles, r.fitness, r.raw, r.task_performance, r.epochs);
     return r.fitness;
 }
 

@@ -83,8 +83,8 @@ static void assert_built_genome(const neatm_genome *g)
 START_TEST(test_a_genome_built_through_the_api_reads_back_through_its_accessors)
 {
     neatm_genome *g = built_genome();
-    char err[256] = "";
-    ck_assert_msg(neatm_genome_check(g, 3, 2, err, sizeof err) == 0, "%s", err);
+    neatm_status err = {0};
+    ck_assert_msg(neatm_genome_check(g, 3, 2, &err) == 0, "%s", err.message);
     assert_built_genome(g);
     neatm_genome *copy = neatm_genome_create();
     neatm_genome_copy(copy, g);
@@ -101,10 +101,10 @@ START_TEST(test_a_genome_read_from_its_file_has_the_same_genes_by_the_accessors)
     ck_assert_ptr_nonnull(f);
     ck_assert_int_eq(neatm_genome_write(g, f), 0);
     rewind(f);
-    char err[256] = "";
-    neatm_genome *back = neatm_genome_read(f, err, sizeof err);
+    neatm_status err = {0};
+    neatm_genome *back = neatm_genome_read(f, &err);
     fclose(f);
-    ck_assert_msg(back != NULL, "%s", err);
+    ck_assert_msg(back != NULL, "%s", err.message);
     assert_built_genome(back);
     neatm_genome_destroy(back);
     neatm_genome_destroy(g);
@@ -221,10 +221,10 @@ START_TEST(test_a_genome_marked_solved_says_so_in_its_file)
     FILE *f = tmpfile();
     ck_assert_int_eq(neatm_genome_write(g, f), 0);
     rewind(f);
-    char err[256] = "";
-    neatm_genome *back = neatm_genome_read(f, err, sizeof err);
+    neatm_status err = {0};
+    neatm_genome *back = neatm_genome_read(f, &err);
     fclose(f);
-    ck_assert_msg(back != NULL, "%s", err);
+    ck_assert_msg(back != NULL, "%s", err.message);
     ck_assert_int_eq(neatm_genome_solved(back), 1);
     neatm_genome_set_solved(back, 0);
     ck_assert_int_eq(neatm_genome_solved(back), 0);
