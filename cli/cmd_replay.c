@@ -58,6 +58,7 @@ typedef struct replay_job {
     int generation;
     neatm_replay_result result;
     int rc;
+    neatm_status why; /* why the replay or a picture was refused */
 } replay_job;
 
 /* Whose genome it is, for the replay page's title: "NEAT-M, run 3" for a genome in
@@ -90,16 +91,19 @@ static void genome_source(const char *path, char *out, size_t size)
 static int draw_replay(FILE *out, void *ctx)
 {
     replay_job *job = ctx;
-    job->rc = neatm_replay(job->spec, job->genome, job->seed, job->generation, &job->result, NULL);
+    job->rc = neatm_replay(job->spec, job->genome, job->seed, job->generation, &job->result, NULL,
+                           &job->why);
     if (job->rc || !out)
         return job->rc;
-    return neatm_replay_svg(job->spec, job->genome, job->seed, job->generation, job->source, out);
+    return neatm_replay_svg(job->spec, job->genome, job->seed, job->generation, job->source, out,
+                            &job->why);
 }
 
 static int draw_html(FILE *out, void *ctx)
 {
     replay_job *job = ctx;
-    return neatm_replay_html(job->spec, job->genome, job->seed, job->generation, job->source, out);
+    return neatm_replay_html(job->spec, job->genome, job->seed, job->generation, job->source, out,
+                             &job->why);
 }
 
 /* The replay of a task other than gathering, through its replay hook: no pictures. */
@@ -173,14 +177,14 @@ static int draw_team_replay(FILE *out, void *ctx)
     if (job->rc || !out)
         return job->rc;
     return neatm_replay_team_svg(job->spec, job->team, job->n, job->seed, job->generation,
-                                 job->source, out);
+                                 job->source, out, &job->why);
 }
 
 static int draw_team_html(FILE *out, void *ctx)
 {
     team_replay_job *job = ctx;
     return neatm_replay_team_html(job->spec, job->team, job->n, job->seed, job->generation,
-                                  job->source, out);
+                                  job->source, out, &job->why);
 }
 
 /* The replay of a heterogeneous team (team.roles above 1): its file holds one genome per
@@ -315,7 +319,7 @@ static int run_replay(int argc, char **argv)
         run_seed = (uint64_t)seed.value;
     if (generation.given)
         gen = (int)generation.value;
-    replay_job job = {&spec, g, genome_path, {0}, run_seed, gen, {0}, 0};
+    replay_job job = {&spec, g, genome_path, {0}, run_seed, gen, {0}, 0, {0}};
     genome_source(genome_path, job.source, sizeof job.source);
     int rc = svg ? write_file_atomically(svg, draw_replay, &job) : draw_replay(NULL, &job);
     if (rc == 0 && job.rc == 0 && html)
@@ -343,7 +347,9 @@ static int run_replay(int argc, char **argv)
         }
     }
     neatm_genome_destroy(g);
-    return rc || job.rc ? 1 : 0;
+    if (job.rc)
+        return cli_complain("replay", &job.why);
+    return rc ? 1 : 0;
 }
 
 const cli_command cmd_replay = {"replay", usage_replay, run_replay};

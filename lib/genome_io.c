@@ -319,16 +319,24 @@ bad:
     return NULL;
 }
 
-int neatm_genome_save(const neatm_genome *g, const char *path)
+int neatm_genome_save(const neatm_genome *g, const char *path, neatm_status *status)
 {
+    if (!g || !path)
+        return neatm_error(status, "no genome or no path to save it to");
     neatm_atomic_file af;
-    if (neatm_atomic_open(&af, path))
-        return -1;
-    if (neatm_genome_write(g, af.fp)) {
-        neatm_atomic_abort(&af);
-        return -1;
+    int failed = neatm_atomic_open(&af, path);
+    if (!failed) {
+        failed = neatm_genome_write(g, af.fp);
+        if (failed)
+            neatm_atomic_abort(&af);
+        else
+            failed = neatm_atomic_commit(&af);
     }
-    return neatm_atomic_commit(&af);
+    if (failed) {
+        neatm_status_set(status, NEATM_STATUS_IO, "cannot write the genome: %s", strerror(errno));
+        neatm_status_in_file(status, path);
+    }
+    return failed ? -1 : 0;
 }
 
 neatm_genome *neatm_genome_load(const char *path, neatm_status *status)

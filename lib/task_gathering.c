@@ -620,8 +620,7 @@ static double gathering_replay(const void *params_, const neatm_spec *spec,
 {
     (void)params_;
     neatm_replay_result r;
-    if (neatm_replay_check(spec, g, status) ||
-        neatm_replay(spec, g, run_seed, generation, &r, NULL))
+    if (neatm_replay(spec, g, run_seed, generation, &r, NULL, status))
         return -1.0;
     neatm_fprintf(out,
                   "fitness %.17g (raw %.6g of 120), task performance %.4g%%, over %d lifetimes\n",

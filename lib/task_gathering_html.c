@@ -7,6 +7,7 @@
 #include "task_gathering.h"
 #include "util.h"
 
+#include <errno.h>
 #include <math.h>
 #include <string.h>
 
@@ -400,14 +401,21 @@ static void write_sensors(FILE *out, const neatm_morphology *body)
 /* The page of a team of n genomes: one is the homogeneous team; more are roles, robot i of
  * team[i % n], each role's body listed in WORLD.roles. */
 static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, int n,
-                       uint64_t run_seed, int generation, const char *source, FILE *out)
+                       uint64_t run_seed, int generation, const char *source, FILE *out,
+                       neatm_status *status)
 {
-    if (!neatm_gathering_of(spec) || n < 1 || n > NEATM_MAX_BODIES)
-        return -1;
+    if (!neatm_gathering_of(spec))
+        return neatm_error(status, "the spec's task is not gathering");
+    if (!out || n < 1 || n > NEATM_MAX_BODIES)
+        return neatm_error(status, "no file to write the page to, or %d genomes (1 to %d)", n,
+                           NEATM_MAX_BODIES);
     neatm_morphology bodies[NEATM_MAX_BODIES];
     for (int k = 0; k < n; k++) {
-        if (neatm_replay_check(spec, team[k], NULL))
+        if (neatm_replay_check(spec, team[k], status)) {
+            if (n > 1)
+                neatm_status_prefix(status, "role %d: ", k);
             return -1;
+        }
         bodies[k] = neatm_genome_morphology(team[k]);
     }
     const neatm_sim_def *d = &neatm_gathering_of(spec)->sim;
@@ -459,17 +467,21 @@ static int replay_page(const neatm_spec *spec, const neatm_genome *const *team, 
     neatm_fprintf(out, "];\n");
     for (const char *const *piece = page_script; *piece; piece++)
         fputs(*piece, out);
-    return rc || ferror(out) ? -1 : 0;
+    if (rc || ferror(out))
+        return neatm_status_set(status, NEATM_STATUS_IO, "cannot write the page: %s",
+                                strerror(errno));
+    return 0;
 }
 
 int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
-                      int generation, const char *source, FILE *out)
+                      int generation, const char *source, FILE *out, neatm_status *status)
 {
-    return replay_page(spec, &g, 1, run_seed, generation, source, out);
+    return replay_page(spec, &g, 1, run_seed, generation, source, out, status);
 }
 
 int neatm_replay_team_html(const neatm_spec *spec, const neatm_genome *const *team, int n_roles,
-                           uint64_t run_seed, int generation, const char *source, FILE *out)
+                           uint64_t run_seed, int generation, const char *source, FILE *out,
+                           neatm_status *status)
 {
-    return replay_page(spec, team, n_roles, run_seed, generation, source, out);
+    return replay_page(spec, team, n_roles, run_seed, generation, source, out, status);
 }

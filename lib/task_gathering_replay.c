@@ -4,6 +4,7 @@
 #include "task_gathering.h"
 #include "util.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,11 +36,14 @@ static void replay_title(char *out, size_t size, const char *source, int generat
 }
 
 int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
-                 int generation, neatm_replay_result *out, FILE *svg)
+                 int generation, neatm_replay_result *out, FILE *svg, neatm_status *status)
 {
     memset(out, 0, sizeof *out);
-    if (!neatm_gathering_of(spec) || neatm_replay_check(spec, g, NULL))
+    if (!neatm_gathering_of(spec))
+        return neatm_error(status, "the spec's task is not gathering");
+    if (neatm_replay_check(spec, g, status))
         return -1;
+    int drawn = 0;
     neatm_network *net;
     gathering_replay_networks(spec, &g, 1, &net);
     /* Every epoch counts, as in the run; only the first ones are kept in detail. */
@@ -59,11 +63,14 @@ int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_see
         if (end) {
             char title[128];
             replay_title(title, sizeof title, NULL, generation, epochs, run_seed);
-            neatm_world_svg_titled(end, title, svg);
+            drawn = neatm_world_svg_titled(end, title, svg);
             neatm_world_destroy(end);
         }
     }
     neatm_network_destroy(net);
+    if (drawn)
+        return neatm_status_set(status, NEATM_STATUS_IO, "cannot write the picture: %s",
+                                strerror(errno));
     /* The same sum in the same order as the population's evaluation: the same bits. */
     out->epochs = epochs;
     out->fitness = sum / epochs;
@@ -122,14 +129,23 @@ int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team, i
  * genome as neatm_replay lives it, a team (as_team) as neatm_replay_team does. */
 static int replay_picture(const neatm_spec *spec, const neatm_genome *const *team, int n,
                           int as_team, uint64_t run_seed, int generation, const char *source,
-                          FILE *out)
+                          FILE *out, neatm_status *status)
 {
     const neatm_gathering_params *params = neatm_gathering_of(spec);
-    if (!params || !out || n < 1 || n > NEATM_MAX_BODIES || (as_team && n != params->roles))
-        return -1;
+    if (!params)
+        return neatm_error(status, "the spec's task is not gathering");
+    if (!out || n < 1 || n > NEATM_MAX_BODIES)
+        return neatm_error(status, "no file to draw in, or %d genomes (1 to %d)", n,
+                           NEATM_MAX_BODIES);
+    if (as_team && n != params->roles)
+        return neatm_error(status, "a team of %d genomes, but the spec's team.roles is %d", n,
+                           params->roles);
     for (int k = 0; k < n; k++)
-        if (neatm_replay_check(spec, team[k], NULL))
+        if (neatm_replay_check(spec, team[k], status)) {
+            if (as_team)
+                neatm_status_prefix(status, "role %d: ", k);
             return -1;
+        }
     neatm_network *nets[NEATM_MAX_BODIES];
     gathering_replay_networks(spec, team, n, nets);
     gathering_seeds seeds = gathering_lifetime_seeds(params, run_seed, generation, 0);
@@ -140,8 +156,8 @@ static int replay_picture(const neatm_spec *spec, const neatm_genome *const *tea
         gathering_lifetime(&params->sim, team[0], nets[0], seeds, &end, NULL);
     for (int k = 0; k < n; k++)
         neatm_network_destroy(nets[k]);
-    if (!end)
-        return -1;
+    if (!end) /* the spec's world: checked with the spec, so only a bug */
+        return neatm_status_set(status, NEATM_STATUS_INTERNAL, "the lifetime's world was not made");
     /* The source may be a whole path: room for it beside the rest. */
     size_t size = (source ? strlen(source) : 0) + 128;
     char *title = malloc(size);
@@ -152,17 +168,21 @@ static int replay_picture(const neatm_spec *spec, const neatm_genome *const *tea
         free(title);
     }
     neatm_world_destroy(end);
-    return rc;
+    if (rc)
+        return neatm_status_set(status, NEATM_STATUS_IO, "cannot write the picture: %s",
+                                strerror(errno));
+    return 0;
 }
 
 int neatm_replay_svg(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
-                     int generation, const char *source, FILE *out)
+                     int generation, const char *source, FILE *out, neatm_status *status)
 {
-    return replay_picture(spec, &g, 1, 0, run_seed, generation, source, out);
+    return replay_picture(spec, &g, 1, 0, run_seed, generation, source, out, status);
 }
 
 int neatm_replay_team_svg(const neatm_spec *spec, const neatm_genome *const *team, int n_roles,
-                          uint64_t run_seed, int generation, const char *source, FILE *out)
+                          uint64_t run_seed, int generation, const char *source, FILE *out,
+                          neatm_status *status)
 {
-    return replay_picture(spec, team, n_roles, 1, run_seed, generation, source, out);
+    return replay_picture(spec, team, n_roles, 1, run_seed, generation, source, out, status);
 }

@@ -83,10 +83,10 @@ START_TEST(layout_seed_and_controller_give_the_replayed_lifetime)
         char *drawn = NULL, *titled = NULL;
         size_t len = 0;
         FILE *f = open_memstream(&drawn, &len);
-        ck_assert_int_eq(neatm_replay(&spec, g, 99, 3, &want, f), 0);
+        ck_assert_int_eq(neatm_replay(&spec, g, 99, 3, &want, f, NULL), 0);
         fclose(f);
         f = open_memstream(&titled, &len);
-        ck_assert_int_eq(neatm_replay_svg(&spec, g, 99, 3, "genome <7>", f), 0);
+        ck_assert_int_eq(neatm_replay_svg(&spec, g, 99, 3, "genome <7>", f, NULL), 0);
         fclose(f);
         ck_assert_ptr_nonnull(strstr(titled, ">genome &lt;7&gt;, generation 3, lifetime 1 of "));
         ck_assert_ptr_null(strstr(drawn, "genome"));

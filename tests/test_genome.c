@@ -81,7 +81,7 @@ START_TEST(text_round_trip_is_exact)
     char path[512], text1[4096], text2[4096];
     neatm_status err = {0};
     snprintf(path, sizeof path, "%s/g.genome", dir);
-    ck_assert_int_eq(neatm_genome_save(g, path), 0);
+    ck_assert_int_eq(neatm_genome_save(g, path, NULL), 0);
     neatm_genome *back = neatm_genome_load(path, &err);
     ck_assert_msg(back != NULL, "%s", status_text(&err));
     assert_same_genome(g, back);

@@ -60,9 +60,17 @@ run_browser() {
         --user-data-dir="$tmp/profile-$name" --enable-logging=stderr --v=0 --window-size=1100,900 \
         --hide-scrollbars "$@" "file://$tmp/${page:-team.html}$view"
 }
+# Up to three tries: on a loaded machine headless Chromium now and then exits without writing
+# the picture (seen in CI beside a long experiment: the early shot missing, the later one
+# there). What is checked is the page, not Chromium's start-up.
 shoot() {
-    run_browser "$1" "$2" --virtual-time-budget="$3" --screenshot="$tmp/$1.png" &&
-        cp "$tmp/err" "$tmp/$1.log" && [ -s "$tmp/$1.png" ]
+    local try
+    for try in 1 2 3; do
+        rm -rf "$tmp/profile-$1"
+        run_browser "$1" "$2" --virtual-time-budget="$3" --screenshot="$tmp/$1.png" &&
+            cp "$tmp/err" "$tmp/$1.log" && [ -s "$tmp/$1.png" ] && return 0
+    done
+    return 1
 }
 dom() { run_browser "$1" "$2" --virtual-time-budget=2000 --dump-dom >"$tmp/$1.html" 2>"$tmp/$1.log"; }
 

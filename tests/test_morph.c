@@ -309,7 +309,7 @@ START_TEST(genome_file_keeps_the_body)
     char *dir = make_temp_dir(), path[512];
     neatm_status err = {0};
     snprintf(path, sizeof path, "%s/m.genome", dir);
-    ck_assert_int_eq(neatm_genome_save(g, path), 0);
+    ck_assert_int_eq(neatm_genome_save(g, path, NULL), 0);
     neatm_genome *back = neatm_genome_load(path, &err);
     ck_assert_msg(back != NULL, "%s", status_text(&err));
     ck_assert_int_eq(back->body.n_sensors, g->body.n_sensors);

@@ -182,11 +182,14 @@ START_TEST(the_champion_is_a_team_that_replays_to_its_fitness)
     fclose(f);
     f = open_memstream(&titled, &len);
     ck_assert_int_eq(neatm_replay_team_svg(&spec, (const neatm_genome *const *)team, 3, seed,
-                                           generation, "the team", f),
+                                           generation, "the team", f, NULL),
                      0);
+    neatm_status why = {0};
     ck_assert_int_eq(neatm_replay_team_svg(&spec, (const neatm_genome *const *)team, 2, seed,
-                                           generation, "the team", f),
+                                           generation, "the team", f, &why),
                      -1);
+    ck_assert_int_eq(why.code, NEATM_STATUS_INVALID);
+    ck_assert_str_eq(why.message, "a team of 2 genomes, but the spec's team.roles is 3");
     fclose(f);
     ck_assert_ptr_nonnull(strstr(titled, ">the team, generation "));
     ck_assert_ptr_nonnull(strstr(titled, ">robot r has body r mod 3<"));

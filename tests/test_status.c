@@ -89,6 +89,42 @@ START_TEST(a_summary_that_cannot_be_written_is_an_io_error)
 }
 END_TEST
 
+START_TEST(a_genome_that_cannot_be_saved_is_an_io_error_naming_its_file)
+{
+    neatm_genome *g = neatm_genome_create();
+    neatm_genome_add_node(g, 0, NEATM_NODE_BIAS);
+    neatm_genome_add_node(g, 1, NEATM_NODE_OUTPUT);
+    neatm_status status = {0};
+    ck_assert_int_eq(neatm_genome_save(g, "/nonexistent/dir/champion.genome", &status), -1);
+    ck_assert_int_eq(status.code, NEATM_STATUS_IO);
+    ck_assert_str_eq(status.file, "/nonexistent/dir/champion.genome");
+    ck_assert_str_eq(status.message, "cannot write the genome: No such file or directory");
+    ck_assert_int_eq(neatm_genome_save(NULL, "x.genome", &status), -1);
+    ck_assert_int_eq(status.code, NEATM_STATUS_INVALID);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
+START_TEST(a_replay_of_a_genome_without_a_body_says_why)
+{
+    neatm_spec spec = neatm_gathering_spec();
+    neatm_genome *g = neatm_genome_create();
+    neatm_genome_add_node(g, 0, NEATM_NODE_BIAS);
+    neatm_genome_add_node(g, 1, NEATM_NODE_OUTPUT);
+    neatm_replay_result r;
+    neatm_status status = {0};
+    ck_assert_int_eq(neatm_replay(&spec, g, 1, 0, &r, NULL, &status), -1);
+    ck_assert_int_eq(status.code, NEATM_STATUS_INVALID);
+    ck_assert_str_eq(status.message, "it has no body: not a gathering genome");
+    neatm_status page = {0}, picture = {0};
+    ck_assert_int_eq(neatm_replay_html(&spec, g, 1, 0, NULL, stdout, &page), -1);
+    ck_assert_str_eq(page.message, status.message);
+    ck_assert_int_eq(neatm_replay_svg(&spec, g, 1, 0, NULL, stdout, &picture), -1);
+    ck_assert_str_eq(picture.message, status.message);
+    neatm_genome_destroy(g);
+}
+END_TEST
+
 START_TEST(spec_errors_carry_their_line_and_column)
 {
     char *dir = make_temp_dir();
@@ -199,6 +235,8 @@ int main(void)
     tcase_add_test(tc, a_bad_genome_file_is_invalid_at_its_file_and_line);
     tcase_add_test(tc, a_stream_without_a_name_says_the_line_alone);
     tcase_add_test(tc, a_missing_file_is_an_io_error_naming_it);
+    tcase_add_test(tc, a_genome_that_cannot_be_saved_is_an_io_error_naming_its_file);
+    tcase_add_test(tc, a_replay_of_a_genome_without_a_body_says_why);
     tcase_add_test(tc, a_summary_that_cannot_be_written_is_an_io_error);
     tcase_add_test(tc, spec_errors_carry_their_line_and_column);
     tcase_add_test(tc, a_null_status_is_accepted_everywhere);

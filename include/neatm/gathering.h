@@ -87,10 +87,11 @@ NEATM_API int neatm_replay_check(const neatm_spec *spec, const neatm_genome *g,
                                  neatm_status *status);
 /* Re-evaluate a gathering genome over the spec's epochs with the layouts generation
  * `generation` of the run with seed run_seed used. svg: if not NULL, the end of the first
- * lifetime is drawn there. Returns -1 if the spec or genome is not a gathering one (for the
- * genome, neatm_replay_check says why). */
+ * lifetime is drawn there. Returns 0, or -1 with why in status: the spec or genome is not a
+ * gathering one (neatm_replay_check's reason), or the picture could not be written. */
 NEATM_API int neatm_replay(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
-                 int generation, neatm_replay_result *out, FILE *svg);
+                           int generation, neatm_replay_result *out, FILE *svg,
+                           neatm_status *status);
 /* The same for a team of n_roles genomes (role k's is team[k]; spec's team.roles must be
  * n_roles): robot i is driven by team[i % n_roles]. Returns 0, or -1 with why in status. */
 NEATM_API int neatm_replay_team(const neatm_spec *spec, const neatm_genome *const *team,
@@ -98,10 +99,10 @@ NEATM_API int neatm_replay_team(const neatm_spec *spec, const neatm_genome *cons
                                 neatm_replay_result *out, FILE *svg, neatm_status *status);
 /* Those lifetimes (the first NEATM_MAX_REPLAY_EPOCHS) as one self-contained HTML page that
  * animates them, one at a time by choice. source names the genome in the page's title (e.g.
- * "NEAT-M, run 3"); NULL for none. */
+ * "NEAT-M, run 3"); NULL for none. 0, or -1 with why in status (as neatm_replay). */
 NEATM_API int neatm_replay_html(const neatm_spec *spec, const neatm_genome *g,
                                 uint64_t run_seed, int generation, const char *source,
-                                FILE *out);
+                                FILE *out, neatm_status *status);
 /* The seed neatm_world_create lays out lifetime `epoch` of generation `generation` of the run
  * with seed run_seed with (in evaluation and replay alike: every genome of a generation meets
  * the same layouts). */
@@ -148,15 +149,17 @@ NEATM_API void neatm_gathering_driver_controller(void *driver, int robot, const 
  * role's body, the legend saying each role's sensors. */
 NEATM_API int neatm_replay_team_html(const neatm_spec *spec, const neatm_genome *const *team,
                                      int n_roles, uint64_t run_seed, int generation,
-                                     const char *source, FILE *out);
+                                     const char *source, FILE *out, neatm_status *status);
 /* The end of the replay's first lifetime (what neatm_replay's svg shows) under a title that
  * names source, generation, lifetime and seed, as the HTML page's does; source NULL for
- * none. 0, or -1 for a spec or genome that is not a gathering one or a write error. */
+ * none. 0, or -1 with why in status: a spec or genome that is not a gathering one, or a
+ * write error. */
 NEATM_API int neatm_replay_svg(const neatm_spec *spec, const neatm_genome *g, uint64_t run_seed,
-                               int generation, const char *source, FILE *out);
+                               int generation, const char *source, FILE *out,
+                               neatm_status *status);
 /* The same for a team, lived as neatm_replay_team lives it (n_roles must be team.roles). */
 NEATM_API int neatm_replay_team_svg(const neatm_spec *spec, const neatm_genome *const *team,
                                     int n_roles, uint64_t run_seed, int generation,
-                                    const char *source, FILE *out);
+                                    const char *source, FILE *out, neatm_status *status);
 
 #endif

@@ -134,7 +134,9 @@ NEATM_API int neatm_genome_write_version(const neatm_genome *g, int version, FIL
  * does with neat.recurrent); on failure returns NULL with why in status,
  * its line set where there is one (NEATM_STATUS_INVALID). */
 NEATM_API neatm_genome *neatm_genome_read(FILE *in, neatm_status *status);
-NEATM_API int neatm_genome_save(const neatm_genome *g, const char *path);
+/* The genome's file at path, written under a temporary name and renamed (never half-written).
+ * 0, or -1 with why in status (NEATM_STATUS_IO, the file named). */
+NEATM_API int neatm_genome_save(const neatm_genome *g, const char *path, neatm_status *status);
 /* The genome in words (network size, body, connections), and as a Graphviz digraph. */
 NEATM_API int neatm_genome_describe(const neatm_genome *g, FILE *out);
 NEATM_API int neatm_genome_dot(const neatm_genome *g, FILE *out);

@@ -3,7 +3,10 @@
  * fail takes a neatm_status *status last: on failure it fills *status and says so by its
  * return value (-1, NULL or a nonzero code, as the function's comment says); on success it
  * leaves *status as it was. status may be NULL: the caller then learns only that it failed.
- * The library never prints: the message is the caller's to show. */
+ * The one exception: a function that only writes to a stream the caller gave (a genome's
+ * text, an SVG picture, a spec) returns -1 on a write error, and the stream's error flag and
+ * errno say why, as for fprintf. The library never prints: the message is the caller's to
+ * show. */
 #ifndef NEATM_STATUS_H
 #define NEATM_STATUS_H
 

@@ -411,8 +411,9 @@ class Genome:
 
     def save(self, path):
         """Write the genome ('neatm-genome 1', exact) through a temporary name."""
-        if lib.neatm_genome_save(self._p, _path(path)) != 0:
-            raise NeatmError("cannot write %s" % os.fspath(path))
+        err = _lib.Status()
+        if lib.neatm_genome_save(self._p, _path(path), ctypes.byref(err)) != 0:
+            raise NeatmError(_status_text(err))
 
     def to_dot(self):
         """The network as a Graphviz digraph (what `neatm inspect --dot` prints): inputs and
@@ -979,13 +980,10 @@ def replay(spec, genome, run_seed, generation):
     """Re-evaluate a gathering genome over the spec's epochs with the layouts generation
     `generation` of the run with seed run_seed used (run_origin() reads them from run.txt):
     a dict of fitness, raw, task_performance and each epoch's fitness."""
-    out = _lib.ReplayResult()
+    out, err = _lib.ReplayResult(), _lib.Status()
     if lib.neatm_replay(ctypes.byref(spec._s), genome._p, run_seed, generation,
-                        ctypes.byref(out), None) != 0:
-        err = _lib.Status()
-        lib.neatm_replay_check(ctypes.byref(spec._s), genome._p,
-                               ctypes.byref(err))
-        raise NeatmError("cannot replay: %s" % (_status_text(err) or "not a gathering spec"))
+                        ctypes.byref(out), None, ctypes.byref(err)) != 0:
+        raise NeatmError("cannot replay: %s" % _status_text(err))
     return {"epochs": out.epochs, "fitness": out.fitness, "raw": out.raw,
             "task_performance": out.task_performance,
             "epoch": [_fitness_dict(out.epoch[i])
@@ -1002,4 +1000,4 @@ def save_replay_html(spec, genome, path, run_seed, generation, source=None):
         raise NeatmError("cannot replay: %s" % (_status_text(err) or "not a gathering spec"))
     _write_through_file(path, lambda fp: lib.neatm_replay_html(
         ctypes.byref(spec._s), genome._p, run_seed, generation,
-        None if source is None else str(source).encode(), fp))
+        None if source is None else str(source).encode(), fp, ctypes.byref(err)))
