@@ -38,7 +38,7 @@ mutant N2 neat.c 's/if (stagnant \&\& s != best_species)/if (stagnant \&\& (s !=
     "stagnation also starves the best species"
 mutant N3 neat.c 's/sp->last_improved >= pop->def.stagnation/sp->last_improved > pop->def.stagnation/' \
     "stagnation a generation late"
-mutant N4 neat.c 's/        elites = size > def->elitism_min_size;/        elites = size > def->elitism_min_size \&\& 0;/' \\
+mutant N4 neat.c 's/        elites = size > def->elitism_min_size;/        elites = size > def->elitism_min_size \&\& 0;/' \
     "no elitism"
 mutant N5 neat.c 's/share\[s\] = sum \/ sp->n_members;/share[s] = sum;/' \
     "no fitness sharing"
@@ -101,7 +101,7 @@ mutant G6 genome_io.c 's/g->solved = solved != 0.0;/g->solved = 0;/' \
 
 mutant W1 network.c 's/exp(-net->slope \* sum)/exp(-4.9 * sum)/' \
     "slope fixed at 4.9"
-mutant W2 network.c 's/v\[0\] = net->bias;/v[0] = 0.0;/' \\
+mutant W2 network.c 's/v\[0\] = net->bias;/v[0] = 0.0;/' \
     "bias input 0"
 mutant W3 network.c 's/live\[c\] = g->enabled\[c\] \&\& /live[c] = /' \
     "disabled links count"
@@ -139,7 +139,7 @@ mutant S9 sim_blocks.c 's/o->n_attached >= block_needed(w, o)/o->n_attached > bl
     "one robot more than needed may attach"
 mutant S10 sim_motion.c 's/vx, vy, o->x, o->y, 2 \* r);/vx, vy, o->x, o->y, r);/' \
     "robots may overlap by a radius"
-mutant S11 sim_world.c 's/return w->step >= w->def.steps || (w->n_blocks > 0 \&\& w->n_gathered == w->n_blocks) ||/return w->step >= w->def.steps ||/' \\
+mutant S11 sim_world.c 's/return w->step >= w->def.steps || (w->n_blocks > 0 \&\& w->n_gathered == w->n_blocks) ||/return w->step >= w->def.steps ||/' \
     "a lifetime does not end when all is gathered"
 mutant S12 sim_place.c 's/if (def->robots_in_zone || !disc_meets_zone(def, x, y, r))/if (def->robots_in_zone || !disc_meets_zone(def, x, y, r) || 1)/' \
     "robots placed in the zone"
@@ -152,11 +152,11 @@ mutant E1 sim_sensors.c 's/return 1.0 - d \/ range;/return 1.0 - d;/' \
     "ultrasonic response ignores the range"
 mutant E2 sim_sensors.c 's/double d0 = 0.05 \* range;/double d0 = 0.1 * range;/' \
     "IR saturation distance doubled"
-mutant E3 sim_sensors.c 's/values\[n_sensors\] = in_zone ? 1.0 : 0.0;/values[n_sensors] = 0.0 * in_zone;/' \\
+mutant E3 sim_sensors.c 's/values\[n_sensors\] = in_zone ? 1.0 : 0.0;/values[n_sensors] = 0.0 * in_zone;/' \
     "ground sensor always 0"
 mutant E4 sim_sensors.c 's/n += (j != self) \&/n += (j != self || 1) \&/; s/n += (near_robots\[k\].index != self) \&/n += (near_robots[k].index != self || 1) \&/' \
     "a robot sees itself"
-mutant E5 sim_sensors.c 's/return near_wall ? cone_to_walls(c, w->def.width, w->def.height) : INFINITY;/return INFINITY * near_wall + INFINITY;/' \\
+mutant E5 sim_sensors.c 's/return near_wall ? cone_to_walls(c, w->def.width, w->def.height) : INFINITY;/return INFINITY * near_wall + INFINITY;/' \
     "walls unseen"
 
 mutant P1 morph_genes.c 's/sg->orientation = clamp(sg->orientation + delta, -M_PI \/ 2, M_PI \/ 2);/sg->orientation = sg->orientation + delta;/' \
@@ -185,9 +185,9 @@ mutant T2 task_gathering.c 's/(uint64_t)epoch);/(uint64_t)epoch * 0);/' \
     "layout seed ignores the epoch"
 mutant T3 task_gathering.c 's/trial->generation, trial->trial);/trial->generation, 0 * trial->trial);/' \
     "evaluation uses epoch 0's layout every time"
-mutant T4 task_gathering.c 's/gathering_lifetime_seeds(p, trial->run_seed, trial->generation, trial->trial);/gathering_lifetime_seeds(p, trial->run_seed + (uint64_t)trial->genome_index, trial->generation, trial->trial);/' \\
+mutant T4 task_gathering.c 's/gathering_lifetime_seeds(p, trial->run_seed, trial->generation, trial->trial);/gathering_lifetime_seeds(p, trial->run_seed + (uint64_t)trial->genome_index, trial->generation, trial->trial);/' \
     "layout depends on the genome index"
-mutant T5 task_gathering.c 's/gathering_lifetime_seeds(p, trial->run_seed, trial->generation, trial->trial);/gathering_lifetime_seeds(p, trial->run_seed, 0 * trial->generation, trial->trial);/' \\
+mutant T5 task_gathering.c 's/gathering_lifetime_seeds(p, trial->run_seed, trial->generation, trial->trial);/gathering_lifetime_seeds(p, trial->run_seed, 0 * trial->generation, trial->trial);/' \
     "layout ignores the generation"
 mutant T6 task_gathering.c 's/e.fitness = f.normalized;/e.fitness = f.raw;/' \
     "fitness not normalised"
