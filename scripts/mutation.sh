@@ -48,7 +48,7 @@ mutant N7 neat.c 's/def->c1 \* excess \/ n/def->c2 * excess \/ n/' \
     "excess genes weighted by c2"
 mutant N8 neat.c 's/larger >= def->normalize_min_genes/larger > def->normalize_min_genes/' \
     "size normalisation a gene late"
-mutant N9 neat.c 's/^\( *\)pop->def.compat_threshold)$/\1pop->def.compat_threshold * 2)/' \
+mutant N9 neat.c 's/^\( *\)pop->compat_threshold)$/\1pop->compat_threshold * 2)/' \
     "speciation threshold doubled"
 mutant N10 neat.c 's/g->fitness = fitness \/ trials;/g->fitness = fitness;/' \
     "trial fitnesses summed, not averaged"
@@ -73,7 +73,7 @@ mutant M4 mutation.c 's/^    g->enabled\[c\] = 0;$/    g->enabled[c] = 1;/' \
     "a split link stays enabled"
 mutant M5 mutation.c 's/return g->enabled\[c\] \&\& !g->frozen\[c\] \&\& g->src\[c\] != 0;/return g->enabled[c] \&\& !g->frozen[c];/' \
     "links from the bias may be split"
-mutant M6 mutation.c 's/return kind == NEATM_NODE_INPUT || kind == NEATM_NODE_HIDDEN;/return kind != NEATM_NODE_BIAS;/' \
+mutant M6 mutation.c 's/(def->recurrent \&\& kind == NEATM_NODE_OUTPUT);/kind == NEATM_NODE_OUTPUT;/' \
     "links may start at an output"
 mutant M7 mutation.c 's/a_fitter = a->fitness > b->fitness;/a_fitter = a->fitness < b->fitness;/' \
     "crossover takes the weaker parent's structure"
@@ -92,9 +92,9 @@ mutant G2 genome_io.c 's/if (want != body_hash)/if (want != body_hash \&\& 0)/' 
     "genome checksum not checked"
 mutant G3 genome_io.c 's/if (g->n_nodes \&\& g->node_id\[g->n_nodes - 1\] >= id)/if (0)/' \
     "node order not checked"
-mutant G4 genome_io.c 's/^\( *\)g->node_kind\[s\] == NEATM_NODE_OUTPUT)$/\10)/' \
+mutant G4 genome.c 's/if (g->node_kind\[s\] == NEATM_NODE_OUTPUT \&\& !recurrent)/if (0 \&\& !recurrent)/' \
     "links out of an output accepted"
-mutant G5 morph_genes.c 's/if (k < 0 || g->node_kind\[k\] != NEATM_NODE_INPUT)/if (k < 0)/' \
+mutant G5 genome.c 's/if (k < 0 || g->node_kind\[k\] != NEATM_NODE_INPUT || k == ground)/if (k < 0 || k == ground)/' \
     "a sensor may drive a non-input node"
 mutant G6 genome_io.c 's/g->solved = solved != 0.0;/g->solved = 0;/' \
     "solved flag not read"
@@ -148,35 +148,35 @@ mutant S13 sim_world.c 's/ss->range = m->range\[in->type\];/ss->range = m->range
 mutant S14 sim_world.c 's/double half = 0.5 \* m->fov\[in->type\];/double half = 0.5 * m->fov[0];/' \
     "every sensor has the IR field of view"
 
-mutant E1 sim_sensors.c 's/return 1.0 - d \/ range;/return 1.0 - d;/' \
+mutant E1 sensor_ultrasonic.c 's/return 1.0 - d \/ range;/return 1.0 - d;/' \
     "ultrasonic response ignores the range"
-mutant E2 sim_sensors.c 's/double d0 = 0.05 \* range;/double d0 = 0.1 * range;/' \
+mutant E2 sensor_ir.c 's/double d0 = 0.05 \* range;/double d0 = 0.1 * range;/' \
     "IR saturation distance doubled"
 mutant E3 sim_sensors.c 's/values\[n_sensors\] = in_zone ? 1.0 : 0.0;/values[n_sensors] = 0.0 * in_zone;/' \
     "ground sensor always 0"
-mutant E4 sim_sensors.c 's/n += (j != self) \&/n += (j != self || 1) \&/; s/n += (near_robots\[k\].index != self) \&/n += (near_robots[k].index != self || 1) \&/' \
+mutant E4 sim_candidates.h 's/if (near_robots\[k\].index != self)/if (near_robots[k].index != self || 1)/' \
     "a robot sees itself"
 mutant E5 sim_sensors.c 's/return near_wall ? cone_to_walls(c, w->def.width, w->def.height) : INFINITY;/return INFINITY * near_wall + INFINITY;/' \
     "walls unseen"
 
-mutant P1 morph_genes.c 's/sg->orientation = clamp(sg->orientation + delta, -M_PI \/ 2, M_PI \/ 2);/sg->orientation = sg->orientation + delta;/' \
+mutant P1 morph_genes.c 's/sensor->orientation = clamp(sensor->orientation + delta, -M_PI \/ 2, M_PI \/ 2);/sensor->orientation = sensor->orientation + delta;/' \
     "orientation not clamped"
-mutant P2 morph_genes.c 's/g->fov\[type\] = clamp(g->fov\[type\] + delta, m->fov_min, m->fov_max);/g->fov[type] = g->fov[type] + delta;/' \
+mutant P2 morph_genes.c 's/g->body.fov\[type\] = clamp(g->body.fov\[type\] + delta, m->fov_min, m->fov_max);/g->body.fov[type] = g->body.fov[type] + delta;/' \
     "FOV not clamped"
-mutant P3 morph_genes.c 's/ok = rim_distance(b, g->sensors\[s\].bearing) >= m->min_spacing;/ok = rim_distance(b, g->sensors[s].bearing) >= 0 * m->min_spacing;/' \
+mutant P3 morph_genes.c 's/ok = rim_distance(b, g->body.sensors\[s\].bearing) >= m->min_spacing;/ok = rim_distance(b, g->body.sensors[s].bearing) >= 0 * m->min_spacing;/' \
     "new sensors ignore the minimum spacing"
-mutant P4 morph_genes.c 's/if (g->n_sensors <= 1)/if (g->n_sensors < 1)/' \
+mutant P4 morph_genes.c 's/^    if (g->body.n_sensors <= 1)$/    if (g->body.n_sensors < 1)/' \
     "the last sensor may be removed"
 mutant P5 morph_genes.c 's/return d > M_PI ? 2.0 \* M_PI - d : d;/return d;/' \
     "rim distance not folded past pi"
 equivalent P5 "|wrapped bearing difference| <= pi already: the fold never applies"
 mutant P6 morph_genes.c 's/m->c4 \* sb + m->c5 \* so/m->c5 * sb + m->c4 * so/' \
     "bearing and orientation coefficients swapped"
-mutant P7 morph_genes.c 's/int type = neatm_rng_chance(rng, m->add_ir) ? 0 : 1;/int type = neatm_rng_chance(rng, m->add_ir) ? 1 : 0;/' \
+mutant P7 morph_genes.c 's/^        return NEATM_SENSOR_IR;$/        return NEATM_SENSOR_ULTRASONIC;/; s/^    return NEATM_SENSOR_ULTRASONIC;$/    return NEATM_SENSOR_IR;/' \
     "add_ir gives ultrasonic"
-mutant P8 morph_genes.c 's/^        w = clamp(w, def->weight_min, def->weight_max);$//' \
+mutant P8 morph_genes.c 's/return neat_add_new_link(g, t, node, dst, clamp(w, def->weight_min, def->weight_max), 0);/return neat_add_new_link(g, t, node, dst, w, 0);/' \
     "new sensor link weights not clamped"
-mutant P9 morph_genes.c 's/sg->node = 2 + s;/sg->node = 1 + s;/' \
+mutant P9 morph_genes.c 's/g->sensor_genes\[s\].node = 2 + s;/g->sensor_genes[s].node = 1 + s;/' \
     "fixed-body sensors name the wrong input nodes"
 
 mutant T1 task_gathering.c 's/t->inputs\[0\] = sensors\[n - 1\];/t->inputs[n - 1] = sensors[n - 1];/; s/memcpy(t->inputs + 1, sensors,/memcpy(t->inputs, sensors,/' \
@@ -198,9 +198,9 @@ mutant X2 task_gathering.c 's/def->trials = p->epochs;/def->trials = 1;/' \
     "one lifetime per genome"
 mutant X3 run_experiment.c 's/(rec->solved \&\& spec->stop_when_solved)/(rec->solved \&\& 0)/' \
     "stop_when_solved ignored"
-mutant X4 run_experiment.c 's/rec->evaluations = evaluations + i + 1;/rec->evaluations = evaluations + i;/' \
+mutant X4 run_experiment.c 's/rec->evaluations = j->evaluations + i + 1;/rec->evaluations = j->evaluations + i;/' \
     "evaluations to solve one short"
-mutant X5 run_experiment.c 's/row->mean_fitness = sum \/ n;/row->mean_fitness = sum;/' \
+mutant X5 run_experiment.c 's/row->mean_fitness = sum \/ (n \* roles);/row->mean_fitness = sum;/' \
     "mean fitness is the sum"
 
 mutant C1 util.c 's/} else if (neatm_fnv1a(NEATM_FNV_OFFSET, data, (size_t)(line - data)) != want) {/} else if (0 \&\& neatm_fnv1a(NEATM_FNV_OFFSET, data, (size_t)(line - data)) != want) {/' \
