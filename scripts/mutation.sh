@@ -9,14 +9,17 @@
 #   scripts/mutation.sh --dry-run   check every mutant still applies (no build)
 #
 # Heavy (a build and the tests per mutant): run it alone, under nice -n 19. The fast C unit
-# tests run first; test_cli only for a mutant they all miss. golden is left out on purpose:
+# tests (every one of tests/meson.build's unit_tests but pole, which takes half a minute) run
+# first; test_pole and test_cli only for a mutant they all miss. golden is left out on purpose:
 # it pins whole runs, so it would kill nearly every mutant and hide what the behaviour tests
 # miss. MUTATION_TESTS and MUTATION_SLOW_TESTS override the lists.
 set -u
 cd "$(dirname "$0")/.."
 build=build-mutation
-fast_tests=${MUTATION_TESTS:-"rng genome network neat spec experiment sim sim_api motion push morph gathering resume"}
-slow_tests=${MUTATION_SLOW_TESTS:-"cli"}
+fast_tests=${MUTATION_TESTS:-"rng genome network neat spec experiment sim sim_api motion push morph
+    gathering resume energy team foreign eval_threads roles original export kernels neat_code elites
+    body light"}
+slow_tests=${MUTATION_SLOW_TESTS:-"pole cli"}
 
 ids=() files=() exprs=() whats=()
 declare -A why_equivalent
@@ -251,7 +254,15 @@ apply() {
 failing() {
     child meson test -C "$build" --no-rebuild --num-processes 1 --timeout-multiplier 0.5 "$@" \
         >"$build/tests.out" 2>&1
-    awk '$3 == "FAIL" || $3 == "TIMEOUT" || $3 == "ERROR" { print $2 }' "$build/tests.out"
+    # " 3/13 neatm:unit / network  FAIL  0.77s": the name is the field before the status
+    # (meson once printed " 3/13 network  FAIL", so the status is looked for, not counted to).
+    awk '$1 ~ /^[0-9]+\/[0-9]+$/ {
+        for (k = 2; k <= NF; k++)
+            if ($k ~ /^(OK|FAIL|TIMEOUT|ERROR|SKIP|EXPECTEDFAIL|UNEXPECTEDPASS)$/) {
+                if ($k == "FAIL" || $k == "TIMEOUT" || $k == "ERROR") print $(k - 1)
+                break
+            }
+    }' "$build/tests.out"
 }
 
 dry_run=0
