@@ -99,6 +99,8 @@ mutant G4 genome.c 's/if (g->node_kind\[s\] == NEATM_NODE_OUTPUT \&\& !recurrent
     "links out of an output accepted"
 mutant G5 genome.c 's/if (k < 0 || g->node_kind\[k\] != NEATM_NODE_INPUT || k == ground)/if (k < 0 || k == ground)/' \
     "a sensor may drive a non-input node"
+mutant G5b morph_io.c 's/if (k < 0 || g->node_kind\[k\] != NEATM_NODE_INPUT)$/if (k < 0)/' \
+    "a sensor may drive a non-input node (reader)"
 mutant G6 genome_io.c 's/g->solved = solved != 0.0;/g->solved = 0;/' \
     "solved flag not read"
 
@@ -159,6 +161,10 @@ mutant E3 sim_sensors.c 's/values\[n_sensors\] = in_zone ? 1.0 : 0.0;/values[n_s
     "ground sensor always 0"
 mutant E4 sim_candidates.h 's/if (near_robots\[k\].index != self)/if (near_robots[k].index != self || 1)/' \
     "a robot sees itself"
+mutant E4b sim_kernels.c 's/^        bound\[self\] = INFINITY;$/        (void)self;/' \
+    "a robot sees itself (scanning all, portable)"
+mutant E4c sim_kernels_avx2.c 's/^        bound\[self\] = INFINITY;$/        (void)self;/' \
+    "a robot sees itself (scanning all, AVX2)"
 mutant E5 sim_sensors.c 's/return near_wall ? cone_to_walls(c, w->def.width, w->def.height) : INFINITY;/return INFINITY * near_wall + INFINITY;/' \
     "walls unseen"
 
