@@ -306,7 +306,7 @@ if [ -s "$build/baseline" ]; then
 fi
 
 killed=0 survived=0 equivalents=0 broken=0 stale=0 survivors=""
-printf '| %-4s | %-16s | %-52s | %-8s | %s\n' id file mutant result "killed by"
+printf '| %-4s | %-19s | %-52s | %-8s | %s\n' id file mutant result "killed by"
 for i in "${!ids[@]}"; do
     wanted "${ids[$i]}" || continue
     result="" by=""
@@ -327,7 +327,7 @@ for i in "${!ids[@]}"; do
         fi
     fi
     restore
-    printf '| %-4s | %-16s | %-52s | %-8s | %s\n' "${ids[$i]}" "${files[$i]#lib/}" "${whats[$i]}" \
+    printf '| %-4s | %-19s | %-52s | %-8s | %s\n' "${ids[$i]}" "${files[$i]#lib/}" "${whats[$i]}" \
         "$result" "$(echo $by)"
 done
 echo
