@@ -94,9 +94,9 @@ START_TEST(test_a_genome_built_through_the_api_reads_back_through_its_accessors)
 }
 END_TEST
 
-START_TEST(test_a_genome_read_from_its_file_has_the_same_genes_by_the_accessors)
+/* g written to a file and read back. */
+static neatm_genome *through_its_file(const neatm_genome *g)
 {
-    neatm_genome *g = built_genome();
     FILE *f = tmpfile();
     ck_assert_ptr_nonnull(f);
     ck_assert_int_eq(neatm_genome_write(g, f), 0);
@@ -105,6 +105,13 @@ START_TEST(test_a_genome_read_from_its_file_has_the_same_genes_by_the_accessors)
     neatm_genome *back = neatm_genome_read(f, &err);
     fclose(f);
     ck_assert_msg(back != NULL, "%s", err.message);
+    return back;
+}
+
+START_TEST(test_a_genome_read_from_its_file_has_the_same_genes_by_the_accessors)
+{
+    neatm_genome *g = built_genome();
+    neatm_genome *back = through_its_file(g);
     assert_built_genome(back);
     neatm_genome_destroy(back);
     neatm_genome_destroy(g);
@@ -218,13 +225,7 @@ START_TEST(test_a_genome_marked_solved_says_so_in_its_file)
     ck_assert_int_eq(neatm_genome_solved(g), 0);
     neatm_genome_set_solved(g, 1);
     ck_assert_int_eq(neatm_genome_solved(g), 1);
-    FILE *f = tmpfile();
-    ck_assert_int_eq(neatm_genome_write(g, f), 0);
-    rewind(f);
-    neatm_status err = {0};
-    neatm_genome *back = neatm_genome_read(f, &err);
-    fclose(f);
-    ck_assert_msg(back != NULL, "%s", err.message);
+    neatm_genome *back = through_its_file(g);
     ck_assert_int_eq(neatm_genome_solved(back), 1);
     neatm_genome_set_solved(back, 0);
     ck_assert_int_eq(neatm_genome_solved(back), 0);
