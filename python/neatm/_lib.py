@@ -169,7 +169,7 @@ class RunOptions(ctypes.Structure):
         ("out_dir", ctypes.c_char_p), ("progress", PROGRESS_FN), ("progress_ctx", ctypes.c_void_p),
         ("stop", P(c_int)),  # volatile sig_atomic_t *: an int on every platform glibc has
         ("only_method", ctypes.c_char_p), ("only_run", c_int), ("resume", c_int),
-        ("status", P(Status)), ("force", c_int),
+        ("status", P(Status)), ("force", c_int), ("mirror", c_int),
     ]
 
 
