@@ -250,9 +250,9 @@ PROTOTYPES = {
     "neatm_method_name": (_cp, [c_int]),
     "neatm_spec_task_name": (_cp, [P(Spec)]),
     "neatm_task_count": (c_int, []),
-    "neatm_task_at": (P(_cp), [c_int]),
+    "neatm_task_at": (P(_cp), [c_int]),  # const neatm_task *: its first member is its name
     "neatm_sensor_type_count": (c_int, []),
-    "neatm_sensor_types": (P(_cp), [c_int]),  # const neatm_sensor_type_info *: name first  # const neatm_task *: its first member is its name
+    "neatm_sensor_types": (P(_cp), [c_int]),  # const neatm_sensor_type_info *: name first
     "neatm_gathering_of": (P(GatheringParams), [P(Spec)]),
     "neatm_spec_threads": (c_int, [P(Spec)]),
     "neatm_experiment_run": (c_int, [P(Spec), P(RunOptions)]),
